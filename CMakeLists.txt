@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.25)
+project(punchkit VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Spectral methods for rigid punches moving over a viscoelastic layer")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+option(PUNCHKIT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(PUNCHKIT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(PUNCHKIT_BUILD_APPS "Build the punchkit command-line program" ON)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(GSL REQUIRED)
+find_package(Threads REQUIRED)
+
+include(GNUInstallDirs)
+
+# One library, one folder per step of the data flow:
+#   spectral/   parameters, layer symbol, FFT kernel tables, Chebyshev coefficient matrices
+#   quadrature/ the independent GSL reference path for the kernel
+#   solvers/    flat and parabolic punch solvers
+add_library(punchkit
+  spectral/src/errors.cpp
+  spectral/src/parameters.cpp
+  spectral/src/layer_symbol.cpp
+  spectral/src/closed_forms.cpp
+  spectral/src/uniform_grid.cpp
+  spectral/src/gauss_rules.cpp
+  spectral/src/kernel_table.cpp
+  quadrature/src/reference_kernel.cpp
+)
+add_library(punchkit::punchkit ALIAS punchkit)
+target_include_directories(punchkit PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/spectral/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/quadrature/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/solvers/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(punchkit PUBLIC Eigen3::Eigen PRIVATE PkgConfig::FFTW3 GSL::gsl Threads::Threads)
+target_compile_options(punchkit PRIVATE -Wall -Wextra)
+
+if(PUNCHKIT_BUILD_APPS)
+  find_package(CLI11 CONFIG REQUIRED)
+  add_executable(punchkit_cli apps/main.cpp apps/json_writer.cpp apps/kernel_command.cpp)
+  set_target_properties(punchkit_cli PROPERTIES OUTPUT_NAME punchkit)
+  target_link_libraries(punchkit_cli PRIVATE punchkit CLI11::CLI11)
+  target_compile_options(punchkit_cli PRIVATE -Wall -Wextra)
+endif()
+
+if(PUNCHKIT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(PUNCHKIT_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,28 @@
+#pragma once
+/// \file closed_forms.hpp
+/// Closed-form pieces of the kernel that the fast path adds to its FFT tables.
+
+namespace punchkit {
+
+/// Euler's constant.
+inline constexpr double euler_gamma = 0.57721566490153286061;
+
+/// ln(|t| coth(pi |t| / 4)): the cosine transform of tanh(u)/u, int_0^inf tanh(u)/u cos(ut) du
+/// = ln coth(pi|t|/4), plus ln|t|. Even and analytic (nearest singularities at t = +-2i);
+/// value ln(4/pi) at t = 0.
+double log_t_coth(double t);
+
+/// d/dt of log_t_coth(t) = 1/t - (pi/2)/sinh(pi t/2), odd, evaluated without cancellation.
+double log_t_coth_derivative(double t);
+
+/// F4(s) = e^s Ei(-s) - ln|s| (paper, eq 2.5; Ei is the principal value), continuous with
+/// F4(0) = Euler's gamma. Near 0: F4(s) = (e^s - 1) ln|s| + e^s (gamma + sum_{n>=1} (-s)^n/(n n!)).
+double f4(double s);
+
+/// Ein(z) = int_0^z (1 - e^{-x})/x dx = sum_{n>=1} (-1)^{n+1} z^n/(n n!), entire.
+double ein(double z);
+
+/// e^x E1(x) for x > 0 (scaled exponential integral).
+double expint_e1_scaled(double x);
+
+}  // namespace punchkit

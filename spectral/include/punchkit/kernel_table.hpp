@@ -1,0 +1,119 @@
+#pragma once
+/// \file kernel_table.hpp
+/// The fast path for the layer kernel: FFT-built tables, planned once per parameter set and
+/// evaluated anywhere on |w| <= w_max in O(1).
+///
+/// Notation (paper, sections 1-2): t = w/eps, s = w/mu, c = mu/eps.
+///  - Elastic part: K1(t) = int_0^inf L(u)/u cos(ut) du = -ln|t| + F1(t)                (eq 2.2)
+///    computed as F1(t) = ln(|t| coth(pi|t|/4)) + int_0^inf r(u) cos(ut) du with
+///    r = (L - tanh)/u even, analytic and exponentially decaying: one DCT-I (FFTW REDFT00) of
+///    r sampled on u = j/32 gives F1 on t_k = k pi/256 to rounding; F1' by one DST-I (RODFT00).
+///  - Viscous part (eq 2.3, equivalently eq 1.4): K2(w) = int_0^inf e^{-y} K1(t + c y) dy, an
+///    exponential moving average of K1 along the wake. With K2 = F1 + F2 + F3 + F4(w/mu) - ln(mu/eps)
+///    (eq 2.4) the table stores S = F2 + F3 (analytic, even part F2, odd part F3), obtained by an
+///    exact exponential recursion over the grid (c > 0.05, log singularity of K1 integrated in
+///    closed form) or by 20-point Gauss–Laguerre (c <= 0.05). F4 (eq 2.5) is a closed form.
+///  - F(w) = F1(t) + kl K2(w) (eq 2.4); dF/dw = F1'(t)/eps + (kl/mu)(F2 + F3 + F4 + ln|w/mu|);
+///    G(w) = -F1'(t)/eps - (kl/mu)(F2 + F3 + F4(w/mu))   (section 4, using dK2/dw = (K2 - K1)/mu).
+///
+/// Accuracy (measured against the GSL reference path over the parameter box, see tests):
+/// ~1e-15 absolute for F1, F2, F3, K2. With kl = 0 no viscous table is built.
+#include <memory>
+
+#include "punchkit/parameters.hpp"
+#include "punchkit/uniform_grid.hpp"
+
+namespace punchkit {
+
+/// F1 and F1' of one kappa on t_k = k pi/256, |t| <= 100 (beyond |t| = 90: F1 = ln|t| to rounding).
+class ElasticTable {
+public:
+    explicit ElasticTable(double kappa);
+    double kappa() const noexcept { return kappa_; }
+    const UniformGrid& grid() const noexcept { return grid_; }
+    double F1(double t) const;      ///< F1(t), any real t
+    double dF1dt(double t) const;   ///< F1'(t), any real t
+    /// K1(t) - (-ln|t|) evaluated at a grid stencil (requires |t| <= asymptotic_limit()).
+    double F1(const UniformGrid::Stencil& s) const { return grid_.apply(f1_, s); }
+    double dF1dt(const UniformGrid::Stencil& s) const { return grid_.apply(df1_, s); }
+    static constexpr double asymptotic_limit = 90.0;
+
+private:
+    double kappa_;
+    UniformGrid grid_;
+    std::vector<double> f1_, df1_;
+};
+
+/// S(t) = F2(t) + F3(t) for one (kappa, c = mu/eps) on |t| <= t_max, on the elastic grid.
+class ViscousTable {
+public:
+    ViscousTable(const ElasticTable& elastic, double c, double t_max);
+    double c() const noexcept { return c_; }
+    const UniformGrid& grid() const noexcept { return grid_; }
+    double S(const UniformGrid::Stencil& s) const { return grid_.apply(s_, s); }
+    bool covers(double t) const noexcept { return grid_.covers(t) && grid_.covers(-t); }
+
+private:
+    void build_by_laguerre(const ElasticTable& e);
+    void build_by_recursion(const ElasticTable& e);
+    double c_;
+    UniformGrid grid_;
+    std::vector<double> s_;
+};
+
+struct KernelTableOptions {
+    double w_max = 2.0;     ///< tables valid for |w| <= w_max (contact problems need 2)
+    bool use_cache = true;  ///< share tables across KernelTable objects (thread-safe)
+};
+
+/// Every kernel function at one w (see KernelTable). F2, F3, K2 are NaN when kl = 0 (not computed);
+/// dFdw is NaN at w = 0 when kl > 0 (logarithmic singularity).
+struct KernelValues {
+    double w, F1, F2, F3, F4, K2, F, dFdw, G;
+};
+
+/// The kernel of eq (2.4) for one parameter set. Construction is the expensive step
+/// (~1 ms, tables are cached per kappa and per (kappa, mu/eps)); evaluation is O(1).
+class KernelTable {
+public:
+    explicit KernelTable(const LayerParameters& p, const KernelTableOptions& opt = {});
+
+    const LayerParameters& parameters() const noexcept { return p_; }
+    double w_max() const noexcept { return w_max_; }
+    bool has_viscous_table() const noexcept { return static_cast<bool>(viscous_); }
+    const ElasticTable& elastic() const noexcept { return *elastic_; }
+
+    double F1(double t) const { return elastic_->F1(t); }  ///< eq 2.2, t = w/eps
+    double F2(double t) const;   ///< eq 2.5 (F2), t = w/eps; requires kl > 0
+    double F3(double t) const;   ///< eq 2.5 (F3), t = w/eps; requires kl > 0
+    static double F4(double s);  ///< eq 2.5, s = w/mu
+    double K2(double w) const;   ///< eq 2.3; requires kl > 0
+    double F(double w) const;    ///< eq 2.4
+    double dFdw(double w) const; ///< dF/dw (NaN at w = 0 when kl > 0)
+    double G(double w) const;    ///< section 4: -dF/dw + (kl/mu) ln|w/mu|, continuous
+    KernelValues all(double w) const;
+
+private:
+    struct Pieces {  // shared evaluation of one w
+        double t, f1, df1, s, f4;
+    };
+    Pieces pieces(double w, bool need_derivative) const;
+    double S(double t) const;
+    void check_w(double w) const;
+
+    LayerParameters p_;
+    double w_max_;
+    std::shared_ptr<const ElasticTable> elastic_;
+    std::shared_ptr<const ViscousTable> viscous_;
+};
+
+/// Counters of table builds (for tests and benchmarks: e.g. kl = 0 builds no viscous table).
+struct KernelStatistics {
+    long elastic_builds = 0;
+    long viscous_builds = 0;
+};
+KernelStatistics kernel_statistics();
+/// Drops all cached tables (they stay alive while a KernelTable uses them).
+void clear_kernel_cache();
+
+}  // namespace punchkit

@@ -1,0 +1,88 @@
+#include "punchkit/closed_forms.hpp"
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_sf_expint.h>
+
+#include <cmath>
+
+#include "punchkit/errors.hpp"
+
+namespace punchkit {
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+// Taylor coefficients a_n of 1 - y/sinh(y) = sum_{n>=1} a_n y^{2n} (a_n = -(2 - 4^n) B_{2n}/(2n)!).
+constexpr double one_minus_y_over_sinh[] = {
+    0.16666666666666666667,    -0.019444444444444444444,  0.0020502645502645502646,
+    -0.00020998677248677248677, 0.000021336045641601197157, -2.1633474427786597099e-6,
+    2.1923271344567640864e-7,  -2.2213930853920414559e-8, 2.2507674795567867297e-9,
+    -2.2805107707218211705e-10, 2.3106421580996967376e-11, -2.3411704028931946797e-12};
+
+double checked(int status, const gsl_sf_result& r, const char* what) {
+    if (status != GSL_SUCCESS && status != GSL_EUNDRFLW)
+        throw NumericalFailure(std::string("GSL failed in ") + what + ": " + gsl_strerror(status));
+    return r.val;
+}
+
+}  // namespace
+
+double log_t_coth(double t) {
+    const double x = 0.25 * pi * std::fabs(t);
+    const double log_4_over_pi = 0.24156447527049044469;
+    if (x < 1e-4) return log_4_over_pi + x * x / 3.0;
+    return log_4_over_pi + std::log(x / std::tanh(x));
+}
+
+double log_t_coth_derivative(double t) {
+    // d/dt = (pi/4) (1/x - 2/sinh 2x), x = pi|t|/4; with y = 2x: (pi/4)(2/y)(1 - y/sinh y).
+    const double sign = t < 0 ? -1.0 : 1.0;
+    const double y = 0.5 * pi * std::fabs(t);
+    if (y == 0.0) return 0.0;
+    double g;
+    if (y < 0.5) {
+        const double y2 = y * y;
+        double p = 0.0;
+        for (int n = 11; n >= 0; --n) p = p * y2 + one_minus_y_over_sinh[n];
+        g = p * y2;
+    } else {
+        g = 1.0 - y / std::sinh(y);
+    }
+    return sign * 0.5 * pi * g / y;
+}
+
+double ein(double z) {
+    if (std::fabs(z) > 2.0) {
+        // Ein(z) = E1(z) + gamma + ln z for z > 0; for z < 0: Ein(z) = -Ei(-z) + gamma + ln|z|.
+        gsl_sf_result r;
+        if (z > 0) return checked(gsl_sf_expint_E1_e(z, &r), r, "E1") + euler_gamma + std::log(z);
+        return -checked(gsl_sf_expint_Ei_e(-z, &r), r, "Ei") + euler_gamma + std::log(-z);
+    }
+    double term = 1.0, sum = 0.0;  // term = z^n / n!
+    for (int n = 1; n < 40; ++n) {
+        term *= z / n;
+        const double add = (n % 2 ? 1.0 : -1.0) * term / n;
+        sum += add;
+        if (std::fabs(add) < 1e-18 * std::fabs(sum)) break;
+    }
+    return sum;
+}
+
+double f4(double s) {
+    if (s == 0.0) return euler_gamma;
+    const double as = std::fabs(s);
+    if (as <= 1.0) {
+        // e^s (gamma - Ein(s) + ...) : gamma + sum_{n>=1} (-s)^n/(n n!) = gamma - Ein(s)
+        return std::expm1(s) * std::log(as) + std::exp(s) * (euler_gamma - ein(s));
+    }
+    gsl_sf_result r;
+    if (s > 0) return -checked(gsl_sf_expint_E1_scaled_e(s, &r), r, "E1_scaled") - std::log(s);
+    return checked(gsl_sf_expint_Ei_scaled_e(as, &r), r, "Ei_scaled") - std::log(as);
+}
+
+double expint_e1_scaled(double x) {
+    gsl_sf_result r;
+    return checked(gsl_sf_expint_E1_scaled_e(x, &r), r, "E1_scaled");
+}
+
+}  // namespace punchkit

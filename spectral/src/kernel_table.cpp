@@ -1,0 +1,297 @@
+#include "punchkit/kernel_table.hpp"
+
+#include <fftw3.h>
+
+#include <atomic>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <tuple>
+
+#include "punchkit/closed_forms.hpp"
+#include "punchkit/errors.hpp"
+#include "punchkit/gauss_rules.hpp"
+#include "punchkit/layer_symbol.hpp"
+
+namespace punchkit {
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+constexpr double symbol_step = 1.0 / 32.0;   // u-grid step h: trapezoid error ~ exp(-2 pi u0 / h)
+constexpr long symbol_samples = 8192;        // M: u in [0, 256]; t_k = k pi/(M h) = k pi/256
+constexpr double laguerre_limit = 0.05;      // c below which the wake average uses Gauss–Laguerre
+constexpr int halo = UniformGrid::points;    // extra nodes so that the stencil never leaves the grid
+
+std::atomic<long> elastic_builds{0}, viscous_builds{0};
+std::mutex fftw_planner_mutex;  // FFTW's planner is not thread-safe; execution is
+
+// One real-to-real transform y = T x with FFTW, planned and destroyed under the planner lock.
+std::vector<double> r2r(std::vector<double> x, fftw_r2r_kind kind) {
+    std::vector<double> y(x.size());
+    fftw_plan plan;
+    {
+        std::lock_guard<std::mutex> lock(fftw_planner_mutex);
+        plan = fftw_plan_r2r_1d(static_cast<int>(x.size()), x.data(), y.data(), kind, FFTW_ESTIMATE);
+    }
+    if (!plan) throw NumericalFailure("FFTW could not plan a real-to-real transform");
+    fftw_execute(plan);
+    {
+        std::lock_guard<std::mutex> lock(fftw_planner_mutex);
+        fftw_destroy_plan(plan);
+    }
+    return y;
+}
+
+// Distance beyond which K1(t) = -ln|t| + F1(t) is below 1e-19: K1 decays like exp(-u0 |t|).
+double decay_length(double kappa) { return 44.0 / layer_symbol_strip(kappa) + 5.0; }
+
+}  // namespace
+
+// ---------------------------------------------------------------- ElasticTable
+ElasticTable::ElasticTable(double kappa) : kappa_(kappa) {
+    ++elastic_builds;
+    const long M = symbol_samples;
+    const double h = symbol_step;
+    // R(t_k) = h [r_0/2 + sum_{j>=1} r_j cos(pi j k/M)] = (h/2) REDFT00(r)_k   (r_M ~ 1e-220)
+    std::vector<double> r(M + 1), ur(M - 1);
+    for (long j = 0; j <= M; ++j) r[j] = layer_symbol_remainder(j * h, kappa);
+    for (long j = 1; j < M; ++j) ur[j - 1] = j * h * r[j];
+    const std::vector<double> cosine = r2r(r, FFTW_REDFT00);
+    const std::vector<double> sine = r2r(ur, FFTW_RODFT00);  // R'(t_k) = -(h/2) RODFT00(u r)_{k-1}
+
+    grid_ = UniformGrid(pi / (M * h), -halo, M);
+    f1_.resize(grid_.size());
+    df1_.resize(grid_.size());
+    for (long k = 0; k <= M; ++k) {
+        const double t = grid_.node(k);
+        const double dR = (k == 0 || k == M) ? 0.0 : -0.5 * h * sine[k - 1];
+        f1_[k + halo] = log_t_coth(t) + 0.5 * h * cosine[k];
+        df1_[k + halo] = log_t_coth_derivative(t) + dR;
+    }
+    for (long k = 1; k <= halo; ++k) {  // F1 even, F1' odd
+        f1_[halo - k] = f1_[halo + k];
+        df1_[halo - k] = -df1_[halo + k];
+    }
+}
+
+double ElasticTable::F1(double t) const {
+    if (std::fabs(t) > asymptotic_limit) return std::log(std::fabs(t));
+    return F1(grid_.stencil(std::fabs(t)));
+}
+
+double ElasticTable::dF1dt(double t) const {
+    if (std::fabs(t) > asymptotic_limit) return 1.0 / t;
+    const double d = dF1dt(grid_.stencil(std::fabs(t)));
+    return t < 0 ? -d : d;
+}
+
+// ---------------------------------------------------------------- ViscousTable
+ViscousTable::ViscousTable(const ElasticTable& e, double c, double t_max) : c_(c) {
+    ++viscous_builds;
+    const double step = e.grid().step();
+    const long K = static_cast<long>(std::ceil(t_max / step)) + halo;
+    grid_ = UniformGrid(step, -K, K);
+    s_.assign(grid_.size(), 0.0);
+    if (c <= laguerre_limit)
+        build_by_laguerre(e);
+    else
+        build_by_recursion(e);
+}
+
+// S(t) = int_0^inf e^{-y} [F1(t + c y) - F1(t)] dy; F1 is analytic in |Im t| < 2, so the
+// 20-point rule errs by about (20!)^2 (c/2)^40 < 1e-27 for c <= 0.05.
+void ViscousTable::build_by_laguerre(const ElasticTable& e) {
+    const QuadratureRule& rule = gauss_laguerre(20);
+    for (long k = grid_.first(); k <= grid_.last(); ++k) {
+        const double t = grid_.node(k);
+        double a = 0.0;
+        for (std::size_t i = 0; i < rule.node.size(); ++i) a += rule.weight[i] * e.F1(t + c_ * rule.node[i]);
+        s_[k - grid_.first()] = a - e.F1(t);
+    }
+}
+
+// K2(t_k) = (1/c) int_{t_k}^{t_{k+1}} e^{-(tau - t_k)/c} K1(tau) dtau + e^{-step/c} K2(t_{k+1}),
+// swept down from a node beyond which K1 < 1e-19 (K2 = 0 there). The step integral uses
+// 8-point Gauss–Legendre on the smooth F1 and, on the two cells next to tau = 0, the exact
+// integral of -ln|tau| (via Ein). Then S = K2 - F4(t/c) + ln c - F1 (eq 2.4).
+void ViscousTable::build_by_recursion(const ElasticTable& e) {
+    const double step = grid_.step(), c = c_;
+    const QuadratureRule& gl = gauss_legendre(8);
+    const double rho = std::exp(-step / c);
+    const double a = step / c;
+    const double log_step = std::log(step);
+    // (1/c) int over [0, step] of e^{-tau/c} (-ln tau), and over [-step, 0] of e^{-(tau+step)/c} (-ln|tau|)
+    const double log_cell_right = std::expm1(-a) * log_step + ein(a);
+    const double log_cell_left = std::expm1(-a) * log_step - rho * ein(-a);
+
+    std::vector<double> gx(gl.node.size()), gw(gl.node.size());
+    for (std::size_t i = 0; i < gl.node.size(); ++i) {
+        const double x = 0.5 * step * (1.0 + gl.node[i]);  // offset from the cell's left node
+        gx[i] = x;
+        gw[i] = 0.5 * step * gl.weight[i] * std::exp(-x / c) / c;
+    }
+    const long top = std::max(grid_.last(), static_cast<long>(std::ceil(decay_length(e.kappa()) / step)));
+    double k2 = 0.0;
+    for (long k = top - 1; k >= grid_.first(); --k) {
+        const double t = grid_.node(k);
+        const bool next_to_zero = (k == 0 || k == -1);
+        double cell = 0.0;
+        for (std::size_t i = 0; i < gx.size(); ++i) {
+            const double tau = t + gx[i];
+            const double f1 = e.F1(tau);
+            cell += gw[i] * (next_to_zero ? f1 : f1 - std::log(std::fabs(tau)));
+        }
+        if (k == 0) cell += log_cell_right;
+        if (k == -1) cell += log_cell_left;
+        k2 = cell + rho * k2;
+        if (k <= grid_.last()) s_[k - grid_.first()] = k2 - f4(t / c) + std::log(c) - e.F1(t);
+    }
+    if (top == grid_.last()) s_.back() = -f4(grid_.node(top) / c) + std::log(c) - e.F1(grid_.node(top));
+}
+
+// ---------------------------------------------------------------- cache
+namespace {
+struct Cache {
+    std::mutex m;
+    std::map<double, std::shared_ptr<const ElasticTable>> elastic;
+    std::map<std::tuple<double, double, long>, std::shared_ptr<const ViscousTable>> viscous;
+};
+Cache& cache() {
+    static Cache c;
+    return c;
+}
+
+std::shared_ptr<const ElasticTable> elastic_for(double kappa, bool use_cache) {
+    if (!use_cache) return std::make_shared<const ElasticTable>(kappa);
+    Cache& c = cache();
+    {
+        std::lock_guard<std::mutex> lock(c.m);
+        auto it = c.elastic.find(kappa);
+        if (it != c.elastic.end()) return it->second;
+    }
+    auto table = std::make_shared<const ElasticTable>(kappa);  // built outside the lock
+    std::lock_guard<std::mutex> lock(c.m);
+    if (c.elastic.size() > 64) c.elastic.clear();
+    return c.elastic.emplace(kappa, table).first->second;
+}
+
+std::shared_ptr<const ViscousTable> viscous_for(const ElasticTable& e, double c_ratio, double t_max,
+                                                bool use_cache) {
+    if (!use_cache) return std::make_shared<const ViscousTable>(e, c_ratio, t_max);
+    const long nodes = static_cast<long>(std::ceil(t_max / e.grid().step()));
+    const auto key = std::make_tuple(e.kappa(), c_ratio, nodes);
+    Cache& c = cache();
+    {
+        std::lock_guard<std::mutex> lock(c.m);
+        auto it = c.viscous.find(key);
+        if (it != c.viscous.end()) return it->second;
+    }
+    auto table = std::make_shared<const ViscousTable>(e, c_ratio, nodes * e.grid().step());
+    std::lock_guard<std::mutex> lock(c.m);
+    if (c.viscous.size() > 256) c.viscous.clear();
+    return c.viscous.emplace(key, table).first->second;
+}
+}  // namespace
+
+KernelStatistics kernel_statistics() { return {elastic_builds.load(), viscous_builds.load()}; }
+
+void clear_kernel_cache() {
+    Cache& c = cache();
+    std::lock_guard<std::mutex> lock(c.m);
+    c.elastic.clear();
+    c.viscous.clear();
+}
+
+// ---------------------------------------------------------------- KernelTable
+KernelTable::KernelTable(const LayerParameters& p, const KernelTableOptions& opt) : p_(p), w_max_(opt.w_max) {
+    p_.validate();
+    require_positive("w_max", opt.w_max);
+    const double t_max = opt.w_max / p.eps;
+    if (p.viscous() && t_max > 1e6)
+        throw InvalidParameter("eps", p.eps, "large enough that w_max/eps <= 1e6 (table size)");
+    elastic_ = elastic_for(p.kappa, opt.use_cache);
+    if (p.viscous()) viscous_ = viscous_for(*elastic_, p.mu / p.eps, t_max, opt.use_cache);
+}
+
+void KernelTable::check_w(double w) const {
+    if (!(std::fabs(w) <= w_max_))
+        throw InvalidParameter("w", w, "in [-w_max, w_max] with w_max = " + std::to_string(w_max_));
+}
+
+double KernelTable::S(double t) const {
+    return viscous_->S(viscous_->grid().stencil(t));
+}
+
+double KernelTable::F2(double t) const {
+    if (!viscous_) throw InvalidParameter("kl", p_.kl, "> 0 for the viscous functions F2, F3, K2");
+    return 0.5 * (S(t) + S(-t));
+}
+
+double KernelTable::F3(double t) const {
+    if (!viscous_) throw InvalidParameter("kl", p_.kl, "> 0 for the viscous functions F2, F3, K2");
+    return 0.5 * (S(t) - S(-t));
+}
+
+double KernelTable::F4(double s) { return f4(s); }
+
+KernelTable::Pieces KernelTable::pieces(double w, bool need_derivative) const {
+    check_w(w);
+    Pieces q{};
+    q.t = w / p_.eps;
+    const double at = std::fabs(q.t);
+    if (at <= ElasticTable::asymptotic_limit) {
+        const auto st = elastic_->grid().stencil(at);
+        q.f1 = elastic_->F1(st);
+        if (need_derivative) q.df1 = (q.t < 0 ? -1.0 : 1.0) * elastic_->dF1dt(st);
+    } else {
+        q.f1 = std::log(at);
+        q.df1 = 1.0 / q.t;
+    }
+    if (viscous_) {
+        q.s = S(q.t);
+        q.f4 = f4(w / p_.mu);
+    }
+    return q;
+}
+
+double KernelTable::K2(double w) const {
+    if (!viscous_) throw InvalidParameter("kl", p_.kl, "> 0 for the viscous functions F2, F3, K2");
+    const Pieces q = pieces(w, false);
+    return q.f1 + q.s + q.f4 - std::log(p_.mu / p_.eps);
+}
+
+double KernelTable::F(double w) const {
+    const Pieces q = pieces(w, false);
+    if (!viscous_) return q.f1;
+    return q.f1 + p_.kl * (q.f1 + q.s + q.f4 - std::log(p_.mu / p_.eps));
+}
+
+double KernelTable::dFdw(double w) const {
+    const Pieces q = pieces(w, true);
+    if (!viscous_) return q.df1 / p_.eps;
+    if (w == 0.0) return std::nan("");
+    return q.df1 / p_.eps + (p_.kl / p_.mu) * (q.s + q.f4 + std::log(std::fabs(w / p_.mu)));
+}
+
+double KernelTable::G(double w) const {
+    const Pieces q = pieces(w, true);
+    if (!viscous_) return -q.df1 / p_.eps;
+    return -q.df1 / p_.eps - (p_.kl / p_.mu) * (q.s + q.f4);
+}
+
+KernelValues KernelTable::all(double w) const {
+    const Pieces q = pieces(w, true);
+    const double nan = std::nan("");
+    KernelValues v{w, q.f1, nan, nan, f4(w / p_.mu), nan, q.f1, q.df1 / p_.eps, -q.df1 / p_.eps};
+    if (viscous_) {
+        v.F2 = F2(q.t);
+        v.F3 = F3(q.t);
+        v.K2 = q.f1 + q.s + q.f4 - std::log(p_.mu / p_.eps);
+        v.F = q.f1 + p_.kl * v.K2;
+        v.dFdw = w == 0.0 ? nan : q.df1 / p_.eps + (p_.kl / p_.mu) * (q.s + q.f4 + std::log(std::fabs(w / p_.mu)));
+        v.G = -q.df1 / p_.eps - (p_.kl / p_.mu) * (q.s + q.f4);
+    }
+    return v;
+}
+
+}  // namespace punchkit
