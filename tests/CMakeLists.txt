@@ -1,1 +1,19 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+add_executable(punchkit_tests
+  test_layer_symbol.cpp
+  test_closed_forms.cpp
+  test_reference_kernel.cpp
+  test_kernel_table.cpp
+)
+target_link_libraries(punchkit_tests PRIVATE punchkit GTest::gtest_main)
+gtest_discover_tests(punchkit_tests DISCOVERY_TIMEOUT 60)
+
+if(PUNCHKIT_BUILD_APPS)
+  add_executable(punchkit_cli_tests test_cli.cpp)
+  target_link_libraries(punchkit_cli_tests PRIVATE GTest::gtest_main)
+  target_compile_definitions(punchkit_cli_tests PRIVATE PUNCHKIT_CLI="$<TARGET_FILE:punchkit_cli>")
+  add_dependencies(punchkit_cli_tests punchkit_cli)
+  gtest_discover_tests(punchkit_cli_tests DISCOVERY_TIMEOUT 60)
+endif()

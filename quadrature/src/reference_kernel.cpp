@@ -2,6 +2,7 @@
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
+#include <gsl/gsl_sf_expint.h>
 
 #include <cmath>
 #include <functional>
@@ -52,15 +53,22 @@ Estimate fourier_integral(const Fn& f, double omega, Weight weight, std::vector<
     const auto kind = weight == Weight::sine ? GSL_INTEG_SINE : GSL_INTEG_COSINE;
     std::unique_ptr<gsl_integration_qawo_table, void (*)(gsl_integration_qawo_table*)> table(
         plain ? nullptr : gsl_integration_qawo_table_alloc(w_abs, 1.0, kind, 50), gsl_integration_qawo_table_free);
+    // Few oscillations on a piece: Gauss–Kronrod on f * weight; many: QAWO's Chebyshev moments.
+    Fn weighted = [&](double u) { return f(u) * (weight == Weight::sine ? std::sin(w_abs * u) : std::cos(w_abs * u)); };
+    gsl_function FW{&call, &weighted};
     for (std::size_t i = 0; i + 1 < breaks.size(); ++i) {
         const double a = breaks[i], b = breaks[i + 1];
         if (!(b > a)) continue;
         double r = 0, e = 0;
-        if (plain) {
-            check(gsl_integration_qag(&F, a, b, eps_abs, eps_rel, limit, GSL_INTEG_GAUSS61, ws.w, &r, &e), "qag");
-        } else {
-            gsl_integration_qawo_table_set_length(table.get(), b - a);
-            check(gsl_integration_qawo(&F, a, eps_abs, eps_rel, limit, ws.w, table.get(), &r, &e), "qawo");
+        for (double loose : {1.0, 100.0}) {  // retry looser if round-off spoils the error estimate
+            const double ea = eps_abs * loose, er = eps_rel * loose;
+            if (plain || w_abs * (b - a) <= 200.0) {
+                check(gsl_integration_qag(plain ? &F : &FW, a, b, ea, er, limit, GSL_INTEG_GAUSS61, ws.w, &r, &e), "qag");
+            } else {
+                gsl_integration_qawo_table_set_length(table.get(), b - a);
+                check(gsl_integration_qawo(&F, a, ea, er, limit, ws.w, table.get(), &r, &e), "qawo");
+            }
+            if (std::isfinite(e)) break;
         }
         sum.value += r;
         sum.error += e;
@@ -92,7 +100,9 @@ const std::vector<double> fast_decay_breaks{1.0, 4.0, 12.0, 30.0};  // (1 - L) <
 }  // namespace
 
 Estimate reference_F1(double t, double kappa) {
-    Fn f = [kappa](double u) { return (-std::expm1(-u) - layer_symbol(u, kappa)) / u; };
+    Fn f = [kappa](double u) {
+        return (u < 1.0 ? -std::expm1(-u) - layer_symbol(u, kappa) : one_minus_layer_symbol(u, kappa) - std::exp(-u)) / u;
+    };
     Estimate e = fourier_integral(f, t, Weight::cosine, {0.0, 1.0, 4.0, 12.0, 45.0}, false);
     return {-e.value + 0.5 * std::log1p(t * t), e.error};
 }
@@ -153,8 +163,11 @@ Estimate reference_K2_direct(double t, double kappa, double b) {
 }
 
 Estimate reference_tanh_transform(double t) {
+    // [0, 20] by QAWO; beyond, tanh u = 1 to 1e-17 and int_20^inf cos(ut)/u du = -Ci(20|t|).
     Fn f = [](double u) { return u < 1e-8 ? 1.0 : std::tanh(u) / u; };
-    return fourier_integral(f, t, Weight::cosine, {0.0, 1.0, 5.0}, true);
+    Estimate e = fourier_integral(f, t, Weight::cosine, {0.0, 1.0, 5.0, 20.0}, false);
+    if (t != 0.0) e.value -= gsl_sf_Ci(20.0 * std::fabs(t));
+    return e;
 }
 
 ReferenceKernel::ReferenceKernel(const LayerParameters& p) : p_(p) { p_.validate(); }

@@ -27,6 +27,8 @@ Estimate reference_F3(double t, double kappa, double b);
 /// F4(s) = -int_0^inf e^{-y} ln|s + y| dy, the quadrature form of e^s Ei(-s) - ln|s| (eq 2.5).
 Estimate reference_F4(double s);
 /// The direct form of eq 2.3: K2 = int_0^inf [L(u)/u] (b^2 cos ut - b u sin ut)/(b^2 + u^2) du.
+/// Its integrand decays like 1/u up to u ~ b, which QAWF resolves only for moderate b = eps/mu
+/// (checked to 1e-13 for b <= 10); KernelValues.K2 of ReferenceKernel uses eq 2.4 instead.
 Estimate reference_K2_direct(double t, double kappa, double b);
 /// int_0^inf tanh(u)/u cos(ut) du (its closed form is ln coth(pi|t|/4)).
 Estimate reference_tanh_transform(double t);

@@ -1,0 +1,27 @@
+#pragma once
+// Subcommands of the punchkit program. Each registers its options on the CLI11 app and sets
+// `action` to a function that computes an Output (rendered and printed by main only on success,
+// so that nothing reaches stdout when an input is rejected).
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "output.hpp"
+#include "punchkit/parameters.hpp"
+
+namespace punchkit::app {
+
+struct Command {
+    std::function<Output()> action;
+    std::string format = "json";
+};
+
+/// --kappa --eps --mu --kl on a subcommand (defaults: the paper's example, eps = 0.25, mu = 600).
+void add_layer_options(CLI::App& sub, LayerParameters& p);
+/// Parses "a,b,c" into finite doubles; the error names the option.
+std::vector<double> parse_number_list(const std::string& text, const char* option);
+
+void add_kernel_command(CLI::App& app, Command& cmd);
+
+}  // namespace punchkit::app

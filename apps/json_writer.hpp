@@ -1,0 +1,34 @@
+#pragma once
+// Minimal streaming JSON writer: numbers with 17 significant digits (round-trip exact),
+// NaN/inf written as null. (nlohmann::json prints shortest round-trip forms instead, and
+// users' scripts here expect %.17g.)
+#include <string>
+#include <vector>
+
+namespace punchkit::app {
+
+class JsonWriter {
+public:
+    JsonWriter& begin_object(const char* key = nullptr);
+    JsonWriter& end_object();
+    JsonWriter& begin_array(const char* key = nullptr);
+    JsonWriter& end_array();
+    JsonWriter& number(const char* key, double v);
+    JsonWriter& number(double v) { return number(nullptr, v); }
+    JsonWriter& integer(const char* key, long v);
+    JsonWriter& string(const char* key, const std::string& v);
+    JsonWriter& boolean(const char* key, bool v);
+    JsonWriter& null(const char* key);
+    JsonWriter& numbers(const char* key, const std::vector<double>& v);
+    const std::string& str() const { return out_; }
+
+private:
+    void prefix(const char* key);
+    std::string out_;
+    std::vector<bool> first_{true};
+};
+
+/// "%.17g", or "null" when not finite.
+std::string format_number(double v);
+
+}  // namespace punchkit::app

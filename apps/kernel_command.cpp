@@ -1,0 +1,51 @@
+// punchkit kernel: the layer kernel's functions at given w, by the fast or the reference path.
+#include "commands.hpp"
+#include "punchkit/errors.hpp"
+#include "punchkit/kernel_table.hpp"
+#include "punchkit/reference_kernel.hpp"
+
+namespace punchkit::app {
+
+void add_kernel_command(CLI::App& app, Command& cmd) {
+    struct Args {
+        LayerParameters p;
+        std::string w = "-2,-0.5,0.01,1";
+        std::string method = "fast";
+    };
+    auto args = std::make_shared<Args>();
+    CLI::App* sub = app.add_subcommand("kernel", "Evaluate F1..F4, K2, F, dF/dw, G (eqs 2.2-2.5, section 4)");
+    add_layer_options(*sub, args->p);
+    sub->add_option("--w", args->w, "comma-separated w = xi - x in [-2, 2]")->capture_default_str();
+    sub->add_option("--method", args->method, "fast (FFT tables) or reference (GSL quadrature)")->capture_default_str();
+    sub->add_option("--format", cmd.format, "json, csv or table")->capture_default_str();
+    sub->callback([args, &cmd] {
+        cmd.action = [args] {
+            const LayerParameters& p = args->p;
+            p.validate();
+            if (args->method != "fast" && args->method != "reference")
+                throw InvalidParameter("method", args->method, "fast or reference");
+            const std::vector<double> ws = parse_number_list(args->w, "w");
+            for (double w : ws) require_in_range("w", w, -2.0, 2.0);
+            Output out;
+            out.set("kappa", p.kappa);
+            out.set("eps", p.eps);
+            out.set("mu", p.mu);
+            out.set("kl", p.kl);
+            out.set("method", args->method);
+            out.columns = {"w", "F1", "F2", "F3", "F4", "K2", "F", "dFdw", "G"};
+            auto add = [&out](const KernelValues& v) {
+                out.rows.push_back({v.w, v.F1, v.F2, v.F3, v.F4, v.K2, v.F, v.dFdw, v.G});
+            };
+            if (args->method == "fast") {
+                const KernelTable table(p);
+                for (double w : ws) add(table.all(w));
+            } else {
+                const ReferenceKernel ref(p);
+                for (double w : ws) add(ref.values(w));
+            }
+            return out;
+        };
+    });
+}
+
+}  // namespace punchkit::app

@@ -1,0 +1,89 @@
+#include "output.hpp"
+
+#include <cstdio>
+
+#include "json_writer.hpp"
+#include "punchkit/errors.hpp"
+
+namespace punchkit::app {
+
+Format parse_format(const std::string& s) {
+    if (s == "json") return Format::json;
+    if (s == "csv") return Format::csv;
+    if (s == "table") return Format::table;
+    throw InvalidParameter("format", s, "one of json, csv, table");
+}
+
+namespace {
+
+std::string scalar_text(const Scalar& v) {
+    if (auto d = std::get_if<double>(&v)) return format_number(*d);
+    if (auto l = std::get_if<long>(&v)) return std::to_string(*l);
+    if (auto s = std::get_if<std::string>(&v)) return *s;
+    std::string t = "[";
+    for (double x : std::get<std::vector<double>>(v)) t += (t.size() > 1 ? "," : "") + format_number(x);
+    return t + "]";
+}
+
+std::string render_json(const Output& out) {
+    JsonWriter j;
+    j.begin_object();
+    for (const auto& [key, v] : out.scalars) {
+        if (auto d = std::get_if<double>(&v)) j.number(key.c_str(), *d);
+        else if (auto l = std::get_if<long>(&v)) j.integer(key.c_str(), *l);
+        else if (auto s = std::get_if<std::string>(&v)) j.string(key.c_str(), *s);
+        else j.numbers(key.c_str(), std::get<std::vector<double>>(v));
+    }
+    j.begin_array("points");
+    for (const auto& row : out.rows) {
+        j.begin_object();
+        for (std::size_t c = 0; c < out.columns.size(); ++c) j.number(out.columns[c].c_str(), row[c]);
+        j.end_object();
+    }
+    j.end_array().end_object();
+    return j.str() + "\n";
+}
+
+std::string render_csv(const Output& out) {
+    std::string s;
+    for (const auto& [key, v] : out.scalars) s += "# " + key + "=" + scalar_text(v) + "\n";
+    for (std::size_t c = 0; c < out.columns.size(); ++c) s += (c ? "," : "") + out.columns[c];
+    s += "\n";
+    for (const auto& row : out.rows) {
+        for (std::size_t c = 0; c < row.size(); ++c) s += (c ? "," : "") + format_number(row[c]);
+        s += "\n";
+    }
+    return s;
+}
+
+std::string render_table(const Output& out) {
+    std::string s;
+    for (const auto& [key, v] : out.scalars) s += key + " = " + scalar_text(v) + "\n";
+    char buf[64];
+    for (const auto& c : out.columns) {
+        std::snprintf(buf, sizeof buf, "%24s", c.c_str());
+        s += buf;
+    }
+    s += "\n";
+    for (const auto& row : out.rows) {
+        for (double x : row) {
+            std::snprintf(buf, sizeof buf, "%24s", format_number(x).c_str());
+            s += buf;
+        }
+        s += "\n";
+    }
+    return s;
+}
+
+}  // namespace
+
+std::string render(const Output& out, Format f) {
+    switch (f) {
+        case Format::json: return render_json(out);
+        case Format::csv: return render_csv(out);
+        case Format::table: return render_table(out);
+    }
+    return {};
+}
+
+}  // namespace punchkit::app

@@ -1,0 +1,63 @@
+// The command-line interface as users' scripts call it (kernel issue: exact flags and JSON fields).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.hpp"
+
+using punchkit::test_support::run_cli;
+using nlohmann::json;
+
+TEST(CliKernel, JsonHasTheDocumentedFields) {
+    const auto r = run_cli("kernel --kappa 1.8 --eps 0.25 --mu 600 --kl 1000 --w -2,-0.5,0.01,1");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const json j = json::parse(r.out);
+    for (const char* k : {"kappa", "eps", "mu", "kl", "method", "points"}) EXPECT_TRUE(j.contains(k)) << k;
+    EXPECT_EQ(j["method"], "fast");
+    ASSERT_EQ(j["points"].size(), 4u);
+    for (const auto& pt : j["points"])
+        for (const char* k : {"w", "F1", "F2", "F3", "F4", "K2", "F", "dFdw", "G"}) EXPECT_TRUE(pt[k].is_number()) << k;
+    // F1 at t = w/eps = 4 against mpmath (1.3852928196826080268), printed with 17 digits
+    EXPECT_NEAR(j["points"][3]["F1"].get<double>(), 1.3852928196826080268, 1e-15);
+    EXPECT_NE(r.out.find("1.3852928196826"), std::string::npos);
+}
+
+TEST(CliKernel, FastAndReferenceAgree) {
+    const auto a = json::parse(run_cli("kernel --w -1.5,0.3 --method fast").out);
+    const auto b = json::parse(run_cli("kernel --w -1.5,0.3 --method reference").out);
+    EXPECT_EQ(b["method"], "reference");
+    for (int i = 0; i < 2; ++i)
+        for (const char* k : {"F1", "F2", "F3", "K2"})
+            EXPECT_NEAR(a["points"][i][k].get<double>(), b["points"][i][k].get<double>(), 1e-13) << k;
+}
+
+TEST(CliKernel, SingularValuesAtZeroAreNullOrContinuous) {
+    const json j = json::parse(run_cli("kernel --w 0").out);
+    const auto& pt = j["points"][0];
+    EXPECT_TRUE(pt["dFdw"].is_null());
+    EXPECT_TRUE(pt["G"].is_number());
+    EXPECT_NEAR(pt["F4"].get<double>(), 0.57721566490153286, 1e-15);  // Euler's gamma
+}
+
+TEST(CliKernel, CsvAndTableFormats) {
+    const auto csv = run_cli("kernel --w 0.5 --format csv");
+    ASSERT_EQ(csv.code, 0);
+    EXPECT_NE(csv.out.find("w,F1,F2,F3,F4,K2,F,dFdw,G"), std::string::npos);
+    const auto table = run_cli("kernel --w 0.5 --format table");
+    ASSERT_EQ(table.code, 0);
+    EXPECT_NE(table.out.find("kappa = 1.8"), std::string::npos);
+}
+
+TEST(CliKernel, BadInputNamesTheParameterAndPrintsNothing) {
+    struct Case { const char* args; const char* name; };
+    for (Case c : {Case{"--eps 0", "eps"}, Case{"--eps -1", "eps"}, Case{"--mu 0", "mu"}, Case{"--kl -2", "kl"},
+                   Case{"--kappa 3.5", "kappa"}, Case{"--kappa 0.5", "kappa"}, Case{"--kappa nan", "kappa"},
+                   Case{"--eps abc", "eps"}, Case{"--w 0.1,zz", "w"}, Case{"--w 3", "w"}, Case{"--w nan", "w"},
+                   Case{"--method slow", "method"}, Case{"--format xml", "format"}}) {
+        const auto r = run_cli(std::string("kernel ") + c.args);
+        EXPECT_EQ(r.code, 2) << c.args;
+        EXPECT_TRUE(r.out.empty()) << c.args << ": " << r.out;
+        EXPECT_NE(r.err.find(c.name), std::string::npos) << c.args << ": " << r.err;
+    }
+}

@@ -1,0 +1,58 @@
+// Closed forms used by the fast path, checked against quadrature and high-precision values.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "punchkit/closed_forms.hpp"
+#include "punchkit/reference_kernel.hpp"
+
+using namespace punchkit;
+
+TEST(ClosedForms, F4AtZeroIsEulersGamma) {
+    EXPECT_DOUBLE_EQ(f4(0.0), 0.57721566490153286061);
+    EXPECT_NEAR(f4(1e-12), euler_gamma, 1e-10);  // continuity (F4 - gamma ~ s ln|s|)
+    EXPECT_NEAR(f4(-1e-12), euler_gamma, 1e-10);
+}
+
+TEST(ClosedForms, F4MatchesHighPrecisionValues) {
+    // mpmath (30 digits): e^s Ei(-s) - ln|s|
+    struct Case { double s, value; };
+    for (Case c : {Case{-2.0 / 600, 0.59760078293261155842}, Case{-0.5, 0.96864547911121557155},
+                   Case{-3.0, -0.60403588731946845637}, Case{-200.0, -5.2932921127211033762},
+                   Case{1e-3, 0.56988120865664907491}, Case{2.0, -1.0544757974481678941}})
+        EXPECT_NEAR(f4(c.s), c.value, 3e-16 * std::max(1.0, std::fabs(c.value))) << "s=" << c.s;
+}
+
+TEST(ClosedForms, F4SeriesAndAsymptoticBranchesAgree) {
+    // The series/asymptotic switch is at |s| = 1; mpmath values either side (30 digits).
+    EXPECT_NEAR(f4(0.999999), -0.59634676597562992473, 3e-16);
+    EXPECT_NEAR(f4(1.000001), -0.59634795867035457132, 3e-16);
+    EXPECT_NEAR(f4(-0.999999), 0.69717558040979789106, 3e-16);
+    EXPECT_NEAR(f4(-1.000001), 0.69717418606003142136, 1e-15);
+}
+
+TEST(ClosedForms, TanhTransformIsLnCoth) {
+    // int_0^inf tanh(u)/u cos(ut) du = ln coth(pi|t|/4): the quadrature (QAWO/QAWF) against the closed form.
+    for (double t : {0.05, 0.4, 1.0, 3.0, 7.5}) {
+        const Estimate q = reference_tanh_transform(t);
+        EXPECT_NEAR(q.value, log_t_coth(t) - std::log(t), 1e-13) << "t=" << t;
+        EXPECT_NEAR(q.value, std::log(1.0 / std::tanh(M_PI * t / 4)), 1e-13);
+    }
+}
+
+TEST(ClosedForms, LogTCothDerivativeMatchesFiniteDifferences) {
+    for (double t : {-3.0, -0.2, 0.01, 0.3, 0.318, 0.32, 2.0}) {
+        const double h = 1e-5;
+        const double fd = (log_t_coth(t + h) - log_t_coth(t - h)) / (2 * h);
+        EXPECT_NEAR(log_t_coth_derivative(t), fd, 1e-9) << "t=" << t;
+    }
+    EXPECT_EQ(log_t_coth_derivative(0.0), 0.0);
+}
+
+TEST(ClosedForms, EinMatchesItsDefinition) {
+    // Ein(z) = E1(z) + gamma + ln z, checked at the series/asymptotic switch and against a value
+    // from mpmath (Ein(0.25) = 0.23520393822538043631).
+    EXPECT_NEAR(ein(0.25), 0.23520393822538043631, 1e-16);
+    EXPECT_NEAR(ein(2.0 - 1e-12), ein(2.0 + 1e-12), 1e-11);
+    EXPECT_NEAR(ein(-2.0 + 1e-12), ein(-2.0 - 1e-12), 1e-11);
+}

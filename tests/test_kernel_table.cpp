@@ -1,0 +1,111 @@
+// The fast path (FFT tables) held against the reference path (GSL quadrature) over the
+// parameter box, at the kernel issue's tolerances.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "parameter_box.hpp"
+#include "punchkit/errors.hpp"
+#include "punchkit/kernel_table.hpp"
+#include "punchkit/reference_kernel.hpp"
+
+using namespace punchkit;
+
+namespace {
+struct Worst {
+    double ratio = 0;
+    std::string where;
+    void update(double err, double tol, const std::string& at) {
+        if (err / tol > ratio) ratio = err / tol, where = at;
+    }
+};
+}  // namespace
+
+TEST(KernelTable, FastPathMatchesReferenceOverTheParameterBox) {
+    Worst f1, f2, f3, f4, k2, F, dF, G;
+    for (const LayerParameters& p : test_support::parameter_box(40)) {
+        const KernelTable fast(p);
+        const ReferenceKernel ref(p);
+        for (double w : test_support::sample_w()) {
+            const KernelValues a = fast.all(w), r = ref.values(w);
+            const std::string at = p.describe() + " w=" + std::to_string(w);
+            f1.update(std::fabs(a.F1 - r.F1), 1e-13, at);
+            f4.update(std::fabs(a.F4 - r.F4), 1e-14 * std::fabs(r.F4) + 1e-16, at);
+            F.update(std::fabs(a.F - r.F), 1e-12 * (1 + p.kl), at);
+            if (p.viscous()) {
+                f2.update(std::fabs(a.F2 - r.F2), 1e-13, at);
+                f3.update(std::fabs(a.F3 - r.F3), 1e-13, at);
+                k2.update(std::fabs(a.K2 - r.K2), 1e-13, at);
+            }
+            if (std::fabs(w) >= 1e-3) {  // "away from w = 0"
+                dF.update(std::fabs(a.dFdw - r.dFdw), 1e-11 * (1 + p.kl / p.mu), at);
+                G.update(std::fabs(a.G - r.G), 1e-11 * (1 + p.kl / p.mu), at);
+            }
+        }
+    }
+    const std::pair<const char*, Worst*> all[] = {{"F1", &f1}, {"F2", &f2}, {"F3", &f3}, {"F4", &f4},
+                                                  {"K2", &k2}, {"F", &F},   {"dFdw", &dF}, {"G", &G}};
+    for (auto [name, w] : all) {
+        std::printf("  %-5s worst error / tolerance = %.3g  (%s)\n", name, w->ratio, w->where.c_str());
+        EXPECT_LE(w->ratio, 1.0) << name << " at " << w->where;
+    }
+}
+
+TEST(KernelTable, NoViscousTableWhenKlIsZero) {
+    clear_kernel_cache();
+    const long before = kernel_statistics().viscous_builds;
+    const KernelTable elastic_only({1.7, 0.3, 5.0, 0.0});
+    EXPECT_FALSE(elastic_only.has_viscous_table());
+    EXPECT_EQ(kernel_statistics().viscous_builds, before);
+    EXPECT_TRUE(std::isnan(elastic_only.all(0.4).K2));
+    EXPECT_THROW(elastic_only.K2(0.4), InvalidParameter);
+    // F reduces to F1 (eq 2.4 with kl = 0)
+    EXPECT_EQ(elastic_only.F(0.4), elastic_only.F1(0.4 / 0.3));
+}
+
+TEST(KernelTable, TablesAreSharedThroughTheCache) {
+    clear_kernel_cache();
+    const KernelStatistics s0 = kernel_statistics();
+    const KernelTable a({1.8, 0.25, 600, 1000});
+    const KernelTable b({1.8, 0.25, 600, 10});     // kl only scales: same tables
+    const KernelTable c({1.8, 0.5, 1200, 1000});   // same mu/eps and kappa: same viscous table in t
+    const KernelStatistics s1 = kernel_statistics();
+    EXPECT_EQ(s1.elastic_builds - s0.elastic_builds, 1);
+    EXPECT_EQ(s1.viscous_builds - s0.viscous_builds, 2);  // c needs a different t range (w_max/eps)
+    EXPECT_EQ(a.K2(0.3), b.K2(0.3));
+}
+
+TEST(KernelTable, ParityOfF1F2F3) {
+    const KernelTable k({2.2, 0.7, 3.0, 5.0});
+    for (double t : {0.1, 1.0, 2.5}) {
+        EXPECT_EQ(k.F1(t), k.F1(-t));
+        EXPECT_EQ(k.F2(t), k.F2(-t));
+        EXPECT_EQ(k.F3(t), -k.F3(-t));
+    }
+}
+
+TEST(KernelTable, GIsContinuousAtZero) {
+    // G = -dF/dw + (kl/mu) ln|w/mu| is continuous (section 4), so G(0) is the limit of G(w).
+    const KernelTable k({1.8, 0.25, 600, 1000});
+    EXPECT_NEAR(k.G(1e-9), k.G(0.0), 1e-6);
+    EXPECT_NEAR(k.G(-1e-9), k.G(0.0), 1e-6);
+    EXPECT_TRUE(std::isnan(k.dFdw(0.0)));
+}
+
+TEST(KernelTable, RejectsInvalidInput) {
+    EXPECT_THROW(KernelTable({0.9, 1, 1, 1}), InvalidParameter);
+    EXPECT_THROW(KernelTable({1.8, -1, 1, 1}), InvalidParameter);
+    EXPECT_THROW(KernelTable({1.8, 1, 0, 1}), InvalidParameter);
+    EXPECT_THROW(KernelTable({1.8, 1, 1, -1}), InvalidParameter);
+    EXPECT_THROW(KernelTable({1.8, std::nan(""), 1, 1}), InvalidParameter);
+    const KernelTable k({1.8, 1, 1, 1});
+    EXPECT_THROW(k.F(2.5), InvalidParameter);
+    EXPECT_THROW(k.F(std::nan("")), InvalidParameter);
+    try {
+        KernelTable({3.5, 1, 1, 1});
+        FAIL();
+    } catch (const InvalidParameter& e) {
+        EXPECT_EQ(e.parameter(), "kappa");
+        EXPECT_NE(std::string(e.what()).find("[1, 3]"), std::string::npos);
+    }
+}
