@@ -23,5 +23,6 @@ void add_layer_options(CLI::App& sub, LayerParameters& p);
 std::vector<double> parse_number_list(const std::string& text, const char* option);
 
 void add_kernel_command(CLI::App& app, Command& cmd);
+void add_reproduce_command(CLI::App& app, Command& cmd);
 
 }  // namespace punchkit::app

@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     app::Command cmd;
     app::add_kernel_command(app, cmd);
+    app::add_reproduce_command(app, cmd);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
