@@ -19,6 +19,7 @@ pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GSL REQUIRED)
 find_package(Threads REQUIRED)
+find_package(OpenMP REQUIRED)  # Eigen parallelizes dense LU with OpenMP
 
 include(GNUInstallDirs)
 
@@ -34,7 +35,10 @@ add_library(punchkit
   spectral/src/uniform_grid.cpp
   spectral/src/gauss_rules.cpp
   spectral/src/kernel_table.cpp
+  spectral/src/chebyshev.cpp
+  spectral/src/collocation_matrix.cpp
   quadrature/src/reference_kernel.cpp
+  solvers/src/flat_punch.cpp
 )
 add_library(punchkit::punchkit ALIAS punchkit)
 target_include_directories(punchkit PUBLIC
@@ -42,7 +46,7 @@ target_include_directories(punchkit PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/quadrature/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/solvers/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(punchkit PUBLIC Eigen3::Eigen PRIVATE PkgConfig::FFTW3 GSL::gsl Threads::Threads)
+target_link_libraries(punchkit PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE PkgConfig::FFTW3 GSL::gsl Threads::Threads)
 target_compile_options(punchkit PRIVATE -Wall -Wextra)
 
 if(PUNCHKIT_BUILD_APPS)

@@ -14,7 +14,7 @@ namespace punchkit::app {
 
 struct Command {
     std::function<Output()> action;
-    std::string format = "json";
+    std::string format = "json";  ///< set by the chosen subcommand's callback
 };
 
 /// --kappa --eps --mu --kl on a subcommand (defaults: the paper's example, eps = 0.25, mu = 600).

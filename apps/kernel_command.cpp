@@ -11,14 +11,16 @@ void add_kernel_command(CLI::App& app, Command& cmd) {
         LayerParameters p;
         std::string w = "-2,-0.5,0.01,1";
         std::string method = "fast";
+        std::string format = "json";
     };
     auto args = std::make_shared<Args>();
     CLI::App* sub = app.add_subcommand("kernel", "Evaluate F1..F4, K2, F, dF/dw, G (eqs 2.2-2.5, section 4)");
     add_layer_options(*sub, args->p);
     sub->add_option("--w", args->w, "comma-separated w = xi - x in [-2, 2]")->capture_default_str();
     sub->add_option("--method", args->method, "fast (FFT tables) or reference (GSL quadrature)")->capture_default_str();
-    sub->add_option("--format", cmd.format, "json, csv or table")->capture_default_str();
+    sub->add_option("--format", args->format, "json, csv or table")->capture_default_str();
     sub->callback([args, &cmd] {
+        cmd.format = args->format;
         cmd.action = [args] {
             const LayerParameters& p = args->p;
             p.validate();

@@ -10,8 +10,8 @@ void add_reproduce_command(CLI::App& app, Command& cmd) {
     auto out_dir = std::make_shared<std::string>("reproduce");
     CLI::App* sub = app.add_subcommand("reproduce", "Reproduce the paper's example (section 5)");
     sub->add_option("--out", *out_dir, "output directory")->capture_default_str();
-    cmd.format = "table";
     sub->callback([&cmd] {
+        cmd.format = "table";
         cmd.action = [] {
             Output out;
             out.set("case", std::string("paper section 5: kappa=1.8, kl=1000, mu=600"));

@@ -68,6 +68,26 @@ double ein(double z) {
     return sum;
 }
 
+EvenOddPair f4_regular_pair(double s) {
+    // Ein(s) = A - B, Ein(-s) = -A - B with A = sum_{n odd} s^n/(n n!), B = sum_{n even} s^n/(n n!).
+    double term = 1.0, odd = 0.0, even = 0.0;
+    for (int n = 1; n < 80; ++n) {
+        term *= s / n;
+        const double add = term / n;
+        (n % 2 ? odd : even) += add;
+        if (std::fabs(add) < 1e-18 * (std::fabs(odd) + std::fabs(even))) break;
+    }
+    // E4(s) - gamma = gamma (e^s - 1) - e^s Ein(s), without cancellation for small s.
+    const double e = std::exp(s);
+    return {euler_gamma * std::expm1(s) - e * (odd - even), euler_gamma * std::expm1(-s) + (odd + even) / e};
+}
+
+double f4_minus_gamma(double s) {
+    if (s == 0.0) return 0.0;
+    if (std::fabs(s) <= 1.0) return std::expm1(s) * (std::log(std::fabs(s)) + euler_gamma) - std::exp(s) * ein(s);
+    return f4(s) - euler_gamma;
+}
+
 double f4(double s) {
     if (s == 0.0) return euler_gamma;
     const double as = std::fabs(s);

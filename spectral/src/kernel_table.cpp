@@ -8,6 +8,7 @@
 #include <mutex>
 #include <tuple>
 
+#include "fftw_lock.hpp"
 #include "punchkit/closed_forms.hpp"
 #include "punchkit/errors.hpp"
 #include "punchkit/gauss_rules.hpp"
@@ -23,22 +24,13 @@ constexpr double laguerre_limit = 0.05;      // c below which the wake average u
 constexpr int halo = UniformGrid::points;    // extra nodes so that the stencil never leaves the grid
 
 std::atomic<long> elastic_builds{0}, viscous_builds{0};
-std::mutex fftw_planner_mutex;  // FFTW's planner is not thread-safe; execution is
-
-// One real-to-real transform y = T x with FFTW, planned and destroyed under the planner lock.
+// One real-to-real transform y = T x with FFTW.
 std::vector<double> r2r(std::vector<double> x, fftw_r2r_kind kind) {
     std::vector<double> y(x.size());
-    fftw_plan plan;
-    {
-        std::lock_guard<std::mutex> lock(fftw_planner_mutex);
-        plan = fftw_plan_r2r_1d(static_cast<int>(x.size()), x.data(), y.data(), kind, FFTW_ESTIMATE);
-    }
-    if (!plan) throw NumericalFailure("FFTW could not plan a real-to-real transform");
+    fftw_plan plan = fftw_locked_plan(
+        [&] { return fftw_plan_r2r_1d(static_cast<int>(x.size()), x.data(), y.data(), kind, FFTW_ESTIMATE); });
     fftw_execute(plan);
-    {
-        std::lock_guard<std::mutex> lock(fftw_planner_mutex);
-        fftw_destroy_plan(plan);
-    }
+    fftw_locked_destroy(plan);
     return y;
 }
 
@@ -91,29 +83,30 @@ ViscousTable::ViscousTable(const ElasticTable& e, double c, double t_max) : c_(c
     const double step = e.grid().step();
     const long K = static_cast<long>(std::ceil(t_max / step)) + halo;
     grid_ = UniformGrid(step, -K, K);
-    s_.assign(grid_.size(), 0.0);
+    b_.assign(grid_.size(), 0.0);
     if (c <= laguerre_limit)
         build_by_laguerre(e);
     else
         build_by_recursion(e);
 }
 
-// S(t) = int_0^inf e^{-y} [F1(t + c y) - F1(t)] dy; F1 is analytic in |Im t| < 2, so the
-// 20-point rule errs by about (20!)^2 (c/2)^40 < 1e-27 for c <= 0.05.
+// A(t) = F1 + F2 + F3 = int_0^inf e^{-y} F1(t + c y) dy, B = A - ln c + gamma; F1 is analytic in
+// |Im t| < 2, so the 20-point rule errs by about (20!)^2 (c/2)^40 < 1e-27 for c <= 0.05.
 void ViscousTable::build_by_laguerre(const ElasticTable& e) {
     const QuadratureRule& rule = gauss_laguerre(20);
+    const double shift = std::log(c_) - euler_gamma;
     for (long k = grid_.first(); k <= grid_.last(); ++k) {
         const double t = grid_.node(k);
         double a = 0.0;
         for (std::size_t i = 0; i < rule.node.size(); ++i) a += rule.weight[i] * e.F1(t + c_ * rule.node[i]);
-        s_[k - grid_.first()] = a - e.F1(t);
+        b_[k - grid_.first()] = a - shift;
     }
 }
 
 // K2(t_k) = (1/c) int_{t_k}^{t_{k+1}} e^{-(tau - t_k)/c} K1(tau) dtau + e^{-step/c} K2(t_{k+1}),
 // swept down from a node beyond which K1 < 1e-19 (K2 = 0 there). The step integral uses
 // 8-point Gauss–Legendre on the smooth F1 and, on the two cells next to tau = 0, the exact
-// integral of -ln|tau| (via Ein). Then S = K2 - F4(t/c) + ln c - F1 (eq 2.4).
+// integral of -ln|tau| (via Ein). Then B = K2 - (F4(t/c) - gamma).
 void ViscousTable::build_by_recursion(const ElasticTable& e) {
     const double step = grid_.step(), c = c_;
     const QuadratureRule& gl = gauss_legendre(8);
@@ -144,9 +137,9 @@ void ViscousTable::build_by_recursion(const ElasticTable& e) {
         if (k == 0) cell += log_cell_right;
         if (k == -1) cell += log_cell_left;
         k2 = cell + rho * k2;
-        if (k <= grid_.last()) s_[k - grid_.first()] = k2 - f4(t / c) + std::log(c) - e.F1(t);
+        if (k <= grid_.last()) b_[k - grid_.first()] = k2 - f4_minus_gamma(t / c);
     }
-    if (top == grid_.last()) s_.back() = -f4(grid_.node(top) / c) + std::log(c) - e.F1(grid_.node(top));
+    if (top == grid_.last()) b_.back() = -f4_minus_gamma(grid_.node(top) / c);
 }
 
 // ---------------------------------------------------------------- cache
@@ -193,6 +186,11 @@ std::shared_ptr<const ViscousTable> viscous_for(const ElasticTable& e, double c_
 }
 }  // namespace
 
+std::mutex& fftw_planner_mutex() {
+    static std::mutex m;
+    return m;
+}
+
 KernelStatistics kernel_statistics() { return {elastic_builds.load(), viscous_builds.load()}; }
 
 void clear_kernel_cache() {
@@ -218,18 +216,18 @@ void KernelTable::check_w(double w) const {
         throw InvalidParameter("w", w, "in [-w_max, w_max] with w_max = " + std::to_string(w_max_));
 }
 
-double KernelTable::S(double t) const {
-    return viscous_->S(viscous_->grid().stencil(t));
-}
+double KernelTable::B(double t) const { return viscous_->B(viscous_->grid().stencil(t)); }
+
+double KernelTable::S(const Pieces& q) const { return q.b + std::log(viscous_->c()) - euler_gamma - q.f1; }
 
 double KernelTable::F2(double t) const {
     if (!viscous_) throw InvalidParameter("kl", p_.kl, "> 0 for the viscous functions F2, F3, K2");
-    return 0.5 * (S(t) + S(-t));
+    return 0.5 * (B(t) + B(-t)) + std::log(viscous_->c()) - euler_gamma - elastic_->F1(t);
 }
 
 double KernelTable::F3(double t) const {
     if (!viscous_) throw InvalidParameter("kl", p_.kl, "> 0 for the viscous functions F2, F3, K2");
-    return 0.5 * (S(t) - S(-t));
+    return 0.5 * (B(t) - B(-t));
 }
 
 double KernelTable::F4(double s) { return f4(s); }
@@ -248,7 +246,7 @@ KernelTable::Pieces KernelTable::pieces(double w, bool need_derivative) const {
         q.df1 = 1.0 / q.t;
     }
     if (viscous_) {
-        q.s = S(q.t);
+        q.b = B(q.t);
         q.f4 = f4(w / p_.mu);
     }
     return q;
@@ -256,42 +254,57 @@ KernelTable::Pieces KernelTable::pieces(double w, bool need_derivative) const {
 
 double KernelTable::K2(double w) const {
     if (!viscous_) throw InvalidParameter("kl", p_.kl, "> 0 for the viscous functions F2, F3, K2");
-    const Pieces q = pieces(w, false);
-    return q.f1 + q.s + q.f4 - std::log(p_.mu / p_.eps);
+    return pieces(w, false).k2();
 }
 
 double KernelTable::F(double w) const {
     const Pieces q = pieces(w, false);
-    if (!viscous_) return q.f1;
-    return q.f1 + p_.kl * (q.f1 + q.s + q.f4 - std::log(p_.mu / p_.eps));
+    return viscous_ ? q.f1 + p_.kl * q.k2() : q.f1;
 }
 
-double KernelTable::dFdw(double w) const {
-    const Pieces q = pieces(w, true);
-    if (!viscous_) return q.df1 / p_.eps;
-    if (w == 0.0) return std::nan("");
-    return q.df1 / p_.eps + (p_.kl / p_.mu) * (q.s + q.f4 + std::log(std::fabs(w / p_.mu)));
-}
+double KernelTable::dFdw(double w) const { return all(w).dFdw; }
 
-double KernelTable::G(double w) const {
-    const Pieces q = pieces(w, true);
-    if (!viscous_) return -q.df1 / p_.eps;
-    return -q.df1 / p_.eps - (p_.kl / p_.mu) * (q.s + q.f4);
-}
+double KernelTable::G(double w) const { return all(w).G; }
 
 KernelValues KernelTable::all(double w) const {
     const Pieces q = pieces(w, true);
     const double nan = std::nan("");
     KernelValues v{w, q.f1, nan, nan, f4(w / p_.mu), nan, q.f1, q.df1 / p_.eps, -q.df1 / p_.eps};
     if (viscous_) {
+        const double s = S(q);  // F2 + F3
         v.F2 = F2(q.t);
         v.F3 = F3(q.t);
-        v.K2 = q.f1 + q.s + q.f4 - std::log(p_.mu / p_.eps);
+        v.K2 = q.k2();
         v.F = q.f1 + p_.kl * v.K2;
-        v.dFdw = w == 0.0 ? nan : q.df1 / p_.eps + (p_.kl / p_.mu) * (q.s + q.f4 + std::log(std::fabs(w / p_.mu)));
-        v.G = -q.df1 / p_.eps - (p_.kl / p_.mu) * (q.s + q.f4);
+        v.dFdw = w == 0.0 ? nan : q.df1 / p_.eps + (p_.kl / p_.mu) * (s + q.f4 + std::log(std::fabs(w / p_.mu)));
+        v.G = -q.df1 / p_.eps - (p_.kl / p_.mu) * (s + q.f4);
     }
     return v;
+}
+
+KernelTable::Pair KernelTable::F_pair(double abs_w) const {
+    check_w(abs_w);
+    const double t = abs_w / p_.eps;
+    const double f1 = t <= ElasticTable::asymptotic_limit ? elastic_->F1(elastic_->grid().stencil(t)) : std::log(t);
+    if (!viscous_) return {f1, f1};
+    const auto st = viscous_->grid().stencil(t);
+    const double s = abs_w / p_.mu;
+    return {f1 + p_.kl * (viscous_->B(st) + f4_minus_gamma(s)), f1 + p_.kl * (viscous_->B_mirrored(st) + f4_minus_gamma(-s))};
+}
+
+KernelTable::Pair KernelTable::regular_pair(double abs_w) const {
+    // R = ln eps + F1 + kl [B + (E4(s) - gamma) - (e^s - 1) ln mu]: every bracketed term is small
+    // when mu is large, so nothing cancels.
+    check_w(abs_w);
+    const double t = abs_w / p_.eps;
+    const double f1 = t <= ElasticTable::asymptotic_limit ? elastic_->F1(elastic_->grid().stencil(t)) : std::log(t);
+    const double base = std::log(p_.eps) + f1;
+    if (!viscous_) return {base, base};
+    const auto st = viscous_->grid().stencil(t);
+    const double s = abs_w / p_.mu, log_mu = std::log(p_.mu);
+    const auto [e4_plus, e4_minus] = f4_regular_pair(s);
+    return {base + p_.kl * (viscous_->B(st) + e4_plus - std::expm1(s) * log_mu),
+            base + p_.kl * (viscous_->B_mirrored(st) + e4_minus - std::expm1(-s) * log_mu)};
 }
 
 }  // namespace punchkit

@@ -19,6 +19,16 @@ double log_t_coth_derivative(double t);
 /// F4(0) = Euler's gamma. Near 0: F4(s) = (e^s - 1) ln|s| + e^s (gamma + sum_{n>=1} (-s)^n/(n n!)).
 double f4(double s);
 
+/// F4(s) - gamma, accurate (no cancellation) for small |s|.
+double f4_minus_gamma(double s);
+
+/// E4(s) - gamma at s and -s from one series, where E4(s) = F4(s) - (e^s - 1) ln|s| = e^s (gamma - Ein(s))
+/// is entire. Accurate for |s| <= 8; beyond, it is exponentially large and cancels against the log part.
+struct EvenOddPair {
+    double plus, minus;
+};
+EvenOddPair f4_regular_pair(double s);
+
 /// Ein(z) = int_0^z (1 - e^{-x})/x dx = sum_{n>=1} (-1)^{n+1} z^n/(n n!), entire.
 double ein(double z);
 

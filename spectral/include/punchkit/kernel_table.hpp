@@ -44,13 +44,22 @@ private:
     std::vector<double> f1_, df1_;
 };
 
-/// S(t) = F2(t) + F3(t) for one (kappa, c = mu/eps) on |t| <= t_max, on the elastic grid.
+/// B(t) = K2 - F4(t/c) + gamma = F1 + F2 + F3 - ln c + gamma for one (kappa, c = mu/eps) on
+/// |t| <= t_max, on the elastic grid. B is analytic, and small where K2 is small (large c), so that
+/// K2 = B + (F4 - gamma) keeps its absolute accuracy without the O(ln c) cancellation of eq 2.4.
 class ViscousTable {
 public:
     ViscousTable(const ElasticTable& elastic, double c, double t_max);
     double c() const noexcept { return c_; }
     const UniformGrid& grid() const noexcept { return grid_; }
-    double S(const UniformGrid::Stencil& s) const { return grid_.apply(s_, s); }
+    double B(const UniformGrid::Stencil& s) const { return grid_.apply(b_, s); }
+    /// B at -t from the stencil of t (the grid is symmetric about 0): mirrored nodes, reversed weights.
+    double B_mirrored(const UniformGrid::Stencil& s) const {
+        const double* v = b_.data() + (-s.first - grid_.first());
+        double acc = 0.0;
+        for (int j = 0; j < UniformGrid::points; ++j) acc += s.weight[j] * v[-j];
+        return acc;
+    }
     bool covers(double t) const noexcept { return grid_.covers(t) && grid_.covers(-t); }
 
 private:
@@ -58,7 +67,7 @@ private:
     void build_by_recursion(const ElasticTable& e);
     double c_;
     UniformGrid grid_;
-    std::vector<double> s_;
+    std::vector<double> b_;
 };
 
 struct KernelTableOptions {
@@ -93,12 +102,26 @@ public:
     double G(double w) const;    ///< section 4: -dF/dw + (kl/mu) ln|w/mu|, continuous
     KernelValues all(double w) const;
 
+    /// Values at +|w| and -|w| sharing one table lookup (matrix assembly: w_kn = -w_nk).
+    struct Pair {
+        double plus, minus;
+    };
+    /// F(|w|), F(-|w|) (eq 2.4), the kernel of the paper's scheme (3.7).
+    Pair F_pair(double abs_w) const;
+    /// The analytic remainder R of K(w) = -(1 + kl) ln|w| + kl e^{w/mu} ln|w| + R(w), i.e.
+    /// R = ln eps + (1+kl) F1(t) + kl [F2 + F3 + E4(w/mu) + ln eps - e^{w/mu} ln mu] with
+    /// E4(s) = F4(s) - (e^s - 1) ln|s| = e^s (gamma - Ein(s)) entire. The split multiplies by
+    /// e^{|w|/mu}: it keeps full accuracy for mu >= 1 and loses ~ (2/mu)/ln(10) digits below.
+    Pair regular_pair(double abs_w) const;
+
 private:
     struct Pieces {  // shared evaluation of one w
-        double t, f1, df1, s, f4;
+        double t, f1, df1, b, f4;
+        double k2() const { return b + (f4 - 0.57721566490153286061); }
     };
     Pieces pieces(double w, bool need_derivative) const;
-    double S(double t) const;
+    double B(double t) const;
+    double S(const Pieces& q) const;  ///< F2 + F3 at q.t
     void check_w(double w) const;
 
     LayerParameters p_;

@@ -1,0 +1,41 @@
+#pragma once
+/// \file flat_punch.hpp
+/// The rectangular (flat, sharp-edged) punch of section 3: eq (2.4) with g(x) = g constant and
+/// phi(x) = Phi(x)/sqrt(1 - x^2) (eq 3.1), solved by Multhopp–Kalandiya collocation (3.7) on the
+/// N zeros of T_N (3.3).
+#include <vector>
+
+#include "punchkit/collocation_matrix.hpp"
+#include "punchkit/kernel_table.hpp"
+
+namespace punchkit {
+
+struct FlatPunchOptions {
+    int n = 64;                          ///< collocation points, 2 <= n <= max_n
+    Variant variant = Variant::spectral;
+    bool error_estimate = true;          ///< also solve at n/2 and report the difference
+    static constexpr int max_n = 8192;
+};
+
+struct FlatPunchSolution {
+    LayerParameters parameters;
+    int n = 0;
+    Variant variant = Variant::spectral;
+    double P_per_g = 0;         ///< P/(Theta_f a g) = int phi dxi / g   (eq 4.6)
+    double e_over_a = 0;        ///< eccentricity of the resultant, int q x dx / (P a)
+    double sif_left = 0;        ///< Phi(-1) normalized by P/(Theta_f a): lim sqrt(1-x^2) q a/P
+    double sif_right = 0;       ///< Phi(+1) normalized likewise
+    double min_Phi = 0;         ///< min over [-1, 1] of the normalized Phi (< 0: tension, lift-off)
+    double error_estimate = 0;  ///< max(|dP|/P, |de/a|, |dPhi|) between n and n/2 (NaN if not computed)
+    double condition_estimate = 0;  ///< reciprocal condition estimate of the collocation matrix (LU)
+    std::vector<double> chebyshev;  ///< Chebyshev coefficients of the normalized Phi (c_0/2 + sum c_m T_m)
+
+    double Phi(double x) const;       ///< normalized Phi(x) = p(x) sqrt(1 - x^2), |x| <= 1
+    double pressure(double x) const;  ///< p(x) = q(x) a / P, |x| < 1
+};
+
+/// Solves the flat-punch problem. The kernel table must have w_max >= 2.
+/// Throws InvalidParameter for n out of range, NumericalFailure for a singular system.
+FlatPunchSolution solve_flat_punch(const KernelTable& kernel, const FlatPunchOptions& options = {});
+
+}  // namespace punchkit
