@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
     app::Command cmd;
     app::add_kernel_command(app, cmd);
     app::add_reproduce_command(app, cmd);
+    app::add_rectangular_command(app, cmd);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

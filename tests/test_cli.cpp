@@ -61,3 +61,31 @@ TEST(CliKernel, BadInputNamesTheParameterAndPrintsNothing) {
         EXPECT_NE(r.err.find(c.name), std::string::npos) << c.args << ": " << r.err;
     }
 }
+
+TEST(CliRectangular, JsonHasTheDocumentedFields) {
+    const auto r = run_cli("rectangular --kappa 1.8 --eps 0.25 --mu 600 --kl 1000 --n 64 --x -0.9,0,0.9");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const json j = json::parse(r.out);
+    for (const char* k : {"kappa", "eps", "mu", "kl", "n", "variant", "P_per_g", "e_over_a", "sif_left", "sif_right",
+                          "min_Phi", "error_estimate"})
+        EXPECT_TRUE(j.contains(k)) << k;
+    EXPECT_EQ(j["variant"], "spectral");
+    EXPECT_EQ(j["n"], 64);
+    ASSERT_EQ(j["points"].size(), 3u);
+    for (const auto& pt : j["points"]) {
+        const double x = pt["x"], phi = pt["Phi"], p = pt["p"];
+        EXPECT_NEAR(phi, p * std::sqrt(1 - x * x), 1e-14);  // Phi = p sqrt(1 - x^2)
+    }
+    EXPECT_LT(j["error_estimate"].get<double>(), 1e-8);
+}
+
+TEST(CliRectangular, WarnsAboutTensionAndRejectsBadN) {
+    const auto r = run_cli("rectangular --eps 8 --mu 600 --kl 1000");
+    ASSERT_EQ(r.code, 0);
+    EXPECT_NE(r.err.find("min_Phi"), std::string::npos);
+    for (const char* bad : {"--n 1", "--n 100000", "--n abc", "--variant exact", "--x 1.5"}) {
+        const auto b = run_cli(std::string("rectangular ") + bad);
+        EXPECT_EQ(b.code, 2) << bad;
+        EXPECT_TRUE(b.out.empty()) << bad;
+    }
+}

@@ -14,7 +14,7 @@ struct FlatPunchOptions {
     int n = 64;                          ///< collocation points, 2 <= n <= max_n
     Variant variant = Variant::spectral;
     bool error_estimate = true;          ///< also solve at n/2 and report the difference
-    static constexpr int max_n = 8192;
+    static constexpr int max_n = 4096;   // 134 MB matrix, ~20 s LU on 2 cores
 };
 
 struct FlatPunchSolution {

@@ -1,0 +1,154 @@
+// Flat punch (section 3): limits, an independent Galerkin discretization, convergence, errors.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+
+#include "punchkit/chebyshev.hpp"
+#include "punchkit/errors.hpp"
+#include "punchkit/flat_punch.hpp"
+
+using namespace punchkit;
+
+namespace {
+
+FlatPunchSolution solve(const LayerParameters& p, int n, Variant v = Variant::spectral) {
+    return solve_flat_punch(KernelTable(p), {n, v, true});
+}
+
+// Independent discretization for kl = 0: Galerkin in T_j(x)/sqrt(1-x^2), j < m, with the log
+// operator exact (relation 3.5: -int T_j ln|xi-x| / sqrt(1-xi^2) = pi T_j(x)/j, pi ln 2 for j = 0)
+// and the F1 part by a q-point tensor Gauss–Chebyshev rule. Returns P/(Theta_f a g) = pi a_0.
+double galerkin_elastic_force(const KernelTable& k, int m, int q) {
+    const double eps = k.parameters().eps;
+    const std::vector<double> x = chebyshev_nodes(q), th = chebyshev_angles(q);
+    Eigen::MatrixXd T(m, q);  // T_i(x_a)
+    for (int i = 0; i < m; ++i)
+        for (int a = 0; a < q; ++a) T(i, a) = std::cos(i * th[a]);
+    Eigen::MatrixXd F(q, q);
+    for (int a = 0; a < q; ++a)
+        for (int b = 0; b < q; ++b) F(a, b) = k.F1((x[b] - x[a]) / eps);
+    Eigen::MatrixXd G = (M_PI / q) * (M_PI / q) * (T * F * T.transpose());
+    G(0, 0) += M_PI * M_PI * std::log(2 * eps);
+    for (int i = 1; i < m; ++i) G(i, i) += M_PI * M_PI / (2.0 * i);
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(m);
+    rhs(0) = M_PI * M_PI;
+    const Eigen::VectorXd a = G.partialPivLu().solve(rhs);
+    return M_PI * a(0);
+}
+
+}  // namespace
+
+TEST(FlatPunch, HalfSpaceLimitForAThickElasticLayer) {
+    // kl = 0, eps -> infinity: F1(w/eps) -> F1(0), so Phi is constant, p = 1/(pi sqrt(1-x^2)) and
+    // P/(Theta_f a g) = pi/(ln(2 eps) + F1(0)) (paper's normalization, eq 4.7 with F = F1(0)).
+    double prev = 1.0;
+    for (double eps : {10.0, 100.0, 1000.0}) {  // prev: rel * eps^2 of the previous eps
+        const KernelTable k({1.8, eps, 1.0, 0.0});
+        const FlatPunchSolution s = solve_flat_punch(k, {32, Variant::spectral, true});
+        const double limit = M_PI / (std::log(2 * eps) + k.F1(0.0));
+        const double rel = std::fabs(s.P_per_g / limit - 1);
+        // the next term of F1 is F1''(0) w^2/(2 eps^2), so rel * eps^2 stays bounded (it falls like 1/ln eps)
+        std::printf("  eps=%g: relative difference %.3e, times eps^2 %.3f\n", eps, rel, rel * eps * eps);
+        EXPECT_LT(rel * eps * eps, 0.5) << "eps=" << eps;
+        EXPECT_LT(rel * eps * eps, prev);
+        prev = rel * eps * eps;
+        for (double x : {-0.8, 0.0, 0.6}) EXPECT_NEAR(s.pressure(x), 1 / (M_PI * std::sqrt(1 - x * x)), 0.3 / (eps * eps));
+    }
+}
+
+TEST(FlatPunch, ElasticLayerIsSymmetricAndMatchesGalerkin) {
+    for (double eps : {0.25, 1.0, 8.0}) {
+        for (double kappa : {1.0, 1.8, 3.0}) {
+            const KernelTable k({kappa, eps, 1.0, 0.0});
+            const FlatPunchSolution s = solve_flat_punch(k, {96, Variant::spectral, true});
+            EXPECT_NEAR(s.e_over_a, 0.0, 1e-14);
+            EXPECT_NEAR(s.Phi(0.7), s.Phi(-0.7), 1e-13);
+            EXPECT_NEAR(s.sif_left, s.sif_right, 1e-13);
+            const double galerkin = galerkin_elastic_force(k, 48, 160);
+            EXPECT_NEAR(s.P_per_g, galerkin, 1e-10 * galerkin) << "eps=" << eps << " kappa=" << kappa;
+        }
+    }
+}
+
+TEST(FlatPunch, LargeMuGivesTheInstantaneousElasticLayer) {
+    // mu -> infinity: K2 -> 0 like ln(mu)/mu, the solution tends to kl = 0.
+    const double elastic = solve({1.8, 0.5, 1.0, 0.0}, 64).P_per_g;
+    double prev = 1.0;
+    for (double mu : {1e4, 1e6, 1e8}) {
+        const double d = std::fabs(solve({1.8, 0.5, mu, 10.0}, 64).P_per_g / elastic - 1);
+        EXPECT_LT(d, 20.0 / mu);
+        EXPECT_LT(d, prev);
+        prev = d;
+    }
+}
+
+TEST(FlatPunch, SmallMuGivesTheRelaxedElasticLayer) {
+    // mu -> 0: the kernel tends to (1 + kl) K1: P tends to P_elastic / (1 + kl) (relaxed modulus).
+    const double elastic = solve({1.8, 0.5, 1.0, 0.0}, 64).P_per_g;
+    double prev = 1.0;
+    for (double mu : {0.1, 0.01, 0.001}) {
+        const FlatPunchSolution s = solve({1.8, 0.5, mu, 1.0}, 1024, Variant::paper);
+        const double d = std::fabs(s.P_per_g * 2.0 / elastic - 1);
+        EXPECT_LT(d, 0.3 * mu + 5 * s.error_estimate) << "mu=" << mu;
+        EXPECT_LT(d, prev);
+        prev = d;
+    }
+}
+
+TEST(FlatPunch, SpectralConvergesGeometricallyPaperAlgebraically) {
+    const KernelTable k({1.8, 0.25, 600, 1000});
+    std::vector<double> spectral, paper;
+    for (int n : {8, 16, 32, 64}) spectral.push_back(solve_flat_punch(k, {n, Variant::spectral, true}).error_estimate);
+    for (int n : {64, 128, 256, 512}) paper.push_back(solve_flat_punch(k, {n, Variant::paper, true}).error_estimate);
+    // geometric: log(error) falls at least linearly in n (fitted rate over 8..64 below -0.25 per point)
+    const double rate = (std::log(spectral[3]) - std::log(spectral[0])) / (64 - 8);
+    std::printf("  spectral estimates n=8..64: %.2e %.2e %.2e %.2e, rate %.3f per point\n", spectral[0], spectral[1],
+                spectral[2], spectral[3], rate);
+    EXPECT_LT(rate, -0.25);
+    // algebraic: each doubling gains a roughly constant factor 2^p with p in [1.5, 5]
+    for (int i = 0; i + 1 < 4; ++i) {
+        const double p = std::log2(paper[i] / paper[i + 1]);
+        std::printf("  paper n=%d -> %d: order %.2f\n", 64 << i, 128 << i, p);
+        EXPECT_GT(p, 1.5);
+        EXPECT_LT(p, 5.0);
+    }
+    // both agree where converged: the paper variant at n = 1024 within its own estimate
+    const FlatPunchSolution a = solve_flat_punch(k, {128, Variant::spectral, true});
+    const FlatPunchSolution b = solve_flat_punch(k, {1024, Variant::paper, true});
+    EXPECT_NEAR(a.P_per_g, b.P_per_g, b.error_estimate * b.P_per_g);
+    EXPECT_NEAR(a.e_over_a, b.e_over_a, b.error_estimate);
+}
+
+TEST(FlatPunch, TwelveDigitsAtN128AtThePapersCases) {
+    for (double eps : {0.25, 8.0})
+        for (double mu : {600.0, 800.0, 1000.0}) {
+            const KernelTable k({1.8, eps, mu, 1000});
+            const FlatPunchSolution s = solve_flat_punch(k, {128, Variant::spectral, true});
+            const FlatPunchSolution r = solve_flat_punch(k, {512, Variant::spectral, false});
+            EXPECT_NEAR(s.P_per_g, r.P_per_g, 1e-12 * std::fabs(r.P_per_g)) << eps << " " << mu;
+            EXPECT_NEAR(s.e_over_a, r.e_over_a, 1e-12 * std::fabs(r.e_over_a)) << eps << " " << mu;
+            // the estimate is honest: it bounds the difference to the n = 512 solution
+            EXPECT_LE(std::fabs(s.P_per_g / r.P_per_g - 1), std::max(s.error_estimate, 1e-14));
+        }
+}
+
+TEST(FlatPunch, ThickLayerAtThePapersSpeedsHasTension) {
+    // eps = 8, mu = 600: the linear solution's pressure turns negative over the trailing part.
+    const FlatPunchSolution s = solve({1.8, 8.0, 600, 1000}, 64);
+    EXPECT_LT(s.min_Phi, 0.0);
+    EXPECT_GT(s.Phi(-0.9), 0.0);
+    EXPECT_LT(s.Phi(0.5), 0.0);
+}
+
+TEST(FlatPunch, RejectsBadInput) {
+    const KernelTable k({1.8, 0.25, 600, 1000});
+    EXPECT_THROW(solve_flat_punch(k, {1, Variant::spectral, true}), InvalidParameter);
+    EXPECT_THROW(solve_flat_punch(k, {FlatPunchOptions::max_n + 1, Variant::spectral, true}), InvalidParameter);
+    const KernelTable narrow({1.8, 0.25, 600, 1000}, {.w_max = 1.0});
+    EXPECT_THROW(solve_flat_punch(narrow, {16, Variant::spectral, true}), InvalidParameter);
+    const FlatPunchSolution s = solve_flat_punch(k, {16, Variant::spectral, false});
+    EXPECT_THROW(s.Phi(1.5), InvalidParameter);
+    EXPECT_THROW(s.pressure(1.0), InvalidParameter);
+    EXPECT_THROW(parse_variant("fast"), InvalidParameter);
+}
