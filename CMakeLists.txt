@@ -37,8 +37,10 @@ add_library(punchkit
   spectral/src/kernel_table.cpp
   spectral/src/chebyshev.cpp
   spectral/src/collocation_matrix.cpp
+  spectral/src/coefficient_matrices.cpp
   quadrature/src/reference_kernel.cpp
   solvers/src/flat_punch.cpp
+  solvers/src/parabolic_punch.cpp
 )
 add_library(punchkit::punchkit ALIAS punchkit)
 target_include_directories(punchkit PUBLIC

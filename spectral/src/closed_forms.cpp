@@ -10,6 +10,9 @@
 namespace punchkit {
 namespace {
 
+// GSL's default error handler aborts the process; punchkit checks status codes instead.
+[[maybe_unused]] const bool gsl_handler_off = (gsl_set_error_handler_off(), true);
+
 constexpr double pi = 3.14159265358979323846;
 
 // Taylor coefficients a_n of 1 - y/sinh(y) = sum_{n>=1} a_n y^{2n} (a_n = -(2 - 4^n) B_{2n}/(2n)!).

@@ -266,6 +266,45 @@ double KernelTable::dFdw(double w) const { return all(w).dFdw; }
 
 double KernelTable::G(double w) const { return all(w).G; }
 
+KernelTable::Local KernelTable::local(double abs_w) const {
+    check_w(abs_w);
+    Local l{};
+    l.t = abs_w / p_.eps;
+    l.s = abs_w / p_.mu;
+    if (l.t <= ElasticTable::asymptotic_limit) {
+        const auto st = elastic_->grid().stencil(l.t);
+        l.f1 = elastic_->F1(st);
+        l.df1 = elastic_->dF1dt(st);
+    } else {
+        l.f1 = std::log(l.t);
+        l.df1 = 1.0 / l.t;
+    }
+    if (viscous_) {
+        const auto st = viscous_->grid().stencil(l.t);
+        l.b_plus = viscous_->B(st);
+        l.b_minus = viscous_->B_mirrored(st);
+    }
+    return l;
+}
+
+KernelTable::Pair KernelTable::G_pair(double abs_w) const {
+    const Local l = local(abs_w);
+    const double d = -l.df1 / p_.eps;  // -F1'(t)/eps at +|w|; odd in w
+    if (!viscous_) return {d, -d};
+    const double k = p_.kl / p_.mu, base = std::log(viscous_->c()) - l.f1;
+    return {d - k * (l.b_plus + base + f4_minus_gamma(l.s)), -d - k * (l.b_minus + base + f4_minus_gamma(-l.s))};
+}
+
+KernelTable::Pair KernelTable::derivative_regular_pair(double abs_w) const {
+    const Local l = local(abs_w);
+    const double d = -l.df1 / p_.eps;
+    if (!viscous_) return {d, -d};
+    const double k = p_.kl / p_.mu, base = -l.f1 - std::log(p_.eps), log_mu = std::log(p_.mu);
+    const auto [e4_plus, e4_minus] = f4_regular_pair(l.s);
+    return {d - k * (l.b_plus + base + e4_plus - std::expm1(l.s) * log_mu),
+            -d - k * (l.b_minus + base + e4_minus - std::expm1(-l.s) * log_mu)};
+}
+
 KernelValues KernelTable::all(double w) const {
     const Pieces q = pieces(w, true);
     const double nan = std::nan("");

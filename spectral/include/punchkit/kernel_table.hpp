@@ -113,8 +113,17 @@ public:
     /// E4(s) = F4(s) - (e^s - 1) ln|s| = e^s (gamma - Ein(s)) entire. The split multiplies by
     /// e^{|w|/mu}: it keeps full accuracy for mu >= 1 and loses ~ (2/mu)/ln(10) digits below.
     Pair regular_pair(double abs_w) const;
+    /// G(|w|), G(-|w|): the paper's remainder G = -F1'(t)/eps - (kl/mu)(F2 + F3 + F4(w/mu)) (section 4).
+    Pair G_pair(double abs_w) const;
+    /// The analytic remainder H of dF(tau - xi)/dxi = -(kl/mu) e^{w/mu} ln|w| + H(w) (w = tau - xi):
+    /// H = -F1'(t)/eps - (kl/mu)[F2 + F3 + E4(w/mu) - e^{w/mu} ln mu]; full accuracy for mu >= 1.
+    Pair derivative_regular_pair(double abs_w) const;
 
 private:
+    struct Local {  // table values at +|w| shared by the pair functions
+        double t, f1, df1, b_plus, b_minus, s;
+    };
+    Local local(double abs_w) const;
     struct Pieces {  // shared evaluation of one w
         double t, f1, df1, b, f4;
         double k2() const { return b + (f4 - 0.57721566490153286061); }

@@ -1,0 +1,47 @@
+#pragma once
+/// \file parabolic_punch.hpp
+/// The parabolic punch with smooth edges (paper, section 4): g(x) = g0 + gamma x - x^2/(2 rho),
+/// phi(+-1) = 0, phi = omega(x) sqrt(1 - x^2) (eq 4.9), solved in the orthonormal systems (4.11):
+///   phi_m - sum_n M_mn phi_n = -g_m, m >= 1       (eq 4.14, right-hand side -g_m; see docs)
+///   gamma sqrt(pi) = sum_n M_0n phi_n             (solvability, eq 4.5 second)
+/// with M = (kl/mu) a + G/pi (paper) or M = (kl/mu) E' a' E + H/pi (spectral: the whole
+/// (kl/mu) e^{w/mu} ln|w| is applied exactly; E, E' multiply by e^{+-cos/mu}), the force from
+/// eq 4.5 (P/(Theta_f a) = sqrt(pi/2) phi_1), the eccentricity from eq 4.8 and g0 from eq 4.7.
+#include <vector>
+
+#include "punchkit/collocation_matrix.hpp"
+#include "punchkit/kernel_table.hpp"
+
+namespace punchkit {
+
+struct ParabolicPunchOptions {
+    int n = 64;  ///< number of sine modes phi_1..phi_n, 2 <= n <= max_n
+    Variant variant = Variant::spectral;
+    bool error_estimate = true;  ///< also solve with n/2 modes and report the difference
+    bool indentation = true;     ///< compute g0 (eq 4.7; needs the F_0n row)
+    static constexpr int max_n = 4096;
+};
+
+struct ParabolicPunchSolution {
+    LayerParameters parameters;
+    int n = 0;
+    Variant variant = Variant::spectral;
+    // At rho = R/a = 1 (the solution is linear in 1/rho):
+    double P_hat = 0;    ///< P/(Theta_f a)
+    double gamma1 = 0;   ///< rotation gamma
+    double e1 = 0;       ///< e/a
+    double g1 = 0;       ///< indentation g0 (NaN when not computed)
+    // The paper's normalization (table of section 5), not multiplied by 100:
+    double a = 0;        ///< a sqrt(Theta_f/(P R)) = 1/sqrt(P_hat)
+    double gamma = 0;    ///< gamma sqrt(Theta_f R/P)
+    double e = 0;        ///< e sqrt(Theta_f/(P R))
+    double g = 0;        ///< g sqrt(Theta_f R/P)
+    double error_estimate = 0;  ///< max relative change of a, gamma, e, g between n and n/2
+    std::vector<double> phi;    ///< phi_n, n = 1..N, at rho = 1
+
+    double pressure(double x) const;  ///< p(x) = q(x) a / P, |x| <= 1
+};
+
+ParabolicPunchSolution solve_parabolic_punch(const KernelTable& kernel, const ParabolicPunchOptions& options = {});
+
+}  // namespace punchkit

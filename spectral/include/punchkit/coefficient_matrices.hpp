@@ -1,0 +1,37 @@
+#pragma once
+/// \file coefficient_matrices.hpp
+/// Coefficient matrices of the parabolic-punch method (paper, section 4) in the orthonormal
+/// systems (4.11): u_n(theta) = sqrt(2/pi) sin(n theta), n >= 1; v_0 = 1/sqrt(pi),
+/// v_m(psi) = sqrt(2/pi) cos(m psi).
+#include <Eigen/Dense>
+#include <functional>
+
+#include "punchkit/kernel_table.hpp"
+
+namespace punchkit {
+
+/// A kernel evaluated at +|w| and -|w| (see KernelTable::Pair).
+using PairKernel = std::function<KernelTable::Pair(double abs_w)>;
+
+/// C_mn = int_0^pi int_0^pi k(cos theta - cos psi) sin(theta) v_m(psi) u_n(theta) dtheta dpsi,
+/// m = 0..rows-1, n = 1..cols, by the midpoint rule on a q x q grid (q >= max(rows, cols)),
+/// i.e. one 2-D FFTW r2r transform {REDFT10 in psi, RODFT10 in theta}: O(q^2 log q) plus q^2/2
+/// kernel evaluations. For k analytic near [-2, 2] the error falls geometrically in q.
+/// This is G_mn (eq 4.12) for k = G and F_mn (section 4, end) for k = F.
+Eigen::MatrixXd kernel_coefficient_matrix(const PairKernel& k, int rows, int cols, int q);
+
+/// The exact matrix a_mn of the log operator (after eq 4.13): for phi(cos theta) = sum phi_n u_n,
+/// int_0^pi phi(cos theta) sin(theta) ln|(cos theta - cos psi)/scale| dtheta = -pi sum_m (a phi)_m v_m(psi).
+/// Non-zero: a_01 = ln(2 scale)/sqrt 2, a_12 = 1/2, a_{m,m-1} = -1/(2m), a_{m,m+1} = 1/(2m) (m >= 2),
+/// and a_21 = -1/4. Rows m = 0..rows-1, columns n = 1..cols.
+Eigen::MatrixXd log_coefficient_matrix(int rows, int cols, double scale);
+
+/// Multiplication by e^{z cos theta} in the sine system u_n: (E phi)_j = sum_n (I_{|j-n|}(z) - I_{j+n}(z)) phi_n
+/// (modified Bessel functions), j = 1..rows, n = 1..cols.
+Eigen::MatrixXd sine_exponential_multiplier(int rows, int cols, double z);
+/// Chebyshev coefficients of e^{-z x} = sum_m b_m T_m(x): b_0 = I_0(z), b_m = 2 (-1)^m I_m(z).
+std::vector<double> exponential_chebyshev_coefficients(int count, double z);
+/// Multiplication by e^{-z cos psi} in the cosine system v_m, m = 0..rows-1, input 0..cols-1.
+Eigen::MatrixXd cosine_exponential_multiplier(int rows, int cols, double z);
+
+}  // namespace punchkit

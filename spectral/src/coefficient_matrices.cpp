@@ -1,0 +1,106 @@
+#include "punchkit/coefficient_matrices.hpp"
+
+#include <fftw3.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_sf_bessel.h>
+
+#include <cmath>
+
+#include "fftw_lock.hpp"
+#include "punchkit/errors.hpp"
+
+namespace punchkit {
+
+Eigen::MatrixXd kernel_coefficient_matrix(const PairKernel& k, int rows, int cols, int q) {
+    if (q < rows || q < cols) throw InvalidParameter("q", q, ">= the number of rows and columns");
+    // Sample X(i, j) = k(cos theta_j - cos psi_i) sin theta_j on the midpoint grid (same angles in
+    // both directions, so w_ij = -w_ji and one pair lookup fills two samples).
+    std::vector<double> ang(q), c(q), s(q);
+    for (int i = 0; i < q; ++i) {
+        ang[i] = M_PI * (i + 0.5) / q;
+        c[i] = std::cos(ang[i]);
+        s[i] = std::sin(ang[i]);
+    }
+    std::vector<double> X(static_cast<std::size_t>(q) * q), Y(X.size());
+    auto at = [q](std::vector<double>& v, int i, int j) -> double& { return v[static_cast<std::size_t>(i) * q + j]; };
+    for (int i = 0; i < q; ++i)
+        for (int j = i; j < q; ++j) {
+            const double w = c[j] - c[i];  // psi index i, theta index j; w <= 0 for j >= i
+            const KernelTable::Pair v = k(std::fabs(w));
+            at(X, i, j) = (w <= 0 ? v.minus : v.plus) * s[j];
+            if (j != i) at(X, j, i) = (w <= 0 ? v.plus : v.minus) * s[i];
+        }
+    // Row-major q x q: dimension 0 is psi (cosine), dimension 1 is theta (sine).
+    // Y[m][k] = 4 sum_i sum_j X[i][j] cos(pi m (i+1/2)/q) sin(pi (k+1)(j+1/2)/q).
+    fftw_plan plan = fftw_locked_plan(
+        [&] { return fftw_plan_r2r_2d(q, q, X.data(), Y.data(), FFTW_REDFT10, FFTW_RODFT10, FFTW_ESTIMATE); });
+    fftw_execute(plan);
+    fftw_locked_destroy(plan);
+    Eigen::MatrixXd C(rows, cols);
+    const double h2 = (M_PI / q) * (M_PI / q) / 4.0, un = std::sqrt(2.0 / M_PI);
+    for (int m = 0; m < rows; ++m) {
+        const double vm = m == 0 ? 1.0 / std::sqrt(M_PI) : un;
+        for (int n = 1; n <= cols; ++n) C(m, n - 1) = h2 * vm * un * at(Y, m, n - 1);
+    }
+    return C;
+}
+
+Eigen::MatrixXd log_coefficient_matrix(int rows, int cols, double scale) {
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(rows, cols);
+    auto set = [&](int m, int n, double v) {
+        if (m >= 0 && m < rows && n >= 1 && n <= cols) a(m, n - 1) = v;
+    };
+    set(0, 1, std::log(2.0 * scale) / std::sqrt(2.0));
+    set(1, 2, 0.5);
+    set(2, 1, -0.25);
+    for (int m = 2; m < rows; ++m) {
+        set(m, m - 1, -0.5 / m);
+        set(m, m + 1, 0.5 / m);
+    }
+    return a;
+}
+
+namespace {
+std::vector<double> bessel_i(int kmax, double z) {
+    // I_k(z) one order at a time (the array routine leaves garbage once high orders underflow).
+    std::vector<double> I(kmax + 1, 0.0);
+    gsl_set_error_handler_off();
+    const double ez = std::exp(z);
+    for (int k = 0; k <= kmax; ++k) {
+        gsl_sf_result r;
+        if (gsl_sf_bessel_In_scaled_e(k, z, &r) != GSL_SUCCESS || r.val == 0.0) break;  // underflow: rest is 0
+        I[k] = r.val * ez;
+    }
+    return I;
+}
+}  // namespace
+
+Eigen::MatrixXd sine_exponential_multiplier(int rows, int cols, double z) {
+    const std::vector<double> I = bessel_i(rows + cols + 1, z);
+    Eigen::MatrixXd E(rows, cols);
+    for (int j = 1; j <= rows; ++j)
+        for (int n = 1; n <= cols; ++n) E(j - 1, n - 1) = I[std::abs(j - n)] - I[j + n];
+    return E;
+}
+
+std::vector<double> exponential_chebyshev_coefficients(int count, double z) {
+    std::vector<double> b = bessel_i(count - 1, z);
+    for (int m = 1; m < count; ++m) b[m] *= (m % 2 ? -2.0 : 2.0);
+    return b;
+}
+
+Eigen::MatrixXd cosine_exponential_multiplier(int rows, int cols, double z) {
+    // raw cosines: e^{-z cos psi} cos(m psi) = sum_j (-1)^{j+m} (I_{|j-m|} + I_{j+m}) (j == 0 ? 1/2 : 1) cos(j psi);
+    // in the orthonormal v_m the entry is scaled by norm(m)/norm(j).
+    const std::vector<double> I = bessel_i(rows + cols + 1, z);
+    auto norm = [](int m) { return m == 0 ? 1.0 / std::sqrt(M_PI) : std::sqrt(2.0 / M_PI); };
+    Eigen::MatrixXd C(rows, cols);
+    for (int j = 0; j < rows; ++j)
+        for (int m = 0; m < cols; ++m) {
+            const double raw = ((j + m) % 2 ? -1.0 : 1.0) * (I[std::abs(j - m)] + I[j + m]) * (j == 0 ? 0.5 : 1.0);
+            C(j, m) = raw * norm(m) / norm(j);
+        }
+    return C;
+}
+
+}  // namespace punchkit
