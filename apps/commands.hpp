@@ -25,5 +25,6 @@ std::vector<double> parse_number_list(const std::string& text, const char* optio
 void add_kernel_command(CLI::App& app, Command& cmd);
 void add_reproduce_command(CLI::App& app, Command& cmd);
 void add_rectangular_command(CLI::App& app, Command& cmd);
+void add_parabolic_command(CLI::App& app, Command& cmd);
 
 }  // namespace punchkit::app

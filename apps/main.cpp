@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
     app::add_kernel_command(app, cmd);
     app::add_reproduce_command(app, cmd);
     app::add_rectangular_command(app, cmd);
+    app::add_parabolic_command(app, cmd);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -7,6 +7,8 @@ add_executable(punchkit_tests
   test_reference_kernel.cpp
   test_kernel_table.cpp
   test_flat_punch.cpp
+  test_parabolic_punch.cpp
+  test_coefficient_matrices.cpp
 )
 target_link_libraries(punchkit_tests PRIVATE punchkit GTest::gtest_main)
 gtest_discover_tests(punchkit_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,88 @@
+// Coefficient matrices of section 4, checked against brute-force quadrature and exact identities.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "punchkit/chebyshev.hpp"
+#include "punchkit/coefficient_matrices.hpp"
+#include "punchkit/gauss_rules.hpp"
+
+using namespace punchkit;
+
+namespace {
+double u(int n, double t) { return std::sqrt(2 / M_PI) * std::sin(n * t); }
+double v(int m, double p) { return m == 0 ? 1 / std::sqrt(M_PI) : std::sqrt(2 / M_PI) * std::cos(m * p); }
+// int_0^pi f by 64-point Gauss–Legendre (f smooth)
+template <class F>
+double gl(F f) {
+    const QuadratureRule& r = gauss_legendre(64);
+    double s = 0;
+    for (std::size_t i = 0; i < r.node.size(); ++i) s += r.weight[i] * f(0.5 * M_PI * (1 + r.node[i]));
+    return 0.5 * M_PI * s;
+}
+}  // namespace
+
+TEST(CoefficientMatrices, TwoDimensionalTransformMatchesDoubleQuadrature) {
+    auto k = [](double w) { return std::exp(0.7 * w) + w * w * w; };
+    const PairKernel pk = [&](double a) { return KernelTable::Pair{k(a), k(-a)}; };
+    const Eigen::MatrixXd C = kernel_coefficient_matrix(pk, 6, 6, 80);
+    for (int m = 0; m < 6; ++m)
+        for (int n = 1; n <= 6; ++n) {
+            const double ref = gl([&](double p) {
+                return gl([&](double t) { return k(std::cos(t) - std::cos(p)) * std::sin(t) * u(n, t); }) * v(m, p);
+            });
+            EXPECT_NEAR(C(m, n - 1), ref, 5e-14) << m << "," << n;  // rounding of a 2-D sum of |k| <= 12 data
+        }
+}
+
+TEST(CoefficientMatrices, LogMatrixMatchesRelation35) {
+    // int phi sin ln|(cos t - cos p)/s| dt = -pi sum (a phi)_m v_m(p), checked for phi = u_n at a few p
+    // against the closed form of relation (3.5) applied to sin(n t) sin t = (cos(n-1)t - cos(n+1)t)/2.
+    const double scale = 3.0;
+    const Eigen::MatrixXd a = log_coefficient_matrix(8, 6, scale);
+    auto C = [scale](int s, double p) { return s == 0 ? -M_PI * std::log(2 * scale) : -M_PI * std::cos(s * p) / s; };
+    for (int n = 1; n <= 5; ++n)
+        for (double p : {0.3, 1.4, 2.9}) {
+            const double exact = std::sqrt(2 / M_PI) * 0.5 * (C(n - 1, p) - C(n + 1, p));
+            double via = 0;
+            for (int m = 0; m < 8; ++m) via += -M_PI * a(m, n - 1) * v(m, p);
+            EXPECT_NEAR(via, exact, 1e-14) << "n=" << n;
+        }
+}
+
+TEST(CoefficientMatrices, ExponentialMultipliersMatchQuadrature) {
+    const double z = 0.8;
+    const Eigen::MatrixXd E = sine_exponential_multiplier(10, 4, z), Ep = cosine_exponential_multiplier(10, 4, z);
+    for (int j = 1; j <= 10; ++j)
+        for (int n = 1; n <= 4; ++n)
+            EXPECT_NEAR(E(j - 1, n - 1), gl([&](double t) { return std::exp(z * std::cos(t)) * u(n, t) * u(j, t); }), 1e-14);
+    for (int j = 0; j < 10; ++j)
+        for (int m = 0; m < 4; ++m)
+            EXPECT_NEAR(Ep(j, m), gl([&](double p) { return std::exp(-z * std::cos(p)) * v(m, p) * v(j, p); }), 1e-14);
+    const std::vector<double> b = exponential_chebyshev_coefficients(20, z);
+    for (double x : {-0.9, 0.1, 0.7}) {
+        double s = b[0];
+        for (int m = 1; m < 20; ++m) s += b[m] * std::cos(m * std::acos(x));
+        EXPECT_NEAR(s, std::exp(-z * x), 1e-15);
+    }
+}
+
+TEST(Chebyshev, CoefficientsAndLogOperator) {
+    // interpolant coefficients of x^3 = (3 T_1 + T_3)/4 on 8 zeros of T_8
+    std::vector<double> vals;
+    for (double x : chebyshev_nodes(8)) vals.push_back(x * x * x);
+    const std::vector<double> c = chebyshev_coefficients(vals);
+    EXPECT_NEAR(c[1], 0.75, 1e-15);
+    EXPECT_NEAR(c[3], 0.25, 1e-15);
+    EXPECT_NEAR(c[0], 0.0, 1e-15);
+    EXPECT_NEAR(chebyshev_evaluate(c, 0.3), 0.027, 1e-15);
+    // log operator: for Phi = T_2, -int_0^pi cos(2 psi) ln|cos psi - cos theta_k| dpsi = (pi/2) cos(2 theta_k)
+    const int n = 12;
+    const Eigen::MatrixXd L = log_operator_matrix(n);
+    const std::vector<double> th = chebyshev_angles(n);
+    for (int k = 0; k < n; ++k) {
+        double s = 0;
+        for (int j = 0; j < n; ++j) s += L(k, j) * std::cos(2 * th[j]);
+        EXPECT_NEAR(M_PI / n * s, M_PI / 2 * std::cos(2 * th[k]), 1e-14);
+    }
+}

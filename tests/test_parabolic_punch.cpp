@@ -1,0 +1,187 @@
+// Parabolic punch (section 4): Hertz and elastic limits, an independent collocation method,
+// convergence, and the paper's table.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+
+#include "punchkit/chebyshev.hpp"
+#include "punchkit/coefficient_matrices.hpp"
+#include "punchkit/errors.hpp"
+#include "punchkit/parabolic_punch.hpp"
+
+using namespace punchkit;
+
+namespace {
+
+ParabolicPunchSolution solve(const LayerParameters& p, int n, Variant v = Variant::spectral) {
+    return solve_parabolic_punch(KernelTable(p), {n, v, true, true});
+}
+
+// Independent discretization: collocation of the undifferentiated eq (4.1),
+// int phi K(xi - x) dxi = pi (g0 + gamma x - x^2/2), with phi = sqrt(1-x^2) sum_k c_k U_k(x),
+// unknowns c_0..c_{N-1}, gamma, g0 at N+2 Chebyshev points. Log part exact
+// (-int sqrt(1-xi^2) U_k ln|xi-x| = (C_k - C_{k+2})/2, C_0 = pi ln 2, C_s = pi T_s/s), the
+// regular part of F by Gauss–Chebyshev (second kind) quadrature, the separable
+// kl (e^{w/mu} - 1) ln|w| through the sine multiplier E.
+struct Collocated {
+    double a, gamma, e, g;
+};
+Collocated collocation(const KernelTable& k, int n, int quad) {
+    const LayerParameters& p = k.parameters();
+    const int rows = n + 2, pad = 40;
+    auto C = [](int s, double x) { return s == 0 ? M_PI * std::log(2.0) : M_PI * std::cos(s * std::acos(x)) / s; };
+    auto Log = [&](int kk, double x) { return 0.5 * (C(kk, x) - C(kk + 2, x)); };
+    const Eigen::MatrixXd E = p.viscous() ? sine_exponential_multiplier(n + pad, n, 1.0 / p.mu) : Eigen::MatrixXd();
+    const std::vector<double> xc = chebyshev_nodes(rows);
+    Eigen::MatrixXd A(rows, rows);
+    Eigen::VectorXd b(rows);
+    for (int j = 0; j < rows; ++j) {
+        const double x = xc[j];
+        std::vector<double> freg(quad);
+        for (int i = 1; i <= quad; ++i) {
+            const double xi = std::cos(i * M_PI / (quad + 1)), w = xi - x;
+            const KernelTable::Pair r = k.regular_pair(std::fabs(w));
+            freg[i - 1] = (w >= 0 ? r.plus : r.minus) - std::log(p.eps);
+        }
+        for (int kk = 0; kk < n; ++kk) {
+            double v = Log(kk, x) + (kk == 0 ? M_PI / 2 * std::log(p.eps) : 0.0);
+            for (int i = 1; i <= quad; ++i) {
+                const double t = i * M_PI / (quad + 1);
+                v += M_PI / (quad + 1) * std::sin(t) * std::sin((kk + 1) * t) * freg[i - 1];
+            }
+            if (p.viscous()) {
+                double s = 0;
+                for (int jj = 1; jj <= n + pad; ++jj) s += E(jj - 1, kk) * Log(jj - 1, x);
+                v += p.kl * (-std::exp(-x / p.mu) * s + Log(kk, x));
+            }
+            A(j, kk) = v;
+        }
+        A(j, n) = -M_PI * x;  // gamma
+        A(j, n + 1) = -M_PI;  // g0
+        b(j) = -M_PI * x * x / 2;
+    }
+    const Eigen::VectorXd c = A.partialPivLu().solve(b);
+    const double P = M_PI / 2 * c(0), r = std::sqrt(P);
+    return {1 / r, c(n) / r, M_PI / 4 * c(1) / P / r, c(n + 1) / r};
+}
+
+}  // namespace
+
+TEST(ParabolicPunch, HertzLimitOfAThickElasticLayer) {
+    // kl = 0, eps -> infinity: F1(w/eps) -> constant, which leaves phi = sqrt(1-x^2)/rho (Hertz):
+    // a sqrt(Theta_f/(P R)) = sqrt(2/pi), gamma = e = 0, p = (2/pi) sqrt(1-x^2).
+    double prev = 1.0;  // |a - sqrt(2/pi)| at the previous eps
+    for (double eps : {10.0, 100.0, 1000.0}) {
+        const ParabolicPunchSolution s = solve({1.8, eps, 1.0, 0.0}, 32);
+        const double d = std::fabs(s.a - std::sqrt(2 / M_PI));
+        std::printf("  eps=%g: |a - sqrt(2/pi)| = %.3e (times eps^2: %.3f)\n", eps, d, d * eps * eps);
+        EXPECT_LT(d * eps * eps, 1.0);  // the first correction of F1 is O((w/eps)^2)
+        EXPECT_LT(d, prev / 50);        // falls like 1/eps^2
+        prev = d;
+        EXPECT_NEAR(s.gamma, 0.0, 1e-14);
+        EXPECT_NEAR(s.e, 0.0, 1e-14);
+        for (double x : {-0.7, 0.0, 0.4}) EXPECT_NEAR(s.pressure(x), 2 / M_PI * std::sqrt(1 - x * x), 2.0 / (eps * eps));
+    }
+}
+
+TEST(ParabolicPunch, ElasticLayerIsSymmetric) {
+    for (double eps : {0.25, 1.0, 8.0}) {
+        const ParabolicPunchSolution s = solve({1.8, eps, 1.0, 0.0}, 48);
+        EXPECT_NEAR(s.gamma, 0.0, 1e-14);
+        EXPECT_NEAR(s.e, 0.0, 1e-14);
+        EXPECT_NEAR(s.pressure(0.6), s.pressure(-0.6), 1e-14);
+    }
+}
+
+TEST(ParabolicPunch, MatchesAnIndependentCollocationMethod) {
+    for (const LayerParameters& p : {LayerParameters{1.8, 0.25, 600, 1000}, LayerParameters{1.8, 8, 600, 1000},
+                                     LayerParameters{2.5, 1.0, 3.0, 50}, LayerParameters{1.2, 0.5, 1.0, 0.0}}) {
+        const KernelTable k(p);
+        const ParabolicPunchSolution s = solve_parabolic_punch(k, {64, Variant::spectral, false, true});
+        const Collocated c = collocation(k, 48, 400);
+        auto close = [](double x, double y) { return std::fabs(x - y) <= 1e-10 * std::max(1.0, std::fabs(y)); };
+        EXPECT_TRUE(close(s.a, c.a)) << p.describe() << " a " << s.a << " vs " << c.a;
+        EXPECT_TRUE(close(s.gamma, c.gamma)) << p.describe() << " gamma " << s.gamma << " vs " << c.gamma;
+        EXPECT_TRUE(close(s.e, c.e)) << p.describe() << " e " << s.e << " vs " << c.e;
+        EXPECT_TRUE(close(s.g, c.g)) << p.describe() << " g " << s.g << " vs " << c.g;
+    }
+}
+
+TEST(ParabolicPunch, MuLimitsGiveInstantaneousAndRelaxedLayers) {
+    const ParabolicPunchSolution el = solve({1.8, 0.5, 1.0, 0.0}, 64);
+    // mu -> infinity: instantaneous modulus (the kl = 0 solution)
+    const ParabolicPunchSolution fast = solve({1.8, 0.5, 1e7, 10.0}, 64);
+    EXPECT_NEAR(fast.a / el.a, 1.0, 1e-5);
+    // mu -> 0: relaxed modulus Theta_f/(1 + kl): phi scales by 1/(1+kl), so a, g scale by sqrt(1+kl)
+    double prev = 1.0;
+    for (double mu : {0.03, 0.01}) {
+        const ParabolicPunchSolution slow = solve({1.8, 0.5, mu, 1.0}, 512, Variant::paper);
+        const double d = std::fabs(slow.a / (el.a * std::sqrt(2.0)) - 1);
+        EXPECT_LT(d, 2 * mu) << "mu=" << mu;
+        EXPECT_LT(d, prev);
+        prev = d;
+    }
+}
+
+TEST(ParabolicPunch, SpectralConvergesGeometricallyPaperAlgebraically) {
+    const KernelTable k({1.8, 0.25, 600, 1000});
+    std::vector<double> s, p;
+    for (int n : {4, 8, 16, 24}) s.push_back(solve_parabolic_punch(k, {n, Variant::spectral, true, true}).error_estimate);
+    for (int n : {32, 64, 128, 256}) p.push_back(solve_parabolic_punch(k, {n, Variant::paper, true, true}).error_estimate);
+    const double rate = (std::log(s[3]) - std::log(s[0])) / 20.0;
+    std::printf("  spectral estimates n=4..24: %.2e %.2e %.2e %.2e, rate %.3f per mode\n", s[0], s[1], s[2], s[3], rate);
+    EXPECT_LT(rate, -0.5);
+    for (int i = 0; i + 1 < 4; ++i) {
+        const double order = std::log2(p[i] / p[i + 1]);
+        std::printf("  paper n=%d -> %d: order %.2f\n", 32 << i, 64 << i, order);
+        EXPECT_GT(order, 1.5);
+        EXPECT_LT(order, 5.0);
+    }
+    const ParabolicPunchSolution a = solve_parabolic_punch(k, {64, Variant::spectral, true, true});
+    const ParabolicPunchSolution b = solve_parabolic_punch(k, {1024, Variant::paper, true, true});
+    for (auto [x, y] : {std::pair{a.a, b.a}, {a.gamma, b.gamma}, {a.e, b.e}, {a.g, b.g}})
+        EXPECT_NEAR(x, y, b.error_estimate * std::fabs(y));
+}
+
+TEST(ParabolicPunch, TwelveDigitsAtN128OnThePapersCases) {
+    for (double eps : {0.25, 8.0})
+        for (double mu : {600.0, 800.0, 1000.0}) {
+            const KernelTable k({1.8, eps, mu, 1000});
+            const ParabolicPunchSolution s = solve_parabolic_punch(k, {128, Variant::spectral, true, true});
+            const ParabolicPunchSolution r = solve_parabolic_punch(k, {256, Variant::spectral, false, true});
+            for (auto [x, y] : {std::pair{s.a, r.a}, {s.gamma, r.gamma}, {s.e, r.e}, {s.g, r.g}})
+                EXPECT_NEAR(x, y, 1e-12 * std::fabs(y)) << eps << " " << mu;
+            EXPECT_LT(s.error_estimate, 1e-12);
+        }
+}
+
+TEST(ParabolicPunch, PapersTableRowsThatMatchEveryPrintedDigit) {
+    // Section 5, kappa = 1.8, eps = 8, mu = 600, 800, 1000 (the header "mu x 10^-2 = 6, 8, 10"), with
+    // k lambda = lambda/beta = 1001: a, gamma, e x 10^2 match every printed digit (+-1 in the last).
+    // The g row and the eps = 0.25 column do not; they are documented in docs/paper-table.md.
+    const double mus[] = {600, 800, 1000};
+    const double a[] = {90.94, 86.34, 83.98}, gamma[] = {131.27, 103.80, 85.42}, e[] = {-16.89, -12.56, -9.98};
+    for (int i = 0; i < 3; ++i) {
+        const ParabolicPunchSolution s = solve({1.8, 8.0, mus[i], 1001}, 64);
+        EXPECT_NEAR(100 * s.a, a[i], 0.01 + 5e-12) << "mu=" << mus[i];
+        EXPECT_NEAR(100 * s.gamma, gamma[i], 0.01 + 5e-12) << "mu=" << mus[i];
+        EXPECT_NEAR(100 * s.e, e[i], 0.01 + 5e-12) << "mu=" << mus[i];
+    }
+}
+
+TEST(ParabolicPunch, TheOtherMuReadingGivesTheRelaxedContactWidth) {
+    // Reading the header as mu = 0.06..0.10 gives a ~ 11 (x 10^2: ~1100), nowhere near the printed 41.31.
+    const ParabolicPunchSolution s = solve({1.8, 0.25, 0.1, 1000}, 256, Variant::paper);
+    EXPECT_GT(100 * s.a, 1000.0);
+}
+
+TEST(ParabolicPunch, RejectsBadInput) {
+    const KernelTable k({1.8, 0.25, 600, 1000});
+    EXPECT_THROW(solve_parabolic_punch(k, {1, Variant::spectral, true, true}), InvalidParameter);
+    EXPECT_THROW(solve_parabolic_punch(k, {ParabolicPunchOptions::max_n + 1, Variant::spectral, true, true}),
+                 InvalidParameter);
+    const ParabolicPunchSolution s = solve_parabolic_punch(k, {16, Variant::spectral, false, false});
+    EXPECT_TRUE(std::isnan(s.g));
+    EXPECT_THROW(s.pressure(1.2), InvalidParameter);
+}
