@@ -11,6 +11,7 @@ Format parse_format(const std::string& s) {
     if (s == "json") return Format::json;
     if (s == "csv") return Format::csv;
     if (s == "table") return Format::table;
+    if (s == "text") return Format::text;
     throw InvalidParameter("format", s, "one of json, csv, table");
 }
 
@@ -82,6 +83,10 @@ std::string render(const Output& out, Format f) {
         case Format::json: return render_json(out);
         case Format::csv: return render_csv(out);
         case Format::table: return render_table(out);
+        case Format::text:
+            for (const auto& [key, v] : out.scalars)
+                if (key == "text") return std::get<std::string>(v);
+            return {};
     }
     return {};
 }

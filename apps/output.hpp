@@ -19,7 +19,7 @@ struct Output {
     void set(std::string key, Scalar v) { scalars.emplace_back(std::move(key), std::move(v)); }
 };
 
-enum class Format { json, csv, table };
+enum class Format { json, csv, table, text };  // text: the scalar 'text' verbatim
 Format parse_format(const std::string& s);
 std::string render(const Output& out, Format f);
 
