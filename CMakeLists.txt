@@ -38,6 +38,7 @@ add_library(punchkit
   spectral/src/chebyshev.cpp
   spectral/src/collocation_matrix.cpp
   spectral/src/coefficient_matrices.cpp
+  spectral/src/windowed_log.cpp
   quadrature/src/reference_kernel.cpp
   solvers/src/flat_punch.cpp
   solvers/src/parabolic_punch.cpp

@@ -1,12 +1,17 @@
 #include "punchkit/parabolic_punch.hpp"
 
+#include <fftw3.h>
+
 #include <Eigen/LU>
+#include <Eigen/SparseCore>
 #include <algorithm>
 #include <cmath>
 
+#include "../../spectral/src/fftw_lock.hpp"
 #include "punchkit/chebyshev.hpp"
 #include "punchkit/coefficient_matrices.hpp"
 #include "punchkit/errors.hpp"
+#include "punchkit/windowed_log.hpp"
 
 namespace punchkit {
 
@@ -20,10 +25,50 @@ double ParabolicPunchSolution::pressure(double x) const {
 
 namespace {
 
+// Windowed split (mu < 1): dF/dxi = -(kl/mu) chi(s) e^s ln|w| + H_w(w), H_w = G + (kl/mu)[(chi e^s - 1) ln|w| + ln mu]
+// (w = tau - xi, s = w/mu). The first part enters as S(xi) = (kl/(mu M)) sum_q c_q phi(cos th_q) sin th_q with
+// c = WindowedLogRow::row(psi, chi e^s), projected on v_m by the midpoint rule over Q angles psi_i.
+Eigen::MatrixXd windowed_system_matrix(const KernelTable& kernel, int n) {
+    const LayerParameters& p = kernel.parameters();
+    const int Q = coefficient_grid_size(n);
+    const double k = p.kl / p.mu, log_mu = std::log(p.mu);
+    auto hw = [&kernel, k, log_mu, mu = p.mu](double d) {
+        const KernelTable::Pair g = kernel.G_pair(d);
+        if (d == 0.0) return KernelTable::Pair{g.plus + k * log_mu, g.minus + k * log_mu};
+        const double l = std::log(d);
+        return KernelTable::Pair{g.plus + k * ((log_window(d / mu) * std::exp(d / mu) - 1) * l + log_mu),
+                                 g.minus + k * ((log_window(-d / mu) * std::exp(-d / mu) - 1) * l + log_mu)};
+    };
+    Eigen::MatrixXd M = kernel_coefficient_matrix(hw, n + 1, n, Q) / M_PI;
+    WindowedLogRow fine(windowed_fine_size(n, p.mu));
+    const int m = fine.size();
+    const std::vector<double>& th = fine.angles();
+    std::vector<double> y(m), Y(m), col(Q), colc(Q);
+    fftw_plan to_sin = fftw_locked_plan([&] { return fftw_plan_r2r_1d(m, y.data(), Y.data(), FFTW_RODFT10, FFTW_ESTIMATE); });
+    fftw_plan to_cos = fftw_locked_plan([&] { return fftw_plan_r2r_1d(Q, col.data(), colc.data(), FFTW_REDFT10, FFTW_ESTIMATE); });
+    Eigen::MatrixXd T(Q, n);  // S(xi_i) = sum_n T_in phi_n
+    auto h1 = [mu = p.mu](double w) { return log_window(w / mu) * std::exp(w / mu); };
+    for (int i = 0; i < Q; ++i) {
+        const std::vector<double>& c = fine.row(M_PI * (i + 0.5) / Q, h1);
+        for (int q = 0; q < m; ++q) y[q] = c[q] * std::sin(th[q]);
+        fftw_execute(to_sin);  // Y_{n-1} = 2 sum_q y_q sin(n th_q)
+        for (int j = 1; j <= n; ++j) T(i, j - 1) = (k / m) * std::sqrt(2.0 / M_PI) * 0.5 * Y[j - 1];
+    }
+    for (int j = 0; j < n; ++j) {  // project S on v_m: (pi/Q) sum_i v_m(psi_i) T_ij
+        for (int i = 0; i < Q; ++i) col[i] = T(i, j);
+        fftw_execute(to_cos);  // colc_m = 2 sum_i col_i cos(m psi_i)
+        for (int r = 0; r <= n; ++r)
+            M(r, j) += (M_PI / Q) * (r == 0 ? 1.0 / std::sqrt(M_PI) : std::sqrt(2.0 / M_PI)) * 0.5 * colc[r];
+    }
+    fftw_locked_destroy(to_sin);
+    fftw_locked_destroy(to_cos);
+    return M;
+}
+
 // Rows m = 0..n of M (row 0 gives gamma), columns n = 1..n.
 Eigen::MatrixXd system_matrix(const KernelTable& kernel, int n, Variant variant) {
     const LayerParameters& p = kernel.parameters();
-    const int q = 2 * n + 16;
+    const int q = coefficient_grid_size(n);
     const double k = p.kl / p.mu;
     if (variant == Variant::paper) {
         const Eigen::MatrixXd G =
@@ -32,17 +77,21 @@ Eigen::MatrixXd system_matrix(const KernelTable& kernel, int n, Variant variant)
         if (p.viscous()) M += k * log_coefficient_matrix(n + 1, n, p.mu);
         return M;
     }
+    if (p.viscous() && p.mu < separable_mu_min) return windowed_system_matrix(kernel, n);
     const Eigen::MatrixXd H =
         kernel_coefficient_matrix([&kernel](double w) { return kernel.derivative_regular_pair(w); }, n + 1, n, q);
     Eigen::MatrixXd M = H / M_PI;
     if (p.viscous()) {
-        // e^{-xi/mu} Log[phi e^{tau/mu}] with intermediate sizes large enough that the Bessel tails vanish.
+        // e^{-xi/mu} Log[phi e^{tau/mu}] with intermediate sizes large enough that the Bessel tails
+        // vanish; all three factors are banded (I_k(1/mu) < 1e-17 I_0 for k > ~25 when mu >= 1), so the
+        // product is formed sparsely in O(n * band^2) instead of O(n^3).
         const int pad = 40, mid = n + pad;
         const double z = 1.0 / p.mu;
-        const Eigen::MatrixXd E = sine_exponential_multiplier(mid, n, z);
-        const Eigen::MatrixXd a = log_coefficient_matrix(mid + 1, mid, 1.0);
-        const Eigen::MatrixXd Ep = cosine_exponential_multiplier(n + 1, mid + 1, z);
-        M += k * (Ep * (a * E));
+        auto sparse = [](const Eigen::MatrixXd& d) { return Eigen::SparseMatrix<double>(d.sparseView(1.0, 1e-20)); };
+        const Eigen::SparseMatrix<double> E = sparse(sine_exponential_multiplier(mid, n, z));
+        const Eigen::SparseMatrix<double> a = sparse(log_coefficient_matrix(mid + 1, mid, 1.0));
+        const Eigen::SparseMatrix<double> Ep = sparse(cosine_exponential_multiplier(n + 1, mid + 1, z));
+        M += k * Eigen::MatrixXd(Ep * (a * E));
     }
     return M;
 }
@@ -53,8 +102,38 @@ double force_kernel_moment(const KernelTable& kernel, const Eigen::VectorXd& phi
     const LayerParameters& p = kernel.parameters();
     if (variant == Variant::paper) {
         const Eigen::MatrixXd F =
-            kernel_coefficient_matrix([&kernel](double w) { return kernel.F_pair(w); }, 1, n, 2 * n + 16);
+            kernel_coefficient_matrix([&kernel](double w) { return kernel.F_pair(w); }, 1, n, coefficient_grid_size(n));
         return std::sqrt(M_PI) * F.row(0).dot(phi) / M_PI;  // int int phi sin F = sqrt(pi) sum F_0n phi_n
+    }
+    if (p.viscous() && p.mu < separable_mu_min) {
+        // Psi = sum_i (pi/q) F_w(tau - x_i) - kl (pi/M) sum_q Lg^M(tau, x_q) h2(tau - x_q), with
+        // h2 = chi(s) expm1(s) and F_w = F - kl h2 ln|w| (C^8): windowed_log.hpp.
+        const int q = 2 * n + 32;
+        const std::vector<double> th = chebyshev_angles(q), x = chebyshev_nodes(q);
+        auto h2 = [mu = p.mu](double w) { return log_window(w / mu) * std::expm1(w / mu); };
+        std::vector<double> psi(q, 0.0);
+        for (int j = 0; j < q; ++j)
+            for (int i = j; i < q; ++i) {
+                const double d = x[j] - x[i];  // tau_j - x_i >= 0
+                const KernelTable::Pair f = kernel.F_pair(d);
+                const double l = d > 0 ? p.kl * std::log(d) : 0.0;
+                psi[j] += (M_PI / q) * (f.plus - (d > 0 ? h2(d) * l : 0.0));
+                if (i != j) psi[i] += (M_PI / q) * (f.minus - h2(-d) * l);
+            }
+        WindowedLogRow fine(windowed_fine_size(n, p.mu));
+        for (int j = 0; j < q; ++j) {
+            const std::vector<double>& c = fine.row(th[j], [&](double w) { return h2(-w); });
+            double sum = 0.0;
+            for (double v : c) sum += v;
+            psi[j] -= p.kl * (M_PI / fine.size()) * sum;
+        }
+        double total = 0.0;
+        for (int j = 0; j < q; ++j) {
+            double f = 0.0;
+            for (int kk = 0; kk < n; ++kk) f += phi(kk) * std::sin((kk + 1) * th[j]);
+            total += (M_PI / q) * std::sqrt(2.0 / M_PI) * f * std::sin(th[j]) * psi[j];
+        }
+        return total / M_PI;
     }
     // Spectral: Psi = sum_i (pi/q) F_reg(tau - x_i) + kl [pi ln 2 - pi e^{tau/mu} L(tau)], where
     // L(tau) = I_0 ln 2 + 2 sum_k (-1)^k I_k T_k(tau)/k is the log potential of e^{-x/mu} (exact),

@@ -45,6 +45,15 @@ Eigen::MatrixXd kernel_coefficient_matrix(const PairKernel& k, int rows, int col
     return C;
 }
 
+int coefficient_grid_size(int n) {
+    const int target = 2 * n + 16;
+    int best = 1 << 30;
+    for (long p2 = 1; p2 < 2L * target; p2 *= 2)
+        for (long p3 = p2; p3 < 2L * target; p3 *= 3)
+            if (p3 >= target && p3 < best) best = static_cast<int>(p3);
+    return best;
+}
+
 Eigen::MatrixXd log_coefficient_matrix(int rows, int cols, double scale) {
     Eigen::MatrixXd a = Eigen::MatrixXd::Zero(rows, cols);
     auto set = [&](int m, int n, double v) {

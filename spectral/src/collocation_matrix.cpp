@@ -4,7 +4,9 @@
 #include <string>
 
 #include "punchkit/chebyshev.hpp"
+#include "fftw_lock.hpp"
 #include "punchkit/errors.hpp"
+#include "punchkit/windowed_log.hpp"
 
 namespace punchkit {
 
@@ -15,6 +17,48 @@ Variant parse_variant(const std::string& s) {
     if (s == "spectral") return Variant::spectral;
     throw InvalidParameter("variant", s, "paper or spectral");
 }
+
+const char* singular_scheme(Variant v, const LayerParameters& p) {
+    if (v == Variant::paper) return "paper";
+    if (!p.viscous()) return "elastic";
+    return p.mu >= separable_mu_min ? "separable" : "windowed";
+}
+
+namespace {
+
+// A_kj = Lg_kj + ln eps + F_w(x_j - x_k) - kl (N/M) r_j(k), F_w = F - kl chi(s) expm1(s) ln|w|, where
+// r(k) maps the nodal Phi to the fine-grid product integral of chi expm1 ln|w| (windowed_log.hpp).
+void add_windowed_part(const KernelTable& kernel, int n, Eigen::MatrixXd& A) {
+    const LayerParameters& p = kernel.parameters();
+    const std::vector<double> x = chebyshev_nodes(n), theta = chebyshev_angles(n);
+    auto h = [mu = p.mu](double w) { return log_window(w / mu) * std::expm1(w / mu); };
+    const double log_eps = std::log(p.eps);
+    for (int k = 0; k < n; ++k)
+        for (int j = k; j < n; ++j) {
+            const double d = x[k] - x[j];  // = -(x_j - x_k) >= 0
+            const KernelTable::Pair f = kernel.F_pair(d);
+            const double sing = d > 0 ? p.kl * std::log(d) : 0.0;
+            A(k, j) += log_eps + f.minus - (d > 0 ? h(-d) * sing : 0.0);
+            if (j != k) A(j, k) += log_eps + f.plus - h(d) * sing;
+        }
+    WindowedLogRow fine(windowed_fine_size(n, p.mu));
+    const int m = fine.size();
+    std::vector<double> c(m), v(m), head(n), r(n);
+    fftw_plan to_cos = fftw_locked_plan([&] { return fftw_plan_r2r_1d(m, c.data(), v.data(), FFTW_REDFT10, FFTW_ESTIMATE); });
+    fftw_plan to_nodes =
+        fftw_locked_plan([&] { return fftw_plan_r2r_1d(n, head.data(), r.data(), FFTW_REDFT01, FFTW_ESTIMATE); });
+    for (int k = 0; k < n; ++k) {
+        c = fine.row(theta[k], h);
+        fftw_execute(to_cos);  // v_j = 2 sum_q c_q cos(j psi_q)
+        for (int j = 0; j < n; ++j) head[j] = 0.5 * v[j];
+        fftw_execute(to_nodes);  // r_i = head_0 + 2 sum_j head_j cos(j theta_i)
+        for (int i = 0; i < n; ++i) A(k, i) -= p.kl * (static_cast<double>(n) / m) * (r[i] / n);
+    }
+    fftw_locked_destroy(to_cos);
+    fftw_locked_destroy(to_nodes);
+}
+
+}  // namespace
 
 Eigen::MatrixXd flat_punch_matrix(const KernelTable& kernel, int n, Variant variant) {
     if (kernel.w_max() < 2.0) throw InvalidParameter("w_max", kernel.w_max(), ">= 2 for contact on [-1, 1]");
@@ -29,6 +73,10 @@ Eigen::MatrixXd flat_punch_matrix(const KernelTable& kernel, int n, Variant vari
                 A(k, j) += log_eps + f.minus;
                 if (j != k) A(j, k) += log_eps + f.plus;
             }
+        return A;
+    }
+    if (p.viscous() && p.mu < separable_mu_min) {
+        add_windowed_part(kernel, n, A);
         return A;
     }
     // Spectral split: A_kj = (1 + kl - kl e^{(x_j - x_k)/mu}) Lg_kj + R(x_j - x_k).

@@ -88,6 +88,15 @@ ViscousTable::ViscousTable(const ElasticTable& e, double c, double t_max) : c_(c
         build_by_laguerre(e);
     else
         build_by_recursion(e);
+    if (grid_.node(K) / c <= 3.0) {
+        e4_.resize(grid_.size());
+        em1_.resize(grid_.size());
+        for (long k = 0; k <= K; ++k) {
+            const auto [ep, em] = f4_regular_pair(grid_.node(k) / c);
+            e4_[k + K] = ep, e4_[K - k] = em;
+            em1_[k + K] = std::expm1(grid_.node(k) / c), em1_[K - k] = std::expm1(-grid_.node(k) / c);
+        }
+    }
 }
 
 // A(t) = F1 + F2 + F3 = int_0^inf e^{-y} F1(t + c y) dy, B = A - ln c + gamma; F1 is analytic in
@@ -208,7 +217,25 @@ KernelTable::KernelTable(const LayerParameters& p, const KernelTableOptions& opt
     if (p.viscous() && t_max > 1e6)
         throw InvalidParameter("eps", p.eps, "large enough that w_max/eps <= 1e6 (table size)");
     elastic_ = elastic_for(p.kappa, opt.use_cache);
-    if (p.viscous()) viscous_ = viscous_for(*elastic_, p.mu / p.eps, t_max, opt.use_cache);
+    log_eps_ = std::log(p.eps);
+    log_mu_ = std::log(p.mu);
+    log_c_ = std::log(p.mu / p.eps);
+    if (!p.viscous()) return;
+    viscous_ = viscous_for(*elastic_, p.mu / p.eps, t_max, opt.use_cache);
+    if (viscous_->has_exponential_tables()) {
+        const UniformGrid& g = viscous_->grid();
+        bx_.resize(g.size());
+        for (long k = g.first(); k <= g.last(); ++k) {
+            UniformGrid::Stencil at_node;  // a stencil that picks node k exactly
+            at_node.first = k - (UniformGrid::points / 2 - 1);
+            if (at_node.first < g.first()) at_node.first = g.first();
+            if (at_node.first + UniformGrid::points - 1 > g.last()) at_node.first = g.last() - UniformGrid::points + 1;
+            at_node.weight.fill(0.0);
+            at_node.weight[k - at_node.first] = 1.0;
+            bx_[k - g.first()] = viscous_->B(at_node) + viscous_->e4_pair(at_node).plus -
+                                 viscous_->expm1_pair(at_node).plus * log_mu_;
+        }
+    }
 }
 
 void KernelTable::check_w(double w) const {
@@ -266,43 +293,56 @@ double KernelTable::dFdw(double w) const { return all(w).dFdw; }
 
 double KernelTable::G(double w) const { return all(w).G; }
 
-KernelTable::Local KernelTable::local(double abs_w) const {
+KernelTable::Local KernelTable::local(double abs_w, bool need_b) const {
     check_w(abs_w);
     Local l{};
     l.t = abs_w / p_.eps;
     l.s = abs_w / p_.mu;
+    // Elastic and viscous tables share the grid t_k = k pi/256, so one stencil serves both.
     if (l.t <= ElasticTable::asymptotic_limit) {
-        const auto st = elastic_->grid().stencil(l.t);
-        l.f1 = elastic_->F1(st);
-        l.df1 = elastic_->dF1dt(st);
+        l.stencil = elastic_->grid().stencil(l.t);
+        l.f1 = elastic_->F1(l.stencil);
+        l.df1 = elastic_->dF1dt(l.stencil);
     } else {
+        l.stencil = viscous_ ? viscous_->grid().stencil(l.t) : UniformGrid::Stencil{};
         l.f1 = std::log(l.t);
         l.df1 = 1.0 / l.t;
     }
-    if (viscous_) {
-        const auto st = viscous_->grid().stencil(l.t);
-        l.b_plus = viscous_->B(st);
-        l.b_minus = viscous_->B_mirrored(st);
+    if (viscous_ && need_b) {
+        l.b_plus = viscous_->B(l.stencil);
+        l.b_minus = viscous_->B_mirrored(l.stencil);
     }
     return l;
+}
+
+KernelTable::Pair KernelTable::viscous_remainder(const Local& l) const {
+    // B + (E4(s) - gamma) - expm1(s) ln mu at +s and -s
+    if (!bx_.empty()) {
+        const UniformGrid& g = viscous_->grid();
+        const double* v = bx_.data() + (-l.stencil.first - g.first());
+        double minus = 0.0;
+        for (int j = 0; j < UniformGrid::points; ++j) minus += l.stencil.weight[j] * v[-j];
+        return {g.apply(bx_, l.stencil), minus};
+    }
+    const auto [e4_plus, e4_minus] = f4_regular_pair(l.s);
+    return {l.b_plus + e4_plus - std::expm1(l.s) * log_mu_, l.b_minus + e4_minus - std::expm1(-l.s) * log_mu_};
 }
 
 KernelTable::Pair KernelTable::G_pair(double abs_w) const {
     const Local l = local(abs_w);
     const double d = -l.df1 / p_.eps;  // -F1'(t)/eps at +|w|; odd in w
     if (!viscous_) return {d, -d};
-    const double k = p_.kl / p_.mu, base = std::log(viscous_->c()) - l.f1;
+    const double k = p_.kl / p_.mu, base = log_c_ - l.f1;
     return {d - k * (l.b_plus + base + f4_minus_gamma(l.s)), -d - k * (l.b_minus + base + f4_minus_gamma(-l.s))};
 }
 
 KernelTable::Pair KernelTable::derivative_regular_pair(double abs_w) const {
-    const Local l = local(abs_w);
+    const Local l = local(abs_w, bx_.empty());
     const double d = -l.df1 / p_.eps;
     if (!viscous_) return {d, -d};
-    const double k = p_.kl / p_.mu, base = -l.f1 - std::log(p_.eps), log_mu = std::log(p_.mu);
-    const auto [e4_plus, e4_minus] = f4_regular_pair(l.s);
-    return {d - k * (l.b_plus + base + e4_plus - std::expm1(l.s) * log_mu),
-            -d - k * (l.b_minus + base + e4_minus - std::expm1(-l.s) * log_mu)};
+    const double k = p_.kl / p_.mu, base = -l.f1 - log_eps_;
+    const Pair x = viscous_remainder(l);
+    return {d - k * (base + x.plus), -d - k * (base + x.minus)};
 }
 
 KernelValues KernelTable::all(double w) const {
@@ -322,28 +362,19 @@ KernelValues KernelTable::all(double w) const {
 }
 
 KernelTable::Pair KernelTable::F_pair(double abs_w) const {
-    check_w(abs_w);
-    const double t = abs_w / p_.eps;
-    const double f1 = t <= ElasticTable::asymptotic_limit ? elastic_->F1(elastic_->grid().stencil(t)) : std::log(t);
-    if (!viscous_) return {f1, f1};
-    const auto st = viscous_->grid().stencil(t);
-    const double s = abs_w / p_.mu;
-    return {f1 + p_.kl * (viscous_->B(st) + f4_minus_gamma(s)), f1 + p_.kl * (viscous_->B_mirrored(st) + f4_minus_gamma(-s))};
+    const Local l = local(abs_w);
+    if (!viscous_) return {l.f1, l.f1};
+    return {l.f1 + p_.kl * (l.b_plus + f4_minus_gamma(l.s)), l.f1 + p_.kl * (l.b_minus + f4_minus_gamma(-l.s))};
 }
 
 KernelTable::Pair KernelTable::regular_pair(double abs_w) const {
     // R = ln eps + F1 + kl [B + (E4(s) - gamma) - (e^s - 1) ln mu]: every bracketed term is small
     // when mu is large, so nothing cancels.
-    check_w(abs_w);
-    const double t = abs_w / p_.eps;
-    const double f1 = t <= ElasticTable::asymptotic_limit ? elastic_->F1(elastic_->grid().stencil(t)) : std::log(t);
-    const double base = std::log(p_.eps) + f1;
+    const Local l = local(abs_w, bx_.empty());
+    const double base = log_eps_ + l.f1;
     if (!viscous_) return {base, base};
-    const auto st = viscous_->grid().stencil(t);
-    const double s = abs_w / p_.mu, log_mu = std::log(p_.mu);
-    const auto [e4_plus, e4_minus] = f4_regular_pair(s);
-    return {base + p_.kl * (viscous_->B(st) + e4_plus - std::expm1(s) * log_mu),
-            base + p_.kl * (viscous_->B_mirrored(st) + e4_minus - std::expm1(-s) * log_mu)};
+    const Pair x = viscous_remainder(l);
+    return {base + p_.kl * x.plus, base + p_.kl * x.minus};
 }
 
 }  // namespace punchkit

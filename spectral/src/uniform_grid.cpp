@@ -4,39 +4,36 @@
 
 namespace punchkit {
 namespace {
-// Barycentric weights of equispaced nodes 0..P-1: lambda_j = (-1)^j C(P-1, j) (up to a common factor).
-constexpr std::array<double, UniformGrid::points> barycentric() {
-    std::array<double, UniformGrid::points> l{};
-    double c = 1.0;
+// c_j = 1 / prod_{i != j} (j - i) for the nodes 0..P-1.
+constexpr std::array<double, UniformGrid::points> cardinal_constants() {
+    std::array<double, UniformGrid::points> c{};
     for (int j = 0; j < UniformGrid::points; ++j) {
-        l[j] = (j % 2 ? -c : c);
-        c = c * (UniformGrid::points - 1 - j) / (j + 1);
+        double d = 1.0;
+        for (int i = 0; i < UniformGrid::points; ++i)
+            if (i != j) d *= (j - i);
+        c[j] = 1.0 / d;
     }
-    return l;
+    return c;
 }
-constexpr auto lambda = barycentric();
+constexpr auto cardinal = cardinal_constants();
 }  // namespace
 
 UniformGrid::Stencil UniformGrid::stencil(double t) const {
+    // Lagrange weights l_j(theta) = c_j prod_{i != j} (theta - i) from prefix and suffix products:
+    // no divisions, exact at the nodes.
     Stencil s;
     const double x = t / step_;
-    long k = static_cast<long>(std::floor(x));
+    const long k = static_cast<long>(std::floor(x));
     s.first = k - (points / 2 - 1);
     if (s.first < first_) s.first = first_;
     if (s.first + points - 1 > last_) s.first = last_ - points + 1;
-    const double theta = x - static_cast<double>(s.first);  // position within the stencil, in [0, P-1]
-    double sum = 0.0;
-    for (int j = 0; j < points; ++j) {
-        const double d = theta - j;
-        if (d == 0.0) {  // exactly on a node
-            s.weight.fill(0.0);
-            s.weight[j] = 1.0;
-            return s;
-        }
-        s.weight[j] = lambda[j] / d;
-        sum += s.weight[j];
-    }
-    for (double& w : s.weight) w /= sum;
+    const double theta = x - static_cast<double>(s.first);
+    std::array<double, points> prefix, suffix;
+    prefix[0] = 1.0;
+    for (int j = 1; j < points; ++j) prefix[j] = prefix[j - 1] * (theta - (j - 1));
+    suffix[points - 1] = 1.0;
+    for (int j = points - 2; j >= 0; --j) suffix[j] = suffix[j + 1] * (theta - (j + 1));
+    for (int j = 0; j < points; ++j) s.weight[j] = cardinal[j] * prefix[j] * suffix[j];
     return s;
 }
 

@@ -20,6 +20,9 @@ using PairKernel = std::function<KernelTable::Pair(double abs_w)>;
 /// This is G_mn (eq 4.12) for k = G and F_mn (section 4, end) for k = F.
 Eigen::MatrixXd kernel_coefficient_matrix(const PairKernel& k, int rows, int cols, int q);
 
+/// The transform size used by the solvers: the smallest 2^a 3^b >= 2 n + 16 (FFT-friendly).
+int coefficient_grid_size(int n);
+
 /// The exact matrix a_mn of the log operator (after eq 4.13): for phi(cos theta) = sum phi_n u_n,
 /// int_0^pi phi(cos theta) sin(theta) ln|(cos theta - cos psi)/scale| dtheta = -pi sum_m (a phi)_m v_m(psi).
 /// Non-zero: a_01 = ln(2 scale)/sqrt 2, a_12 = 1/2, a_{m,m-1} = -1/(2m), a_{m,m+1} = 1/(2m) (m >= 2),

@@ -15,7 +15,15 @@ namespace punchkit {
 ///  - spectral: K = -(1+kl) ln|w| + kl e^{w/mu} ln|w| + R(w) with R analytic; the separable
 ///              e^{(xi - x)/mu} ln|xi - x| is the exact log operator applied to Phi e^{xi/mu}:
 ///              A_kn = (1 + kl - kl e^{(x_n - x_k)/mu}) Lg_kn + R(x_n - x_k). Geometric in N.
+///              For mu < 1 (where the separable split multiplies by e^{2/mu}) the spectral variant
+///              splits off only a windowed part (see windowed_log.hpp): algebraic of order ~10 in
+///              N/mu instead of geometric, but uniform in mu.
 enum class Variant { paper, spectral };
+
+/// Below this mu the spectral variant uses the windowed split instead of the separable one.
+inline constexpr double separable_mu_min = 1.0;
+/// "paper", "separable", "windowed" or "elastic" (kl = 0: nothing to split): what the solver does.
+const char* singular_scheme(Variant v, const LayerParameters& p);
 
 const char* to_string(Variant v);
 Variant parse_variant(const std::string& s);  ///< "paper" | "spectral", else InvalidParameter

@@ -44,6 +44,11 @@ private:
     std::vector<double> f1_, df1_;
 };
 
+/// A kernel value at +|w| and at -|w| (assembly uses w_kn = -w_nk).
+struct ValuePair {
+    double plus, minus;
+};
+
 /// B(t) = K2 - F4(t/c) + gamma = F1 + F2 + F3 - ln c + gamma for one (kappa, c = mu/eps) on
 /// |t| <= t_max, on the elastic grid. B is analytic, and small where K2 is small (large c), so that
 /// K2 = B + (F4 - gamma) keeps its absolute accuracy without the O(ln c) cancellation of eq 2.4.
@@ -54,20 +59,26 @@ public:
     const UniformGrid& grid() const noexcept { return grid_; }
     double B(const UniformGrid::Stencil& s) const { return grid_.apply(b_, s); }
     /// B at -t from the stencil of t (the grid is symmetric about 0): mirrored nodes, reversed weights.
-    double B_mirrored(const UniformGrid::Stencil& s) const {
-        const double* v = b_.data() + (-s.first - grid_.first());
-        double acc = 0.0;
-        for (int j = 0; j < UniformGrid::points; ++j) acc += s.weight[j] * v[-j];
-        return acc;
-    }
+    double B_mirrored(const UniformGrid::Stencil& s) const { return mirrored(b_, s); }
+    /// Tables of E4(t/c) - gamma and expm1(t/c) for the spectral remainders; present when |t/c| <= 3
+    /// over the table (mu >= w_max/3), else the closed forms are evaluated directly.
+    bool has_exponential_tables() const noexcept { return !e4_.empty(); }
+    ValuePair e4_pair(const UniformGrid::Stencil& s) const { return {grid_.apply(e4_, s), mirrored(e4_, s)}; }
+    ValuePair expm1_pair(const UniformGrid::Stencil& s) const { return {grid_.apply(em1_, s), mirrored(em1_, s)}; }
     bool covers(double t) const noexcept { return grid_.covers(t) && grid_.covers(-t); }
 
 private:
     void build_by_laguerre(const ElasticTable& e);
     void build_by_recursion(const ElasticTable& e);
+    double mirrored(const std::vector<double>& v, const UniformGrid::Stencil& s) const {
+        const double* p = v.data() + (-s.first - grid_.first());
+        double acc = 0.0;
+        for (int j = 0; j < UniformGrid::points; ++j) acc += s.weight[j] * p[-j];
+        return acc;
+    }
     double c_;
     UniformGrid grid_;
-    std::vector<double> b_;
+    std::vector<double> b_, e4_, em1_;
 };
 
 struct KernelTableOptions {
@@ -103,9 +114,7 @@ public:
     KernelValues all(double w) const;
 
     /// Values at +|w| and -|w| sharing one table lookup (matrix assembly: w_kn = -w_nk).
-    struct Pair {
-        double plus, minus;
-    };
+    using Pair = ValuePair;
     /// F(|w|), F(-|w|) (eq 2.4), the kernel of the paper's scheme (3.7).
     Pair F_pair(double abs_w) const;
     /// The analytic remainder R of K(w) = -(1 + kl) ln|w| + kl e^{w/mu} ln|w| + R(w), i.e.
@@ -122,8 +131,10 @@ public:
 private:
     struct Local {  // table values at +|w| shared by the pair functions
         double t, f1, df1, b_plus, b_minus, s;
+        UniformGrid::Stencil stencil;  // on the common grid (valid for the viscous table)
     };
-    Local local(double abs_w) const;
+    Local local(double abs_w, bool need_b = true) const;
+    Pair viscous_remainder(const Local& l) const;
     struct Pieces {  // shared evaluation of one w
         double t, f1, df1, b, f4;
         double k2() const { return b + (f4 - 0.57721566490153286061); }
@@ -135,6 +146,10 @@ private:
 
     LayerParameters p_;
     double w_max_;
+    double log_eps_ = 0, log_mu_ = 0, log_c_ = 0;
+    // B + (E4(t/c) - gamma) - expm1(t/c) ln mu on the viscous grid, when the exponential tables exist:
+    // the whole viscous part of the spectral remainders in one interpolation.
+    std::vector<double> bx_;
     std::shared_ptr<const ElasticTable> elastic_;
     std::shared_ptr<const ViscousTable> viscous_;
 };

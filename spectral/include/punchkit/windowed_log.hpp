@@ -1,0 +1,46 @@
+#pragma once
+/// \file windowed_log.hpp
+/// Product integration of a windowed logarithm, for the kernel's singular part when mu < 1.
+///
+/// For mu >= 1 the singular part kl (e^{w/mu} - 1) ln|w| is split off globally (it is separable),
+/// but that multiplies by e^{2/mu}. Below, punchkit splits off only the windowed part
+/// h(w) ln|w| with h(w) = chi(w/mu) (e^{w/mu} - 1) (or chi e^{w/mu}), chi(s) = exp(-(s/sigma)^8):
+/// h is entire and bounded by e^{2.4}, and the remainder (1 - chi) ... ln|w| is C^8 at w = 0, so the
+/// plain Gauss–Chebyshev rule on it errs like (h_node/mu)^10. The windowed log part is integrated
+/// exactly for the degree-(M-1) Chebyshev interpolant of (density x h) on M >= N fine nodes:
+///   -int_0^pi f(psi) h(cos psi - x) ln|cos psi - x| dpsi ~ (pi/M) sum_q Lg^M(x, x_q) h(x_q - x) f(psi_q),
+/// Lg^M(x, x_q) = ln 2 + 2 sum_{m<M} cos(m psi_q) cos(m arccos x)/m (relation 3.5), one FFTW REDFT01 per x.
+#include <fftw3.h>
+
+#include <functional>
+#include <vector>
+
+namespace punchkit {
+
+/// The window chi(s) = exp(-(s/1.5)^8) (chi(0) = 1, chi < 1e-17 for |s| > 2.4).
+double log_window(double s);
+
+class WindowedLogRow {
+public:
+    explicit WindowedLogRow(int m);  ///< plans the length-m transform once
+    ~WindowedLogRow();
+    WindowedLogRow(const WindowedLogRow&) = delete;
+    WindowedLogRow& operator=(const WindowedLogRow&) = delete;
+
+    int size() const noexcept { return m_; }
+    const std::vector<double>& nodes() const noexcept { return x_; }    ///< x_q = cos psi_q (zeros of T_M)
+    const std::vector<double>& angles() const noexcept { return psi_; }
+    /// c_q = Lg^M(cos theta, x_q) h(x_q - cos theta), q = 0..M-1.
+    const std::vector<double>& row(double theta, const std::function<double(double)>& h);
+
+private:
+    int m_;
+    std::vector<double> x_, psi_, in_, out_;
+    fftw_plan plan_;
+};
+
+/// Suggested fine size for a coarse size n and wake length mu: resolves h (scale mu) and the
+/// product with a degree-n density.
+int windowed_fine_size(int n, double mu);
+
+}  // namespace punchkit

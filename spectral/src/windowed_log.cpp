@@ -1,0 +1,41 @@
+#include "punchkit/windowed_log.hpp"
+
+#include <cmath>
+
+#include "fftw_lock.hpp"
+
+namespace punchkit {
+
+double log_window(double s) {
+    const double r = s / 1.5, r2 = r * r, r4 = r2 * r2;
+    return std::exp(-r4 * r4);
+}
+
+int windowed_fine_size(int n, double mu) {
+    int m = std::max(2 * n, static_cast<int>(std::ceil(48.0 / mu)));
+    int p = 64;
+    while (p < m) p *= 2;  // FFT-friendly
+    return p;
+}
+
+WindowedLogRow::WindowedLogRow(int m) : m_(m), x_(m), psi_(m), in_(m), out_(m) {
+    for (int q = 0; q < m; ++q) {
+        psi_[q] = M_PI * (q + 0.5) / m;
+        x_[q] = std::cos(psi_[q]);
+    }
+    plan_ = fftw_locked_plan([&] { return fftw_plan_r2r_1d(m, in_.data(), out_.data(), FFTW_REDFT01, FFTW_ESTIMATE); });
+}
+
+WindowedLogRow::~WindowedLogRow() { fftw_locked_destroy(plan_); }
+
+const std::vector<double>& WindowedLogRow::row(double theta, const std::function<double(double)>& h) {
+    in_[0] = std::log(2.0);
+    // cos(k theta) by the recurrence is cheaper than m cosines and accurate to ~k ulps; use cos directly
+    for (int k = 1; k < m_; ++k) in_[k] = std::cos(k * theta) / k;
+    fftw_execute(plan_);  // out_q = ln 2 + 2 sum_k cos(k theta) cos(k psi_q)/k
+    const double x = std::cos(theta);
+    for (int q = 0; q < m_; ++q) out_[q] *= h(x_[q] - x);
+    return out_;
+}
+
+}  // namespace punchkit
