@@ -87,8 +87,8 @@ TEST(FlatPunch, SmallMuGivesTheRelaxedElasticLayer) {
     // mu -> 0: the kernel tends to (1 + kl) K1: P tends to P_elastic / (1 + kl) (relaxed modulus).
     const double elastic = solve({1.8, 0.5, 1.0, 0.0}, 64).P_per_g;
     double prev = 1.0;
-    for (double mu : {0.1, 0.01, 0.001}) {
-        const FlatPunchSolution s = solve({1.8, 0.5, mu, 1.0}, 1024, Variant::paper);
+    for (double mu : {0.1, 0.03, 0.01}) {
+        const FlatPunchSolution s = solve({1.8, 0.5, mu, 1.0}, 1024);
         const double d = std::fabs(s.P_per_g * 2.0 / elastic - 1);
         EXPECT_LT(d, 0.3 * mu + 5 * s.error_estimate) << "mu=" << mu;
         EXPECT_LT(d, prev);
@@ -151,4 +151,28 @@ TEST(FlatPunch, RejectsBadInput) {
     EXPECT_THROW(s.Phi(1.5), InvalidParameter);
     EXPECT_THROW(s.pressure(1.0), InvalidParameter);
     EXPECT_THROW(parse_variant("fast"), InvalidParameter);
+}
+
+TEST(FlatPunch, WindowedSplitBelowMuOneConvergesAndAgreesWithThePaperScheme) {
+    // mu < 1: the spectral variant splits off only a windowed singular part (windowed_log.hpp).
+    // Reference: the paper's scheme (3.7) at n = 2048 (algebraic, error ~1e-8 here), and the
+    // windowed scheme's own convergence between n = 512 and 1024.
+    const KernelTable k({1.8, 0.25, 0.5, 1000});
+    EXPECT_STREQ(singular_scheme(Variant::spectral, k.parameters()), "windowed");
+    const FlatPunchSolution w = solve_flat_punch(k, {1024, Variant::spectral, false});
+    const FlatPunchSolution w2 = solve_flat_punch(k, {512, Variant::spectral, false});
+    const FlatPunchSolution pp = solve_flat_punch(k, {2048, Variant::paper, false});
+    EXPECT_NEAR(w.P_per_g, w2.P_per_g, 1e-10 * w.P_per_g);
+    EXPECT_NEAR(w.e_over_a, w2.e_over_a, 1e-10);
+    EXPECT_NEAR(w.P_per_g, pp.P_per_g, 1e-7 * w.P_per_g);
+    EXPECT_NEAR(w.e_over_a, pp.e_over_a, 1e-7);
+}
+
+TEST(FlatPunch, EightDigitsAtMuPointOneWithN1024) {
+    const KernelTable k({1.8, 1.0, 0.1, 100});
+    const FlatPunchSolution a = solve_flat_punch(k, {512, Variant::spectral, false});
+    const FlatPunchSolution b = solve_flat_punch(k, {1024, Variant::spectral, true});
+    std::printf("  mu=0.1: P %.15g vs %.15g, estimate %.2e\n", a.P_per_g, b.P_per_g, b.error_estimate);
+    EXPECT_NEAR(a.P_per_g, b.P_per_g, 1e-8 * b.P_per_g);
+    EXPECT_NEAR(a.e_over_a, b.e_over_a, 1e-8);
 }

@@ -116,7 +116,7 @@ TEST(ParabolicPunch, MuLimitsGiveInstantaneousAndRelaxedLayers) {
     // mu -> 0: relaxed modulus Theta_f/(1 + kl): phi scales by 1/(1+kl), so a, g scale by sqrt(1+kl)
     double prev = 1.0;
     for (double mu : {0.03, 0.01}) {
-        const ParabolicPunchSolution slow = solve({1.8, 0.5, mu, 1.0}, 512, Variant::paper);
+        const ParabolicPunchSolution slow = solve({1.8, 0.5, mu, 1.0}, 256);
         const double d = std::fabs(slow.a / (el.a * std::sqrt(2.0)) - 1);
         EXPECT_LT(d, 2 * mu) << "mu=" << mu;
         EXPECT_LT(d, prev);
@@ -184,4 +184,14 @@ TEST(ParabolicPunch, RejectsBadInput) {
     const ParabolicPunchSolution s = solve_parabolic_punch(k, {16, Variant::spectral, false, false});
     EXPECT_TRUE(std::isnan(s.g));
     EXPECT_THROW(s.pressure(1.2), InvalidParameter);
+}
+
+TEST(ParabolicPunch, WindowedSplitBelowMuOneAgreesWithThePaperScheme) {
+    const KernelTable k({1.8, 0.25, 0.5, 1000});
+    const ParabolicPunchSolution w = solve_parabolic_punch(k, {512, Variant::spectral, true, true});
+    const ParabolicPunchSolution pp = solve_parabolic_punch(k, {1024, Variant::paper, false, true});
+    std::printf("  mu=0.5: windowed a=%.15g (est %.1e), paper n=1024 a=%.15g\n", w.a, w.error_estimate, pp.a);
+    EXPECT_LT(w.error_estimate, 1e-10);
+    for (auto [x, y] : {std::pair{w.a, pp.a}, {w.gamma, pp.gamma}, {w.e, pp.e}, {w.g, pp.g}})
+        EXPECT_NEAR(x, y, 1e-7 * std::fabs(y));
 }

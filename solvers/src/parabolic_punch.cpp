@@ -36,8 +36,8 @@ Eigen::MatrixXd windowed_system_matrix(const KernelTable& kernel, int n) {
         const KernelTable::Pair g = kernel.G_pair(d);
         if (d == 0.0) return KernelTable::Pair{g.plus + k * log_mu, g.minus + k * log_mu};
         const double l = std::log(d);
-        return KernelTable::Pair{g.plus + k * ((log_window(d / mu) * std::exp(d / mu) - 1) * l + log_mu),
-                                 g.minus + k * ((log_window(-d / mu) * std::exp(-d / mu) - 1) * l + log_mu)};
+        return KernelTable::Pair{g.plus + k * ((windowed_exp(d / mu) - 1) * l + log_mu),
+                                 g.minus + k * ((windowed_exp(-d / mu) - 1) * l + log_mu)};
     };
     Eigen::MatrixXd M = kernel_coefficient_matrix(hw, n + 1, n, Q) / M_PI;
     WindowedLogRow fine(windowed_fine_size(n, p.mu));
@@ -47,7 +47,7 @@ Eigen::MatrixXd windowed_system_matrix(const KernelTable& kernel, int n) {
     fftw_plan to_sin = fftw_locked_plan([&] { return fftw_plan_r2r_1d(m, y.data(), Y.data(), FFTW_RODFT10, FFTW_ESTIMATE); });
     fftw_plan to_cos = fftw_locked_plan([&] { return fftw_plan_r2r_1d(Q, col.data(), colc.data(), FFTW_REDFT10, FFTW_ESTIMATE); });
     Eigen::MatrixXd T(Q, n);  // S(xi_i) = sum_n T_in phi_n
-    auto h1 = [mu = p.mu](double w) { return log_window(w / mu) * std::exp(w / mu); };
+    auto h1 = [mu = p.mu](double w) { return windowed_exp(w / mu); };
     for (int i = 0; i < Q; ++i) {
         const std::vector<double>& c = fine.row(M_PI * (i + 0.5) / Q, h1);
         for (int q = 0; q < m; ++q) y[q] = c[q] * std::sin(th[q]);
@@ -110,7 +110,7 @@ double force_kernel_moment(const KernelTable& kernel, const Eigen::VectorXd& phi
         // h2 = chi(s) expm1(s) and F_w = F - kl h2 ln|w| (C^8): windowed_log.hpp.
         const int q = 2 * n + 32;
         const std::vector<double> th = chebyshev_angles(q), x = chebyshev_nodes(q);
-        auto h2 = [mu = p.mu](double w) { return log_window(w / mu) * std::expm1(w / mu); };
+        auto h2 = [mu = p.mu](double w) { return windowed_expm1(w / mu); };
         std::vector<double> psi(q, 0.0);
         for (int j = 0; j < q; ++j)
             for (int i = j; i < q; ++i) {

@@ -31,7 +31,7 @@ namespace {
 void add_windowed_part(const KernelTable& kernel, int n, Eigen::MatrixXd& A) {
     const LayerParameters& p = kernel.parameters();
     const std::vector<double> x = chebyshev_nodes(n), theta = chebyshev_angles(n);
-    auto h = [mu = p.mu](double w) { return log_window(w / mu) * std::expm1(w / mu); };
+    auto h = [mu = p.mu](double w) { return windowed_expm1(w / mu); };
     const double log_eps = std::log(p.eps);
     for (int k = 0; k < n; ++k)
         for (int j = k; j < n; ++j) {

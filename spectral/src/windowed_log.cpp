@@ -7,9 +7,13 @@
 namespace punchkit {
 
 double log_window(double s) {
+    if (std::fabs(s) > 3.0) return 0.0;  // exp(-256) below
     const double r = s / 1.5, r2 = r * r, r4 = r2 * r2;
     return std::exp(-r4 * r4);
 }
+
+double windowed_expm1(double s) { return std::fabs(s) > 3.0 ? 0.0 : log_window(s) * std::expm1(s); }
+double windowed_exp(double s) { return std::fabs(s) > 3.0 ? 0.0 : log_window(s) * std::exp(s); }
 
 int windowed_fine_size(int n, double mu) {
     int m = std::max(2 * n, static_cast<int>(std::ceil(48.0 / mu)));

@@ -17,8 +17,11 @@
 
 namespace punchkit {
 
-/// The window chi(s) = exp(-(s/1.5)^8) (chi(0) = 1, chi < 1e-17 for |s| > 2.4).
+/// The window chi(s) = exp(-(s/1.5)^8) (chi(0) = 1, chi < 1e-17 for |s| > 2.4; exactly 0 for |s| > 3).
 double log_window(double s);
+/// chi(s) expm1(s) and chi(s) exp(s), 0 where chi vanishes (no 0 * inf for large s).
+double windowed_expm1(double s);
+double windowed_exp(double s);
 
 class WindowedLogRow {
 public:
