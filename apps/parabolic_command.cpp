@@ -45,6 +45,7 @@ void add_parabolic_command(CLI::App& app, Command& cmd) {
             out.set("g", s.g);
             out.set("P_hat", s.P_hat);
             out.set("error_estimate", s.error_estimate);
+            out.set("scheme", std::string(singular_scheme(variant, args->p)));
             out.columns = {"x", "p"};
             for (double x : xs) out.rows.push_back({x, s.pressure(x)});
             return out;

@@ -49,6 +49,10 @@ void add_rectangular_command(CLI::App& app, Command& cmd) {
             out.set("sif_right", s.sif_right);
             out.set("min_Phi", s.min_Phi);
             out.set("error_estimate", s.error_estimate);
+            out.set("error_P_per_g", s.error_P);
+            out.set("error_e_over_a", s.error_e);
+            out.set("error_Phi", s.error_Phi);
+            out.set("scheme", std::string(singular_scheme(variant, args->p)));
             out.set("condition_estimate", s.condition_estimate);
             out.columns = {"x", "Phi", "p"};
             for (double x : xs) {

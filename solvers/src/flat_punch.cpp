@@ -55,7 +55,7 @@ FlatPunchSolution solve_flat_punch(const KernelTable& kernel, const FlatPunchOpt
     if (opt.n < 2 || opt.n > FlatPunchOptions::max_n)
         throw InvalidParameter("n", opt.n, "an integer in [2, " + std::to_string(FlatPunchOptions::max_n) + "]");
     FlatPunchSolution s = solve_once(kernel, opt.n, opt.variant);
-    s.error_estimate = std::nan("");
+    s.error_estimate = s.error_P = s.error_e = s.error_Phi = std::nan("");
     if (opt.error_estimate && opt.n >= 4) {
         const FlatPunchSolution h = solve_once(kernel, opt.n / 2, opt.variant);
         double dphi = 0.0;
@@ -63,8 +63,10 @@ FlatPunchSolution solve_flat_punch(const KernelTable& kernel, const FlatPunchOpt
             const double x = std::cos(M_PI * i / 64);
             dphi = std::max(dphi, std::fabs(s.Phi(x) - h.Phi(x)));
         }
-        s.error_estimate = std::max({std::fabs(s.P_per_g - h.P_per_g) / std::fabs(s.P_per_g),
-                                     std::fabs(s.e_over_a - h.e_over_a), dphi});
+        s.error_P = std::fabs(s.P_per_g - h.P_per_g) / std::fabs(s.P_per_g);
+        s.error_e = std::fabs(s.e_over_a - h.e_over_a);
+        s.error_Phi = dphi;
+        s.error_estimate = std::max({s.error_P, s.error_e, s.error_Phi});
     }
     return s;
 }

@@ -26,7 +26,10 @@ struct FlatPunchSolution {
     double sif_left = 0;        ///< Phi(-1) normalized by P/(Theta_f a): lim sqrt(1-x^2) q a/P
     double sif_right = 0;       ///< Phi(+1) normalized likewise
     double min_Phi = 0;         ///< min over [-1, 1] of the normalized Phi (< 0: tension, lift-off)
-    double error_estimate = 0;  ///< max(|dP|/P, |de/a|, |dPhi|) between n and n/2 (NaN if not computed)
+    double error_estimate = 0;  ///< max of the three below (NaN if not computed)
+    double error_P = 0;         ///< |P(n) - P(n/2)|/P
+    double error_e = 0;         ///< |e(n) - e(n/2)|/a
+    double error_Phi = 0;       ///< max over 65 points of |Phi_n - Phi_{n/2}| (normalized Phi; edges included)
     double condition_estimate = 0;  ///< reciprocal condition estimate of the collocation matrix (LU)
     std::vector<double> chebyshev;  ///< Chebyshev coefficients of the normalized Phi (c_0/2 + sum c_m T_m)
 
