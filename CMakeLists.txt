@@ -68,3 +68,21 @@ endif()
 if(PUNCHKIT_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# ---- install and package export: find_package(punchkit) gives punchkit::punchkit
+include(CMakePackageConfigHelpers)
+install(TARGETS punchkit EXPORT punchkitTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+foreach(dir spectral quadrature solvers)
+  install(DIRECTORY ${dir}/include/punchkit DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endforeach()
+install(EXPORT punchkitTargets NAMESPACE punchkit:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/punchkit)
+configure_package_config_file(cmake/punchkitConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/punchkitConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/punchkit)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/punchkitConfigVersion.cmake COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/punchkitConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/punchkitConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/punchkit)
+if(PUNCHKIT_BUILD_APPS)
+  install(TARGETS punchkit_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

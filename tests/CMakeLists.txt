@@ -20,3 +20,12 @@ if(PUNCHKIT_BUILD_APPS)
   add_dependencies(punchkit_cli_tests punchkit_cli)
   gtest_discover_tests(punchkit_cli_tests DISCOVERY_TIMEOUT 60)
 endif()
+
+# The installed package works for a user's project: install to a scratch prefix, build
+# examples/ against it with find_package(punchkit), run it.
+add_test(NAME InstalledPackageExample
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_BINARY_DIR}/install-test
+    -P ${CMAKE_SOURCE_DIR}/tests/install_example.cmake)
+set_tests_properties(InstalledPackageExample PROPERTIES TIMEOUT 300)

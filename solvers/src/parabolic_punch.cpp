@@ -164,6 +164,14 @@ double force_kernel_moment(const KernelTable& kernel, const Eigen::VectorXd& phi
     return sum / M_PI;
 }
 
+}  // namespace
+
+Eigen::MatrixXd parabolic_system_matrix(const KernelTable& kernel, int n, Variant variant) {
+    return system_matrix(kernel, n, variant);
+}
+
+namespace {
+
 ParabolicPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant, bool indentation) {
     const LayerParameters& p = kernel.parameters();
     const Eigen::MatrixXd M = system_matrix(kernel, n, variant);

@@ -7,6 +7,7 @@
 /// with M = (kl/mu) a + G/pi (paper) or M = (kl/mu) E' a' E + H/pi (spectral: the whole
 /// (kl/mu) e^{w/mu} ln|w| is applied exactly; E, E' multiply by e^{+-cos/mu}), the force from
 /// eq 4.5 (P/(Theta_f a) = sqrt(pi/2) phi_1), the eccentricity from eq 4.8 and g0 from eq 4.7.
+#include <Eigen/Dense>
 #include <vector>
 
 #include "punchkit/collocation_matrix.hpp"
@@ -41,6 +42,10 @@ struct ParabolicPunchSolution {
 
     double pressure(double x) const;  ///< p(x) = q(x) a / P, |x| <= 1
 };
+
+/// The (n+1) x n matrix M of the system (rows m = 0..n, row 0 gives gamma; columns phi_1..phi_n),
+/// exposed for benchmarks and for users who assemble their own right-hand sides.
+Eigen::MatrixXd parabolic_system_matrix(const KernelTable& kernel, int n, Variant variant);
 
 ParabolicPunchSolution solve_parabolic_punch(const KernelTable& kernel, const ParabolicPunchOptions& options = {});
 
