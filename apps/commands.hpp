@@ -26,5 +26,6 @@ void add_kernel_command(CLI::App& app, Command& cmd);
 void add_reproduce_command(CLI::App& app, Command& cmd);
 void add_rectangular_command(CLI::App& app, Command& cmd);
 void add_parabolic_command(CLI::App& app, Command& cmd);
+void add_bench_report_command(CLI::App& app, Command& cmd);
 
 }  // namespace punchkit::app

@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
     app::add_reproduce_command(app, cmd);
     app::add_rectangular_command(app, cmd);
     app::add_parabolic_command(app, cmd);
+    app::add_bench_report_command(app, cmd);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -30,7 +30,7 @@ namespace {
 // c = WindowedLogRow::row(psi, chi e^s), projected on v_m by the midpoint rule over Q angles psi_i.
 Eigen::MatrixXd windowed_system_matrix(const KernelTable& kernel, int n) {
     const LayerParameters& p = kernel.parameters();
-    const int Q = coefficient_grid_size(n);
+    const int Q = coefficient_grid_size(n, false);
     const double k = p.kl / p.mu, log_mu = std::log(p.mu);
     auto hw = [&kernel, k, log_mu, mu = p.mu](double d) {
         const KernelTable::Pair g = kernel.G_pair(d);
@@ -68,7 +68,8 @@ Eigen::MatrixXd windowed_system_matrix(const KernelTable& kernel, int n) {
 // Rows m = 0..n of M (row 0 gives gamma), columns n = 1..n.
 Eigen::MatrixXd system_matrix(const KernelTable& kernel, int n, Variant variant) {
     const LayerParameters& p = kernel.parameters();
-    const int q = coefficient_grid_size(n);
+    const bool analytic = variant == Variant::spectral && (!p.viscous() || p.mu >= separable_mu_min);
+    const int q = coefficient_grid_size(n, analytic);
     const double k = p.kl / p.mu;
     if (variant == Variant::paper) {
         const Eigen::MatrixXd G =
@@ -87,10 +88,9 @@ Eigen::MatrixXd system_matrix(const KernelTable& kernel, int n, Variant variant)
         // product is formed sparsely in O(n * band^2) instead of O(n^3).
         const int pad = 40, mid = n + pad;
         const double z = 1.0 / p.mu;
-        auto sparse = [](const Eigen::MatrixXd& d) { return Eigen::SparseMatrix<double>(d.sparseView(1.0, 1e-20)); };
-        const Eigen::SparseMatrix<double> E = sparse(sine_exponential_multiplier(mid, n, z));
-        const Eigen::SparseMatrix<double> a = sparse(log_coefficient_matrix(mid + 1, mid, 1.0));
-        const Eigen::SparseMatrix<double> Ep = sparse(cosine_exponential_multiplier(n + 1, mid + 1, z));
+        const Eigen::SparseMatrix<double> E = sine_exponential_multiplier_sparse(mid, n, z);
+        const Eigen::SparseMatrix<double> a = log_coefficient_matrix_sparse(mid + 1, mid, 1.0);
+        const Eigen::SparseMatrix<double> Ep = cosine_exponential_multiplier_sparse(n + 1, mid + 1, z);
         M += k * Eigen::MatrixXd(Ep * (a * E));
     }
     return M;
@@ -102,7 +102,7 @@ double force_kernel_moment(const KernelTable& kernel, const Eigen::VectorXd& phi
     const LayerParameters& p = kernel.parameters();
     if (variant == Variant::paper) {
         const Eigen::MatrixXd F =
-            kernel_coefficient_matrix([&kernel](double w) { return kernel.F_pair(w); }, 1, n, coefficient_grid_size(n));
+            kernel_coefficient_matrix([&kernel](double w) { return kernel.F_pair(w); }, 1, n, coefficient_grid_size(n, false));
         return std::sqrt(M_PI) * F.row(0).dot(phi) / M_PI;  // int int phi sin F = sqrt(pi) sum F_0n phi_n
     }
     if (p.viscous() && p.mu < separable_mu_min) {

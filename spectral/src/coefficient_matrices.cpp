@@ -23,6 +23,7 @@ Eigen::MatrixXd kernel_coefficient_matrix(const PairKernel& k, int rows, int col
     }
     std::vector<double> X(static_cast<std::size_t>(q) * q), Y(X.size());
     auto at = [q](std::vector<double>& v, int i, int j) -> double& { return v[static_cast<std::size_t>(i) * q + j]; };
+#pragma omp parallel for schedule(dynamic, 16)
     for (int i = 0; i < q; ++i)
         for (int j = i; j < q; ++j) {
             const double w = c[j] - c[i];  // psi index i, theta index j; w <= 0 for j >= i
@@ -45,8 +46,11 @@ Eigen::MatrixXd kernel_coefficient_matrix(const PairKernel& k, int rows, int col
     return C;
 }
 
-int coefficient_grid_size(int n) {
-    const int target = 2 * n + 16;
+int coefficient_grid_size(int n, bool analytic) {
+    // Modes m < n alias with modes >= 2q - n. For an analytic kernel those are below the truncation
+    // error once the solution has converged (q = 1.25 n); a kernel that is only continuous (paper
+    // variant) or has structure on a short scale (windowed, mu < 1) needs q = 2 n.
+    const int target = analytic ? n + std::max(32, n / 4) : 2 * n + 16;
     int best = 1 << 30;
     for (long p2 = 1; p2 < 2L * target; p2 *= 2)
         for (long p3 = p2; p3 < 2L * target; p3 *= 3)
@@ -54,19 +58,25 @@ int coefficient_grid_size(int n) {
     return best;
 }
 
-Eigen::MatrixXd log_coefficient_matrix(int rows, int cols, double scale) {
-    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(rows, cols);
+Eigen::SparseMatrix<double> log_coefficient_matrix_sparse(int rows, int cols, double scale) {
+    std::vector<Eigen::Triplet<double>> t;
     auto set = [&](int m, int n, double v) {
-        if (m >= 0 && m < rows && n >= 1 && n <= cols) a(m, n - 1) = v;
+        if (m >= 0 && m < rows && n >= 1 && n <= cols) t.emplace_back(m, n - 1, v);
     };
     set(0, 1, std::log(2.0 * scale) / std::sqrt(2.0));
     set(1, 2, 0.5);
     set(2, 1, -0.25);
     for (int m = 2; m < rows; ++m) {
-        set(m, m - 1, -0.5 / m);
+        if (m != 2) set(m, m - 1, -0.5 / m);
         set(m, m + 1, 0.5 / m);
     }
+    Eigen::SparseMatrix<double> a(rows, cols);
+    a.setFromTriplets(t.begin(), t.end());
     return a;
+}
+
+Eigen::MatrixXd log_coefficient_matrix(int rows, int cols, double scale) {
+    return Eigen::MatrixXd(log_coefficient_matrix_sparse(rows, cols, scale));
 }
 
 namespace {
@@ -84,12 +94,27 @@ std::vector<double> bessel_i(int kmax, double z) {
 }
 }  // namespace
 
-Eigen::MatrixXd sine_exponential_multiplier(int rows, int cols, double z) {
+// Last order with I_k(z) > 0 in double precision (the band of the multipliers).
+static int bessel_band(const std::vector<double>& I) {
+    int k = static_cast<int>(I.size()) - 1;
+    while (k > 0 && I[k] == 0.0) --k;
+    return k;
+}
+
+Eigen::SparseMatrix<double> sine_exponential_multiplier_sparse(int rows, int cols, double z) {
     const std::vector<double> I = bessel_i(rows + cols + 1, z);
-    Eigen::MatrixXd E(rows, cols);
-    for (int j = 1; j <= rows; ++j)
-        for (int n = 1; n <= cols; ++n) E(j - 1, n - 1) = I[std::abs(j - n)] - I[j + n];
+    const int band = bessel_band(I);
+    std::vector<Eigen::Triplet<double>> t;
+    for (int n = 1; n <= cols; ++n)
+        for (int j = std::max(1, n - band); j <= std::min(rows, n + band); ++j)
+            t.emplace_back(j - 1, n - 1, I[std::abs(j - n)] - I[j + n]);
+    Eigen::SparseMatrix<double> E(rows, cols);
+    E.setFromTriplets(t.begin(), t.end());
     return E;
+}
+
+Eigen::MatrixXd sine_exponential_multiplier(int rows, int cols, double z) {
+    return Eigen::MatrixXd(sine_exponential_multiplier_sparse(rows, cols, z));
 }
 
 std::vector<double> exponential_chebyshev_coefficients(int count, double z) {
@@ -98,18 +123,25 @@ std::vector<double> exponential_chebyshev_coefficients(int count, double z) {
     return b;
 }
 
-Eigen::MatrixXd cosine_exponential_multiplier(int rows, int cols, double z) {
+Eigen::SparseMatrix<double> cosine_exponential_multiplier_sparse(int rows, int cols, double z) {
     // raw cosines: e^{-z cos psi} cos(m psi) = sum_j (-1)^{j+m} (I_{|j-m|} + I_{j+m}) (j == 0 ? 1/2 : 1) cos(j psi);
     // in the orthonormal v_m the entry is scaled by norm(m)/norm(j).
     const std::vector<double> I = bessel_i(rows + cols + 1, z);
+    const int band = bessel_band(I);
     auto norm = [](int m) { return m == 0 ? 1.0 / std::sqrt(M_PI) : std::sqrt(2.0 / M_PI); };
-    Eigen::MatrixXd C(rows, cols);
-    for (int j = 0; j < rows; ++j)
-        for (int m = 0; m < cols; ++m) {
+    std::vector<Eigen::Triplet<double>> t;
+    for (int m = 0; m < cols; ++m)
+        for (int j = std::max(0, m - band); j <= std::min(rows - 1, m + band); ++j) {
             const double raw = ((j + m) % 2 ? -1.0 : 1.0) * (I[std::abs(j - m)] + I[j + m]) * (j == 0 ? 0.5 : 1.0);
-            C(j, m) = raw * norm(m) / norm(j);
+            t.emplace_back(j, m, raw * norm(m) / norm(j));
         }
+    Eigen::SparseMatrix<double> C(rows, cols);
+    C.setFromTriplets(t.begin(), t.end());
     return C;
+}
+
+Eigen::MatrixXd cosine_exponential_multiplier(int rows, int cols, double z) {
+    return Eigen::MatrixXd(cosine_exponential_multiplier_sparse(rows, cols, z));
 }
 
 }  // namespace punchkit

@@ -33,6 +33,7 @@ void add_windowed_part(const KernelTable& kernel, int n, Eigen::MatrixXd& A) {
     const std::vector<double> x = chebyshev_nodes(n), theta = chebyshev_angles(n);
     auto h = [mu = p.mu](double w) { return windowed_expm1(w / mu); };
     const double log_eps = std::log(p.eps);
+#pragma omp parallel for schedule(dynamic, 8)
     for (int k = 0; k < n; ++k)
         for (int j = k; j < n; ++j) {
             const double d = x[k] - x[j];  // = -(x_j - x_k) >= 0
@@ -67,6 +68,7 @@ Eigen::MatrixXd flat_punch_matrix(const KernelTable& kernel, int n, Variant vari
     Eigen::MatrixXd A = log_operator_matrix(n);
     if (variant == Variant::paper) {
         const double log_eps = std::log(p.eps);
+#pragma omp parallel for schedule(dynamic, 8)
         for (int k = 0; k < n; ++k)
             for (int j = k; j < n; ++j) {  // one lookup serves (k, j) and (j, k): w_jk = -w_kj
                 const KernelTable::Pair f = kernel.F_pair(x[k] - x[j]);
@@ -80,6 +82,7 @@ Eigen::MatrixXd flat_punch_matrix(const KernelTable& kernel, int n, Variant vari
         return A;
     }
     // Spectral split: A_kj = (1 + kl - kl e^{(x_j - x_k)/mu}) Lg_kj + R(x_j - x_k).
+#pragma omp parallel for schedule(dynamic, 8)
     for (int k = 0; k < n; ++k)
         for (int j = k; j < n; ++j) {
             const double d = x[k] - x[j];  // = -(x_j - x_k) >= 0

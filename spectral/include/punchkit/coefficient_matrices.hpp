@@ -4,6 +4,7 @@
 /// systems (4.11): u_n(theta) = sqrt(2/pi) sin(n theta), n >= 1; v_0 = 1/sqrt(pi),
 /// v_m(psi) = sqrt(2/pi) cos(m psi).
 #include <Eigen/Dense>
+#include <Eigen/SparseCore>
 #include <functional>
 
 #include "punchkit/kernel_table.hpp"
@@ -20,8 +21,9 @@ using PairKernel = std::function<KernelTable::Pair(double abs_w)>;
 /// This is G_mn (eq 4.12) for k = G and F_mn (section 4, end) for k = F.
 Eigen::MatrixXd kernel_coefficient_matrix(const PairKernel& k, int rows, int cols, int q);
 
-/// The transform size used by the solvers: the smallest 2^a 3^b >= 2 n + 16 (FFT-friendly).
-int coefficient_grid_size(int n);
+/// The transform size used by the solvers: the smallest 2^a 3^b >= n + max(32, n/4) for an analytic
+/// kernel, >= 2n + 16 otherwise (FFT-friendly).
+int coefficient_grid_size(int n, bool analytic);
 
 /// The exact matrix a_mn of the log operator (after eq 4.13): for phi(cos theta) = sum phi_n u_n,
 /// int_0^pi phi(cos theta) sin(theta) ln|(cos theta - cos psi)/scale| dtheta = -pi sum_m (a phi)_m v_m(psi).
@@ -30,11 +32,15 @@ int coefficient_grid_size(int n);
 Eigen::MatrixXd log_coefficient_matrix(int rows, int cols, double scale);
 
 /// Multiplication by e^{z cos theta} in the sine system u_n: (E phi)_j = sum_n (I_{|j-n|}(z) - I_{j+n}(z)) phi_n
-/// (modified Bessel functions), j = 1..rows, n = 1..cols.
+/// (modified Bessel functions), j = 1..rows, n = 1..cols. Banded: entries below 1e-300 are dropped
+/// (I_k(z) falls like (z/2)^k/k!), so the sparse form costs O((rows + cols) band).
+Eigen::SparseMatrix<double> sine_exponential_multiplier_sparse(int rows, int cols, double z);
 Eigen::MatrixXd sine_exponential_multiplier(int rows, int cols, double z);
 /// Chebyshev coefficients of e^{-z x} = sum_m b_m T_m(x): b_0 = I_0(z), b_m = 2 (-1)^m I_m(z).
 std::vector<double> exponential_chebyshev_coefficients(int count, double z);
 /// Multiplication by e^{-z cos psi} in the cosine system v_m, m = 0..rows-1, input 0..cols-1.
+Eigen::SparseMatrix<double> cosine_exponential_multiplier_sparse(int rows, int cols, double z);
 Eigen::MatrixXd cosine_exponential_multiplier(int rows, int cols, double z);
+Eigen::SparseMatrix<double> log_coefficient_matrix_sparse(int rows, int cols, double scale);
 
 }  // namespace punchkit
