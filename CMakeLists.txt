@@ -40,6 +40,7 @@ add_library(punchkit
   spectral/src/coefficient_matrices.cpp
   spectral/src/windowed_log.cpp
   quadrature/src/reference_kernel.cpp
+  quadrature/src/adaptive_coefficients.cpp
   solvers/src/flat_punch.cpp
   solvers/src/parabolic_punch.cpp
 )

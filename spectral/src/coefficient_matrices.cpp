@@ -5,6 +5,7 @@
 #include <gsl/gsl_sf_bessel.h>
 
 #include <cmath>
+#include <memory>
 
 #include "fftw_lock.hpp"
 #include "punchkit/errors.hpp"
@@ -21,27 +22,44 @@ Eigen::MatrixXd kernel_coefficient_matrix(const PairKernel& k, int rows, int col
         c[i] = std::cos(ang[i]);
         s[i] = std::sin(ang[i]);
     }
-    std::vector<double> X(static_cast<std::size_t>(q) * q), Y(X.size());
-    auto at = [q](std::vector<double>& v, int i, int j) -> double& { return v[static_cast<std::size_t>(i) * q + j]; };
+    // Upper triangle (j >= i) straight into X; the mirrored sample X(j, i) goes to L(i, j) and is
+    // transposed in cache-sized blocks afterwards (strided writes would dominate otherwise).
+    // The q^2 work arrays are kept per thread between calls: fresh pages cost more than the
+    // transform itself on this kind of machine (page faults).
+    const std::size_t qq = static_cast<std::size_t>(q) * q;
+    thread_local std::vector<double> bx, by, bl;
+    for (auto* b : {&bx, &by, &bl})
+        if (b->size() < qq) b->resize(qq);
+    struct View {
+        double* p;
+        double* get() const { return p; }
+    } X{bx.data()}, Y{by.data()}, L{bl.data()};
+    auto at = [q](double* v, int i, int j) -> double& { return v[static_cast<std::size_t>(i) * q + j]; };
 #pragma omp parallel for schedule(dynamic, 16)
     for (int i = 0; i < q; ++i)
         for (int j = i; j < q; ++j) {
             const double w = c[j] - c[i];  // psi index i, theta index j; w <= 0 for j >= i
             const KernelTable::Pair v = k(std::fabs(w));
-            at(X, i, j) = (w <= 0 ? v.minus : v.plus) * s[j];
-            if (j != i) at(X, j, i) = (w <= 0 ? v.plus : v.minus) * s[i];
+            at(X.get(), i, j) = (w <= 0 ? v.minus : v.plus) * s[j];
+            at(L.get(), i, j) = (w <= 0 ? v.plus : v.minus) * s[i];
         }
+    constexpr int block = 64;
+#pragma omp parallel for schedule(dynamic, 1)
+    for (int ib = 0; ib < q; ib += block)
+        for (int jb = ib; jb < q; jb += block)
+            for (int i = ib; i < std::min(q, ib + block); ++i)
+                for (int j = std::max(jb, i + 1); j < std::min(q, jb + block); ++j) at(X.get(), j, i) = at(L.get(), i, j);
     // Row-major q x q: dimension 0 is psi (cosine), dimension 1 is theta (sine).
     // Y[m][k] = 4 sum_i sum_j X[i][j] cos(pi m (i+1/2)/q) sin(pi (k+1)(j+1/2)/q).
     fftw_plan plan = fftw_locked_plan(
-        [&] { return fftw_plan_r2r_2d(q, q, X.data(), Y.data(), FFTW_REDFT10, FFTW_RODFT10, FFTW_ESTIMATE); });
+        [&] { return fftw_plan_r2r_2d(q, q, X.get(), Y.get(), FFTW_REDFT10, FFTW_RODFT10, FFTW_ESTIMATE); });
     fftw_execute(plan);
     fftw_locked_destroy(plan);
     Eigen::MatrixXd C(rows, cols);
     const double h2 = (M_PI / q) * (M_PI / q) / 4.0, un = std::sqrt(2.0 / M_PI);
     for (int m = 0; m < rows; ++m) {
         const double vm = m == 0 ? 1.0 / std::sqrt(M_PI) : un;
-        for (int n = 1; n <= cols; ++n) C(m, n - 1) = h2 * vm * un * at(Y, m, n - 1);
+        for (int n = 1; n <= cols; ++n) C(m, n - 1) = h2 * vm * un * at(Y.get(), m, n - 1);
     }
     return C;
 }

@@ -1,0 +1,133 @@
+// Assembly and solve benchmarks (issue: run time against error). Counters:
+//  - error: max abs difference to a converged reference computed once (per N);
+//  - per_entry_us: for the per-entry adaptive quadrature baseline, time per coefficient.
+// Run: ./build/bench/bench_assembly [--benchmark_filter=...]
+#include <benchmark/benchmark.h>
+
+#include <Eigen/LU>
+#include <cmath>
+#include <map>
+
+#include "punchkit/adaptive_coefficients.hpp"
+#include "punchkit/chebyshev.hpp"
+#include "punchkit/coefficient_matrices.hpp"
+#include "punchkit/flat_punch.hpp"
+#include "punchkit/parabolic_punch.hpp"
+
+using namespace punchkit;
+
+namespace {
+const LayerParameters paper{1.8, 0.25, 600, 1000};
+const KernelTable& kernel() {
+    static const KernelTable k(paper);
+    return k;
+}
+PairKernel H() {
+    return [](double w) { return kernel().derivative_regular_pair(w); };
+}
+// Converged G_mn-type reference (spectral remainder H), from a transform on a 4x finer grid.
+const Eigen::MatrixXd& reference_H(int n) {
+    static std::map<int, Eigen::MatrixXd> cache;
+    auto it = cache.find(n);
+    if (it == cache.end()) it = cache.emplace(n, kernel_coefficient_matrix(H(), n + 1, n, 4 * n + 64)).first;
+    return it->second;
+}
+
+void BM_GmnByDCT(benchmark::State& state) {
+    const int n = static_cast<int>(state.range(0));
+    Eigen::MatrixXd C;
+    for (auto _ : state) C = kernel_coefficient_matrix(H(), n + 1, n, coefficient_grid_size(n, true));
+    if (n <= 1024) state.counters["error"] = (C - reference_H(n)).cwiseAbs().maxCoeff();
+}
+BENCHMARK(BM_GmnByDCT)->RangeMultiplier(2)->Range(16, 2048)->Unit(benchmark::kMillisecond);
+
+// (a) the same samples, but the 2-D sum as two dense matrix products (no FFT): O(q^2 n).
+void BM_GmnByDenseSums(benchmark::State& state) {
+    const int n = static_cast<int>(state.range(0)), q = coefficient_grid_size(n, true);
+    Eigen::MatrixXd C;
+    for (auto _ : state) {
+        const std::vector<double> ang = chebyshev_angles(q);
+        Eigen::MatrixXd X(q, q), V(n + 1, q), U(q, n);
+        for (int i = 0; i < q; ++i)
+            for (int j = 0; j < q; ++j) {
+                const double w = std::cos(ang[j]) - std::cos(ang[i]);
+                const auto v = kernel().derivative_regular_pair(std::fabs(w));
+                X(i, j) = (w <= 0 ? v.minus : v.plus) * std::sin(ang[j]);
+            }
+        for (int i = 0; i < q; ++i) {
+            for (int m = 0; m <= n; ++m)
+                V(m, i) = (M_PI / q) * (m == 0 ? 1 / std::sqrt(M_PI) : std::sqrt(2 / M_PI)) * std::cos(m * ang[i]);
+            for (int k = 1; k <= n; ++k) U(i, k - 1) = (M_PI / q) * std::sqrt(2 / M_PI) * std::sin(k * ang[i]);
+        }
+        C = V * X * U;
+    }
+    state.counters["error"] = (C - reference_H(n)).cwiseAbs().maxCoeff();
+}
+BENCHMARK(BM_GmnByDenseSums)->RangeMultiplier(2)->Range(16, 1024)->Unit(benchmark::kMillisecond);
+
+// (b) per-entry nested adaptive quadrature (GSL QAG); timed on a sample of entries, reported per
+// entry and extrapolated to all (n+1) n entries in the counter full_matrix_s.
+void BM_GmnByPerEntryQuadrature(benchmark::State& state) {
+    const int n = static_cast<int>(state.range(0));
+    auto h = [](double w) {
+        const auto v = kernel().derivative_regular_pair(std::fabs(w));
+        return w >= 0 ? v.plus : v.minus;
+    };
+    const int sample = 12;
+    double err = 0;
+    for (auto _ : state)
+        for (int s = 0; s < sample; ++s) {
+            const int m = (s * 7) % (n + 1), k = 1 + (s * 5) % n;
+            const Estimate e = adaptive_coefficient(h, m, k, 1e-13);
+            err = std::max(err, std::fabs(e.value - reference_H(n)(m, k - 1)));
+        }
+    state.counters["per_entry_us"] = benchmark::Counter(sample, benchmark::Counter::kIsIterationInvariantRate |
+                                                                    benchmark::Counter::kInvert);
+    state.counters["error"] = err;
+}
+BENCHMARK(BM_GmnByPerEntryQuadrature)->Arg(16)->Arg(64)->Arg(256)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+void BM_FlatCollocationMatrix(benchmark::State& state) {
+    const int n = static_cast<int>(state.range(0));
+    for (auto _ : state) benchmark::DoNotOptimize(flat_punch_matrix(kernel(), n, Variant::spectral));
+}
+BENCHMARK(BM_FlatCollocationMatrix)->RangeMultiplier(2)->Range(16, 2048)->Unit(benchmark::kMillisecond);
+
+void BM_DenseLU(benchmark::State& state) {
+    const int n = static_cast<int>(state.range(0));
+    const Eigen::MatrixXd A = flat_punch_matrix(kernel(), n, Variant::spectral);
+    for (auto _ : state) {
+        Eigen::PartialPivLU<Eigen::MatrixXd> lu(A);
+        benchmark::DoNotOptimize(lu.matrixLU().data());
+    }
+}
+BENCHMARK(BM_DenseLU)->RangeMultiplier(2)->Range(16, 2048)->Unit(benchmark::kMillisecond);
+
+// End-to-end solves: error of the outputs against the spectral solution at N = 256.
+template <bool Flat>
+void BM_Solve(benchmark::State& state) {
+    const int n = static_cast<int>(state.range(0));
+    const Variant v = state.range(1) ? Variant::paper : Variant::spectral;
+    static const FlatPunchSolution fr = solve_flat_punch(kernel(), {256, Variant::spectral, false});
+    static const ParabolicPunchSolution pr = solve_parabolic_punch(kernel(), {256, Variant::spectral, false, true});
+    double err = 0;
+    for (auto _ : state) {
+        if constexpr (Flat) {
+            const FlatPunchSolution s = solve_flat_punch(kernel(), {n, v, false});
+            err = std::max(std::fabs(s.P_per_g / fr.P_per_g - 1), std::fabs(s.e_over_a - fr.e_over_a));
+        } else {
+            const ParabolicPunchSolution s = solve_parabolic_punch(kernel(), {n, v, false, true});
+            err = std::max({std::fabs(s.a / pr.a - 1), std::fabs(s.gamma / pr.gamma - 1), std::fabs(s.e / pr.e - 1),
+                            std::fabs(s.g / pr.g - 1)});
+        }
+    }
+    state.counters["error"] = err;
+    state.SetLabel(v == Variant::paper ? "paper" : "spectral");
+}
+BENCHMARK(BM_Solve<true>)->ArgsProduct({{16, 32, 64, 128, 256, 512, 1024, 2048}, {0, 1}})->Unit(benchmark::kMillisecond)
+    ->Name("BM_SolveFlat");
+BENCHMARK(BM_Solve<false>)->ArgsProduct({{16, 32, 64, 128, 256, 512, 1024, 2048}, {0, 1}})->Unit(benchmark::kMillisecond)
+    ->Name("BM_SolveParabolic");
+}  // namespace
+
+BENCHMARK_MAIN();
