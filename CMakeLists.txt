@@ -55,7 +55,7 @@ target_compile_options(punchkit PRIVATE -Wall -Wextra)
 
 if(PUNCHKIT_BUILD_APPS)
   find_package(CLI11 CONFIG REQUIRED)
-  add_executable(punchkit_cli apps/main.cpp apps/json_writer.cpp apps/output.cpp apps/kernel_command.cpp apps/reproduce_command.cpp apps/rectangular_command.cpp apps/parabolic_command.cpp apps/bench_report_command.cpp apps/plot.cpp)
+  add_executable(punchkit_cli apps/main.cpp apps/cli.cpp apps/json_writer.cpp apps/output.cpp apps/kernel_command.cpp apps/reproduce_command.cpp apps/rectangular_command.cpp apps/parabolic_command.cpp apps/bench_report_command.cpp apps/plot.cpp)
   set_target_properties(punchkit_cli PROPERTIES OUTPUT_NAME punchkit)
   target_link_libraries(punchkit_cli PRIVATE punchkit CLI11::CLI11)
   target_compile_options(punchkit_cli PRIVATE -Wall -Wextra)

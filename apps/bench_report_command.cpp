@@ -13,6 +13,7 @@
 #include "commands.hpp"
 #include "json_writer.hpp"
 #include "plot.hpp"
+#include "punchkit/errors.hpp"
 #include "punchkit/coefficient_matrices.hpp"
 #include "punchkit/flat_punch.hpp"
 #include "punchkit/parabolic_punch.hpp"
@@ -86,7 +87,9 @@ void add_bench_report_command(CLI::App& app, Command& cmd) {
     sub->add_option("--max-n", *max_n, "largest N (powers of two from 8)")->capture_default_str();
     sub->callback([out_dir, max_n, &cmd] {
         cmd.format = "text";
-        cmd.action = [out_dir, max_n] {
+        cmd.action = [out_dir, max_n](bool dry_run) {
+            require_in_range("max-n", *max_n, 16, 4096);
+            if (dry_run) return Output{};
             std::filesystem::create_directories(*out_dir);
             const std::string dir = *out_dir + "/";
             std::vector<Sample> samples;

@@ -13,7 +13,8 @@
 namespace punchkit::app {
 
 struct Command {
-    std::function<Output()> action;
+    /// Validates the inputs, then (unless dry_run) computes.
+    std::function<Output(bool dry_run)> action;
     std::string format = "json";  ///< set by the chosen subcommand's callback
 };
 

@@ -21,13 +21,14 @@ void add_kernel_command(CLI::App& app, Command& cmd) {
     sub->add_option("--format", args->format, "json, csv or table")->capture_default_str();
     sub->callback([args, &cmd] {
         cmd.format = args->format;
-        cmd.action = [args] {
+        cmd.action = [args](bool dry_run) {
             const LayerParameters& p = args->p;
             p.validate();
             if (args->method != "fast" && args->method != "reference")
                 throw InvalidParameter("method", args->method, "fast or reference");
             const std::vector<double> ws = parse_number_list(args->w, "w");
             for (double w : ws) require_in_range("w", w, -2.0, 2.0);
+            if (dry_run) return Output{};
             Output out;
             out.set("kappa", p.kappa);
             out.set("eps", p.eps);

@@ -1,72 +1,13 @@
-// punchkit command-line program. Exit codes: 0 success, 2 invalid input (message on stderr,
-// nothing on stdout), 3 numerical failure, 1 any other error.
+// punchkit command-line program (see cli.hpp for the exit codes).
 #include <cstdio>
 #include <iostream>
 
-#include "commands.hpp"
-#include "punchkit/errors.hpp"
-
-namespace punchkit::app {
-
-void add_layer_options(CLI::App& sub, LayerParameters& p) {
-    sub.add_option("--kappa", p.kappa, "kappa = 3 - 4 nu, in [1, 3]")->capture_default_str();
-    sub.add_option("--eps", p.eps, "eps = h/a > 0 (relative layer thickness)")->capture_default_str();
-    sub.add_option("--mu", p.mu, "mu = lambda V / a > 0 (relative wake length)")->capture_default_str();
-    sub.add_option("--kl", p.kl, "kl = k lambda >= 0 (viscous weight)")->capture_default_str();
-}
-
-std::vector<double> parse_number_list(const std::string& text, const char* option) {
-    std::vector<double> out;
-    std::size_t pos = 0;
-    while (pos <= text.size()) {
-        const std::size_t comma = text.find(',', pos);
-        const std::string item = text.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
-        char* end = nullptr;
-        const double v = std::strtod(item.c_str(), &end);
-        if (item.empty() || *end != '\0' || !std::isfinite(v))
-            throw InvalidParameter(option, item, "a comma-separated list of finite numbers");
-        out.push_back(v);
-        if (comma == std::string::npos) break;
-        pos = comma + 1;
-    }
-    return out;
-}
-
-}  // namespace punchkit::app
+#include "cli.hpp"
 
 int main(int argc, char** argv) {
-    using namespace punchkit;
-    CLI::App app{"punchkit: rigid punches moving over a viscoelastic layer (spectral methods)"};
-    app.require_subcommand(1);
-    app::Command cmd;
-    app::add_kernel_command(app, cmd);
-    app::add_reproduce_command(app, cmd);
-    app::add_rectangular_command(app, cmd);
-    app::add_parabolic_command(app, cmd);
-    app::add_bench_report_command(app, cmd);
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::CallForAllHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        std::cerr << "punchkit: " << e.what() << "\n";
-        return 2;
-    }
-    try {
-        const app::Format f = app::parse_format(cmd.format);
-        const std::string text = app::render(cmd.action(), f);
-        std::fwrite(text.data(), 1, text.size(), stdout);
-        return 0;
-    } catch (const InvalidParameter& e) {
-        std::cerr << "punchkit: " << e.what() << "\n";
-        return 2;
-    } catch (const NumericalFailure& e) {
-        std::cerr << "punchkit: numerical failure: " << e.what() << "\n";
-        return 3;
-    } catch (const std::exception& e) {
-        std::cerr << "punchkit: error: " << e.what() << "\n";
-        return 1;
-    }
+    std::string out, err;
+    const int code = punchkit::app::run_cli(argc, argv, out, err);
+    std::fwrite(out.data(), 1, out.size(), stdout);
+    std::cerr << err;
+    return code;
 }

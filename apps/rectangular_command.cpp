@@ -26,11 +26,13 @@ void add_rectangular_command(CLI::App& app, Command& cmd) {
     sub->add_option("--format", args->format, "json, csv or table")->capture_default_str();
     sub->callback([args, &cmd] {
         cmd.format = args->format;
-        cmd.action = [args] {
+        cmd.action = [args](bool dry_run) {
             args->p.validate();
             const Variant variant = parse_variant(args->variant);
             const std::vector<double> xs = parse_number_list(args->x, "x");
             for (double x : xs) require_in_range("x", x, -1.0, 1.0);
+            require_in_range("n", args->n, 2, 4096);
+            if (dry_run) return Output{};
             const KernelTable kernel(args->p);
             const FlatPunchSolution s = solve_flat_punch(kernel, {args->n, variant, true});
             if (s.min_Phi < 0)

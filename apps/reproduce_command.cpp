@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "json_writer.hpp"
 #include "plot.hpp"
+#include "punchkit/errors.hpp"
 #include "punchkit/flat_punch.hpp"
 #include "punchkit/parabolic_punch.hpp"
 
@@ -70,8 +71,10 @@ void add_reproduce_command(CLI::App& app, Command& cmd) {
     sub->add_option("--n", *n_modes, "modes/collocation points (the table converges by n = 32)")->capture_default_str();
     sub->callback([out_dir, n_modes, &cmd] {
         cmd.format = "text";
-        cmd.action = [out_dir, n_modes] {
+        cmd.action = [out_dir, n_modes](bool dry_run) {
             namespace fs = std::filesystem;
+            require_in_range("n", *n_modes, 8, 1024);
+            if (dry_run) return Output{};
             fs::create_directories(*out_dir);
             const std::string dir = *out_dir + "/";
             const int n = *n_modes;

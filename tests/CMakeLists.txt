@@ -9,9 +9,15 @@ add_executable(punchkit_tests
   test_flat_punch.cpp
   test_parabolic_punch.cpp
   test_coefficient_matrices.cpp
+  test_stress.cpp
 )
 target_link_libraries(punchkit_tests PRIVATE punchkit GTest::gtest_main)
 gtest_discover_tests(punchkit_tests DISCOVERY_TIMEOUT 60)
+
+# A separate program: floating-point traps must not leak into other tests.
+add_executable(punchkit_fpe_tests test_fpe.cpp)
+target_link_libraries(punchkit_fpe_tests PRIVATE punchkit GTest::gtest_main)
+gtest_discover_tests(punchkit_fpe_tests DISCOVERY_TIMEOUT 60)
 
 if(PUNCHKIT_BUILD_APPS)
   add_executable(punchkit_cli_tests test_cli.cpp)

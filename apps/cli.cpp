@@ -1,0 +1,80 @@
+// The punchkit command line as a function (the program's main and the fuzz target call it).
+// Exit codes: 0 success, 2 invalid input (message on stderr, nothing on stdout), 3 numerical
+// failure, 1 any other error.
+#include "cli.hpp"
+
+#include <cmath>
+
+#include "commands.hpp"
+#include "punchkit/errors.hpp"
+
+namespace punchkit::app {
+
+void add_layer_options(CLI::App& sub, LayerParameters& p) {
+    sub.add_option("--kappa", p.kappa, "kappa = 3 - 4 nu, in [1, 3]")->capture_default_str();
+    sub.add_option("--eps", p.eps, "eps = h/a > 0 (relative layer thickness)")->capture_default_str();
+    sub.add_option("--mu", p.mu, "mu = lambda V / a > 0 (relative wake length)")->capture_default_str();
+    sub.add_option("--kl", p.kl, "kl = k lambda >= 0 (viscous weight)")->capture_default_str();
+}
+
+std::vector<double> parse_number_list(const std::string& text, const char* option) {
+    std::vector<double> out;
+    std::size_t pos = 0;
+    while (pos <= text.size()) {
+        const std::size_t comma = text.find(',', pos);
+        const std::string item = text.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
+        char* end = nullptr;
+        const double v = std::strtod(item.c_str(), &end);
+        if (item.empty() || *end != '\0' || !std::isfinite(v))
+            throw InvalidParameter(option, item, "a comma-separated list of finite numbers");
+        out.push_back(v);
+        if (comma == std::string::npos) break;
+        pos = comma + 1;
+    }
+    return out;
+}
+
+}  // namespace punchkit::app
+
+namespace punchkit::app {
+
+int run_cli(int argc, const char* const* argv, std::string& out, std::string& err, bool dry_run) {
+    CLI::App app{"punchkit: rigid punches moving over a viscoelastic layer (spectral methods)"};
+    app.require_subcommand(1);
+    Command cmd;
+    add_kernel_command(app, cmd);
+    add_reproduce_command(app, cmd);
+    add_rectangular_command(app, cmd);
+    add_parabolic_command(app, cmd);
+    add_bench_report_command(app, cmd);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp&) {
+        out = app.help();
+        return 0;
+    } catch (const CLI::CallForAllHelp&) {
+        out = app.help("", CLI::AppFormatMode::All);
+        return 0;
+    } catch (const CLI::ParseError& e) {
+        err = std::string("punchkit: ") + e.what() + "\n";
+        return 2;
+    }
+    try {
+        const Format f = parse_format(cmd.format);
+        if (!cmd.action) throw InvalidParameter("command", "(none)", "one of the subcommands");
+        const Output result = cmd.action(dry_run);
+        if (!dry_run) out = render(result, f);
+        return 0;
+    } catch (const InvalidParameter& e) {
+        err = std::string("punchkit: ") + e.what() + "\n";
+        return 2;
+    } catch (const NumericalFailure& e) {
+        err = std::string("punchkit: numerical failure: ") + e.what() + "\n";
+        return 3;
+    } catch (const std::exception& e) {
+        err = std::string("punchkit: error: ") + e.what() + "\n";
+        return 1;
+    }
+}
+
+}  // namespace punchkit::app

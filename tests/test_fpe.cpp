@@ -1,0 +1,32 @@
+// Floating-point exceptions (invalid, divide-by-zero, overflow) trapped while the solvers run on
+// the paper's cases: any of them raises SIGFPE and fails this test program.
+#include <fenv.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "punchkit/flat_punch.hpp"
+#include "punchkit/parabolic_punch.hpp"
+
+using namespace punchkit;
+
+TEST(FloatingPointExceptions, NoneOnThePapersCases) {
+    feenableexcept(FE_INVALID | FE_DIVBYZERO | FE_OVERFLOW);
+    int solved = 0;
+    for (double eps : {0.25, 8.0})
+        for (double mu : {600.0, 800.0, 1000.0, 0.5})
+            for (double kl : {1000.0, 0.0})
+                for (Variant v : {Variant::spectral, Variant::paper}) {
+                    const KernelTable k({1.8, eps, mu, kl});
+                    const FlatPunchSolution f = solve_flat_punch(k, {64, v, true});
+                    const ParabolicPunchSolution s = solve_parabolic_punch(k, {64, v, true, true});
+                    EXPECT_TRUE(std::isfinite(f.P_per_g + s.a + s.g + f.Phi(0.3) + s.pressure(-0.2)));
+                    for (double w : {-2.0, -0.3, 0.0, 0.7, 2.0}) {
+                        const KernelValues kv = k.all(w);
+                        (void)kv;
+                    }
+                    ++solved;
+                }
+    fedisableexcept(FE_INVALID | FE_DIVBYZERO | FE_OVERFLOW);
+    EXPECT_EQ(solved, 32);
+}
