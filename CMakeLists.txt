@@ -13,13 +13,14 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 option(PUNCHKIT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PUNCHKIT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(PUNCHKIT_BUILD_APPS "Build the punchkit command-line program" ON)
+option(PUNCHKIT_BUILD_FUZZERS "Build the libFuzzer target (clang)" OFF)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GSL REQUIRED)
 find_package(Threads REQUIRED)
-find_package(OpenMP REQUIRED)  # Eigen parallelizes dense LU with OpenMP
+find_package(OpenMP REQUIRED)  # Eigen's dense LU and punchkit's kernel sampling run in parallel
 
 include(GNUInstallDirs)
 
@@ -53,12 +54,24 @@ target_include_directories(punchkit PUBLIC
 target_link_libraries(punchkit PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE PkgConfig::FFTW3 GSL::gsl Threads::Threads)
 target_compile_options(punchkit PRIVATE -Wall -Wextra)
 
-if(PUNCHKIT_BUILD_APPS)
+if(PUNCHKIT_BUILD_APPS OR PUNCHKIT_BUILD_FUZZERS)
   find_package(CLI11 CONFIG REQUIRED)
-  add_executable(punchkit_cli apps/main.cpp apps/cli.cpp apps/json_writer.cpp apps/output.cpp apps/kernel_command.cpp apps/reproduce_command.cpp apps/rectangular_command.cpp apps/parabolic_command.cpp apps/bench_report_command.cpp apps/plot.cpp)
+  # The commands as a library: the program's main and the fuzz target share it.
+  add_library(punchkit_app STATIC apps/cli.cpp apps/json_writer.cpp apps/output.cpp apps/kernel_command.cpp
+    apps/reproduce_command.cpp apps/rectangular_command.cpp apps/parabolic_command.cpp
+    apps/bench_report_command.cpp apps/plot.cpp)
+  target_link_libraries(punchkit_app PUBLIC punchkit CLI11::CLI11)
+  target_compile_options(punchkit_app PRIVATE -Wall -Wextra)
+  add_executable(punchkit_cli apps/main.cpp)
   set_target_properties(punchkit_cli PROPERTIES OUTPUT_NAME punchkit)
-  target_link_libraries(punchkit_cli PRIVATE punchkit CLI11::CLI11)
-  target_compile_options(punchkit_cli PRIVATE -Wall -Wextra)
+  target_link_libraries(punchkit_cli PRIVATE punchkit_app)
+endif()
+
+if(PUNCHKIT_BUILD_FUZZERS)
+  add_executable(cli_fuzzer fuzz/cli_fuzzer.cpp)
+  target_link_libraries(cli_fuzzer PRIVATE punchkit_app)
+  target_compile_options(cli_fuzzer PRIVATE -fsanitize=fuzzer)
+  target_link_options(cli_fuzzer PRIVATE -fsanitize=fuzzer)
 endif()
 
 if(PUNCHKIT_BUILD_TESTS)

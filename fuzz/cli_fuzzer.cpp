@@ -1,0 +1,34 @@
+// libFuzzer target over the command-line parsing and validation of every punchkit command
+// (dry run: inputs are parsed and validated, nothing is computed). The input is split into
+// arguments at newlines and NUL bytes. Any crash, sanitizer report, or an exit code outside
+// {0, 2} is a finding.
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "../apps/cli.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+    if (size > 4096) return 0;
+    std::vector<std::string> args{"punchkit"};
+    std::string cur;
+    for (size_t i = 0; i < size; ++i) {
+        const char c = static_cast<char>(data[i]);
+        if (c == '\n' || c == '\0') {
+            args.push_back(cur);
+            cur.clear();
+        } else {
+            cur += c;
+        }
+    }
+    if (!cur.empty()) args.push_back(cur);
+    if (args.size() > 32) return 0;
+    std::vector<const char*> argv;
+    for (const auto& a : args) argv.push_back(a.c_str());
+    std::string out, err;
+    const int code = punchkit::app::run_cli(static_cast<int>(argv.size()), argv.data(), out, err, /*dry_run=*/true);
+    if (code != 0 && code != 2) std::abort();  // validation must never fail numerically or internally
+    if (code == 2 && !out.empty()) std::abort();  // nothing on stdout for rejected input
+    return 0;
+}
