@@ -20,6 +20,7 @@ pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GSL REQUIRED)
 find_package(Threads REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)  # configuration files
 find_package(OpenMP REQUIRED)  # Eigen's dense LU and punchkit's kernel sampling run in parallel
 
 include(GNUInstallDirs)
@@ -44,6 +45,7 @@ add_library(punchkit
   quadrature/src/adaptive_coefficients.cpp
   solvers/src/flat_punch.cpp
   solvers/src/parabolic_punch.cpp
+  solvers/src/physical_case.cpp
 )
 add_library(punchkit::punchkit ALIAS punchkit)
 target_include_directories(punchkit PUBLIC
@@ -51,7 +53,7 @@ target_include_directories(punchkit PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/quadrature/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/solvers/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(punchkit PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE PkgConfig::FFTW3 GSL::gsl Threads::Threads)
+target_link_libraries(punchkit PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE PkgConfig::FFTW3 GSL::gsl Threads::Threads nlohmann_json::nlohmann_json)
 target_compile_options(punchkit PRIVATE -Wall -Wextra)
 
 if(PUNCHKIT_BUILD_APPS OR PUNCHKIT_BUILD_FUZZERS)
@@ -59,7 +61,7 @@ if(PUNCHKIT_BUILD_APPS OR PUNCHKIT_BUILD_FUZZERS)
   # The commands as a library: the program's main and the fuzz target share it.
   add_library(punchkit_app STATIC apps/cli.cpp apps/json_writer.cpp apps/output.cpp apps/kernel_command.cpp
     apps/reproduce_command.cpp apps/rectangular_command.cpp apps/parabolic_command.cpp
-    apps/bench_report_command.cpp apps/plot.cpp)
+    apps/bench_report_command.cpp apps/solve_command.cpp apps/plot.cpp)
   target_link_libraries(punchkit_app PUBLIC punchkit CLI11::CLI11)
   target_compile_options(punchkit_app PRIVATE -Wall -Wextra)
   add_executable(punchkit_cli apps/main.cpp)

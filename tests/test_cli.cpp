@@ -89,3 +89,35 @@ TEST(CliRectangular, WarnsAboutTensionAndRejectsBadN) {
         EXPECT_TRUE(b.out.empty()) << bad;
     }
 }
+
+TEST(CliSolve, PhysicalCaseJsonFields) {
+    const auto r = run_cli("solve --punch parabolic --P 1000 --R 0.1 --h 0.06 --V 4.5 --lambda 1 --beta 0.000999 "
+                           "--G 1e6 --nu 0.3 --n 64 --format json");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const json j = json::parse(r.out);
+    for (const char* k : {"punch", "a", "eps", "mu", "kl", "kappa", "gamma", "e", "delta", "P", "error_estimate", "points"})
+        EXPECT_TRUE(j.contains(k)) << k;
+    EXPECT_NEAR(j["P"].get<double>(), 1000.0, 1e-9);
+    EXPECT_NEAR(j["kl"].get<double>(), 1 / 0.000999 - 1, 1e-9);
+    EXPECT_NEAR(j["eps"].get<double>() * j["a"].get<double>(), 0.06, 1e-15);  // eps = h/a
+}
+
+TEST(CliSolve, ConfigFileAndErrors) {
+    const std::string cfg = ::testing::TempDir() + "punchkit_case.json";
+    FILE* f = std::fopen(cfg.c_str(), "w");
+    std::fputs("{\"punch\":\"rectangular\",\"a\":0.01,\"delta\":1e-4,\"h\":0.0025,\"V\":6,\"lambda\":1,\"beta\":0.000999000999,"
+               "\"G\":1e6,\"nu\":0.3}", f);
+    std::fclose(f);
+    const auto ok = run_cli("solve --config " + cfg);
+    ASSERT_EQ(ok.code, 0) << ok.err;
+    EXPECT_EQ(json::parse(ok.out)["punch"], "rectangular");
+    const auto over = run_cli("solve --config " + cfg + " --delta 2e-4");  // flags override the file
+    EXPECT_NEAR(json::parse(over.out)["P"].get<double>(), 2 * json::parse(ok.out)["P"].get<double>(), 1e-9);
+    const auto missing = run_cli("solve --config /nonexistent.json");
+    EXPECT_EQ(missing.code, 2);
+    EXPECT_NE(missing.err.find("config"), std::string::npos);
+    const auto bad = run_cli("solve --punch parabolic --P -5 --R 0.1 --h 0.06 --V 4.5 --lambda 1 --beta 0.001 --G 1e6");
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_NE(bad.err.find("'P'"), std::string::npos);
+    EXPECT_TRUE(bad.out.empty());
+}
