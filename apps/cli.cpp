@@ -48,6 +48,7 @@ int run_cli(int argc, const char* const* argv, std::string& out, std::string& er
     add_parabolic_command(app, cmd);
     add_bench_report_command(app, cmd);
     add_solve_command(app, cmd);
+    add_sweep_command(app, cmd);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp&) {

@@ -29,5 +29,6 @@ void add_rectangular_command(CLI::App& app, Command& cmd);
 void add_parabolic_command(CLI::App& app, Command& cmd);
 void add_bench_report_command(CLI::App& app, Command& cmd);
 void add_solve_command(CLI::App& app, Command& cmd);
+void add_sweep_command(CLI::App& app, Command& cmd);
 
 }  // namespace punchkit::app

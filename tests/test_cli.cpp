@@ -121,3 +121,20 @@ TEST(CliSolve, ConfigFileAndErrors) {
     EXPECT_NE(bad.err.find("'P'"), std::string::npos);
     EXPECT_TRUE(bad.out.empty());
 }
+
+TEST(CliSweep, GridWithRequestedOutputsOnly) {
+    const auto r = run_cli("sweep --punch parabolic --eps 0.25,8 --mu 600,1000 --outputs a,gamma --format json");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const json j = json::parse(r.out);
+    ASSERT_EQ(j["points"].size(), 4u);
+    for (const auto& p : j["points"]) {
+        EXPECT_TRUE(p.contains("a"));
+        EXPECT_FALSE(p.contains("g"));  // not requested, not computed
+    }
+    // the eps = 8, mu = 600 case equals the single-case command
+    const json one = json::parse(run_cli("parabolic --eps 8 --mu 600 --kl 1000").out);
+    EXPECT_DOUBLE_EQ(j["points"][2]["a"].get<double>(), one["a"].get<double>());
+    const auto bad = run_cli("sweep --outputs a,P_per_g");
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_NE(bad.err.find("outputs"), std::string::npos);
+}
