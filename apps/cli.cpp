@@ -34,6 +34,32 @@ std::vector<double> parse_number_list(const std::string& text, const char* optio
     return out;
 }
 
+void add_punch_options(CLI::App& sub, PunchArgs& a, const std::string& x_default) {
+    a.x = x_default;
+    add_layer_options(sub, a.p);
+    sub.add_option("--n", a.n, "collocation points / modes N (2..4096)")->capture_default_str();
+    sub.add_option("--variant", a.variant, "spectral (singular part exact) or paper (as written)")->capture_default_str();
+    sub.add_option("--x", a.x, "comma-separated x in [-1, 1] for the pressure profile")->capture_default_str();
+    sub.add_option("--format", a.format, "json, csv or table")->capture_default_str();
+}
+
+void PunchArgs::check() {
+    p.validate();
+    v = parse_variant(variant);
+    xs = parse_number_list(x, "x");
+    for (double xv : xs) require_in_range("x", xv, -1.0, 1.0);
+    require_in_range("n", n, 2, 4096);
+}
+
+void PunchArgs::describe(Output& out) const {
+    out.set("kappa", p.kappa);
+    out.set("eps", p.eps);
+    out.set("mu", p.mu);
+    out.set("kl", p.kl);
+    out.set("n", static_cast<long>(n));
+    out.set("variant", std::string(to_string(v)));
+}
+
 }  // namespace punchkit::app
 
 namespace punchkit::app {

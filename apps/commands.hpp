@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "output.hpp"
+#include "punchkit/collocation_matrix.hpp"
 #include "punchkit/parameters.hpp"
 
 namespace punchkit::app {
@@ -22,6 +23,23 @@ struct Command {
 void add_layer_options(CLI::App& sub, LayerParameters& p);
 /// Parses "a,b,c" into finite doubles; the error names the option.
 std::vector<double> parse_number_list(const std::string& text, const char* option);
+
+/// The options shared by the punch commands (rectangular, parabolic).
+struct PunchArgs {
+    LayerParameters p;
+    int n = 64;
+    std::string variant = "spectral";
+    std::string x;
+    std::string format = "json";
+    // after check():
+    Variant v = Variant::spectral;
+    std::vector<double> xs;
+    /// Validates every input (names the parameter on error) and parses variant and x.
+    void check();
+    /// The scalars every punch command prints first: kappa, eps, mu, kl, n, variant.
+    void describe(Output& out) const;
+};
+void add_punch_options(CLI::App& sub, PunchArgs& a, const std::string& x_default);
 
 void add_kernel_command(CLI::App& app, Command& cmd);
 void add_reproduce_command(CLI::App& app, Command& cmd);
