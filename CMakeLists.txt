@@ -46,6 +46,8 @@ add_library(punchkit
   solvers/src/flat_punch.cpp
   solvers/src/parabolic_punch.cpp
   solvers/src/physical_case.cpp
+  solvers/src/root_finding.cpp
+  solvers/src/unilateral_flat_punch.cpp
 )
 add_library(punchkit::punchkit ALIAS punchkit)
 target_include_directories(punchkit PUBLIC

@@ -5,18 +5,48 @@
 #include "commands.hpp"
 #include "punchkit/errors.hpp"
 #include "punchkit/flat_punch.hpp"
+#include "punchkit/unilateral_flat_punch.hpp"
 
 namespace punchkit::app {
 
+namespace {
+
+Output unilateral_output(const PunchArgs& args) {
+    const KernelTable kernel(args.p);
+    const UnilateralFlatPunchSolution u = solve_unilateral_flat_punch(kernel, {args.n, args.v, true});
+    Output out;
+    args.describe(out);
+    out.set("P_per_g", u.P_per_g);
+    out.set("e_over_a", u.e_over_a);
+    out.set("sif_left", u.c1 == -1.0 ? u.zone.sif_left : 0.0);
+    out.set("sif_right", u.c2 == 1.0 ? u.zone.sif_right : 0.0);
+    out.set("min_Phi", u.zone.min_Phi);
+    out.set("error_estimate", u.error_estimate);
+    out.set("contact", std::vector<double>{u.c1, u.c2});
+    out.columns = {"x", "Phi", "p"};
+    for (double x : args.xs) {
+        const bool corner = (x == u.c1 && u.c1 == -1.0) || (x == u.c2 && u.c2 == 1.0);
+        out.rows.push_back({x, u.Phi(x), corner ? std::nan("") : u.pressure(x)});
+    }
+    return out;
+}
+
+}  // namespace
+
 void add_rectangular_command(CLI::App& app, Command& cmd) {
     auto args = std::make_shared<PunchArgs>();
+    auto contact = std::make_shared<std::string>("full");
     CLI::App* sub = app.add_subcommand("rectangular", "Flat (rectangular) punch, section 3: force, eccentricity, pressure");
     add_punch_options(*sub, *args, "-0.9,-0.5,0,0.5,0.9");
-    sub->callback([args, &cmd] {
+    sub->add_option("--contact", *contact, "full (the paper's linear solution) or unilateral (unknown contact zone)")
+        ->capture_default_str();
+    sub->callback([args, contact, &cmd] {
         cmd.format = args->format;
-        cmd.action = [args](bool dry_run) {
+        cmd.action = [args, contact](bool dry_run) {
             args->check();
+            if (*contact != "full" && *contact != "unilateral") throw InvalidParameter("contact", *contact, "full or unilateral");
             if (dry_run) return Output{};
+            if (*contact == "unilateral") return unilateral_output(*args);
             const Variant variant = args->v;
             const std::vector<double>& xs = args->xs;
             const KernelTable kernel(args->p);
@@ -37,6 +67,7 @@ void add_rectangular_command(CLI::App& app, Command& cmd) {
             out.set("error_Phi", s.error_Phi);
             out.set("scheme", std::string(singular_scheme(variant, args->p)));
             out.set("condition_estimate", s.condition_estimate);
+            out.set("contact", std::vector<double>{-1.0, 1.0});
             out.columns = {"x", "Phi", "p"};
             for (double x : xs) {
                 const double phi = s.Phi(x);

@@ -13,6 +13,7 @@
 #include "punchkit/errors.hpp"
 #include "punchkit/flat_punch.hpp"
 #include "punchkit/parabolic_punch.hpp"
+#include "punchkit/unilateral_flat_punch.hpp"
 
 namespace punchkit::app {
 namespace {
@@ -176,6 +177,48 @@ void add_reproduce_command(CLI::App& app, Command& cmd) {
                     plotted = render_plot(spec, base) && plotted;
                     text += "wrote " + base + ".csv" + (plotted ? ", .png, .svg" : "") + "\n";
                 }
+            j.end_array();
+            // ---- Fig. 2, eps where the linear pressure has tension: linear against unilateral contact
+            j.begin_array("unilateral");
+            for (double eps : eps_values) {
+                Profiles pr;
+                for (int i = 0; i < 393; ++i) pr.x.push_back(-0.98 + 1.96 * i / 392);
+                bool any = false;
+                std::vector<std::vector<double>> lin, uni;
+                for (double mu : mu_values) {
+                    const KernelTable k({kappa, eps, mu, 1000});
+                    const FlatPunchSolution s = solve_flat_punch(k, {2 * n, Variant::spectral, false});
+                    const UnilateralFlatPunchSolution u = solve_unilateral_flat_punch(k, {2 * n, Variant::spectral, true});
+                    any = any || !u.full_contact;
+                    std::vector<double> a, b;
+                    for (double x : pr.x) {
+                        a.push_back(s.pressure(x));
+                        b.push_back(x == u.c2 || x == u.c1 ? 0.0 : u.pressure(x));
+                    }
+                    lin.push_back(a), uni.push_back(b);
+                    text += "flat punch eps = " + fmt("%g", eps) + ", mu = " + fmt("%g", mu) + ": contact zone [" +
+                            fmt("%.10f", u.c1) + ", " + fmt("%.10f", u.c2) + "], P/(Theta_f a g) = " + fmt("%.10f", u.P_per_g) +
+                            " (linear, full contact: " + fmt("%.10f", s.P_per_g) + ")\n";
+                    j.begin_object().number("eps", eps).number("mu", mu).numbers("contact", {u.c1, u.c2})
+                        .number("P_per_g", u.P_per_g).number("e_over_a", u.e_over_a).number("error_estimate", u.error_estimate)
+                        .end_object();
+                }
+                if (!any) continue;
+                for (int c = 0; c < 3; ++c) pr.y.push_back(lin[c]), pr.names.push_back("linear_mu" + fmt("%g", mu_values[c]));
+                for (int c = 0; c < 3; ++c) pr.y.push_back(uni[c]), pr.names.push_back("unilateral_mu" + fmt("%g", mu_values[c]));
+                const std::string base = dir + "fig2_unilateral_eps" + fmt("%g", eps);
+                write_csv(pr, base + ".csv");
+                PlotSpec spec;
+                spec.title = "Flat punch, eps = " + fmt("%g", eps) + ": linear (full contact) against unilateral contact";
+                spec.xlabel = "x = X/a (moving frame)";
+                spec.ylabel = "pressure q(x) a / P";
+                spec.data_file = base + ".csv";
+                for (int c = 0; c < 3; ++c) spec.curves.push_back({"linear, mu = " + fmt("%g", mu_values[c]), c + 2});
+                for (int c = 0; c < 3; ++c) spec.curves.push_back({"unilateral, mu = " + fmt("%g", mu_values[c]), c + 5});
+                spec.extra = "set xrange [-1:1]\nset yrange [-1:6]";
+                plotted = render_plot(spec, base) && plotted;
+                text += "wrote " + base + ".csv" + (plotted ? ", .png, .svg" : "") + "\n";
+            }
             j.end_array().end_object();
             std::ofstream(dir + "results.json") << j.str() << "\n";
             text += "wrote " + dir + "results.json\n";

@@ -11,6 +11,7 @@ add_executable(punchkit_tests
   test_coefficient_matrices.cpp
   test_stress.cpp
   test_physical_case.cpp
+  test_unilateral_flat_punch.cpp
 )
 target_link_libraries(punchkit_tests PRIVATE punchkit GTest::gtest_main)
 gtest_discover_tests(punchkit_tests DISCOVERY_TIMEOUT 60)

@@ -138,3 +138,15 @@ TEST(CliSweep, GridWithRequestedOutputsOnly) {
     EXPECT_EQ(bad.code, 2);
     EXPECT_NE(bad.err.find("outputs"), std::string::npos);
 }
+
+TEST(CliRectangular, UnilateralContactZone) {
+    const auto r = run_cli("rectangular --eps 8 --mu 600 --kl 1000 --contact unilateral --x -0.9,0.5");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const json j = json::parse(r.out);
+    ASSERT_TRUE(j["contact"].is_array());
+    EXPECT_EQ(j["contact"][0].get<double>(), -1.0);
+    EXPECT_LT(j["contact"][1].get<double>(), 0.0);
+    EXPECT_EQ(j["points"][1]["p"].get<double>(), 0.0);  // x = 0.5 is off the zone
+    EXPECT_GT(j["points"][0]["p"].get<double>(), 0.0);
+    EXPECT_EQ(run_cli("rectangular --contact partial").code, 2);
+}

@@ -21,8 +21,8 @@ double FlatPunchSolution::pressure(double x) const {
 
 namespace {
 
-FlatPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant) {
-    const Eigen::MatrixXd A = flat_punch_matrix(kernel, n, variant);
+FlatPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant, double l) {
+    const Eigen::MatrixXd A = flat_punch_matrix(kernel, n, variant, l);
     const Eigen::PartialPivLU<Eigen::MatrixXd> lu(A);
     const Eigen::VectorXd phi = lu.solve(Eigen::VectorXd::Constant(n, static_cast<double>(n)));  // g = 1
     if (!phi.allFinite()) throw NumericalFailure("flat punch: the collocation system is singular");
@@ -54,10 +54,10 @@ FlatPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant) 
 FlatPunchSolution solve_flat_punch(const KernelTable& kernel, const FlatPunchOptions& opt) {
     if (opt.n < 2 || opt.n > FlatPunchOptions::max_n)
         throw InvalidParameter("n", opt.n, "an integer in [2, " + std::to_string(FlatPunchOptions::max_n) + "]");
-    FlatPunchSolution s = solve_once(kernel, opt.n, opt.variant);
+    FlatPunchSolution s = solve_once(kernel, opt.n, opt.variant, opt.half_length);
     s.error_estimate = s.error_P = s.error_e = s.error_Phi = std::nan("");
     if (opt.error_estimate && opt.n >= 4) {
-        const FlatPunchSolution h = solve_once(kernel, opt.n / 2, opt.variant);
+        const FlatPunchSolution h = solve_once(kernel, opt.n / 2, opt.variant, opt.half_length);
         double dphi = 0.0;
         for (int i = 0; i <= 64; ++i) {
             const double x = std::cos(M_PI * i / 64);

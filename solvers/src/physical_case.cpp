@@ -6,6 +6,7 @@
 #include "punchkit/errors.hpp"
 #include "punchkit/flat_punch.hpp"
 #include "punchkit/parabolic_punch.hpp"
+#include "punchkit/root_finding.hpp"
 
 namespace punchkit {
 
@@ -93,32 +94,7 @@ PhysicalSolution solve_parabolic(const PhysicalCase& c, int points) {
     if (!found)
         throw NumericalFailure("no contact half-width a in [1e-6, 1e6] x the Hertz value " + std::to_string(hertz) +
                                " m satisfies P = Theta_f a^2 P_hat(h/a, lambda V/a)/R");
-    // Brent's method on [lo, hi]
-    double a = lo, b = hi, fa = flo, fb = fhi, cc = a, fc = fa, d = b - a, e = d;
-    for (int it = 0; it < 100; ++it) {
-        if ((fb < 0) == (fc < 0)) cc = a, fc = fa, d = e = b - a;
-        if (std::fabs(fc) < std::fabs(fb)) a = b, b = cc, cc = a, fa = fb, fb = fc, fc = fa;
-        const double tol = 2e-15 * std::fabs(b), m = 0.5 * (cc - b);
-        if (std::fabs(m) <= tol || fb == 0) break;
-        if (std::fabs(e) >= tol && std::fabs(fa) > std::fabs(fb)) {
-            const double s = fb / fa;
-            double p, q;
-            if (a == cc) {
-                p = 2 * m * s, q = 1 - s;
-            } else {
-                const double qq = fa / fc, r = fb / fc;
-                p = s * (2 * m * qq * (qq - r) - (b - a) * (r - 1)), q = (qq - 1) * (r - 1) * (s - 1);
-            }
-            if (p > 0) q = -q; else p = -p;
-            if (2 * p < std::min(3 * m * q - std::fabs(tol * q), std::fabs(e * q))) e = d, d = p / q;
-            else d = m, e = m;
-        } else {
-            d = m, e = m;
-        }
-        a = b, fa = fb;
-        b += std::fabs(d) > tol ? d : (m > 0 ? tol : -tol);
-        fb = f(b);
-    }
+    const double b = brent_root([&f](double x) { return f(x); }, lo, hi, flo, fhi);
     ParabolicPunchSolution s;
     f(b, &s);
     const LayerParameters p = layer(c, b);

@@ -28,21 +28,22 @@ namespace {
 
 // A_kj = Lg_kj + ln eps + F_w(x_j - x_k) - kl (N/M) r_j(k), F_w = F - kl chi(s) expm1(s) ln|w|, where
 // r(k) maps the nodal Phi to the fine-grid product integral of chi expm1 ln|w| (windowed_log.hpp).
-void add_windowed_part(const KernelTable& kernel, int n, Eigen::MatrixXd& A) {
+void add_windowed_part(const KernelTable& kernel, int n, double l, Eigen::MatrixXd& A) {
+    // On a zone of half-length l: F(l v) = [F(l v) - kl h(l v) ln|v|] + kl h(l v) ln|v|, the bracket C^8.
     const LayerParameters& p = kernel.parameters();
     const std::vector<double> x = chebyshev_nodes(n), theta = chebyshev_angles(n);
-    auto h = [mu = p.mu](double w) { return windowed_expm1(w / mu); };
-    const double log_eps = std::log(p.eps);
+    auto h = [scale = l / p.mu](double v) { return windowed_expm1(v * scale); };
+    const double log_eps = std::log(p.eps / l);
 #pragma omp parallel for schedule(dynamic, 8)
     for (int k = 0; k < n; ++k)
         for (int j = k; j < n; ++j) {
             const double d = x[k] - x[j];  // = -(x_j - x_k) >= 0
-            const KernelTable::Pair f = kernel.F_pair(d);
+            const KernelTable::Pair f = kernel.F_pair(l * d);
             const double sing = d > 0 ? p.kl * std::log(d) : 0.0;
             A(k, j) += log_eps + f.minus - (d > 0 ? h(-d) * sing : 0.0);
             if (j != k) A(j, k) += log_eps + f.plus - h(d) * sing;
         }
-    WindowedLogRow fine(windowed_fine_size(n, p.mu));
+    WindowedLogRow fine(windowed_fine_size(n, p.mu / l));
     const int m = fine.size();
     std::vector<double> c(m), v(m), head(n), r(n);
     fftw_plan to_cos = fftw_locked_plan([&] { return fftw_plan_r2r_1d(m, c.data(), v.data(), FFTW_REDFT10, FFTW_ESTIMATE); });
@@ -61,39 +62,43 @@ void add_windowed_part(const KernelTable& kernel, int n, Eigen::MatrixXd& A) {
 
 }  // namespace
 
-Eigen::MatrixXd flat_punch_matrix(const KernelTable& kernel, int n, Variant variant) {
-    if (kernel.w_max() < 2.0) throw InvalidParameter("w_max", kernel.w_max(), ">= 2 for contact on [-1, 1]");
+Eigen::MatrixXd flat_punch_matrix(const KernelTable& kernel, int n, Variant variant, double l) {
+    if (!(l > 0 && l <= 1)) throw InvalidParameter("half_length", l, "in (0, 1]");
+    if (kernel.w_max() < 2.0 * l) throw InvalidParameter("w_max", kernel.w_max(), ">= 2 half_length");
     const LayerParameters& p = kernel.parameters();
     const std::vector<double> x = chebyshev_nodes(n);
     Eigen::MatrixXd A = log_operator_matrix(n);
     if (variant == Variant::paper) {
-        const double log_eps = std::log(p.eps);
+        const double log_eps = std::log(p.eps / l);
 #pragma omp parallel for schedule(dynamic, 8)
         for (int k = 0; k < n; ++k)
             for (int j = k; j < n; ++j) {  // one lookup serves (k, j) and (j, k): w_jk = -w_kj
-                const KernelTable::Pair f = kernel.F_pair(x[k] - x[j]);
+                const KernelTable::Pair f = kernel.F_pair(l * (x[k] - x[j]));
                 A(k, j) += log_eps + f.minus;
                 if (j != k) A(j, k) += log_eps + f.plus;
             }
         return A;
     }
     if (p.viscous() && p.mu < separable_mu_min) {
-        add_windowed_part(kernel, n, A);
+        add_windowed_part(kernel, n, l, A);
         return A;
     }
+    // K(l v) = -(1 + kl) ln|v| + kl e^{l v/mu} ln|v| + [R(l v) - (1 + kl) ln l + kl e^{l v/mu} ln l].
+    const double log_l = std::log(l);
     // Spectral split: A_kj = (1 + kl - kl e^{(x_j - x_k)/mu}) Lg_kj + R(x_j - x_k).
 #pragma omp parallel for schedule(dynamic, 8)
     for (int k = 0; k < n; ++k)
         for (int j = k; j < n; ++j) {
             const double d = x[k] - x[j];  // = -(x_j - x_k) >= 0
-            const KernelTable::Pair r = kernel.regular_pair(d);
+            const KernelTable::Pair r = kernel.regular_pair(l * d);
+            double e = 1.0;
             if (p.viscous()) {
-                const double e = std::exp(-d / p.mu);  // e^{(x_j - x_k)/mu}
+                e = std::exp(-l * d / p.mu);  // e^{l (x_j - x_k)/mu}
                 A(k, j) *= 1.0 + p.kl - p.kl * e;
                 if (j != k) A(j, k) *= 1.0 + p.kl - p.kl / e;
             }
-            A(k, j) += r.minus;
-            if (j != k) A(j, k) += r.plus;
+            A(k, j) += r.minus + log_l * (p.kl * e - 1.0 - p.kl);
+            if (j != k) A(j, k) += r.plus + log_l * (p.kl / e - 1.0 - p.kl);
         }
     return A;
 }

@@ -14,6 +14,7 @@ struct FlatPunchOptions {
     int n = 64;                          ///< collocation points, 2 <= n <= max_n
     Variant variant = Variant::spectral;
     bool error_estimate = true;          ///< also solve at n/2 and report the difference
+    double half_length = 1.0;            ///< contact zone half-length l in (0, 1] (unilateral solver)
     static constexpr int max_n = 4096;   // 134 MB matrix, ~20 s LU on 2 cores
 };
 

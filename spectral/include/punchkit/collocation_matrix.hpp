@@ -28,8 +28,10 @@ const char* singular_scheme(Variant v, const LayerParameters& p);
 const char* to_string(Variant v);
 Variant parse_variant(const std::string& s);  ///< "paper" | "spectral", else InvalidParameter
 
-/// N x N matrix A with A Phi = N g for the nodal values Phi_n = Phi(x_n) (eq 3.7).
-/// Requires kernel.w_max() >= 2.
-Eigen::MatrixXd flat_punch_matrix(const KernelTable& kernel, int n, Variant variant);
+/// N x N matrix A with A Phi = N g for the nodal values Phi_n = Phi(x_n) (eq 3.7), on a contact
+/// zone of half-length `half_length` <= 1 (in units of the base half-width a; the kernel depends on
+/// xi - x only, so the zone's centre does not matter): the zone is mapped to [-1, 1], w = l (s - r),
+/// and K(l v) = -ln|v| + ln(eps/l) + F(l v). Requires kernel.w_max() >= 2 half_length.
+Eigen::MatrixXd flat_punch_matrix(const KernelTable& kernel, int n, Variant variant, double half_length = 1.0);
 
 }  // namespace punchkit
