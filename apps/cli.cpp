@@ -4,6 +4,7 @@
 #include "cli.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 #include "commands.hpp"
 #include "punchkit/errors.hpp"
@@ -41,6 +42,14 @@ void add_punch_options(CLI::App& sub, PunchArgs& a, const std::string& x_default
     sub.add_option("--variant", a.variant, "spectral (singular part exact) or paper (as written)")->capture_default_str();
     sub.add_option("--x", a.x, "comma-separated x in [-1, 1] for the pressure profile")->capture_default_str();
     sub.add_option("--format", a.format, "json, csv or table")->capture_default_str();
+}
+
+void warn_if_unresolved(double error_estimate, int n) {
+    if (!(error_estimate <= 1e-6))
+        std::fprintf(stderr,
+                     "punchkit: warning: error estimate %.2g at n = %d (about %.0f correct digits): the case is not "
+                     "resolved; increase --n (kernel structure on the scale mu, or the edge layer of width ~mu/kl)\n",
+                     error_estimate, n, std::max(0.0, -std::log10(error_estimate)));
 }
 
 void PunchArgs::check() {

@@ -40,6 +40,8 @@ struct PunchArgs {
     void describe(Output& out) const;
 };
 void add_punch_options(CLI::App& sub, PunchArgs& a, const std::string& x_default);
+/// Warns on stderr when the error estimate says the requested N does not resolve the case.
+void warn_if_unresolved(double error_estimate, int n);
 
 void add_kernel_command(CLI::App& app, Command& cmd);
 void add_reproduce_command(CLI::App& app, Command& cmd);

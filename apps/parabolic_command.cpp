@@ -19,6 +19,7 @@ void add_parabolic_command(CLI::App& app, Command& cmd) {
             const Variant variant = args->v;
             const KernelTable kernel(args->p);
             const ParabolicPunchSolution s = solve_parabolic_punch(kernel, {args->n, variant, true, true});
+            warn_if_unresolved(s.error_estimate, args->n);
             Output out;
             args->describe(out);
             out.set("a", s.a);

@@ -51,6 +51,7 @@ void add_rectangular_command(CLI::App& app, Command& cmd) {
             const std::vector<double>& xs = args->xs;
             const KernelTable kernel(args->p);
             const FlatPunchSolution s = solve_flat_punch(kernel, {args->n, variant, true});
+            warn_if_unresolved(s.error_estimate, args->n);
             if (s.min_Phi < 0)
                 std::cerr << "punchkit: warning: min_Phi = " << s.min_Phi
                           << " < 0: the linear solution has tension; the punch would lift off there\n";
