@@ -1,4 +1,5 @@
-// libFuzzer target over the command-line parsing and validation of every punchkit command
+// libFuzzer target over the command-line parsing and validation of every punchkit command, and
+// (inputs starting with '{') over the JSON case files of punchkit solve
 // (dry run: inputs are parsed and validated, nothing is computed). The input is split into
 // arguments at newlines and NUL bytes. Any crash, sanitizer report, or an exit code outside
 // {0, 2} is a finding.
@@ -8,9 +9,18 @@
 #include <vector>
 
 #include "../apps/cli.hpp"
+#include "punchkit/errors.hpp"
+#include "punchkit/physical_case.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (size > 4096) return 0;
+    if (size > 0 && data[0] == '{') {  // a JSON case file (punchkit solve --config): parse and validate
+        try {
+            punchkit::physical_case_from_json(std::string(reinterpret_cast<const char*>(data), size)).validate();
+        } catch (const punchkit::InvalidParameter&) {
+        }
+        return 0;  // any other exception escapes and is a finding
+    }
     std::vector<std::string> args{"punchkit"};
     std::string cur;
     for (size_t i = 0; i < size; ++i) {
