@@ -35,7 +35,7 @@ double median_seconds(const std::function<void()>& f, int repeats) {
     return t[t.size() / 2];
 }
 
-int repeats_for(int n) { return n <= 128 ? 7 : n <= 512 ? 3 : 1; }
+int repeats_for(int n) { return n <= 128 ? 7 : n <= 1024 ? 3 : 1; }
 
 struct Sample {
     std::string punch, variant;

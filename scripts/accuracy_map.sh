@@ -21,6 +21,8 @@ set terminal pngcairo size 1300,1000 enhanced
 set output '$out/accuracy_map.png'
 set multiplot layout 2,2 title 'log10(error estimate), N = $n, kappa = 1.8, kl = 1000 (contours at -12, -8, -4)'
 set logscale xy
+set format x '10^{%T}'
+set format y '10^{%T}'
 set xlabel 'mu'
 set ylabel 'eps'
 set cbrange [-16:0]
@@ -28,7 +30,7 @@ set palette defined (-16 'dark-green', -12 'green', -8 'yellow', -4 'orange', 0 
 set view map
 set pm3d map interpolate 0,0
 do for [f in 'rectangular_spectral rectangular_paper parabolic_spectral parabolic_paper'] {
-  set title f
+  set title f noenhanced
   splot '$out/accuracy_'.f.'.csv' every ::1 using 3:2:(\$5 > 0 ? log10(\$5) : -16) with points pt 5 ps 3.5 palette notitle
 }
 unset multiplot

@@ -79,9 +79,9 @@ Eigen::MatrixXd system_matrix(const KernelTable& kernel, int n, Variant variant)
         return M;
     }
     if (p.viscous() && p.mu < separable_mu_min) return windowed_system_matrix(kernel, n);
-    const Eigen::MatrixXd H =
+    Eigen::MatrixXd M =
         kernel_coefficient_matrix([&kernel](double w) { return kernel.derivative_regular_pair(w); }, n + 1, n, q);
-    Eigen::MatrixXd M = H / M_PI;
+    M /= M_PI;
     if (p.viscous()) {
         // e^{-xi/mu} Log[phi e^{tau/mu}] with intermediate sizes large enough that the Bessel tails
         // vanish; all three factors are banded (I_k(1/mu) < 1e-17 I_0 for k > ~25 when mu >= 1), so the
@@ -91,7 +91,9 @@ Eigen::MatrixXd system_matrix(const KernelTable& kernel, int n, Variant variant)
         const Eigen::SparseMatrix<double> E = sine_exponential_multiplier_sparse(mid, n, z);
         const Eigen::SparseMatrix<double> a = log_coefficient_matrix_sparse(mid + 1, mid, 1.0);
         const Eigen::SparseMatrix<double> Ep = cosine_exponential_multiplier_sparse(n + 1, mid + 1, z);
-        M += k * Eigen::MatrixXd(Ep * (a * E));
+        const Eigen::SparseMatrix<double> product = Ep * (a * E);  // banded: add its non-zeros in place
+        for (int c = 0; c < product.outerSize(); ++c)
+            for (Eigen::SparseMatrix<double>::InnerIterator it(product, c); it; ++it) M(it.row(), it.col()) += k * it.value();
     }
     return M;
 }
