@@ -53,6 +53,8 @@ TEST(Stress, CornersOfTheBoxGiveFiniteResultsOrAClearRefusal) {
                     for (double kl : {0.0, 1e6}) {
                         const LayerParameters p{kappa, eps, mu, kl};
                         const Outcome o = run(flat, p, 32);
+                        if (flat && !o.refused)
+                            std::printf("  flat %s: reciprocal condition estimate %.2e\n", p.describe().c_str(), o.values[5]);
                         ++total;
                         refused += o.refused;
                         expect_finite(o, (flat ? "flat " : "parabolic ") + p.describe());
