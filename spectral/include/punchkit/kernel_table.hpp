@@ -9,10 +9,12 @@
 ///    r = (L - tanh)/u even, analytic and exponentially decaying: one DCT-I (FFTW REDFT00) of
 ///    r sampled on u = j/32 gives F1 on t_k = k pi/256 to rounding; F1' by one DST-I (RODFT00).
 ///  - Viscous part (eq 2.3, equivalently eq 1.4): K2(w) = int_0^inf e^{-y} K1(t + c y) dy, an
-///    exponential moving average of K1 along the wake. With K2 = F1 + F2 + F3 + F4(w/mu) - ln(mu/eps)
-///    (eq 2.4) the table stores S = F2 + F3 (analytic, even part F2, odd part F3), obtained by an
-///    exact exponential recursion over the grid (c > 0.05, log singularity of K1 integrated in
-///    closed form) or by 20-point Gauss–Laguerre (c <= 0.05). F4 (eq 2.5) is a closed form.
+///    exponential moving average of K1 along the wake, obtained by an exact exponential recursion
+///    over the grid (c > 0.05, log singularity of K1 integrated in closed form) or by 20-point
+///    Gauss–Laguerre (c <= 0.05). The table stores the analytic B = K2 - F4(w/mu) + gamma, small
+///    where K2 is small, so K2 = B + (F4 - gamma) keeps its absolute accuracy; with
+///    K2 = F1 + F2 + F3 + F4(w/mu) - ln(mu/eps) (eq 2.4), F2 and F3 are the even and odd parts of
+///    B + ln(mu/eps) - gamma - F1. F4 (eq 2.5) is a closed form.
 ///  - F(w) = F1(t) + kl K2(w) (eq 2.4); dF/dw = F1'(t)/eps + (kl/mu)(F2 + F3 + F4 + ln|w/mu|);
 ///    G(w) = -F1'(t)/eps - (kl/mu)(F2 + F3 + F4(w/mu))   (section 4, using dK2/dw = (K2 - K1)/mu).
 ///
