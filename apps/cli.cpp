@@ -45,6 +45,10 @@ void add_punch_options(CLI::App& sub, PunchArgs& a, const std::string& x_default
 }
 
 void warn_if_unresolved(double error_estimate, int n) {
+    if (std::isnan(error_estimate)) {
+        std::fprintf(stderr, "punchkit: warning: no error estimate at n = %d (it needs n >= 4)\n", n);
+        return;
+    }
     if (!(error_estimate <= 1e-6))
         std::fprintf(stderr,
                      "punchkit: warning: error estimate %.2g at n = %d (about %.0f correct digits): the case is not "

@@ -7,9 +7,9 @@ namespace punchkit {
 
 /// Parameters of the integral equation (2.4).
 ///  - kappa = 3 - 4 nu, in [1, 3]         (eq 1.3)
-///  - eps   = h / a > 0                    relative layer thickness
-///  - mu    = lambda V / a > 0             relative wake length
-///  - kl    = k lambda >= 0                viscous weight; the paper's example
+///  - eps   = h / a in (0, 1e12]           relative layer thickness
+///  - mu    = lambda V / a in (0, 1e15]    relative wake length
+///  - kl    = k lambda in [0, 1e12]        viscous weight; the paper's example
 ///                                         lambda/beta = 1001 gives kl = 1000
 struct LayerParameters {
     double kappa = 1.8;
