@@ -39,6 +39,7 @@ void add_punch_options(CLI::App& sub, PunchArgs& a, const std::string& x_default
     a.x = x_default;
     add_layer_options(sub, a.p);
     sub.add_option("--n", a.n, "collocation points / modes N (2..4096)")->capture_default_str();
+    sub.add_option("--tol", a.tol, "target relative error: double N from --n until the estimate is below it (N <= 4096)");
     sub.add_option("--variant", a.variant, "spectral (singular part exact) or paper (as written)")->capture_default_str();
     sub.add_option("--x", a.x, "comma-separated x in [-1, 1] for the pressure profile")->capture_default_str();
     sub.add_option("--format", a.format, "json, csv or table")->capture_default_str();
@@ -62,6 +63,7 @@ void PunchArgs::check() {
     xs = parse_number_list(x, "x");
     for (double xv : xs) require_in_range("x", xv, -1.0, 1.0);
     require_in_range("n", n, 2, 4096);
+    if (tol != 0) require_in_range("tol", tol, 1e-15, 1.0);
 }
 
 void PunchArgs::describe(Output& out) const {
@@ -69,7 +71,7 @@ void PunchArgs::describe(Output& out) const {
     out.set("eps", p.eps);
     out.set("mu", p.mu);
     out.set("kl", p.kl);
-    out.set("n", static_cast<long>(n));
+    out.set("n", static_cast<long>(n));  // the commands overwrite it with the n actually used
     out.set("variant", std::string(to_string(v)));
 }
 

@@ -28,6 +28,7 @@ std::vector<double> parse_number_list(const std::string& text, const char* optio
 struct PunchArgs {
     LayerParameters p;
     int n = 64;
+    double tol = 0;  ///< > 0: double n from --n until the estimate is below tol (max 4096)
     std::string variant = "spectral";
     std::string x;
     std::string format = "json";

@@ -1,5 +1,6 @@
 // punchkit parabolic: the parabolic punch of section 4 (orthogonal-polynomial method).
 #include <cmath>
+#include <cstdio>
 
 #include "commands.hpp"
 #include "punchkit/errors.hpp"
@@ -18,7 +19,12 @@ void add_parabolic_command(CLI::App& app, Command& cmd) {
             if (dry_run) return Output{};
             const Variant variant = args->v;
             const KernelTable kernel(args->p);
-            const ParabolicPunchSolution s = solve_parabolic_punch(kernel, {args->n, variant, true, true});
+            const ParabolicPunchSolution s =
+                args->tol > 0 ? solve_parabolic_punch_to_tolerance(kernel, args->tol, {args->n, variant, true, true})
+                              : solve_parabolic_punch(kernel, {args->n, variant, true, true});
+            args->n = s.n;
+            if (args->tol > 0 && s.error_estimate > args->tol)
+                std::fprintf(stderr, "punchkit: warning: --tol %g not reached at n = %d\n", args->tol, s.n);
             warn_if_unresolved(s.error_estimate, args->n);
             Output out;
             args->describe(out);

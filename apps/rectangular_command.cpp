@@ -50,7 +50,12 @@ void add_rectangular_command(CLI::App& app, Command& cmd) {
             const Variant variant = args->v;
             const std::vector<double>& xs = args->xs;
             const KernelTable kernel(args->p);
-            const FlatPunchSolution s = solve_flat_punch(kernel, {args->n, variant, true});
+            const FlatPunchSolution s = args->tol > 0
+                                            ? solve_flat_punch_to_tolerance(kernel, args->tol, {args->n, variant, true})
+                                            : solve_flat_punch(kernel, {args->n, variant, true});
+            args->n = s.n;
+            if (args->tol > 0 && std::max(s.error_P, s.error_e) > args->tol)
+                std::cerr << "punchkit: warning: --tol " << args->tol << " not reached at n = " << s.n << "\n";
             warn_if_unresolved(s.error_estimate, args->n);
             if (s.min_Phi < 0)
                 std::cerr << "punchkit: warning: min_Phi = " << s.min_Phi

@@ -176,3 +176,16 @@ TEST(FlatPunch, EightDigitsAtMuPointOneWithN1024) {
     EXPECT_NEAR(a.P_per_g, b.P_per_g, 1e-8 * b.P_per_g);
     EXPECT_NEAR(a.e_over_a, b.e_over_a, 1e-8);
 }
+
+TEST(FlatPunch, ToleranceDrivenNResolvesTheEdgeLayer) {
+    // kl/mu = 1000: an edge layer of width ~1e-3 that N = 128 does not resolve (docs/method.md §4);
+    // doubling N until the estimate meets 1e-12 must end with 12 correct digits (checked at 2N).
+    const KernelTable k({1.8, 0.25, 1.0, 1000});
+    const FlatPunchSolution s = solve_flat_punch_to_tolerance(k, 1e-12, {32, Variant::spectral, true});
+    const FlatPunchSolution r = solve_flat_punch(k, {2 * s.n, Variant::spectral, false});
+    std::printf("  tolerance 1e-12 reached at n = %d (error_P %.1e)\n", s.n, s.error_P);
+    EXPECT_LE(s.n, 4096);
+    EXPECT_LE(std::max(s.error_P, s.error_e), 1e-12);
+    EXPECT_NEAR(s.P_per_g, r.P_per_g, 1e-12 * r.P_per_g);
+    EXPECT_NEAR(s.e_over_a, r.e_over_a, 1e-12);
+}

@@ -72,3 +72,19 @@ FlatPunchSolution solve_flat_punch(const KernelTable& kernel, const FlatPunchOpt
 }
 
 }  // namespace punchkit
+
+namespace punchkit {
+
+FlatPunchSolution solve_flat_punch_to_tolerance(const KernelTable& kernel, double tolerance, FlatPunchOptions o,
+                                                int max_n) {
+    require_positive("tol", tolerance);
+    o.error_estimate = true;
+    o.n = std::max(o.n, 4);
+    for (;;) {
+        FlatPunchSolution s = solve_flat_punch(kernel, o);
+        if (std::max(s.error_P, s.error_e) <= tolerance || 2 * o.n > max_n) return s;
+        o.n *= 2;
+    }
+}
+
+}  // namespace punchkit

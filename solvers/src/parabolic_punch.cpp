@@ -220,3 +220,19 @@ ParabolicPunchSolution solve_parabolic_punch(const KernelTable& kernel, const Pa
 }
 
 }  // namespace punchkit
+
+namespace punchkit {
+
+ParabolicPunchSolution solve_parabolic_punch_to_tolerance(const KernelTable& kernel, double tolerance,
+                                                          ParabolicPunchOptions o, int max_n) {
+    require_positive("tol", tolerance);
+    o.error_estimate = true;
+    o.n = std::max(o.n, 4);
+    for (;;) {
+        ParabolicPunchSolution s = solve_parabolic_punch(kernel, o);
+        if (s.error_estimate <= tolerance || 2 * o.n > max_n) return s;
+        o.n *= 2;
+    }
+}
+
+}  // namespace punchkit

@@ -42,4 +42,9 @@ struct FlatPunchSolution {
 /// Throws InvalidParameter for n out of range, NumericalFailure for a singular system.
 FlatPunchSolution solve_flat_punch(const KernelTable& kernel, const FlatPunchOptions& options = {});
 
+/// Doubles n from options.n until max(error_P, error_e) <= tolerance or n would exceed max_n;
+/// returns the last solution (its n and estimates tell whether the tolerance was met).
+FlatPunchSolution solve_flat_punch_to_tolerance(const KernelTable& kernel, double tolerance, FlatPunchOptions options = {},
+                                                int max_n = 4096);
+
 }  // namespace punchkit

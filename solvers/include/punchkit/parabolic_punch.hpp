@@ -49,4 +49,8 @@ Eigen::MatrixXd parabolic_system_matrix(const KernelTable& kernel, int n, Varian
 
 ParabolicPunchSolution solve_parabolic_punch(const KernelTable& kernel, const ParabolicPunchOptions& options = {});
 
+/// Doubles n from options.n until error_estimate <= tolerance or n would exceed max_n.
+ParabolicPunchSolution solve_parabolic_punch_to_tolerance(const KernelTable& kernel, double tolerance,
+                                                          ParabolicPunchOptions options = {}, int max_n = 4096);
+
 }  // namespace punchkit
