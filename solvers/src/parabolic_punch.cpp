@@ -98,6 +98,18 @@ Eigen::MatrixXd system_matrix(const KernelTable& kernel, int n, Variant variant)
     return M;
 }
 
+// (1/pi) int_0^pi phi(cos th) sin(th) Psi(cos th) dth by the midpoint rule on the angles th.
+double density_moment(const Eigen::VectorXd& phi, const std::vector<double>& th, const std::vector<double>& psi) {
+    const int q = static_cast<int>(th.size());
+    double sum = 0.0;
+    for (int j = 0; j < q; ++j) {
+        double f = 0.0;
+        for (int k = 0; k < phi.size(); ++k) f += phi(k) * std::sin((k + 1) * th[j]);
+        sum += (M_PI / q) * std::sqrt(2.0 / M_PI) * f * std::sin(th[j]) * psi[j];
+    }
+    return sum / M_PI;
+}
+
 // (1/pi) int phi(tau) Psi(tau) dtau with Psi(tau) = int_0^pi F(tau - cos psi) dpsi, for eq (4.7).
 double force_kernel_moment(const KernelTable& kernel, const Eigen::VectorXd& phi, Variant variant) {
     const int n = static_cast<int>(phi.size());
@@ -129,13 +141,7 @@ double force_kernel_moment(const KernelTable& kernel, const Eigen::VectorXd& phi
             for (double v : c) sum += v;
             psi[j] -= p.kl * (M_PI / fine.size()) * sum;
         }
-        double total = 0.0;
-        for (int j = 0; j < q; ++j) {
-            double f = 0.0;
-            for (int kk = 0; kk < n; ++kk) f += phi(kk) * std::sin((kk + 1) * th[j]);
-            total += (M_PI / q) * std::sqrt(2.0 / M_PI) * f * std::sin(th[j]) * psi[j];
-        }
-        return total / M_PI;
+        return density_moment(phi, th, psi);
     }
     // Spectral: Psi = sum_i (pi/q) F_reg(tau - x_i) + kl [pi ln 2 - pi e^{tau/mu} L(tau)], where
     // L(tau) = I_0 ln 2 + 2 sum_k (-1)^k I_k T_k(tau)/k is the log potential of e^{-x/mu} (exact),
@@ -157,13 +163,7 @@ double force_kernel_moment(const KernelTable& kernel, const Eigen::VectorXd& phi
             psi[j] += p.kl * (M_PI * std::log(2.0) - M_PI * std::exp(x[j] / p.mu) * L);
         }
     }
-    double sum = 0.0;  // int_0^pi phi(cos th) sin th Psi dth, midpoint rule
-    for (int j = 0; j < q; ++j) {
-        double f = 0.0;
-        for (int k = 0; k < n; ++k) f += phi(k) * std::sin((k + 1) * th[j]);
-        sum += (M_PI / q) * std::sqrt(2.0 / M_PI) * f * std::sin(th[j]) * psi[j];
-    }
-    return sum / M_PI;
+    return density_moment(phi, th, psi);
 }
 
 }  // namespace

@@ -222,19 +222,10 @@ KernelTable::KernelTable(const LayerParameters& p, const KernelTableOptions& opt
     log_c_ = std::log(p.mu / p.eps);
     if (!p.viscous()) return;
     viscous_ = viscous_for(*elastic_, p.mu / p.eps, t_max, opt.use_cache);
-    if (viscous_->has_exponential_tables()) {
-        const UniformGrid& g = viscous_->grid();
-        bx_.resize(g.size());
-        for (long k = g.first(); k <= g.last(); ++k) {
-            UniformGrid::Stencil at_node;  // a stencil that picks node k exactly
-            at_node.first = k - (UniformGrid::points / 2 - 1);
-            if (at_node.first < g.first()) at_node.first = g.first();
-            if (at_node.first + UniformGrid::points - 1 > g.last()) at_node.first = g.last() - UniformGrid::points + 1;
-            at_node.weight.fill(0.0);
-            at_node.weight[k - at_node.first] = 1.0;
-            bx_[k - g.first()] = viscous_->B(at_node) + viscous_->e4_pair(at_node).plus -
-                                 viscous_->expm1_pair(at_node).plus * log_mu_;
-        }
+    if (viscous_->has_exponential_tables()) {  // same grid indexing for all three node arrays
+        const std::vector<double>&b = viscous_->B_nodes(), &e4 = viscous_->e4_nodes(), &em1 = viscous_->expm1_nodes();
+        bx_.resize(b.size());
+        for (std::size_t i = 0; i < b.size(); ++i) bx_[i] = b[i] + e4[i] - em1[i] * log_mu_;
     }
 }
 

@@ -65,8 +65,10 @@ public:
     /// Tables of E4(t/c) - gamma and expm1(t/c) for the spectral remainders; present when |t/c| <= 3
     /// over the table (mu >= w_max/3), else the closed forms are evaluated directly.
     bool has_exponential_tables() const noexcept { return !e4_.empty(); }
-    ValuePair e4_pair(const UniformGrid::Stencil& s) const { return {grid_.apply(e4_, s), mirrored(e4_, s)}; }
-    ValuePair expm1_pair(const UniformGrid::Stencil& s) const { return {grid_.apply(em1_, s), mirrored(em1_, s)}; }
+    /// Node values (index k - grid().first()), for tables built on top of this one.
+    const std::vector<double>& B_nodes() const noexcept { return b_; }
+    const std::vector<double>& e4_nodes() const noexcept { return e4_; }
+    const std::vector<double>& expm1_nodes() const noexcept { return em1_; }
     bool covers(double t) const noexcept { return grid_.covers(t) && grid_.covers(-t); }
 
 private:
