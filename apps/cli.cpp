@@ -41,6 +41,10 @@ void add_punch_options(CLI::App& sub, PunchArgs& a, const std::string& x_default
     sub.add_option("--n", a.n, "collocation points / modes N (2..4096)")->capture_default_str();
     sub.add_option("--tol", a.tol, "target relative error: double N from --n until the estimate is below it (N <= 4096)");
     sub.add_option("--variant", a.variant, "spectral (singular part exact) or paper (as written)")->capture_default_str();
+    sub.add_option("--nodes", a.nodes,
+                   "spectral variant: auto, chebyshev or sine-mapped (x = sin(pi c/2), edge-clustered; auto uses it for "
+                   "the flat punch from kl/mu >= 150)")
+        ->capture_default_str();
     sub.add_option("--x", a.x, "comma-separated x in [-1, 1] for the pressure profile")->capture_default_str();
     sub.add_option("--format", a.format, "json, csv or table")->capture_default_str();
 }
@@ -60,6 +64,8 @@ void warn_if_unresolved(double error_estimate, int n) {
 void PunchArgs::check() {
     p.validate();
     v = parse_variant(variant);
+    nd = parse_nodes(nodes);
+    if (nd == Nodes::sine_mapped && v != Variant::spectral) throw InvalidParameter("nodes", nodes, "auto or chebyshev with --variant paper");
     xs = parse_number_list(x, "x");
     for (double xv : xs) require_in_range("x", xv, -1.0, 1.0);
     require_in_range("n", n, 2, 4096);

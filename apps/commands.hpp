@@ -30,10 +30,12 @@ struct PunchArgs {
     int n = 64;
     double tol = 0;  ///< > 0: double n from --n until the estimate is below tol (max 4096)
     std::string variant = "spectral";
+    std::string nodes = "auto";
     std::string x;
     std::string format = "json";
     // after check():
     Variant v = Variant::spectral;
+    Nodes nd = Nodes::automatic;
     std::vector<double> xs;
     /// Validates every input (names the parameter on error) and parses variant and x.
     void check();

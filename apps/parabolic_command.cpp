@@ -20,8 +20,8 @@ void add_parabolic_command(CLI::App& app, Command& cmd) {
             const Variant variant = args->v;
             const KernelTable kernel(args->p);
             const ParabolicPunchSolution s =
-                args->tol > 0 ? solve_parabolic_punch_to_tolerance(kernel, args->tol, {args->n, variant, true, true})
-                              : solve_parabolic_punch(kernel, {args->n, variant, true, true});
+                args->tol > 0 ? solve_parabolic_punch_to_tolerance(kernel, args->tol, {args->n, variant, true, true, args->nd})
+                              : solve_parabolic_punch(kernel, {args->n, variant, true, true, args->nd});
             args->n = s.n;
             if (args->tol > 0 && s.error_estimate > args->tol)
                 std::fprintf(stderr, "punchkit: warning: --tol %g not reached at n = %d\n", args->tol, s.n);
@@ -34,7 +34,8 @@ void add_parabolic_command(CLI::App& app, Command& cmd) {
             out.set("g", s.g);
             out.set("P_hat", s.P_hat);
             out.set("error_estimate", s.error_estimate);
-            out.set("scheme", std::string(singular_scheme(variant, args->p)));
+            out.set("scheme", s.sine_mapped ? std::string("sine-mapped")
+                                             : std::string(singular_scheme(variant, args->p, 1.0, Nodes::chebyshev)));
             out.columns = {"x", "p"};
             for (double x : args->xs) out.rows.push_back({x, s.pressure(x)});
             return out;

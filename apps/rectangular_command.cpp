@@ -51,8 +51,8 @@ void add_rectangular_command(CLI::App& app, Command& cmd) {
             const std::vector<double>& xs = args->xs;
             const KernelTable kernel(args->p);
             const FlatPunchSolution s = args->tol > 0
-                                            ? solve_flat_punch_to_tolerance(kernel, args->tol, {args->n, variant, true})
-                                            : solve_flat_punch(kernel, {args->n, variant, true});
+                                            ? solve_flat_punch_to_tolerance(kernel, args->tol, {args->n, variant, true, 1.0, args->nd})
+                                            : solve_flat_punch(kernel, {args->n, variant, true, 1.0, args->nd});
             args->n = s.n;
             if (args->tol > 0 && std::max(s.error_P, s.error_e) > args->tol)
                 std::cerr << "punchkit: warning: --tol " << args->tol << " not reached at n = " << s.n << "\n";
@@ -71,7 +71,7 @@ void add_rectangular_command(CLI::App& app, Command& cmd) {
             out.set("error_P_per_g", s.error_P);
             out.set("error_e_over_a", s.error_e);
             out.set("error_Phi", s.error_Phi);
-            out.set("scheme", std::string(singular_scheme(variant, args->p)));
+            out.set("scheme", std::string(singular_scheme(variant, args->p, 1.0, args->nd)));
             out.set("condition_estimate", s.condition_estimate);
             out.set("contact", std::vector<double>{-1.0, 1.0});
             out.columns = {"x", "Phi", "p"};

@@ -178,14 +178,61 @@ TEST(FlatPunch, EightDigitsAtMuPointOneWithN1024) {
 }
 
 TEST(FlatPunch, ToleranceDrivenNResolvesTheEdgeLayer) {
-    // kl/mu = 1000: an edge layer of width ~1e-3 that N = 128 does not resolve (docs/method.md §4);
-    // doubling N until the estimate meets 1e-12 must end with 12 correct digits (checked at 2N).
-    const KernelTable k({1.8, 0.25, 1.0, 1000});
+    // kl/mu = 1e4: an edge layer of width ~1e-4 that even the sine-mapped nodes resolve to 12 digits only
+    // from N ~ 200 (docs/method.md); doubling N until the estimate meets 1e-12 must end with 12 correct
+    // digits (checked at 2N).
+    const KernelTable k({1.8, 0.25, 1.0, 1e4});
     const FlatPunchSolution s = solve_flat_punch_to_tolerance(k, 1e-12, {32, Variant::spectral, true});
     const FlatPunchSolution r = solve_flat_punch(k, {2 * s.n, Variant::spectral, false});
     std::printf("  tolerance 1e-12 reached at n = %d (error_P %.1e)\n", s.n, s.error_P);
+    EXPECT_TRUE(s.sine_mapped);
     EXPECT_LE(s.n, 4096);
     EXPECT_LE(std::max(s.error_P, s.error_e), 1e-12);
     EXPECT_NEAR(s.P_per_g, r.P_per_g, 1e-12 * r.P_per_g);
     EXPECT_NEAR(s.e_over_a, r.e_over_a, 1e-12);
+}
+
+TEST(FlatPunch, SineMappedNodesResolveTheEdgeLayerAtN128) {
+    // Large kl/mu: collocation in c = (2/pi) asin x at N = 128 against the independent Chebyshev-node
+    // discretization (different nodes, log operator and quadrature) at N = 2048, which resolves the
+    // layer by brute force (it needs N ~ 16 sqrt(kl/mu)).
+    struct Case { double eps, mu, kl; };
+    for (Case c : {Case{0.25, 1, 1000}, Case{8, 1, 1000}, Case{0.25, 10, 1e4}}) {
+        const KernelTable k({1.8, c.eps, c.mu, c.kl});
+        EXPECT_STREQ(singular_scheme(Variant::spectral, k.parameters()), "sine-mapped");
+        const FlatPunchSolution m = solve_flat_punch(k, {128, Variant::spectral, false});
+        const FlatPunchSolution r = solve_flat_punch(k, {2048, Variant::spectral, false, 1.0, Nodes::chebyshev});
+        const FlatPunchSolution old = solve_flat_punch(k, {128, Variant::spectral, false, 1.0, Nodes::chebyshev});
+        std::printf("  eps=%g mu=%g kl=%g: |dP|/P sine-mapped N=128 %.1e, Chebyshev N=128 %.1e\n", c.eps, c.mu, c.kl,
+                    std::fabs(m.P_per_g - r.P_per_g) / r.P_per_g, std::fabs(old.P_per_g - r.P_per_g) / r.P_per_g);
+        EXPECT_TRUE(m.sine_mapped);
+        EXPECT_NEAR(m.P_per_g, r.P_per_g, 1e-12 * r.P_per_g);
+        EXPECT_NEAR(m.e_over_a, r.e_over_a, 1e-12);
+        // Pointwise Phi relative to its largest value (the edge layer: |Phi(-1)| = 80–210 here); the
+        // Chebyshev reference's own pointwise error is ~1e-9 in the last case (its N vs N/2 estimate).
+        const double scale = std::max({1.0, std::fabs(r.sif_left), std::fabs(r.sif_right)});
+        EXPECT_NEAR(m.Phi(0.3), r.Phi(0.3), 3e-11 * scale) << "scale " << scale;
+    }
+}
+
+TEST(FlatPunch, SchemeSelection) {
+    EXPECT_STREQ(singular_scheme(Variant::spectral, {1.8, 0.25, 600, 1000}), "separable");
+    EXPECT_STREQ(singular_scheme(Variant::spectral, {1.8, 0.25, 1, 149}), "separable");
+    EXPECT_STREQ(singular_scheme(Variant::spectral, {1.8, 0.25, 1, 150}), "sine-mapped");
+    EXPECT_STREQ(singular_scheme(Variant::spectral, {1.8, 0.25, 1, 1000}, 0.1), "separable");  // short zone
+    EXPECT_STREQ(singular_scheme(Variant::spectral, {1.8, 0.25, 0.5, 1000}), "windowed");
+    EXPECT_STREQ(singular_scheme(Variant::paper, {1.8, 0.25, 1, 1000}), "paper");
+    EXPECT_STREQ(singular_scheme(Variant::spectral, {1.8, 0.25, 600, 0}, 1.0, Nodes::sine_mapped), "sine-mapped");
+    EXPECT_THROW(singular_scheme(Variant::spectral, {1.8, 0.25, 0.5, 1000}, 1.0, Nodes::sine_mapped), InvalidParameter);
+    EXPECT_THROW(parse_nodes("gauss"), InvalidParameter);
+}
+
+TEST(FlatPunch, SineMappedElasticLayerMatchesGalerkin) {
+    // kl = 0 with forced sine-mapped nodes against the independent Galerkin solution above.
+    const KernelTable k({1.8, 0.5, 1, 0});
+    const FlatPunchSolution s = solve_flat_punch(k, {64, Variant::spectral, false, 1.0, Nodes::sine_mapped});
+    const double galerkin = galerkin_elastic_force(k, 48, 160);
+    EXPECT_NEAR(s.P_per_g, galerkin, 1e-10 * galerkin);
+    EXPECT_NEAR(s.e_over_a, 0.0, 1e-13);
+    EXPECT_NEAR(s.sif_left, s.sif_right, 1e-9);
 }

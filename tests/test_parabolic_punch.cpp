@@ -195,3 +195,24 @@ TEST(ParabolicPunch, WindowedSplitBelowMuOneAgreesWithThePaperScheme) {
     for (auto [x, y] : {std::pair{w.a, pp.a}, {w.gamma, pp.gamma}, {w.e, pp.e}, {w.g, pp.g}})
         EXPECT_NEAR(x, y, 1e-7 * std::fabs(y));
 }
+
+TEST(ParabolicPunch, SineMappedCollocationCrossChecksTheOrthogonalPolynomialMethod) {
+    // Opt-in sine-mapped collocation (Phi(+-1) = 0 replaced by g0 and gamma) against the default
+    // orthogonal-polynomial method in x: a second discretization with different unknowns, nodes and
+    // treatment of g0 (no eq 4.7). Agreement is limited by the ~1e-10 noise of the mapped edge values.
+    struct Case { LayerParameters p; int n_mapped, n_reference; double tol; };
+    for (const Case& c : {Case{{1.8, 8, 1000, 1000}, 128, 128, 1e-9}, Case{{1.8, 0.25, 600, 1000}, 128, 128, 1e-9},
+                          Case{{1.8, 8, 10, 3000}, 256, 2048, 1e-7}}) {
+        const KernelTable k(c.p);
+        const ParabolicPunchSolution m = solve_parabolic_punch(k, {c.n_mapped, Variant::spectral, false, true, Nodes::sine_mapped});
+        const ParabolicPunchSolution r = solve_parabolic_punch(k, {c.n_reference, Variant::spectral, false, true});
+        ASSERT_TRUE(m.sine_mapped);
+        ASSERT_FALSE(r.sine_mapped);
+        auto rel = [](double x, double y) { return std::fabs(x - y) / std::max(1e-3, std::fabs(y)); };
+        const double worst = std::max({rel(m.a, r.a), rel(m.gamma, r.gamma), rel(m.e, r.e), rel(m.g, r.g)});
+        std::printf("  %s: worst relative difference %.1e\n", c.p.describe().c_str(), worst);
+        EXPECT_LT(worst, c.tol);
+        for (double x : {-0.9, 0.0, 0.6}) EXPECT_NEAR(m.pressure(x), r.pressure(x), 10 * c.tol);
+        EXPECT_EQ(m.pressure(1.0), 0.0);
+    }
+}

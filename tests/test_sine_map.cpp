@@ -29,6 +29,17 @@ double qags(const Fn& f, double a, double b) {
 
 // int_{-1}^{1} f(t) ln|z - t| dt with the logarithm as an exact QAWS weight when |z| < 1.
 double log_integral(const Fn& f, double z) {
+    if (std::fabs(z) == 1) {  // ln(1 + t) or ln(1 - t): one QAWS endpoint weight
+        gsl_integration_workspace* w = gsl_integration_workspace_alloc(4000);
+        gsl_integration_qaws_table* t = gsl_integration_qaws_table_alloc(0, 0, z < 0, z > 0);
+        gsl_function g{&call, const_cast<Fn*>(&f)};
+        double r = 0, e = 0;
+        const int st = gsl_integration_qaws(&g, -1, 1, t, 0, 1e-13, 4000, w, &r, &e);
+        EXPECT_TRUE(st == 0 || e < 2e-14) << "QAWS status " << st << " error " << e;
+        gsl_integration_qaws_table_free(t);
+        gsl_integration_workspace_free(w);
+        return r;
+    }
     if (!(std::fabs(z) < 1)) return qags([&](double t) { return f(t) * std::log(std::fabs(z - t)); }, -1, 1);
     gsl_integration_workspace* w = gsl_integration_workspace_alloc(4000);
     gsl_integration_qaws_table* left = gsl_integration_qaws_table_alloc(0, 0, 0, 1);   // ln(z - t) on [-1, z]
@@ -89,7 +100,7 @@ TEST(SineMap, LogMatrixIntegratesSmoothDensitiesSpectrally) {
         const SineMappedGrid& g = sine_mapped_grid(n);
         const Eigen::MatrixXd& L = *sine_mapped_log_matrix(n);
         double worst = 0;
-        for (int k = 0; k < n; k += std::max(1, n / 6)) {
+        for (int k = 1; k < n - 1; k += std::max(1, n / 6)) {  // interior rows; the edge rows below
             double s = 0;
             for (int j = 0; j < n; ++j) s += L(k, j) * f(g.c[j]);
             const double xk = g.x[k];
@@ -102,6 +113,15 @@ TEST(SineMap, LogMatrixIntegratesSmoothDensitiesSpectrally) {
             const double ref = log_integral(f, ck) + qags([&](double c) { return f(c) * h(c); }, -1, 1);
             worst = std::max(worst, std::fabs(s - ref));
         }
+        // Edge row c_0 = -1: ln(1 + sin(pi c/2)) = 2 ln(1 + c) + ln((1 + sin(pi c/2))/(1 + c)^2), smooth rest.
+        double edge = 0;
+        for (int j = 0; j < n; ++j) edge += L(0, j) * f(g.c[j]);
+        auto rest = [](double c) {
+            const double u = 0.25 * M_PI * (1 + c);  // 1 + sin(pi c/2) = 2 sin^2(u)
+            return c == -1 ? std::log(M_PI * M_PI / 8) : std::log(2 * std::sin(u) * std::sin(u) / ((1 + c) * (1 + c)));
+        };
+        const double edge_ref = 2 * log_integral(f, -1.0) + qags([&](double c) { return f(c) * rest(c); }, -1, 1);
+        worst = std::max(worst, std::fabs(edge - edge_ref));
         std::printf("n = %d: max error %.2e\n", n, worst);
         EXPECT_LT(worst, previous);
         previous = worst;

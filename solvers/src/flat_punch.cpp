@@ -6,12 +6,13 @@
 
 #include "punchkit/chebyshev.hpp"
 #include "punchkit/errors.hpp"
+#include "punchkit/sine_map.hpp"
 
 namespace punchkit {
 
 double FlatPunchSolution::Phi(double x) const {
     require_in_range("x", x, -1.0, 1.0);
-    return chebyshev_evaluate(chebyshev, x);
+    return chebyshev_evaluate(chebyshev, sine_mapped ? std::asin(x) * M_2_PI : x);
 }
 
 double FlatPunchSolution::pressure(double x) const {
@@ -21,25 +22,27 @@ double FlatPunchSolution::pressure(double x) const {
 
 namespace {
 
-FlatPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant, double l) {
-    const Eigen::MatrixXd A = flat_punch_matrix(kernel, n, variant, l);
-    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(A);
-    const Eigen::VectorXd phi = lu.solve(Eigen::VectorXd::Constant(n, static_cast<double>(n)));  // g = 1
-    if (!phi.allFinite()) throw NumericalFailure("flat punch: the collocation system is singular");
+// Nodal Phi at g = 1 on nodes x with weights w (int phi dxi = sum w_j Phi_j), the Chebyshev
+// coefficients (in the scheme's variable) of the normalized Phi: the solution's derived quantities.
+struct Nodal {
+    Eigen::VectorXd phi;
+    std::vector<double> x, w;
+    double rcond = 0;
+};
+
+FlatPunchSolution from_nodal(const KernelTable& kernel, int n, Variant variant, const Nodal& d,
+                             std::vector<double> (*coefficients)(const Eigen::VectorXd&)) {
+    if (!d.phi.allFinite()) throw NumericalFailure("flat punch: the collocation system is singular");
     FlatPunchSolution s;
     s.parameters = kernel.parameters();
     s.n = n;
     s.variant = variant;
-    s.condition_estimate = lu.rcond();
-    const std::vector<double> x = chebyshev_nodes(n);
-    const double sum = phi.sum();
-    s.P_per_g = M_PI / n * sum;  // Gauss–Chebyshev, exact for the interpolant
-    double moment = 0.0;
-    for (int j = 0; j < n; ++j) moment += phi(j) * x[j];
-    s.e_over_a = moment / sum;
-    std::vector<double> normalized(n);
-    for (int j = 0; j < n; ++j) normalized[j] = phi(j) / s.P_per_g;
-    s.chebyshev = chebyshev_coefficients(normalized);
+    s.condition_estimate = d.rcond;
+    double P = 0.0, moment = 0.0;
+    for (int j = 0; j < n; ++j) P += d.w[j] * d.phi(j), moment += d.w[j] * d.phi(j) * d.x[j];
+    s.P_per_g = P;
+    s.e_over_a = moment / P;
+    s.chebyshev = coefficients(d.phi / P);
     s.sif_left = chebyshev_evaluate(s.chebyshev, -1.0);
     s.sif_right = chebyshev_evaluate(s.chebyshev, 1.0);
     double mn = std::min(s.sif_left, s.sif_right);
@@ -49,15 +52,44 @@ FlatPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant, 
     return s;
 }
 
+std::vector<double> nodal_chebyshev(const Eigen::VectorXd& v) {
+    return chebyshev_coefficients(std::vector<double>(v.data(), v.data() + v.size()));
+}
+
+FlatPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant, double l, Nodes nodes) {
+    Nodal d;
+    if (uses_sine_map(variant, kernel.parameters(), l, nodes)) {
+        const SineMappedGrid& g = sine_mapped_grid(n);
+        const Eigen::PartialPivLU<Eigen::MatrixXd> lu(sine_mapped_flat_punch_matrix(kernel, n, l));
+        d.phi = lu.solve(Eigen::VectorXd::Ones(n));  // g = 1
+        d.rcond = lu.rcond();
+        d.x = g.x;
+        for (double w : g.weight) d.w.push_back(0.5 * M_PI * w);  // dxi/sqrt(1 - xi^2) = (pi/2) dc
+        FlatPunchSolution s = from_nodal(kernel, n, variant, d, [](const Eigen::VectorXd& v) {
+            return chebyshev_coefficients_of_legendre_interpolant(sine_mapped_grid(static_cast<int>(v.size())), v);
+        });
+        s.sine_mapped = true;
+        return s;
+    }
+    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(flat_punch_matrix(kernel, n, variant, l));
+    d.phi = lu.solve(Eigen::VectorXd::Constant(n, static_cast<double>(n)));  // g = 1
+    d.rcond = lu.rcond();
+    d.x = chebyshev_nodes(n);
+    d.w.assign(n, M_PI / n);  // Gauss–Chebyshev, exact for the interpolant
+    return from_nodal(kernel, n, variant, d, nodal_chebyshev);
+}
+
 }  // namespace
 
 FlatPunchSolution solve_flat_punch(const KernelTable& kernel, const FlatPunchOptions& opt) {
     if (opt.n < 2 || opt.n > FlatPunchOptions::max_n)
         throw InvalidParameter("n", opt.n, "an integer in [2, " + std::to_string(FlatPunchOptions::max_n) + "]");
-    FlatPunchSolution s = solve_once(kernel, opt.n, opt.variant, opt.half_length);
+    FlatPunchSolution s = solve_once(kernel, opt.n, opt.variant, opt.half_length, opt.nodes);
     s.error_estimate = s.error_P = s.error_e = s.error_Phi = std::nan("");
-    if (opt.error_estimate && opt.n >= 4) {
-        const FlatPunchSolution h = solve_once(kernel, opt.n / 2, opt.variant, opt.half_length);
+    const int min_n = uses_sine_map(opt.variant, kernel.parameters(), opt.half_length, opt.nodes) ? 3 : 2;
+    const int coarse = std::max(opt.n / 2, min_n);  // the sine-mapped grid needs 3 nodes
+    if (opt.error_estimate && opt.n >= 4 && coarse < opt.n) {
+        const FlatPunchSolution h = solve_once(kernel, coarse, opt.variant, opt.half_length, opt.nodes);
         double dphi = 0.0;
         for (int i = 0; i <= 64; ++i) {
             const double x = std::cos(M_PI * i / 64);

@@ -11,12 +11,15 @@
 #include "punchkit/chebyshev.hpp"
 #include "punchkit/coefficient_matrices.hpp"
 #include "punchkit/errors.hpp"
+#include "punchkit/sine_map.hpp"
 #include "punchkit/windowed_log.hpp"
 
 namespace punchkit {
 
 double ParabolicPunchSolution::pressure(double x) const {
     require_in_range("x", x, -1.0, 1.0);
+    if (sine_mapped)
+        return std::fabs(x) == 1.0 ? 0.0 : chebyshev_evaluate(mapped_Phi, std::asin(x) * M_2_PI) / std::sqrt(1.0 - x * x);
     const double th = std::acos(x);
     double s = 0.0;
     for (std::size_t k = 0; k < phi.size(); ++k) s += phi[k] * std::sin((k + 1) * th);
@@ -174,8 +177,47 @@ Eigen::MatrixXd parabolic_system_matrix(const KernelTable& kernel, int n, Varian
 
 namespace {
 
-ParabolicPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant, bool indentation) {
+// The paper's normalization from the rho = 1 solution.
+void normalize(ParabolicPunchSolution& s) {
+    const double r = std::sqrt(s.P_hat);
+    s.a = 1.0 / r;
+    s.gamma = s.gamma1 / r;
+    s.e = s.e1 / r;
+    s.g = s.g1 / r;
+}
+
+// Sine-mapped scheme: (1/pi) int phi K dxi = g0 + gamma x - x^2/2 collocated at the Gauss–Lobatto nodes
+// with the flat punch's representation phi = Phi/sqrt(1 - x^2) and Phi(-1) = Phi(1) = 0 (eq 4.9): the
+// edge unknowns are replaced by g0 and gamma, a square system with no extrapolation to the edges.
+ParabolicPunchSolution solve_sine_mapped(const KernelTable& kernel, int n) {
+    const SineMappedGrid& g = sine_mapped_grid(n);
+    Eigen::MatrixXd B = sine_mapped_flat_punch_matrix(kernel, n);
+    Eigen::VectorXd rhs(n);
+    for (int k = 0; k < n; ++k) rhs(k) = -0.5 * g.x[k] * g.x[k], B(k, 0) = -1.0, B(k, n - 1) = -g.x[k];
+    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(B);
+    Eigen::VectorXd phi = lu.solve(rhs);
+    if (!phi.allFinite()) throw NumericalFailure("parabolic punch: the collocation system is singular");
+    ParabolicPunchSolution s;
+    s.parameters = kernel.parameters();
+    s.n = n;
+    s.variant = Variant::spectral;
+    s.sine_mapped = true;
+    s.g1 = phi(0);
+    s.gamma1 = phi(n - 1);
+    phi(0) = phi(n - 1) = 0.0;
+    double P = 0.0, moment = 0.0;
+    for (int j = 0; j < n; ++j) P += 0.5 * M_PI * g.weight[j] * phi(j), moment += 0.5 * M_PI * g.weight[j] * phi(j) * g.x[j];
+    s.P_hat = P;
+    if (!(s.P_hat > 0)) throw NumericalFailure("parabolic punch: non-positive force; no contact solution");
+    s.e1 = moment / P;
+    s.mapped_Phi = chebyshev_coefficients_of_legendre_interpolant(g, phi / P);
+    normalize(s);
+    return s;
+}
+
+ParabolicPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant, bool indentation, Nodes nodes) {
     const LayerParameters& p = kernel.parameters();
+    if (nodes == Nodes::sine_mapped && uses_sine_map(variant, p, 1.0, nodes)) return solve_sine_mapped(kernel, n);
     const Eigen::MatrixXd M = system_matrix(kernel, n, variant);
     Eigen::MatrixXd A = Eigen::MatrixXd::Identity(n, n) - M.bottomRows(n);
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
@@ -194,11 +236,7 @@ ParabolicPunchSolution solve_once(const KernelTable& kernel, int n, Variant vari
     s.e1 = (n >= 2 ? phi(1) : 0.0) * std::sqrt(2.0 * M_PI) / 4.0 / s.P_hat;
     s.g1 = indentation ? (s.P_hat * std::log(2.0 * p.eps) + M_PI / 4.0 + force_kernel_moment(kernel, phi, variant)) / M_PI
                        : std::nan("");
-    const double r = std::sqrt(s.P_hat);
-    s.a = 1.0 / r;
-    s.gamma = s.gamma1 / r;
-    s.e = s.e1 / r;
-    s.g = s.g1 / r;
+    normalize(s);
     return s;
 }
 
@@ -208,10 +246,12 @@ ParabolicPunchSolution solve_parabolic_punch(const KernelTable& kernel, const Pa
     if (opt.n < 2 || opt.n > ParabolicPunchOptions::max_n)
         throw InvalidParameter("n", opt.n, "an integer in [2, " + std::to_string(ParabolicPunchOptions::max_n) + "]");
     if (kernel.w_max() < 2.0) throw InvalidParameter("w_max", kernel.w_max(), ">= 2 for contact on [-1, 1]");
-    ParabolicPunchSolution s = solve_once(kernel, opt.n, opt.variant, opt.indentation);
+    ParabolicPunchSolution s = solve_once(kernel, opt.n, opt.variant, opt.indentation, opt.nodes);
     s.error_estimate = std::nan("");
-    if (opt.error_estimate && opt.n >= 4) {
-        const ParabolicPunchSolution h = solve_once(kernel, opt.n / 2, opt.variant, opt.indentation);
+    const int min_n = opt.nodes == Nodes::sine_mapped && opt.variant == Variant::spectral ? 3 : 2;
+    const int coarse = std::max(opt.n / 2, min_n);  // the sine-mapped grid needs 3 nodes
+    if (opt.error_estimate && opt.n >= 4 && coarse < opt.n) {
+        const ParabolicPunchSolution h = solve_once(kernel, coarse, opt.variant, opt.indentation, opt.nodes);
         auto rel = [](double a, double b) { return std::fabs(a - b) / std::max(std::fabs(a), 1e-300); };
         s.error_estimate = std::max({rel(s.a, h.a), rel(s.gamma, h.gamma), rel(s.e, h.e),
                                      opt.indentation ? rel(s.g, h.g) : 0.0});

@@ -6,6 +6,7 @@
 #include "punchkit/chebyshev.hpp"
 #include "fftw_lock.hpp"
 #include "punchkit/errors.hpp"
+#include "punchkit/sine_map.hpp"
 #include "punchkit/windowed_log.hpp"
 
 namespace punchkit {
@@ -18,8 +19,30 @@ Variant parse_variant(const std::string& s) {
     throw InvalidParameter("variant", s, "paper or spectral");
 }
 
-const char* singular_scheme(Variant v, const LayerParameters& p) {
+const char* to_string(Nodes m) {
+    return m == Nodes::automatic ? "auto" : m == Nodes::chebyshev ? "chebyshev" : "sine-mapped";
+}
+
+Nodes parse_nodes(const std::string& s) {
+    if (s == "auto") return Nodes::automatic;
+    if (s == "chebyshev") return Nodes::chebyshev;
+    if (s == "sine-mapped") return Nodes::sine_mapped;
+    throw InvalidParameter("nodes", s, "auto, chebyshev or sine-mapped");
+}
+
+bool uses_sine_map(Variant v, const LayerParameters& p, double l, Nodes nodes) {
+    if (v == Variant::paper || nodes == Nodes::chebyshev) return false;
+    const bool separable = !p.viscous() || p.mu >= separable_mu_min;
+    if (nodes == Nodes::sine_mapped) {
+        if (!separable) throw InvalidParameter("mu", p.mu, ">= 1 (or kl = 0) for sine-mapped nodes");
+        return true;
+    }
+    return p.viscous() && separable && p.kl * l >= sine_map_min_kl_over_mu * p.mu;
+}
+
+const char* singular_scheme(Variant v, const LayerParameters& p, double l, Nodes nodes) {
     if (v == Variant::paper) return "paper";
+    if (uses_sine_map(v, p, l, nodes)) return "sine-mapped";
     if (!p.viscous()) return "elastic";
     return p.mu >= separable_mu_min ? "separable" : "windowed";
 }
@@ -99,6 +122,31 @@ Eigen::MatrixXd flat_punch_matrix(const KernelTable& kernel, int n, Variant vari
             }
             A(k, j) += r.minus + log_l * (p.kl * e - 1.0 - p.kl);
             if (j != k) A(j, k) += r.plus + log_l * (p.kl / e - 1.0 - p.kl);
+        }
+    return A;
+}
+
+Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, double l) {
+    if (!(l > 0 && l <= 1)) throw InvalidParameter("half_length", l, "in (0, 1]");
+    if (kernel.w_max() < 2.0 * l) throw InvalidParameter("w_max", kernel.w_max(), ">= 2 half_length");
+    const LayerParameters& p = kernel.parameters();
+    if (p.viscous() && p.mu < separable_mu_min)
+        throw InvalidParameter("mu", p.mu, ">= 1 for the sine-mapped scheme (separable split)");
+    const SineMappedGrid& g = sine_mapped_grid(n);
+    const std::shared_ptr<const Eigen::MatrixXd> L = sine_mapped_log_matrix(n);
+    const double log_l = std::log(l);
+    Eigen::MatrixXd A(n, n);
+    // Coefficient of ln|v| at w = l (x_j - x_k): kl e^{w/mu} - 1 - kl.
+    auto coefficient = [&p](double e) { return p.viscous() ? p.kl * e - 1.0 - p.kl : -1.0; };
+#pragma omp parallel for schedule(dynamic, 8)
+    for (int k = 0; k < n; ++k)
+        for (int j = k; j < n; ++j) {  // x ascending: d = x_j - x_k >= 0
+            const double d = l * (g.x[j] - g.x[k]);
+            const KernelTable::Pair r = kernel.regular_pair(d);
+            const double e = p.viscous() ? std::exp(d / p.mu) : 1.0;
+            const double up = coefficient(e), down = coefficient(1.0 / e);
+            A(k, j) = 0.5 * (up * (*L)(k, j) + g.weight[j] * (r.plus + log_l * up));
+            if (j != k) A(j, k) = 0.5 * (down * (*L)(j, k) + g.weight[k] * (r.minus + log_l * down));
         }
     return A;
 }

@@ -4,19 +4,25 @@
 #include <map>
 #include <mutex>
 
+#include "punchkit/chebyshev.hpp"
 #include "punchkit/errors.hpp"
-#include "punchkit/gauss_rules.hpp"
+#include <Eigen/Eigenvalues>
 
 namespace punchkit {
 
-const SineMappedGrid& sine_mapped_grid(int n) {
-    static std::map<int, SineMappedGrid> cache;
-    static std::mutex m;
-    std::lock_guard<std::mutex> lock(m);
-    auto it = cache.find(n);
-    if (it != cache.end()) return it->second;
-    const QuadratureRule& r = gauss_legendre(n);
-    SineMappedGrid g{r.node, r.weight, std::vector<double>(n), Eigen::MatrixXd(n, n)};
+namespace {
+
+// Gauss–Lobatto–Legendre: +-1 and the zeros of P'_{n-1} (eigenvalues of the Jacobi(1,1) matrix);
+// weights 2/(n (n-1) P_{n-1}(c)^2).
+SineMappedGrid lobatto_grid(int n) {
+    SineMappedGrid g{std::vector<double>(n), std::vector<double>(n), std::vector<double>(n), Eigen::MatrixXd(n, n)};
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(n - 2, n - 2);
+    for (int k = 1; k < n - 2; ++k) J(k - 1, k) = J(k, k - 1) = std::sqrt(k * (k + 2.0) / ((2.0 * k + 1.0) * (2.0 * k + 3.0)));
+    const Eigen::VectorXd inner = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(J, Eigen::EigenvaluesOnly).eigenvalues();
+    g.c[0] = -1.0, g.c[n - 1] = 1.0;
+    for (int j = 1; j < n - 1; ++j) g.c[j] = inner(j - 1);
+    for (int j = 0; j < n / 2; ++j) g.c[n - 1 - j] = 0.5 * (g.c[n - 1 - j] - g.c[j]), g.c[j] = -g.c[n - 1 - j];
+    if (n % 2) g.c[n / 2] = 0.0;
     for (int j = 0; j < n; ++j) {
         g.x[j] = std::sin(0.5 * M_PI * g.c[j]);
         double p0 = 1.0, p1 = g.c[j];
@@ -26,8 +32,22 @@ const SineMappedGrid& sine_mapped_grid(int n) {
             p0 = p1;
             p1 = p2;
         }
+        const double last = g.legendre(n - 1, j);
+        g.weight[j] = 2.0 / (n * (n - 1.0) * last * last);
     }
-    return cache.emplace(n, std::move(g)).first->second;
+    return g;
+}
+
+}  // namespace
+
+const SineMappedGrid& sine_mapped_grid(int n) {
+    if (n < 3) throw InvalidParameter("n", n, ">= 3 for the sine-mapped (Gauss–Lobatto) grid");
+    static std::map<int, SineMappedGrid> cache;
+    static std::mutex m;
+    std::lock_guard<std::mutex> lock(m);
+    auto it = cache.find(n);
+    if (it != cache.end()) return it->second;
+    return cache.emplace(n, lobatto_grid(n)).first->second;
 }
 
 namespace {
@@ -35,7 +55,10 @@ namespace {
 // Q_0..Q_n at z > 1 (decaying: ratios Q_m/Q_{m-1} by backward recurrence from the asymptotic ratio 1/rho).
 // Near z = 1 the recurrence is nearly neutral for m < 1/acosh(z) and rounding accumulates over the
 // ~20/acosh(z) steps (3e-13 at z - 1 = 2e-6 in double), hence extended precision.
-std::vector<double> legendre_q_outside(double z, int n) {
+// Q_0 = (1/2) log1p(2/(z - 1)), z - 1 exact in floating point (Sterbenz) and consistent with the z of the
+// recurrence (an inconsistent pair costs ~1e-16/(z - 1) near the edge).
+std::vector<long double> legendre_q_outside(double z, int n) {
+    const double d = z - 1.0;
     const double a = std::acosh(z);
     const long extra = std::min(4000000L, static_cast<long>(std::ceil(20.0 / a)) + 10);
     const long double zl = z;
@@ -45,19 +68,21 @@ std::vector<double> legendre_q_outside(double z, int n) {
         r = m / ((2.0L * m + 1.0L) * zl - (m + 1.0L) * r);
         if (m <= n) ratio[m] = r;
     }
-    std::vector<double> q(n + 1);
-    long double qm = std::atanh(1.0L / zl);
-    q[0] = static_cast<double>(qm);
-    for (int m = 1; m <= n; ++m) q[m] = static_cast<double>(qm *= ratio[m]);
+    std::vector<long double> q(n + 1);
+    q[0] = 0.5L * std::log1p(2.0L / static_cast<long double>(d));
+    for (int m = 1; m <= n; ++m) q[m] = q[m - 1] * ratio[m];
     return q;
 }
 
-// Ferrers' Q_0..Q_n on (-1, 1) by forward recurrence (stable on the cut).
-std::vector<double> legendre_q_inside(double x, int n) {
-    std::vector<double> q(n + 1);
-    q[0] = std::atanh(x);
-    if (n >= 1) q[1] = x * q[0] - 1.0;
-    for (int m = 1; m < n; ++m) q[m + 1] = ((2.0 * m + 1.0) * x * q[m] - m * q[m - 1]) / (m + 1.0);
+// Ferrers' Q_0..Q_n on (-1, 1) by forward recurrence (stable on the cut). Near +-1 and for m < 1/acos|x|,
+// Q_m ~ ln(2/(m acos|x|)) while the moments need Q_{m+1} - Q_{m-1} ~ 1/m: extended precision keeps
+// the cancellation (~4m ulps in double) below double rounding.
+std::vector<long double> legendre_q_inside(double x, int n) {
+    std::vector<long double> q(n + 1);
+    const long double xl = x;
+    q[0] = std::atanh(xl);
+    if (n >= 1) q[1] = xl * q[0] - 1.0L;
+    for (int m = 1; m < n; ++m) q[m + 1] = ((2.0L * m + 1.0L) * xl * q[m] - m * q[m - 1]) / (m + 1.0L);
     return q;
 }
 
@@ -74,10 +99,13 @@ std::vector<double> legendre_log_moments(double z, int n) {
     const double az = std::fabs(z);
     mu[0] = xlogx(z + 1.0) - xlogx(z - 1.0) - 2.0;
     if (n == 1) return mu;
-    if (az == 1.0) throw InvalidParameter("z", z, "not +-1 for moments of degree >= 1");
-    const std::vector<double> q = az < 1.0 ? legendre_q_inside(z, n) : legendre_q_outside(az, n);
+    if (az == 1.0) {  // int P_m(t) ln(1 - t) dt = -2/(m (m+1)); mu_m(-1) = (-1)^m mu_m(1)
+        for (int m = 1; m < n; ++m) mu[m] = (z < 0 && (m % 2) ? 2.0 : -2.0) / (m * (m + 1.0));
+        return mu;
+    }
+    const std::vector<long double> q = az < 1.0 ? legendre_q_inside(z, n) : legendre_q_outside(az, n);
     for (int m = 1; m < n; ++m) {
-        const double v = 2.0 * (q[m + 1] - q[m - 1]) / (2.0 * m + 1.0);
+        const double v = static_cast<double>(2.0L * (q[m + 1] - q[m - 1]) / (2.0L * m + 1.0L));
         mu[m] = (z < -1.0 && (m % 2)) ? -v : v;  // mu_m(-z) = (-1)^m mu_m(z)
     }
     return mu;
@@ -105,7 +133,7 @@ std::shared_ptr<const Eigen::MatrixXd> sine_mapped_log_matrix(int n) {
     for (int k = 0; k < n; ++k) {
         const std::vector<double> a = legendre_log_moments(g.c[k], n), b = legendre_log_moments(2.0 - g.c[k], n),
                                   c = legendre_log_moments(-2.0 - g.c[k], n);
-        for (int j = 0; j < n; ++j) moments(k, j) = (a[j] + b[j] + c[j]) * (j + 0.5);
+        for (int j = 0; j < n; ++j) moments(k, j) = (a[j] + b[j] + c[j]) * (j + 1 < n ? j + 0.5 : 0.5 * (n - 1.0));
     }
     auto L = std::make_shared<Eigen::MatrixXd>(moments * g.legendre);
     for (int j = 0; j < n; ++j)
@@ -120,7 +148,7 @@ std::vector<double> legendre_coefficients(const SineMappedGrid& g, const Eigen::
     for (int m = 0; m < n; ++m) {
         double s = 0.0;
         for (int j = 0; j < n; ++j) s += g.weight[j] * g.legendre(m, j) * values(j);
-        a[m] = (m + 0.5) * s;
+        a[m] = (m + 1 < n ? m + 0.5 : 0.5 * (n - 1.0)) * s;  // Lobatto: ||P_{n-1}||^2 = 2/(n-1) discretely
     }
     return a;
 }
@@ -134,6 +162,14 @@ double legendre_evaluate(const std::vector<double>& a, double c) {
         p1 = p2;
     }
     return s;
+}
+
+std::vector<double> chebyshev_coefficients_of_legendre_interpolant(const SineMappedGrid& grid,
+                                                                    const Eigen::VectorXd& values) {
+    const std::vector<double> a = legendre_coefficients(grid, values), t = chebyshev_nodes(static_cast<int>(a.size()));
+    std::vector<double> v(t.size());
+    for (std::size_t i = 0; i < t.size(); ++i) v[i] = legendre_evaluate(a, t[i]);
+    return chebyshev_coefficients(v);
 }
 
 }  // namespace punchkit

@@ -15,6 +15,7 @@ struct FlatPunchOptions {
     Variant variant = Variant::spectral;
     bool error_estimate = true;          ///< also solve at n/2 and report the difference
     double half_length = 1.0;            ///< contact zone half-length l in (0, 1] (unilateral solver)
+    Nodes nodes = Nodes::automatic;      ///< spectral variant: Chebyshev or sine-mapped collocation
     static constexpr int max_n = 4096;   // 134 MB matrix, ~20 s LU on 2 cores
 };
 
@@ -33,6 +34,7 @@ struct FlatPunchSolution {
     double error_Phi = 0;       ///< max over 65 points of |Phi_n - Phi_{n/2}| (normalized Phi; edges included)
     double condition_estimate = 0;  ///< reciprocal condition estimate of the collocation matrix (LU)
     std::vector<double> chebyshev;  ///< Chebyshev coefficients of the normalized Phi (c_0/2 + sum c_m T_m)
+    bool sine_mapped = false;       ///< chebyshev is in c = (2/pi) asin x (scheme "sine-mapped"), else in x
 
     double Phi(double x) const;       ///< normalized Phi(x) = p(x) sqrt(1 - x^2), |x| <= 1
     double pressure(double x) const;  ///< p(x) = q(x) a / P, |x| < 1

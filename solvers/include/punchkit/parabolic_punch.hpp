@@ -20,6 +20,11 @@ struct ParabolicPunchOptions {
     Variant variant = Variant::spectral;
     bool error_estimate = true;  ///< also solve with n/2 modes and report the difference
     bool indentation = true;     ///< compute g0 (eq 4.7; needs the F_0n row)
+    /// automatic and chebyshev: the orthogonal-polynomial method in x. sine_mapped (opt-in): collocation
+    /// in c = (2/pi) asin x; resolves the edge layer at large kl/mu, but g0 and gamma come from the edge
+    /// values, which carry ~1e-10 relative rounding noise at n >= 64 (measured), so it is a cross-check,
+    /// not the default.
+    Nodes nodes = Nodes::automatic;
     static constexpr int max_n = 4096;
 };
 
@@ -38,7 +43,12 @@ struct ParabolicPunchSolution {
     double e = 0;        ///< e sqrt(Theta_f/(P R))
     double g = 0;        ///< g sqrt(Theta_f R/P)
     double error_estimate = 0;  ///< max relative change of a, gamma, e, g between n and n/2
-    std::vector<double> phi;    ///< phi_n, n = 1..N, at rho = 1
+    std::vector<double> phi;    ///< phi_n, n = 1..N, at rho = 1 (empty for the sine-mapped scheme)
+    /// Nodes::sine_mapped: eq (2.4) with g0 + gamma x - x^2/2 collocated at Gauss–Lobatto nodes in
+    /// c = (2/pi) asin x, unknowns Phi = phi sqrt(1 - x^2) with Phi(+-1) = 0 replaced by g0 and gamma;
+    /// `mapped_Phi` holds the Chebyshev coefficients in c of Phi/P_hat.
+    bool sine_mapped = false;
+    std::vector<double> mapped_Phi;
 
     double pressure(double x) const;  ///< p(x) = q(x) a / P, |x| <= 1
 };

@@ -22,8 +22,20 @@ enum class Variant { paper, spectral };
 
 /// Below this mu the spectral variant uses the windowed split instead of the separable one.
 inline constexpr double separable_mu_min = 1.0;
-/// "paper", "separable", "windowed" or "elastic" (kl = 0: nothing to split): what the solver does.
-const char* singular_scheme(Variant v, const LayerParameters& p);
+/// From this kl l/mu on (mu >= separable_mu_min) the spectral variant collocates in the sine-mapped
+/// variable (sine_map.hpp): the solution has an edge layer of width ~mu/(kl l), which Chebyshev
+/// nodes in x resolve only with n ~ 16 sqrt(kl l/mu), the mapped nodes with n ~ (kl l/mu)^(1/4).
+inline constexpr double sine_map_min_kl_over_mu = 150.0;
+/// Collocation nodes of the spectral variant: automatic (sine-mapped from kl l/mu >= sine_map_min_kl_over_mu
+/// when mu >= separable_mu_min), or forced (for comparisons; sine_mapped needs mu >= 1 or kl = 0).
+enum class Nodes { automatic, chebyshev, sine_mapped };
+const char* to_string(Nodes m);
+Nodes parse_nodes(const std::string& s);  ///< "auto" | "chebyshev" | "sine-mapped", else InvalidParameter
+/// Whether the spectral variant uses the sine-mapped scheme on a zone of half-length l.
+bool uses_sine_map(Variant v, const LayerParameters& p, double half_length = 1.0, Nodes nodes = Nodes::automatic);
+/// "paper", "separable", "sine-mapped", "windowed" or "elastic" (kl = 0: nothing to split).
+const char* singular_scheme(Variant v, const LayerParameters& p, double half_length = 1.0,
+                            Nodes nodes = Nodes::automatic);
 
 const char* to_string(Variant v);
 Variant parse_variant(const std::string& s);  ///< "paper" | "spectral", else InvalidParameter
@@ -33,5 +45,13 @@ Variant parse_variant(const std::string& s);  ///< "paper" | "spectral", else In
 /// xi - x only, so the zone's centre does not matter): the zone is mapped to [-1, 1], w = l (s - r),
 /// and K(l v) = -ln|v| + ln(eps/l) + F(l v). Requires kernel.w_max() >= 2 half_length.
 Eigen::MatrixXd flat_punch_matrix(const KernelTable& kernel, int n, Variant variant, double half_length = 1.0);
+
+/// The same equation collocated at the n Gauss–Lobatto nodes c_k (n >= 3) of the sine-mapped variable
+/// (x = sin(pi c/2), sine_map.hpp) for the unknowns Phi_j = Phi(x_j): A Phi = g, where
+///   (1/pi) int phi K dxi = (1/2) int_{-1}^{1} Phi(x(c')) K(x(c') - x) dc'
+/// and K(l v) = (kl e^{l v/mu} - 1 - kl) ln|v| + R(l v) + ln l (kl e^{l v/mu} - 1 - kl) as in the
+/// separable split: A_kj = (1/2)[(kl e_kj - 1 - kl) L_kj + w_j (R_kj + ln l (kl e_kj - 1 - kl))].
+/// Geometric in n also across the edge layer; mu >= separable_mu_min or kl = 0.
+Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, double half_length = 1.0);
 
 }  // namespace punchkit

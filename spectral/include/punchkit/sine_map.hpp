@@ -8,19 +8,20 @@
 ///   ln|xi - x| = ln|c' - c| + ln|c' - (2 - c)| + ln|c' - (-2 - c)| + A(c, c'),
 ///   A = ln|2 sin(pi (c' - c)/4)/(c' - c)| + ln|cos(pi (c + c')/4)/((2 - c - c')(2 + c + c'))|,
 /// A analytic on [-1, 1]^2 (sin a - sin b = 2 cos((a+b)/2) sin((a-b)/2)). The three logarithms are
-/// integrated exactly against Legendre series (product integration), A by Gauss–Legendre.
+/// integrated exactly against Legendre series (product integration), A by Gauss–Lobatto.
 #include <Eigen/Dense>
 #include <memory>
 #include <vector>
 
 namespace punchkit {
 
-/// Gauss–Legendre nodes c_j and weights w_j with x_j = sin(pi c_j / 2), and P(m, j) = P_m(c_j).
+/// Gauss–Lobatto–Legendre nodes c_j (c_0 = -1, c_{n-1} = 1: edge values are unknowns, not
+/// extrapolations) and weights w_j, x_j = sin(pi c_j / 2), and P(m, j) = P_m(c_j).
 struct SineMappedGrid {
     std::vector<double> c, weight, x;
     Eigen::MatrixXd legendre;  ///< P_m(c_j), m, j = 0..n-1
 };
-const SineMappedGrid& sine_mapped_grid(int n);  ///< cached, thread-safe
+const SineMappedGrid& sine_mapped_grid(int n);  ///< n >= 3; cached, thread-safe
 
 /// mu_m(z) = int_{-1}^{1} P_m(t) ln|z - t| dt for m = 0..n-1, any real z:
 /// mu_0 = (z+1) ln|z+1| - (z-1) ln|z-1| - 2, mu_m = 2 (Q_{m+1}(z) - Q_{m-1}(z))/(2m+1) (m >= 1), with
@@ -31,13 +32,17 @@ std::vector<double> legendre_log_moments(double z, int n);
 double sine_map_log_remainder(double c, double cp);
 
 /// L with sum_j L_kj f(c_j) = int_{-1}^{1} f(c') ln|x(c') - x(c_k)| dc' for the degree < n interpolant
-/// f of values f(c_j) at the Gauss–Legendre nodes: exact for the three logarithms, Gauss for A
+/// f of values f(c_j) at the Gauss–Lobatto nodes: exact for the three logarithms, Gauss for A
 /// (geometric). O(n^3) once per n (one matrix product), cached; shared by all parameter sets.
 std::shared_ptr<const Eigen::MatrixXd> sine_mapped_log_matrix(int n);
 
-/// Legendre coefficients a_m of the interpolant of values at the Gauss–Legendre nodes (sum_m a_m P_m).
+/// Legendre coefficients a_m of the interpolant of values at the Gauss–Lobatto nodes (sum_m a_m P_m).
 std::vector<double> legendre_coefficients(const SineMappedGrid& grid, const Eigen::VectorXd& values);
-/// sum_m a_m P_m(c) by Clenshaw's recurrence.
+/// sum_m a_m P_m(c) (three-term recurrence).
 double legendre_evaluate(const std::vector<double>& a, double c);
+/// Chebyshev coefficients in c (c_0/2 + sum c_m T_m(c), as chebyshev_coefficients) of the interpolant
+/// of values at the Gauss–Lobatto nodes: the same polynomial, evaluable by chebyshev_evaluate.
+std::vector<double> chebyshev_coefficients_of_legendre_interpolant(const SineMappedGrid& grid,
+                                                                    const Eigen::VectorXd& values);
 
 }  // namespace punchkit
