@@ -150,3 +150,21 @@ TEST(CliRectangular, UnilateralContactZone) {
     EXPECT_GT(j["points"][0]["p"].get<double>(), 0.0);
     EXPECT_EQ(run_cli("rectangular --contact partial").code, 2);
 }
+
+TEST(CliNodes, SineMappedNodesAreSelectableAndReported) {
+    // Automatic choice from kl/mu >= 150, forced choices, and bad values (exit 2, parameter named).
+    const json a = json::parse(run_cli("rectangular --eps 0.25 --mu 1 --kl 1000 --n 128").out);
+    EXPECT_EQ(a["scheme"], "sine-mapped");
+    const json c = json::parse(run_cli("rectangular --eps 0.25 --mu 1 --kl 1000 --n 128 --nodes chebyshev").out);
+    EXPECT_EQ(c["scheme"], "separable");
+    EXPECT_NEAR(a["P_per_g"].get<double>(), c["P_per_g"].get<double>(), 1e-7 * c["P_per_g"].get<double>());
+    const json p = json::parse(run_cli("parabolic --eps 8 --mu 1000 --kl 1000 --n 64 --nodes sine-mapped").out);
+    EXPECT_EQ(p["scheme"], "sine-mapped");
+    for (const char* bad : {"rectangular --nodes gauss", "parabolic --nodes sine-mapped --variant paper",
+                            "rectangular --mu 0.5 --nodes sine-mapped"}) {
+        const auto r = run_cli(bad);
+        EXPECT_EQ(r.code, 2) << bad;
+        EXPECT_TRUE(r.out.empty()) << bad;
+        EXPECT_TRUE(r.err.find("nodes") != std::string::npos || r.err.find("mu") != std::string::npos) << r.err;
+    }
+}
