@@ -126,6 +126,52 @@ Eigen::MatrixXd flat_punch_matrix(const KernelTable& kernel, int n, Variant vari
     return A;
 }
 
+namespace {
+
+// Rows whose nodes lie within edge_band of x = +-1 are up to ~1/n^4 apart in x, so their smooth parts
+// (R and the log coefficient, functions of x_k) differ by less than their rounding: the differences,
+// which carry the edge value, would be noise. Resampling those parts from a 16-point Chebyshev
+// interpolant in x on the band makes their errors a smooth (polynomial) function of x_k.
+// Measured at n = 1024, kl = 0: edge-value noise 2.5e-11 -> (see tests).
+void resample_edge_rows(const KernelTable& kernel, const SineMappedGrid& g, const Eigen::MatrixXd& L, double l,
+                        Eigen::MatrixXd& A) {
+    const LayerParameters& p = kernel.parameters();
+    const int n = static_cast<int>(g.x.size()), m = 16;
+    const double band = 1e-3 * std::min(1.0, p.eps / l), log_l = std::log(l);
+    std::vector<double> lambda(m), y(m);  // Chebyshev points of the second kind, barycentric weights
+    for (int i = 0; i < m; ++i) lambda[i] = (i % 2 ? -1.0 : 1.0) * (i == 0 || i == m - 1 ? 0.5 : 1.0);
+    for (int side : {-1, 1}) {
+        for (int i = 0; i < m; ++i) y[i] = side * (1.0 - 0.5 * band * (1.0 - std::cos(M_PI * i / (m - 1))));
+        std::vector<int> rows;
+        for (int k = 0; k < n; ++k)
+            if (1.0 - std::fabs(g.x[k]) < band && (g.x[k] > 0) == (side > 0)) rows.push_back(k);
+        if (rows.empty()) continue;
+#pragma omp parallel for schedule(static)
+        for (int j = 0; j < n; ++j) {
+            double R[16], C[16];
+            for (int i = 0; i < m; ++i) {
+                const double w = l * (g.x[j] - y[i]);
+                const KernelTable::Pair r = kernel.regular_pair(std::fabs(w));
+                R[i] = w >= 0 ? r.plus : r.minus;
+                C[i] = p.viscous() ? p.kl * std::exp(w / p.mu) - 1.0 - p.kl : -1.0;
+            }
+            for (int k : rows) {
+                double num_r = 0, num_c = 0, den = 0;
+                int exact = -1;
+                for (int i = 0; i < m; ++i) {
+                    if (g.x[k] == y[i]) exact = i;
+                    const double t = lambda[i] / (g.x[k] - y[i]);
+                    num_r += t * R[i], num_c += t * C[i], den += t;
+                }
+                const double r = exact >= 0 ? R[exact] : num_r / den, c = exact >= 0 ? C[exact] : num_c / den;
+                A(k, j) = 0.5 * (c * L(k, j) + g.weight[j] * (r + log_l * c));
+            }
+        }
+    }
+}
+
+}  // namespace
+
 Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, double l) {
     if (!(l > 0 && l <= 1)) throw InvalidParameter("half_length", l, "in (0, 1]");
     if (kernel.w_max() < 2.0 * l) throw InvalidParameter("w_max", kernel.w_max(), ">= 2 half_length");
@@ -148,6 +194,7 @@ Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, 
             A(k, j) = 0.5 * (up * (*L)(k, j) + g.weight[j] * (r.plus + log_l * up));
             if (j != k) A(j, k) = 0.5 * (down * (*L)(j, k) + g.weight[k] * (r.minus + log_l * down));
         }
+    resample_edge_rows(kernel, g, *L, l, A);
     return A;
 }
 
