@@ -93,6 +93,14 @@ void BM_FlatCollocationMatrix(benchmark::State& state) {
 }
 BENCHMARK(BM_FlatCollocationMatrix)->RangeMultiplier(2)->Range(16, 2048)->Unit(benchmark::kMillisecond);
 
+// The whole parabolic system (4.14) of the spectral variant: H_mn by DCT plus the exact banded
+// (kl/mu) E' a E part. What a solve assembles before its LU.
+void BM_ParabolicSystemMatrix(benchmark::State& state) {
+    const int n = static_cast<int>(state.range(0));
+    for (auto _ : state) benchmark::DoNotOptimize(parabolic_system_matrix(kernel(), n, Variant::spectral));
+}
+BENCHMARK(BM_ParabolicSystemMatrix)->RangeMultiplier(2)->Range(16, 2048)->Unit(benchmark::kMillisecond);
+
 void BM_DenseLU(benchmark::State& state) {
     const int n = static_cast<int>(state.range(0));
     const Eigen::MatrixXd A = flat_punch_matrix(kernel(), n, Variant::spectral);

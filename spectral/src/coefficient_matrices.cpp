@@ -4,6 +4,8 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_sf_bessel.h>
 
+#include <omp.h>
+
 #include <cmath>
 #include <memory>
 
@@ -27,13 +29,13 @@ Eigen::MatrixXd kernel_coefficient_matrix(const PairKernel& k, int rows, int col
     // The q^2 work arrays are kept per thread between calls: fresh pages cost more than the
     // transform itself on this kind of machine (page faults).
     const std::size_t qq = static_cast<std::size_t>(q) * q;
-    thread_local std::vector<double> bx, by, bl;
-    for (auto* b : {&bx, &by, &bl})
+    thread_local std::vector<double> bx, bl;
+    for (auto* b : {&bx, &bl})
         if (b->size() < qq) b->resize(qq);
     struct View {
         double* p;
         double* get() const { return p; }
-    } X{bx.data()}, Y{by.data()}, L{bl.data()};
+    } X{bx.data()}, L{bl.data()};
     auto at = [q](double* v, int i, int j) -> double& { return v[static_cast<std::size_t>(i) * q + j]; };
 #pragma omp parallel for schedule(dynamic, 16)
     for (int i = 0; i < q; ++i)
@@ -50,17 +52,43 @@ Eigen::MatrixXd kernel_coefficient_matrix(const PairKernel& k, int rows, int col
             for (int i = ib; i < std::min(q, ib + block); ++i)
                 for (int j = std::max(jb, i + 1); j < std::min(q, jb + block); ++j) at(X.get(), j, i) = at(L.get(), i, j);
     // Row-major q x q: dimension 0 is psi (cosine), dimension 1 is theta (sine).
-    // Y[m][k] = 4 sum_i sum_j X[i][j] cos(pi m (i+1/2)/q) sin(pi (k+1)(j+1/2)/q).
-    fftw_plan plan = fftw_locked_plan(
-        [&] { return fftw_plan_r2r_2d(q, q, X.get(), Y.get(), FFTW_REDFT10, FFTW_RODFT10, FFTW_ESTIMATE); });
-    fftw_execute(plan);
-    fftw_locked_destroy(plan);
+    // Y[m][k] = 4 sum_i sum_j X[i][j] cos(pi m (i+1/2)/q) sin(pi (k+1)(j+1/2)/q), as two batches of 1-D
+    // transforms split over the threads (FFTW itself is single-threaded here), the second pruned to
+    // the `cols` columns that are kept: RODFT10 along theta for every psi row, then REDFT10 along psi.
+    double* x = X.get();
+#pragma omp parallel
+    {
+        const int nt = omp_get_num_threads(), t = omp_get_thread_num();
+        auto chunk = [nt, t](int total, int& first, int& count) {
+            first = static_cast<int>(static_cast<long>(total) * t / nt);
+            count = static_cast<int>(static_cast<long>(total) * (t + 1) / nt) - first;
+        };
+        int r0, nr, c0, nc;
+        chunk(q, r0, nr);
+        chunk(cols, c0, nc);
+        const fftw_r2r_kind sine = FFTW_RODFT10, cosine = FFTW_REDFT10;
+        fftw_plan rows_plan = nullptr, cols_plan = nullptr;
+        double* rp = x + static_cast<std::size_t>(r0) * q;
+        double* cp = x + c0;
+        if (nr > 0)
+            rows_plan = fftw_locked_plan([&] {
+                return fftw_plan_many_r2r(1, &q, nr, rp, nullptr, 1, q, rp, nullptr, 1, q, &sine, FFTW_ESTIMATE);
+            });
+        if (nr > 0) fftw_execute(rows_plan);
+#pragma omp barrier
+        if (nc > 0) {
+            cols_plan = fftw_locked_plan([&] {
+                return fftw_plan_many_r2r(1, &q, nc, cp, nullptr, q, 1, cp, nullptr, q, 1, &cosine, FFTW_ESTIMATE);
+            });
+            fftw_execute(cols_plan);
+        }
+        if (rows_plan) fftw_locked_destroy(rows_plan);
+        if (cols_plan) fftw_locked_destroy(cols_plan);
+    }
     Eigen::MatrixXd C(rows, cols);
     const double h2 = (M_PI / q) * (M_PI / q) / 4.0, un = std::sqrt(2.0 / M_PI);
-    for (int m = 0; m < rows; ++m) {
-        const double vm = m == 0 ? 1.0 / std::sqrt(M_PI) : un;
-        for (int n = 1; n <= cols; ++n) C(m, n - 1) = h2 * vm * un * at(Y.get(), m, n - 1);
-    }
+    for (int n = 1; n <= cols; ++n)
+        for (int m = 0; m < rows; ++m) C(m, n - 1) = h2 * (m == 0 ? 1.0 / std::sqrt(M_PI) : un) * un * at(x, m, n - 1);
     return C;
 }
 
@@ -112,10 +140,13 @@ std::vector<double> bessel_i(int kmax, double z) {
 }
 }  // namespace
 
-// Last order with I_k(z) > 0 in double precision (the band of the multipliers).
+// Last order with I_k(z) >= 1e-18 I_0(z) (the band of the multipliers): every entry of a row is a sum
+// of I's that includes I_0 >= 1, so smaller orders change no entry in double precision. (Keeping
+// every representable I_k made the band ~60 instead of ~5 at z = 1/600 and the banded products
+// 20x slower than needed.)
 static int bessel_band(const std::vector<double>& I) {
     int k = static_cast<int>(I.size()) - 1;
-    while (k > 0 && I[k] == 0.0) --k;
+    while (k > 0 && !(I[k] >= 1e-18 * I[0])) --k;
     return k;
 }
 

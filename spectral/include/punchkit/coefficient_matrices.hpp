@@ -32,7 +32,7 @@ int coefficient_grid_size(int n, bool analytic);
 Eigen::MatrixXd log_coefficient_matrix(int rows, int cols, double scale);
 
 /// Multiplication by e^{z cos theta} in the sine system u_n: (E phi)_j = sum_n (I_{|j-n|}(z) - I_{j+n}(z)) phi_n
-/// (modified Bessel functions), j = 1..rows, n = 1..cols. Banded: entries below 1e-300 are dropped
+/// (modified Bessel functions), j = 1..rows, n = 1..cols. Banded: orders with I_k < 1e-18 I_0 are dropped
 /// (I_k(z) falls like (z/2)^k/k!), so the sparse form costs O((rows + cols) band).
 Eigen::SparseMatrix<double> sine_exponential_multiplier_sparse(int rows, int cols, double z);
 Eigen::MatrixXd sine_exponential_multiplier(int rows, int cols, double z);
