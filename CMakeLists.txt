@@ -42,6 +42,7 @@ add_library(punchkit
   spectral/src/coefficient_matrices.cpp
   spectral/src/windowed_log.cpp
   spectral/src/sine_map.cpp
+  spectral/src/memory.cpp
   quadrature/src/reference_kernel.cpp
   quadrature/src/adaptive_coefficients.cpp
   solvers/src/flat_punch.cpp

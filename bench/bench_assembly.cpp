@@ -4,6 +4,8 @@
 // Run: ./build/bench/bench_assembly [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
 
+#include "punchkit/memory.hpp"
+
 #include <Eigen/LU>
 #include <cmath>
 #include <map>
@@ -138,4 +140,12 @@ BENCHMARK(BM_Solve<false>)->ArgsProduct({{16, 32, 64, 128, 256, 512, 1024, 2048}
     ->Name("BM_SolveParabolic");
 }  // namespace
 
-BENCHMARK_MAIN();
+// As the punchkit program: large matrices reuse pages (memory.hpp); the same for every benchmark here.
+int main(int argc, char** argv) {
+    punchkit::reuse_large_allocations();
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

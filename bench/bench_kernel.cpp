@@ -3,6 +3,8 @@
 // at the same points). Run: ./build/bench/bench_kernel
 #include <benchmark/benchmark.h>
 
+#include "punchkit/memory.hpp"
+
 #include <cmath>
 #include <vector>
 
@@ -70,4 +72,12 @@ void BM_FastBuildAndEvaluate(benchmark::State& state) {
 BENCHMARK(BM_FastBuildAndEvaluate)->Unit(benchmark::kMillisecond);
 }  // namespace
 
-BENCHMARK_MAIN();
+// As the punchkit program: large matrices reuse pages (memory.hpp); the same for every benchmark here.
+int main(int argc, char** argv) {
+    punchkit::reuse_large_allocations();
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

@@ -45,21 +45,27 @@ double chebyshev_evaluate(const std::vector<double>& c, double x) {
 }
 
 Eigen::MatrixXd log_operator_matrix(int n) {
-    // Column n: X_0 = ln 2, X_m = cos(m theta_n)/m; REDFT01 gives X_0 + 2 sum_m X_m cos(m theta_k).
-    Eigen::MatrixXd X(n, n), Y(n, n);
-    const std::vector<double> theta = chebyshev_angles(n);
-    for (int j = 0; j < n; ++j) {
-        X(0, j) = std::log(2.0);
-        for (int m = 1; m < n; ++m) X(m, j) = std::cos(m * theta[j]) / m;
+    // cos(m theta_j) cos(m theta_k) = [cos(pi m (j - k)/n) + cos(pi m (j + k + 1)/n)]/2, so
+    // Lg_kj = ln 2 + S(|j - k|) + S(j + k + 1) with S(d) = sum_{m=1}^{n-1} cos(pi m d/n)/m, S(2n - d) = S(d):
+    // n + 1 values of S from one FFTW REDFT00 (Y_d = 2 sum_{m=1}^{n-1} x_m cos(pi m d/n) with x_0 = x_n = 0).
+    std::vector<double> x(n + 1, 0.0), S(n + 1, 0.0);
+    for (int m = 1; m < n; ++m) x[m] = 1.0 / m;
+    if (n >= 2) {
+        fftw_plan plan = fftw_locked_plan(
+            [&] { return fftw_plan_r2r_1d(n + 1, x.data(), S.data(), FFTW_REDFT00, FFTW_ESTIMATE); });
+        fftw_execute(plan);
+        fftw_locked_destroy(plan);
+        for (double& v : S) v *= 0.5;
     }
-    int len = n;
-    fftw_r2r_kind kind = FFTW_REDFT01;
-    fftw_plan plan = fftw_locked_plan([&] {
-        return fftw_plan_many_r2r(1, &len, n, X.data(), nullptr, 1, n, Y.data(), nullptr, 1, n, &kind, FFTW_ESTIMATE);
-    });
-    fftw_execute(plan);
-    fftw_locked_destroy(plan);
-    return Y;  // Y(k, j) = Lg_kj
+    Eigen::MatrixXd L(n, n);
+    const double ln2 = std::log(2.0);
+#pragma omp parallel for schedule(static)
+    for (int j = 0; j < n; ++j)
+        for (int k = 0; k < n; ++k) {
+            const int d = j + k + 1;
+            L(k, j) = ln2 + S[std::abs(j - k)] + S[d <= n ? d : 2 * n - d];
+        }
+    return L;
 }
 
 }  // namespace punchkit
