@@ -132,17 +132,35 @@ void ViscousTable::build_by_recursion(const ElasticTable& e) {
         gx[i] = x;
         gw[i] = 0.5 * step * gl.weight[i] * std::exp(-x / c) / c;
     }
+    // The Gauss points sit at the same offsets in every cell and the viscous grid is the elastic one,
+    // so sum_i gw_i F1(t_k + gx_i) is one fixed 10-weight stencil on the F1 nodes (mirrored for t < 0):
+    // one dot product per cell instead of 8 interpolations.
+    const UniformGrid& eg = e.grid();
+    UniformGrid::Stencil right, left;  // cells [t_k, t_k+1] with k >= 0, and their mirror images
+    for (std::size_t i = 0; i < gx.size(); ++i) {
+        const UniformGrid::Stencil a = eg.stencil(eg.node(10) + gx[i]), b = eg.stencil(eg.node(11) - gx[i]);
+        for (int p = 0; p < UniformGrid::points; ++p) right.weight[p] += gw[i] * a.weight[p], left.weight[p] += gw[i] * b.weight[p];
+        right.first = a.first - 10, left.first = b.first - 10;  // relative to the cell index
+    }
+    auto cell_F1 = [&](long k, double t) {
+        const long m = k >= 0 ? k : -k - 1;  // |tau| lies in cell m of the elastic grid
+        UniformGrid::Stencil s = k >= 0 ? right : left;
+        s.first += m;
+        if (std::fabs(t) + step < ElasticTable::asymptotic_limit && s.first >= eg.first() &&
+            s.first + UniformGrid::points - 1 <= eg.last())
+            return e.F1(s);
+        double sum = 0.0;
+        for (std::size_t i = 0; i < gx.size(); ++i) sum += gw[i] * e.F1(t + gx[i]);
+        return sum;
+    };
     const long top = std::max(grid_.last(), static_cast<long>(std::ceil(decay_length(e.kappa()) / step)));
     double k2 = 0.0;
     for (long k = top - 1; k >= grid_.first(); --k) {
         const double t = grid_.node(k);
         const bool next_to_zero = (k == 0 || k == -1);
-        double cell = 0.0;
-        for (std::size_t i = 0; i < gx.size(); ++i) {
-            const double tau = t + gx[i];
-            const double f1 = e.F1(tau);
-            cell += gw[i] * (next_to_zero ? f1 : f1 - std::log(std::fabs(tau)));
-        }
+        double cell = cell_F1(k, t);
+        if (!next_to_zero)
+            for (std::size_t i = 0; i < gx.size(); ++i) cell -= gw[i] * std::log(std::fabs(t + gx[i]));
         if (k == 0) cell += log_cell_right;
         if (k == -1) cell += log_cell_left;
         k2 = cell + rho * k2;
