@@ -3,6 +3,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "punchkit/chebyshev.hpp"
 #include "punchkit/errors.hpp"
@@ -12,7 +13,7 @@ namespace punchkit {
 
 double FlatPunchSolution::Phi(double x) const {
     require_in_range("x", x, -1.0, 1.0);
-    return chebyshev_evaluate(chebyshev, sine_mapped ? std::asin(x) * M_2_PI : x);
+    return chebyshev_evaluate(chebyshev, sine_mapped ? map.c_of_x(x) : x);
 }
 
 double FlatPunchSolution::pressure(double x) const {
@@ -31,7 +32,7 @@ struct Nodal {
 };
 
 FlatPunchSolution from_nodal(const KernelTable& kernel, int n, Variant variant, const Nodal& d,
-                             std::vector<double> (*coefficients)(const Eigen::VectorXd&)) {
+                             const std::function<std::vector<double>(const Eigen::VectorXd&)>& coefficients) {
     if (!d.phi.allFinite()) throw NumericalFailure("flat punch: the collocation system is singular");
     FlatPunchSolution s;
     s.parameters = kernel.parameters();
@@ -59,16 +60,18 @@ std::vector<double> nodal_chebyshev(const Eigen::VectorXd& v) {
 FlatPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant, double l, Nodes nodes) {
     Nodal d;
     if (uses_sine_map(variant, kernel.parameters(), l, nodes)) {
-        const SineMappedGrid& g = sine_mapped_grid(n);
-        const Eigen::PartialPivLU<Eigen::MatrixXd> lu(sine_mapped_flat_punch_matrix(kernel, n, l));
+        const double beta = sine_map_beta(kernel.parameters(), l);
+        const SineMappedGrid& g = sine_mapped_grid(n, beta);
+        const Eigen::PartialPivLU<Eigen::MatrixXd> lu(sine_mapped_flat_punch_matrix(kernel, n, l, beta));
         d.phi = lu.solve(Eigen::VectorXd::Ones(n));  // g = 1
         d.rcond = lu.rcond();
         d.x = g.x;
-        for (double w : g.weight) d.w.push_back(0.5 * M_PI * w);  // dxi/sqrt(1 - xi^2) = (pi/2) dc
-        FlatPunchSolution s = from_nodal(kernel, n, variant, d, [](const Eigen::VectorXd& v) {
-            return chebyshev_coefficients_of_legendre_interpolant(sine_mapped_grid(static_cast<int>(v.size())), v);
+        for (int j = 0; j < n; ++j) d.w.push_back(0.5 * M_PI * g.weight[j] * g.dh[j]);  // dxi/sqrt(1 - xi^2) = (pi/2) h' dc
+        FlatPunchSolution s = from_nodal(kernel, n, variant, d, [&g](const Eigen::VectorXd& v) {
+            return chebyshev_coefficients_of_legendre_interpolant(g, v);
         });
         s.sine_mapped = true;
+        s.map = g.map;
         return s;
     }
     const Eigen::PartialPivLU<Eigen::MatrixXd> lu(flat_punch_matrix(kernel, n, variant, l));

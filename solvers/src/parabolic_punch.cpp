@@ -19,7 +19,7 @@ namespace punchkit {
 double ParabolicPunchSolution::pressure(double x) const {
     require_in_range("x", x, -1.0, 1.0);
     if (sine_mapped)
-        return std::fabs(x) == 1.0 ? 0.0 : chebyshev_evaluate(mapped_Phi, std::asin(x) * M_2_PI) / std::sqrt(1.0 - x * x);
+        return std::fabs(x) == 1.0 ? 0.0 : chebyshev_evaluate(mapped_Phi, map.c_of_x(x)) / std::sqrt(1.0 - x * x);
     const double th = std::acos(x);
     double s = 0.0;
     for (std::size_t k = 0; k < phi.size(); ++k) s += phi[k] * std::sin((k + 1) * th);
@@ -190,8 +190,9 @@ void normalize(ParabolicPunchSolution& s) {
 // with the flat punch's representation phi = Phi/sqrt(1 - x^2) and Phi(-1) = Phi(1) = 0 (eq 4.9): the
 // edge unknowns are replaced by g0 and gamma, a square system with no extrapolation to the edges.
 ParabolicPunchSolution solve_sine_mapped(const KernelTable& kernel, int n) {
-    const SineMappedGrid& g = sine_mapped_grid(n);
-    Eigen::MatrixXd B = sine_mapped_flat_punch_matrix(kernel, n);
+    const double beta = sine_map_beta(kernel.parameters());
+    const SineMappedGrid& g = sine_mapped_grid(n, beta);
+    Eigen::MatrixXd B = sine_mapped_flat_punch_matrix(kernel, n, 1.0, beta);
     Eigen::VectorXd rhs(n);
     for (int k = 0; k < n; ++k) rhs(k) = -0.5 * g.x[k] * g.x[k], B(k, 0) = -1.0, B(k, n - 1) = -g.x[k];
     const Eigen::PartialPivLU<Eigen::MatrixXd> lu(B);
@@ -206,11 +207,15 @@ ParabolicPunchSolution solve_sine_mapped(const KernelTable& kernel, int n) {
     s.gamma1 = phi(n - 1);
     phi(0) = phi(n - 1) = 0.0;
     double P = 0.0, moment = 0.0;
-    for (int j = 0; j < n; ++j) P += 0.5 * M_PI * g.weight[j] * phi(j), moment += 0.5 * M_PI * g.weight[j] * phi(j) * g.x[j];
+    for (int j = 0; j < n; ++j) {
+        const double w = 0.5 * M_PI * g.weight[j] * g.dh[j];  // dxi/sqrt(1 - xi^2) = (pi/2) h' dc
+        P += w * phi(j), moment += w * phi(j) * g.x[j];
+    }
     s.P_hat = P;
     if (!(s.P_hat > 0)) throw NumericalFailure("parabolic punch: non-positive force; no contact solution");
     s.e1 = moment / P;
     s.mapped_Phi = chebyshev_coefficients_of_legendre_interpolant(g, phi / P);
+    s.map = g.map;
     normalize(s);
     return s;
 }

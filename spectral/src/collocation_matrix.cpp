@@ -30,6 +30,12 @@ Nodes parse_nodes(const std::string& s) {
     throw InvalidParameter("nodes", s, "auto, chebyshev or sine-mapped");
 }
 
+double sine_map_beta(const LayerParameters& p, double l) {
+    if (!p.viscous()) return 0.0;
+    const double r = p.kl * l / p.mu;
+    return r < sine_map_stretch_from ? 0.0 : std::min(sine_map_max_beta, sine_map_beta_per_decade * std::log10(r / sine_map_stretch_from));
+}
+
 bool uses_sine_map(Variant v, const LayerParameters& p, double l, Nodes nodes) {
     if (v == Variant::paper || nodes == Nodes::chebyshev) return false;
     const bool separable = !p.viscous() || p.mu >= separable_mu_min;
@@ -172,14 +178,14 @@ void resample_edge_rows(const KernelTable& kernel, const SineMappedGrid& g, cons
 
 }  // namespace
 
-Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, double l) {
+Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, double l, double beta) {
     if (!(l > 0 && l <= 1)) throw InvalidParameter("half_length", l, "in (0, 1]");
     if (kernel.w_max() < 2.0 * l) throw InvalidParameter("w_max", kernel.w_max(), ">= 2 half_length");
     const LayerParameters& p = kernel.parameters();
     if (p.viscous() && p.mu < separable_mu_min)
         throw InvalidParameter("mu", p.mu, ">= 1 for the sine-mapped scheme (separable split)");
-    const SineMappedGrid& g = sine_mapped_grid(n);
-    const std::shared_ptr<const Eigen::MatrixXd> L = sine_mapped_log_matrix(n);
+    const SineMappedGrid& g = sine_mapped_grid(n, beta);
+    const std::shared_ptr<const Eigen::MatrixXd> L = sine_mapped_log_matrix(n, beta);
     const double log_l = std::log(l);
     Eigen::MatrixXd A(n, n);
     // Coefficient of ln|v| at w = l (x_j - x_k): kl e^{w/mu} - 1 - kl.
@@ -195,6 +201,7 @@ Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, 
             if (j != k) A(j, k) = 0.5 * (down * (*L)(j, k) + g.weight[k] * (r.minus + log_l * down));
         }
     resample_edge_rows(kernel, g, *L, l, A);
+    for (int j = 0; j < n; ++j) A.col(j) *= g.dh[j];  // density Phi h' in c
     return A;
 }
 

@@ -1,5 +1,6 @@
 #include "punchkit/sine_map.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -14,8 +15,9 @@ namespace {
 
 // Gauss–Lobatto–Legendre: +-1 and the zeros of P'_{n-1} (eigenvalues of the Jacobi(1,1) matrix);
 // weights 2/(n (n-1) P_{n-1}(c)^2).
-SineMappedGrid lobatto_grid(int n) {
-    SineMappedGrid g{std::vector<double>(n), std::vector<double>(n), std::vector<double>(n), Eigen::MatrixXd(n, n)};
+SineMappedGrid lobatto_grid(int n, double beta) {
+    SineMappedGrid g{std::vector<double>(n), std::vector<double>(n), std::vector<double>(n), Eigen::MatrixXd(n, n),
+                     EdgeMap{beta}, std::vector<double>(n)};
     Eigen::MatrixXd J = Eigen::MatrixXd::Zero(n - 2, n - 2);
     for (int k = 1; k < n - 2; ++k) J(k - 1, k) = J(k, k - 1) = std::sqrt(k * (k + 2.0) / ((2.0 * k + 1.0) * (2.0 * k + 3.0)));
     const Eigen::VectorXd inner = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(J, Eigen::EigenvaluesOnly).eigenvalues();
@@ -24,7 +26,8 @@ SineMappedGrid lobatto_grid(int n) {
     for (int j = 0; j < n / 2; ++j) g.c[n - 1 - j] = 0.5 * (g.c[n - 1 - j] - g.c[j]), g.c[j] = -g.c[n - 1 - j];
     if (n % 2) g.c[n / 2] = 0.0;
     for (int j = 0; j < n; ++j) {
-        g.x[j] = std::sin(0.5 * M_PI * g.c[j]);
+        g.x[j] = g.map.x(g.c[j]);
+        g.dh[j] = g.map.dh(g.c[j]);
         double p0 = 1.0, p1 = g.c[j];
         for (int k = 0; k < n; ++k) {
             g.legendre(k, j) = p0;
@@ -40,14 +43,15 @@ SineMappedGrid lobatto_grid(int n) {
 
 }  // namespace
 
-const SineMappedGrid& sine_mapped_grid(int n) {
+const SineMappedGrid& sine_mapped_grid(int n, double beta) {
     if (n < 3) throw InvalidParameter("n", n, ">= 3 for the sine-mapped (Gauss–Lobatto) grid");
-    static std::map<int, SineMappedGrid> cache;
+    require_in_range("beta", beta, 0.0, 5.0);
+    static std::map<std::pair<int, double>, SineMappedGrid> cache;
     static std::mutex m;
     std::lock_guard<std::mutex> lock(m);
-    auto it = cache.find(n);
+    auto it = cache.find({n, beta});
     if (it != cache.end()) return it->second;
-    return cache.emplace(n, lobatto_grid(n)).first->second;
+    return cache.emplace(std::make_pair(n, beta), lobatto_grid(n, beta)).first->second;
 }
 
 namespace {
@@ -111,35 +115,93 @@ std::vector<double> legendre_log_moments(double z, int n) {
     return mu;
 }
 
-double sine_map_log_remainder(double c, double cp) {
-    const double d = cp - c, s = c + cp;
-    const double near_diagonal = std::log(0.5 * M_PI * sinc(0.25 * M_PI * d));
-    const double u = 2.0 - std::fabs(s);  // cos(pi s/4) = sin(pi u/4), u >= 0
-    const double corner = std::log(0.25 * M_PI * sinc(0.25 * M_PI * u) / (4.0 - u));
-    return near_diagonal + corner;
+namespace {
+double sinhc(double z) { return z == 0.0 ? 1.0 : std::sinh(z) / z; }
+}  // namespace
+
+double EdgeMap::h(double c) const { return beta == 0.0 ? c : std::tanh(beta * c) / std::tanh(beta); }
+
+double EdgeMap::dh(double c) const {
+    if (beta == 0.0) return 1.0;
+    const double ch = std::cosh(beta * c);
+    return beta / (std::tanh(beta) * ch * ch);
 }
 
-std::shared_ptr<const Eigen::MatrixXd> sine_mapped_log_matrix(int n) {
-    static std::map<int, std::shared_ptr<const Eigen::MatrixXd>> cache;
+double EdgeMap::one_minus_h(double c) const {  // (tanh b - tanh bc)/tanh b = sinh(b(1-c))/(sinh b cosh bc)
+    return beta == 0.0 ? 1.0 - c : std::sinh(beta * (1.0 - c)) / (std::sinh(beta) * std::cosh(beta * c));
+}
+
+double EdgeMap::one_plus_h(double c) const {
+    return beta == 0.0 ? 1.0 + c : std::sinh(beta * (1.0 + c)) / (std::sinh(beta) * std::cosh(beta * c));
+}
+
+double EdgeMap::c_of_x(double x) const {
+    const double y = std::clamp(std::asin(x) * M_2_PI, -1.0, 1.0);
+    return beta == 0.0 ? y : std::clamp(std::atanh(y * std::tanh(beta)) / beta, -1.0, 1.0);
+}
+
+double EdgeMap::image(double c, int side) const {
+    // h(c*) = side (1 + (1 - side h(c))): beyond the edge by as much as c is inside it, in h.
+    const double beyond = 1.0 + (side > 0 ? one_minus_h(c) : one_plus_h(c));
+    if (beta == 0.0) return side * beyond;
+    if (beyond == 1.0) return side;  // the edge node is its own image (exactly: atanh(tanh b)/b may miss 1 by an ulp)
+    const double y = beyond * std::tanh(beta);
+    if (!(y < std::tanh(3.0 * beta))) return std::nan("");
+    return side * std::max(1.0, std::atanh(y) / beta);
+}
+
+double EdgeMap::log_divided_difference(double a, double b) const {
+    if (beta == 0.0) return 0.0;  // (tanh ba - tanh bb) = sinh(b(a - b))/(cosh ba cosh bb)
+    return std::log(beta * sinhc(beta * (b - a)) / (std::tanh(beta) * std::cosh(beta * a) * std::cosh(beta * b)));
+}
+
+double sine_map_log_remainder(const EdgeMap& map, double c, double cp) {
+    // ln|x' - x| = ln 2 + ln|cos(pi s/4)| + ln|sin(pi d/4)|, s = h + h', d = h' - h, with
+    //   ln|sin(pi d/4)| = ln(pi/4) + ln sinc(pi d/4) + ln|c' - c| + ln|D(c, c')|,
+    //   ln|cos(pi s/4)| = ln(pi/4) + ln sinc(pi (2 - |s|)/4) - ln(2 + |s|) + ln(u + u') + ln(v + v'),
+    // u = 1 - h, v = 1 + h, and u + u' = h(c+*) - h(c') = (c+* - c') D(c', c+*) when the image exists.
+    const double h = map.h(c), hp = map.h(cp), d = hp - h, s = h + hp;
+    double r = std::log(2.0 * (0.25 * M_PI) * (0.25 * M_PI) * sinc(0.25 * M_PI * d) *
+                        sinc(0.25 * M_PI * (2.0 - std::fabs(s))) / (2.0 + std::fabs(s)));
+    r += map.log_divided_difference(c, cp);
+    for (int side : {1, -1}) {
+        const double star = map.image(c, side);
+        if (std::isnan(star))
+            r += std::log(side > 0 ? map.one_minus_h(c) + map.one_minus_h(cp) : map.one_plus_h(c) + map.one_plus_h(cp));
+        else
+            r += map.log_divided_difference(cp, star);
+    }
+    return r;
+}
+
+std::shared_ptr<const Eigen::MatrixXd> sine_mapped_log_matrix(int n, double beta) {
+    static std::map<std::pair<int, double>, std::shared_ptr<const Eigen::MatrixXd>> cache;
     static std::mutex m;
     {
         std::lock_guard<std::mutex> lock(m);
-        auto it = cache.find(n);
+        auto it = cache.find({n, beta});
         if (it != cache.end()) return it->second;
     }
-    const SineMappedGrid& g = sine_mapped_grid(n);
-    Eigen::MatrixXd moments(n, n);  // row k: mu_m(c_k) + mu_m(2 - c_k) + mu_m(-2 - c_k), scaled by m + 1/2
+    const SineMappedGrid& g = sine_mapped_grid(n, beta);
+    Eigen::MatrixXd moments(n, n);  // row k: mu_m at c_k and at its real images, scaled by m + 1/2
 #pragma omp parallel for schedule(dynamic, 4)
     for (int k = 0; k < n; ++k) {
-        const std::vector<double> a = legendre_log_moments(g.c[k], n), b = legendre_log_moments(2.0 - g.c[k], n),
-                                  c = legendre_log_moments(-2.0 - g.c[k], n);
-        for (int j = 0; j < n; ++j) moments(k, j) = (a[j] + b[j] + c[j]) * (j + 1 < n ? j + 0.5 : 0.5 * (n - 1.0));
+        std::vector<double> sum = legendre_log_moments(g.c[k], n);
+        for (int side : {1, -1}) {
+            const double star = g.map.image(g.c[k], side);
+            if (std::isnan(star)) continue;
+            const std::vector<double> b = legendre_log_moments(star, n);
+            for (int j = 0; j < n; ++j) sum[j] += b[j];
+        }
+        for (int j = 0; j < n; ++j) moments(k, j) = sum[j] * (j + 1 < n ? j + 0.5 : 0.5 * (n - 1.0));
     }
     auto L = std::make_shared<Eigen::MatrixXd>(moments * g.legendre);
+#pragma omp parallel for schedule(static)
     for (int j = 0; j < n; ++j)
-        for (int k = 0; k < n; ++k) (*L)(k, j) = g.weight[j] * ((*L)(k, j) + sine_map_log_remainder(g.c[k], g.c[j]));
+        for (int k = 0; k < n; ++k)
+            (*L)(k, j) = g.weight[j] * ((*L)(k, j) + sine_map_log_remainder(g.map, g.c[k], g.c[j]));
     std::lock_guard<std::mutex> lock(m);
-    return cache.emplace(n, std::move(L)).first->second;
+    return cache.emplace(std::make_pair(n, beta), std::move(L)).first->second;
 }
 
 std::vector<double> legendre_coefficients(const SineMappedGrid& g, const Eigen::VectorXd& values) {

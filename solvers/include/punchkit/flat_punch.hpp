@@ -7,6 +7,7 @@
 
 #include "punchkit/collocation_matrix.hpp"
 #include "punchkit/kernel_table.hpp"
+#include "punchkit/sine_map.hpp"
 
 namespace punchkit {
 
@@ -34,7 +35,8 @@ struct FlatPunchSolution {
     double error_Phi = 0;       ///< max over 65 points of |Phi_n - Phi_{n/2}| (normalized Phi; edges included)
     double condition_estimate = 0;  ///< reciprocal condition estimate of the collocation matrix (LU)
     std::vector<double> chebyshev;  ///< Chebyshev coefficients of the normalized Phi (c_0/2 + sum c_m T_m)
-    bool sine_mapped = false;       ///< chebyshev is in c = (2/pi) asin x (scheme "sine-mapped"), else in x
+    bool sine_mapped = false;       ///< chebyshev is in c = map.c_of_x(x) (scheme "sine-mapped"), else in x
+    EdgeMap map;                    ///< the sine-mapped scheme's map (beta = 0: c = (2/pi) asin x)
 
     double Phi(double x) const;       ///< normalized Phi(x) = p(x) sqrt(1 - x^2), |x| <= 1
     double pressure(double x) const;  ///< p(x) = q(x) a / P, |x| < 1

@@ -12,6 +12,7 @@
 
 #include "punchkit/collocation_matrix.hpp"
 #include "punchkit/kernel_table.hpp"
+#include "punchkit/sine_map.hpp"
 
 namespace punchkit {
 
@@ -49,6 +50,7 @@ struct ParabolicPunchSolution {
     /// `mapped_Phi` holds the Chebyshev coefficients in c of Phi/P_hat.
     bool sine_mapped = false;
     std::vector<double> mapped_Phi;
+    EdgeMap map;
 
     double pressure(double x) const;  ///< p(x) = q(x) a / P, |x| <= 1
 };

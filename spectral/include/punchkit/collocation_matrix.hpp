@@ -26,6 +26,9 @@ inline constexpr double separable_mu_min = 1.0;
 /// variable (sine_map.hpp): the solution has an edge layer of width ~mu/(kl l), which Chebyshev
 /// nodes in x resolve only with n ~ 16 sqrt(kl l/mu), the mapped nodes with n ~ (kl l/mu)^(1/4).
 inline constexpr double sine_map_min_kl_over_mu = 150.0;
+/// The tanh stretching (EdgeMap) of the sine-mapped scheme: beta = log10(kl l/mu) - 2, in [0, 3]
+/// (measured best at N = 64..128: beta ~ 1 at kl/mu = 1e3, 1.5-2 at 3e3, 2 at 1e4; docs/method.md).
+inline constexpr double sine_map_stretch_from = 100.0, sine_map_beta_per_decade = 1.0, sine_map_max_beta = 3.0;
 /// Collocation nodes of the spectral variant: automatic (sine-mapped from kl l/mu >= sine_map_min_kl_over_mu
 /// when mu >= separable_mu_min), or forced (for comparisons; sine_mapped needs mu >= 1 or kl = 0).
 enum class Nodes { automatic, chebyshev, sine_mapped };
@@ -52,6 +55,10 @@ Eigen::MatrixXd flat_punch_matrix(const KernelTable& kernel, int n, Variant vari
 /// and K(l v) = (kl e^{l v/mu} - 1 - kl) ln|v| + R(l v) + ln l (kl e^{l v/mu} - 1 - kl) as in the
 /// separable split: A_kj = (1/2)[(kl e_kj - 1 - kl) L_kj + w_j (R_kj + ln l (kl e_kj - 1 - kl))].
 /// Geometric in n also across the edge layer; mu >= separable_mu_min or kl = 0.
-Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, double half_length = 1.0);
+/// With beta > 0 the nodes are c_k of the stretched map (EdgeMap) and column j carries h'(c_j).
+Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, double half_length = 1.0,
+                                              double beta = 0.0);
+/// The stretching the sine-mapped scheme uses on a zone of half-length l (EdgeMap::beta).
+double sine_map_beta(const LayerParameters& p, double half_length = 1.0);
 
 }  // namespace punchkit

@@ -1,6 +1,7 @@
 #pragma once
 /// \file sine_map.hpp
-/// Edge-clustered collocation for densities with edge layers: x = sin(pi c/2), c in [-1, 1].
+/// Edge-clustered collocation for densities with edge layers: x = sin(pi c/2), c in [-1, 1]
+/// (optionally after a tanh stretching, EdgeMap).
 ///
 /// With xi = sin(pi c'/2), dxi/sqrt(1 - xi^2) = (pi/2) dc': the density Phi(xi)/sqrt(1 - xi^2) of
 /// eq (3.1) becomes the smooth, unweighted Phi(sin(pi c'/2)) in c', and a feature of width d at an
@@ -10,31 +11,56 @@
 /// A analytic on [-1, 1]^2 (sin a - sin b = 2 cos((a+b)/2) sin((a-b)/2)). The three logarithms are
 /// integrated exactly against Legendre series (product integration), A by Gauss–Lobatto.
 #include <Eigen/Dense>
+#include <cmath>
 #include <memory>
 #include <vector>
 
 namespace punchkit {
 
+/// The stretching h(c) = tanh(beta c)/tanh(beta) (the identity at beta = 0) before the sine map,
+/// x = sin(pi h(c)/2): beta > 0 clusters the nodes further toward both edges (h'(+-1) = 2 beta/sinh 2 beta)
+/// for edge layers thinner than the sine map alone resolves. With h, the log kernel splits as
+///   ln|xi - x| = ln|c' - c| + ln|c' - c+*| + ln|c' - c-*| + A(c, c'),
+/// where c+* > 1 solves h(c+*) = 2 - h(c) and c-* < -1 solves h(c-*) = -2 - h(c) (beta = 0: 2 - c and
+/// -2 - c). When c+* is complex or beyond 3 (beta > 0, c away from the edge) that image is at least
+/// pi/(2 beta) off the real axis or 2 off the interval, and stays in the analytic A.
+struct EdgeMap {
+    double beta = 0;
+    double h(double c) const;
+    double dh(double c) const;           ///< h'(c)
+    double one_minus_h(double c) const;  ///< 1 - h(c), to full relative accuracy near c = 1
+    double one_plus_h(double c) const;   ///< 1 + h(c), likewise near c = -1
+    double x(double c) const { return std::sin(0.5 * M_PI * h(c)); }
+    double c_of_x(double x) const;       ///< the inverse map, |x| <= 1
+    /// The real image of c (side +1: c+*, side -1: c-*), or NaN when it is not within |c*| < 3.
+    double image(double c, int side) const;
+    /// ln|(h(b) - h(a))/(b - a)| (ln h'(a) at b = a): analytic, the divided difference never vanishes.
+    double log_divided_difference(double a, double b) const;
+};
+
 /// Gauss–Lobatto–Legendre nodes c_j (c_0 = -1, c_{n-1} = 1: edge values are unknowns, not
-/// extrapolations) and weights w_j, x_j = sin(pi c_j / 2), and P(m, j) = P_m(c_j).
+/// extrapolations) and weights w_j, x_j = x(c_j), h'(c_j), and P(m, j) = P_m(c_j).
 struct SineMappedGrid {
     std::vector<double> c, weight, x;
     Eigen::MatrixXd legendre;  ///< P_m(c_j), m, j = 0..n-1
+    EdgeMap map;
+    std::vector<double> dh;    ///< h'(c_j): int phi dxi = (pi/2) sum_j w_j h'(c_j) Phi(x_j)
 };
-const SineMappedGrid& sine_mapped_grid(int n);  ///< n >= 3; cached, thread-safe
+const SineMappedGrid& sine_mapped_grid(int n, double beta = 0.0);  ///< n >= 3; cached, thread-safe
 
 /// mu_m(z) = int_{-1}^{1} P_m(t) ln|z - t| dt for m = 0..n-1, any real z:
 /// mu_0 = (z+1) ln|z+1| - (z-1) ln|z-1| - 2, mu_m = 2 (Q_{m+1}(z) - Q_{m-1}(z))/(2m+1) (m >= 1), with
 /// Ferrers' Q_m by forward recurrence for |z| < 1 and the decaying Q_m(z) by backward recurrence outside.
 std::vector<double> legendre_log_moments(double z, int n);
 
-/// A(c, c') of the split above (the analytic part of ln|sin(pi c'/2) - sin(pi c/2)|).
-double sine_map_log_remainder(double c, double cp);
+/// A(c, c') of the split above (the analytic part of ln|x(c') - x(c)|).
+double sine_map_log_remainder(const EdgeMap& map, double c, double cp);
+inline double sine_map_log_remainder(double c, double cp) { return sine_map_log_remainder(EdgeMap{}, c, cp); }
 
 /// L with sum_j L_kj f(c_j) = int_{-1}^{1} f(c') ln|x(c') - x(c_k)| dc' for the degree < n interpolant
-/// f of values f(c_j) at the Gauss–Lobatto nodes: exact for the three logarithms, Gauss for A
-/// (geometric). O(n^3) once per n (one matrix product), cached; shared by all parameter sets.
-std::shared_ptr<const Eigen::MatrixXd> sine_mapped_log_matrix(int n);
+/// f of values f(c_j) at the Gauss–Lobatto nodes: exact for the split logarithms, Gauss for A
+/// (geometric). O(n^3) once per (n, beta) (one matrix product), cached; shared by all parameter sets.
+std::shared_ptr<const Eigen::MatrixXd> sine_mapped_log_matrix(int n, double beta = 0.0);
 
 /// Legendre coefficients a_m of the interpolant of values at the Gauss–Lobatto nodes (sum_m a_m P_m).
 std::vector<double> legendre_coefficients(const SineMappedGrid& grid, const Eigen::VectorXd& values);
