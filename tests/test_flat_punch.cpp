@@ -193,11 +193,12 @@ TEST(FlatPunch, ToleranceDrivenNResolvesTheEdgeLayer) {
 }
 
 TEST(FlatPunch, SineMappedNodesResolveTheEdgeLayerAtN128) {
-    // Large kl/mu: collocation in c = (2/pi) asin x at N = 128 against the independent Chebyshev-node
-    // discretization (different nodes, log operator and quadrature) at N = 2048, which resolves the
-    // layer by brute force (it needs N ~ 16 sqrt(kl/mu)).
+    // Large kl/mu, up to the corner kl/mu = 1e4: the (tanh-stretched) sine-mapped collocation at
+    // N = 128 against the independent Chebyshev-node discretization (different nodes, log operator and
+    // quadrature) at N = 2048, which resolves the layer by brute force (it needs N ~ 16 sqrt(kl/mu); at
+    // kl/mu = 1e4 it agrees with N = 3072 to 2e-13).
     struct Case { double eps, mu, kl; };
-    for (Case c : {Case{0.25, 1, 1000}, Case{8, 1, 1000}, Case{0.25, 10, 1e4}}) {
+    for (Case c : {Case{0.25, 1, 1000}, Case{8, 1, 1000}, Case{0.25, 10, 1e4}, Case{0.25, 1, 1e4}, Case{8, 1, 1e4}}) {
         const KernelTable k({1.8, c.eps, c.mu, c.kl});
         EXPECT_STREQ(singular_scheme(Variant::spectral, k.parameters()), "sine-mapped");
         const FlatPunchSolution m = solve_flat_punch(k, {128, Variant::spectral, false});

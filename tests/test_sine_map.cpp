@@ -16,14 +16,14 @@ using Fn = std::function<double(double)>;
 double call(double t, void* p) { return (*static_cast<const Fn*>(p))(t); }
 
 // int_a^b f(t) dt by GSL QAGS (adaptive, extrapolating: handles near-singular endpoints).
-// Status 18 (round-off limits the tolerance) is accepted when the error estimate is still < 2e-14.
+// A round-off status (18, 21, 22) is accepted when the error estimate is still < 2e-12.
 double qags(const Fn& f, double a, double b) {
     gsl_integration_workspace* w = gsl_integration_workspace_alloc(4000);
     gsl_function g{&call, const_cast<Fn*>(&f)};
     double r = 0, err = 0;
     const int status = gsl_integration_qags(&g, a, b, 0, 1e-13, 4000, w, &r, &err);
     gsl_integration_workspace_free(w);
-    EXPECT_TRUE(status == 0 || err < 2e-14) << "QAGS status " << status << " error " << err;
+    EXPECT_TRUE(status == 0 || err < 2e-12) << "QAGS status " << status << " error " << err;
     return r;
 }
 
@@ -91,40 +91,70 @@ TEST(SineMap, RemainderIsTheAnalyticPartOfTheMappedLog) {
     EXPECT_NEAR(sine_map_log_remainder(1.0, 1.0), sine_map_log_remainder(1.0 - 1e-9, 1.0 - 1e-9), 1e-8);
 }
 
-TEST(SineMap, LogMatrixIntegratesSmoothDensitiesSpectrally) {
-    // int f(c') ln|sin(pi c'/2) - sin(pi c_k/2)| dc' for an entire f, against GSL; the error must fall
-    // geometrically with n (here: below 1e-13 at n = 48, from ~1e-4 at n = 8).
-    auto f = [](double c) { return std::exp(0.7 * c) * std::cos(3 * c); };
-    double previous = 1;
-    for (int n : {8, 16, 48}) {
-        const SineMappedGrid& g = sine_mapped_grid(n);
-        const Eigen::MatrixXd& L = *sine_mapped_log_matrix(n);
-        double worst = 0;
-        for (int k = 1; k < n - 1; k += std::max(1, n / 6)) {  // interior rows; the edge rows below
-            double s = 0;
-            for (int j = 0; j < n; ++j) s += L(k, j) * f(g.c[j]);
-            const double xk = g.x[k];
-            // ln|sin(pi c/2) - x_k| = ln|c - c_k| + h(c), h smooth on [-1, 1] (nearly singular at 1 only).
-            const double ck = g.c[k];
-            auto h = [&](double c) {
-                return c == ck ? std::log(0.5 * M_PI * std::cos(0.5 * M_PI * c))
-                               : std::log(std::fabs((std::sin(M_PI * c / 2) - xk) / (c - ck)));
-            };
-            const double ref = log_integral(f, ck) + qags([&](double c) { return f(c) * h(c); }, -1, 1);
-            worst = std::max(worst, std::fabs(s - ref));
-        }
-        // Edge row c_0 = -1: ln(1 + sin(pi c/2)) = 2 ln(1 + c) + ln((1 + sin(pi c/2))/(1 + c)^2), smooth rest.
-        double edge = 0;
-        for (int j = 0; j < n; ++j) edge += L(0, j) * f(g.c[j]);
-        auto rest = [](double c) {
-            const double u = 0.25 * M_PI * (1 + c);  // 1 + sin(pi c/2) = 2 sin^2(u)
-            return c == -1 ? std::log(M_PI * M_PI / 8) : std::log(2 * std::sin(u) * std::sin(u) / ((1 + c) * (1 + c)));
+// max over sampled rows of |sum_j L_kj f(c_j) - int f(c') ln|x(c') - x(c_k)| dc'| (GSL reference).
+double log_matrix_error(int n, double beta, const Fn& f) {
+    const SineMappedGrid& g = sine_mapped_grid(n, beta);
+    const Eigen::MatrixXd& L = *sine_mapped_log_matrix(n, beta);
+    const EdgeMap& map = g.map;
+    double worst = 0;
+    // Interior rows from k = 2 (at beta = 2 node 1 is within ~1e-9 of the edge, where GSL's reference
+    // reports round-off ~1e-11; the flat-punch tests cover those rows end to end), and the edge row.
+    for (int k = 2; k < n - 1; k += std::max(1, n / 6)) {
+        double s = 0;
+        for (int j = 0; j < n; ++j) s += L(k, j) * f(g.c[j]);
+        // ln|x(c) - x_k| = ln|c - c_k| + h(c), h smooth on [-1, 1] (nearly singular at the edges only).
+        const double ck = g.c[k], xk = g.x[k];
+        auto h = [&](double c) {
+            return c == ck ? std::log(0.5 * M_PI * std::cos(0.5 * M_PI * map.h(c)) * map.dh(c))
+                           : std::log(std::fabs((map.x(c) - xk) / (c - ck)));
         };
-        const double edge_ref = 2 * log_integral(f, -1.0) + qags([&](double c) { return f(c) * rest(c); }, -1, 1);
-        worst = std::max(worst, std::fabs(edge - edge_ref));
-        std::printf("n = %d: max error %.2e\n", n, worst);
-        EXPECT_LT(worst, previous);
-        previous = worst;
+        // h is nearly singular next to the edges (the images of c_k): separate pieces help QAGS there.
+        const Fn fh = [&](double c) { return f(c) * h(c); };
+        const double ref = log_integral(f, ck) + qags(fh, -1, -0.99) + qags(fh, -0.99, 0.99) + qags(fh, 0.99, 1);
+        worst = std::max(worst, std::fabs(s - ref));
     }
-    EXPECT_LT(previous, 1e-13);
+    // Edge row c_0 = -1: 1 + x(c) = 2 sin^2(pi (1 + h(c))/4) = (1 + c)^2 times a smooth positive factor.
+    double edge = 0;
+    for (int j = 0; j < n; ++j) edge += L(0, j) * f(g.c[j]);
+    auto rest = [&](double c) {
+        if (c == -1) return std::log(M_PI * M_PI / 8 * map.dh(-1.0) * map.dh(-1.0));
+        const double u = 0.25 * M_PI * map.one_plus_h(c);
+        return std::log(2 * std::sin(u) * std::sin(u) / ((1 + c) * (1 + c)));
+    };
+    const double edge_ref = 2 * log_integral(f, -1.0) + qags([&](double c) { return f(c) * rest(c); }, -1, 1);
+    return std::max(worst, std::fabs(edge - edge_ref));
+}
+
+TEST(SineMap, LogMatrixIntegratesSmoothDensitiesSpectrally) {
+    // int f(c') ln|x(c') - x(c_k)| dc' for an entire f, against GSL, for the plain sine map and two
+    // tanh stretchings (beta <= 2 covers kl/mu <= 1e4); the error must fall geometrically with n
+    // (below 1e-12 at n = 96; the GSL reference itself is good to a few 1e-13 near the edges).
+    auto f = [](double c) { return std::exp(0.7 * c) * std::cos(3 * c); };
+    for (double beta : {0.0, 1.5, 2.0}) {
+        const double e8 = log_matrix_error(8, beta, f), e24 = log_matrix_error(24, beta, f), e96 = log_matrix_error(96, beta, f);
+        std::printf("beta = %.1f: max error n = 8 %.2e, n = 24 %.2e, n = 96 %.2e\n", beta, e8, e24, e96);
+        EXPECT_LT(e24, 1e-3 * e8);
+        EXPECT_LT(e96, 1e-12) << "beta = " << beta;
+    }
+}
+
+TEST(SineMap, EdgeMapIsConsistent) {
+    // The inverse, the accurate 1 -+ h forms, the images (h(c*) = 2 - h(c)) and h' against differences.
+    for (double beta : {0.0, 0.7, 2.0}) {
+        const EdgeMap m{beta};
+        for (double c : {-1.0, -0.999, -0.3, 0.0, 0.62, 0.9999, 1.0}) {
+            // (the inverse is ill-conditioned at the edges, dc/dx ~ (1 - x)^(-1/2): 4e-12 at c = 0.9999)
+            EXPECT_NEAR(m.c_of_x(m.x(c)), c, 1e-10) << beta << " " << c;
+            EXPECT_NEAR(m.one_minus_h(c), 1 - m.h(c), 1e-15);
+            EXPECT_NEAR(m.one_plus_h(c), 1 + m.h(c), 1e-15);
+            EXPECT_NEAR(m.dh(c), (m.h(c + 1e-6) - m.h(c - 1e-6)) / 2e-6, 1e-7 * std::max(1.0, m.dh(c)));
+            const double star = m.image(c, 1);
+            if (!std::isnan(star)) {
+                EXPECT_GE(star, 1.0);
+                EXPECT_NEAR(beta == 0 ? star : std::tanh(beta * star) / std::tanh(beta), 2 - m.h(c), 1e-13);
+            }
+        }
+        EXPECT_EQ(m.image(1.0, 1), 1.0);
+        EXPECT_EQ(m.image(-1.0, -1), -1.0);
+    }
 }
