@@ -25,7 +25,8 @@
 namespace punchkit::app {
 namespace {
 
-const std::vector<std::string> flat_outputs{"P_per_g", "e_over_a", "sif_left", "sif_right", "min_Phi", "error_estimate"};
+const std::vector<std::string> flat_outputs{"P_per_g", "e_over_a", "sif_left", "sif_right", "min_Phi", "error_estimate",
+                                            "error_P_per_g", "error_e_over_a"};
 const std::vector<std::string> parabolic_outputs{"a", "gamma", "e", "g", "P_hat", "error_estimate"};
 
 std::vector<std::string> split_names(const std::string& s) {
@@ -42,12 +43,13 @@ std::vector<std::string> split_names(const std::string& s) {
 
 std::map<std::string, double> solve_case(bool flat, const LayerParameters& p, int n, Variant v,
                                          const std::vector<std::string>& want) {
-    const bool estimate = std::count(want.begin(), want.end(), "error_estimate") > 0;
+    const bool estimate = std::any_of(want.begin(), want.end(), [](const std::string& w) { return w.rfind("error_", 0) == 0; });
     const KernelTable k(p);  // cached tables are shared between cases with the same kappa, mu/eps
     if (flat) {
         const FlatPunchSolution s = solve_flat_punch(k, {n, v, estimate});
         return {{"P_per_g", s.P_per_g}, {"e_over_a", s.e_over_a}, {"sif_left", s.sif_left},
-                {"sif_right", s.sif_right}, {"min_Phi", s.min_Phi}, {"error_estimate", s.error_estimate}};
+                {"sif_right", s.sif_right}, {"min_Phi", s.min_Phi}, {"error_estimate", s.error_estimate},
+                {"error_P_per_g", s.error_P}, {"error_e_over_a", s.error_e}};
     }
     const bool indentation = std::count(want.begin(), want.end(), "g") > 0;
     const ParabolicPunchSolution s = solve_parabolic_punch(k, {n, v, estimate, indentation});
