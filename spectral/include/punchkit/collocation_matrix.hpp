@@ -24,7 +24,9 @@ enum class Variant { paper, spectral };
 inline constexpr double separable_mu_min = 1.0;
 /// From this kl l/mu on (mu >= separable_mu_min) the spectral variant collocates in the sine-mapped
 /// variable (sine_map.hpp): the solution has an edge layer of width ~mu/(kl l), which Chebyshev
-/// nodes in x resolve only with n ~ 16 sqrt(kl l/mu), the mapped nodes with n ~ (kl l/mu)^(1/4).
+/// nodes in x resolve only with n ~ 16 sqrt(kl l/mu) (n ~ 2000 at kl/mu = 1e4), the mapped nodes
+/// to 12+ digits at n = 128 up to kl/mu = 1e4 (measured; docs/method.md §4). Below 150 the
+/// Chebyshev nodes converge faster (measured crossover 150–200 at n = 64).
 inline constexpr double sine_map_min_kl_over_mu = 150.0;
 /// The tanh stretching (EdgeMap) of the sine-mapped scheme: beta = log10(kl l/mu) - 2, in [0, 3]
 /// (measured best at N = 64..128: beta ~ 1 at kl/mu = 1e3, 1.5-2 at 3e3, 2 at 1e4; docs/method.md).
