@@ -1,6 +1,7 @@
 #pragma once
 // Runs the punchkit program and captures stdout, stderr and the exit code.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -16,8 +17,11 @@ struct CliResult {
 };
 
 inline CliResult run_cli(const std::string& args) {
+    // ctest runs test processes concurrently: the file name carries the pid (a per-process counter alone
+    // made two tests share a file and read each other's stderr).
     static int counter = 0;
-    const std::string err_file = ::testing::TempDir() + "punchkit_cli_stderr_" + std::to_string(++counter);
+    const std::string err_file = ::testing::TempDir() + "punchkit_cli_stderr_" + std::to_string(getpid()) + "_" +
+                                 std::to_string(++counter);
     const std::string cmd = std::string(PUNCHKIT_CLI) + " " + args + " 2>" + err_file;
     CliResult r;
     FILE* pipe = popen(cmd.c_str(), "r");
@@ -30,6 +34,7 @@ inline CliResult run_cli(const std::string& args) {
     std::stringstream ss;
     ss << f.rdbuf();
     r.err = ss.str();
+    std::remove(err_file.c_str());
     return r;
 }
 

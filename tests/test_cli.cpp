@@ -103,7 +103,7 @@ TEST(CliSolve, PhysicalCaseJsonFields) {
 }
 
 TEST(CliSolve, ConfigFileAndErrors) {
-    const std::string cfg = ::testing::TempDir() + "punchkit_case.json";
+    const std::string cfg = ::testing::TempDir() + "punchkit_case_" + std::to_string(getpid()) + ".json";
     FILE* f = std::fopen(cfg.c_str(), "w");
     std::fputs("{\"punch\":\"rectangular\",\"a\":0.01,\"delta\":1e-4,\"h\":0.0025,\"V\":6,\"lambda\":1,\"beta\":0.000999000999,"
                "\"G\":1e6,\"nu\":0.3}", f);
