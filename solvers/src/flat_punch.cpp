@@ -66,7 +66,7 @@ FlatPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant, 
         d.phi = lu.solve(Eigen::VectorXd::Ones(n));  // g = 1
         d.rcond = lu.rcond();
         d.x = g.x;
-        for (int j = 0; j < n; ++j) d.w.push_back(0.5 * M_PI * g.weight[j] * g.dh[j]);  // dxi/sqrt(1 - xi^2) = (pi/2) h' dc
+        for (int j = 0; j < n; ++j) d.w.push_back(g.density_weight(j));
         FlatPunchSolution s = from_nodal(kernel, n, variant, d, [&g](const Eigen::VectorXd& v) {
             return chebyshev_coefficients_of_legendre_interpolant(g, v);
         });

@@ -207,10 +207,7 @@ ParabolicPunchSolution solve_sine_mapped(const KernelTable& kernel, int n) {
     s.gamma1 = phi(n - 1);
     phi(0) = phi(n - 1) = 0.0;
     double P = 0.0, moment = 0.0;
-    for (int j = 0; j < n; ++j) {
-        const double w = 0.5 * M_PI * g.weight[j] * g.dh[j];  // dxi/sqrt(1 - xi^2) = (pi/2) h' dc
-        P += w * phi(j), moment += w * phi(j) * g.x[j];
-    }
+    for (int j = 0; j < n; ++j) P += g.density_weight(j) * phi(j), moment += g.density_weight(j) * phi(j) * g.x[j];
     s.P_hat = P;
     if (!(s.P_hat > 0)) throw NumericalFailure("parabolic punch: non-positive force; no contact solution");
     s.e1 = moment / P;

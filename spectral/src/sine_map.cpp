@@ -1,6 +1,7 @@
 #include "punchkit/sine_map.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -131,9 +132,7 @@ double EdgeMap::one_minus_h(double c) const {  // (tanh b - tanh bc)/tanh b = si
     return beta == 0.0 ? 1.0 - c : std::sinh(beta * (1.0 - c)) / (std::sinh(beta) * std::cosh(beta * c));
 }
 
-double EdgeMap::one_plus_h(double c) const {
-    return beta == 0.0 ? 1.0 + c : std::sinh(beta * (1.0 + c)) / (std::sinh(beta) * std::cosh(beta * c));
-}
+double EdgeMap::one_plus_h(double c) const { return one_minus_h(-c); }  // h is odd
 
 double EdgeMap::c_of_x(double x) const {
     const double y = std::clamp(std::asin(x) * M_2_PI, -1.0, 1.0);
@@ -155,7 +154,10 @@ double EdgeMap::log_divided_difference(double a, double b) const {
     return std::log(beta * sinhc(beta * (b - a)) / (std::tanh(beta) * std::cosh(beta * a) * std::cosh(beta * b)));
 }
 
-double sine_map_log_remainder(const EdgeMap& map, double c, double cp) {
+namespace {
+
+// The remainder with the row's images (EdgeMap::image(c, +-1)) given: they depend on c only.
+double log_remainder(const EdgeMap& map, double c, double cp, const std::array<double, 2>& images) {
     // ln|x' - x| = ln 2 + ln|cos(pi s/4)| + ln|sin(pi d/4)|, s = h + h', d = h' - h, with
     //   ln|sin(pi d/4)| = ln(pi/4) + ln sinc(pi d/4) + ln|c' - c| + ln|D(c, c')|,
     //   ln|cos(pi s/4)| = ln(pi/4) + ln sinc(pi (2 - |s|)/4) - ln(2 + |s|) + ln(u + u') + ln(v + v'),
@@ -165,13 +167,19 @@ double sine_map_log_remainder(const EdgeMap& map, double c, double cp) {
                         sinc(0.25 * M_PI * (2.0 - std::fabs(s))) / (2.0 + std::fabs(s)));
     r += map.log_divided_difference(c, cp);
     for (int side : {1, -1}) {
-        const double star = map.image(c, side);
+        const double star = images[side > 0 ? 0 : 1];
         if (std::isnan(star))
             r += std::log(side > 0 ? map.one_minus_h(c) + map.one_minus_h(cp) : map.one_plus_h(c) + map.one_plus_h(cp));
         else
             r += map.log_divided_difference(cp, star);
     }
     return r;
+}
+
+}  // namespace
+
+double sine_map_log_remainder(const EdgeMap& map, double c, double cp) {
+    return log_remainder(map, c, cp, {map.image(c, 1), map.image(c, -1)});
 }
 
 std::shared_ptr<const Eigen::MatrixXd> sine_mapped_log_matrix(int n, double beta) {
@@ -183,12 +191,13 @@ std::shared_ptr<const Eigen::MatrixXd> sine_mapped_log_matrix(int n, double beta
         if (it != cache.end()) return it->second;
     }
     const SineMappedGrid& g = sine_mapped_grid(n, beta);
+    std::vector<std::array<double, 2>> images(n);  // c+* and c-* of each row
+    for (int k = 0; k < n; ++k) images[k] = {g.map.image(g.c[k], 1), g.map.image(g.c[k], -1)};
     Eigen::MatrixXd moments(n, n);  // row k: mu_m at c_k and at its real images, scaled by m + 1/2
 #pragma omp parallel for schedule(dynamic, 4)
     for (int k = 0; k < n; ++k) {
         std::vector<double> sum = legendre_log_moments(g.c[k], n);
-        for (int side : {1, -1}) {
-            const double star = g.map.image(g.c[k], side);
+        for (double star : images[k]) {
             if (std::isnan(star)) continue;
             const std::vector<double> b = legendre_log_moments(star, n);
             for (int j = 0; j < n; ++j) sum[j] += b[j];
@@ -199,7 +208,7 @@ std::shared_ptr<const Eigen::MatrixXd> sine_mapped_log_matrix(int n, double beta
 #pragma omp parallel for schedule(static)
     for (int j = 0; j < n; ++j)
         for (int k = 0; k < n; ++k)
-            (*L)(k, j) = g.weight[j] * ((*L)(k, j) + sine_map_log_remainder(g.map, g.c[k], g.c[j]));
+            (*L)(k, j) = g.weight[j] * ((*L)(k, j) + log_remainder(g.map, g.c[k], g.c[j], images[k]));
     std::lock_guard<std::mutex> lock(m);
     return cache.emplace(std::make_pair(n, beta), std::move(L)).first->second;
 }

@@ -44,7 +44,9 @@ struct SineMappedGrid {
     std::vector<double> c, weight, x;
     Eigen::MatrixXd legendre;  ///< P_m(c_j), m, j = 0..n-1
     EdgeMap map;
-    std::vector<double> dh;    ///< h'(c_j): int phi dxi = (pi/2) sum_j w_j h'(c_j) Phi(x_j)
+    std::vector<double> dh;    ///< h'(c_j)
+    /// (pi/2) w_j h'(c_j): int phi dxi = sum_j density_weight(j) Phi(x_j) (dxi/sqrt(1 - xi^2) = (pi/2) h' dc)
+    double density_weight(int j) const { return 0.5 * M_PI * weight[j] * dh[j]; }
 };
 const SineMappedGrid& sine_mapped_grid(int n, double beta = 0.0);  ///< n >= 3; cached, thread-safe
 
