@@ -139,6 +139,13 @@ namespace {
 // which carry the edge value, would be noise. Resampling those parts from a 16-point Chebyshev
 // interpolant in x on the band makes their errors a smooth (polynomial) function of x_k.
 // Measured at n = 1024, kl = 0: edge-value noise 2.5e-11 -> (see tests).
+// The sine-mapped entry from the log coefficient kl e^{w/mu} - 1 - kl at w = l (x_j - x_k) (e = e^{w/mu}),
+// the exact log weight L_kj, the quadrature weight w_j and the regular part R_kj.
+double log_coefficient(const LayerParameters& p, double e) { return p.viscous() ? p.kl * e - 1.0 - p.kl : -1.0; }
+double mapped_entry(double coefficient, double L, double w, double R, double log_l) {
+    return 0.5 * (coefficient * L + w * (R + log_l * coefficient));
+}
+
 void resample_edge_rows(const KernelTable& kernel, const SineMappedGrid& g, const Eigen::MatrixXd& L, double l,
                         Eigen::MatrixXd& A) {
     const LayerParameters& p = kernel.parameters();
@@ -159,7 +166,7 @@ void resample_edge_rows(const KernelTable& kernel, const SineMappedGrid& g, cons
                 const double w = l * (g.x[j] - y[i]);
                 const KernelTable::Pair r = kernel.regular_pair(std::fabs(w));
                 R[i] = w >= 0 ? r.plus : r.minus;
-                C[i] = p.viscous() ? p.kl * std::exp(w / p.mu) - 1.0 - p.kl : -1.0;
+                C[i] = log_coefficient(p, p.viscous() ? std::exp(w / p.mu) : 1.0);
             }
             for (int k : rows) {
                 double num_r = 0, num_c = 0, den = 0;
@@ -170,7 +177,7 @@ void resample_edge_rows(const KernelTable& kernel, const SineMappedGrid& g, cons
                     num_r += t * R[i], num_c += t * C[i], den += t;
                 }
                 const double r = exact >= 0 ? R[exact] : num_r / den, c = exact >= 0 ? C[exact] : num_c / den;
-                A(k, j) = 0.5 * (c * L(k, j) + g.weight[j] * (r + log_l * c));
+                A(k, j) = mapped_entry(c, L(k, j), g.weight[j], r, log_l);
             }
         }
     }
@@ -188,17 +195,14 @@ Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, 
     const std::shared_ptr<const Eigen::MatrixXd> L = sine_mapped_log_matrix(n, beta);
     const double log_l = std::log(l);
     Eigen::MatrixXd A(n, n);
-    // Coefficient of ln|v| at w = l (x_j - x_k): kl e^{w/mu} - 1 - kl.
-    auto coefficient = [&p](double e) { return p.viscous() ? p.kl * e - 1.0 - p.kl : -1.0; };
 #pragma omp parallel for schedule(dynamic, 8)
     for (int k = 0; k < n; ++k)
         for (int j = k; j < n; ++j) {  // x ascending: d = x_j - x_k >= 0
             const double d = l * (g.x[j] - g.x[k]);
             const KernelTable::Pair r = kernel.regular_pair(d);
             const double e = p.viscous() ? std::exp(d / p.mu) : 1.0;
-            const double up = coefficient(e), down = coefficient(1.0 / e);
-            A(k, j) = 0.5 * (up * (*L)(k, j) + g.weight[j] * (r.plus + log_l * up));
-            if (j != k) A(j, k) = 0.5 * (down * (*L)(j, k) + g.weight[k] * (r.minus + log_l * down));
+            A(k, j) = mapped_entry(log_coefficient(p, e), (*L)(k, j), g.weight[j], r.plus, log_l);
+            if (j != k) A(j, k) = mapped_entry(log_coefficient(p, 1.0 / e), (*L)(j, k), g.weight[k], r.minus, log_l);
         }
     resample_edge_rows(kernel, g, *L, l, A);
     for (int j = 0; j < n; ++j) A.col(j) *= g.dh[j];  // density Phi h' in c
