@@ -6,6 +6,7 @@
 #include <functional>
 
 #include "punchkit/chebyshev.hpp"
+#include "doubling.hpp"
 #include "punchkit/errors.hpp"
 #include "punchkit/sine_map.hpp"
 
@@ -106,20 +107,11 @@ FlatPunchSolution solve_flat_punch(const KernelTable& kernel, const FlatPunchOpt
     return s;
 }
 
-}  // namespace punchkit
-
-namespace punchkit {
-
 FlatPunchSolution solve_flat_punch_to_tolerance(const KernelTable& kernel, double tolerance, FlatPunchOptions o,
                                                 int max_n) {
-    require_positive("tol", tolerance);
-    o.error_estimate = true;
-    o.n = std::max(o.n, 4);
-    for (;;) {
-        FlatPunchSolution s = solve_flat_punch(kernel, o);
-        if (std::max(s.error_P, s.error_e) <= tolerance || 2 * o.n > max_n) return s;
-        o.n *= 2;
-    }
+    return detail::solve_doubling_n(
+        o, tolerance, max_n, [&kernel](const FlatPunchOptions& opt) { return solve_flat_punch(kernel, opt); },
+        [](const FlatPunchSolution& s) { return std::max(s.error_P, s.error_e); });
 }
 
 }  // namespace punchkit

@@ -10,6 +10,7 @@
 #include "../../spectral/src/fftw_lock.hpp"
 #include "punchkit/chebyshev.hpp"
 #include "punchkit/coefficient_matrices.hpp"
+#include "doubling.hpp"
 #include "punchkit/errors.hpp"
 #include "punchkit/sine_map.hpp"
 #include "punchkit/windowed_log.hpp"
@@ -261,20 +262,11 @@ ParabolicPunchSolution solve_parabolic_punch(const KernelTable& kernel, const Pa
     return s;
 }
 
-}  // namespace punchkit
-
-namespace punchkit {
-
 ParabolicPunchSolution solve_parabolic_punch_to_tolerance(const KernelTable& kernel, double tolerance,
                                                           ParabolicPunchOptions o, int max_n) {
-    require_positive("tol", tolerance);
-    o.error_estimate = true;
-    o.n = std::max(o.n, 4);
-    for (;;) {
-        ParabolicPunchSolution s = solve_parabolic_punch(kernel, o);
-        if (s.error_estimate <= tolerance || 2 * o.n > max_n) return s;
-        o.n *= 2;
-    }
+    return detail::solve_doubling_n(
+        o, tolerance, max_n, [&kernel](const ParabolicPunchOptions& opt) { return solve_parabolic_punch(kernel, opt); },
+        [](const ParabolicPunchSolution& s) { return s.error_estimate; });
 }
 
 }  // namespace punchkit
