@@ -49,6 +49,9 @@ void add_punch_options(CLI::App& sub, PunchArgs& a, const std::string& x_default
     sub.add_option("--format", a.format, "json, csv or table")->capture_default_str();
 }
 
+namespace {
+
+// Warns on stderr when the error estimate says the requested N does not resolve the case.
 void warn_if_unresolved(double error_estimate, int n) {
     if (std::isnan(error_estimate)) {
         std::fprintf(stderr, "punchkit: warning: no error estimate at n = %d (it needs n >= 4)\n", n);
@@ -61,6 +64,8 @@ void warn_if_unresolved(double error_estimate, int n) {
                      error_estimate, n, std::max(0.0, -std::log10(error_estimate)));
 }
 
+}  // namespace
+
 void PunchArgs::check() {
     p.validate();
     v = parse_variant(variant);
@@ -70,6 +75,12 @@ void PunchArgs::check() {
     for (double xv : xs) require_in_range("x", xv, -1.0, 1.0);
     require_in_range("n", n, 2, 4096);
     if (tol != 0) require_in_range("tol", tol, 1e-15, 1.0);
+}
+
+void PunchArgs::report_n(int n_used, double tol_error, double error_estimate) {
+    n = n_used;
+    if (tol > 0 && tol_error > tol) std::fprintf(stderr, "punchkit: warning: --tol %g not reached at n = %d\n", tol, n);
+    warn_if_unresolved(error_estimate, n);
 }
 
 void PunchArgs::describe(Output& out) const {

@@ -41,10 +41,11 @@ struct PunchArgs {
     void check();
     /// The scalars every punch command prints first: kappa, eps, mu, kl, n, variant.
     void describe(Output& out) const;
+    /// Records the n a solve used and warns on stderr when --tol was not reached (tol_error: the
+    /// error --tol is judged by) or the estimate says the case is unresolved.
+    void report_n(int n_used, double tol_error, double error_estimate);
 };
 void add_punch_options(CLI::App& sub, PunchArgs& a, const std::string& x_default);
-/// Warns on stderr when the error estimate says the requested N does not resolve the case.
-void warn_if_unresolved(double error_estimate, int n);
 
 void add_kernel_command(CLI::App& app, Command& cmd);
 void add_reproduce_command(CLI::App& app, Command& cmd);

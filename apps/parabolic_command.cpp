@@ -1,6 +1,5 @@
 // punchkit parabolic: the parabolic punch of section 4 (orthogonal-polynomial method).
 #include <cmath>
-#include <cstdio>
 
 #include "commands.hpp"
 #include "punchkit/errors.hpp"
@@ -22,10 +21,7 @@ void add_parabolic_command(CLI::App& app, Command& cmd) {
             const ParabolicPunchSolution s =
                 args->tol > 0 ? solve_parabolic_punch_to_tolerance(kernel, args->tol, {args->n, variant, true, true, args->nd})
                               : solve_parabolic_punch(kernel, {args->n, variant, true, true, args->nd});
-            args->n = s.n;
-            if (args->tol > 0 && s.error_estimate > args->tol)
-                std::fprintf(stderr, "punchkit: warning: --tol %g not reached at n = %d\n", args->tol, s.n);
-            warn_if_unresolved(s.error_estimate, args->n);
+            args->report_n(s.n, s.error_estimate, s.error_estimate);
             Output out;
             args->describe(out);
             out.set("a", s.a);

@@ -53,10 +53,7 @@ void add_rectangular_command(CLI::App& app, Command& cmd) {
             const FlatPunchSolution s = args->tol > 0
                                             ? solve_flat_punch_to_tolerance(kernel, args->tol, {args->n, variant, true, 1.0, args->nd})
                                             : solve_flat_punch(kernel, {args->n, variant, true, 1.0, args->nd});
-            args->n = s.n;
-            if (args->tol > 0 && std::max(s.error_P, s.error_e) > args->tol)
-                std::cerr << "punchkit: warning: --tol " << args->tol << " not reached at n = " << s.n << "\n";
-            warn_if_unresolved(s.error_estimate, args->n);
+            args->report_n(s.n, std::max(s.error_P, s.error_e), s.error_estimate);
             if (s.min_Phi < 0)
                 std::cerr << "punchkit: warning: min_Phi = " << s.min_Phi
                           << " < 0: the linear solution has tension; the punch would lift off there\n";
