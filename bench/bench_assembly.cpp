@@ -2,9 +2,7 @@
 //  - error: max abs difference to a converged reference computed once (per N);
 //  - per_entry_us: for the per-entry adaptive quadrature baseline, time per coefficient.
 // Run: ./build/bench/bench_assembly [--benchmark_filter=...]
-#include <benchmark/benchmark.h>
-
-#include "punchkit/memory.hpp"
+#include "bench_main.hpp"
 
 #include <Eigen/LU>
 #include <cmath>
@@ -140,12 +138,4 @@ BENCHMARK(BM_Solve<false>)->ArgsProduct({{16, 32, 64, 128, 256, 512, 1024, 2048}
     ->Name("BM_SolveParabolic");
 }  // namespace
 
-// As the punchkit program: large matrices reuse pages (memory.hpp); the same for every benchmark here.
-int main(int argc, char** argv) {
-    punchkit::reuse_large_allocations();
-    benchmark::Initialize(&argc, argv);
-    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-    benchmark::RunSpecifiedBenchmarks();
-    benchmark::Shutdown();
-    return 0;
-}
+PUNCHKIT_BENCHMARK_MAIN()

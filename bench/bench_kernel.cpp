@@ -1,9 +1,7 @@
 // Kernel benchmarks: table build, and F evaluated per point by the fast path (tables) and the
 // reference path (GSL quadrature). Counters: ns_per_point, max_abs_error (fast against reference
 // at the same points). Run: ./build/bench/bench_kernel
-#include <benchmark/benchmark.h>
-
-#include "punchkit/memory.hpp"
+#include "bench_main.hpp"
 
 #include <cmath>
 #include <vector>
@@ -72,12 +70,4 @@ void BM_FastBuildAndEvaluate(benchmark::State& state) {
 BENCHMARK(BM_FastBuildAndEvaluate)->Unit(benchmark::kMillisecond);
 }  // namespace
 
-// As the punchkit program: large matrices reuse pages (memory.hpp); the same for every benchmark here.
-int main(int argc, char** argv) {
-    punchkit::reuse_large_allocations();
-    benchmark::Initialize(&argc, argv);
-    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-    benchmark::RunSpecifiedBenchmarks();
-    benchmark::Shutdown();
-    return 0;
-}
+PUNCHKIT_BENCHMARK_MAIN()
