@@ -4,6 +4,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 
+#include "convergence_checks.hpp"
 #include "punchkit/chebyshev.hpp"
 #include "punchkit/errors.hpp"
 #include "punchkit/flat_punch.hpp"
@@ -106,13 +107,7 @@ TEST(FlatPunch, SpectralConvergesGeometricallyPaperAlgebraically) {
     std::printf("  spectral estimates n=8..64: %.2e %.2e %.2e %.2e, rate %.3f per point\n", spectral[0], spectral[1],
                 spectral[2], spectral[3], rate);
     EXPECT_LT(rate, -0.25);
-    // algebraic: each doubling gains a roughly constant factor 2^p with p in [1.5, 5]
-    for (int i = 0; i + 1 < 4; ++i) {
-        const double p = std::log2(paper[i] / paper[i + 1]);
-        std::printf("  paper n=%d -> %d: order %.2f\n", 64 << i, 128 << i, p);
-        EXPECT_GT(p, 1.5);
-        EXPECT_LT(p, 5.0);
-    }
+    test_support::expect_algebraic_orders(paper, 64);
     // both agree where converged: the paper variant at n = 1024 within its own estimate
     const FlatPunchSolution a = solve_flat_punch(k, {128, Variant::spectral, true});
     const FlatPunchSolution b = solve_flat_punch(k, {1024, Variant::paper, true});

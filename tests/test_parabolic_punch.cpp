@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 
+#include "convergence_checks.hpp"
 #include "punchkit/chebyshev.hpp"
 #include "punchkit/coefficient_matrices.hpp"
 #include "punchkit/errors.hpp"
@@ -132,12 +133,7 @@ TEST(ParabolicPunch, SpectralConvergesGeometricallyPaperAlgebraically) {
     const double rate = (std::log(s[3]) - std::log(s[0])) / 20.0;
     std::printf("  spectral estimates n=4..24: %.2e %.2e %.2e %.2e, rate %.3f per mode\n", s[0], s[1], s[2], s[3], rate);
     EXPECT_LT(rate, -0.5);
-    for (int i = 0; i + 1 < 4; ++i) {
-        const double order = std::log2(p[i] / p[i + 1]);
-        std::printf("  paper n=%d -> %d: order %.2f\n", 32 << i, 64 << i, order);
-        EXPECT_GT(order, 1.5);
-        EXPECT_LT(order, 5.0);
-    }
+    test_support::expect_algebraic_orders(p, 32);
     const ParabolicPunchSolution a = solve_parabolic_punch(k, {64, Variant::spectral, true, true});
     const ParabolicPunchSolution b = solve_parabolic_punch(k, {1024, Variant::paper, true, true});
     for (auto [x, y] : {std::pair{a.a, b.a}, {a.gamma, b.gamma}, {a.e, b.e}, {a.g, b.g}})
