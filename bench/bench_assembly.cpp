@@ -13,6 +13,7 @@
 #include "punchkit/coefficient_matrices.hpp"
 #include "punchkit/flat_punch.hpp"
 #include "punchkit/parabolic_punch.hpp"
+#include "punchkit/sine_map.hpp"
 
 using namespace punchkit;
 
@@ -100,6 +101,38 @@ void BM_ParabolicSystemMatrix(benchmark::State& state) {
     for (auto _ : state) benchmark::DoNotOptimize(parabolic_system_matrix(kernel(), n, Variant::spectral));
 }
 BENCHMARK(BM_ParabolicSystemMatrix)->RangeMultiplier(2)->Range(16, 2048)->Unit(benchmark::kMillisecond);
+
+// Sine-mapped flat punch (kl/mu = 1e4, beta = 2): the parameter-free log matrix is built once per
+// (n, beta) and cached, so its build is timed on the first call only (one iteration), then the
+// parameter-dependent assembly with the cached matrix.
+void BM_SineMappedLogMatrixBuild(benchmark::State& state) {
+    const int n = static_cast<int>(state.range(0));
+    for (auto _ : state) benchmark::DoNotOptimize(sine_mapped_log_matrix(n, 2.0));
+}
+BENCHMARK(BM_SineMappedLogMatrixBuild)->Arg(128)->Arg(1024)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+void BM_SineMappedFlatMatrix(benchmark::State& state) {
+    const int n = static_cast<int>(state.range(0));
+    static const KernelTable k({1.8, 0.25, 1.0, 1e4});
+    const double beta = sine_map_beta(k.parameters());
+    sine_mapped_log_matrix(n, beta);  // cached before timing
+    for (auto _ : state) benchmark::DoNotOptimize(sine_mapped_flat_punch_matrix(k, n, 1.0, beta));
+}
+BENCHMARK(BM_SineMappedFlatMatrix)->Arg(128)->Arg(1024)->Unit(benchmark::kMillisecond);
+
+// Filling a fresh 1024 x 1024 matrix with glibc's default large-block policy (128 KiB threshold:
+// mmap per block, fresh pages each time) against reuse_large_allocations() (memory.hpp).
+void BM_FreshMatrixFill(benchmark::State& state) {
+    reuse_large_allocations(state.range(0) ? std::size_t(1) << 30 : std::size_t(128) << 10);
+    for (auto _ : state) {
+        Eigen::MatrixXd A(1024, 1024);
+        A.setConstant(1.0);
+        benchmark::DoNotOptimize(A.data());
+    }
+    reuse_large_allocations();  // as for every other benchmark here
+    state.SetLabel(state.range(0) ? "reused pages" : "fresh pages");
+}
+BENCHMARK(BM_FreshMatrixFill)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_DenseLU(benchmark::State& state) {
     const int n = static_cast<int>(state.range(0));

@@ -4,8 +4,8 @@
 ///
 /// glibc serves blocks above 128 KiB (adaptively up to 32 MiB) by mmap and returns them to the
 /// system on free, so every fresh N x N matrix touches new pages. On virtual machines a page fault
-/// costs microseconds: filling a fresh 1024 x 1024 matrix took 12.5 ms there against 0.5 ms for
-/// reused memory (measured on the 2-core CI machine), i.e. more than the kernel sampling itself.
+/// costs microseconds: filling a fresh 1024 x 1024 matrix took 20.4 ms there against 0.16 ms for
+/// reused memory (bench_assembly BM_FreshMatrixFill, 2-core CI machine), more than the kernel sampling.
 #include <cstddef>
 
 namespace punchkit {
