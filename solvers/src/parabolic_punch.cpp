@@ -187,31 +187,45 @@ void normalize(ParabolicPunchSolution& s) {
     s.g = s.g1 / r;
 }
 
-// Sine-mapped scheme: (1/pi) int phi K dxi = g0 + gamma x - x^2/2 collocated at the Gauss–Lobatto nodes
-// with the flat punch's representation phi = Phi/sqrt(1 - x^2) and Phi(-1) = Phi(1) = 0 (eq 4.9): the
-// edge unknowns are replaced by g0 and gamma, a square system with no extrapolation to the edges.
-ParabolicPunchSolution solve_sine_mapped(const KernelTable& kernel, int n) {
+// Sine-mapped scheme: the x-derivative of (1/pi) int phi K dxi = g0 + gamma x - x^2/2 collocated at the n - 1
+// Gauss–Legendre points in c (sine_mapped_derivative_matrix) for the unknowns Phi(x_j) at the interior
+// Gauss–Lobatto nodes (Phi(+-1) = 0, eq 4.9) and gamma; g0 from the undifferentiated equation, averaged over
+// the nodes with the weight of int phi (a smooth functional, no edge values involved).
+ParabolicPunchSolution solve_sine_mapped(const KernelTable& kernel, int n, bool indentation) {
     const double beta = sine_map_beta(kernel.parameters());
     const SineMappedGrid& g = sine_mapped_grid(n, beta);
-    Eigen::MatrixXd B = sine_mapped_flat_punch_matrix(kernel, n, 1.0, beta);
-    Eigen::VectorXd rhs(n);
-    for (int k = 0; k < n; ++k) rhs(k) = -0.5 * g.x[k] * g.x[k], B(k, 0) = -1.0, B(k, n - 1) = -g.x[k];
-    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(B);
-    Eigen::VectorXd phi = lu.solve(rhs);
-    if (!phi.allFinite()) throw NumericalFailure("parabolic punch: the collocation system is singular");
+    const Eigen::MatrixXd D = sine_mapped_derivative_matrix(kernel, n, beta);
+    const std::shared_ptr<const SineMappedCollocationRows> rows = sine_mapped_derivative_rows(n, beta);
+    Eigen::MatrixXd A(n - 1, n - 1);
+    A.leftCols(n - 2) = D.middleCols(1, n - 2);
+    A.col(n - 2).setConstant(-1.0);  // gamma
+    Eigen::VectorXd rhs(n - 1);
+    for (int k = 0; k < n - 1; ++k) rhs(k) = -rows->x[k];
+    const Eigen::VectorXd u = Eigen::PartialPivLU<Eigen::MatrixXd>(A).solve(rhs);
+    if (!u.allFinite()) throw NumericalFailure("parabolic punch: the collocation system is singular");
+    Eigen::VectorXd phi = Eigen::VectorXd::Zero(n);
+    phi.segment(1, n - 2) = u.head(n - 2);
     ParabolicPunchSolution s;
     s.parameters = kernel.parameters();
     s.n = n;
     s.variant = Variant::spectral;
     s.sine_mapped = true;
-    s.g1 = phi(0);
-    s.gamma1 = phi(n - 1);
-    phi(0) = phi(n - 1) = 0.0;
+    s.gamma1 = u(n - 2);
     double P = 0.0, moment = 0.0;
     for (int j = 0; j < n; ++j) P += g.density_weight(j) * phi(j), moment += g.density_weight(j) * phi(j) * g.x[j];
     s.P_hat = P;
     if (!(s.P_hat > 0)) throw NumericalFailure("parabolic punch: non-positive force; no contact solution");
     s.e1 = moment / P;
+    s.g1 = std::nan("");
+    if (indentation) {
+        const Eigen::VectorXd lhs = sine_mapped_flat_punch_matrix(kernel, n, 1.0, beta) * phi;
+        double sum = 0.0, weight = 0.0;
+        for (int j = 0; j < n; ++j) {
+            sum += g.density_weight(j) * (lhs(j) - s.gamma1 * g.x[j] + 0.5 * g.x[j] * g.x[j]);
+            weight += g.density_weight(j);
+        }
+        s.g1 = sum / weight;
+    }
     s.mapped_Phi = chebyshev_coefficients_of_legendre_interpolant(g, phi / P);
     s.map = g.map;
     normalize(s);
@@ -220,7 +234,7 @@ ParabolicPunchSolution solve_sine_mapped(const KernelTable& kernel, int n) {
 
 ParabolicPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant, bool indentation, Nodes nodes) {
     const LayerParameters& p = kernel.parameters();
-    if (nodes == Nodes::sine_mapped && uses_sine_map(variant, p, 1.0, nodes)) return solve_sine_mapped(kernel, n);
+    if (nodes == Nodes::sine_mapped && uses_sine_map(variant, p, 1.0, nodes)) return solve_sine_mapped(kernel, n, indentation);
     const Eigen::MatrixXd M = system_matrix(kernel, n, variant);
     Eigen::MatrixXd A = Eigen::MatrixXd::Identity(n, n) - M.bottomRows(n);
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);

@@ -209,4 +209,30 @@ Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, 
     return A;
 }
 
+
+Eigen::MatrixXd sine_mapped_derivative_matrix(const KernelTable& kernel, int n, double beta) {
+    if (kernel.w_max() < 2.0) throw InvalidParameter("w_max", kernel.w_max(), ">= 2 for contact on [-1, 1]");
+    const LayerParameters& p = kernel.parameters();
+    if (p.viscous() && p.mu < separable_mu_min)
+        throw InvalidParameter("mu", p.mu, ">= 1 for the sine-mapped scheme (separable split)");
+    const SineMappedGrid& g = sine_mapped_grid(n, beta);
+    const std::shared_ptr<const SineMappedCollocationRows> rows = sine_mapped_derivative_rows(n, beta);
+    Eigen::MatrixXd D(n - 1, n);
+#pragma omp parallel for schedule(dynamic, 8)
+    for (int k = 0; k < n - 1; ++k)
+        for (int j = 0; j < n; ++j) {
+            const double w = g.x[j] - rows->x[k];
+            const KernelTable::Pair hp = kernel.derivative_regular_pair(std::fabs(w));
+            double a = -1.0, da = 0.0, dr = -(w >= 0 ? hp.plus : hp.minus);
+            if (p.viscous()) {
+                const double e = std::exp(w / p.mu);
+                a = log_coefficient(p, e);
+                da = p.kl / p.mu * e;
+                dr -= p.kl * std::expm1(w / p.mu) / w;  // w != 0: the points lie between the nodes
+            }
+            D(k, j) = -0.5 * g.dh[j] * (a * rows->cauchy(k, j) + da * rows->log(k, j) + g.weight[j] * dr);
+        }
+    return D;
+}
+
 }  // namespace punchkit

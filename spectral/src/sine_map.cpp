@@ -8,13 +8,46 @@
 
 #include "punchkit/chebyshev.hpp"
 #include "punchkit/errors.hpp"
+#include "punchkit/gauss_rules.hpp"
 #include <Eigen/Eigenvalues>
 
 namespace punchkit {
 
 namespace {
 
-// Gauss–Lobatto–Legendre: +-1 and the zeros of P'_{n-1} (eigenvalues of the Jacobi(1,1) matrix);
+// P_0..P_{n-1} at c in extended precision.
+std::vector<long double> legendre_values(long double c, int n) {
+    std::vector<long double> p(n);
+    long double p0 = 1.0L, p1 = c;
+    for (int k = 0; k < n; ++k) {
+        p[k] = p0;
+        const long double p2 = ((2.0L * k + 3.0L) * c * p1 - (k + 1.0L) * p0) / (k + 2.0L);
+        p0 = p1;
+        p1 = p2;
+    }
+    return p;
+}
+
+// Newton steps on P'_{m}(c) = 0 in extended precision: the eigenvalues are good to ~1e-15 absolute, which
+// near the edges (spacing ~5/m^2) is up to 3e-11 of the spacing at m = 1024 and spoils the discrete
+// orthogonality the product-integration weights rely on; after this the nodes are correctly rounded.
+double refine_lobatto_node(double c0, int m) {
+    long double c = c0;
+    for (int it = 0; it < 3; ++it) {
+        long double p0 = 1.0L, p1 = c;  // P_{m-1}, P_m
+        for (int k = 1; k < m; ++k) {
+            const long double p2 = ((2.0L * k + 1.0L) * c * p1 - k * p0) / (k + 1.0L);
+            p0 = p1;
+            p1 = p2;
+        }
+        const long double d1 = m * (p0 - c * p1) / (1.0L - c * c);                 // P'_m
+        const long double d2 = (2.0L * c * d1 - m * (m + 1.0L) * p1) / (1.0L - c * c);  // P''_m
+        c -= d1 / d2;
+    }
+    return static_cast<double>(c);
+}
+
+// Gauss–Lobatto–Legendre: +-1 and the zeros of P'_{n-1} (eigenvalues of the Jacobi(1,1) matrix, refined);
 // weights 2/(n (n-1) P_{n-1}(c)^2).
 SineMappedGrid lobatto_grid(int n, double beta) {
     SineMappedGrid g{std::vector<double>(n), std::vector<double>(n), std::vector<double>(n), Eigen::MatrixXd(n, n),
@@ -23,21 +56,15 @@ SineMappedGrid lobatto_grid(int n, double beta) {
     for (int k = 1; k < n - 2; ++k) J(k - 1, k) = J(k, k - 1) = std::sqrt(k * (k + 2.0) / ((2.0 * k + 1.0) * (2.0 * k + 3.0)));
     const Eigen::VectorXd inner = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(J, Eigen::EigenvaluesOnly).eigenvalues();
     g.c[0] = -1.0, g.c[n - 1] = 1.0;
-    for (int j = 1; j < n - 1; ++j) g.c[j] = inner(j - 1);
+    for (int j = 1; j < n - 1; ++j) g.c[j] = refine_lobatto_node(inner(j - 1), n - 1);
     for (int j = 0; j < n / 2; ++j) g.c[n - 1 - j] = 0.5 * (g.c[n - 1 - j] - g.c[j]), g.c[j] = -g.c[n - 1 - j];
     if (n % 2) g.c[n / 2] = 0.0;
     for (int j = 0; j < n; ++j) {
         g.x[j] = g.map.x(g.c[j]);
         g.dh[j] = g.map.dh(g.c[j]);
-        double p0 = 1.0, p1 = g.c[j];
-        for (int k = 0; k < n; ++k) {
-            g.legendre(k, j) = p0;
-            const double p2 = ((2.0 * k + 3.0) * g.c[j] * p1 - (k + 1.0) * p0) / (k + 2.0);
-            p0 = p1;
-            p1 = p2;
-        }
-        const double last = g.legendre(n - 1, j);
-        g.weight[j] = 2.0 / (n * (n - 1.0) * last * last);
+        const std::vector<long double> p = legendre_values(g.c[j], n);
+        for (int k = 0; k < n; ++k) g.legendre(k, j) = static_cast<double>(p[k]);
+        g.weight[j] = static_cast<double>(2.0L / (n * (n - 1.0L) * p[n - 1] * p[n - 1]));
     }
     return g;
 }
@@ -57,24 +84,23 @@ const SineMappedGrid& sine_mapped_grid(int n, double beta) {
 
 namespace {
 
-// Q_0..Q_n at z > 1 (decaying: ratios Q_m/Q_{m-1} by backward recurrence from the asymptotic ratio 1/rho).
+// Q_0..Q_n at z = 1 + d > 1 (decaying: ratios Q_m/Q_{m-1} by backward recurrence from the asymptotic ratio 1/rho).
 // Near z = 1 the recurrence is nearly neutral for m < 1/acosh(z) and rounding accumulates over the
 // ~20/acosh(z) steps (3e-13 at z - 1 = 2e-6 in double), hence extended precision.
-// Q_0 = (1/2) log1p(2/(z - 1)), z - 1 exact in floating point (Sterbenz) and consistent with the z of the
-// recurrence (an inconsistent pair costs ~1e-16/(z - 1) near the edge).
-std::vector<long double> legendre_q_outside(double z, int n) {
-    const double d = z - 1.0;
-    const double a = std::acosh(z);
+// Q_0 = (1/2) log1p(2/d) with d given (not recomputed from z): an inconsistent pair costs ~1e-16/d near
+// the edge.
+std::vector<long double> legendre_q_outside(long double d, int n) {  // z = 1 + d, d > 0
+    const long double zl = 1.0L + d;
+    const double a = static_cast<double>(std::acosh(zl));
     const long extra = std::min(4000000L, static_cast<long>(std::ceil(20.0 / a)) + 10);
-    const long double zl = z;
-    long double r = std::exp(-a);  // r_{M+1}
+    long double r = std::exp(-static_cast<long double>(a));  // r_{M+1}
     std::vector<long double> ratio(n + 1);
     for (long m = n + extra; m >= 1; --m) {
         r = m / ((2.0L * m + 1.0L) * zl - (m + 1.0L) * r);
         if (m <= n) ratio[m] = r;
     }
     std::vector<long double> q(n + 1);
-    q[0] = 0.5L * std::log1p(2.0L / static_cast<long double>(d));
+    q[0] = 0.5L * std::log1p(2.0L / d);
     for (int m = 1; m <= n; ++m) q[m] = q[m - 1] * ratio[m];
     return q;
 }
@@ -97,23 +123,33 @@ double sinc(double u) { return u == 0.0 ? 1.0 : std::sin(u) / u; }
 
 }  // namespace
 
-std::vector<double> legendre_log_moments(double z, int n) {
-    require_finite("z", z);
-    if (n < 1) throw InvalidParameter("n", n, ">= 1");
-    std::vector<double> mu(n);
+namespace {
+
+// int_{-1}^{1} P_m(t) ln|z - t| dt, m < n, in extended precision (see legendre_log_moments).
+std::vector<long double> log_moments(double z, int n) {
+    std::vector<long double> mu(n);
     const double az = std::fabs(z);
     mu[0] = xlogx(z + 1.0) - xlogx(z - 1.0) - 2.0;
     if (n == 1) return mu;
     if (az == 1.0) {  // int P_m(t) ln(1 - t) dt = -2/(m (m+1)); mu_m(-1) = (-1)^m mu_m(1)
-        for (int m = 1; m < n; ++m) mu[m] = (z < 0 && (m % 2) ? 2.0 : -2.0) / (m * (m + 1.0));
+        for (int m = 1; m < n; ++m) mu[m] = (z < 0 && (m % 2) ? 2.0L : -2.0L) / (m * (m + 1.0L));
         return mu;
     }
-    const std::vector<long double> q = az < 1.0 ? legendre_q_inside(z, n) : legendre_q_outside(az, n);
+    const std::vector<long double> q = az < 1.0 ? legendre_q_inside(z, n) : legendre_q_outside(az - 1.0, n);
     for (int m = 1; m < n; ++m) {
-        const double v = static_cast<double>(2.0L * (q[m + 1] - q[m - 1]) / (2.0L * m + 1.0L));
+        const long double v = 2.0L * (q[m + 1] - q[m - 1]) / (2.0L * m + 1.0L);
         mu[m] = (z < -1.0 && (m % 2)) ? -v : v;  // mu_m(-z) = (-1)^m mu_m(z)
     }
     return mu;
+}
+
+}  // namespace
+
+std::vector<double> legendre_log_moments(double z, int n) {
+    require_finite("z", z);
+    if (n < 1) throw InvalidParameter("n", n, ">= 1");
+    const std::vector<long double> mu = log_moments(z, n);
+    return std::vector<double>(mu.begin(), mu.end());
 }
 
 namespace {
@@ -211,6 +247,158 @@ std::shared_ptr<const Eigen::MatrixXd> sine_mapped_log_matrix(int n, double beta
             (*L)(k, j) = g.weight[j] * ((*L)(k, j) + log_remainder(g.map, g.c[k], g.c[j], images[k]));
     std::lock_guard<std::mutex> lock(m);
     return cache.emplace(std::make_pair(n, beta), std::move(L)).first->second;
+}
+
+namespace {
+
+// Product-integration weights exact for the interpolant at the grid's (rounded) nodes: with the Lobatto
+// transform T (a_m = s_m sum_j w_j P_m(c_j) f_j) and V f = sum_m a_m P_m(c_j), V T = I only to the nodes'
+// rounding, which near the edges (spacing ~5/n^2) costs up to 1e-11 of the Cauchy weights; one correction
+// T (2I - V T) in extended precision makes the weights exact to rounding.
+class ExactWeights {
+public:
+    explicit ExactWeights(const SineMappedGrid& g) : n_(static_cast<int>(g.c.size())), w_(g.weight), p_(n_) {
+        for (int j = 0; j < n_; ++j) p_[j] = legendre_values(g.c[j], n_);
+    }
+    // W_j with sum_j W_j f(c_j) = sum_m moments_m a_m(f).
+    std::vector<long double> row(const std::vector<long double>& moments) const {
+        std::vector<long double> u(n_), v(n_, 0.0L), out(n_);
+        for (int j = 0; j < n_; ++j) u[j] = w_[j] * transform(moments, j);
+        for (int j = 0; j < n_; ++j)
+            for (int m = 0; m < n_; ++m) v[m] += u[j] * p_[j][m];
+        for (int m = 0; m < n_; ++m) v[m] -= moments[m];
+        for (int j = 0; j < n_; ++j) out[j] = u[j] - w_[j] * transform(v, j);
+        return out;
+    }
+
+private:
+    long double transform(const std::vector<long double>& a, int j) const {  // sum_m s_m a_m P_m(c_j)
+        long double s = 0.0L;
+        for (int m = 0; m < n_; ++m) s += a[m] * (m + 1 < n_ ? m + 0.5L : 0.5L * (n_ - 1.0L)) * p_[j][m];
+        return s;
+    }
+    int n_;
+    std::vector<double> w_;
+    std::vector<std::vector<long double>> p_;  // P_m(c_j) as p_[j][m]
+};
+
+// A point of the divided differences with 1 + z and 1 - z to full relative accuracy.
+struct Point {
+    long double z, p, q;
+};
+Point image_point(int side, long double beyond) {
+    return side > 0 ? Point{1.0L + beyond, 2.0L + beyond, -beyond} : Point{-1.0L - beyond, -beyond, 2.0L + beyond};
+}
+long double difference(const Point& a, const Point& b) {
+    if (std::fabs(a.p) < 0.5L && std::fabs(b.p) < 0.5L) return a.p - b.p;
+    if (std::fabs(a.q) < 0.5L && std::fabs(b.q) < 0.5L) return b.q - a.q;
+    return a.z - b.z;
+}
+// Q_0 = (1/2)(ln|1 + z| - ln|1 - z|) (inside and outside alike): Q_0[a, b] from ratios, no cancellation.
+long double q0_divided(const Point& a, const Point& b) {
+    return 0.5L * (std::log(std::fabs(a.p / b.p)) - std::log(std::fabs(a.q / b.q))) / difference(a, b);
+}
+// Q_0..Q_n at an image point (|z| > 1): Q_m(-z) = (-1)^{m+1} Q_m(z).
+std::vector<long double> q_at(const Point& a, int n) {
+    std::vector<long double> q = legendre_q_outside(a.z > 0 ? -a.q : -a.p, n);
+    if (a.z < 0)
+        for (int m = 0; m <= n; m += 2) q[m] = -q[m];
+    return q;
+}
+
+// |c*| - 1 for the real image on `side`, in extended precision: from h(c*) = side (2 - side h(c)),
+// atanh(y) - atanh(t) = atanh((y - t)/(1 - y t)) with t = tanh(beta), y = (1 + u) t, u = 1 - side h(c).
+long double image_beyond(const EdgeMap& map, double c, int side) {
+    const long double b = map.beta, cl = side * static_cast<long double>(c);
+    if (b == 0.0L) return 1.0L - cl;
+    const long double u = std::sinh(b * (1.0L - cl)) / (std::sinh(b) * std::cosh(b * cl)), t = std::tanh(b);
+    const long double sech2 = 1.0L / (std::cosh(b) * std::cosh(b));
+    return std::atanh(u * t / (sech2 - u * t * t)) / b;
+}
+
+// C_m = int_{-1}^{1} P_m(t) dt / ((t - c) prod_i (t - z_i)) = -2 Q_m[c, z_1, ...] (divided differences of Q_m
+// in z; PV at c). The divided differences obey the Legendre recurrence at c (forward-stable inside) with the
+// Leibniz term of z Q_m: (z Q)[c, z1, z2] = c Q[c, z1, z2] + Q[z1, z2]. z_1 is the image nearer to c.
+std::vector<long double> cauchy_moments(double c, const std::vector<Point>& images, int n) {
+    const Point z0{c, 1.0L + c, 1.0L - c};
+    std::vector<long double> e(n), forcing(n, 0.0L);
+    if (images.empty()) {
+        e = legendre_q_inside(c, n);
+        e.resize(n);
+    } else {
+        const std::vector<long double> q1 = q_at(images[0], n);
+        if (images.size() == 1) {
+            e[0] = q0_divided(z0, images[0]);
+            for (int m = 0; m < n; ++m) forcing[m] = q1[m];
+        } else {
+            const std::vector<long double> q2 = q_at(images[1], n);
+            const long double d12 = difference(images[0], images[1]);
+            e[0] = (q0_divided(z0, images[0]) - q0_divided(images[0], images[1])) / difference(z0, images[1]);
+            for (int m = 0; m < n; ++m) forcing[m] = (q1[m] - q2[m]) / d12;
+        }
+        const long double cl = c;
+        for (int m = 0; m + 1 < n; ++m)
+            e[m + 1] = ((2.0L * m + 1.0L) * (cl * e[m] + forcing[m]) - (m > 0 ? m * e[m - 1] : 0.0L)) / (m + 1.0L);
+    }
+    for (long double& v : e) v *= -2.0L;
+    return e;
+}
+
+double divided(const EdgeMap& map, double a, double b) { return std::exp(map.log_divided_difference(a, b)); }
+
+// S(c, t) with x(t) - x(c) = (t - c) prod_kept (t - c*) S(c, t), analytic and non-zero on [-1, 1]
+// (x(t) - x(c) = 2 sin(pi (h(t) - h(c))/4) cos(pi s/4), s = h(c) + h(t), as in log_remainder).
+double cauchy_factor(const EdgeMap& map, double c, double t, const std::array<double, 2>& images) {
+    const double h = map.h(c), ht = map.h(t), s = h + ht;
+    double r = 0.125 * M_PI * M_PI * divided(map, c, t) * sinc(0.25 * M_PI * (ht - h)) *
+               sinc(0.25 * M_PI * (2.0 - std::fabs(s))) / (2.0 + std::fabs(s));
+    r *= std::isnan(images[0]) ? map.one_minus_h(c) + map.one_minus_h(t) : -divided(map, t, images[0]);
+    r *= std::isnan(images[1]) ? map.one_plus_h(c) + map.one_plus_h(t) : divided(map, images[1], t);
+    return r;
+}
+
+SineMappedCollocationRows derivative_rows(int n, double beta) {
+    const SineMappedGrid& g = sine_mapped_grid(n, beta);
+    const QuadratureRule& gauss = gauss_legendre(n - 1);
+    const ExactWeights weights(g);
+    SineMappedCollocationRows r{gauss.node, std::vector<double>(n - 1), Eigen::MatrixXd(n - 1, n), Eigen::MatrixXd(n - 1, n)};
+#pragma omp parallel for schedule(dynamic, 4)
+    for (int k = 0; k < n - 1; ++k) {
+        const double c = r.c[k];
+        r.x[k] = g.map.x(c);
+        const std::array<double, 2> images{g.map.image(c, 1), g.map.image(c, -1)};
+        std::vector<long double> log = log_moments(c, n);
+        std::vector<Point> poles;
+        for (int side : {1, -1}) {
+            const double star = images[side > 0 ? 0 : 1];
+            if (std::isnan(star)) continue;
+            const std::vector<long double> b = log_moments(star, n);
+            for (int m = 0; m < n; ++m) log[m] += b[m];
+            poles.push_back(image_point(side, image_beyond(g.map, c, side)));
+        }
+        if (poles.size() == 2 && std::fabs(poles[1].z - c) < std::fabs(poles[0].z - c)) std::swap(poles[0], poles[1]);
+        const std::vector<long double> wl = weights.row(log), wc = weights.row(cauchy_moments(c, poles, n));
+        for (int j = 0; j < n; ++j) {
+            r.log(k, j) = static_cast<double>(wl[j] + g.weight[j] * log_remainder(g.map, c, g.c[j], images));
+            r.cauchy(k, j) = static_cast<double>(wc[j]) / cauchy_factor(g.map, c, g.c[j], images);
+        }
+    }
+    return r;
+}
+
+}  // namespace
+
+std::shared_ptr<const SineMappedCollocationRows> sine_mapped_derivative_rows(int n, double beta) {
+    static std::map<std::pair<int, double>, std::shared_ptr<const SineMappedCollocationRows>> cache;
+    static std::mutex m;
+    {
+        std::lock_guard<std::mutex> lock(m);
+        auto it = cache.find({n, beta});
+        if (it != cache.end()) return it->second;
+    }
+    auto rows = std::make_shared<const SineMappedCollocationRows>(derivative_rows(n, beta));
+    std::lock_guard<std::mutex> lock(m);
+    return cache.emplace(std::make_pair(n, beta), std::move(rows)).first->second;
 }
 
 std::vector<double> legendre_coefficients(const SineMappedGrid& g, const Eigen::VectorXd& values) {

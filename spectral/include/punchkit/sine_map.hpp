@@ -64,6 +64,21 @@ inline double sine_map_log_remainder(double c, double cp) { return sine_map_log_
 /// (geometric). O(n^3) once per (n, beta) (one matrix product), cached; shared by all parameter sets.
 std::shared_ptr<const Eigen::MatrixXd> sine_mapped_log_matrix(int n, double beta = 0.0);
 
+/// Rows for the x-derivative of the mapped equation, collocated at the n - 1 Gauss–Legendre points c_k
+/// (interior, between the Gauss–Lobatto nodes): for the degree < n interpolant f of values f(c_j),
+///   sum_j log(k, j) f(c_j)    = int_{-1}^{1} f(t) ln|x(t) - x(c_k)| dt,
+///   sum_j cauchy(k, j) f(c_j) = PV int_{-1}^{1} f(t) / (x(t) - x(c_k)) dt.
+/// The Cauchy kernel is written 1/((t - c)(t - c+*)(t - c-*) S(c, t)) with S analytic, and its Legendre
+/// moments are divided differences of Q_m (forward recurrence at c): no term is divided by x'(c), which
+/// near the edges is ~1e-9 (the c-derivative of the log weights loses that much). Weights exact for the
+/// rounded nodes (one correction step in extended precision). O(n^3) in long double once per (n, beta);
+/// cached, thread-safe.
+struct SineMappedCollocationRows {
+    std::vector<double> c, x;      ///< collocation points c_k and x(c_k), k = 0..n-2
+    Eigen::MatrixXd log, cauchy;   ///< (n-1) x n
+};
+std::shared_ptr<const SineMappedCollocationRows> sine_mapped_derivative_rows(int n, double beta = 0.0);
+
 /// Legendre coefficients a_m of the interpolant of values at the Gauss–Lobatto nodes (sum_m a_m P_m).
 std::vector<double> legendre_coefficients(const SineMappedGrid& grid, const Eigen::VectorXd& values);
 /// sum_m a_m P_m(c) (three-term recurrence).
