@@ -193,12 +193,13 @@ TEST(ParabolicPunch, WindowedSplitBelowMuOneAgreesWithThePaperScheme) {
 }
 
 TEST(ParabolicPunch, SineMappedCollocationCrossChecksTheOrthogonalPolynomialMethod) {
-    // Opt-in sine-mapped collocation (Phi(+-1) = 0 replaced by g0 and gamma) against the default
-    // orthogonal-polynomial method in x: a second discretization with different unknowns, nodes and
-    // treatment of g0 (no eq 4.7). Agreement is limited by the ~1e-10 noise of the mapped edge values.
+    // Sine-mapped collocation of the differentiated equation (forced where the automatic choice is the
+    // orthogonal-polynomial method) against the orthogonal-polynomial method in x: a second discretization
+    // with different unknowns, nodes, treatment of gamma (a column, not the solvability row) and of g0
+    // (a nodal average of the undifferentiated equation, not eq 4.7).
     struct Case { LayerParameters p; int n_mapped, n_reference; double tol; };
-    for (const Case& c : {Case{{1.8, 8, 1000, 1000}, 128, 128, 1e-9}, Case{{1.8, 0.25, 600, 1000}, 128, 128, 1e-9},
-                          Case{{1.8, 8, 10, 3000}, 256, 2048, 1e-7}}) {
+    for (const Case& c : {Case{{1.8, 8, 1000, 1000}, 128, 128, 1e-12}, Case{{1.8, 0.25, 600, 1000}, 128, 128, 1e-12},
+                          Case{{1.8, 8, 10, 3000}, 256, 2048, 1e-12}, Case{{1.8, 1, 1, 0}, 64, 64, 1e-13}}) {
         const KernelTable k(c.p);
         const ParabolicPunchSolution m = solve_parabolic_punch(k, {c.n_mapped, Variant::spectral, false, true, Nodes::sine_mapped});
         const ParabolicPunchSolution r = solve_parabolic_punch(k, {c.n_reference, Variant::spectral, false, true});
@@ -208,7 +209,33 @@ TEST(ParabolicPunch, SineMappedCollocationCrossChecksTheOrthogonalPolynomialMeth
         const double worst = std::max({rel(m.a, r.a), rel(m.gamma, r.gamma), rel(m.e, r.e), rel(m.g, r.g)});
         std::printf("  %s: worst relative difference %.1e\n", c.p.describe().c_str(), worst);
         EXPECT_LT(worst, c.tol);
-        for (double x : {-0.9, 0.0, 0.6}) EXPECT_NEAR(m.pressure(x), r.pressure(x), 10 * c.tol);
+        for (double x : {-0.9, 0.0, 0.6}) EXPECT_NEAR(m.pressure(x), r.pressure(x), 1e-11);
         EXPECT_EQ(m.pressure(1.0), 0.0);
+    }
+}
+
+TEST(ParabolicPunch, SineMappedNodesResolveTheEdgeLayer) {
+    // The edge layer (width ~mu/kl) at large kl/mu: the automatic (sine-mapped) scheme at modest n against
+    // the independent orthogonal-polynomial method (Chebyshev nodes in x) at n = 2048, where it has converged
+    // (its own N vs N/2 estimate is printed). Relative difference of the worst of a, gamma, e, g.
+    // N <= 128 holds to kl/mu ~ 1e3; kl/mu = 2e3 (mu = 5) needs n = 160, 1e4 n = 192 (at N = 128: 5e-11 and
+    // 1.6e-10; docs/method.md §4). At kl = 1e4 rounding-level changes of the rows move the result by ~1e-12.
+    struct Case { LayerParameters p; int n; double tol; };
+    for (const Case& c : {Case{{1.8, 0.25, 1, 700}, 128, 1e-12}, Case{{1.8, 8, 1, 1000}, 128, 1e-12},
+                          Case{{1.8, 1, 5, 10000}, 160, 2e-12}, Case{{1.8, 0.25, 1, 10000}, 192, 5e-12}}) {
+        const KernelTable k(c.p);
+        ParabolicPunchOptions fine{2048, Variant::spectral, true, true, Nodes::chebyshev};
+        const ParabolicPunchSolution r = solve_parabolic_punch(k, fine);
+        const ParabolicPunchSolution m = solve_parabolic_punch(k, {c.n, Variant::spectral, false, true});
+        const ParabolicPunchSolution coarse = solve_parabolic_punch(k, {128, Variant::spectral, false, true, Nodes::chebyshev});
+        ASSERT_TRUE(m.sine_mapped);
+        auto worst = [&r](const ParabolicPunchSolution& s) {
+            auto rel = [](double x, double y) { return std::fabs(x - y) / std::fabs(y); };
+            return std::max({rel(s.a, r.a), rel(s.gamma, r.gamma), rel(s.e, r.e), rel(s.g, r.g)});
+        };
+        std::printf("  %s: sine-mapped n = %d: %.1e (Chebyshev nodes n = 128: %.1e; reference estimate %.1e)\n",
+                    c.p.describe().c_str(), c.n, worst(m), worst(coarse), r.error_estimate);
+        EXPECT_LT(r.error_estimate, 1e-13);
+        EXPECT_LT(worst(m), c.tol);
     }
 }

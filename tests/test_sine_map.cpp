@@ -158,3 +158,40 @@ TEST(SineMap, EdgeMapIsConsistent) {
         EXPECT_EQ(m.image(-1.0, -1), -1.0);
     }
 }
+
+TEST(SineMap, DerivativeRowsReproduceClosedFormsUpToTheEdges) {
+    // phi = sqrt(1 - xi^2) U_{K-1}(xi): PV int phi/(xi - x) dxi = -pi T_K(x) and
+    // int phi ln|xi - x| dxi = (pi/2)(T_{K+1}/(K+1) - T_{K-1}/(K-1)) (K >= 2), (pi/2)(T_2/2 - ln 2) (K = 1)
+    // (closed forms of the finite Hilbert transform). In c: phi dxi = (pi/2) Phi h' dc with Phi = (1 - x^2) U_{K-1}.
+    // Checked at every collocation point, including the first, 2e-10 from an edge at beta = 2, n = 192.
+    for (double beta : {0.0, 1.0, 2.0, 2.5}) {
+        for (int n : {64, 192}) {
+            if (beta >= 2.0 && n < 128) continue;  // the test functions are not resolved there
+            const SineMappedGrid& g = sine_mapped_grid(n, beta);
+            const auto rows = sine_mapped_derivative_rows(n, beta);
+            double worst_c = 0, worst_l = 0;
+            for (int K : {1, 2, 3, 7}) {
+                for (int k = 0; k < n - 1; ++k) {
+                    double sc = 0, sl = 0;
+                    for (int j = 0; j < n; ++j) {
+                        const double c = g.c[j], s = std::sin(0.5 * M_PI * (c >= 0 ? g.map.one_minus_h(c) : g.map.one_plus_h(c)));
+                        const double th = std::acos(g.x[j]);
+                        const double U = (j == 0 || j == n - 1) ? (c > 0 || K % 2 ? K : -K) : std::sin(K * th) / std::sin(th);
+                        const double f = 0.5 * M_PI * s * s * U * g.dh[j];
+                        sc += rows->cauchy(k, j) * f;
+                        sl += rows->log(k, j) * f;
+                    }
+                    const double t = std::acos(rows->x[k]);
+                    const double lc = K == 1 ? 0.5 * M_PI * (0.5 * std::cos(2 * t) - std::log(2.0))
+                                             : 0.5 * M_PI * (std::cos((K + 1) * t) / (K + 1) - std::cos((K - 1) * t) / (K - 1));
+                    worst_c = std::max(worst_c, std::fabs(sc + M_PI * std::cos(K * t)));
+                    worst_l = std::max(worst_l, std::fabs(sl - lc));
+                }
+            }
+            std::printf("  beta = %.1f, n = %d: Cauchy rows %.1e, log rows %.1e (first point 1 + x = %.1e)\n", beta, n,
+                        worst_c, worst_l, 1.0 + rows->x[0]);
+            EXPECT_LT(worst_c, 5e-13);
+            EXPECT_LT(worst_l, 1e-14);
+        }
+    }
+}

@@ -192,7 +192,7 @@ void normalize(ParabolicPunchSolution& s) {
 // Gauss–Lobatto nodes (Phi(+-1) = 0, eq 4.9) and gamma; g0 from the undifferentiated equation, averaged over
 // the nodes with the weight of int phi (a smooth functional, no edge values involved).
 ParabolicPunchSolution solve_sine_mapped(const KernelTable& kernel, int n, bool indentation) {
-    const double beta = sine_map_beta(kernel.parameters());
+    const double beta = parabolic_sine_map_beta(kernel.parameters());
     const SineMappedGrid& g = sine_mapped_grid(n, beta);
     const Eigen::MatrixXd D = sine_mapped_derivative_matrix(kernel, n, beta);
     const std::shared_ptr<const SineMappedCollocationRows> rows = sine_mapped_derivative_rows(n, beta);
@@ -234,7 +234,7 @@ ParabolicPunchSolution solve_sine_mapped(const KernelTable& kernel, int n, bool 
 
 ParabolicPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant, bool indentation, Nodes nodes) {
     const LayerParameters& p = kernel.parameters();
-    if (nodes == Nodes::sine_mapped && uses_sine_map(variant, p, 1.0, nodes)) return solve_sine_mapped(kernel, n, indentation);
+    if (parabolic_uses_sine_map(variant, p, nodes)) return solve_sine_mapped(kernel, n, indentation);
     const Eigen::MatrixXd M = system_matrix(kernel, n, variant);
     Eigen::MatrixXd A = Eigen::MatrixXd::Identity(n, n) - M.bottomRows(n);
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
@@ -259,13 +259,25 @@ ParabolicPunchSolution solve_once(const KernelTable& kernel, int n, Variant vari
 
 }  // namespace
 
+bool parabolic_uses_sine_map(Variant v, const LayerParameters& p, Nodes nodes) {
+    if (nodes != Nodes::automatic) return uses_sine_map(v, p, 1.0, nodes);
+    return v == Variant::spectral && p.viscous() && p.mu >= separable_mu_min &&
+           p.kl >= parabolic_sine_map_min_kl_over_mu * p.mu;
+}
+
+double parabolic_sine_map_beta(const LayerParameters& p) {
+    const double r = p.viscous() ? p.kl / p.mu : 0.0;
+    if (r < parabolic_sine_map_min_kl_over_mu) return sine_map_beta(p);
+    return std::clamp(1.0 + 2.0 * std::log10(r / 1000.0), 1.0, 2.5);
+}
+
 ParabolicPunchSolution solve_parabolic_punch(const KernelTable& kernel, const ParabolicPunchOptions& opt) {
     if (opt.n < 2 || opt.n > ParabolicPunchOptions::max_n)
         throw InvalidParameter("n", opt.n, "an integer in [2, " + std::to_string(ParabolicPunchOptions::max_n) + "]");
     if (kernel.w_max() < 2.0) throw InvalidParameter("w_max", kernel.w_max(), ">= 2 for contact on [-1, 1]");
     ParabolicPunchSolution s = solve_once(kernel, opt.n, opt.variant, opt.indentation, opt.nodes);
     s.error_estimate = std::nan("");
-    const int min_n = opt.nodes == Nodes::sine_mapped && opt.variant == Variant::spectral ? 3 : 2;
+    const int min_n = parabolic_uses_sine_map(opt.variant, kernel.parameters(), opt.nodes) ? 3 : 2;
     const int coarse = std::max(opt.n / 2, min_n);  // the sine-mapped grid needs 3 nodes
     if (opt.error_estimate && opt.n >= 4 && coarse < opt.n) {
         const ParabolicPunchSolution h = solve_once(kernel, coarse, opt.variant, opt.indentation, opt.nodes);

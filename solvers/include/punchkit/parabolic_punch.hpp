@@ -21,10 +21,9 @@ struct ParabolicPunchOptions {
     Variant variant = Variant::spectral;
     bool error_estimate = true;  ///< also solve with n/2 modes and report the difference
     bool indentation = true;     ///< compute g0 (eq 4.7; needs the F_0n row)
-    /// automatic and chebyshev: the orthogonal-polynomial method in x. sine_mapped (opt-in): collocation
-    /// in c = (2/pi) asin x; resolves the edge layer at large kl/mu, but g0 and gamma come from the edge
-    /// values, which carry ~1e-10 relative rounding noise at n >= 64 (measured), so it is a cross-check,
-    /// not the default.
+    /// chebyshev: the orthogonal-polynomial method in x. sine_mapped: collocation of the x-derivative of the
+    /// equation in c (x = sin(pi h(c)/2), sine_map.hpp), which resolves the edge layer of width ~mu/kl.
+    /// automatic: sine_mapped from kl/mu >= parabolic_sine_map_min_kl_over_mu (mu >= 1), else chebyshev.
     Nodes nodes = Nodes::automatic;
     static constexpr int max_n = 4096;
 };
@@ -54,6 +53,16 @@ struct ParabolicPunchSolution {
 
     double pressure(double x) const;  ///< p(x) = q(x) a / P, |x| <= 1
 };
+
+/// From this kl/mu on (mu >= 1) the automatic nodes are sine-mapped: measured crossover of the two schemes
+/// against the orthogonal-polynomial method at n = 2048 (docs/method.md §4): at kl/mu = 400 the mapped
+/// scheme is better for n <= 64, at 500 for n <= 96, at 700 for all n <= 128.
+inline constexpr double parabolic_sine_map_min_kl_over_mu = 500.0;
+bool parabolic_uses_sine_map(Variant v, const LayerParameters& p, Nodes nodes = Nodes::automatic);
+/// The tanh stretching of the parabolic punch's sine-mapped scheme: beta = 1 + 2 log10(kl/(1000 mu)) in
+/// [1, 2.5] (measured best at n = 128: 1 at kl/mu = 700 and 1e3, 1.7 at 2e3, 1.5-2 at 3e3, 2.5 at 1e4);
+/// below kl/mu = 500 (forced sine-mapped nodes) the flat punch's rule.
+double parabolic_sine_map_beta(const LayerParameters& p);
 
 /// The (n+1) x n matrix M of the system (rows m = 0..n, row 0 gives gamma; columns phi_1..phi_n),
 /// exposed for benchmarks and for users who assemble their own right-hand sides.
