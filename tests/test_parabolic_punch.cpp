@@ -92,6 +92,8 @@ TEST(ParabolicPunch, ElasticLayerIsSymmetric) {
         EXPECT_NEAR(s.gamma, 0.0, 1e-14);
         EXPECT_NEAR(s.e, 0.0, 1e-14);
         EXPECT_NEAR(s.pressure(0.6), s.pressure(-0.6), 1e-14);
+        // gamma = e = 0: the estimate must not turn their rounding-level changes into relative errors ~1
+        EXPECT_LT(s.error_estimate, 1e-12) << "eps = " << eps;
     }
 }
 
@@ -226,16 +228,18 @@ TEST(ParabolicPunch, SineMappedNodesResolveTheEdgeLayer) {
         const KernelTable k(c.p);
         ParabolicPunchOptions fine{2048, Variant::spectral, true, true, Nodes::chebyshev};
         const ParabolicPunchSolution r = solve_parabolic_punch(k, fine);
-        const ParabolicPunchSolution m = solve_parabolic_punch(k, {c.n, Variant::spectral, false, true});
+        const ParabolicPunchSolution m = solve_parabolic_punch(k, {c.n, Variant::spectral, true, true});
         const ParabolicPunchSolution coarse = solve_parabolic_punch(k, {128, Variant::spectral, false, true, Nodes::chebyshev});
         ASSERT_TRUE(m.sine_mapped);
         auto worst = [&r](const ParabolicPunchSolution& s) {
             auto rel = [](double x, double y) { return std::fabs(x - y) / std::fabs(y); };
             return std::max({rel(s.a, r.a), rel(s.gamma, r.gamma), rel(s.e, r.e), rel(s.g, r.g)});
         };
-        std::printf("  %s: sine-mapped n = %d: %.1e (Chebyshev nodes n = 128: %.1e; reference estimate %.1e)\n",
-                    c.p.describe().c_str(), c.n, worst(m), worst(coarse), r.error_estimate);
+        std::printf("  %s: sine-mapped n = %d: %.1e, its estimate %.1e (Chebyshev nodes n = 128: %.1e; reference "
+                    "estimate %.1e)\n", c.p.describe().c_str(), c.n, worst(m), m.error_estimate, worst(coarse), r.error_estimate);
         EXPECT_LT(r.error_estimate, 1e-13);
         EXPECT_LT(worst(m), c.tol);
+        EXPECT_GT(m.error_estimate, worst(m));  // honest: not below the error
+        EXPECT_LT(m.error_estimate, 1e-9);  // and useful (N vs N/2 alone: up to 1e-4 here)
     }
 }

@@ -234,7 +234,7 @@ ParabolicPunchSolution solve_sine_mapped(const KernelTable& kernel, int n, bool 
 
 ParabolicPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant, bool indentation, Nodes nodes) {
     const LayerParameters& p = kernel.parameters();
-    if (parabolic_uses_sine_map(variant, p, nodes)) return solve_sine_mapped(kernel, n, indentation);
+    if (parabolic_uses_sine_map(variant, p, nodes, n)) return solve_sine_mapped(kernel, n, indentation);
     const Eigen::MatrixXd M = system_matrix(kernel, n, variant);
     Eigen::MatrixXd A = Eigen::MatrixXd::Identity(n, n) - M.bottomRows(n);
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
@@ -259,10 +259,16 @@ ParabolicPunchSolution solve_once(const KernelTable& kernel, int n, Variant vari
 
 }  // namespace
 
-bool parabolic_uses_sine_map(Variant v, const LayerParameters& p, Nodes nodes) {
-    if (nodes != Nodes::automatic) return uses_sine_map(v, p, 1.0, nodes);
+bool parabolic_uses_sine_map(Variant v, const LayerParameters& p, Nodes nodes, int n) {
+    if (nodes != Nodes::automatic) {
+        const bool mapped = uses_sine_map(v, p, 1.0, nodes);
+        if (mapped && n > 2 * parabolic_sine_map_max_n)
+            throw InvalidParameter("n", n, "<= " + std::to_string(2 * parabolic_sine_map_max_n) +
+                                               " for sine-mapped nodes (O(n^3) set-up); use chebyshev nodes");
+        return mapped;
+    }
     return v == Variant::spectral && p.viscous() && p.mu >= separable_mu_min &&
-           p.kl >= parabolic_sine_map_min_kl_over_mu * p.mu;
+           p.kl >= parabolic_sine_map_min_kl_over_mu * p.mu && n <= parabolic_sine_map_max_n;
 }
 
 double parabolic_sine_map_beta(const LayerParameters& p) {
@@ -277,13 +283,30 @@ ParabolicPunchSolution solve_parabolic_punch(const KernelTable& kernel, const Pa
     if (kernel.w_max() < 2.0) throw InvalidParameter("w_max", kernel.w_max(), ">= 2 for contact on [-1, 1]");
     ParabolicPunchSolution s = solve_once(kernel, opt.n, opt.variant, opt.indentation, opt.nodes);
     s.error_estimate = std::nan("");
-    const int min_n = parabolic_uses_sine_map(opt.variant, kernel.parameters(), opt.nodes) ? 3 : 2;
+    const int min_n = parabolic_uses_sine_map(opt.variant, kernel.parameters(), opt.nodes, opt.n) ? 3 : 2;
     const int coarse = std::max(opt.n / 2, min_n);  // the sine-mapped grid needs 3 nodes
     if (opt.error_estimate && opt.n >= 4 && coarse < opt.n) {
-        const ParabolicPunchSolution h = solve_once(kernel, coarse, opt.variant, opt.indentation, opt.nodes);
-        auto rel = [](double a, double b) { return std::fabs(a - b) / std::max(std::fabs(a), 1e-300); };
-        s.error_estimate = std::max({rel(s.a, h.a), rel(s.gamma, h.gamma), rel(s.e, h.e),
-                                     opt.indentation ? rel(s.g, h.g) : 0.0});
+        auto change = [&s, &opt](const ParabolicPunchSolution& h) {
+            // gamma and e vanish for a symmetric contact (kl = 0): relative to max(|value|, 1e-3 a) there.
+            auto rel = [floor = 1e-3 * std::fabs(s.a)](double a, double b, bool zero_possible = false) {
+                return std::fabs(a - b) / std::max({std::fabs(a), zero_possible ? floor : 0.0, 1e-300});
+            };
+            return std::max({rel(s.a, h.a), rel(s.gamma, h.gamma, true), rel(s.e, h.e, true),
+                             opt.indentation ? rel(s.g, h.g) : 0.0});
+        };
+        const double d_half = change(solve_once(kernel, coarse, opt.variant, opt.indentation, opt.nodes));
+        s.error_estimate = d_half;
+        const int three_quarters = 3 * opt.n / 4;
+        if (s.sine_mapped && opt.n >= 16) {
+            // The mapped scheme converges so fast that the change from n/2 (the error at n/2) overstates the
+            // error at n by orders of magnitude. With the change from 3n/4, geometric convergence gives
+            // e(n) ~ d(3n/4)^2 / d(n/2); the rate still grows with n (kl/mu = 3e3: x2500 from 64 to 96, x600
+            // from 96 to 128), hence a factor 10, and the rounding floor ~4e-16 (1 + kl) (measured 1e-12 at
+            // kl = 1e4). Used only while the changes decrease.
+            const double d_tq = change(solve_once(kernel, three_quarters, opt.variant, opt.indentation, opt.nodes));
+            const double floor = 4e-16 * (1.0 + kernel.parameters().kl);
+            s.error_estimate = d_tq < d_half ? std::max(10.0 * d_tq * d_tq / d_half, floor) : std::max(d_tq, d_half);
+        }
     }
     return s;
 }

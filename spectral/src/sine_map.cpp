@@ -251,36 +251,73 @@ std::shared_ptr<const Eigen::MatrixXd> sine_mapped_log_matrix(int n, double beta
 
 namespace {
 
-// Product-integration weights exact for the interpolant at the grid's (rounded) nodes: with the Lobatto
-// transform T (a_m = s_m sum_j w_j P_m(c_j) f_j) and V f = sum_m a_m P_m(c_j), V T = I only to the nodes'
-// rounding, which near the edges (spacing ~5/n^2) costs up to 1e-11 of the Cauchy weights; one correction
-// T (2I - V T) in extended precision makes the weights exact to rounding.
-class ExactWeights {
-public:
-    explicit ExactWeights(const SineMappedGrid& g) : n_(static_cast<int>(g.c.size())), w_(g.weight), p_(n_) {
-        for (int j = 0; j < n_; ++j) p_[j] = legendre_values(g.c[j], n_);
+// The Lobatto transform corrected for the rounded nodes: T (a_m = s_m sum_j w_j P_m(c_j) f_j) inverts the
+// interpolation V (f_j = sum_m a_m P_m(c_j)) only to the nodes' rounding, which near the edges (spacing
+// ~5/n^2) costs up to 1e-11 of the Cauchy weights. T' = (2I - T V) T is exact to rounding: T V = diag(s) G
+// with the discrete Gram matrix G = sum_j w_j P_m(c_j) P_m'(c_j) in extended precision (symmetric nodes:
+// G = 0 for m + m' odd; n^3/8 operations), the correction (I - T V) T, tiny, in double. Depends on n only.
+std::shared_ptr<const Eigen::MatrixXd> corrected_transform(const SineMappedGrid& g) {
+    const int n = static_cast<int>(g.c.size());
+    static std::map<int, std::shared_ptr<const Eigen::MatrixXd>> cache;
+    static std::mutex mutex;
+    {
+        std::lock_guard<std::mutex> lock(mutex);
+        auto it = cache.find(n);
+        if (it != cache.end()) return it->second;
     }
-    // W_j with sum_j W_j f(c_j) = sum_m moments_m a_m(f).
-    std::vector<long double> row(const std::vector<long double>& moments) const {
-        std::vector<long double> u(n_), v(n_, 0.0L), out(n_);
-        for (int j = 0; j < n_; ++j) u[j] = w_[j] * transform(moments, j);
-        for (int j = 0; j < n_; ++j)
-            for (int m = 0; m < n_; ++m) v[m] += u[j] * p_[j][m];
-        for (int m = 0; m < n_; ++m) v[m] -= moments[m];
-        for (int j = 0; j < n_; ++j) out[j] = u[j] - w_[j] * transform(v, j);
-        return out;
-    }
+    auto scale = [n](int m) { return m + 1 < n ? m + 0.5 : 0.5 * (n - 1.0); };
+    const int half = (n + 1) / 2;  // nodes c_0 .. c_{half-1} <= 0; the middle one (n odd) counted once
+    std::vector<std::vector<long double>> p(half);
+    for (int j = 0; j < half; ++j) p[j] = legendre_values(g.c[j], n);
+    Eigen::MatrixXd E = Eigen::MatrixXd::Identity(n, n);  // I - T V
+#pragma omp parallel for schedule(dynamic, 8)
+    for (int m = 0; m < n; ++m)
+        for (int q = m; q < n; q += 2) {
+            long double sum = 0.0L;
+            for (int j = 0; j < half; ++j) sum += (2 * j + 1 == n ? 1.0L : 2.0L) * g.weight[j] * p[j][m] * p[j][q];
+            E(m, q) -= static_cast<double>(scale(m) * sum);
+            if (q != m) E(q, m) -= static_cast<double>(scale(q) * sum);
+        }
+    Eigen::MatrixXd T(n, n);
+    for (int m = 0; m < n; ++m)
+        for (int j = 0; j < n; ++j) T(m, j) = scale(m) * g.legendre(m, j) * g.weight[j];
+    auto corrected = std::make_shared<const Eigen::MatrixXd>(T + E * T);
+    std::lock_guard<std::mutex> lock(mutex);
+    return cache.emplace(n, std::move(corrected)).first->second;
+}
 
-private:
-    long double transform(const std::vector<long double>& a, int j) const {  // sum_m s_m a_m P_m(c_j)
-        long double s = 0.0L;
-        for (int m = 0; m < n_; ++m) s += a[m] * (m + 1 < n_ ? m + 0.5L : 0.5L * (n_ - 1.0L)) * p_[j][m];
-        return s;
+// Rows of product-integration weights: sum_j W_kj f(c_j) = sum_m moments_km a_m(f), U = M T'. Where the
+// moments are large and cancel (Cauchy rows with a pole near an edge: |moments| ~ 1e3 at n = 192), the
+// rounding of that product is ~1e-11 of the result; those rows (`refine`) get one more correction with the
+// residual M - U V in extended precision (one n^2 pass per row).
+Eigen::MatrixXd exact_weights(const SineMappedGrid& g, const std::vector<std::vector<long double>>& moments,
+                              const std::vector<char>& refine) {
+    const int n = static_cast<int>(g.c.size()), rows = static_cast<int>(moments.size());
+    Eigen::MatrixXd M(rows, n);
+    for (int k = 0; k < rows; ++k)
+        for (int m = 0; m < n; ++m) M(k, m) = static_cast<double>(moments[k][m]);
+    const std::shared_ptr<const Eigen::MatrixXd> T = corrected_transform(g);
+    Eigen::MatrixXd W = M * *T;
+    std::vector<int> which;
+    for (int k = 0; k < rows; ++k)
+        if (refine[k]) which.push_back(k);
+    if (which.empty()) return W;
+    std::vector<std::vector<long double>> p(n);
+    for (int j = 0; j < n; ++j) p[j] = legendre_values(g.c[j], n);
+    Eigen::MatrixXd R(which.size(), n);
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < static_cast<int>(which.size()); ++i) {
+        std::vector<long double> r(moments[which[i]].begin(), moments[which[i]].end());
+        for (int j = 0; j < n; ++j) {
+            const long double u = W(which[i], j);
+            for (int m = 0; m < n; ++m) r[m] -= u * p[j][m];
+        }
+        for (int m = 0; m < n; ++m) R(i, m) = static_cast<double>(r[m]);
     }
-    int n_;
-    std::vector<double> w_;
-    std::vector<std::vector<long double>> p_;  // P_m(c_j) as p_[j][m]
-};
+    const Eigen::MatrixXd C = R * *T;
+    for (int i = 0; i < static_cast<int>(which.size()); ++i) W.row(which[i]) += C.row(i);
+    return W;
+}
 
 // A point of the divided differences with 1 + z and 1 - z to full relative accuracy.
 struct Point {
@@ -360,29 +397,36 @@ double cauchy_factor(const EdgeMap& map, double c, double t, const std::array<do
 SineMappedCollocationRows derivative_rows(int n, double beta) {
     const SineMappedGrid& g = sine_mapped_grid(n, beta);
     const QuadratureRule& gauss = gauss_legendre(n - 1);
-    const ExactWeights weights(g);
     SineMappedCollocationRows r{gauss.node, std::vector<double>(n - 1), Eigen::MatrixXd(n - 1, n), Eigen::MatrixXd(n - 1, n)};
+    std::vector<std::array<double, 2>> images(n - 1);
+    std::vector<std::vector<long double>> moments(2 * (n - 1));  // log rows, then Cauchy rows
+    std::vector<char> refine(2 * (n - 1), 0);
 #pragma omp parallel for schedule(dynamic, 4)
     for (int k = 0; k < n - 1; ++k) {
         const double c = r.c[k];
         r.x[k] = g.map.x(c);
-        const std::array<double, 2> images{g.map.image(c, 1), g.map.image(c, -1)};
+        images[k] = {g.map.image(c, 1), g.map.image(c, -1)};
         std::vector<long double> log = log_moments(c, n);
         std::vector<Point> poles;
         for (int side : {1, -1}) {
-            const double star = images[side > 0 ? 0 : 1];
+            const double star = images[k][side > 0 ? 0 : 1];
             if (std::isnan(star)) continue;
             const std::vector<long double> b = log_moments(star, n);
             for (int m = 0; m < n; ++m) log[m] += b[m];
             poles.push_back(image_point(side, image_beyond(g.map, c, side)));
         }
         if (poles.size() == 2 && std::fabs(poles[1].z - c) < std::fabs(poles[0].z - c)) std::swap(poles[0], poles[1]);
-        const std::vector<long double> wl = weights.row(log), wc = weights.row(cauchy_moments(c, poles, n));
-        for (int j = 0; j < n; ++j) {
-            r.log(k, j) = static_cast<double>(wl[j] + g.weight[j] * log_remainder(g.map, c, g.c[j], images));
-            r.cauchy(k, j) = static_cast<double>(wc[j]) / cauchy_factor(g.map, c, g.c[j], images);
-        }
+        moments[k] = std::move(log);
+        moments[n - 1 + k] = cauchy_moments(c, poles, n);
+        refine[n - 1 + k] = !poles.empty() && std::fabs(poles[0].z) < 1.25L;  // an image within 0.25 of an edge
     }
+    const Eigen::MatrixXd w = exact_weights(g, moments, refine);
+#pragma omp parallel for schedule(static)
+    for (int k = 0; k < n - 1; ++k)
+        for (int j = 0; j < n; ++j) {
+            r.log(k, j) = w(k, j) + g.weight[j] * log_remainder(g.map, r.c[k], g.c[j], images[k]);
+            r.cauchy(k, j) = w(n - 1 + k, j) / cauchy_factor(g.map, r.c[k], g.c[j], images[k]);
+        }
     return r;
 }
 

@@ -42,7 +42,9 @@ struct ParabolicPunchSolution {
     double gamma = 0;    ///< gamma sqrt(Theta_f R/P)
     double e = 0;        ///< e sqrt(Theta_f/(P R))
     double g = 0;        ///< g sqrt(Theta_f R/P)
-    double error_estimate = 0;  ///< max relative change of a, gamma, e, g between n and n/2
+    /// max relative change of a, gamma, e, g between n and n/2 (gamma and e relative to max(|value|, 1e-3 a):
+    /// they vanish for a symmetric contact)
+    double error_estimate = 0;
     std::vector<double> phi;    ///< phi_n, n = 1..N, at rho = 1 (empty for the sine-mapped scheme)
     /// Nodes::sine_mapped: eq (2.4) with g0 + gamma x - x^2/2 collocated at Gauss–Lobatto nodes in
     /// c = (2/pi) asin x, unknowns Phi = phi sqrt(1 - x^2) with Phi(+-1) = 0 replaced by g0 and gamma;
@@ -58,7 +60,12 @@ struct ParabolicPunchSolution {
 /// against the orthogonal-polynomial method at n = 2048 (docs/method.md §4): at kl/mu = 400 the mapped
 /// scheme is better for n <= 64, at 500 for n <= 96, at 700 for all n <= 128.
 inline constexpr double parabolic_sine_map_min_kl_over_mu = 500.0;
-bool parabolic_uses_sine_map(Variant v, const LayerParameters& p, Nodes nodes = Nodes::automatic);
+/// Automatic nodes are sine-mapped only up to this n: its set-up is O(n^3) partly in extended precision
+/// (1024: 3.8 s, measured), and from n = 2048 the orthogonal-polynomial method has converged over the whole
+/// box (kl/mu = 1e4: N vs N/2 estimate 2e-14). Forced sine-mapped nodes allow n <= 2 * this.
+inline constexpr int parabolic_sine_map_max_n = 1024;
+/// Whether n modes use the sine-mapped scheme (throws InvalidParameter for forced nodes that cannot).
+bool parabolic_uses_sine_map(Variant v, const LayerParameters& p, Nodes nodes = Nodes::automatic, int n = 0);
 /// The tanh stretching of the parabolic punch's sine-mapped scheme: beta = 1 + 2 log10(kl/(1000 mu)) in
 /// [1, 2.5] (measured best at n = 128: 1 at kl/mu = 700 and 1e3, 1.7 at 2e3, 1.5-2 at 3e3, 2.5 at 1e4);
 /// below kl/mu = 500 (forced sine-mapped nodes) the flat punch's rule.
