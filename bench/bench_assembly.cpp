@@ -120,6 +120,49 @@ void BM_SineMappedFlatMatrix(benchmark::State& state) {
 }
 BENCHMARK(BM_SineMappedFlatMatrix)->Arg(128)->Arg(1024)->Unit(benchmark::kMillisecond);
 
+// Sine-mapped parabolic punch (kl/mu = 1e4, beta = 2.5): the parameter-free derivative rows (log and
+// Cauchy weights at the n - 1 Gauss points; O(n^3), partly in long double) once per (n, beta), then the
+// parameter-dependent derivative matrix with the cached rows.
+void BM_SineMappedDerivativeRowsBuild(benchmark::State& state) {
+    const int n = static_cast<int>(state.range(0));
+    for (auto _ : state) benchmark::DoNotOptimize(sine_mapped_derivative_rows(n, 2.5));
+}
+BENCHMARK(BM_SineMappedDerivativeRowsBuild)->Arg(128)->Arg(1024)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+void BM_SineMappedDerivativeMatrix(benchmark::State& state) {
+    const int n = static_cast<int>(state.range(0));
+    static const KernelTable k({1.8, 0.25, 1.0, 1e4});
+    const double beta = parabolic_sine_map_beta(k.parameters());
+    sine_mapped_derivative_rows(n, beta);  // cached before timing
+    for (auto _ : state) benchmark::DoNotOptimize(sine_mapped_derivative_matrix(k, n, beta));
+}
+BENCHMARK(BM_SineMappedDerivativeMatrix)->Arg(128)->Arg(1024)->Unit(benchmark::kMillisecond);
+
+// The parabolic punch in its edge layer (eps = 0.25, mu = 1, kl = 1e4): a whole solve (no error estimate;
+// set-up cached after the first iteration) with the orthogonal-polynomial method (Chebyshev nodes) and
+// with the sine-mapped scheme. Counter error: worst relative error of a, gamma, e, g against the
+// Chebyshev-node solution at n = 4096.
+const ParabolicPunchSolution& edge_layer_reference() {
+    static const ParabolicPunchSolution r = solve_parabolic_punch(
+        KernelTable({1.8, 0.25, 1.0, 1e4}), {4096, Variant::spectral, false, true, Nodes::chebyshev});
+    return r;
+}
+void BM_ParabolicEdgeLayerSolve(benchmark::State& state) {
+    const bool mapped = state.range(0) != 0;
+    const int n = static_cast<int>(state.range(1));
+    static const KernelTable k({1.8, 0.25, 1.0, 1e4});
+    const ParabolicPunchOptions o{n, Variant::spectral, false, true, mapped ? Nodes::sine_mapped : Nodes::chebyshev};
+    ParabolicPunchSolution s = solve_parabolic_punch(k, o);
+    for (auto _ : state) benchmark::DoNotOptimize(s = solve_parabolic_punch(k, o));
+    const ParabolicPunchSolution& r = edge_layer_reference();
+    auto rel = [](double x, double y) { return std::fabs(x - y) / std::fabs(y); };
+    state.counters["error"] = std::max({rel(s.a, r.a), rel(s.gamma, r.gamma), rel(s.e, r.e), rel(s.g, r.g)});
+    state.SetLabel(mapped ? "sine-mapped" : "chebyshev");
+}
+BENCHMARK(BM_ParabolicEdgeLayerSolve)
+    ->Args({0, 1024})->Args({0, 2048})->Args({1, 128})->Args({1, 192})
+    ->Unit(benchmark::kMillisecond);
+
 // Filling a fresh 1024 x 1024 matrix with glibc's default large-block policy (128 KiB threshold:
 // mmap per block, fresh pages each time) against reuse_large_allocations() (memory.hpp).
 void BM_FreshMatrixFill(benchmark::State& state) {
