@@ -234,7 +234,13 @@ ParabolicPunchSolution solve_sine_mapped(const KernelTable& kernel, int n, bool 
 
 ParabolicPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant, bool indentation, Nodes nodes) {
     const LayerParameters& p = kernel.parameters();
-    if (parabolic_uses_sine_map(variant, p, nodes, n)) return solve_sine_mapped(kernel, n, indentation);
+    if (parabolic_uses_sine_map(variant, p, nodes, n)) {
+        if (nodes == Nodes::sine_mapped) return solve_sine_mapped(kernel, n, indentation);
+        try {  // automatic: an n far too small for the layer can give a non-positive force; then Chebyshev nodes
+            return solve_sine_mapped(kernel, n, indentation);
+        } catch (const NumericalFailure&) {
+        }
+    }
     const Eigen::MatrixXd M = system_matrix(kernel, n, variant);
     Eigen::MatrixXd A = Eigen::MatrixXd::Identity(n, n) - M.bottomRows(n);
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
@@ -294,7 +300,15 @@ ParabolicPunchSolution solve_parabolic_punch(const KernelTable& kernel, const Pa
             return std::max({rel(s.a, h.a), rel(s.gamma, h.gamma, true), rel(s.e, h.e, true),
                              opt.indentation ? rel(s.g, h.g) : 0.0});
         };
-        const double d_half = change(solve_once(kernel, coarse, opt.variant, opt.indentation, opt.nodes));
+        // A coarse solve that fails (non-positive force: n/2 far too small) means the case is unresolved.
+        auto change_at = [&](int m) {
+            try {
+                return change(solve_once(kernel, m, opt.variant, opt.indentation, opt.nodes));
+            } catch (const NumericalFailure&) {
+                return 1.0;
+            }
+        };
+        const double d_half = change_at(coarse);
         s.error_estimate = d_half;
         const int three_quarters = 3 * opt.n / 4;
         if (s.sine_mapped && opt.n >= 16) {
@@ -303,7 +317,7 @@ ParabolicPunchSolution solve_parabolic_punch(const KernelTable& kernel, const Pa
             // e(n) ~ d(3n/4)^2 / d(n/2); the rate still grows with n (kl/mu = 3e3: x2500 from 64 to 96, x600
             // from 96 to 128), hence a factor 10, and the rounding floor ~4e-16 (1 + kl) (measured 1e-12 at
             // kl = 1e4). Used only while the changes decrease.
-            const double d_tq = change(solve_once(kernel, three_quarters, opt.variant, opt.indentation, opt.nodes));
+            const double d_tq = change_at(three_quarters);
             const double floor = 4e-16 * (1.0 + kernel.parameters().kl);
             s.error_estimate = d_tq < d_half ? std::max(10.0 * d_tq * d_tq / d_half, floor) : std::max(d_tq, d_half);
         }
