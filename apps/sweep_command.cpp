@@ -41,18 +41,20 @@ std::vector<std::string> split_names(const std::string& s) {
     return out;
 }
 
-std::map<std::string, double> solve_case(bool flat, const LayerParameters& p, int n, Variant v,
+std::map<std::string, double> solve_case(bool flat, const LayerParameters& p, int n, Variant v, Nodes nodes,
                                          const std::vector<std::string>& want) {
     const bool estimate = std::any_of(want.begin(), want.end(), [](const std::string& w) { return w.rfind("error_", 0) == 0; });
     const KernelTable k(p);  // cached tables are shared between cases with the same kappa, mu/eps
     if (flat) {
-        const FlatPunchSolution s = solve_flat_punch(k, {n, v, estimate});
+        FlatPunchOptions o{n, v, estimate};
+        o.nodes = nodes;
+        const FlatPunchSolution s = solve_flat_punch(k, o);
         return {{"P_per_g", s.P_per_g}, {"e_over_a", s.e_over_a}, {"sif_left", s.sif_left},
                 {"sif_right", s.sif_right}, {"min_Phi", s.min_Phi}, {"error_estimate", s.error_estimate},
                 {"error_P_per_g", s.error_P}, {"error_e_over_a", s.error_e}};
     }
     const bool indentation = std::count(want.begin(), want.end(), "g") > 0;
-    const ParabolicPunchSolution s = solve_parabolic_punch(k, {n, v, estimate, indentation});
+    const ParabolicPunchSolution s = solve_parabolic_punch(k, {n, v, estimate, indentation, nodes});
     return {{"a", s.a}, {"gamma", s.gamma}, {"e", s.e}, {"g", s.g}, {"P_hat", s.P_hat}, {"error_estimate", s.error_estimate}};
 }
 
@@ -68,7 +70,7 @@ void progress(std::size_t done, std::size_t total, double elapsed) {
 void add_sweep_command(CLI::App& app, Command& cmd) {
     struct Args {
         std::string punch = "parabolic", kappa = "1.8", eps = "0.25,8", mu = "1,10,100,600,1000,10000", kl = "1000";
-        std::string outputs, variant = "spectral", format = "csv", plot, out_dir = "sweep";
+        std::string outputs, variant = "spectral", nodes = "auto", format = "csv", plot, out_dir = "sweep";
         int n = 64, threads = 0;
     };
     auto args = std::make_shared<Args>();
@@ -80,6 +82,7 @@ void add_sweep_command(CLI::App& app, Command& cmd) {
     sub->add_option("--kl", args->kl, "comma-separated kl values")->capture_default_str();
     sub->add_option("--n", args->n, "modes / collocation points")->capture_default_str();
     sub->add_option("--variant", args->variant, "spectral or paper")->capture_default_str();
+    sub->add_option("--nodes", args->nodes, "auto, chebyshev or sine-mapped (spectral variant)")->capture_default_str();
     sub->add_option("--outputs", args->outputs, "comma-separated outputs (default: all of the punch)");
     sub->add_option("--threads", args->threads, "worker threads (default: all cores)");
     sub->add_option("--format", args->format, "csv, json or table")->capture_default_str();
@@ -92,6 +95,7 @@ void add_sweep_command(CLI::App& app, Command& cmd) {
                 throw InvalidParameter("punch", args->punch, "parabolic or rectangular");
             const bool flat = args->punch == "rectangular";
             const Variant v = parse_variant(args->variant);
+            const Nodes nodes = parse_nodes(args->nodes);
             const auto& known = flat ? flat_outputs : parabolic_outputs;
             const std::vector<std::string> want = args->outputs.empty() ? known : split_names(args->outputs);
             for (const auto& w : want)
@@ -121,8 +125,10 @@ void add_sweep_command(CLI::App& app, Command& cmd) {
                 omp_set_num_threads(1);  // parallel over cases, not inside them
                 for (std::size_t i; (i = next++) < cases.size();) {
                     try {
-                        results[i] = solve_case(flat, cases[i], args->n, v, want);
+                        results[i] = solve_case(flat, cases[i], args->n, v, nodes, want);
                     } catch (const NumericalFailure& e) {
+                        failures[i] = e.what();
+                    } catch (const InvalidParameter& e) {  // e.g. forced sine-mapped nodes at mu < 1
                         failures[i] = e.what();
                     }
                     ++done;
