@@ -7,6 +7,8 @@
 /// with M = (kl/mu) a + G/pi (paper) or M = (kl/mu) E' a' E + H/pi (spectral: the whole
 /// (kl/mu) e^{w/mu} ln|w| is applied exactly; E, E' multiply by e^{+-cos/mu}), the force from
 /// eq 4.5 (P/(Theta_f a) = sqrt(pi/2) phi_1), the eccentricity from eq 4.8 and g0 from eq 4.7.
+/// For the edge layer at large kl/mu (width ~mu/kl) the same equation's x-derivative is collocated in the
+/// sine-mapped variable instead (Nodes, sine_mapped_derivative_matrix; docs/method.md §4).
 #include <Eigen/Dense>
 #include <vector>
 
