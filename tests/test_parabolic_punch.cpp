@@ -220,11 +220,11 @@ TEST(ParabolicPunch, SineMappedNodesResolveTheEdgeLayer) {
     // The edge layer (width ~mu/kl) at large kl/mu: the automatic (sine-mapped) scheme at modest n against
     // the independent orthogonal-polynomial method (Chebyshev nodes in x) at n = 2048, where it has converged
     // (its own N vs N/2 estimate is printed). Relative difference of the worst of a, gamma, e, g.
-    // N <= 128 holds to kl/mu ~ 1e3; kl/mu = 2e3 (mu = 5) needs n = 160, 1e4 n = 192 (at N = 128: 5e-11 and
-    // 1.6e-10; docs/method.md §4). At kl = 1e4 rounding-level changes of the rows move the result by ~1e-12.
+    // The target: 12 digits at N <= 128 (with square collocation instead of the oversampled least
+    // squares, N = 128 gave 1.6e-10 at kl/mu = 1e4; docs/method.md §4).
     struct Case { LayerParameters p; int n; double tol; };
     for (const Case& c : {Case{{1.8, 0.25, 1, 700}, 128, 1e-12}, Case{{1.8, 8, 1, 1000}, 128, 1e-12},
-                          Case{{1.8, 1, 5, 10000}, 160, 2e-12}, Case{{1.8, 0.25, 1, 10000}, 192, 5e-12}}) {
+                          Case{{1.8, 1, 5, 10000}, 128, 1e-12}, Case{{1.8, 0.25, 1, 10000}, 128, 1e-12}}) {
         const KernelTable k(c.p);
         ParabolicPunchOptions fine{2048, Variant::spectral, true, true, Nodes::chebyshev};
         const ParabolicPunchSolution r = solve_parabolic_punch(k, fine);

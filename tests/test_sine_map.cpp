@@ -171,7 +171,7 @@ TEST(SineMap, DerivativeRowsReproduceClosedFormsUpToTheEdges) {
             const auto rows = sine_mapped_derivative_rows(n, beta);
             double worst_c = 0, worst_l = 0;
             for (int K : {1, 2, 3, 7}) {
-                for (int k = 0; k < n - 1; ++k) {
+                for (int k = 0; k < static_cast<int>(rows->c.size()); ++k) {
                     double sc = 0, sl = 0;
                     for (int j = 0; j < n; ++j) {
                         const double c = g.c[j], s = std::sin(0.5 * M_PI * (c >= 0 ? g.map.one_minus_h(c) : g.map.one_plus_h(c)));

@@ -3,6 +3,7 @@
 #include <fftw3.h>
 
 #include <Eigen/LU>
+#include <Eigen/QR>
 #include <Eigen/SparseCore>
 #include <algorithm>
 #include <cmath>
@@ -187,21 +188,24 @@ void normalize(ParabolicPunchSolution& s) {
     s.g = s.g1 / r;
 }
 
-// Sine-mapped scheme: the x-derivative of (1/pi) int phi K dxi = g0 + gamma x - x^2/2 collocated at the n - 1
-// Gauss–Legendre points in c (sine_mapped_derivative_matrix) for the unknowns Phi(x_j) at the interior
-// Gauss–Lobatto nodes (Phi(+-1) = 0, eq 4.9) and gamma; g0 from the undifferentiated equation, averaged over
-// the nodes with the weight of int phi (a smooth functional, no edge values involved).
+// Sine-mapped scheme: the x-derivative of (1/pi) int phi K dxi = g0 + gamma x - x^2/2 at the m ~ 1.5 n
+// Gauss–Legendre points in c (sine_mapped_derivative_matrix), solved in the least-squares sense (pivoted Householder
+// QR) for the unknowns Phi(x_j) at the interior Gauss–Lobatto nodes (Phi(+-1) = 0, eq 4.9) and gamma; g0 from
+// the undifferentiated equation, averaged over the nodes with the weight of int phi (no edge values involved).
+// Square collocation (m = n - 1) stalls at 1.6e-10 at n = 128, kl/mu = 1e4; the oversampled system reaches
+// 1.6e-13 there (measured against the orthogonal-polynomial method at n = 2048).
 ParabolicPunchSolution solve_sine_mapped(const KernelTable& kernel, int n, bool indentation) {
     const double beta = parabolic_sine_map_beta(kernel.parameters());
     const SineMappedGrid& g = sine_mapped_grid(n, beta);
     const Eigen::MatrixXd D = sine_mapped_derivative_matrix(kernel, n, beta);
     const std::shared_ptr<const SineMappedCollocationRows> rows = sine_mapped_derivative_rows(n, beta);
-    Eigen::MatrixXd A(n - 1, n - 1);
+    const int m = static_cast<int>(rows->c.size());
+    Eigen::MatrixXd A(m, n - 1);
     A.leftCols(n - 2) = D.middleCols(1, n - 2);
     A.col(n - 2).setConstant(-1.0);  // gamma
-    Eigen::VectorXd rhs(n - 1);
-    for (int k = 0; k < n - 1; ++k) rhs(k) = -rows->x[k];
-    const Eigen::VectorXd u = Eigen::PartialPivLU<Eigen::MatrixXd>(A).solve(rhs);
+    Eigen::VectorXd rhs(m);
+    for (int k = 0; k < m; ++k) rhs(k) = -rows->x[k];
+    const Eigen::VectorXd u = Eigen::ColPivHouseholderQR<Eigen::MatrixXd>(A).solve(rhs);
     if (!u.allFinite()) throw NumericalFailure("parabolic punch: the collocation system is singular");
     Eigen::VectorXd phi = Eigen::VectorXd::Zero(n);
     phi.segment(1, n - 2) = u.head(n - 2);
@@ -279,8 +283,8 @@ bool parabolic_uses_sine_map(Variant v, const LayerParameters& p, Nodes nodes, i
 
 double parabolic_sine_map_beta(const LayerParameters& p) {
     const double r = p.viscous() ? p.kl / p.mu : 0.0;
-    if (r < parabolic_sine_map_min_kl_over_mu) return sine_map_beta(p);
-    return std::clamp(1.0 + 2.0 * std::log10(r / 1000.0), 1.0, 2.5);
+    if (r < 1000.0) return sine_map_beta(p);  // log10(kl/(100 mu)) in [0, 1)
+    return std::min(1.0 + 2.0 * std::log10(r / 1000.0), 2.5);
 }
 
 ParabolicPunchSolution solve_parabolic_punch(const KernelTable& kernel, const ParabolicPunchOptions& opt) {
@@ -315,10 +319,10 @@ ParabolicPunchSolution solve_parabolic_punch(const KernelTable& kernel, const Pa
             // The mapped scheme converges so fast that the change from n/2 (the error at n/2) overstates the
             // error at n by orders of magnitude. With the change from 3n/4, geometric convergence gives
             // e(n) ~ d(3n/4)^2 / d(n/2); the rate still grows with n (kl/mu = 3e3: x2500 from 64 to 96, x600
-            // from 96 to 128), hence a factor 10, and the rounding floor ~4e-16 (1 + kl) (measured 1e-12 at
-            // kl = 1e4). Used only while the changes decrease.
+            // from 96 to 128), hence a factor 10, and a rounding floor 5e-17 (1 + kl) (measured: up to 2.5e-13 at
+            // kl = 1e4, N = 128, 9.5e-14 at N = 192). Used only while the changes decrease.
             const double d_tq = change_at(three_quarters);
-            const double floor = 4e-16 * (1.0 + kernel.parameters().kl);
+            const double floor = 5e-17 * (1.0 + kernel.parameters().kl);
             s.error_estimate = d_tq < d_half ? std::max(10.0 * d_tq * d_tq / d_half, floor) : std::max(d_tq, d_half);
         }
     }

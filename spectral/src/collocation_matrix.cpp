@@ -217,9 +217,10 @@ Eigen::MatrixXd sine_mapped_derivative_matrix(const KernelTable& kernel, int n, 
         throw InvalidParameter("mu", p.mu, ">= 1 for the sine-mapped scheme (separable split)");
     const SineMappedGrid& g = sine_mapped_grid(n, beta);
     const std::shared_ptr<const SineMappedCollocationRows> rows = sine_mapped_derivative_rows(n, beta);
-    Eigen::MatrixXd D(n - 1, n);
+    const int m = static_cast<int>(rows->c.size());
+    Eigen::MatrixXd D(m, n);
 #pragma omp parallel for schedule(dynamic, 8)
-    for (int k = 0; k < n - 1; ++k)
+    for (int k = 0; k < m; ++k)
         for (int j = 0; j < n; ++j) {
             const double w = g.x[j] - rows->x[k];
             const KernelTable::Pair hp = kernel.derivative_regular_pair(std::fabs(w));

@@ -396,13 +396,14 @@ double cauchy_factor(const EdgeMap& map, double c, double t, const std::array<do
 
 SineMappedCollocationRows derivative_rows(int n, double beta) {
     const SineMappedGrid& g = sine_mapped_grid(n, beta);
-    const QuadratureRule& gauss = gauss_legendre(n - 1);
-    SineMappedCollocationRows r{gauss.node, std::vector<double>(n - 1), Eigen::MatrixXd(n - 1, n), Eigen::MatrixXd(n - 1, n)};
-    std::vector<std::array<double, 2>> images(n - 1);
-    std::vector<std::vector<long double>> moments(2 * (n - 1));  // log rows, then Cauchy rows
-    std::vector<char> refine(2 * (n - 1), 0);
+    const int rows = sine_mapped_collocation_points(n);
+    const QuadratureRule& gauss = gauss_legendre(rows);
+    SineMappedCollocationRows r{gauss.node, std::vector<double>(rows), Eigen::MatrixXd(rows, n), Eigen::MatrixXd(rows, n)};
+    std::vector<std::array<double, 2>> images(rows);
+    std::vector<std::vector<long double>> moments(2 * rows);  // log rows, then Cauchy rows
+    std::vector<char> refine(2 * rows, 0);
 #pragma omp parallel for schedule(dynamic, 4)
-    for (int k = 0; k < n - 1; ++k) {
+    for (int k = 0; k < rows; ++k) {
         const double c = r.c[k];
         r.x[k] = g.map.x(c);
         images[k] = {g.map.image(c, 1), g.map.image(c, -1)};
@@ -417,20 +418,22 @@ SineMappedCollocationRows derivative_rows(int n, double beta) {
         }
         if (poles.size() == 2 && std::fabs(poles[1].z - c) < std::fabs(poles[0].z - c)) std::swap(poles[0], poles[1]);
         moments[k] = std::move(log);
-        moments[n - 1 + k] = cauchy_moments(c, poles, n);
-        refine[n - 1 + k] = !poles.empty() && std::fabs(poles[0].z) < 1.25L;  // an image within 0.25 of an edge
+        moments[rows + k] = cauchy_moments(c, poles, n);
+        refine[rows + k] = !poles.empty() && std::fabs(poles[0].z) < 1.25L;  // an image within 0.25 of an edge
     }
     const Eigen::MatrixXd w = exact_weights(g, moments, refine);
 #pragma omp parallel for schedule(static)
-    for (int k = 0; k < n - 1; ++k)
+    for (int k = 0; k < rows; ++k)
         for (int j = 0; j < n; ++j) {
             r.log(k, j) = w(k, j) + g.weight[j] * log_remainder(g.map, r.c[k], g.c[j], images[k]);
-            r.cauchy(k, j) = w(n - 1 + k, j) / cauchy_factor(g.map, r.c[k], g.c[j], images[k]);
+            r.cauchy(k, j) = w(rows + k, j) / cauchy_factor(g.map, r.c[k], g.c[j], images[k]);
         }
     return r;
 }
 
 }  // namespace
+
+int sine_mapped_collocation_points(int n) { return static_cast<int>(std::ceil(1.5 * (n - 1))); }
 
 std::shared_ptr<const SineMappedCollocationRows> sine_mapped_derivative_rows(int n, double beta) {
     static std::map<std::pair<int, double>, std::shared_ptr<const SineMappedCollocationRows>> cache;

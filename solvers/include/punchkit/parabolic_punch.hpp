@@ -59,18 +59,18 @@ struct ParabolicPunchSolution {
 };
 
 /// From this kl/mu on (mu >= 1) the automatic nodes are sine-mapped: measured crossover of the two schemes
-/// against the orthogonal-polynomial method at n = 2048 (docs/method.md §4): at kl/mu = 400 the mapped
-/// scheme is better for n <= 64, at 500 for n <= 96, at 700 for all n <= 128.
-inline constexpr double parabolic_sine_map_min_kl_over_mu = 500.0;
+/// against the orthogonal-polynomial method at n = 2048 (docs/method.md §4): at kl/mu = 200 the mapped
+/// scheme is better for n <= 64 (2e-10 against 2e-9), at 300 for n <= 96, both ~1e-14 at n = 128.
+inline constexpr double parabolic_sine_map_min_kl_over_mu = 300.0;
 /// Automatic nodes are sine-mapped only up to this n: its set-up is O(n^3) partly in extended precision
 /// (1024: 3.8 s, measured), and from n = 2048 the orthogonal-polynomial method has converged over the whole
 /// box (kl/mu = 1e4: N vs N/2 estimate 2e-14). Forced sine-mapped nodes allow n <= 2 * this.
 inline constexpr int parabolic_sine_map_max_n = 1024;
 /// Whether n modes use the sine-mapped scheme (throws InvalidParameter for forced nodes that cannot).
 bool parabolic_uses_sine_map(Variant v, const LayerParameters& p, Nodes nodes = Nodes::automatic, int n = 0);
-/// The tanh stretching of the parabolic punch's sine-mapped scheme: beta = 1 + 2 log10(kl/(1000 mu)) in
-/// [1, 2.5] (measured best at n = 128: 1 at kl/mu = 700 and 1e3, 1.7 at 2e3, 1.5-2 at 3e3, 2.5 at 1e4);
-/// below kl/mu = 500 (forced sine-mapped nodes) the flat punch's rule.
+/// The tanh stretching of the parabolic punch's sine-mapped scheme: the flat punch's log10(kl/(100 mu)) below
+/// kl/mu = 1e3, then 1 + 2 log10(kl/(1000 mu)) up to 2.5 (measured best at n = 128: 1 at kl/mu = 1e3, 1.7 at
+/// 2e3, 1.5-2 at 3e3, 2-2.5 at 1e4; at kl/mu = 300, n = 64: 0.5 gives 4e-11, 1 gives 2e-10).
 double parabolic_sine_map_beta(const LayerParameters& p);
 
 /// The (n+1) x n matrix M of the system (rows m = 0..n, row 0 gives gamma; columns phi_1..phi_n),

@@ -60,8 +60,8 @@ Eigen::MatrixXd flat_punch_matrix(const KernelTable& kernel, int n, Variant vari
 /// With beta > 0 the nodes are c_k of the stretched map (EdgeMap) and column j carries h'(c_j).
 Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, double half_length = 1.0,
                                               double beta = 0.0);
-/// The x-derivative of the same equation at the n - 1 collocation points of sine_mapped_derivative_rows
-/// (contact zone [-1, 1]): the (n-1) x n matrix D with sum_j D_kj Phi_j = d/dx (1/pi) int phi K dxi at x_k.
+/// The x-derivative of the same equation at the m collocation points of sine_mapped_derivative_rows
+/// (contact zone [-1, 1]): the m x n matrix D with sum_j D_kj Phi_j = d/dx (1/pi) int phi K dxi at x_k.
 /// With K = a(w) ln|w| + R(w), a = kl e^{w/mu} - 1 - kl, w = xi - x:
 ///   D_kj = -(1/2) h'_j [a(w_kj) C_kj + a'(w_kj) L_kj + w_j R'(w_kj)],
 /// C, L the Cauchy and log rows, R' = -H - kl expm1(w/mu)/w (H: KernelTable::derivative_regular_pair).

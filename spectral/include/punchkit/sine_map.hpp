@@ -64,8 +64,10 @@ inline double sine_map_log_remainder(double c, double cp) { return sine_map_log_
 /// (geometric). O(n^3) once per (n, beta) (one matrix product), cached; shared by all parameter sets.
 std::shared_ptr<const Eigen::MatrixXd> sine_mapped_log_matrix(int n, double beta = 0.0);
 
-/// Rows for the x-derivative of the mapped equation, collocated at the n - 1 Gauss–Legendre points c_k
-/// (interior, between the Gauss–Lobatto nodes): for the degree < n interpolant f of values f(c_j),
+/// Rows for the x-derivative of the mapped equation at the m = sine_mapped_collocation_points(n) Gauss–Legendre
+/// points c_k (interior; m = ceil(1.5 (n - 1)): the parabolic punch solves them in the least-squares sense,
+/// which at n = 128, kl/mu = 1e4 is 1000x more accurate than square collocation at n - 1 points, measured):
+/// for the degree < n interpolant f of values f(c_j),
 ///   sum_j log(k, j) f(c_j)    = int_{-1}^{1} f(t) ln|x(t) - x(c_k)| dt,
 ///   sum_j cauchy(k, j) f(c_j) = PV int_{-1}^{1} f(t) / (x(t) - x(c_k)) dt.
 /// The Cauchy kernel is written 1/((t - c)(t - c+*)(t - c-*) S(c, t)) with S analytic, and its Legendre
@@ -74,9 +76,10 @@ std::shared_ptr<const Eigen::MatrixXd> sine_mapped_log_matrix(int n, double beta
 /// rounded nodes (one correction step in extended precision). O(n^3) in long double once per (n, beta);
 /// cached, thread-safe.
 struct SineMappedCollocationRows {
-    std::vector<double> c, x;      ///< collocation points c_k and x(c_k), k = 0..n-2
-    Eigen::MatrixXd log, cauchy;   ///< (n-1) x n
+    std::vector<double> c, x;      ///< collocation points c_k and x(c_k), k = 0..m-1
+    Eigen::MatrixXd log, cauchy;   ///< m x n
 };
+int sine_mapped_collocation_points(int n);  ///< m = ceil(1.5 (n - 1))
 std::shared_ptr<const SineMappedCollocationRows> sine_mapped_derivative_rows(int n, double beta = 0.0);
 
 /// Legendre coefficients a_m of the interpolant of values at the Gauss–Lobatto nodes (sum_m a_m P_m).
