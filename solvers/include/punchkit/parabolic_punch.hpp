@@ -63,9 +63,10 @@ struct ParabolicPunchSolution {
 /// scheme is better for n <= 64 (2e-10 against 2e-9), at 300 for n <= 96, both ~1e-14 at n = 128.
 inline constexpr double parabolic_sine_map_min_kl_over_mu = 300.0;
 /// Automatic nodes are sine-mapped only up to this n: its set-up is O(n^3) partly in extended precision
-/// (1024: 3.8 s, measured), and from n = 2048 the orthogonal-polynomial method has converged over the whole
-/// box (kl/mu = 1e4: N vs N/2 estimate 2e-14). Forced sine-mapped nodes allow n <= 2 * this.
-inline constexpr int parabolic_sine_map_max_n = 1024;
+/// (whole solve with estimate at kl/mu = 1e4: 1.1 s at n = 512, 10.5 s at 1024, measured), while from
+/// n = 1024 the orthogonal-polynomial method has converged over the whole box (kl/mu = 1e4: 1.3e-14 at
+/// n = 1024 against n = 4096, 0.3 s). Forced sine-mapped nodes allow n <= 2 * this.
+inline constexpr int parabolic_sine_map_max_n = 512;
 /// Whether n modes use the sine-mapped scheme (throws InvalidParameter for forced nodes that cannot).
 bool parabolic_uses_sine_map(Variant v, const LayerParameters& p, Nodes nodes = Nodes::automatic, int n = 0);
 /// The tanh stretching of the parabolic punch's sine-mapped scheme: the flat punch's log10(kl/(100 mu)) below
