@@ -224,7 +224,8 @@ TEST(ParabolicPunch, SineMappedNodesResolveTheEdgeLayer) {
     // squares, N = 128 gave 1.6e-10 at kl/mu = 1e4; docs/method.md §4).
     struct Case { LayerParameters p; int n; double tol; };
     for (const Case& c : {Case{{1.8, 0.25, 1, 700}, 128, 1e-12}, Case{{1.8, 8, 1, 1000}, 128, 1e-12},
-                          Case{{1.8, 1, 5, 10000}, 128, 1e-12}, Case{{1.8, 0.25, 1, 10000}, 128, 1e-12}}) {
+                          Case{{1.8, 1, 5, 10000}, 128, 1e-12}, Case{{1.8, 0.25, 1, 10000}, 128, 1e-12},
+                          Case{{1.8, 1, 1, 1000}, 129, 1e-12}}) {  // odd n: c = 0 is a node and a collocation point
         const KernelTable k(c.p);
         ParabolicPunchOptions fine{2048, Variant::spectral, true, true, Nodes::chebyshev};
         const ParabolicPunchSolution r = solve_parabolic_punch(k, fine);

@@ -198,6 +198,7 @@ ParabolicPunchSolution solve_sine_mapped(const KernelTable& kernel, int n, bool 
     const double beta = parabolic_sine_map_beta(kernel.parameters());
     const SineMappedGrid& g = sine_mapped_grid(n, beta);
     const Eigen::MatrixXd D = sine_mapped_derivative_matrix(kernel, n, beta);
+    if (!D.allFinite()) throw NumericalFailure("parabolic punch: non-finite sine-mapped collocation matrix");
     const std::shared_ptr<const SineMappedCollocationRows> rows = sine_mapped_derivative_rows(n, beta);
     const int m = static_cast<int>(rows->c.size());
     Eigen::MatrixXd A(m, n - 1);

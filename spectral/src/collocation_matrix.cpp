@@ -229,7 +229,7 @@ Eigen::MatrixXd sine_mapped_derivative_matrix(const KernelTable& kernel, int n, 
                 const double e = std::exp(w / p.mu);
                 a = log_coefficient(p, e);
                 da = p.kl / p.mu * e;
-                dr -= p.kl * std::expm1(w / p.mu) / w;  // w != 0: the points lie between the nodes
+                dr -= p.kl * (w == 0.0 ? 1.0 / p.mu : std::expm1(w / p.mu) / w);  // c = 0 can be a node and a point
             }
             D(k, j) = -0.5 * g.dh[j] * (a * rows->cauchy(k, j) + da * rows->log(k, j) + g.weight[j] * dr);
         }
