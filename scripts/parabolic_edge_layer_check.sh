@@ -27,6 +27,6 @@ paste -d, "$tmp/64.csv" "$tmp/96.csv" "$tmp/128.csv" "$tmp/ref.csv" | awk -F, -v
   $4 / $3 < min_ratio { next }
   { w64 = worst(5); w96 = worst(13); w128 = worst(17)
     printf "%s,%s,%s,%g,%.1e,%.1e,%.1e,%.1e\n", $2, $3, $4, $4 / $3, w64, w96, w128, $21
-    if (w128 > a) a = w128; if ($21 < w128) under++ }
-  END { printf "worst at N = 128: %.1e (against Chebyshev nodes at N = 2048); estimate below the error: %d cases\n", a, under }'
+    if (w128 > a) a = w128; if ($21 < w128) under++; if ($21 < w128 / 3 && w128 > 1e-13) far++; n++ }
+  END { printf "%d cases; worst at N = 128: %.1e (against Chebyshev nodes at N = 2048); estimate below the error: %d cases, of them 3x below and the error above 1e-13: %d\n", n, a, under, far }'
 rm -rf "$tmp"
