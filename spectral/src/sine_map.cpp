@@ -381,17 +381,10 @@ std::vector<long double> cauchy_moments(double c, const std::vector<Point>& imag
     return e;
 }
 
-double divided(const EdgeMap& map, double a, double b) { return std::exp(map.log_divided_difference(a, b)); }
-
-// S(c, t) with x(t) - x(c) = (t - c) prod_kept (t - c*) S(c, t), analytic and non-zero on [-1, 1]
-// (x(t) - x(c) = 2 sin(pi (h(t) - h(c))/4) cos(pi s/4), s = h(c) + h(t), as in log_remainder).
-double cauchy_factor(const EdgeMap& map, double c, double t, const std::array<double, 2>& images) {
-    const double h = map.h(c), ht = map.h(t), s = h + ht;
-    double r = 0.125 * M_PI * M_PI * divided(map, c, t) * sinc(0.25 * M_PI * (ht - h)) *
-               sinc(0.25 * M_PI * (2.0 - std::fabs(s))) / (2.0 + std::fabs(s));
-    r *= std::isnan(images[0]) ? map.one_minus_h(c) + map.one_minus_h(t) : -divided(map, t, images[0]);
-    r *= std::isnan(images[1]) ? map.one_plus_h(c) + map.one_plus_h(t) : divided(map, images[1], t);
-    return r;
+// S(c, t) with x(t) - x(c) = (t - c) prod_kept (t - c*) S(c, t), analytic and non-zero on [-1, 1]: the
+// remainder of the log split is A = ln|S|, and S < 0 exactly when c+* is kept (t < c+*, t > c-*).
+double cauchy_factor(double log_remainder_value, const std::array<double, 2>& images) {
+    return (std::isnan(images[0]) ? 1.0 : -1.0) * std::exp(log_remainder_value);
 }
 
 SineMappedCollocationRows derivative_rows(int n, double beta) {
@@ -425,8 +418,9 @@ SineMappedCollocationRows derivative_rows(int n, double beta) {
 #pragma omp parallel for schedule(static)
     for (int k = 0; k < rows; ++k)
         for (int j = 0; j < n; ++j) {
-            r.log(k, j) = w(k, j) + g.weight[j] * log_remainder(g.map, r.c[k], g.c[j], images[k]);
-            r.cauchy(k, j) = w(rows + k, j) / cauchy_factor(g.map, r.c[k], g.c[j], images[k]);
+            const double a = log_remainder(g.map, r.c[k], g.c[j], images[k]);
+            r.log(k, j) = w(k, j) + g.weight[j] * a;
+            r.cauchy(k, j) = w(rows + k, j) / cauchy_factor(a, images[k]);
         }
     return r;
 }
