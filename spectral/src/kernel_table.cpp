@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "fftw_lock.hpp"
+#include "shared_cache.hpp"
 #include "punchkit/closed_forms.hpp"
 #include "punchkit/errors.hpp"
 #include "punchkit/gauss_rules.hpp"
@@ -184,15 +185,7 @@ Cache& cache() {
 std::shared_ptr<const ElasticTable> elastic_for(double kappa, bool use_cache) {
     if (!use_cache) return std::make_shared<const ElasticTable>(kappa);
     Cache& c = cache();
-    {
-        std::lock_guard<std::mutex> lock(c.m);
-        auto it = c.elastic.find(kappa);
-        if (it != c.elastic.end()) return it->second;
-    }
-    auto table = std::make_shared<const ElasticTable>(kappa);  // built outside the lock
-    std::lock_guard<std::mutex> lock(c.m);
-    if (c.elastic.size() > 64) c.elastic.clear();
-    return c.elastic.emplace(kappa, table).first->second;
+    return detail::shared_cached(c.elastic, c.m, kappa, [&] { return std::make_shared<const ElasticTable>(kappa); }, 64);
 }
 
 std::shared_ptr<const ViscousTable> viscous_for(const ElasticTable& e, double c_ratio, double t_max,
@@ -201,15 +194,9 @@ std::shared_ptr<const ViscousTable> viscous_for(const ElasticTable& e, double c_
     const long nodes = static_cast<long>(std::ceil(t_max / e.grid().step()));
     const auto key = std::make_tuple(e.kappa(), c_ratio, nodes);
     Cache& c = cache();
-    {
-        std::lock_guard<std::mutex> lock(c.m);
-        auto it = c.viscous.find(key);
-        if (it != c.viscous.end()) return it->second;
-    }
-    auto table = std::make_shared<const ViscousTable>(e, c_ratio, nodes * e.grid().step());
-    std::lock_guard<std::mutex> lock(c.m);
-    if (c.viscous.size() > 256) c.viscous.clear();
-    return c.viscous.emplace(key, table).first->second;
+    return detail::shared_cached(
+        c.viscous, c.m, key, [&] { return std::make_shared<const ViscousTable>(e, c_ratio, nodes * e.grid().step()); },
+        256);
 }
 }  // namespace
 

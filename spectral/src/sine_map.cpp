@@ -9,6 +9,7 @@
 #include "punchkit/chebyshev.hpp"
 #include "punchkit/errors.hpp"
 #include "punchkit/gauss_rules.hpp"
+#include "shared_cache.hpp"
 #include <Eigen/Eigenvalues>
 
 namespace punchkit {
@@ -218,14 +219,9 @@ double sine_map_log_remainder(const EdgeMap& map, double c, double cp) {
     return log_remainder(map, c, cp, {map.image(c, 1), map.image(c, -1)});
 }
 
-std::shared_ptr<const Eigen::MatrixXd> sine_mapped_log_matrix(int n, double beta) {
-    static std::map<std::pair<int, double>, std::shared_ptr<const Eigen::MatrixXd>> cache;
-    static std::mutex m;
-    {
-        std::lock_guard<std::mutex> lock(m);
-        auto it = cache.find({n, beta});
-        if (it != cache.end()) return it->second;
-    }
+namespace {
+
+Eigen::MatrixXd log_matrix(int n, double beta) {
     const SineMappedGrid& g = sine_mapped_grid(n, beta);
     std::vector<std::array<double, 2>> images(n);  // c+* and c-* of each row
     for (int k = 0; k < n; ++k) images[k] = {g.map.image(g.c[k], 1), g.map.image(g.c[k], -1)};
@@ -240,13 +236,20 @@ std::shared_ptr<const Eigen::MatrixXd> sine_mapped_log_matrix(int n, double beta
         }
         for (int j = 0; j < n; ++j) moments(k, j) = sum[j] * (j + 1 < n ? j + 0.5 : 0.5 * (n - 1.0));
     }
-    auto L = std::make_shared<Eigen::MatrixXd>(moments * g.legendre);
+    Eigen::MatrixXd L = moments * g.legendre;
 #pragma omp parallel for schedule(static)
     for (int j = 0; j < n; ++j)
-        for (int k = 0; k < n; ++k)
-            (*L)(k, j) = g.weight[j] * ((*L)(k, j) + log_remainder(g.map, g.c[k], g.c[j], images[k]));
-    std::lock_guard<std::mutex> lock(m);
-    return cache.emplace(std::make_pair(n, beta), std::move(L)).first->second;
+        for (int k = 0; k < n; ++k) L(k, j) = g.weight[j] * (L(k, j) + log_remainder(g.map, g.c[k], g.c[j], images[k]));
+    return L;
+}
+
+}  // namespace
+
+std::shared_ptr<const Eigen::MatrixXd> sine_mapped_log_matrix(int n, double beta) {
+    static std::map<std::pair<int, double>, std::shared_ptr<const Eigen::MatrixXd>> cache;
+    static std::mutex m;
+    return detail::shared_cached(cache, m, std::make_pair(n, beta),
+                                 [&] { return std::make_shared<const Eigen::MatrixXd>(log_matrix(n, beta)); });
 }
 
 namespace {
@@ -256,15 +259,8 @@ namespace {
 // ~5/n^2) costs up to 1e-11 of the Cauchy weights. T' = (2I - T V) T is exact to rounding: T V = diag(s) G
 // with the discrete Gram matrix G = sum_j w_j P_m(c_j) P_m'(c_j) in extended precision (symmetric nodes:
 // G = 0 for m + m' odd; n^3/8 operations), the correction (I - T V) T, tiny, in double. Depends on n only.
-std::shared_ptr<const Eigen::MatrixXd> corrected_transform(const SineMappedGrid& g) {
+Eigen::MatrixXd corrected_transform_of(const SineMappedGrid& g) {
     const int n = static_cast<int>(g.c.size());
-    static std::map<int, std::shared_ptr<const Eigen::MatrixXd>> cache;
-    static std::mutex mutex;
-    {
-        std::lock_guard<std::mutex> lock(mutex);
-        auto it = cache.find(n);
-        if (it != cache.end()) return it->second;
-    }
     auto scale = [n](int m) { return m + 1 < n ? m + 0.5 : 0.5 * (n - 1.0); };
     const int half = (n + 1) / 2;  // nodes c_0 .. c_{half-1} <= 0; the middle one (n odd) counted once
     std::vector<std::vector<long double>> p(half);
@@ -281,9 +277,14 @@ std::shared_ptr<const Eigen::MatrixXd> corrected_transform(const SineMappedGrid&
     Eigen::MatrixXd T(n, n);
     for (int m = 0; m < n; ++m)
         for (int j = 0; j < n; ++j) T(m, j) = scale(m) * g.legendre(m, j) * g.weight[j];
-    auto corrected = std::make_shared<const Eigen::MatrixXd>(T + E * T);
-    std::lock_guard<std::mutex> lock(mutex);
-    return cache.emplace(n, std::move(corrected)).first->second;
+    return T + E * T;
+}
+
+std::shared_ptr<const Eigen::MatrixXd> corrected_transform(const SineMappedGrid& g) {
+    static std::map<int, std::shared_ptr<const Eigen::MatrixXd>> cache;  // depends on n only
+    static std::mutex m;
+    return detail::shared_cached(cache, m, static_cast<int>(g.c.size()),
+                                 [&] { return std::make_shared<const Eigen::MatrixXd>(corrected_transform_of(g)); });
 }
 
 // Rows of product-integration weights: sum_j W_kj f(c_j) = sum_m moments_km a_m(f), U = M T'. Where the
@@ -432,14 +433,9 @@ int sine_mapped_collocation_points(int n) { return static_cast<int>(std::ceil(1.
 std::shared_ptr<const SineMappedCollocationRows> sine_mapped_derivative_rows(int n, double beta) {
     static std::map<std::pair<int, double>, std::shared_ptr<const SineMappedCollocationRows>> cache;
     static std::mutex m;
-    {
-        std::lock_guard<std::mutex> lock(m);
-        auto it = cache.find({n, beta});
-        if (it != cache.end()) return it->second;
-    }
-    auto rows = std::make_shared<const SineMappedCollocationRows>(derivative_rows(n, beta));
-    std::lock_guard<std::mutex> lock(m);
-    return cache.emplace(std::make_pair(n, beta), std::move(rows)).first->second;
+    return detail::shared_cached(cache, m, std::make_pair(n, beta), [&] {
+        return std::make_shared<const SineMappedCollocationRows>(derivative_rows(n, beta));
+    });
 }
 
 std::vector<double> legendre_coefficients(const SineMappedGrid& g, const Eigen::VectorXd& values) {
