@@ -240,10 +240,10 @@ ParabolicPunchSolution solve_sine_mapped(const KernelTable& kernel, int n, bool 
 ParabolicPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant, bool indentation, Nodes nodes) {
     const LayerParameters& p = kernel.parameters();
     if (parabolic_uses_sine_map(variant, p, nodes, n)) {
-        if (nodes == Nodes::sine_mapped) return solve_sine_mapped(kernel, n, indentation);
-        try {  // automatic: an n far too small for the layer can give a non-positive force; then Chebyshev nodes
+        try {
             return solve_sine_mapped(kernel, n, indentation);
-        } catch (const NumericalFailure&) {
+        } catch (const NumericalFailure&) {  // automatic nodes: an n far too small for the layer can give a
+            if (nodes == Nodes::sine_mapped) throw;  // non-positive force; then Chebyshev nodes
         }
     }
     const Eigen::MatrixXd M = system_matrix(kernel, n, variant);
@@ -315,14 +315,13 @@ ParabolicPunchSolution solve_parabolic_punch(const KernelTable& kernel, const Pa
         };
         const double d_half = change_at(coarse);
         s.error_estimate = d_half;
-        const int three_quarters = 3 * opt.n / 4;
         if (s.sine_mapped && opt.n >= 16) {
             // The mapped scheme converges so fast that the change from n/2 (the error at n/2) overstates the
             // error at n by orders of magnitude. With the change from 3n/4, geometric convergence gives
             // e(n) ~ d(3n/4)^2 / d(n/2); the rate still grows with n (kl/mu = 3e3: x2500 from 64 to 96, x600
             // from 96 to 128), hence a factor 10, and a rounding floor 5e-17 (1 + kl) (measured: up to 2.5e-13 at
             // kl = 1e4, N = 128, 9.5e-14 at N = 192). Used only while the changes decrease.
-            const double d_tq = change_at(three_quarters);
+            const double d_tq = change_at(3 * opt.n / 4);
             const double floor = 5e-17 * (1.0 + kernel.parameters().kl);
             s.error_estimate = d_tq < d_half ? std::max(10.0 * d_tq * d_tq / d_half, floor) : std::max(d_tq, d_half);
         }

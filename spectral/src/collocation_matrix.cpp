@@ -134,6 +134,12 @@ Eigen::MatrixXd flat_punch_matrix(const KernelTable& kernel, int n, Variant vari
 
 namespace {
 
+// Both sine-mapped matrices use the separable split of the kernel's log coefficient.
+void require_separable_split(const LayerParameters& p) {
+    if (p.viscous() && p.mu < separable_mu_min)
+        throw InvalidParameter("mu", p.mu, ">= 1 for the sine-mapped scheme (separable split)");
+}
+
 // Rows whose nodes lie within edge_band of x = +-1 are up to ~1/n^4 apart in x, so their smooth parts
 // (R and the log coefficient, functions of x_k) differ by less than their rounding: the differences,
 // which carry the edge value, would be noise. Resampling those parts from a 16-point Chebyshev
@@ -189,8 +195,7 @@ Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, 
     if (!(l > 0 && l <= 1)) throw InvalidParameter("half_length", l, "in (0, 1]");
     if (kernel.w_max() < 2.0 * l) throw InvalidParameter("w_max", kernel.w_max(), ">= 2 half_length");
     const LayerParameters& p = kernel.parameters();
-    if (p.viscous() && p.mu < separable_mu_min)
-        throw InvalidParameter("mu", p.mu, ">= 1 for the sine-mapped scheme (separable split)");
+    require_separable_split(p);
     const SineMappedGrid& g = sine_mapped_grid(n, beta);
     const std::shared_ptr<const Eigen::MatrixXd> L = sine_mapped_log_matrix(n, beta);
     const double log_l = std::log(l);
@@ -213,8 +218,7 @@ Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, 
 Eigen::MatrixXd sine_mapped_derivative_matrix(const KernelTable& kernel, int n, double beta) {
     if (kernel.w_max() < 2.0) throw InvalidParameter("w_max", kernel.w_max(), ">= 2 for contact on [-1, 1]");
     const LayerParameters& p = kernel.parameters();
-    if (p.viscous() && p.mu < separable_mu_min)
-        throw InvalidParameter("mu", p.mu, ">= 1 for the sine-mapped scheme (separable split)");
+    require_separable_split(p);
     const SineMappedGrid& g = sine_mapped_grid(n, beta);
     const std::shared_ptr<const SineMappedCollocationRows> rows = sine_mapped_derivative_rows(n, beta);
     const int m = static_cast<int>(rows->c.size());
