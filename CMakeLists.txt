@@ -65,7 +65,7 @@ if(PUNCHKIT_BUILD_APPS OR PUNCHKIT_BUILD_FUZZERS)
   # The commands as a library: the program's main and the fuzz target share it.
   add_library(punchkit_app STATIC apps/cli.cpp apps/json_writer.cpp apps/output.cpp apps/kernel_command.cpp
     apps/reproduce_command.cpp apps/rectangular_command.cpp apps/parabolic_command.cpp
-    apps/bench_report_command.cpp apps/solve_command.cpp apps/sweep_command.cpp apps/plot.cpp)
+    apps/bench_report_command.cpp apps/solve_command.cpp apps/sweep_command.cpp apps/plot.cpp apps/files.cpp)
   target_link_libraries(punchkit_app PUBLIC punchkit CLI11::CLI11)
   target_compile_options(punchkit_app PRIVATE -Wall -Wextra)
   add_executable(punchkit_cli apps/main.cpp)

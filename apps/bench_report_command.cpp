@@ -5,12 +5,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <functional>
 #include <iostream>
 
 #include "commands.hpp"
+#include "files.hpp"
 #include "json_writer.hpp"
 #include "plot.hpp"
 #include "punchkit/errors.hpp"
@@ -77,6 +76,12 @@ std::string fmt(const char* f, double v) {
     return b;
 }
 
+// "N | seconds" of the first N that reached 1e-10, or "not reached (best E at N = max) | -".
+std::string target_cells(int n, double seconds, double best, int max_n) {
+    if (n) return std::to_string(n) + " | " + fmt("%.2e", seconds);
+    return "not reached (best " + fmt("%.1e", best) + " up to N = " + std::to_string(max_n) + ") | -";
+}
+
 }  // namespace
 
 void add_bench_report_command(CLI::App& app, Command& cmd) {
@@ -84,14 +89,13 @@ void add_bench_report_command(CLI::App& app, Command& cmd) {
     auto max_n = std::make_shared<int>(2048);
     CLI::App* sub = app.add_subcommand("bench-report", "Error against run time, assembly against LU, scaling exponents");
     sub->add_option("--out", *out_dir, "output directory")->capture_default_str();
-    sub->add_option("--max-n", *max_n, "largest N (powers of two from 8)")->capture_default_str();
+    add_integer(*sub, "--max-n", *max_n, 16, 4096, "largest N (powers of two from 8)");
     sub->callback([out_dir, max_n, &cmd] {
         cmd.format = "text";
         cmd.action = [out_dir, max_n](bool dry_run) {
             require_in_range("max-n", *max_n, 16, 4096);
             if (dry_run) return Output{};
-            std::filesystem::create_directories(*out_dir);
-            const std::string dir = *out_dir + "/";
+            OutputDir dir(*out_dir, "out");  // checked before anything is computed
             std::vector<Sample> samples;
             std::string md = "# punchkit bench-report\n\nMedian wall time of a full solve (kernel table included, no cache) "
                              "against the relative error of its outputs (flat: P, e; parabolic: a, gamma, e, g) with "
@@ -118,14 +122,9 @@ void add_bench_report_command(CLI::App& app, Command& cmd) {
                                       << " error=" << err << " seconds=" << sec << "\n";
                         }
                     }
-                    summary += "| " + punch + " | " + fmt("%g", eps) + " | " + std::to_string(n_target[0]) + " | " +
-                               fmt("%.2e", t_target[0]) + " | " +
-                               (n_target[1] ? std::to_string(n_target[1]) + " | " + fmt("%.2e", t_target[1]) + " | " +
-                                                  fmt("%.0fx", t_target[1] / t_target[0])
-                                            : "not reached (best " + fmt("%.1e", best[1]) + " at N = " +
-                                                  std::to_string(*max_n) + ") | - | > " +
-                                                  fmt("%.0fx", samples.back().seconds / t_target[0])) +
-                               " |\n";
+                    summary += "| " + punch + " | " + fmt("%g", eps) + " | " + target_cells(n_target[0], t_target[0], best[0], *max_n) +
+                               " | " + target_cells(n_target[1], t_target[1], best[1], *max_n) + " | " +
+                               (n_target[0] && n_target[1] ? fmt("%.0fx", t_target[1] / t_target[0]) : std::string("-")) + " |\n";
                 }
             md += "## Time to relative error 1e-10\n\n| punch | eps | spectral N | spectral s | paper N | paper s | "
                   "speed-up |\n|---|---|---|---|---|---|---|\n" + summary;
@@ -145,60 +144,46 @@ void add_bench_report_command(CLI::App& app, Command& cmd) {
                       fmt("%.3e", tpa) + " | " + fmt("%.3e", tpl) + " |\n";
                 if (n >= 256) fa.push_back({n, tfa}), fl.push_back({n, tfl}), pa.push_back({n, tpa}), pl.push_back({n, tpl});
             }
-            const std::string exps = "fitted exponents (N >= 256): flat assembly " + fmt("%.2f", fitted_exponent(fa)) +
-                                     ", flat LU " + fmt("%.2f", fitted_exponent(fl)) + ", parabolic assembly " +
-                                     fmt("%.2f", fitted_exponent(pa)) + ", parabolic LU " + fmt("%.2f", fitted_exponent(pl));
-            md += "\n" + exps + " (N^2 log N fits about 2.1-2.2 over this range; LU is N^3)\n";
+            if (*max_n < 64) md += "| - | (--max-n below 64: no sizes measured) | | | |\n";
+            if (fa.size() >= 2) {
+                const std::string exps = "fitted exponents (N >= 256): flat assembly " + fmt("%.2f", fitted_exponent(fa)) +
+                                         ", flat LU " + fmt("%.2f", fitted_exponent(fl)) + ", parabolic assembly " +
+                                         fmt("%.2f", fitted_exponent(pa)) + ", parabolic LU " + fmt("%.2f", fitted_exponent(pl));
+                md += "\n" + exps + " (N^2 log N fits about 2.1-2.2 over this range; LU is N^3)\n";
+            } else {
+                md += "\nno scaling exponents: they need two sizes N >= 256 (--max-n >= 512)\n";
+            }
             // ---- files
-            std::ofstream csv(dir + "report.csv");
-            csv << "punch,variant,eps,mu,n,error,seconds\n";
-            for (const Sample& s : samples)
-                csv << s.punch << "," << s.variant << "," << s.eps << "," << s.mu << "," << s.n << ","
-                    << format_number(s.error) << "," << format_number(s.seconds) << "\n";
-            csv.close();
-            std::ofstream(dir + "report.md") << md;
-            // plot: one data file per curve (gnuplot reads CSV columns seconds, error)
-            PlotSpec spec;
-            spec.title = "punchkit: relative error against solve time (kappa = 1.8, kl = 1000, mu = 600)";
-            spec.xlabel = "seconds (median, kernel table included)";
+            std::string csv = "punch,variant,eps,mu,n,error,seconds\n";
+            for (const Sample& x : samples)
+                csv += x.punch + "," + x.variant + "," + format_number(x.eps) + "," + format_number(x.mu) + "," +
+                       std::to_string(x.n) + "," + format_number(x.error) + "," + format_number(x.seconds) + "\n";
+            dir.write("report.csv", csv);
+            dir.write("report.md", md);
+            PlotSpec spec;  // one data file per curve (columns seconds, error)
+            spec.title = "punchkit: relative error against solve time ({/Symbol k} = 1.8, kl = 1000, {/Symbol m} = 600)";
+            spec.xlabel = "solve time [s] (median, kernel table included)";
             spec.ylabel = "max relative error of the outputs";
             spec.logx = spec.logy = true;
-            std::string extra;
+            spec.style = "linespoints lw 2";
             int curve = 0;
             for (const std::string punch : {"flat", "parabolic"})
                 for (const std::string variant : {"spectral", "paper"})
                     for (double eps : {0.25, 8.0}) {
-                        const std::string f = dir + "curve" + std::to_string(curve) + ".csv";
-                        std::ofstream c(f);
-                        c << "seconds,error\n";
-                        for (const Sample& s : samples)
-                            if (s.punch == punch && s.variant == variant && s.eps == eps)
-                                c << format_number(s.seconds) << "," << format_number(s.error) << "\n";
-                        spec.curves.push_back({punch + " " + variant + " eps=" + fmt("%g", eps), 2});
-                        ++curve;
+                        const std::string f = "curve" + std::to_string(curve++) + ".csv";
+                        std::string c = "seconds,error\n";
+                        for (const Sample& x : samples)
+                            if (x.punch == punch && x.variant == variant && x.eps == eps)
+                                c += format_number(x.seconds) + "," + format_number(x.error) + "\n";
+                        dir.write(f, c);
+                        spec.curves.push_back({punch + " " + variant + " {/Symbol e} = " + fmt("%g", eps), 2, f});
                     }
-            // render_plot plots one data file; write a combined script instead
-            const bool plotted = [&] {
-                std::ofstream gp(dir + "error_vs_time.gp");
-                gp << "set datafile separator ','\nset logscale xy\nset format x '10^{%T}'\nset format y '10^{%T}'\n"
-                   << "set grid\nset key outside right top box\nset xlabel '" << spec.xlabel << "'\nset ylabel '"
-                   << spec.ylabel << "'\nset title '" << spec.title << "'\n";
-                std::string plot = "plot ";
-                for (int i = 0; i < curve; ++i)
-                    plot += std::string(i ? ", " : "") + "'" + dir + "curve" + std::to_string(i) +
-                            ".csv' using 1:2 skip 1 with linespoints lw 2 title '" + spec.curves[i].title + "'";
-                for (const char* term : {"pngcairo size 1100,650 enhanced", "svg size 1100,650 enhanced"}) {
-                    const std::string ext = std::string(term).rfind("png", 0) == 0 ? ".png" : ".svg";
-                    gp << "set terminal " << term << "\nset output '" << dir << "error_vs_time" << ext << "'\n" << plot
-                       << "\nunset output\n";
-                }
-                gp.close();
-                return gnuplot_available() && std::system(("gnuplot '" + dir + "error_vs_time.gp'").c_str()) == 0;
-            }();
-            std::string text = md + "\nwrote " + dir + "report.csv, " + dir + "report.md" +
-                               (plotted ? ", " + dir + "error_vs_time.png/.svg" : " (gnuplot missing: no plot)") + "\n";
+            const bool plotted = render_plot(spec, dir, "error_vs_time");
+            std::string text = md + "\nwrote " + dir.file("report.csv") + ", " + dir.file("report.md") +
+                               (plotted ? ", " + dir.file("error_vs_time") + ".png/.svg" : " (gnuplot missing: no plot)") + "\n" +
+                               dir.replaced_note();
             Output out;
-            out.set("text", text);
+            out.text = text;
             return out;
         };
     });

@@ -1,15 +1,55 @@
 // The punchkit command line as a function (the program's main and the fuzz target call it).
-// Exit codes: 0 success, 2 invalid input (message on stderr, nothing on stdout), 3 numerical
-// failure, 1 any other error.
+// Exit codes: 0 success, 1 input/output or other error, 2 invalid input (message on stderr, nothing
+// on stdout), 3 numerical failure (a sweep: some cases failed, the others printed), 4 a --tol not
+// reached (results printed).
 #include "cli.hpp"
 
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "commands.hpp"
+#include "files.hpp"
 #include "punchkit/errors.hpp"
+#include "punchkit/supported_range.hpp"
 
 namespace punchkit::app {
+
+namespace {
+
+std::string invalid_text(const std::string& text, const std::string& allowed) {
+    return "invalid value '" + printable_utf8(text, 60) + "': must be " + allowed;
+}
+
+// Every floating-point option: the whole text is one finite number (CLI11 alone turns '' into 0).
+const CLI::Validator finite_number_text(
+    [](std::string& text) {
+        char* end = nullptr;
+        errno = 0;
+        const double v = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end != '\0' || !std::isfinite(v) || errno == ERANGE) return invalid_text(text, "a finite number");
+        return std::string();
+    },
+    "");
+
+}  // namespace
+
+CLI::Option* add_integer(CLI::App& sub, const std::string& name, int& target, int lo, int hi, const std::string& help) {
+    const std::string allowed = "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+    const CLI::Validator check(
+        [lo, hi, allowed](std::string& text) {
+            char* end = nullptr;
+            errno = 0;
+            const long v = std::strtol(text.c_str(), &end, 10);
+            if (text.empty() || *end != '\0' || errno == ERANGE || v < lo || v > hi) return invalid_text(text, allowed);
+            return std::string();
+        },
+        "");
+    return sub.add_option(name, target, help + " (" + allowed + ")")->check(check)->capture_default_str();
+}
 
 void add_layer_options(CLI::App& sub, LayerParameters& p) {
     sub.add_option("--kappa", p.kappa, "kappa = 3 - 4 nu, in [1, 3]")->capture_default_str();
@@ -38,8 +78,10 @@ std::vector<double> parse_number_list(const std::string& text, const char* optio
 void add_punch_options(CLI::App& sub, PunchArgs& a, const std::string& x_default) {
     a.x = x_default;
     add_layer_options(sub, a.p);
-    sub.add_option("--n", a.n, "collocation points / modes N (2..4096)")->capture_default_str();
-    sub.add_option("--tol", a.tol, "target relative error: double N from --n until the estimate is below it (N <= 4096)");
+    add_integer(sub, "--n", a.n, 2, 4096, "collocation points / modes N");
+    sub.add_option("--tol", a.tol, "target relative error: double N from --n until the estimate is below it (N <= --max-n); "
+                                   "exit code 4 when it is not reached");
+    add_integer(sub, "--max-n", a.max_n, 4, 4096, "the largest N that --tol may use");
     sub.add_option("--variant", a.variant, "spectral (singular part exact) or paper (as written)")->capture_default_str();
     sub.add_option("--nodes", a.nodes,
                    "spectral variant: auto, chebyshev or sine-mapped (x = sin(pi c/2), edge-clustered; auto uses it for "
@@ -49,25 +91,22 @@ void add_punch_options(CLI::App& sub, PunchArgs& a, const std::string& x_default
     sub.add_option("--format", a.format, "json, csv or table")->capture_default_str();
 }
 
-namespace {
-
-// Warns on stderr when the error estimate says the requested N does not resolve the case.
-void warn_if_unresolved(double error_estimate, int n) {
+void warn_unresolved(const std::string& what, double error_estimate, int n) {
     if (std::isnan(error_estimate)) {
-        std::fprintf(stderr, "punchkit: warning: no error estimate at n = %d (it needs n >= 4)\n", n);
+        std::fprintf(stderr, "punchkit: warning: %s: no error estimate at n = %d (it needs n >= 4): the result is unverified\n",
+                     what.c_str(), n);
         return;
     }
-    if (!(error_estimate <= 1e-6))
+    if (!(error_estimate <= resolved_threshold))
         std::fprintf(stderr,
-                     "punchkit: warning: error estimate %.2g at n = %d (about %.0f correct digits): the case is not "
-                     "resolved; increase --n (kernel structure on the scale mu, or the edge layer of width ~mu/kl)\n",
-                     error_estimate, n, std::max(0.0, -std::log10(error_estimate)));
+                     "punchkit: warning: %s: error estimate %.2g at n = %d (about %.0f correct digits): the case is not "
+                     "resolved; increase --n (kernel structure on the scale mu or eps, or the edge layer of width ~mu/kl)\n",
+                     what.c_str(), error_estimate, n, std::max(0.0, -std::log10(error_estimate)));
 }
 
-}  // namespace
-
 void PunchArgs::check() {
-    p.validate();
+    require_solvable(p);
+    parse_format(format);
     v = parse_variant(variant);
     nd = parse_nodes(nodes);
     if (nd == Nodes::sine_mapped && v != Variant::spectral) throw InvalidParameter("nodes", nodes, "auto or chebyshev with --variant paper");
@@ -75,12 +114,23 @@ void PunchArgs::check() {
     for (double xv : xs) require_in_range("x", xv, -1.0, 1.0);
     require_in_range("n", n, 2, 4096);
     if (tol != 0) require_in_range("tol", tol, 1e-15, 1.0);
+    if (max_n < n) throw InvalidParameter("max-n", max_n, ">= --n (" + std::to_string(n) + ")");
 }
 
-void PunchArgs::report_n(int n_used, double tol_error, double error_estimate) {
+std::function<void(int, double)> PunchArgs::progress() const {
+    if (!(tol > 0) || !isatty(STDERR_FILENO)) return {};
+    return [](int n, double estimate) { std::fprintf(stderr, "punchkit: --tol: n = %d, error estimate %.2g\n", n, estimate); };
+}
+
+bool PunchArgs::report(Output& out, int n_used, double tol_error, double error_estimate) {
     n = n_used;
-    if (tol > 0 && tol_error > tol) std::fprintf(stderr, "punchkit: warning: --tol %g not reached at n = %d\n", tol, n);
-    warn_if_unresolved(error_estimate, n);
+    const bool tol_met = !(tol > 0) || tol_error <= tol;
+    if (!tol_met) {
+        std::fprintf(stderr, "punchkit: warning: --tol %g not reached (estimate %.2g at n = %d)\n", tol, tol_error, n);
+        out.exit_code = 4;
+    }
+    warn_unresolved(p.describe(), error_estimate, n);
+    return tol_met && error_estimate <= resolved_threshold;
 }
 
 void PunchArgs::describe(Output& out) const {
@@ -92,14 +142,11 @@ void PunchArgs::describe(Output& out) const {
     out.set("variant", std::string(to_string(v)));
 }
 
-}  // namespace punchkit::app
-
-namespace punchkit::app {
-
-int run_cli(int argc, const char* const* argv, std::string& out, std::string& err, bool dry_run) {
+int run_cli(int argc, const char* const* argv, const OutputSink& sink, std::string& err, bool dry_run) {
     CLI::App app{"punchkit: rigid punches moving over a viscoelastic layer (spectral methods)"};
     app.require_subcommand(1);
     Command cmd;
+    cmd.sink = sink;
     add_kernel_command(app, cmd);
     add_reproduce_command(app, cmd);
     add_rectangular_command(app, cmd);
@@ -107,34 +154,43 @@ int run_cli(int argc, const char* const* argv, std::string& out, std::string& er
     add_bench_report_command(app, cmd);
     add_solve_command(app, cmd);
     add_sweep_command(app, cmd);
+    for (CLI::App* sub : app.get_subcommands({}))
+        for (CLI::Option* o : sub->get_options())
+            if (o->get_type_name() == "FLOAT") o->check(finite_number_text);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp&) {
-        out = app.help();
+        sink(app.help());
         return 0;
     } catch (const CLI::CallForAllHelp&) {
-        out = app.help("", CLI::AppFormatMode::All);
+        sink(app.help("", CLI::AppFormatMode::All));
         return 0;
     } catch (const CLI::ParseError& e) {
-        err = std::string("punchkit: ") + e.what() + "\n";
+        err = printable_utf8(std::string("punchkit: ") + e.what(), 1000) + "\n";
         return 2;
     }
     try {
-        const Format f = parse_format(cmd.format);
         if (!cmd.action) throw InvalidParameter("command", "(none)", "one of the subcommands");
         const Output result = cmd.action(dry_run);
-        if (!dry_run) out = render(result, f);
-        return 0;
+        if (!dry_run) sink(render(result, result.text.empty() ? parse_format(cmd.format, cmd.jsonl) : Format::json));
+        return result.exit_code;
     } catch (const InvalidParameter& e) {
-        err = std::string("punchkit: ") + e.what() + "\n";
+        err = printable_utf8(std::string("punchkit: ") + e.what(), 2000) + "\n";
         return 2;
     } catch (const NumericalFailure& e) {
-        err = std::string("punchkit: numerical failure: ") + e.what() + "\n";
+        err = printable_utf8(std::string("punchkit: numerical failure: ") + e.what(), 2000) + "\n";
         return 3;
+    } catch (const IoError& e) {
+        err = printable_utf8(std::string("punchkit: ") + e.what(), 2000) + "\n";
+        return 1;
     } catch (const std::exception& e) {
-        err = std::string("punchkit: error: ") + e.what() + "\n";
+        err = printable_utf8(std::string("punchkit: error: ") + e.what(), 2000) + "\n";
         return 1;
     }
+}
+
+int run_cli(int argc, const char* const* argv, std::string& out, std::string& err, bool dry_run) {
+    return run_cli(argc, argv, [&out](std::string_view s) { out.append(s); }, err, dry_run);
 }
 
 }  // namespace punchkit::app

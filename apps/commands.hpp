@@ -16,11 +16,17 @@ namespace punchkit::app {
 struct Command {
     /// Validates the inputs, then (unless dry_run) computes.
     std::function<Output(bool dry_run)> action;
-    std::string format = "json";  ///< set by the chosen subcommand's callback
+    std::string format = "json";  ///< set by the chosen subcommand's callback (validated by parse_format)
+    bool jsonl = false;           ///< the subcommand also accepts --format jsonl (sweep)
+    OutputSink sink;              ///< standard output, for commands that stream their rows (sweep)
 };
 
 /// --kappa --eps --mu --kl on a subcommand (defaults: the paper's example, eps = 0.25, mu = 600).
 void add_layer_options(CLI::App& sub, LayerParameters& p);
+/// Adds an int option whose text must be an integer in [lo, hi] (the error quotes the text and the range).
+CLI::Option* add_integer(CLI::App& sub, const std::string& name, int& target, int lo, int hi, const std::string& help);
+/// Warns on stderr (naming `what`) when an error estimate is missing or above resolved_threshold.
+void warn_unresolved(const std::string& what, double error_estimate, int n);
 /// Parses "a,b,c" into finite doubles; the error names the option.
 std::vector<double> parse_number_list(const std::string& text, const char* option);
 
@@ -28,7 +34,8 @@ std::vector<double> parse_number_list(const std::string& text, const char* optio
 struct PunchArgs {
     LayerParameters p;
     int n = 64;
-    double tol = 0;  ///< > 0: double n from --n until the estimate is below tol (max 4096)
+    double tol = 0;  ///< > 0: double n from --n until the estimate is below tol (at most max_n)
+    int max_n = 4096;
     std::string variant = "spectral";
     std::string nodes = "auto";
     std::string x;
@@ -41,9 +48,12 @@ struct PunchArgs {
     void check();
     /// The scalars every punch command prints first: kappa, eps, mu, kl, n, variant.
     void describe(Output& out) const;
-    /// Records the n a solve used and warns on stderr when --tol was not reached (tol_error: the
-    /// error --tol is judged by) or the estimate says the case is unresolved.
-    void report_n(int n_used, double tol_error, double error_estimate);
+    /// Records the n a solve used, returns whether the result is resolved, warns on stderr when --tol was not reached
+    /// (tol_error: the error --tol is judged by; then out.exit_code = 4) or the estimate is above
+    /// resolved_threshold.
+    bool report(Output& out, int n_used, double tol_error, double error_estimate);
+    /// With --tol on a terminal: a progress line per n tried.
+    std::function<void(int, double)> progress() const;
 };
 void add_punch_options(CLI::App& sub, PunchArgs& a, const std::string& x_default);
 

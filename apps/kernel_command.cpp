@@ -24,6 +24,7 @@ void add_kernel_command(CLI::App& app, Command& cmd) {
         cmd.action = [args](bool dry_run) {
             const LayerParameters& p = args->p;
             p.validate();
+            parse_format(args->format);
             if (args->method != "fast" && args->method != "reference")
                 throw InvalidParameter("method", args->method, "fast or reference");
             const std::vector<double> ws = parse_number_list(args->w, "w");

@@ -7,12 +7,12 @@
 
 namespace punchkit::app {
 
-Format parse_format(const std::string& s) {
+Format parse_format(const std::string& s, bool allow_jsonl) {
     if (s == "json") return Format::json;
     if (s == "csv") return Format::csv;
     if (s == "table") return Format::table;
-    if (s == "text") return Format::text;
-    throw InvalidParameter("format", s, "one of json, csv, table");
+    if (allow_jsonl && s == "jsonl") return Format::jsonl;
+    throw InvalidParameter("format", s, allow_jsonl ? "one of json, jsonl, csv, table" : "one of json, csv, table");
 }
 
 namespace {
@@ -21,6 +21,7 @@ std::string scalar_text(const Scalar& v) {
     if (auto d = std::get_if<double>(&v)) return format_number(*d);
     if (auto l = std::get_if<long>(&v)) return std::to_string(*l);
     if (auto s = std::get_if<std::string>(&v)) return *s;
+    if (auto b = std::get_if<bool>(&v)) return *b ? "true" : "false";
     std::string t = "[";
     for (double x : std::get<std::vector<double>>(v)) t += (t.size() > 1 ? "," : "") + format_number(x);
     return t + "]";
@@ -33,6 +34,7 @@ std::string render_json(const Output& out) {
         if (auto d = std::get_if<double>(&v)) j.number(key.c_str(), *d);
         else if (auto l = std::get_if<long>(&v)) j.integer(key.c_str(), *l);
         else if (auto s = std::get_if<std::string>(&v)) j.string(key.c_str(), *s);
+        else if (auto b = std::get_if<bool>(&v)) j.boolean(key.c_str(), *b);
         else j.numbers(key.c_str(), std::get<std::vector<double>>(v));
     }
     j.begin_array("points");
@@ -79,14 +81,13 @@ std::string render_table(const Output& out) {
 }  // namespace
 
 std::string render(const Output& out, Format f) {
+    if (out.streamed) return {};
+    if (!out.text.empty()) return out.text;
     switch (f) {
-        case Format::json: return render_json(out);
+        case Format::json:
+        case Format::jsonl: return render_json(out);
         case Format::csv: return render_csv(out);
         case Format::table: return render_table(out);
-        case Format::text:
-            for (const auto& [key, v] : out.scalars)
-                if (key == "text") return std::get<std::string>(v);
-            return {};
     }
     return {};
 }

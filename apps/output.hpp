@@ -1,26 +1,36 @@
 #pragma once
 // One result of a command: named scalars plus a table of points, rendered as JSON
 // ({scalars..., "points":[{column: value}, ...]}), CSV (scalars as '# key=value' lines,
-// then a header row) or an aligned text table.
+// then a header row) or an aligned text table; or, for the report commands, plain text.
+#include <functional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <variant>
 #include <vector>
 
 namespace punchkit::app {
 
-using Scalar = std::variant<double, long, std::string, std::vector<double>>;
+using Scalar = std::variant<double, long, std::string, std::vector<double>, bool>;
 
 struct Output {
     std::vector<std::pair<std::string, Scalar>> scalars;
     std::vector<std::string> columns;
     std::vector<std::vector<double>> rows;
+    std::string text;      ///< report commands: printed verbatim instead of the scalars and rows
+    bool streamed = false;  ///< already written row by row (sweep): nothing more to print
+    int exit_code = 0;      ///< 0, or 4 (a --tol not met), 3 (cases failed): results are still printed
 
     void set(std::string key, Scalar v) { scalars.emplace_back(std::move(key), std::move(v)); }
+    void set(std::string key, const char* v) = delete;  // would become a bool: pass a std::string
 };
 
-enum class Format { json, csv, table, text };  // text: the scalar 'text' verbatim
-Format parse_format(const std::string& s);
+enum class Format { json, csv, table, jsonl };
+/// json, csv or table (and jsonl where `allow_jsonl`); anything else is InvalidParameter naming 'format'.
+Format parse_format(const std::string& s, bool allow_jsonl = false);
 std::string render(const Output& out, Format f);
+
+/// Where a command's standard output goes, as it is produced (throws IoError when it cannot be written).
+using OutputSink = std::function<void(std::string_view)>;
 
 }  // namespace punchkit::app

@@ -18,11 +18,11 @@ void add_parabolic_command(CLI::App& app, Command& cmd) {
             if (dry_run) return Output{};
             const Variant variant = args->v;
             const KernelTable kernel(args->p);
+            const ParabolicPunchOptions o{.n = args->n, .variant = variant, .nodes = args->nd, .progress = args->progress()};
             const ParabolicPunchSolution s =
-                args->tol > 0 ? solve_parabolic_punch_to_tolerance(kernel, args->tol, {args->n, variant, true, true, args->nd})
-                              : solve_parabolic_punch(kernel, {args->n, variant, true, true, args->nd});
-            args->report_n(s.n, s.error_estimate, s.error_estimate);
+                args->tol > 0 ? solve_parabolic_punch_to_tolerance(kernel, args->tol, o, args->max_n) : solve_parabolic_punch(kernel, o);
             Output out;
+            const bool resolved = args->report(out, s.n, s.error_estimate, s.error_estimate);
             args->describe(out);
             out.set("a", s.a);
             out.set("gamma", s.gamma);
@@ -30,6 +30,7 @@ void add_parabolic_command(CLI::App& app, Command& cmd) {
             out.set("g", s.g);
             out.set("P_hat", s.P_hat);
             out.set("error_estimate", s.error_estimate);
+            out.set("resolved", resolved);
             out.set("scheme", s.sine_mapped ? std::string("sine-mapped")
                                              : std::string(singular_scheme(variant, args->p, 1.0, Nodes::chebyshev)));
             out.columns = {"x", "p"};

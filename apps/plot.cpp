@@ -1,47 +1,107 @@
 #include "plot.hpp"
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <csignal>
 #include <cstdlib>
-#include <fstream>
+#include <cstring>
+
+extern char** environ;
 
 namespace punchkit::app {
-
-bool gnuplot_available() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
-
 namespace {
+
+std::atomic<pid_t> running_child{0};
+
+// A gnuplot single-quoted string: '' stands for ', control characters (which would end the
+// command) become spaces.
 std::string quote(const std::string& s) {
     std::string q = "'";
-    for (char c : s) q += (c == '\'') ? std::string("''") : std::string(1, c);
+    for (char c : s) {
+        if (c == '\'') q += "''";
+        else q += static_cast<unsigned char>(c) < 0x20 ? ' ' : c;
+    }
     return q + "'";
 }
-}  // namespace
 
-bool render_plot(const PlotSpec& spec, const std::string& base) {
-    std::ofstream gp(base + ".gp");
-    gp << "set datafile separator ','\n"
-       << "set key outside right top box\n"
-       << "set grid\n"
-       << "set title " << quote(spec.title) << "\n"
-       << "set xlabel " << quote(spec.xlabel) << "\n"
-       << "set ylabel " << quote(spec.ylabel) << "\n";
-    if (spec.logx) gp << "set logscale x\nset format x '10^{%T}'\n";
-    if (spec.logy) gp << "set logscale y\nset format y '10^{%T}'\n";
-    gp << spec.extra << "\n";
+std::string script(const PlotSpec& spec, const std::string& name) {
+    std::string gp = "set datafile separator ','\nset key outside right top box\nset grid\n";
+    gp += "set title " + quote(spec.title) + "\nset xlabel " + quote(spec.xlabel) + "\nset ylabel " + quote(spec.ylabel) + "\n";
+    if (spec.logx) gp += "set logscale x\nset format x '10^{%T}'\n";
+    if (spec.logy) gp += "set logscale y\nset format y '10^{%T}'\n";
+    gp += spec.extra + "\n";
     std::string plot = "plot ";
     for (std::size_t i = 0; i < spec.curves.size(); ++i) {
-        if (i) plot += ", ";
-        plot += quote(spec.data_file) + " using 1:" + std::to_string(spec.curves[i].column) +
-                " skip 1 with linespoints pointinterval 25 lw 2 title " + quote(spec.curves[i].title);
+        const Curve& c = spec.curves[i];
+        plot += (i ? ", " : "") + quote(c.data_file.empty() ? spec.data_file : c.data_file) + " using " +
+                std::to_string(c.x_column) + ":" + std::to_string(c.column) + " skip 1 with " + spec.style + " title " +
+                quote(c.title);
     }
     for (const char* term : {"pngcairo size 1000,620 enhanced font ',11'", "svg size 1000,620 enhanced"}) {
         const std::string ext = std::string(term).rfind("png", 0) == 0 ? ".png" : ".svg";
-        gp << "set terminal " << term << "\nset output " << quote(base + ext) << "\n" << plot << "\nunset output\n";
+        gp += std::string("set terminal ") + term + "\nset output " + quote(name + ext + ".partial") + "\n" + plot +
+              "\nunset output\n";
     }
-    gp.close();
+    return gp;
+}
+
+// Runs `gnuplot script` in dir, stderr to log, without a shell; true when it exits 0.
+bool run_gnuplot(const std::string& dir, const std::string& script_name, const std::string& log_name) {
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addchdir_np(&fa, dir.c_str());
+    posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&fa, 2, log_name.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    std::string prog = "gnuplot", arg = script_name;
+    char* argv[] = {prog.data(), arg.data(), nullptr};
+    pid_t pid = 0;
+    const int rc = posix_spawnp(&pid, "gnuplot", &fa, nullptr, argv, environ);
+    posix_spawn_file_actions_destroy(&fa);
+    if (rc != 0) return false;
+    running_child = pid;
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    running_child = 0;
+    return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+}  // namespace
+
+bool gnuplot_available() {
+    const char* path = std::getenv("PATH");
+    std::string p = path ? path : "/usr/bin:/bin";
+    std::size_t pos = 0;
+    while (pos <= p.size()) {
+        const std::size_t colon = p.find(':', pos);
+        const std::string d = p.substr(pos, colon == std::string::npos ? std::string::npos : colon - pos);
+        if (!d.empty() && ::access((d + "/gnuplot").c_str(), X_OK) == 0) return true;
+        if (colon == std::string::npos) break;
+        pos = colon + 1;
+    }
+    return false;
+}
+
+bool render_plot(const PlotSpec& spec, OutputDir& dir, const std::string& name) {
+    dir.write(name + ".gp", script(spec, name));
     if (!gnuplot_available()) return false;
-    const std::string cmd = "gnuplot " + quote(base + ".gp") + " 2>" + quote(base + ".gnuplot.log");
-    const bool ok = std::system(cmd.c_str()) == 0;
-    if (ok) std::remove((base + ".gnuplot.log").c_str());
-    return ok;
+    const std::string log = name + ".gnuplot.log";
+    if (!run_gnuplot(dir.path(), name + ".gp", log))
+        throw IoError("gnuplot failed on '" + dir.file(name + ".gp") + "' (its messages: '" + dir.file(log) + "')");
+    std::remove(dir.file(log).c_str());
+    for (const char* ext : {".png", ".svg"}) dir.commit(name + ext + ".partial", name + ext);
+    return true;
+}
+
+void kill_plot_children() noexcept {
+    const pid_t pid = running_child.load();
+    if (pid > 0) ::kill(pid, SIGTERM);
 }
 
 }  // namespace punchkit::app

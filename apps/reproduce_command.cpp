@@ -3,11 +3,9 @@
 // and the analogues of Fig. 2 (flat punch) and Fig. 3 (parabolic punch) as CSV, PNG and SVG.
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <iostream>
 
 #include "commands.hpp"
+#include "files.hpp"
 #include "json_writer.hpp"
 #include "plot.hpp"
 #include "punchkit/errors.hpp"
@@ -50,16 +48,16 @@ struct Profiles {
     std::vector<std::string> names;
 };
 
-void write_csv(const Profiles& p, const std::string& file) {
-    std::ofstream f(file);
-    f << "x";
-    for (const auto& n : p.names) f << "," << n;
-    f << "\n";
+std::string csv_text(const Profiles& p) {
+    std::string f = "x";
+    for (const auto& n : p.names) f += "," + n;
+    f += "\n";
     for (std::size_t i = 0; i < p.x.size(); ++i) {
-        f << format_number(p.x[i]);
-        for (const auto& col : p.y) f << "," << format_number(col[i]);
-        f << "\n";
+        f += format_number(p.x[i]);
+        for (const auto& col : p.y) f += "," + format_number(col[i]);
+        f += "\n";
     }
+    return f;
 }
 
 }  // namespace
@@ -69,15 +67,13 @@ void add_reproduce_command(CLI::App& app, Command& cmd) {
     auto n_modes = std::make_shared<int>(64);
     CLI::App* sub = app.add_subcommand("reproduce", "Reproduce the paper's table and Figs. 2-3 (section 5)");
     sub->add_option("--out", *out_dir, "output directory")->capture_default_str();
-    sub->add_option("--n", *n_modes, "modes/collocation points (the table converges by n = 32)")->capture_default_str();
+    add_integer(*sub, "--n", *n_modes, 8, 1024, "modes/collocation points (the table converges by n = 32)");
     sub->callback([out_dir, n_modes, &cmd] {
         cmd.format = "text";
         cmd.action = [out_dir, n_modes](bool dry_run) {
-            namespace fs = std::filesystem;
             require_in_range("n", *n_modes, 8, 1024);
             if (dry_run) return Output{};
-            fs::create_directories(*out_dir);
-            const std::string dir = *out_dir + "/";
+            OutputDir dir(*out_dir, "out");  // checked before anything is computed
             const int n = *n_modes;
             std::string text;
             text += "punchkit reproduce: section 5 of the paper (kappa = 1.8, lambda/beta = 1001)\n\n";
@@ -163,8 +159,8 @@ void add_reproduce_command(CLI::App& app, Command& cmd) {
                         pr.y.push_back(y);
                         pr.names.push_back(p.kl == 0 ? "elastic_kl0" : "mu" + fmt("%g", p.mu));
                     }
-                    const std::string base = dir + "fig" + std::to_string(fig) + "_eps" + fmt("%g", eps);
-                    write_csv(pr, base + ".csv");
+                    const std::string base = "fig" + std::to_string(fig) + "_eps" + fmt("%g", eps);
+                    dir.write(base + ".csv", csv_text(pr));
                     PlotSpec spec;
                     spec.title = std::string(fig == 2 ? "Fig. 2 analogue: flat punch" : "Fig. 3 analogue: parabolic punch") +
                                  ", eps = " + fmt("%g", eps) + " (kappa = 1.8, kl = 1000)";
@@ -174,8 +170,8 @@ void add_reproduce_command(CLI::App& app, Command& cmd) {
                     for (int c = 0; c < 3; ++c) spec.curves.push_back({"mu = " + fmt("%g", mu_values[c]), c + 2});
                     spec.curves.push_back({"elastic layer (kl = 0)", 5});
                     if (fig == 2) spec.extra = "set xrange [-1:1]";
-                    plotted = render_plot(spec, base) && plotted;
-                    text += "wrote " + base + ".csv" + (plotted ? ", .png, .svg" : "") + "\n";
+                    plotted = render_plot(spec, dir, base) && plotted;
+                    text += "wrote " + dir.file(base) + ".csv" + (plotted ? ", .png, .svg" : "") + "\n";
                 }
             j.end_array();
             // ---- Fig. 2, eps where the linear pressure has tension: linear against unilateral contact
@@ -206,8 +202,8 @@ void add_reproduce_command(CLI::App& app, Command& cmd) {
                 if (!any) continue;
                 for (int c = 0; c < 3; ++c) pr.y.push_back(lin[c]), pr.names.push_back("linear_mu" + fmt("%g", mu_values[c]));
                 for (int c = 0; c < 3; ++c) pr.y.push_back(uni[c]), pr.names.push_back("unilateral_mu" + fmt("%g", mu_values[c]));
-                const std::string base = dir + "fig2_unilateral_eps" + fmt("%g", eps);
-                write_csv(pr, base + ".csv");
+                const std::string base = "fig2_unilateral_eps" + fmt("%g", eps);
+                dir.write(base + ".csv", csv_text(pr));
                 PlotSpec spec;
                 spec.title = "Flat punch, eps = " + fmt("%g", eps) + ": linear (full contact) against unilateral contact";
                 spec.xlabel = "x = X/a (moving frame)";
@@ -216,17 +212,17 @@ void add_reproduce_command(CLI::App& app, Command& cmd) {
                 for (int c = 0; c < 3; ++c) spec.curves.push_back({"linear, mu = " + fmt("%g", mu_values[c]), c + 2});
                 for (int c = 0; c < 3; ++c) spec.curves.push_back({"unilateral, mu = " + fmt("%g", mu_values[c]), c + 5});
                 spec.extra = "set xrange [-1:1]\nset yrange [-1:6]";
-                plotted = render_plot(spec, base) && plotted;
-                text += "wrote " + base + ".csv" + (plotted ? ", .png, .svg" : "") + "\n";
+                plotted = render_plot(spec, dir, base) && plotted;
+                text += "wrote " + dir.file(base) + ".csv" + (plotted ? ", .png, .svg" : "") + "\n";
             }
             j.end_array().end_object();
-            std::ofstream(dir + "results.json") << j.str() << "\n";
-            text += "wrote " + dir + "results.json\n";
+            dir.write("results.json", j.str() + "\n");
+            text += "wrote " + dir.file("results.json") + "\n" + dir.replaced_note();
             if (!plotted)
                 text += "gnuplot was not found or failed: the CSV data and the .gp scripts are written; install\n"
                         "gnuplot (apt-get install gnuplot-nox) and run 'gnuplot FILE.gp' to draw the plots.\n";
             Output out;
-            out.set("text", text);
+            out.text = text;
             return out;
         };
     });

@@ -13,6 +13,7 @@ add_executable(punchkit_tests
   test_physical_case.cpp
   test_unilateral_flat_punch.cpp
   test_sine_map.cpp
+  test_doubling.cpp
 )
 target_link_libraries(punchkit_tests PRIVATE punchkit GTest::gtest_main)
 gtest_discover_tests(punchkit_tests DISCOVERY_TIMEOUT 60)
@@ -23,7 +24,7 @@ target_link_libraries(punchkit_fpe_tests PRIVATE punchkit GTest::gtest_main)
 gtest_discover_tests(punchkit_fpe_tests DISCOVERY_TIMEOUT 60)
 
 if(PUNCHKIT_BUILD_APPS)
-  add_executable(punchkit_cli_tests test_cli.cpp)
+  add_executable(punchkit_cli_tests test_cli.cpp test_cli_reliability.cpp)
   target_link_libraries(punchkit_cli_tests PRIVATE GTest::gtest_main)
   target_compile_definitions(punchkit_cli_tests PRIVATE PUNCHKIT_CLI="$<TARGET_FILE:punchkit_cli>")
   add_dependencies(punchkit_cli_tests punchkit_cli)

@@ -39,3 +39,48 @@ inline CliResult run_cli(const std::string& args) {
 }
 
 }  // namespace punchkit::test_support
+
+#include <fcntl.h>
+#include <spawn.h>
+
+#include <vector>
+
+namespace punchkit::test_support {
+
+/// Runs the program with an argument vector (no shell sees the arguments); stdin is /dev/null, stdout
+/// goes to `stdout_path` (default: a temporary file read back into out), stderr is captured.
+inline CliResult run_argv(const std::vector<std::string>& args, const std::string& stdout_path = "") {
+    static int counter = 0;
+    const std::string base = ::testing::TempDir() + "punchkit_argv_" + std::to_string(getpid()) + "_" + std::to_string(++counter);
+    const std::string out_file = stdout_path.empty() ? base + ".out" : stdout_path, err_file = base + ".err";
+    std::vector<std::string> storage{PUNCHKIT_CLI};
+    storage.insert(storage.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (auto& s : storage) argv.push_back(s.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&fa, 1, out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&fa, 2, err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    pid_t pid = 0;
+    CliResult r;
+    if (posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ) == 0) {
+        int status = 0;
+        waitpid(pid, &status, 0);
+        r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    }
+    posix_spawn_file_actions_destroy(&fa);
+    auto slurp = [](const std::string& f) {
+        std::ifstream in(f);
+        std::stringstream ss;
+        ss << in.rdbuf();
+        return ss.str();
+    };
+    if (stdout_path.empty()) r.out = slurp(out_file), std::remove(out_file.c_str());
+    r.err = slurp(err_file);
+    std::remove(err_file.c_str());
+    return r;
+}
+
+}  // namespace punchkit::test_support

@@ -33,6 +33,10 @@ Outcome run(bool flat, const LayerParameters& p, int n) {
     } catch (const NumericalFailure& e) {
         std::printf("  refused (%s): %s\n", p.describe().c_str(), e.what());
         return {true, {}};
+    } catch (const InvalidParameter& e) {  // outside the supported range (supported_range.hpp), named
+        EXPECT_EQ(e.parameter(), "mu") << p.describe();
+        std::printf("  refused (%s): %s\n", p.describe().c_str(), e.what());
+        return {true, {}};
     }
 }
 

@@ -1,8 +1,15 @@
 #pragma once
 // Tolerance-driven N shared by the solvers: double options.n (from at least 4, estimates on) until
-// error(solution) <= tolerance or the next n would exceed max_n; returns the last solution. A NumericalFailure
-// below the last n only moves on to 2n.
+// error(solution) <= tolerance, the next n would exceed max_n, or the solution's whole error_estimate has
+// not fallen below 1/1.5 of its lowest value for four doublings in a row (it diverges or sits at rounding:
+// more N does not help). Four, because
+// pre-asymptotic estimates do rise for two doublings before they fall (measured: parabolic punch at
+// eps = 0.01, mu = 1, kl = 1000 from n = 32: 1.2, 1.4, 6.5, 0.62, 1.3e-4), and the edge-layer scheme's
+// rounding floor gives way to Chebyshev nodes three doublings later (kl/mu = 1e4: 5e-13 from n = 128 to 512, 2e-14 at 2048). Returns the solution with the
+// smallest error(). A NumericalFailure below the last n only moves on to 2n.
 #include <algorithm>
+#include <limits>
+#include <optional>
 
 #include "punchkit/errors.hpp"
 
@@ -13,17 +20,24 @@ auto solve_doubling_n(Options o, double tolerance, int max_n, Solve solve, Error
     require_positive("tol", tolerance);
     o.error_estimate = true;
     o.n = std::max(o.n, 4);
-    for (;;) {
-        if (2 * o.n <= max_n) {
-            try {  // an n far too small may have no solution (e.g. a non-positive force): try 2n
-                auto s = solve(o);
-                if (error(s) <= tolerance) return s;
-            } catch (const NumericalFailure&) {
-            }
-            o.n *= 2;
-            continue;
+    std::optional<decltype(solve(o))> best;
+    double best_error = std::numeric_limits<double>::infinity(), lowest_estimate = best_error;
+    int stalls = 0;
+    for (;; o.n *= 2) {
+        const bool last = 2 * o.n > max_n;
+        try {  // an n far too small may have no solution (e.g. a non-positive force): try 2n
+            auto s = solve(o);
+            const double e = error(s);
+            if (o.progress) o.progress(o.n, e);
+            if (e <= tolerance) return s;
+            if (s.error_estimate < lowest_estimate / 1.5) lowest_estimate = s.error_estimate, stalls = 0;
+            else ++stalls;
+            if (e < best_error) best_error = e, best = std::move(s);
+            if (stalls >= 4) return *best;
+        } catch (const NumericalFailure&) {
+            if (last && !best) throw;
         }
-        return solve(o);
+        if (last) return *best;
     }
 }
 

@@ -7,6 +7,7 @@
 
 #include "punchkit/chebyshev.hpp"
 #include "doubling.hpp"
+#include "punchkit/supported_range.hpp"
 #include "punchkit/errors.hpp"
 #include "punchkit/sine_map.hpp"
 
@@ -88,6 +89,7 @@ FlatPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant, 
 FlatPunchSolution solve_flat_punch(const KernelTable& kernel, const FlatPunchOptions& opt) {
     if (opt.n < 2 || opt.n > FlatPunchOptions::max_n)
         throw InvalidParameter("n", opt.n, "an integer in [2, " + std::to_string(FlatPunchOptions::max_n) + "]");
+    require_solvable(kernel.parameters());
     FlatPunchSolution s = solve_once(kernel, opt.n, opt.variant, opt.half_length, opt.nodes);
     s.error_estimate = s.error_P = s.error_e = s.error_Phi = std::nan("");
     const int min_n = uses_sine_map(opt.variant, kernel.parameters(), opt.half_length, opt.nodes) ? 3 : 2;

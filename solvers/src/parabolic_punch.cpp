@@ -12,6 +12,7 @@
 #include "punchkit/chebyshev.hpp"
 #include "punchkit/coefficient_matrices.hpp"
 #include "doubling.hpp"
+#include "punchkit/supported_range.hpp"
 #include "punchkit/errors.hpp"
 #include "punchkit/sine_map.hpp"
 #include "punchkit/windowed_log.hpp"
@@ -291,6 +292,7 @@ double parabolic_sine_map_beta(const LayerParameters& p) {
 ParabolicPunchSolution solve_parabolic_punch(const KernelTable& kernel, const ParabolicPunchOptions& opt) {
     if (opt.n < 2 || opt.n > ParabolicPunchOptions::max_n)
         throw InvalidParameter("n", opt.n, "an integer in [2, " + std::to_string(ParabolicPunchOptions::max_n) + "]");
+    require_solvable(kernel.parameters());
     if (kernel.w_max() < 2.0) throw InvalidParameter("w_max", kernel.w_max(), ">= 2 for contact on [-1, 1]");
     ParabolicPunchSolution s = solve_once(kernel, opt.n, opt.variant, opt.indentation, opt.nodes);
     s.error_estimate = std::nan("");

@@ -1,12 +1,16 @@
 #include "punchkit/physical_case.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "punchkit/errors.hpp"
 #include "punchkit/flat_punch.hpp"
 #include "punchkit/parabolic_punch.hpp"
 #include "punchkit/root_finding.hpp"
+#include "punchkit/supported_range.hpp"
 
 namespace punchkit {
 
@@ -18,11 +22,13 @@ void PhysicalCase::validate() const {
     } else {
         require_positive("a", a);
         require_positive("delta", delta);
+        // linear (small-strain) contact: the indentation is small against the width
+        if (!(delta <= a)) throw InvalidParameter("delta", delta, "<= a (the linear theory assumes delta << a)");
     }
     require_positive("h", h);
     require_positive("V", V);
     require_positive("lambda", lambda);
-    require_positive("G", G);
+    require_in_range("G", G, 1e-300, max_modulus);
     require_in_range("nu", nu, 0.0, 0.5);
     if (kl) {
         require_nonnegative("kl", *kl);
@@ -35,17 +41,46 @@ void PhysicalCase::validate() const {
 
 namespace {
 
+std::string num(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.6g", v);
+    return b;
+}
+
 LayerParameters layer(const PhysicalCase& c, double a) {
     return {3.0 - 4.0 * c.nu, c.h / a, c.lambda * c.V / a, c.kl ? *c.kl : c.lambda / c.beta - 1.0};
 }
 
+// The layer parameters at half-width a, validated; an out-of-range derived value is reported under the
+// inputs it comes from (the user typed h, V, lambda, a, not eps or mu).
+LayerParameters checked_layer(const PhysicalCase& c, double a, const char* a_name) {
+    const LayerParameters p = layer(c, a);
+    try {
+        p.validate();
+    } catch (const InvalidParameter& e) {
+        const std::string& d = e.parameter();
+        const std::string inputs = d == "eps"  ? std::string("h = ") + num(c.h) + " m, " + a_name + " = " + num(a) + " m"
+                                   : d == "mu" ? "lambda = " + num(c.lambda) + " s, V = " + num(c.V) + " m/s, " + a_name +
+                                                     " = " + num(a) + " m"
+                                               : "lambda, beta";
+        throw InvalidParameter(d == "eps" ? "h" : d == "mu" ? "V" : d, inputs,
+                               "such that the derived " + std::string(e.what()).substr(std::string(e.what()).find('\'')));
+    }
+    return p;
+}
+
+void require_finite_result(const char* name, double v, const std::string& why) {
+    if (!std::isfinite(v)) throw NumericalFailure(std::string(name) + " is not finite (" + why + ")");
+}
+
 PhysicalSolution solve_rectangular(const PhysicalCase& c, int points) {
-    const LayerParameters p = layer(c, c.a);
+    const LayerParameters p = checked_layer(c, c.a, "a");
     const double theta = c.G / (1.0 - c.nu);
     const FlatPunchSolution s = solve_flat_punch(KernelTable(p), {c.n, c.variant, true});
     PhysicalSolution r{"rectangular", c.a, p.eps, p.mu, p.kl, p.kappa};
     r.delta = c.delta;
     r.P = s.P_per_g * theta * c.delta;  // P/(Theta_f a g), g = delta/a
+    require_finite_result("P", r.P, "Theta_f delta P/(Theta_f a g) overflows: reduce G or delta");
     r.e = s.e_over_a * c.a;
     r.error_estimate = s.error_estimate;
     for (int i = 0; i < points; ++i) {
@@ -56,89 +91,176 @@ PhysicalSolution solve_rectangular(const PhysicalCase& c, int points) {
     return r;
 }
 
-// a^2 P_hat(a) - P R / Theta_f, with the parabolic solution at that a.
+// a^2 P_hat(a) - P R / Theta_f, with the parabolic solution at that a and n modes.
 struct Residual {
     const PhysicalCase& c;
     double target;
-    double operator()(double a, ParabolicPunchSolution* out = nullptr) const {
+    const PhysicalProgress& progress;
+    double operator()(double a, int n, ParabolicPunchSolution* out = nullptr) const {
+        if (progress) progress("solve: a = " + num(a) + " m (eps = " + num(c.h / a) + ", n = " + std::to_string(n) + ")");
         const ParabolicPunchSolution s =
-            solve_parabolic_punch(KernelTable(layer(c, a)), {c.n, c.variant, out != nullptr, out != nullptr});
+            solve_parabolic_punch(KernelTable(layer(c, a)), {n, c.variant, out != nullptr, out != nullptr});
         if (out) *out = s;
         return a * a * s.P_hat - target;
     }
 };
 
-double safe(const Residual& f, double a) {
+double safe(const Residual& f, double a, int n) {
     try {
-        return f(a);
+        return f(a, n);
     } catch (const NumericalFailure&) {
         return std::nan("");
     }
 }
 
-PhysicalSolution solve_parabolic(const PhysicalCase& c, int points) {
-    const double theta = c.G / (1.0 - c.nu);
-    const Residual f{c, c.P * c.R / theta};
-    const double hertz = std::sqrt(2.0 * c.P * c.R / (M_PI * theta));
-    // bracket: scan a geometrically around the Hertz width
-    double lo = 0, hi = 0, flo = 0, fhi = 0;
-    bool found = false;
-    double prev_a = hertz * 1e-6, prev_f = safe(f, prev_a);
-    for (int i = 1; i <= 48 && !found; ++i) {
-        const double a = hertz * 1e-6 * std::pow(10.0, 12.0 * i / 48);
-        const double fa = safe(f, a);
-        if (std::isfinite(prev_f) && std::isfinite(fa) && (prev_f < 0) != (fa < 0))
-            lo = prev_a, hi = a, flo = prev_f, fhi = fa, found = true;
+struct Bracket {
+    double lo, hi, flo, fhi;
+};
+
+// Scans [a_lo, a_hi] geometrically (48 steps per 12 decades) for a sign change of f at n modes.
+std::optional<Bracket> scan(const Residual& f, double a_lo, double a_hi, int n) {
+    const int steps = std::max(2, static_cast<int>(std::ceil(4 * std::log10(a_hi / a_lo))));
+    double prev_a = a_lo, prev_f = safe(f, a_lo, n);
+    for (int i = 1; i <= steps; ++i) {
+        const double a = a_lo * std::pow(a_hi / a_lo, static_cast<double>(i) / steps), fa = safe(f, a, n);
+        if (std::isfinite(prev_f) && std::isfinite(fa) && (prev_f < 0) != (fa < 0)) return Bracket{prev_a, a, prev_f, fa};
         prev_a = a, prev_f = fa;
     }
-    if (!found)
-        throw NumericalFailure("no contact half-width a in [1e-6, 1e6] x the Hertz value " + std::to_string(hertz) +
-                               " m satisfies P = Theta_f a^2 P_hat(h/a, lambda V/a)/R");
-    const double b = brent_root([&f](double x) { return f(x); }, lo, hi, flo, fhi);
+    return std::nullopt;
+}
+
+// Around a root a0 of a coarser solve: a bracket at n modes, widened geometrically.
+std::optional<Bracket> bracket_near(const Residual& f, double a0, double a_lo, double a_hi, int n) {
+    const double f0 = safe(f, a0, n);
+    if (!std::isfinite(f0)) return std::nullopt;
+    for (double d = 1e-4; d < 1; d *= 8) {
+        const double a1 = std::clamp(f0 < 0 ? a0 * (1 + d) : a0 / (1 + d), a_lo, a_hi), f1 = safe(f, a1, n);
+        if (std::isfinite(f1) && (f1 < 0) != (f0 < 0)) return f0 < 0 ? Bracket{a0, a1, f0, f1} : Bracket{a1, a0, f1, f0};
+    }
+    return std::nullopt;
+}
+
+// The half-widths a whose eps = h/a and mu = lambda V/a are in the supported range (physical_eps_*,
+// min_viscous_mu), within [1e-6, 1e6] x the Hertz width; the load is refused at once, naming P, when the
+// root cannot be in it.
+Bracket admissible_range(const PhysicalCase& c, const Residual& f, double hertz, int n) {
+    const double kl = layer(c, 1.0).kl;
+    const double a_lo = std::max({hertz * 1e-6, c.h / physical_eps_max, c.lambda * c.V / 1e15});
+    const double a_eps = c.h / physical_eps_min, a_mu = kl > 0 ? c.lambda * c.V / min_viscous_mu : a_eps;
+    const double a_hi = std::min({hertz * 1e6, a_eps, a_mu});
+    const std::string inputs = " (with R = " + num(c.R) + " m, h = " + num(c.h) + " m, G = " + num(c.G) + " Pa, V = " + num(c.V) +
+                               " m/s, lambda = " + num(c.lambda) + " s)";
+    const std::string bound = a_mu < a_eps ? "mu = lambda V/a >= " + num(min_viscous_mu) + ", the supported range with kl > 0"
+                                           : "eps = h/a >= " + num(physical_eps_min) + ", the thinnest layer relative to the "
+                                             "contact that punchkit resolves";
+    if (!(a_lo < a_hi)) throw InvalidParameter(a_mu < a_eps ? "V" : "h", a_mu < a_eps ? c.V : c.h, "such that " + bound + " allows a contact" + inputs);
+    const double fhi = safe(f, a_hi, n);
+    if (std::isfinite(fhi) && fhi < 0)
+        throw InvalidParameter("P", c.P, "small enough that the contact half-width a stays below " + num(a_hi) + " m, where " + bound + inputs);
+    const double flo = safe(f, a_lo, n);
+    if (std::isfinite(flo) && flo > 0)
+        throw InvalidParameter("P", c.P, "large enough that the contact half-width a exceeds " + num(a_lo) + " m" + inputs);
+    return {a_lo, a_hi, flo, fhi};
+}
+
+PhysicalSolution solve_parabolic(const PhysicalCase& c, int points, const PhysicalProgress& progress) {
+    const double theta = c.G / (1.0 - c.nu);
+    const Residual f{c, c.P * c.R / theta, progress};
+    const double hertz = std::sqrt(2.0 * c.P * c.R / (M_PI * theta));
+    require_finite_result("the Hertz half-width", hertz, "P R / G overflows");
+    // bracket and root with few modes (cheap), then refine the root at n modes near it
+    const int n0 = std::min(c.n, 64);
+    const Bracket range = admissible_range(c, f, hertz, n0);
+    std::optional<Bracket> b = scan(f, range.lo, range.hi, n0);
+    if (!b)
+        throw NumericalFailure("no contact half-width a in [" + num(range.lo) + ", " + num(range.hi) +
+                               "] m satisfies P = Theta_f a^2 P_hat(h/a, lambda V/a)/R (Hertz value " + num(hertz) + " m)");
+    double root = brent_root([&](double x) { return f(x, n0); }, b->lo, b->hi, b->flo, b->fhi);
+    if (c.n > n0) {
+        b = bracket_near(f, root, range.lo, range.hi, c.n);
+        if (!b) throw NumericalFailure("the contact half-width found with " + std::to_string(n0) + " modes (" + num(root) +
+                                       " m) could not be refined with n = " + std::to_string(c.n));
+        root = brent_root([&](double x) { return f(x, c.n); }, b->lo, b->hi, b->flo, b->fhi);
+    }
     ParabolicPunchSolution s;
-    f(b, &s);
-    const LayerParameters p = layer(c, b);
-    PhysicalSolution r{"parabolic", b, p.eps, p.mu, p.kl, p.kappa};
-    const double rho = c.R / b;
+    f(root, c.n, &s);
+    const LayerParameters p = layer(c, root);
+    PhysicalSolution r{"parabolic", root, p.eps, p.mu, p.kl, p.kappa};
+    const double rho = c.R / root;
     r.gamma = s.gamma1 / rho;
-    r.e = s.e1 * b;
-    r.delta = s.g1 / rho * b;
-    r.P = theta * b * s.P_hat / rho;
+    r.e = s.e1 * root;
+    r.delta = s.g1 / rho * root;
+    r.P = theta * root * s.P_hat / rho;
     r.error_estimate = s.error_estimate;
+    for (double v : {r.gamma, r.e, r.delta, r.P}) require_finite_result("a result", v, "overflow");
     for (int i = 0; i < points; ++i) {
         const double x = -1.0 + 2.0 * i / (points - 1);
-        r.x.push_back(x * b);
-        r.q.push_back(s.pressure(x) * r.P / b);  // p = q a / P
+        r.x.push_back(x * root);
+        r.q.push_back(s.pressure(x) * r.P / root);  // p = q a / P
     }
     return r;
 }
 
 }  // namespace
 
-PhysicalSolution solve_physical_case(const PhysicalCase& c, int points) {
+PhysicalSolution solve_physical_case(const PhysicalCase& c, int points, const PhysicalProgress& progress) {
     c.validate();
     if (points < 2) throw InvalidParameter("points", points, ">= 2");
-    return c.punch == "rectangular" ? solve_rectangular(c, points) : solve_parabolic(c, points);
+    return c.punch == "rectangular" ? solve_rectangular(c, points) : solve_parabolic(c, points, progress);
 }
 
+namespace {
+
+// Nesting depth of JSON text outside strings (brackets and braces), without recursion: nlohmann's
+// parser copes with deep nesting, but the values' destruction and dump() recurse.
+int json_depth(const std::string& text) {
+    int depth = 0, deepest = 0;
+    bool in_string = false;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (in_string) {
+            if (c == '\\') ++i;
+            else if (c == '"') in_string = false;
+        } else if (c == '"') {
+            in_string = true;
+        } else if (c == '[' || c == '{') {
+            deepest = std::max(deepest, ++depth);
+        } else if (c == ']' || c == '}') {
+            --depth;
+        }
+    }
+    return deepest;
+}
+
+std::string shown(const nlohmann::json& v) {
+    return v.is_structured() ? std::string(v.is_array() ? "(an array)" : "(an object)") : printable_utf8(v.dump(), 60);
+}
+
+}  // namespace
+
 PhysicalCase physical_case_from_json(const std::string& text) {
+    if (text.size() > max_config_bytes)
+        throw InvalidParameter("config", std::to_string(text.size()) + " bytes", "at most " + std::to_string(max_config_bytes) + " bytes");
+    if (json_depth(text) > max_config_depth)
+        throw InvalidParameter("config", "nested " + std::to_string(json_depth(text)) + " deep",
+                               "a flat JSON object (nesting at most " + std::to_string(max_config_depth) + ")");
     nlohmann::json j;
     try {
         j = nlohmann::json::parse(text);
     } catch (const nlohmann::json::exception& e) {
-        throw InvalidParameter("config", std::string("(unparsable)"), std::string("valid JSON: ") + e.what());
+        throw InvalidParameter("config", std::string("(unparsable)"), std::string("valid JSON: ") + printable_utf8(e.what()));
     }
-    if (!j.is_object()) throw InvalidParameter("config", j.dump().substr(0, 40), "a JSON object");
+    if (!j.is_object()) throw InvalidParameter("config", shown(j), "a JSON object");
     PhysicalCase c;
     for (auto it = j.begin(); it != j.end(); ++it) {
         const std::string& k = it.key();
         const auto& v = it.value();
         auto number = [&]() {
-            if (!v.is_number()) throw InvalidParameter(k, v.dump().substr(0, 40), "a number");
+            if (!v.is_number()) throw InvalidParameter(k, shown(v), "a number");
             return v.get<double>();
         };
         if (k == "punch" || k == "variant") {
-            if (!v.is_string()) throw InvalidParameter(k, v.dump().substr(0, 40), "a string");
+            if (!v.is_string()) throw InvalidParameter(k, shown(v), "a string");
             if (k == "punch") c.punch = v.get<std::string>();
             else c.variant = parse_variant(v.get<std::string>());
         } else if (k == "P") c.P = number();
@@ -153,10 +275,13 @@ PhysicalCase physical_case_from_json(const std::string& text) {
         else if (k == "G") c.G = number();
         else if (k == "nu") c.nu = number();
         else if (k == "n") {
-            if (!v.is_number_integer()) throw InvalidParameter("n", v.dump().substr(0, 40), "an integer");
-            c.n = v.get<int>();
+            // range-checked as a number before the conversion (4294967360 must not wrap to 64)
+            if (!v.is_number_integer()) throw InvalidParameter("n", shown(v), "an integer in [2, 4096]");
+            const double n = v.get<double>();
+            if (!(n >= 2 && n <= 4096)) throw InvalidParameter("n", shown(v), "an integer in [2, 4096]");
+            c.n = static_cast<int>(n);
         } else {
-            throw InvalidParameter(k, v.dump().substr(0, 40), "a known field (punch, P, R, a, delta, h, V, lambda, beta, kl, G, nu, n, variant)");
+            throw InvalidParameter(k, shown(v), "a known field (punch, P, R, a, delta, h, V, lambda, beta, kl, G, nu, n, variant)");
         }
     }
     return c;

@@ -1,6 +1,7 @@
 #include "punchkit/errors.hpp"
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 
 namespace punchkit {
@@ -10,14 +11,41 @@ std::string format_value(double v) {
     std::snprintf(buf, sizeof buf, "%.17g", v);
     return buf;
 }
+// Length of the valid UTF-8 sequence starting at s[i], or 0 when the bytes there are not one.
+std::size_t utf8_length(const std::string& s, std::size_t i) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    std::size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+    if (len == 0 || i + len > s.size()) return 0;
+    for (std::size_t k = 1; k < len; ++k)
+        if ((static_cast<unsigned char>(s[i + k]) >> 6) != 0x2) return 0;
+    if (len == 2 && c < 0xc2) return 0;  // overlong
+    return len;
+}
 }  // namespace
+
+std::string printable_utf8(const std::string& text, std::size_t max_bytes) {
+    std::string out;
+    for (std::size_t i = 0; i < text.size();) {
+        const std::size_t len = utf8_length(text, i);
+        if (out.size() + std::max<std::size_t>(len, 1) > max_bytes) return out + "...";
+        if (len == 0) {
+            out += '?';
+            ++i;
+        } else {
+            out.append(text, i, len);
+            i += len;
+        }
+    }
+    return out;
+}
 
 InvalidParameter::InvalidParameter(std::string name, double value, const std::string& allowed)
     : InvalidParameter(std::move(name), format_value(value), allowed) {}
 
 InvalidParameter::InvalidParameter(std::string name, const std::string& value,
                                    const std::string& allowed)
-    : std::invalid_argument("invalid parameter '" + name + "' = " + value + ": must be " + allowed),
+    : std::invalid_argument("invalid parameter '" + printable_utf8(name, 80) + "' = " + printable_utf8(value) +
+                            ": must be " + allowed),
       name_(std::move(name)) {}
 
 void require_finite(const char* name, double value) {

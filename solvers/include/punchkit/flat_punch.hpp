@@ -3,9 +3,11 @@
 /// The rectangular (flat, sharp-edged) punch of section 3: eq (2.4) with g(x) = g constant and
 /// phi(x) = Phi(x)/sqrt(1 - x^2) (eq 3.1), solved by Multhopp–Kalandiya collocation (3.7) on the
 /// N zeros of T_N (3.3).
+#include <functional>
 #include <vector>
 
 #include "punchkit/collocation_matrix.hpp"
+#include "punchkit/errors.hpp"
 #include "punchkit/kernel_table.hpp"
 #include "punchkit/sine_map.hpp"
 
@@ -17,6 +19,8 @@ struct FlatPunchOptions {
     bool error_estimate = true;          ///< also solve at n/2 and report the difference
     double half_length = 1.0;            ///< contact zone half-length l in (0, 1] (unilateral solver)
     Nodes nodes = Nodes::automatic;      ///< spectral variant: Chebyshev or sine-mapped collocation
+    /// solve_*_to_tolerance: called after each n with that n and its error estimate (e.g. a progress line)
+    std::function<void(int n, double estimate)> progress{};
     static constexpr int max_n = 4096;   // 134 MB matrix, ~20 s LU on 2 cores
 };
 
@@ -38,6 +42,9 @@ struct FlatPunchSolution {
     bool sine_mapped = false;       ///< chebyshev is in c = map.c_of_x(x) (scheme "sine-mapped"), else in x
     EdgeMap map;                    ///< the sine-mapped scheme's map (beta = 0: c = (2/pi) asin x)
 
+    /// True when the error estimate is at most `tolerance` (default: punchkit's threshold for a resolved
+    /// result, 1e-6); false when it is larger or was not computed (NaN).
+    bool resolved(double tolerance = resolved_threshold) const { return error_estimate <= tolerance; }
     double Phi(double x) const;       ///< normalized Phi(x) = p(x) sqrt(1 - x^2), |x| <= 1
     double pressure(double x) const;  ///< p(x) = q(x) a / P, |x| < 1
 };

@@ -10,9 +10,11 @@
 /// For the edge layer at large kl/mu (width ~mu/kl) the same equation's x-derivative is collocated in the
 /// sine-mapped variable instead (Nodes, sine_mapped_derivative_matrix; docs/method.md §4).
 #include <Eigen/Dense>
+#include <functional>
 #include <vector>
 
 #include "punchkit/collocation_matrix.hpp"
+#include "punchkit/errors.hpp"
 #include "punchkit/kernel_table.hpp"
 #include "punchkit/sine_map.hpp"
 
@@ -27,6 +29,8 @@ struct ParabolicPunchOptions {
     /// equation in c (x = sin(pi h(c)/2), sine_map.hpp), which resolves the edge layer of width ~mu/kl.
     /// automatic: sine_mapped from kl/mu >= parabolic_sine_map_min_kl_over_mu (mu >= 1), else chebyshev.
     Nodes nodes = Nodes::automatic;
+    /// solve_*_to_tolerance: called after each n with that n and its error estimate (e.g. a progress line)
+    std::function<void(int n, double estimate)> progress{};
     static constexpr int max_n = 4096;
 };
 
@@ -55,6 +59,9 @@ struct ParabolicPunchSolution {
     std::vector<double> mapped_Phi;
     EdgeMap map;
 
+    /// True when the error estimate is at most `tolerance` (default: punchkit's threshold for a resolved
+    /// result, 1e-6); false when it is larger or was not computed (NaN).
+    bool resolved(double tolerance = resolved_threshold) const { return error_estimate <= tolerance; }
     double pressure(double x) const;  ///< p(x) = q(x) a / P, |x| <= 1
 };
 

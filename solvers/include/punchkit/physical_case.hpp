@@ -6,6 +6,7 @@
 /// For the parabolic punch the contact half-width a is unknown (eps and mu depend on it): it is the
 /// root of a^2 P_hat(h/a, lambda V/a) = P R / Theta_f, found by a bracketed search in log a and
 /// Brent's method.
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,14 +42,30 @@ struct PhysicalSolution {
     double delta = 0;   ///< indentation [m]
     double P = 0;       ///< force per unit length [N/m]
     double error_estimate = 0;
-    std::vector<double> x, q;  ///< pressure profile: x [m] in the moving frame, q [Pa]
+    std::vector<double> x{}, q{};  ///< pressure profile: x [m] in the moving frame, q [Pa]
 };
 
-/// Solves the case; `points` pressure samples across the contact. Throws NumericalFailure when
-/// no contact half-width exists in a^ in [1e-6, 1e6] x the Hertz value.
-PhysicalSolution solve_physical_case(const PhysicalCase& c, int points = 21);
+/// Stiffer than any material (diamond: ~5e11 Pa); bounds G so that forces stay finite.
+inline constexpr double max_modulus = 1e13;
+/// The parabolic punch's contact half-width a is searched where eps = h/a is in this range: thinner
+/// layers relative to the contact are refused (naming P) before anything expensive is computed.
+inline constexpr double physical_eps_min = 0.01;
+inline constexpr double physical_eps_max = 1e6;
 
-/// Reads a case from JSON text (fields as in PhysicalCase; "variant": "spectral"|"paper").
+/// Called with a one-line description of each step of a long solve (the a search), e.g. for a progress line.
+using PhysicalProgress = std::function<void(const std::string&)>;
+
+/// Solves the case; `points` pressure samples across the contact. The parabolic punch's a is bracketed
+/// and found with min(n, 64) modes, then refined with n. Throws InvalidParameter naming the user's
+/// input (P, h, V, ...) when a derived eps or mu is out of range or no admissible a can carry P;
+/// NumericalFailure when no root is found or a result overflows.
+PhysicalSolution solve_physical_case(const PhysicalCase& c, int points = 21, const PhysicalProgress& progress = {});
+
+/// Limits of a JSON case file: its size and its nesting (a case is one flat object).
+inline constexpr std::size_t max_config_bytes = 1 << 20;
+inline constexpr int max_config_depth = 8;
+/// Reads a case from JSON text (fields as in PhysicalCase; "variant": "spectral"|"paper"). Throws
+/// InvalidParameter naming 'config' for text over the limits or not a JSON object, else the field.
 PhysicalCase physical_case_from_json(const std::string& text);
 
 }  // namespace punchkit

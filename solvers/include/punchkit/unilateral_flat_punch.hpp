@@ -22,6 +22,9 @@ struct UnilateralFlatPunchSolution {
     double P_per_g = 0;      ///< P/(Theta_f a g)
     double e_over_a = 0;     ///< eccentricity of the resultant about the base centre
     double error_estimate = 0;
+    /// True when the error estimate is at most `tolerance` (default: punchkit's threshold for a resolved
+    /// result, 1e-6); false when it is larger or was not computed (NaN).
+    bool resolved(double tolerance = resolved_threshold) const { return error_estimate <= tolerance; }
     double pressure(double x) const;  ///< q a/P on the base (0 off the zone), x in [-1, 1]
     double Phi(double x) const;       ///< p(x) sqrt((x - c1)(c2 - x))
 };

@@ -18,11 +18,19 @@ private:
     std::string name_;
 };
 
+/// A solution whose error estimate exceeds this is unresolved: its resolved() is false, the program warns
+/// and prints "resolved": false.
+inline constexpr double resolved_threshold = 1e-6;
+
 /// A computation could not reach a trustworthy result (e.g. a singular system).
 class NumericalFailure : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
 };
+
+/// `text` as valid UTF-8 of at most max_bytes bytes: invalid bytes become '?', a cut never splits a
+/// character, and a cut text ends in "...". Error messages quote users' text through it.
+std::string printable_utf8(const std::string& text, std::size_t max_bytes = 200);
 
 /// Throws InvalidParameter unless lo <= value <= hi and value is finite.
 void require_in_range(const char* name, double value, double lo, double hi);

@@ -1,0 +1,65 @@
+// The tolerance-driven doubling of N (solvers/src/doubling.hpp) on scripted estimate sequences: the
+// sequences are measured ones (docs: parabolic punch at eps = 0.01, mu = 1, kl = 1000 from n = 32) or
+// constructed to diverge, so the stopping rule is checked independently of any solver.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "../solvers/src/doubling.hpp"
+
+namespace {
+
+struct FakeOptions {
+    int n = 16;
+    bool error_estimate = false;
+    std::function<void(int, double)> progress;
+};
+struct FakeSolution {
+    int n = 0;
+    double error_estimate = 0;
+};
+
+// Runs the doubling over a table n -> estimate; returns the solution and the n's tried.
+std::pair<FakeSolution, std::vector<int>> run(const std::map<int, double>& estimates, int n0, double tol, int max_n = 4096) {
+    std::vector<int> tried;
+    FakeOptions o;
+    o.n = n0;
+    const FakeSolution s = punchkit::detail::solve_doubling_n(
+        o, tol, max_n,
+        [&](const FakeOptions& opt) {
+            EXPECT_TRUE(opt.error_estimate);
+            tried.push_back(opt.n);
+            return FakeSolution{opt.n, estimates.at(opt.n)};
+        },
+        [](const FakeSolution& s) { return s.error_estimate; });
+    return {s, tried};
+}
+
+}  // namespace
+
+TEST(Doubling, GoesThroughAPreAsymptoticRise) {
+    // measured: 1.2, 1.4, 6.5, 0.62, 1.3e-4, 1.1e-5 (n = 32 .. 1024), then geometric
+    const std::map<int, double> e{{32, 1.2}, {64, 1.4}, {128, 6.5}, {256, 0.62}, {512, 1.3e-4}, {1024, 1.1e-5}, {2048, 1e-9}, {4096, 1e-13}};
+    const auto [s, tried] = run(e, 32, 1e-8);
+    EXPECT_EQ(s.n, 2048);
+    EXPECT_EQ(tried.back(), 2048);
+}
+
+TEST(Doubling, StopsWhenTheEstimateDiverges) {
+    // the attack's case: the estimate grows from 0.48 (it ran to n = 4096 for 585 s)
+    const std::map<int, double> e{{64, 0.48}, {128, 0.45}, {256, 1.0}, {512, 0.53}, {1024, 30}, {2048, 100}, {4096, 4300}};
+    const auto [s, tried] = run(e, 64, 1e-8);
+    EXPECT_EQ(tried, (std::vector<int>{64, 128, 256, 512, 1024}));  // four doublings without falling below 0.48/1.5
+    EXPECT_EQ(s.n, 128);  // the best solution is returned; its estimate says it misses the tolerance
+    EXPECT_DOUBLE_EQ(s.error_estimate, 0.45);
+}
+
+TEST(Doubling, StopsAtTheRoundingFloorAndAtMaxN) {
+    const std::map<int, double> floor{{16, 1e-6}, {32, 1e-12}, {64, 3e-15}, {128, 4e-15}, {256, 2.5e-15}, {512, 5e-15}, {1024, 3e-15}};
+    const auto [s, tried] = run(floor, 16, 1e-16);
+    EXPECT_EQ(tried.back(), 1024);  // 128 .. 1024: no value below 3e-15/1.5
+    EXPECT_DOUBLE_EQ(s.error_estimate, 2.5e-15);
+    const auto [t, tried_t] = run(floor, 16, 1e-16, 64);
+    EXPECT_EQ(tried_t.back(), 64);
+    EXPECT_EQ(run(floor, 16, 1e-10).first.n, 32);  // met: the first n that meets it
+}
