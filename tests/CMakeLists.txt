@@ -14,6 +14,7 @@ add_executable(punchkit_tests
   test_unilateral_flat_punch.cpp
   test_sine_map.cpp
   test_doubling.cpp
+  test_cache_threads.cpp
 )
 target_link_libraries(punchkit_tests PRIVATE punchkit GTest::gtest_main)
 gtest_discover_tests(punchkit_tests DISCOVERY_TIMEOUT 60)
