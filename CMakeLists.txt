@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(punchkit VERSION 0.1.0 LANGUAGES CXX
+project(punchkit VERSION 0.2.0 LANGUAGES CXX
         DESCRIPTION "Spectral methods for rigid punches moving over a viscoelastic layer")
 
 set(CMAKE_CXX_STANDARD 20)
@@ -52,10 +52,12 @@ add_library(punchkit
   solvers/src/unilateral_flat_punch.cpp
 )
 add_library(punchkit::punchkit ALIAS punchkit)
+configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/punchkit/version.hpp @ONLY)
 target_include_directories(punchkit PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/spectral/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/quadrature/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/solvers/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(punchkit PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE PkgConfig::FFTW3 GSL::gsl Threads::Threads nlohmann_json::nlohmann_json)
 target_compile_options(punchkit PRIVATE -Wall -Wextra)
@@ -101,6 +103,7 @@ install(TARGETS punchkit EXPORT punchkitTargets
 foreach(dir spectral quadrature solvers)
   install(DIRECTORY ${dir}/include/punchkit DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/punchkit/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/punchkit)
 install(EXPORT punchkitTargets NAMESPACE punchkit:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/punchkit)
 configure_package_config_file(cmake/punchkitConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/punchkitConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/punchkit)

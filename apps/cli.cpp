@@ -15,6 +15,7 @@
 #include "files.hpp"
 #include "punchkit/errors.hpp"
 #include "punchkit/supported_range.hpp"
+#include "punchkit/version.hpp"
 
 namespace punchkit::app {
 
@@ -145,6 +146,7 @@ void PunchArgs::describe(Output& out) const {
 int run_cli(int argc, const char* const* argv, const OutputSink& sink, std::string& err, bool dry_run) {
     CLI::App app{"punchkit: rigid punches moving over a viscoelastic layer (spectral methods)"};
     app.require_subcommand(1);
+    app.set_version_flag("--version", std::string("punchkit ") + version);
     Command cmd;
     cmd.sink = sink;
     add_kernel_command(app, cmd);
@@ -162,6 +164,9 @@ int run_cli(int argc, const char* const* argv, const OutputSink& sink, std::stri
     } catch (const CLI::CallForHelp&) {
         sink(app.help());
         return 0;
+    } catch (const CLI::CallForVersion& e) {
+        sink(std::string(e.what()) + "\n");
+        return 0;
     } catch (const CLI::CallForAllHelp&) {
         sink(app.help("", CLI::AppFormatMode::All));
         return 0;
@@ -171,8 +176,10 @@ int run_cli(int argc, const char* const* argv, const OutputSink& sink, std::stri
     }
     try {
         if (!cmd.action) throw InvalidParameter("command", "(none)", "one of the subcommands");
-        const Output result = cmd.action(dry_run);
-        if (!dry_run) sink(render(result, result.text.empty() ? parse_format(cmd.format, cmd.jsonl) : Format::json));
+        Output result = cmd.action(dry_run);
+        const Format f = result.text.empty() ? parse_format(cmd.format, cmd.jsonl) : Format::json;
+        if (f == Format::json) result.scalars.insert(result.scalars.begin(), {"version", std::string(version)});
+        if (!dry_run) sink(render(result, f));
         return result.exit_code;
     } catch (const InvalidParameter& e) {
         err = printable_utf8(std::string("punchkit: ") + e.what(), 2000) + "\n";

@@ -29,6 +29,7 @@ void add_parabolic_command(CLI::App& app, Command& cmd) {
             out.set("e", s.e);
             out.set("g", s.g);
             out.set("P_hat", s.P_hat);
+            out.set("friction", s.friction());  // T/P sqrt(Theta_f R/P) = gamma - e (docs/physics.md)
             out.set("error_estimate", s.error_estimate);
             out.set("resolved", resolved);
             out.set("scheme", s.sine_mapped ? std::string("sine-mapped")

@@ -12,6 +12,7 @@
 #include "punchkit/flat_punch.hpp"
 #include "punchkit/parabolic_punch.hpp"
 #include "punchkit/unilateral_flat_punch.hpp"
+#include "punchkit/version.hpp"
 
 namespace punchkit::app {
 namespace {
@@ -88,7 +89,7 @@ void add_reproduce_command(CLI::App& app, Command& cmd) {
                     "kl = lambda/beta = 1001 is what the printed eps = 8 values of a, gamma, e fit.\n\n";
             // ---- the table
             JsonWriter j;
-            j.begin_object().number("kappa", kappa).string("mu_reading", "600, 800, 1000");
+            j.begin_object().string("version", version).number("kappa", kappa).string("mu_reading", "600, 800, 1000");
             j.begin_array("table");
             char line[256];
             std::snprintf(line, sizeof line, "%-6s %-8s %6s %9s %14s %7s %14s %7s %9s\n", "eps", "quantity", "mu",

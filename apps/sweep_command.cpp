@@ -21,6 +21,7 @@
 #include "punchkit/errors.hpp"
 #include "punchkit/flat_punch.hpp"
 #include "punchkit/parabolic_punch.hpp"
+#include "punchkit/version.hpp"
 
 namespace punchkit::app {
 namespace {
@@ -29,7 +30,7 @@ constexpr std::size_t max_cases = 100000;
 
 const std::vector<std::string> flat_outputs{"P_per_g", "e_over_a", "sif_left", "sif_right", "min_Phi", "error_estimate",
                                             "error_P_per_g", "error_e_over_a"};
-const std::vector<std::string> parabolic_outputs{"a", "gamma", "e", "g", "P_hat", "error_estimate"};
+const std::vector<std::string> parabolic_outputs{"a", "gamma", "e", "g", "P_hat", "friction", "error_estimate"};
 
 std::vector<std::string> split_names(const std::string& s) {
     std::vector<std::string> out;
@@ -62,7 +63,8 @@ CaseResult solve_case(bool flat, const LayerParameters& p, int n, Variant v, Nod
     const bool indentation = std::count(want.begin(), want.end(), "g") > 0;
     const ParabolicPunchSolution s = solve_parabolic_punch(
         k, {.n = n, .variant = v, .error_estimate = estimate, .indentation = indentation, .nodes = nodes});
-    return {{{"a", s.a}, {"gamma", s.gamma}, {"e", s.e}, {"g", s.g}, {"P_hat", s.P_hat}, {"error_estimate", s.error_estimate}},
+    return {{{"a", s.a}, {"gamma", s.gamma}, {"e", s.e}, {"g", s.g}, {"P_hat", s.P_hat}, {"friction", s.friction()},
+             {"error_estimate", s.error_estimate}},
             s.error_estimate, {}};
 }
 
@@ -110,8 +112,8 @@ public:
             text_ += ",resolved\n";
         } else if (f_ == Format::json) {  // the object's head; the points follow, then footer()
             JsonWriter j;
-            j.begin_object().string("punch", punch).string("variant", variant).integer("n", n).begin_array("points");
-            text_ = j.str();
+            j.begin_object().string("version", version).string("punch", punch).string("variant", variant).integer("n", n);
+            text_ = j.begin_array("points").str();
         }
     }
     std::string header() { return std::exchange(text_, {}); }

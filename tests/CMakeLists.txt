@@ -15,6 +15,7 @@ add_executable(punchkit_tests
   test_sine_map.cpp
   test_doubling.cpp
   test_cache_threads.cpp
+  test_friction.cpp
 )
 target_link_libraries(punchkit_tests PRIVATE punchkit GTest::gtest_main)
 gtest_discover_tests(punchkit_tests DISCOVERY_TIMEOUT 60)

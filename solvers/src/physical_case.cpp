@@ -11,6 +11,7 @@
 #include "punchkit/parabolic_punch.hpp"
 #include "punchkit/root_finding.hpp"
 #include "punchkit/supported_range.hpp"
+#include "punchkit/unilateral_flat_punch.hpp"
 
 namespace punchkit {
 
@@ -37,6 +38,13 @@ void PhysicalCase::validate() const {
         if (!(beta <= lambda)) throw InvalidParameter("beta", beta, "<= lambda (so that k lambda = lambda/beta - 1 >= 0)");
     }
     if (n < 2 || n > 4096) throw InvalidParameter("n", n, "an integer in [2, 4096]");
+    if (tol != 0) require_in_range("tol", tol, 1e-15, 1.0);
+    if (max_n < n || max_n > 4096) throw InvalidParameter("max-n", max_n, "an integer in [n, 4096]");
+    if (unilateral && punch != "rectangular") throw InvalidParameter("contact", "unilateral", "full for the parabolic punch");
+    if (unilateral && tol > 0) throw InvalidParameter("tol", tol, "not given with unilateral contact (choose n)");
+    if (nodes == Nodes::sine_mapped && variant != Variant::spectral)
+        throw InvalidParameter("nodes", "sine-mapped", "auto or chebyshev with the paper variant");
+    for (double x : x_over_a) require_in_range("x", x, -1.0, 1.0);
 }
 
 namespace {
@@ -73,20 +81,45 @@ void require_finite_result(const char* name, double v, const std::string& why) {
     if (!std::isfinite(v)) throw NumericalFailure(std::string(name) + " is not finite (" + why + ")");
 }
 
+// x/a of the pressure samples: the user's, or `points` uniform ones on [-lim, lim].
+std::vector<double> sample_points(const PhysicalCase& c, int points, double lim) {
+    if (!c.x_over_a.empty()) return c.x_over_a;
+    std::vector<double> xs;
+    for (int i = 0; i < points; ++i) xs.push_back(-lim + 2 * lim * i / (points - 1));
+    return xs;
+}
+
+// The flat punch: P from the indentation; its face is level, so the pressure has no horizontal
+// resultant (T = 0) and the resultant's offset needs the moment P e.
 PhysicalSolution solve_rectangular(const PhysicalCase& c, int points) {
     const LayerParameters p = checked_layer(c, c.a, "a");
     const double theta = c.G / (1.0 - c.nu);
-    const FlatPunchSolution s = solve_flat_punch(KernelTable(p), {c.n, c.variant, true});
+    const KernelTable kernel(p);
+    const FlatPunchOptions o{.n = c.n, .variant = c.variant, .nodes = c.nodes};
     PhysicalSolution r{"rectangular", c.a, p.eps, p.mu, p.kl, p.kappa};
+    std::function<double(double)> pressure;
+    double P_per_g = 0, e_over_a = 0, c1 = -1, c2 = 1;
+    if (c.unilateral) {
+        const UnilateralFlatPunchSolution u = solve_unilateral_flat_punch(kernel, o);
+        P_per_g = u.P_per_g, e_over_a = u.e_over_a, c1 = u.c1, c2 = u.c2;
+        r.error_estimate = u.error_estimate, r.n = c.n;
+        pressure = [u](double x) { return u.pressure(x); };
+    } else {
+        const FlatPunchSolution s = c.tol > 0 ? solve_flat_punch_to_tolerance(kernel, c.tol, o, c.max_n) : solve_flat_punch(kernel, o);
+        P_per_g = s.P_per_g, e_over_a = s.e_over_a;
+        r.error_estimate = s.error_estimate, r.n = s.n;
+        r.tolerance_met = !(c.tol > 0) || std::max(s.error_P, s.error_e) <= c.tol;
+        pressure = [s](double x) { return s.pressure(x); };
+    }
     r.delta = c.delta;
-    r.P = s.P_per_g * theta * c.delta;  // P/(Theta_f a g), g = delta/a
+    r.P = P_per_g * theta * c.delta;  // P/(Theta_f a g), g = delta/a
     require_finite_result("P", r.P, "Theta_f delta P/(Theta_f a g) overflows: reduce G or delta");
-    r.e = s.e_over_a * c.a;
-    r.error_estimate = s.error_estimate;
-    for (int i = 0; i < points; ++i) {
-        const double x = -0.99 + 1.98 * i / (points - 1);  // q is singular at the edges
+    r.e = e_over_a * c.a;
+    r.moment = r.P * r.e;
+    r.contact = {c1 * c.a, c2 * c.a};
+    for (double x : sample_points(c, points, 0.99)) {  // q is singular at sharp edges in contact
         r.x.push_back(x * c.a);
-        r.q.push_back(s.pressure(x) * r.P / c.a);
+        r.q.push_back(std::fabs(x) < 1 ? pressure(x) * r.P / c.a : std::nan(""));
     }
     return r;
 }
@@ -98,8 +131,9 @@ struct Residual {
     const PhysicalProgress& progress;
     double operator()(double a, int n, ParabolicPunchSolution* out = nullptr) const {
         if (progress) progress("solve: a = " + num(a) + " m (eps = " + num(c.h / a) + ", n = " + std::to_string(n) + ")");
-        const ParabolicPunchSolution s =
-            solve_parabolic_punch(KernelTable(layer(c, a)), {n, c.variant, out != nullptr, out != nullptr});
+        const ParabolicPunchSolution s = solve_parabolic_punch(
+            KernelTable(layer(c, a)),
+            {.n = n, .variant = c.variant, .error_estimate = out != nullptr, .indentation = out != nullptr, .nodes = c.nodes});
         if (out) *out = s;
         return a * a * s.P_hat - target;
     }
@@ -176,14 +210,20 @@ PhysicalSolution solve_parabolic(const PhysicalCase& c, int points, const Physic
         throw NumericalFailure("no contact half-width a in [" + num(range.lo) + ", " + num(range.hi) +
                                "] m satisfies P = Theta_f a^2 P_hat(h/a, lambda V/a)/R (Hertz value " + num(hertz) + " m)");
     double root = brent_root([&](double x) { return f(x, n0); }, b->lo, b->hi, b->flo, b->fhi);
-    if (c.n > n0) {
-        b = bracket_near(f, root, range.lo, range.hi, c.n);
+    // the n to use: c.n, or with tol the n that tol needs at the root (then the root again with it)
+    int n = c.n;
+    if (c.tol > 0) {
+        const ParabolicPunchOptions o{.n = c.n, .variant = c.variant, .nodes = c.nodes};
+        n = std::max(n, solve_parabolic_punch_to_tolerance(KernelTable(layer(c, root)), c.tol, o, c.max_n).n);
+    }
+    if (n > n0) {
+        b = bracket_near(f, root, range.lo, range.hi, n);
         if (!b) throw NumericalFailure("the contact half-width found with " + std::to_string(n0) + " modes (" + num(root) +
-                                       " m) could not be refined with n = " + std::to_string(c.n));
-        root = brent_root([&](double x) { return f(x, c.n); }, b->lo, b->hi, b->flo, b->fhi);
+                                       " m) could not be refined with n = " + std::to_string(n));
+        root = brent_root([&](double x) { return f(x, n); }, b->lo, b->hi, b->flo, b->fhi);
     }
     ParabolicPunchSolution s;
-    f(root, c.n, &s);
+    f(root, n, &s);
     const LayerParameters p = layer(c, root);
     PhysicalSolution r{"parabolic", root, p.eps, p.mu, p.kl, p.kappa};
     const double rho = c.R / root;
@@ -191,10 +231,16 @@ PhysicalSolution solve_parabolic(const PhysicalCase& c, int points, const Physic
     r.e = s.e1 * root;
     r.delta = s.g1 / rho * root;
     r.P = theta * root * s.P_hat / rho;
+    r.T = r.P * (r.gamma - r.e / c.R);  // the pressure acts through the cylinder's axis (docs/physics.md)
+    r.friction_coefficient = r.T / r.P;
+    r.dissipation = r.T * c.V;
+    r.moment = 0;  // about the axis: every normal force passes through it
     r.error_estimate = s.error_estimate;
-    for (double v : {r.gamma, r.e, r.delta, r.P}) require_finite_result("a result", v, "overflow");
-    for (int i = 0; i < points; ++i) {
-        const double x = -1.0 + 2.0 * i / (points - 1);
+    r.n = n;
+    r.tolerance_met = !(c.tol > 0) || s.error_estimate <= c.tol;
+    r.contact = {-root, root};
+    for (double v : {r.gamma, r.e, r.delta, r.P, r.T, r.dissipation}) require_finite_result("a result", v, "overflow");
+    for (double x : sample_points(c, points, 1.0)) {
         r.x.push_back(x * root);
         r.q.push_back(s.pressure(x) * r.P / root);  // p = q a / P
     }

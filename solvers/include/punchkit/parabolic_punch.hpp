@@ -59,6 +59,10 @@ struct ParabolicPunchSolution {
     std::vector<double> mapped_Phi;
     EdgeMap map;
 
+    /// The horizontal force T on the punch (against the motion toward -x when > 0) in the paper's
+    /// normalization, T/P sqrt(Theta_f R/P) = gamma - e: the pressure on the frictionless cylinder acts
+    /// through its axis, so T = int q g' dx = P (gamma - e/R) in physical units (docs/physics.md).
+    double friction() const { return gamma - e; }
     /// True when the error estimate is at most `tolerance` (default: punchkit's threshold for a resolved
     /// result, 1e-6); false when it is larger or was not computed (NaN).
     bool resolved(double tolerance = resolved_threshold) const { return error_estimate <= tolerance; }

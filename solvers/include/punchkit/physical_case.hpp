@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "punchkit/collocation_matrix.hpp"
+#include "punchkit/errors.hpp"
 
 namespace punchkit {
 
@@ -30,10 +31,16 @@ struct PhysicalCase {
     double nu = 0.3;    ///< Poisson's ratio, in [0, 0.5]
     int n = 64;         ///< modes / collocation points
     Variant variant = Variant::spectral;
+    double tol = 0;     ///< > 0: double n until the error estimate is below tol (as the dimensionless commands)
+    int max_n = 4096;   ///< the largest n that tol may use
+    Nodes nodes = Nodes::automatic;
+    bool unilateral = false;  ///< rectangular: unknown contact zone with p >= 0 (unilateral_flat_punch.hpp)
+    std::vector<double> x_over_a{};  ///< pressure samples at these x/a in [-1, 1] (empty: `points` uniform ones)
 
     void validate() const;  ///< InvalidParameter naming the field and the reason
 };
 
+/// The punch moves toward -x (the leading edge is x = -a). Forces per unit length of the punch.
 struct PhysicalSolution {
     std::string punch;
     double a = 0, eps = 0, mu = 0, kl = 0, kappa = 0;
@@ -41,8 +48,19 @@ struct PhysicalSolution {
     double e = 0;       ///< eccentricity of the resultant [m]
     double delta = 0;   ///< indentation [m]
     double P = 0;       ///< force per unit length [N/m]
+    /// Horizontal force the layer exerts on the punch [N/m], against the motion when > 0 (toward +x).
+    /// Parabolic punch: the pressure on a frictionless cylinder acts through its axis, so
+    /// T = int q g'(x) dx = P (gamma - e/R) (docs/physics.md). Flat, level punch: 0.
+    double T = 0;
+    double friction_coefficient = 0;  ///< T / P (rolling resistance coefficient)
+    double dissipation = 0;           ///< T V [W/m]: the power the layer dissipates
+    double moment = 0;                ///< P e [N m/m]: the moment about the centre that keeps a flat punch level
     double error_estimate = 0;
-    std::vector<double> x{}, q{};  ///< pressure profile: x [m] in the moving frame, q [Pa]
+    int n = 0;                        ///< modes / collocation points used
+    bool tolerance_met = true;        ///< with tol: whether the estimate the tolerance is judged by reached it
+    std::vector<double> contact{};    ///< contact zone [m] (the unilateral flat punch can lose contact)
+    std::vector<double> x{}, q{};     ///< pressure profile: x [m] in the moving frame, q [Pa]
+    bool resolved(double tolerance = resolved_threshold) const { return error_estimate <= tolerance; }
 };
 
 /// Stiffer than any material (diamond: ~5e11 Pa); bounds G so that forces stay finite.
@@ -55,8 +73,9 @@ inline constexpr double physical_eps_max = 1e6;
 /// Called with a one-line description of each step of a long solve (the a search), e.g. for a progress line.
 using PhysicalProgress = std::function<void(const std::string&)>;
 
-/// Solves the case; `points` pressure samples across the contact. The parabolic punch's a is bracketed
-/// and found with min(n, 64) modes, then refined with n. Throws InvalidParameter naming the user's
+/// Solves the case; `points` pressure samples across the contact (or at x_over_a). The parabolic punch's
+/// a is bracketed and found with min(n, 64) modes, then refined with n (with tol: the n that tol needs
+/// at that a, and a again with it). Throws InvalidParameter naming the user's
 /// input (P, h, V, ...) when a derived eps or mu is out of range or no admissible a can carry P;
 /// NumericalFailure when no root is found or a result overflows.
 PhysicalSolution solve_physical_case(const PhysicalCase& c, int points = 21, const PhysicalProgress& progress = {});
