@@ -29,8 +29,19 @@ std::string quote(const std::string& s) {
     return q + "'";
 }
 
+// Okabe and Ito's colour-blind-safe palette, with dash patterns for grey-scale prints.
+const char* const palette =
+    "set linetype 1 lc rgb '#0072B2' dt 1\nset linetype 2 lc rgb '#D55E00' dt 2\nset linetype 3 lc rgb '#009E73' dt 3\n"
+    "set linetype 4 lc rgb '#000000' dt 4\nset linetype 5 lc rgb '#CC79A7' dt 5\nset linetype 6 lc rgb '#E69F00' dt 6\n"
+    "set linetype 7 lc rgb '#56B4E9' dt 1\nset linetype 8 lc rgb '#F0E442' dt 2\nset linetype cycle 8\n";
+
 std::string script(const PlotSpec& spec, const std::string& name) {
-    std::string gp = "set datafile separator ','\nset key outside right top box\nset grid\n";
+    std::string gp = std::string("set datafile separator ','\nset datafile missing 'null'\nset key outside right top box\nset grid\n") +
+                     palette;
+    if (spec.zero_line) gp += "set xzeroaxis lt -1 lw 1\n";
+    if (spec.motion_arrow)
+        gp += "set arrow 1 from graph 0.22, graph 0.93 to graph 0.04, graph 0.93 lw 2 lc rgb '#444444'\n"
+              "set label 1 'motion of the punch' at graph 0.23, graph 0.93 left tc rgb '#444444'\n";
     gp += "set title " + quote(spec.title) + "\nset xlabel " + quote(spec.xlabel) + "\nset ylabel " + quote(spec.ylabel) + "\n";
     if (spec.logx) gp += "set logscale x\nset format x '10^{%T}'\n";
     if (spec.logy) gp += "set logscale y\nset format y '10^{%T}'\n";
@@ -39,8 +50,8 @@ std::string script(const PlotSpec& spec, const std::string& name) {
     for (std::size_t i = 0; i < spec.curves.size(); ++i) {
         const Curve& c = spec.curves[i];
         plot += (i ? ", " : "") + quote(c.data_file.empty() ? spec.data_file : c.data_file) + " using " +
-                std::to_string(c.x_column) + ":" + std::to_string(c.column) + " skip 1 with " + spec.style + " title " +
-                quote(c.title);
+                std::to_string(c.x_column) + ":" + std::to_string(c.column) + " skip 1 with " +
+                (c.style.empty() ? spec.style : c.style) + (c.title.empty() ? " notitle" : " title " + quote(c.title));
     }
     for (const char* term : {"pngcairo size 1000,620 enhanced font ',11'", "svg size 1000,620 enhanced"}) {
         const std::string ext = std::string(term).rfind("png", 0) == 0 ? ".png" : ".svg";

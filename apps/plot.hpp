@@ -15,6 +15,7 @@ struct Curve {
     int column;             ///< 1-based data column for y
     std::string data_file{};  ///< file name in the output directory; empty: PlotSpec::data_file
     int x_column = 1;
+    std::string style{};    ///< empty: PlotSpec::style
 };
 
 struct PlotSpec {
@@ -23,6 +24,8 @@ struct PlotSpec {
     std::vector<Curve> curves;
     bool logx = false, logy = false;
     std::string style = "linespoints pointinterval 25 lw 2";
+    bool zero_line = false;         ///< draw y = 0 (pressures that go negative)
+    bool motion_arrow = false;      ///< mark the direction of motion (the punch moves toward -x)
     std::string extra;              ///< more gnuplot commands (ranges, key placement); program text only
 };
 

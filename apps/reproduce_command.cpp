@@ -2,6 +2,7 @@
 // mu = 600, 800, 1000): the parabolic-punch table side by side with punchkit's converged values,
 // and the analogues of Fig. 2 (flat punch) and Fig. 3 (parabolic punch) as CSV, PNG and SVG.
 #include <cmath>
+#include <vector>
 #include <cstdio>
 
 #include "commands.hpp"
@@ -59,6 +60,53 @@ std::string csv_text(const Profiles& p) {
         f += "\n";
     }
     return f;
+}
+
+// The field's flagship curve: the normalized friction T/P sqrt(Theta_f R/P) = gamma - e of the parabolic
+// punch against mu (log axis, 0.01 to 1e6) for eps = 0.25, 1, 8 and a thick layer (100), kl = 1000,
+// n = 128. Unresolved points (error estimate > 1e-6: slow motion, mu < 1) are plotted apart, as open
+// symbols, and flagged in the CSV and JSON.
+std::string friction_curve(OutputDir& dir, JsonWriter& j, bool& plotted) {
+    const double eps_list[4] = {0.25, 1, 8, 100};
+    std::vector<double> mus{0.01, 0.0316227766016838, 0.1, 0.316227766016838};
+    for (int k = 0; k <= 24; ++k) mus.push_back(std::pow(10.0, k / 4.0));
+    std::string csv = "mu";
+    for (double eps : eps_list) csv += ",friction_eps" + fmt("%g", eps) + ",unresolved_eps" + fmt("%g", eps);
+    csv += "\n";
+    int unresolved = 0;
+    j.begin_array("friction");
+    for (double mu : mus) {
+        csv += format_number(mu);
+        for (double eps : eps_list) {
+            const ParabolicPunchSolution s =
+                solve_parabolic_punch(KernelTable({kappa, eps, mu, 1000}), {.n = 128, .indentation = false});
+            const bool ok = s.resolved();
+            unresolved += !ok;
+            csv += "," + format_number(ok ? s.friction() : NAN) + "," + format_number(ok ? NAN : s.friction());
+            j.begin_object().number("eps", eps).number("mu", mu).number("friction", s.friction())
+                .number("error_estimate", s.error_estimate).boolean("resolved", ok).end_object();
+        }
+        csv += "\n";
+    }
+    j.end_array();
+    dir.write("friction_vs_mu.csv", csv);
+    PlotSpec spec;
+    spec.title = "Rolling friction of the parabolic punch against speed ({/Symbol k} = 1.8, kl = 1000)";
+    spec.xlabel = "{/Symbol m} = {/Symbol l} V / a  (relative wake length, proportional to the speed)";
+    spec.ylabel = "T/P ({/Symbol Q}_f R/P)^{1/2} = {/Symbol g} - e";
+    spec.data_file = "friction_vs_mu.csv";
+    spec.logx = true;
+    spec.extra = "set xrange [0.005:2e6]\nset logscale y\nset format y '10^{%T}'\nset yrange [1e-4:100]";
+    for (int e = 0; e < 4; ++e) {
+        const std::string name = eps_list[e] == 100 ? "thick layer, {/Symbol e} = 100" : "{/Symbol e} = " + fmt("%g", eps_list[e]);
+        spec.curves.push_back({name, 2 + 2 * e, {}, 1, "linespoints lt " + std::to_string(e + 1) + " pt 7 ps 0.8 lw 2"});
+        spec.curves.push_back({e ? "" : "unresolved (estimate > 10^{-6})", 3 + 2 * e, {}, 1,
+                               "points lt " + std::to_string(e + 1) + " pt 6 ps 1.2"});
+    }
+    plotted = render_plot(spec, dir, "friction_vs_mu") && plotted;
+    return "wrote " + dir.file("friction_vs_mu") + ".csv" + (plotted ? ", .png, .svg" : "") + " (friction against speed; " +
+           std::to_string(unresolved) + " of " + std::to_string(4 * mus.size()) +
+           " points unresolved at n = 128, drawn as open circles: slow motion, mu < 1)\n";
 }
 
 }  // namespace
@@ -164,11 +212,12 @@ void add_reproduce_command(CLI::App& app, Command& cmd) {
                     dir.write(base + ".csv", csv_text(pr));
                     PlotSpec spec;
                     spec.title = std::string(fig == 2 ? "Fig. 2 analogue: flat punch" : "Fig. 3 analogue: parabolic punch") +
-                                 ", eps = " + fmt("%g", eps) + " (kappa = 1.8, kl = 1000)";
+                                 ", {/Symbol e} = " + fmt("%g", eps) + " ({/Symbol k} = 1.8, kl = 1000)";
+                    spec.zero_line = spec.motion_arrow = true;
                     spec.xlabel = "x = X/a (moving frame)";
                     spec.ylabel = "pressure q(x) a / P";
                     spec.data_file = base + ".csv";
-                    for (int c = 0; c < 3; ++c) spec.curves.push_back({"mu = " + fmt("%g", mu_values[c]), c + 2});
+                    for (int c = 0; c < 3; ++c) spec.curves.push_back({"{/Symbol m} = " + fmt("%g", mu_values[c]), c + 2});
                     spec.curves.push_back({"elastic layer (kl = 0)", 5});
                     if (fig == 2) spec.extra = "set xrange [-1:1]";
                     plotted = render_plot(spec, dir, base) && plotted;
@@ -206,17 +255,21 @@ void add_reproduce_command(CLI::App& app, Command& cmd) {
                 const std::string base = "fig2_unilateral_eps" + fmt("%g", eps);
                 dir.write(base + ".csv", csv_text(pr));
                 PlotSpec spec;
-                spec.title = "Flat punch, eps = " + fmt("%g", eps) + ": linear (full contact) against unilateral contact";
+                spec.title = "Flat punch, {/Symbol e} = " + fmt("%g", eps) + ": linear (full contact) against unilateral contact";
+                spec.zero_line = spec.motion_arrow = true;
                 spec.xlabel = "x = X/a (moving frame)";
                 spec.ylabel = "pressure q(x) a / P";
                 spec.data_file = base + ".csv";
-                for (int c = 0; c < 3; ++c) spec.curves.push_back({"linear, mu = " + fmt("%g", mu_values[c]), c + 2});
-                for (int c = 0; c < 3; ++c) spec.curves.push_back({"unilateral, mu = " + fmt("%g", mu_values[c]), c + 5});
+                for (int c = 0; c < 3; ++c) spec.curves.push_back({"linear, {/Symbol m} = " + fmt("%g", mu_values[c]), c + 2});
+                for (int c = 0; c < 3; ++c) spec.curves.push_back({"unilateral, {/Symbol m} = " + fmt("%g", mu_values[c]), c + 5});
                 spec.extra = "set xrange [-1:1]\nset yrange [-1:6]";
                 plotted = render_plot(spec, dir, base) && plotted;
                 text += "wrote " + dir.file(base) + ".csv" + (plotted ? ", .png, .svg" : "") + "\n";
             }
-            j.end_array().end_object();
+            j.end_array();
+            // ---- the friction-against-speed curve
+            text += friction_curve(dir, j, plotted);
+            j.end_object();
             dir.write("results.json", j.str() + "\n");
             text += "wrote " + dir.file("results.json") + "\n" + dir.replaced_note();
             if (!plotted)
