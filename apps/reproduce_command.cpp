@@ -64,9 +64,9 @@ std::string csv_text(const Profiles& p) {
 
 // The field's flagship curve: the normalized friction T/P sqrt(Theta_f R/P) = gamma - e of the parabolic
 // punch against mu (log axis, 0.01 to 1e6) for eps = 0.25, 1, 8 and a thick layer (100), kl = 1000,
-// n = 128. Unresolved points (error estimate > 1e-6: slow motion, mu < 1) are plotted apart, as open
+// n = 2 x --n (128 by default). Unresolved points (error estimate > 1e-6: slow motion, mu < 1) are plotted apart, as open
 // symbols, and flagged in the CSV and JSON.
-std::string friction_curve(OutputDir& dir, JsonWriter& j, bool& plotted) {
+std::string friction_curve(OutputDir& dir, JsonWriter& j, bool& plotted, int n) {
     const double eps_list[4] = {0.25, 1, 8, 100};
     std::vector<double> mus{0.01, 0.0316227766016838, 0.1, 0.316227766016838};
     for (int k = 0; k <= 24; ++k) mus.push_back(std::pow(10.0, k / 4.0));
@@ -79,7 +79,7 @@ std::string friction_curve(OutputDir& dir, JsonWriter& j, bool& plotted) {
         csv += format_number(mu);
         for (double eps : eps_list) {
             const ParabolicPunchSolution s =
-                solve_parabolic_punch(KernelTable({kappa, eps, mu, 1000}), {.n = 128, .indentation = false});
+                solve_parabolic_punch(KernelTable({kappa, eps, mu, 1000}), {.n = n, .indentation = false});
             const bool ok = s.resolved();
             unresolved += !ok;
             csv += "," + format_number(ok ? s.friction() : NAN) + "," + format_number(ok ? NAN : s.friction());
@@ -106,7 +106,7 @@ std::string friction_curve(OutputDir& dir, JsonWriter& j, bool& plotted) {
     plotted = render_plot(spec, dir, "friction_vs_mu") && plotted;
     return "wrote " + dir.file("friction_vs_mu") + ".csv" + (plotted ? ", .png, .svg" : "") + " (friction against speed; " +
            std::to_string(unresolved) + " of " + std::to_string(4 * mus.size()) +
-           " points unresolved at n = 128, drawn as open circles: slow motion, mu < 1)\n";
+           " points unresolved at n = " + std::to_string(n) + ", drawn as open circles: slow motion, mu < 1)\n";
 }
 
 }  // namespace
@@ -268,7 +268,7 @@ void add_reproduce_command(CLI::App& app, Command& cmd) {
             }
             j.end_array();
             // ---- the friction-against-speed curve
-            text += friction_curve(dir, j, plotted);
+            text += friction_curve(dir, j, plotted, 2 * n);
             j.end_object();
             dir.write("results.json", j.str() + "\n");
             text += "wrote " + dir.file("results.json") + "\n" + dir.replaced_note();
