@@ -186,16 +186,18 @@ Output run_solve(Args& a, bool kl_given, bool punch_given, bool n_given, bool va
     int failed = 0;
     bool tol_met = true;
     for (std::size_t i = 0; i < cases.size(); ++i) {
+        std::string failure;  // a list goes on past a failed case; a single case reports it as it is
         try {
             sols[i] = solve_physical_case(cases[i], a.points, progress_line());
         } catch (const NumericalFailure& e) {
             if (cases.size() == 1) throw;
-            std::fprintf(stderr, "\r\033[Kpunchkit: solve: V = %g, P = %g: %s\n", cases[i].V, cases[i].P, e.what());
-            ++failed;
-            continue;
+            failure = e.what();
         } catch (const InvalidParameter& e) {
             if (cases.size() == 1) throw;
-            std::fprintf(stderr, "\r\033[Kpunchkit: solve: V = %g, P = %g: %s\n", cases[i].V, cases[i].P, e.what());
+            failure = e.what();
+        }
+        if (!failure.empty()) {
+            std::fprintf(stderr, "\r\033[Kpunchkit: solve: V = %g, P = %g: %s\n", cases[i].V, cases[i].P, failure.c_str());
             ++failed;
             continue;
         }

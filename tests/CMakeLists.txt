@@ -26,7 +26,7 @@ target_link_libraries(punchkit_fpe_tests PRIVATE punchkit GTest::gtest_main)
 gtest_discover_tests(punchkit_fpe_tests DISCOVERY_TIMEOUT 60)
 
 if(PUNCHKIT_BUILD_APPS)
-  add_executable(punchkit_cli_tests test_cli.cpp test_cli_reliability.cpp)
+  add_executable(punchkit_cli_tests test_cli.cpp test_cli_reliability.cpp test_cli_friction.cpp)
   target_link_libraries(punchkit_cli_tests PRIVATE GTest::gtest_main)
   target_compile_definitions(punchkit_cli_tests PRIVATE PUNCHKIT_CLI="$<TARGET_FILE:punchkit_cli>")
   add_dependencies(punchkit_cli_tests punchkit_cli)
