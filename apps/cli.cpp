@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 
 #include "commands.hpp"
 #include "files.hpp"
@@ -74,6 +75,52 @@ std::vector<double> parse_number_list(const std::string& text, const char* optio
         pos = comma + 1;
     }
     return out;
+}
+
+namespace {
+
+std::vector<double> parse_range(const std::string& text, const char* option) {
+    const std::size_t c1 = text.find(':'), c2 = text.find(':', c1 + 1);
+    const std::string allowed = "FIRST:LAST:COUNT with finite numbers and an integer COUNT in [1, 10000000]";
+    if (c2 == std::string::npos || text.find(':', c2 + 1) != std::string::npos) throw InvalidParameter(option, text, allowed);
+    const std::vector<double> ends = parse_number_list(text.substr(0, c1) + "," + text.substr(c1 + 1, c2 - c1 - 1), option);
+    char* end = nullptr;
+    const std::string count_text = text.substr(c2 + 1);
+    const long count = std::strtol(count_text.c_str(), &end, 10);
+    if (count_text.empty() || *end != '\0' || count < 1 || count > 10000000) throw InvalidParameter(option, text, allowed);
+    std::vector<double> out(count);
+    for (long i = 0; i < count; ++i)
+        out[i] = count == 1 ? ends[0] : i == count - 1 ? ends[1] : ends[0] + (ends[1] - ends[0]) * i / (count - 1);
+    return out;
+}
+
+std::vector<double> read_points(const std::string& path, const char* option) {
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) throw InvalidParameter(option, "@" + path, std::string("a readable file (") + std::strerror(errno) + ")");
+    constexpr std::size_t limit = 64u << 20;
+    std::string text;
+    char buf[65536];
+    std::size_t got;
+    while ((got = std::fread(buf, 1, sizeof buf, f)) > 0 && text.size() <= limit) text.append(buf, got);
+    const bool bad = std::ferror(f);
+    std::fclose(f);
+    if (bad) throw InvalidParameter(option, "@" + path, "a readable file (reading failed)");
+    if (text.size() > limit) throw InvalidParameter(option, "@" + path, "a file of at most 64 MiB");
+    for (char& c : text)
+        if (c == ' ' || c == '\n' || c == '\t' || c == '\r') c = ',';
+    std::string joined;  // runs of separators count as one
+    for (char c : text)
+        if (!(c == ',' && (joined.empty() || joined.back() == ','))) joined += c;
+    if (!joined.empty() && joined.back() == ',') joined.pop_back();
+    return parse_number_list(joined, option);
+}
+
+}  // namespace
+
+std::vector<double> parse_points(const std::string& text, const char* option) {
+    if (!text.empty() && text[0] == '@') return read_points(text.substr(1), option);
+    if (text.find(':') != std::string::npos) return parse_range(text, option);
+    return parse_number_list(text, option);
 }
 
 void add_punch_options(CLI::App& sub, PunchArgs& a, const std::string& x_default) {

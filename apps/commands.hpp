@@ -29,6 +29,9 @@ CLI::Option* add_integer(CLI::App& sub, const std::string& name, int& target, in
 void warn_unresolved(const std::string& what, double error_estimate, int n);
 /// Parses "a,b,c" into finite doubles; the error names the option.
 std::vector<double> parse_number_list(const std::string& text, const char* option);
+/// A list of points: "a,b,c", a range "first:last:count" (count in [1, 1e7], evenly spaced, both ends
+/// included), or "@FILE" (numbers separated by commas or white space, at most 64 MiB).
+std::vector<double> parse_points(const std::string& text, const char* option);
 
 /// The options shared by the punch commands (rectangular, parabolic).
 struct PunchArgs {

@@ -16,7 +16,10 @@ void add_kernel_command(CLI::App& app, Command& cmd) {
     auto args = std::make_shared<Args>();
     CLI::App* sub = app.add_subcommand("kernel", "Evaluate F1..F4, K2, F, dF/dw, G (eqs 2.2-2.5, section 4)");
     add_layer_options(*sub, args->p);
-    sub->add_option("--w", args->w, "comma-separated w = xi - x in [-2, 2]")->capture_default_str();
+    sub->add_option("--w", args->w,
+                    "w = xi - x in [-2, 2]: a comma-separated list, a range FIRST:LAST:COUNT (e.g. -2:2:100001), or @FILE "
+                    "(numbers separated by commas or white space; @/dev/stdin reads standard input)")
+        ->capture_default_str();
     sub->add_option("--method", args->method, "fast (FFT tables) or reference (GSL quadrature)")->capture_default_str();
     sub->add_option("--format", args->format, "json, csv or table")->capture_default_str();
     sub->callback([args, &cmd] {
@@ -27,7 +30,7 @@ void add_kernel_command(CLI::App& app, Command& cmd) {
             parse_format(args->format);
             if (args->method != "fast" && args->method != "reference")
                 throw InvalidParameter("method", args->method, "fast or reference");
-            const std::vector<double> ws = parse_number_list(args->w, "w");
+            const std::vector<double> ws = parse_points(args->w, "w");
             for (double w : ws) require_in_range("w", w, -2.0, 2.0);
             if (dry_run) return Output{};
             Output out;

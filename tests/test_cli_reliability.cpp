@@ -322,3 +322,17 @@ TEST(CliReliability, FormatsAndEmptyValuesAreValidated) {
     const auto bad = run_argv({"rectangular", "--variant", "\xff\xfe"});
     EXPECT_TRUE(valid_utf8(bad.err)) << bad.err;
 }
+
+TEST(CliReliability, KernelPointsFromARangeOrAFile) {
+    // more points than the OS argument limit allows as a list: a range and a file give the same values
+    const auto range = run_argv({"kernel", "--w", "-2:2:20001", "--format", "csv"});
+    ASSERT_EQ(range.code, 0) << range.err;
+    EXPECT_EQ(std::count(range.out.begin(), range.out.end(), '\n'), 20001 + 6);  // 5 scalar lines, header, rows
+    const std::string f = scratch("w.txt");
+    write(f, "-1.5\n0.25  1,\n");
+    const auto file = run_argv({"kernel", "--w", "@" + f});
+    const auto list = run_argv({"kernel", "--w", "-1.5,0.25,1"});
+    ASSERT_EQ(file.code, 0) << file.err;
+    EXPECT_EQ(file.out, list.out);
+    for (const std::string bad : {"1:2", "1:2:0", "a:2:3", "@/nonexistent/w"}) EXPECT_EQ(run_argv({"kernel", "--w", bad}).code, 2) << bad;
+}
