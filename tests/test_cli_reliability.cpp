@@ -270,8 +270,10 @@ TEST(CliReliability, SweepJsonMarksEachPointAndFailuresExitThree) {
 
 TEST(CliReliability, InterruptedSweepKeepsTheRowsItComputed) {
     const std::string out = scratch("sweep.csv");
-    std::vector<std::string> storage{PUNCHKIT_CLI, "sweep", "--punch", "parabolic", "--eps", "0.25,1,8", "--mu",
-                                     "1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16,17,18,19,20", "--n", "512", "--threads", "1"};
+    std::string mus;
+    for (int i = 1; i <= 60; ++i) mus += (i > 1 ? "," : "") + std::to_string(i);
+    std::vector<std::string> storage{PUNCHKIT_CLI, "sweep", "--punch", "parabolic", "--eps", "0.25,1,8", "--mu", mus,
+                                     "--n", "256", "--threads", "1"};
     std::vector<char*> argv;
     for (auto& s : storage) argv.push_back(s.data());
     argv.push_back(nullptr);
@@ -284,7 +286,7 @@ TEST(CliReliability, InterruptedSweepKeepsTheRowsItComputed) {
     posix_spawn_file_actions_destroy(&fa);
     // wait until two rows are there (header: 3 comment lines + column names), then interrupt
     int lines = 0;
-    for (int i = 0; i < 1200 && lines < 6; ++i) {
+    for (int i = 0; i < 4800 && lines < 6; ++i) {  // up to 240 s (sanitizer builds are slow)
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
         const std::string s = slurp(out);
         lines = static_cast<int>(std::count(s.begin(), s.end(), '\n'));
