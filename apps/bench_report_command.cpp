@@ -91,7 +91,7 @@ void add_bench_report_command(CLI::App& app, Command& cmd) {
     sub->add_option("--out", *out_dir, "output directory")->capture_default_str();
     add_integer(*sub, "--max-n", *max_n, 16, 4096, "largest N (powers of two from 8)");
     sub->callback([out_dir, max_n, &cmd] {
-        cmd.format = "text";
+        cmd.report = true;
         cmd.action = [out_dir, max_n](bool dry_run) {
             require_in_range("max-n", *max_n, 16, 4096);
             if (dry_run) return Output{};

@@ -83,6 +83,7 @@ std::vector<double> parse_range(const std::string& text, const char* option) {
     const std::size_t c1 = text.find(':'), c2 = text.find(':', c1 + 1);
     const std::string allowed = "FIRST:LAST:COUNT with finite numbers and an integer COUNT in [1, 10000000]";
     if (c2 == std::string::npos || text.find(':', c2 + 1) != std::string::npos) throw InvalidParameter(option, text, allowed);
+    if (text.substr(0, c2).find(',') != std::string::npos) throw InvalidParameter(option, text, allowed);
     const std::vector<double> ends = parse_number_list(text.substr(0, c1) + "," + text.substr(c1 + 1, c2 - c1 - 1), option);
     char* end = nullptr;
     const std::string count_text = text.substr(c2 + 1);
@@ -90,7 +91,7 @@ std::vector<double> parse_range(const std::string& text, const char* option) {
     if (count_text.empty() || *end != '\0' || count < 1 || count > 10000000) throw InvalidParameter(option, text, allowed);
     std::vector<double> out(count);
     for (long i = 0; i < count; ++i)
-        out[i] = count == 1 ? ends[0] : i == count - 1 ? ends[1] : ends[0] + (ends[1] - ends[0]) * i / (count - 1);
+        out[i] = count == 1 ? ends[0] : i == count - 1 ? ends[1] : ends[0] * (1 - double(i) / (count - 1)) + ends[1] * (double(i) / (count - 1));
     return out;
 }
 
@@ -206,25 +207,32 @@ int run_cli(int argc, const char* const* argv, const OutputSink& sink, std::stri
     for (CLI::App* sub : app.get_subcommands({}))
         for (CLI::Option* o : sub->get_options())
             if (o->get_type_name() == "FLOAT") o->check(finite_number_text);
+    std::string early;  // --help or --version text, written outside the handlers below
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp&) {
-        sink(app.help());
-        return 0;
+        early = app.help();
     } catch (const CLI::CallForVersion& e) {
-        sink(std::string(e.what()) + "\n");
-        return 0;
+        early = std::string(e.what()) + "\n";
     } catch (const CLI::CallForAllHelp&) {
-        sink(app.help("", CLI::AppFormatMode::All));
-        return 0;
+        early = app.help("", CLI::AppFormatMode::All);
     } catch (const CLI::ParseError& e) {
         err = printable_utf8(std::string("punchkit: ") + e.what(), 1000) + "\n";
         return 2;
     }
+    if (!early.empty()) {
+        try {
+            sink(early);
+            return 0;
+        } catch (const IoError& e) {
+            err = std::string("punchkit: ") + e.what() + "\n";
+            return 1;
+        }
+    }
     try {
         if (!cmd.action) throw InvalidParameter("command", "(none)", "one of the subcommands");
         Output result = cmd.action(dry_run);
-        const Format f = result.text.empty() ? parse_format(cmd.format, cmd.jsonl) : Format::json;
+        const Format f = cmd.report ? Format::json : parse_format(cmd.format, cmd.jsonl);  // reports: text
         if (f == Format::json) result.scalars.insert(result.scalars.begin(), {"version", std::string(version)});
         if (!dry_run) sink(render(result, f));
         return result.exit_code;

@@ -18,6 +18,7 @@ struct Command {
     std::function<Output(bool dry_run)> action;
     std::string format = "json";  ///< set by the chosen subcommand's callback (validated by parse_format)
     bool jsonl = false;           ///< the subcommand also accepts --format jsonl (sweep)
+    bool report = false;          ///< the subcommand prints a text report (reproduce, bench-report): no --format
     OutputSink sink;              ///< standard output, for commands that stream their rows (sweep)
 };
 

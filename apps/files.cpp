@@ -40,11 +40,22 @@ void write_all(int fd, const std::string& content, const std::string& tmp) {
 
 }  // namespace
 
+// The permissions a newly created file gets (mkstemp makes 0600): 0666 less the umask, read once (the
+// first file is written by the main thread).
+static mode_t file_mode() {
+    static const mode_t mode = [] {
+        const mode_t mask = ::umask(0);
+        ::umask(mask);
+        return static_cast<mode_t>(0666 & ~mask);
+    }();
+    return mode;
+}
+
 void write_file_atomic(const std::string& path, const std::string& content) {
     std::string tmp = parent_of(path) + "/.punchkit-tmp-XXXXXX";
     const int fd = ::mkstemp(tmp.data());
     if (fd < 0) fail("create a file in", parent_of(path), errno);
-    ::fchmod(fd, 0644);
+    ::fchmod(fd, file_mode());
     write_all(fd, content, tmp);
     if (::fsync(fd) != 0 && errno != EINVAL) {
         const int err = errno;

@@ -53,34 +53,44 @@ std::string script(const PlotSpec& spec, const std::string& name) {
                 std::to_string(c.x_column) + ":" + std::to_string(c.column) + " skip 1 with " +
                 (c.style.empty() ? spec.style : c.style) + (c.title.empty() ? " notitle" : " title " + quote(c.title));
     }
+    // `out`: the output's base name; punchkit passes a temporary one (-e) and renames the files after
+    gp += "if (!exists('out')) out = " + quote(name) + "\n";
     for (const char* term : {"pngcairo size 1000,620 enhanced font ',11'", "svg size 1000,620 enhanced"}) {
         const std::string ext = std::string(term).rfind("png", 0) == 0 ? ".png" : ".svg";
-        gp += std::string("set terminal ") + term + "\nset output " + quote(name + ext + ".partial") + "\n" + plot +
-              "\nunset output\n";
+        gp += std::string("set terminal ") + term + "\nset output out.'" + ext + "'\n" + plot + "\nunset output\n";
     }
     return gp;
 }
 
-// Runs `gnuplot script` in dir, stderr to log, without a shell; true when it exits 0.
-bool run_gnuplot(const std::string& dir, const std::string& script_name, const std::string& log_name) {
+// Runs `gnuplot -e "out='<out>'" script` in dir, stderr to log, without a shell; true when it exits 0.
+bool run_gnuplot(const std::string& dir, const std::string& script_name, const std::string& out, const std::string& log_name) {
     posix_spawn_file_actions_t fa;
     posix_spawn_file_actions_init(&fa);
     posix_spawn_file_actions_addchdir_np(&fa, dir.c_str());
     posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
     posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
     posix_spawn_file_actions_addopen(&fa, 2, log_name.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    std::string prog = "gnuplot", arg = script_name;
-    char* argv[] = {prog.data(), arg.data(), nullptr};
+    std::string prog = "gnuplot", e = "-e", set_out = "out='" + out + "'", arg = script_name;  // out: our own name
+    char* argv[] = {prog.data(), e.data(), set_out.data(), arg.data(), nullptr};
+    posix_spawnattr_t attr;  // the child gets default signal actions (the program ignores SIGPIPE)
+    posix_spawnattr_init(&attr);
+    sigset_t defaults;
+    sigemptyset(&defaults);
+    sigaddset(&defaults, SIGPIPE);
+    posix_spawnattr_setsigdefault(&attr, &defaults);
+    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGDEF);
     pid_t pid = 0;
-    const int rc = posix_spawnp(&pid, "gnuplot", &fa, nullptr, argv, environ);
+    const int rc = posix_spawnp(&pid, "gnuplot", &fa, &attr, argv, environ);
     posix_spawn_file_actions_destroy(&fa);
+    posix_spawnattr_destroy(&attr);
     if (rc != 0) return false;
     running_child = pid;
     int status = 0;
-    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    pid_t w;
+    while ((w = waitpid(pid, &status, 0)) < 0 && errno == EINTR) {
     }
     running_child = 0;
-    return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    return w == pid && WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 
 }  // namespace
@@ -102,11 +112,13 @@ bool gnuplot_available() {
 bool render_plot(const PlotSpec& spec, OutputDir& dir, const std::string& name) {
     dir.write(name + ".gp", script(spec, name));
     if (!gnuplot_available()) return false;
-    const std::string log = name + ".gnuplot.log";
-    if (!run_gnuplot(dir.path(), name + ".gp", log))
+    const std::string log = name + ".gnuplot.log", partial = ".punchkit-partial-" + name;
+    if (!run_gnuplot(dir.path(), name + ".gp", partial, log)) {
+        for (const char* ext : {".png", ".svg"}) std::remove(dir.file(partial + ext).c_str());
         throw IoError("gnuplot failed on '" + dir.file(name + ".gp") + "' (its messages: '" + dir.file(log) + "')");
+    }
     std::remove(dir.file(log).c_str());
-    for (const char* ext : {".png", ".svg"}) dir.commit(name + ext + ".partial", name + ext);
+    for (const char* ext : {".png", ".svg"}) dir.commit(partial + ext, name + ext);
     return true;
 }
 

@@ -118,7 +118,7 @@ void add_reproduce_command(CLI::App& app, Command& cmd) {
     sub->add_option("--out", *out_dir, "output directory")->capture_default_str();
     add_integer(*sub, "--n", *n_modes, 8, 1024, "modes/collocation points (the table converges by n = 32)");
     sub->callback([out_dir, n_modes, &cmd] {
-        cmd.format = "text";
+        cmd.report = true;
         cmd.action = [out_dir, n_modes](bool dry_run) {
             require_in_range("n", *n_modes, 8, 1024);
             if (dry_run) return Output{};
@@ -274,7 +274,7 @@ void add_reproduce_command(CLI::App& app, Command& cmd) {
             text += "wrote " + dir.file("results.json") + "\n" + dir.replaced_note();
             if (!plotted)
                 text += "gnuplot was not found or failed: the CSV data and the .gp scripts are written; install\n"
-                        "gnuplot (apt-get install gnuplot-nox) and run 'gnuplot FILE.gp' to draw the plots.\n";
+                        "gnuplot (apt-get install gnuplot-nox), change to the output directory and run 'gnuplot FILE.gp'.\n";
             Output out;
             out.text = text;
             return out;

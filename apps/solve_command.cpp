@@ -81,7 +81,7 @@ Output single_case(const PhysicalCase& c, const PhysicalSolution& s) {
 
 // Several cases: a CSV table with a header row, or a JSON array of case objects (no pressure profiles).
 std::string case_table(const std::vector<PhysicalCase>& cases, const std::vector<std::optional<PhysicalSolution>>& sols,
-                       Format f) {
+                       const std::vector<std::string>& failures, Format f) {
     std::vector<std::string> names;
     for (auto [k, v] : case_fields(cases[0], PhysicalSolution{})) names.push_back(k);
     std::string text = f == Format::json ? "[" : "";
@@ -99,7 +99,9 @@ std::string case_table(const std::vector<PhysicalCase>& cases, const std::vector
             JsonWriter j;
             j.begin_object().string("version", version).string("punch", cases[i].punch);
             for (std::size_t k = 0; k < names.size(); ++k) j.number(names[k].c_str(), values[k]);
-            j.integer("n", s.n).boolean("resolved", resolved).end_object();
+            j.integer("n", s.n).boolean("resolved", resolved);
+            if (!failures[i].empty()) j.string("failure", printable_utf8(failures[i], 2000));
+            j.end_object();
             text += (i ? "," : "") + j.str();
         } else {
             for (double v : values) text += format_number(v) + (f == Format::csv ? "," : "\t");
@@ -109,27 +111,30 @@ std::string case_table(const std::vector<PhysicalCase>& cases, const std::vector
     return f == Format::json ? text + "]\n" : text;
 }
 
-// The friction coefficient against V (log axis), one curve per P.
-void plot_friction(const std::string& out_dir, const std::vector<PhysicalCase>& cases,
-                   const std::vector<std::optional<PhysicalSolution>>& sols) {
-    OutputDir dir(out_dir, "out");
-    std::string csv = "V,friction_coefficient,P,resolved\n";
-    for (std::size_t i = 0; i < cases.size(); ++i)
-        if (sols[i])
-            csv += format_number(cases[i].V) + "," + format_number(sols[i]->friction_coefficient) + "," +
-                   format_number(cases[i].P) + "," + (sols[i]->resolved() ? "1" : "0") + "\n";
-    dir.write("solve_friction.csv", csv);
+// The friction coefficient against V (log axis), one curve (one data file) per P.
+void plot_friction(OutputDir& dir, const std::vector<PhysicalCase>& cases, const std::vector<std::optional<PhysicalSolution>>& sols) {
     PlotSpec spec;
     spec.title = "Rolling friction of the parabolic punch against speed (R = " + format_number(cases[0].R) +
                  " m, h = " + format_number(cases[0].h) + " m)";
     spec.xlabel = "speed V [m/s]";
-    spec.ylabel = "friction coefficient T/P";
-    spec.data_file = "solve_friction.csv";
+    spec.ylabel = "friction coefficient T/P  (punch moving toward -x)";
     spec.logx = true;
-    spec.extra = "set datafile missing 'null'";
-    spec.curves.push_back({"T/P (punch moving toward -x)", 2});
+    std::vector<double> loads;
+    for (const auto& c : cases)
+        if (loads.empty() || loads.back() != c.P) loads.push_back(c.P);  // cases run P outer, V inner
+    for (std::size_t k = 0; k < loads.size(); ++k) {
+        std::string csv = "V,friction_coefficient,resolved\n";
+        for (std::size_t i = 0; i < cases.size(); ++i)
+            if (sols[i] && cases[i].P == loads[k])
+                csv += format_number(cases[i].V) + "," + format_number(sols[i]->friction_coefficient) + "," +
+                       (sols[i]->resolved() ? "1" : "0") + "\n";
+        const std::string file = loads.size() == 1 ? "solve_friction.csv" : "solve_friction_P" + std::to_string(k + 1) + ".csv";
+        dir.write(file, csv);
+        spec.curves.push_back({"P = " + format_number(loads[k]) + " N/m", 2, file});
+    }
     if (!render_plot(spec, dir, "solve_friction"))
-        std::fprintf(stderr, "punchkit: gnuplot not found: data in %s\n", dir.file("solve_friction.csv").c_str());
+        std::fprintf(stderr, "punchkit: gnuplot not found: data in %s (cd there and run 'gnuplot solve_friction.gp')\n",
+                     printable_utf8(dir.path()).c_str());
 }
 
 // The case with flags applied over the config file (flags override the file).
@@ -182,7 +187,11 @@ Output run_solve(Args& a, bool kl_given, bool punch_given, bool n_given, bool va
     if (!a.plot.empty() && (a.plot != "friction" || c.punch != "parabolic"))
         throw InvalidParameter("plot", a.plot, "friction (the parabolic punch's friction coefficient against V)");
     if (dry_run) return Output{};
+    std::optional<OutputDir> dir;  // checked before anything is solved
+    if (!a.plot.empty()) dir.emplace(a.out_dir, "out");
+    const bool tty = isatty(STDERR_FILENO);
     std::vector<std::optional<PhysicalSolution>> sols(cases.size());
+    std::vector<std::string> failures(cases.size());
     int failed = 0;
     bool tol_met = true;
     for (std::size_t i = 0; i < cases.size(); ++i) {
@@ -196,12 +205,13 @@ Output run_solve(Args& a, bool kl_given, bool punch_given, bool n_given, bool va
             if (cases.size() == 1) throw;
             failure = e.what();
         }
+        if (tty) std::fputs("\r\033[K", stderr);  // the progress line
         if (!failure.empty()) {
-            std::fprintf(stderr, "\r\033[Kpunchkit: solve: V = %g, P = %g: %s\n", cases[i].V, cases[i].P, failure.c_str());
+            std::fprintf(stderr, "punchkit: solve: V = %g, P = %g: %s\n", cases[i].V, cases[i].P, printable_utf8(failure, 2000).c_str());
+            failures[i] = failure;
             ++failed;
             continue;
         }
-        if (isatty(STDERR_FILENO)) std::fputs("\r\033[K", stderr);
         const PhysicalSolution& s = *sols[i];
         char what[96];
         std::snprintf(what, sizeof what, "solve (V = %g m/s, P = %g N/m)", cases[i].V, s.P);
@@ -209,9 +219,9 @@ Output run_solve(Args& a, bool kl_given, bool punch_given, bool n_given, bool va
         tol_met = tol_met && s.tolerance_met;
         warn_unresolved(what, s.error_estimate, s.n);
     }
-    if (!a.plot.empty()) plot_friction(a.out_dir, cases, sols);
+    if (dir) plot_friction(*dir, cases, sols);
     Output out = cases.size() == 1 ? single_case(cases[0], *sols[0]) : Output{};
-    if (cases.size() > 1) out.text = case_table(cases, sols, f);
+    if (cases.size() > 1) out.text = case_table(cases, sols, failures, f);
     if (failed) std::fprintf(stderr, "punchkit: solve: %d of %zu cases failed (null in their rows): exit code 3\n", failed, cases.size());
     out.exit_code = failed ? 3 : tol_met ? 0 : 4;
     return out;

@@ -30,7 +30,7 @@ constexpr std::size_t max_cases = 100000;
 
 const std::vector<std::string> flat_outputs{"P_per_g", "e_over_a", "sif_left", "sif_right", "min_Phi", "error_estimate",
                                             "error_P_per_g", "error_e_over_a"};
-const std::vector<std::string> parabolic_outputs{"a", "gamma", "e", "g", "P_hat", "friction", "error_estimate"};
+const std::vector<std::string> parabolic_outputs{"a", "gamma", "e", "g", "P_hat", "error_estimate", "friction"};
 
 std::vector<std::string> split_names(const std::string& s) {
     std::vector<std::string> out;
@@ -171,8 +171,8 @@ void plot_output(const Args& a, OutputDir& dir, const Output& out, const std::ve
     for (std::size_t e = 0; e < eps_list.size(); ++e)
         spec.curves.push_back({"{/Symbol e} = " + format_number(eps_list[e]), static_cast<int>(e) + 2});
     if (!render_plot(spec, dir, name))
-        std::fprintf(stderr, "punchkit: gnuplot not found: data in %s, script %s\n", dir.file(name + ".csv").c_str(),
-                     dir.file(name + ".gp").c_str());
+        std::fprintf(stderr, "punchkit: gnuplot not found: data in %s (cd there and run 'gnuplot %s.gp')\n",
+                     printable_utf8(dir.path()).c_str(), name.c_str());
 }
 
 // Solves the cases on `workers` threads; the calling thread emits finished rows in case order.
@@ -188,8 +188,10 @@ void run_cases(const std::vector<LayerParameters>& cases, unsigned workers, cons
                 results[i] = solve(i);
             } catch (const NumericalFailure& e) {
                 results[i].failure = e.what();
-            } catch (const InvalidParameter& e) {  // e.g. forced sine-mapped nodes at mu < 1
+            } catch (const InvalidParameter& e) {  // e.g. forced sine-mapped nodes, mu < 0.01 with kl > 0
                 results[i].failure = e.what();
+            } catch (const std::exception& e) {  // e.g. bad_alloc at a large n on many threads
+                results[i].failure = std::string("error: ") + e.what();
             }
             ready[i] = true;
             ++done;

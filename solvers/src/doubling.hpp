@@ -32,7 +32,7 @@ auto solve_doubling_n(Options o, double tolerance, int max_n, Solve solve, Error
             if (e <= tolerance) return s;
             if (s.error_estimate < lowest_estimate / 1.5) lowest_estimate = s.error_estimate, stalls = 0;
             else ++stalls;
-            if (e < best_error) best_error = e, best = std::move(s);
+            if (!best || e < best_error) best_error = e, best = std::move(s);  // NaN errors too: never empty
             if (stalls >= 4) return *best;
         } catch (const NumericalFailure&) {
             if (last && !best) throw;

@@ -139,10 +139,13 @@ struct Residual {
     }
 };
 
+// f(a, n), or NaN where there is no solution (or a rounding step outside the supported range).
 double safe(const Residual& f, double a, int n) {
     try {
         return f(a, n);
     } catch (const NumericalFailure&) {
+        return std::nan("");
+    } catch (const InvalidParameter&) {
         return std::nan("");
     }
 }
@@ -163,15 +166,17 @@ std::optional<Bracket> scan(const Residual& f, double a_lo, double a_hi, int n) 
     return std::nullopt;
 }
 
-// Around a root a0 of a coarser solve: a bracket at n modes, widened geometrically.
+// Around a root a0 of a coarser solve: a bracket at n modes, widened geometrically up to the admissible
+// range, else a scan of the whole range at n.
 std::optional<Bracket> bracket_near(const Residual& f, double a0, double a_lo, double a_hi, int n) {
     const double f0 = safe(f, a0, n);
-    if (!std::isfinite(f0)) return std::nullopt;
-    for (double d = 1e-4; d < 1; d *= 8) {
+    if (!std::isfinite(f0)) return scan(f, a_lo, a_hi, n);
+    for (double d = 1e-4;; d *= 8) {
         const double a1 = std::clamp(f0 < 0 ? a0 * (1 + d) : a0 / (1 + d), a_lo, a_hi), f1 = safe(f, a1, n);
         if (std::isfinite(f1) && (f1 < 0) != (f0 < 0)) return f0 < 0 ? Bracket{a0, a1, f0, f1} : Bracket{a1, a0, f1, f0};
+        if (a1 == a_lo || a1 == a_hi) break;
     }
-    return std::nullopt;
+    return scan(f, a_lo, a_hi, n);
 }
 
 // The half-widths a whose eps = h/a and mu = lambda V/a are in the supported range (physical_eps_*,
@@ -179,8 +184,10 @@ std::optional<Bracket> bracket_near(const Residual& f, double a0, double a_lo, d
 // root cannot be in it.
 Bracket admissible_range(const PhysicalCase& c, const Residual& f, double hertz, int n) {
     const double kl = layer(c, 1.0).kl;
-    const double a_lo = std::max({hertz * 1e-6, c.h / physical_eps_max, c.lambda * c.V / 1e15});
-    const double a_eps = c.h / physical_eps_min, a_mu = kl > 0 ? c.lambda * c.V / min_viscous_mu : a_eps;
+    const double a_lo = std::max({hertz * 1e-6, c.h / physical_eps_max, c.lambda * c.V / 1e15}) * (1 + 1e-12);
+    // (1 - 1e-12): h/a_eps and lambda V/a_mu must not round below the limits they stand for
+    const double a_eps = c.h / physical_eps_min * (1 - 1e-12);
+    const double a_mu = kl > 0 ? c.lambda * c.V / min_viscous_mu * (1 - 1e-12) : a_eps;
     const double a_hi = std::min({hertz * 1e6, a_eps, a_mu});
     const std::string inputs = " (with R = " + num(c.R) + " m, h = " + num(c.h) + " m, G = " + num(c.G) + " Pa, V = " + num(c.V) +
                                " m/s, lambda = " + num(c.lambda) + " s)";

@@ -11,14 +11,19 @@ std::string format_value(double v) {
     std::snprintf(buf, sizeof buf, "%.17g", v);
     return buf;
 }
-// Length of the valid UTF-8 sequence starting at s[i], or 0 when the bytes there are not one.
+// Length of the valid UTF-8 sequence (RFC 3629: no overlong forms, surrogates or code points above
+// U+10FFFF) starting at s[i], or 0 when the bytes there are not one; control characters but newline and tab count as
+// invalid (an error message must not carry terminal escapes).
 std::size_t utf8_length(const std::string& s, std::size_t i) {
-    const unsigned char c = static_cast<unsigned char>(s[i]);
-    std::size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+    const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[i + k]); };
+    const unsigned char c = byte(0);
+    if (c < 0x80) return (c < 0x20 && c != '\n' && c != '\t') || c == 0x7f ? 0 : 1;
+    const std::size_t len = c >= 0xc2 && c <= 0xdf ? 2 : c >= 0xe0 && c <= 0xef ? 3 : c >= 0xf0 && c <= 0xf4 ? 4 : 0;
     if (len == 0 || i + len > s.size()) return 0;
-    for (std::size_t k = 1; k < len; ++k)
-        if ((static_cast<unsigned char>(s[i + k]) >> 6) != 0x2) return 0;
-    if (len == 2 && c < 0xc2) return 0;  // overlong
+    const unsigned char lo = c == 0xe0 ? 0xa0 : c == 0xf0 ? 0x90 : 0x80, hi = c == 0xed ? 0x9f : c == 0xf4 ? 0x8f : 0xbf;
+    if (byte(1) < lo || byte(1) > hi) return 0;
+    for (std::size_t k = 2; k < len; ++k)
+        if ((byte(k) >> 6) != 0x2) return 0;
     return len;
 }
 }  // namespace
