@@ -1,6 +1,8 @@
 #include "punchkit/collocation_matrix.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
 
 #include "punchkit/chebyshev.hpp"
@@ -54,39 +56,93 @@ const char* singular_scheme(Variant v, const LayerParameters& p, double l, Nodes
 }
 
 namespace {
+int power_of_two_at_least(double m) {
+    int p = 64;
+    while (p < m) p *= 2;
+    return p;
+}
+}  // namespace
 
-// A_kj = Lg_kj + ln eps + F_w(x_j - x_k) - kl (N/M) r_j(k), F_w = F - kl chi(s) expm1(s) ln|w|, where
-// r(k) maps the nodal Phi to the fine-grid product integral of chi expm1 ln|w| (windowed_log.hpp).
+int fine_grid_size(int n, double eps, double mu) {
+    const double m = std::max({2.0 * n, fine_points_per_eps / eps, mu < separable_mu_min ? fine_points_per_mu / mu : 0.0});
+    return power_of_two_at_least(m);
+}
+
+bool uses_fine_grid(const LayerParameters& p, double l) { return p.eps / l < fine_grid_eps_max; }
+
+namespace {
+
+// Adds to row k of A (system A Phi = N g) the fine-grid integral (pi/M) sum_q c_q Phi(x_q) of the
+// degree-(n-1) interpolant of the nodal Phi at the M zeros of T_M (M > n, a power of 2, so no fine
+// node is a coarse node), as (N/M) r_i with r = I^T c (I the interpolation, by two DCTs per row).
+// fill(k, x_fine, theta_fine, c) writes the M samples of row k.
+template <class Fill>
+void add_fine_rows(int n, int m, Eigen::MatrixXd& A, const Fill& fill) {
+    std::vector<double> xf(m), thf(m);
+    for (int q = 0; q < m; ++q) thf[q] = M_PI * (q + 0.5) / m, xf[q] = std::cos(thf[q]);
+#pragma omp parallel
+    {
+        std::vector<double> c(m), v(m), head(n), r(n);
+        fftw_plan to_cos = fftw_locked_plan([&] { return fftw_plan_r2r_1d(m, c.data(), v.data(), FFTW_REDFT10, FFTW_ESTIMATE); });
+        fftw_plan to_nodes =
+            fftw_locked_plan([&] { return fftw_plan_r2r_1d(n, head.data(), r.data(), FFTW_REDFT01, FFTW_ESTIMATE); });
+#pragma omp for schedule(dynamic, 4)
+        for (int k = 0; k < n; ++k) {
+            fill(k, xf, thf, c);
+            fftw_execute(to_cos);  // v_j = 2 sum_q c_q cos(j psi_q)
+            for (int j = 0; j < n; ++j) head[j] = 0.5 * v[j];
+            fftw_execute(to_nodes);  // r_i = head_0 + 2 sum_j head_j cos(j theta_i)
+            for (int i = 0; i < n; ++i) A(k, i) += r[i] / m;
+        }
+        fftw_locked_destroy(to_cos);
+        fftw_locked_destroy(to_nodes);
+    }
+}
+
+// K(w) at w = l (x_q - x_k) from a pair lookup at |w|.
+template <class Lookup>
+double signed_lookup(const Lookup& f, double w) {
+    const KernelTable::Pair v = f(std::fabs(w));
+    return w >= 0 ? v.plus : v.minus;
+}
+
+// Windowed split (mu < 1): A_kj = Lg_kj + [fine-grid integral of F_w(l(x_q - x_k)) - kl h ln|x_q - x_k|]_kj,
+// F_w = ln(eps/l) + F - kl h ln|v| with h(v) = chi(l v/mu) expm1(l v/mu) (windowed_log.hpp): the windowed
+// log part is integrated exactly for the fine interpolant, the C^8 remainder F_w by the fine Gauss rule,
+// both on M >= windowed_fine_size points (the remainder on the n coarse nodes erred like (spacing/mu)^10).
 void add_windowed_part(const KernelTable& kernel, int n, double l, Eigen::MatrixXd& A) {
-    // On a zone of half-length l: F(l v) = [F(l v) - kl h(l v) ln|v|] + kl h(l v) ln|v|, the bracket C^8.
     const LayerParameters& p = kernel.parameters();
-    const std::vector<double> x = chebyshev_nodes(n), theta = chebyshev_angles(n);
+    const std::vector<double> theta = chebyshev_angles(n), x = chebyshev_nodes(n);
     auto h = [scale = l / p.mu](double v) { return windowed_expm1(v * scale); };
     const double log_eps = std::log(p.eps / l);
-#pragma omp parallel for schedule(dynamic, 8)
-    for (int k = 0; k < n; ++k)
-        for (int j = k; j < n; ++j) {
-            const double d = x[k] - x[j];  // = -(x_j - x_k) >= 0
-            const KernelTable::Pair f = kernel.F_pair(l * d);
-            const double sing = d > 0 ? p.kl * std::log(d) : 0.0;
-            A(k, j) += log_eps + f.minus - (d > 0 ? h(-d) * sing : 0.0);
-            if (j != k) A(j, k) += log_eps + f.plus - h(d) * sing;
+    const int m = std::max(windowed_fine_size(n, p.mu / l), fine_grid_size(n, p.eps / l, p.mu / l));
+    auto F = [&kernel](double a) { return kernel.F_pair(a); };
+    add_fine_rows(n, m, A, [&](int k, const std::vector<double>& xf, const std::vector<double>&, std::vector<double>& c) {
+        thread_local std::unique_ptr<WindowedLogRow> fine;
+        if (!fine || fine->size() != m) fine = std::make_unique<WindowedLogRow>(m);
+        const std::vector<double>& lg = fine->row(theta[k], h);  // Lg^M(x_k, x_q) h(x_q - x_k)
+        for (int q = 0; q < m; ++q) {
+            const double v = xf[q] - x[k];
+            c[q] = log_eps + signed_lookup(F, l * v) - p.kl * h(v) * std::log(std::fabs(v)) - p.kl * lg[q];
         }
-    WindowedLogRow fine(windowed_fine_size(n, p.mu / l));
-    const int m = fine.size();
-    std::vector<double> c(m), v(m), head(n), r(n);
-    fftw_plan to_cos = fftw_locked_plan([&] { return fftw_plan_r2r_1d(m, c.data(), v.data(), FFTW_REDFT10, FFTW_ESTIMATE); });
-    fftw_plan to_nodes =
-        fftw_locked_plan([&] { return fftw_plan_r2r_1d(n, head.data(), r.data(), FFTW_REDFT01, FFTW_ESTIMATE); });
-    for (int k = 0; k < n; ++k) {
-        c = fine.row(theta[k], h);
-        fftw_execute(to_cos);  // v_j = 2 sum_q c_q cos(j psi_q)
-        for (int j = 0; j < n; ++j) head[j] = 0.5 * v[j];
-        fftw_execute(to_nodes);  // r_i = head_0 + 2 sum_j head_j cos(j theta_i)
-        for (int i = 0; i < n; ++i) A(k, i) -= p.kl * (static_cast<double>(n) / m) * (r[i] / n);
-    }
-    fftw_locked_destroy(to_cos);
-    fftw_locked_destroy(to_nodes);
+    });
+}
+
+// Separable split with the regular part on the fine grid (thin layers: R(w) has structure on the scale
+// eps, analytic only in |Im w| < ~2 eps, so the coarse Gauss rule errs like exp(-4 n eps)).
+void add_fine_regular_part(const KernelTable& kernel, int n, double l, Eigen::MatrixXd& A) {
+    const LayerParameters& p = kernel.parameters();
+    const std::vector<double> x = chebyshev_nodes(n);
+    const double log_l = std::log(l);
+    const int m = fine_grid_size(n, p.eps / l, p.mu / l);
+    auto R = [&kernel](double a) { return kernel.regular_pair(a); };
+    add_fine_rows(n, m, A, [&](int k, const std::vector<double>& xf, const std::vector<double>&, std::vector<double>& c) {
+        for (int q = 0; q < m; ++q) {
+            const double w = l * (xf[q] - x[k]);
+            const double coef = p.viscous() ? p.kl * std::exp(w / p.mu) - 1.0 - p.kl : -1.0;
+            c[q] = signed_lookup(R, w) + log_l * coef;
+        }
+    });
 }
 
 }  // namespace
@@ -114,6 +170,7 @@ Eigen::MatrixXd flat_punch_matrix(const KernelTable& kernel, int n, Variant vari
     }
     // K(l v) = -(1 + kl) ln|v| + kl e^{l v/mu} ln|v| + [R(l v) - (1 + kl) ln l + kl e^{l v/mu} ln l].
     const double log_l = std::log(l);
+    const bool fine = uses_fine_grid(p, l);
     // Spectral split: A_kj = (1 + kl - kl e^{(x_j - x_k)/mu}) Lg_kj + R(x_j - x_k).
 #pragma omp parallel for schedule(dynamic, 8)
     for (int k = 0; k < n; ++k)
@@ -126,9 +183,11 @@ Eigen::MatrixXd flat_punch_matrix(const KernelTable& kernel, int n, Variant vari
                 A(k, j) *= 1.0 + p.kl - p.kl * e;
                 if (j != k) A(j, k) *= 1.0 + p.kl - p.kl / e;
             }
+            if (fine) continue;
             A(k, j) += r.minus + log_l * (p.kl * e - 1.0 - p.kl);
             if (j != k) A(j, k) += r.plus + log_l * (p.kl / e - 1.0 - p.kl);
         }
+    if (fine) add_fine_regular_part(kernel, n, l, A);
     return A;
 }
 
