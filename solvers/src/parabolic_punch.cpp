@@ -30,12 +30,33 @@ double ParabolicPunchSolution::pressure(double x) const {
 
 namespace {
 
+// Grid sizes: thin layers (eps < fine_grid_eps_max) need fine_points_per_eps/eps samples per direction (the
+// kernel is analytic only in |Im w| < ~2 eps: aliasing ~ exp(-4 q eps)); the windowed split's C^8 remainder
+// (mu < 1) parabolic_points_per_mu/mu, at most 2048; with mu < 1 at most 2^23/(log-row size) (collocation_matrix.hpp).
+constexpr double parabolic_points_per_mu = 64.0;
+int thin_layer_size(const LayerParameters& p) {
+    double m = p.eps < fine_grid_eps_max ? fine_points_per_eps / p.eps : 0.0;
+    if (p.viscous() && p.mu < separable_mu_min) {  // cost ~ q^2 + q x (log-row size): both bounded
+        m = std::max(m, std::min(parabolic_points_per_mu / p.mu, 2048.0));
+        m = std::min(m, 8388608.0 / windowed_fine_size(1, p.mu));
+    }
+    return static_cast<int>(std::ceil(m));
+}
+// The fine grid of the windowed log rows (one FFT of this size per coarse angle): at most 4096 (or 2n).
+int windowed_log_size(const LayerParameters& p, int n) {
+    return std::max(windowed_fine_size(n, p.mu), std::min(fine_grid_size(1, 1.0, p.mu), std::max(4096, 2 * n)));
+}
+int grid_size(const LayerParameters& p, int n, bool analytic) {
+    const int m = thin_layer_size(p);
+    return std::max(coefficient_grid_size(n, analytic), m > 0 ? coefficient_grid_size(m, true) : 0);
+}
+
 // Windowed split (mu < 1): dF/dxi = -(kl/mu) chi(s) e^s ln|w| + H_w(w), H_w = G + (kl/mu)[(chi e^s - 1) ln|w| + ln mu]
 // (w = tau - xi, s = w/mu). The first part enters as S(xi) = (kl/(mu M)) sum_q c_q phi(cos th_q) sin th_q with
 // c = WindowedLogRow::row(psi, chi e^s), projected on v_m by the midpoint rule over Q angles psi_i.
 Eigen::MatrixXd windowed_system_matrix(const KernelTable& kernel, int n) {
     const LayerParameters& p = kernel.parameters();
-    const int Q = coefficient_grid_size(n, false);
+    const int Q = grid_size(p, n, false);
     const double k = p.kl / p.mu, log_mu = std::log(p.mu);
     auto hw = [&kernel, k, log_mu, mu = p.mu](double d) {
         const KernelTable::Pair g = kernel.G_pair(d);
@@ -45,7 +66,7 @@ Eigen::MatrixXd windowed_system_matrix(const KernelTable& kernel, int n) {
                                  g.minus + k * ((windowed_exp(-d / mu) - 1) * l + log_mu)};
     };
     Eigen::MatrixXd M = kernel_coefficient_matrix(hw, n + 1, n, Q) / M_PI;
-    WindowedLogRow fine(windowed_fine_size(n, p.mu));
+    WindowedLogRow fine(windowed_log_size(p, n));
     const int m = fine.size();
     const std::vector<double>& th = fine.angles();
     std::vector<double> y(m), Y(m), col(Q), colc(Q);
@@ -74,7 +95,7 @@ Eigen::MatrixXd windowed_system_matrix(const KernelTable& kernel, int n) {
 Eigen::MatrixXd system_matrix(const KernelTable& kernel, int n, Variant variant) {
     const LayerParameters& p = kernel.parameters();
     const bool analytic = variant == Variant::spectral && (!p.viscous() || p.mu >= separable_mu_min);
-    const int q = coefficient_grid_size(n, analytic);
+    const int q = variant == Variant::paper ? coefficient_grid_size(n, analytic) : grid_size(p, n, analytic);
     const double k = p.kl / p.mu;
     if (variant == Variant::paper) {
         const Eigen::MatrixXd G =
@@ -127,7 +148,7 @@ double force_kernel_moment(const KernelTable& kernel, const Eigen::VectorXd& phi
     if (p.viscous() && p.mu < separable_mu_min) {
         // Psi = sum_i (pi/q) F_w(tau - x_i) - kl (pi/M) sum_q Lg^M(tau, x_q) h2(tau - x_q), with
         // h2 = chi(s) expm1(s) and F_w = F - kl h2 ln|w| (C^8): windowed_log.hpp.
-        const int q = 2 * n + 32;
+        const int q = std::max(2 * n + 32, thin_layer_size(p));
         const std::vector<double> th = chebyshev_angles(q), x = chebyshev_nodes(q);
         auto h2 = [mu = p.mu](double w) { return windowed_expm1(w / mu); };
         std::vector<double> psi(q, 0.0);
@@ -139,7 +160,7 @@ double force_kernel_moment(const KernelTable& kernel, const Eigen::VectorXd& phi
                 psi[j] += (M_PI / q) * (f.plus - (d > 0 ? h2(d) * l : 0.0));
                 if (i != j) psi[i] += (M_PI / q) * (f.minus - h2(-d) * l);
             }
-        WindowedLogRow fine(windowed_fine_size(n, p.mu));
+        WindowedLogRow fine(windowed_log_size(p, n));
         for (int j = 0; j < q; ++j) {
             const std::vector<double>& c = fine.row(th[j], [&](double w) { return h2(-w); });
             double sum = 0.0;
@@ -151,7 +172,7 @@ double force_kernel_moment(const KernelTable& kernel, const Eigen::VectorXd& phi
     // Spectral: Psi = sum_i (pi/q) F_reg(tau - x_i) + kl [pi ln 2 - pi e^{tau/mu} L(tau)], where
     // L(tau) = I_0 ln 2 + 2 sum_k (-1)^k I_k T_k(tau)/k is the log potential of e^{-x/mu} (exact),
     // and F_reg = R - ln eps (KernelTable::regular_pair). Psi is analytic: Gauss rules converge fast.
-    const int q = 2 * n + 32;
+    const int q = std::max(2 * n + 32, thin_layer_size(p));
     const std::vector<double> th = chebyshev_angles(q), x = chebyshev_nodes(q);
     std::vector<double> psi(q, 0.0);
     for (int j = 0; j < q; ++j)

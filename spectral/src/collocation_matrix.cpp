@@ -64,7 +64,8 @@ int power_of_two_at_least(double m) {
 }  // namespace
 
 int fine_grid_size(int n, double eps, double mu) {
-    const double m = std::max({2.0 * n, fine_points_per_eps / eps, mu < separable_mu_min ? fine_points_per_mu / mu : 0.0});
+    const double by_mu = mu < separable_mu_min ? std::min(fine_points_per_mu / mu, fine_grid_mu_cap) : 0.0;
+    const double m = std::max({2.0 * n, fine_points_per_eps / eps, by_mu});
     return power_of_two_at_least(m);
 }
 

@@ -35,9 +35,11 @@ inline constexpr double sine_map_stretch_from = 100.0, sine_map_beta_per_decade 
 /// in |Im w| < ~2 eps, so its Gauss–Chebyshev rule on the n nodes errs like exp(-4 n eps) (9e-4 at eps = 0.01,
 /// n = 256, measured). It is then integrated against the degree-(n-1) interpolant of Phi on a fine grid of
 /// fine_grid_size points (zeros of T_M): fine_points_per_eps/eps, for mu < 1 also fine_points_per_mu/mu (the C^8
-/// remainder of the windowed split), at least 2n, rounded up to a power of 2. The windowed split (mu < 1)
+/// remainder of the windowed split, capped), at least 2n, rounded up to a power of 2. The windowed split (mu < 1)
 /// always uses the fine grid.
 inline constexpr double fine_grid_eps_max = 0.2, fine_points_per_eps = 16.0, fine_points_per_mu = 96.0;
+/// The mu term is capped (cost ~ n M): below mu = 96/16384 ~ 0.006 the windowed remainder is resolved less well.
+inline constexpr double fine_grid_mu_cap = 16384.0;
 int fine_grid_size(int n, double eps, double mu);
 bool uses_fine_grid(const LayerParameters& p, double half_length = 1.0);
 /// Collocation nodes of the spectral variant: automatic (sine-mapped from kl l/mu >= sine_map_min_kl_over_mu
