@@ -232,3 +232,48 @@ TEST(FlatPunch, SineMappedElasticLayerMatchesGalerkin) {
     EXPECT_NEAR(s.e_over_a, 0.0, 1e-13);
     EXPECT_NEAR(s.sif_left, s.sif_right, 1e-9);
 }
+
+TEST(FlatPunch, ThinLayerMatchesGalerkinAtN256) {
+    // eps < 0.2: the regular part (scale eps) on the fine grid. Reference: the Galerkin method above with a
+    // 2048-point tensor rule on F1 (no fine-grid code). Before the fine grid: 9e-4 at eps = 0.01, N = 256.
+    for (double eps : {0.01, 0.03})
+        for (double kappa : {1.2, 3.0}) {
+            const KernelTable k({kappa, eps, 1.0, 0.0});
+            const FlatPunchSolution s = solve_flat_punch(k, {256, Variant::spectral, false});
+            const double galerkin = galerkin_elastic_force(k, 256, 2048);
+            std::printf("  eps=%g kappa=%g: P %.15g, Galerkin %.15g, rel %.1e\n", eps, kappa, s.P_per_g, galerkin,
+                        std::fabs(s.P_per_g / galerkin - 1));
+            EXPECT_NEAR(s.P_per_g, galerkin, 1e-12 * galerkin) << "eps=" << eps << " kappa=" << kappa;
+        }
+}
+
+TEST(FlatPunch, ThinLayerTendsToTheLocalLimit) {
+    // eps -> 0 (kl = 0): int phi K1((xi - x)/eps) dxi -> eps phi(x) int K1 = pi eps phi(x) 4(kappa-1)/(kappa+1)^2,
+    // so P/g -> (kappa+1)^2/(2 (kappa-1) eps); the edges correct it by O(eps) (measured rate printed).
+    double prev = 0;
+    for (double eps : {0.04, 0.02, 0.01}) {
+        const double kappa = 1.8, limit = (kappa + 1) * (kappa + 1) / (2 * (kappa - 1) * eps);
+        const FlatPunchSolution s = solve_flat_punch(KernelTable({kappa, eps, 1.0, 0.0}), {256, Variant::spectral, false});
+        const double d = s.P_per_g / limit - 1;
+        std::printf("  eps=%g: P/limit - 1 = %.4e (/eps %.4f)\n", eps, d, d / eps);
+        EXPECT_GT(d, 0.0);
+        EXPECT_LT(d, 0.5 * eps);
+        if (prev > 0) EXPECT_NEAR(prev / d, 2.0, 0.2) << "first order in eps";
+        prev = d;
+    }
+}
+
+TEST(FlatPunch, WindowedSplitTwelveDigitsAtN256) {
+    // mu < 1, kl/mu <= 1000: the windowed remainder on the fine grid (96/mu points). Reference: Chebyshev nodes at
+    // N = 2048. Before: 2e-2 (mu = 0.01) and 1e-10 (mu = 0.1) at N = 256.
+    for (const LayerParameters& p : {LayerParameters{1.8, 0.25, 0.01, 10}, LayerParameters{2.5, 1.0, 0.1, 10},
+                                     LayerParameters{1.2, 0.05, 0.03, 3}}) {
+        const KernelTable k(p);
+        const FlatPunchSolution s = solve_flat_punch(k, {256, Variant::spectral, false});
+        const FlatPunchSolution r = solve_flat_punch(k, {2048, Variant::spectral, false});
+        const double dP = std::fabs(s.P_per_g / r.P_per_g - 1), de = std::fabs(s.e_over_a - r.e_over_a);
+        std::printf("  %s: |dP|/P %.1e, |de| %.1e\n", p.describe().c_str(), dP, de);
+        EXPECT_LT(dP, 1e-12) << p.describe();
+        EXPECT_LT(de, 1e-12) << p.describe();
+    }
+}

@@ -244,3 +244,20 @@ TEST(ParabolicPunch, SineMappedNodesResolveTheEdgeLayer) {
         EXPECT_LT(m.error_estimate, 1e-9);  // and useful (N vs N/2 alone: up to 1e-4 here)
     }
 }
+
+TEST(ParabolicPunch, ThinLayerMatchesTheIndependentCollocationAtN256) {
+    // eps < 0.2: coefficient grids of 16/eps points. Reference: the collocation method above with a 3000-point
+    // rule on the regular part. Before: 3e-4 (kl = 0) and 7e-4 (kl = 10) at eps = 0.01, N = 256.
+    for (const LayerParameters& p : {LayerParameters{1.8, 0.01, 1.0, 0.0}, LayerParameters{3.0, 0.03, 1.0, 0.0},
+                                     LayerParameters{1.8, 0.01, 100.0, 10.0}}) {
+        const KernelTable k(p);
+        const ParabolicPunchSolution s = solve_parabolic_punch(k, {256, Variant::spectral, false, true});
+        const Collocated c = collocation(k, 192, 3600);  // its own spread (n 160..192, quad 2400..3600) ~1e-11 in a, g
+        const double err = std::max(std::fabs(s.a / c.a - 1), std::fabs(s.g / c.g - 1));
+        const double derr = std::max(std::fabs(s.gamma - c.gamma), std::fabs(s.e - c.e)) / s.a;  // collocation noise ~1e-12
+        std::printf("  %s: a %.15g (collocation %.15g), a and g %.1e, gamma and e %.1e of a\n", p.describe().c_str(), s.a,
+                    c.a, err, derr);
+        EXPECT_LT(err, 2e-11) << p.describe();
+        EXPECT_LT(derr, 1e-10) << p.describe();
+    }
+}
