@@ -7,6 +7,7 @@
 
 #include "parameter_box.hpp"
 #include "punchkit/closed_forms.hpp"
+#include "punchkit/kernel_table.hpp"
 #include "punchkit/reference_kernel.hpp"
 
 using namespace punchkit;
@@ -95,4 +96,27 @@ TEST(ReferenceKernel, DerivativeFormulaMatchesFiniteDifferencesOfF) {
         const double fd = (ref.values(w + h).F - ref.values(w - h).F) / (2 * h);
         EXPECT_NEAR(ref.values(w).dFdw, fd, 1e-6 * (1 + std::fabs(fd))) << "w=" << w;
     }
+}
+
+TEST(ReferenceKernel, F4NearZeroMatchesTheSeries) {
+    // F4(s) = (e^s - 1) ln s + e^s (gamma + sum_k (-s)^k/(k k!)) for s > 0 (Ei's series), in long double.
+    // The direct QAGIU integrand's near-log singularity at y = -s cost 2.8e-8 at s = 5e-9 (issue 13).
+    for (double s : {5e-9, 1e-6, 1e-3, 0.3, 0.99}) {
+        long double sum = 0, term = 1;
+        for (int k = 1; k < 40; ++k) term *= -static_cast<long double>(s) / k, sum += term / k;
+        const long double es = std::exp(static_cast<long double>(s));
+        const double series = static_cast<double>((es - 1) * std::log(static_cast<long double>(s)) +
+                                                  es * (0.577215664901532860606512090082L + sum));
+        EXPECT_NEAR(reference_F4(s).value, series, 2e-15) << "s=" << s;
+    }
+}
+
+TEST(ReferenceKernel, AgreesWithTheFastPathAtTheIssuesFarPoint) {
+    // kappa = 1, eps = 1e4, mu = 1e8, kl = 1e8, w = 0.5 (issue 13: fast -5.23, reference -2.45). mpmath (30 digits)
+    // of the direct form (2.3): K2 = -4.25188478819e-8, so F = F1 + kl K2 = -5.228321422807. The reference's error
+    // was F4; what remains is the decomposition's rounding (~1e-16 absolute in K2) times kl.
+    const LayerParameters p{1.0, 1e4, 1e8, 1e8};
+    const double mpmath_F = -5.228321422807488;
+    EXPECT_NEAR(ReferenceKernel(p).evaluate(0.5).value.F, mpmath_F, 1e-6);
+    EXPECT_NEAR(KernelTable(p).F(0.5), mpmath_F, 1e-8);  // the fast path was right
 }

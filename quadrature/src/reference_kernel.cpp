@@ -127,6 +127,17 @@ Estimate reference_F4(double s) {
     (void)quiet;
     Workspace ws;
     double r = 0, e = 0;
+    if (s == 0) return {0.57721566490153286, 0.0};
+    if (s > 0 && s < 1) {
+        // -int_0^inf e^{-y} ln(s + y) dy = e^s (gamma + int_0^s e^{-z} ln z dz): the log at z = 0 by QAWS weights.
+        // (The direct QAGIU integrand has a near-log singularity at y = -s: 2.8e-8 off at s = 5e-9.)
+        Fn minus_exp = [](double z) { return std::exp(-z); };
+        gsl_function F{&call, &minus_exp};
+        gsl_integration_qaws_table* t = gsl_integration_qaws_table_alloc(0.0, 0.0, 1, 0);  // ln(z - 0)
+        check(gsl_integration_qaws(&F, 0.0, s, t, eps_abs, eps_rel, limit, ws.w, &r, &e), "qaws");
+        gsl_integration_qaws_table_free(t);
+        return {std::exp(s) * (0.57721566490153286 + r), std::exp(s) * e};
+    }
     if (s >= 0) {
         Fn f = [s](double y) { return -std::exp(-y) * std::log(s + y); };
         gsl_function F{&call, &f};

@@ -300,7 +300,8 @@ bool parabolic_uses_sine_map(Variant v, const LayerParameters& p, Nodes nodes, i
         return mapped;
     }
     return v == Variant::spectral && p.viscous() && p.mu >= separable_mu_min &&
-           p.kl >= parabolic_sine_map_min_kl_over_mu * p.mu && n <= parabolic_sine_map_max_n;
+           p.kl >= parabolic_sine_map_min_kl_over_mu * p.mu && n <= parabolic_sine_map_max_n &&
+           !thin_layer_on_chebyshev_nodes(p);
 }
 
 double parabolic_sine_map_beta(const LayerParameters& p) {

@@ -45,7 +45,11 @@ bool uses_sine_map(Variant v, const LayerParameters& p, double l, Nodes nodes) {
         if (!separable) throw InvalidParameter("mu", p.mu, ">= 1 (or kl = 0) for sine-mapped nodes");
         return true;
     }
-    return p.viscous() && separable && p.kl * l >= sine_map_min_kl_over_mu * p.mu;
+    return p.viscous() && separable && p.kl * l >= sine_map_min_kl_over_mu * p.mu && !thin_layer_on_chebyshev_nodes(p, l);
+}
+
+bool thin_layer_on_chebyshev_nodes(const LayerParameters& p, double l) {
+    return p.eps / l < thin_layer_chebyshev_eps_max && p.kl * l <= thin_layer_chebyshev_max_kl_over_mu * p.mu;
 }
 
 const char* singular_scheme(Variant v, const LayerParameters& p, double l, Nodes nodes) {

@@ -42,6 +42,12 @@ inline constexpr double fine_grid_eps_max = 0.2, fine_points_per_eps = 16.0, fin
 inline constexpr double fine_grid_mu_cap = 16384.0;
 int fine_grid_size(int n, double eps, double mu);
 bool uses_fine_grid(const LayerParameters& p, double half_length = 1.0);
+/// Automatic nodes on a thin layer: the sine-mapped scheme integrates the regular part (scale eps) on its n nodes
+/// (measured at N = 256, eps = 0.01, mu = 1, kl = 1e3: flat 7.4e-5, parabolic 8.5e-2), the Chebyshev-node scheme on
+/// the fine grid (2e-14, 1e-14; at kl/mu = 3e3 6.5e-14, 2e-14). So below eps/l = 0.05 and up to kl l/mu = 3000
+/// Chebyshev nodes are used.
+inline constexpr double thin_layer_chebyshev_eps_max = 0.05, thin_layer_chebyshev_max_kl_over_mu = 3000.0;
+bool thin_layer_on_chebyshev_nodes(const LayerParameters& p, double half_length = 1.0);
 /// Collocation nodes of the spectral variant: automatic (sine-mapped from kl l/mu >= sine_map_min_kl_over_mu
 /// when mu >= separable_mu_min), or forced (for comparisons; sine_mapped needs mu >= 1 or kl = 0).
 enum class Nodes { automatic, chebyshev, sine_mapped };
