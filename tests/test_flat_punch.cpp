@@ -277,3 +277,14 @@ TEST(FlatPunch, WindowedSplitTwelveDigitsAtN256) {
         EXPECT_LT(de, 1e-12) << p.describe();
     }
 }
+
+TEST(FlatPunch, ThinLayerWithAnEdgeLayerStaysOnChebyshevNodes) {
+    // eps < 0.05, kl/mu = 1e3: automatic nodes are Chebyshev nodes with the fine grid (the sine-mapped scheme
+    // integrates the scale-eps regular part on its own nodes: 7.4e-5 here at N = 256). Reference: N = 2048.
+    const KernelTable k({1.8, 0.01, 1.0, 1000.0});
+    EXPECT_STREQ(singular_scheme(Variant::spectral, k.parameters()), "separable");
+    const FlatPunchSolution s = solve_flat_punch(k, {256, Variant::spectral, false});
+    const FlatPunchSolution r = solve_flat_punch(k, {2048, Variant::spectral, false, 1.0, Nodes::chebyshev});
+    EXPECT_NEAR(s.P_per_g, r.P_per_g, 1e-12 * r.P_per_g);
+    EXPECT_NEAR(s.e_over_a, r.e_over_a, 1e-12);
+}

@@ -261,3 +261,15 @@ TEST(ParabolicPunch, ThinLayerMatchesTheIndependentCollocationAtN256) {
         EXPECT_LT(derr, 1e-10) << p.describe();
     }
 }
+
+TEST(ParabolicPunch, ThinLayerWithAnEdgeLayerStaysOnChebyshevNodes) {
+    // As the flat punch's test (sine-mapped nodes: 8.5e-2 here at N = 256). Reference: Chebyshev nodes at N = 1024.
+    const KernelTable k({1.8, 0.01, 1.0, 1000.0});
+    EXPECT_FALSE(parabolic_uses_sine_map(Variant::spectral, k.parameters(), Nodes::automatic, 256));
+    const ParabolicPunchSolution s = solve_parabolic_punch(k, {256, Variant::spectral, false, true});
+    const ParabolicPunchSolution r = solve_parabolic_punch(k, {1024, Variant::spectral, false, true, Nodes::chebyshev});
+    EXPECT_NEAR(s.a, r.a, 1e-12 * r.a);
+    EXPECT_NEAR(s.gamma, r.gamma, 1e-12 * std::fabs(r.gamma));
+    EXPECT_NEAR(s.e, r.e, 1e-12 * std::fabs(r.e));
+    EXPECT_NEAR(s.g, r.g, 1e-12 * r.g);
+}
