@@ -244,3 +244,32 @@ TEST(ParabolicPunch, SineMappedNodesResolveTheEdgeLayer) {
         EXPECT_LT(m.error_estimate, 1e-9);  // and useful (N vs N/2 alone: up to 1e-4 here)
     }
 }
+
+TEST(ParabolicPunch, ThinLayerMatchesTheIndependentCollocationAtN256) {
+    // eps < 0.2: coefficient grids of 16/eps points. Reference: the collocation method above with a 3000-point
+    // rule on the regular part. Before: 3e-4 (kl = 0) and 7e-4 (kl = 10) at eps = 0.01, N = 256.
+    for (const LayerParameters& p : {LayerParameters{1.8, 0.01, 1.0, 0.0}, LayerParameters{3.0, 0.03, 1.0, 0.0},
+                                     LayerParameters{1.8, 0.01, 100.0, 10.0}}) {
+        const KernelTable k(p);
+        const ParabolicPunchSolution s = solve_parabolic_punch(k, {256, Variant::spectral, false, true});
+        const Collocated c = collocation(k, 192, 3600);  // its own spread (n 160..192, quad 2400..3600) ~1e-11 in a, g
+        const double err = std::max(std::fabs(s.a / c.a - 1), std::fabs(s.g / c.g - 1));
+        const double derr = std::max(std::fabs(s.gamma - c.gamma), std::fabs(s.e - c.e)) / s.a;  // collocation noise ~1e-12
+        std::printf("  %s: a %.15g (collocation %.15g), a and g %.1e, gamma and e %.1e of a\n", p.describe().c_str(), s.a,
+                    c.a, err, derr);
+        EXPECT_LT(err, 2e-11) << p.describe();
+        EXPECT_LT(derr, 1e-10) << p.describe();
+    }
+}
+
+TEST(ParabolicPunch, ThinLayerWithAnEdgeLayerStaysOnChebyshevNodes) {
+    // As the flat punch's test (sine-mapped nodes: 8.5e-2 here at N = 256). Reference: Chebyshev nodes at N = 1024.
+    const KernelTable k({1.8, 0.01, 1.0, 1000.0});
+    EXPECT_FALSE(parabolic_uses_sine_map(Variant::spectral, k.parameters(), Nodes::automatic, 256));
+    const ParabolicPunchSolution s = solve_parabolic_punch(k, {256, Variant::spectral, false, true});
+    const ParabolicPunchSolution r = solve_parabolic_punch(k, {1024, Variant::spectral, false, true, Nodes::chebyshev});
+    EXPECT_NEAR(s.a, r.a, 1e-12 * r.a);
+    EXPECT_NEAR(s.gamma, r.gamma, 1e-12 * std::fabs(r.gamma));
+    EXPECT_NEAR(s.e, r.e, 1e-12 * std::fabs(r.e));
+    EXPECT_NEAR(s.g, r.g, 1e-12 * r.g);
+}
