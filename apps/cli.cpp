@@ -96,16 +96,8 @@ std::vector<double> parse_range(const std::string& text, const char* option) {
 }
 
 std::vector<double> read_points(const std::string& path, const char* option) {
-    std::FILE* f = std::fopen(path.c_str(), "rb");
-    if (!f) throw InvalidParameter(option, "@" + path, std::string("a readable file (") + std::strerror(errno) + ")");
     constexpr std::size_t limit = 64u << 20;
-    std::string text;
-    char buf[65536];
-    std::size_t got;
-    while ((got = std::fread(buf, 1, sizeof buf, f)) > 0 && text.size() <= limit) text.append(buf, got);
-    const bool bad = std::ferror(f);
-    std::fclose(f);
-    if (bad) throw InvalidParameter(option, "@" + path, "a readable file (reading failed)");
+    std::string text = read_file_prefix(path, limit, option, "@" + path);
     if (text.size() > limit) throw InvalidParameter(option, "@" + path, "a file of at most 64 MiB");
     for (char& c : text)
         if (c == ' ' || c == '\n' || c == '\t' || c == '\r') c = ',';

@@ -75,6 +75,18 @@ void write_file_atomic(const std::string& path, const std::string& content) {
     }
 }
 
+std::string read_file_prefix(const std::string& path, std::size_t max_bytes, const char* option, const std::string& shown) {
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) throw InvalidParameter(option, shown, std::string("a readable file (") + std::strerror(errno) + ")");
+    std::string text(max_bytes + 1, '\0');
+    const std::size_t got = std::fread(text.data(), 1, text.size(), f);
+    const bool bad = std::ferror(f);
+    std::fclose(f);
+    if (bad) throw InvalidParameter(option, shown, "a readable file (reading failed; a directory?)");
+    text.resize(got);
+    return text;
+}
+
 OutputDir::OutputDir(const std::string& path, const char* option) : path_(path.empty() ? "." : path) {
     namespace fs = std::filesystem;
     std::error_code ec;

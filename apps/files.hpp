@@ -38,6 +38,11 @@ private:
     std::vector<std::string> replaced_;
 };
 
+/// The first max_bytes + 1 bytes of the file `path` (one more than allowed, so that the caller can tell a
+/// file that is too large). InvalidParameter naming `option`, with `shown` as its value, when the file
+/// cannot be opened or read (e.g. a directory): input files are the user's input.
+std::string read_file_prefix(const std::string& path, std::size_t max_bytes, const char* option, const std::string& shown);
+
 /// Writes `content` to `path` through a temporary file in the same directory and rename(2).
 void write_file_atomic(const std::string& path, const std::string& content);
 

@@ -3,10 +3,8 @@
 // JSON array of cases, and --plot friction draws the friction coefficient against V.
 #include <unistd.h>
 
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <optional>
 
 #include "commands.hpp"
@@ -19,19 +17,6 @@
 
 namespace punchkit::app {
 namespace {
-
-// The case file's text, at most max_config_bytes (+1, so that a larger file is reported as such).
-std::string read_config(const std::string& path) {
-    std::FILE* f = std::fopen(path.c_str(), "rb");
-    if (!f) throw InvalidParameter("config", path, std::string("a readable file (") + std::strerror(errno) + ")");
-    std::string text(max_config_bytes + 1, '\0');
-    const std::size_t got = std::fread(text.data(), 1, text.size(), f);
-    const bool bad = std::ferror(f);
-    std::fclose(f);
-    if (bad) throw InvalidParameter("config", path, "a readable file (reading failed; a directory?)");
-    text.resize(got);
-    return text;
-}
 
 // On a terminal: the a search's steps on one overwritten stderr line.
 PhysicalProgress progress_line() {
@@ -141,7 +126,7 @@ void plot_friction(OutputDir& dir, const std::vector<PhysicalCase>& cases, const
 PhysicalCase assemble_case(Args& a, bool kl_given, bool punch_given, bool n_given, bool variant_given) {
     PhysicalCase c = a.c;
     if (!a.config.empty()) {
-        PhysicalCase from = physical_case_from_json(read_config(a.config));
+        PhysicalCase from = physical_case_from_json(read_file_prefix(a.config, max_config_bytes, "config", a.config));
         if (punch_given) from.punch = c.punch;
         if (n_given) from.n = c.n;
         if (variant_given) from.variant = parse_variant(a.variant);
