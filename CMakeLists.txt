@@ -30,19 +30,19 @@ include(GNUInstallDirs)
 #   quadrature/ the independent GSL reference path for the kernel
 #   solvers/    flat and parabolic punch solvers
 add_library(punchkit
-  spectral/src/errors.cpp
-  spectral/src/parameters.cpp
-  spectral/src/layer_symbol.cpp
-  spectral/src/closed_forms.cpp
-  spectral/src/uniform_grid.cpp
-  spectral/src/gauss_rules.cpp
-  spectral/src/kernel_table.cpp
-  spectral/src/chebyshev.cpp
-  spectral/src/collocation_matrix.cpp
-  spectral/src/coefficient_matrices.cpp
-  spectral/src/windowed_log.cpp
-  spectral/src/sine_map.cpp
-  spectral/src/memory.cpp
+  spectral/core/errors.cpp
+  spectral/core/parameters.cpp
+  spectral/core/memory.cpp
+  spectral/kernel/layer_symbol.cpp
+  spectral/kernel/closed_forms.cpp
+  spectral/kernel/uniform_grid.cpp
+  spectral/kernel/kernel_table.cpp
+  spectral/bases/gauss_rules.cpp
+  spectral/bases/chebyshev.cpp
+  spectral/bases/sine_map.cpp
+  spectral/bases/windowed_log.cpp
+  spectral/assembly/collocation_matrix.cpp
+  spectral/assembly/coefficient_matrices.cpp
   quadrature/src/reference_kernel.cpp
   quadrature/src/adaptive_coefficients.cpp
   solvers/src/flat_punch.cpp
@@ -59,6 +59,13 @@ target_include_directories(punchkit PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/solvers/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# The building blocks (spectral/kernel, bases, assembly; solvers/src) are not installed: they are included
+# as "spectral/bases/chebyshev.hpp" etc. by the library itself and, through punchkit_internal, by the
+# program, the tests and the benchmarks.
+target_include_directories(punchkit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_library(punchkit_internal INTERFACE)
+target_include_directories(punchkit_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(punchkit_internal INTERFACE punchkit PkgConfig::FFTW3)
 target_link_libraries(punchkit PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE PkgConfig::FFTW3 GSL::gsl Threads::Threads nlohmann_json::nlohmann_json)
 target_compile_options(punchkit PRIVATE -Wall -Wextra)
 
@@ -68,7 +75,7 @@ if(PUNCHKIT_BUILD_APPS OR PUNCHKIT_BUILD_FUZZERS)
   add_library(punchkit_app STATIC apps/cli.cpp apps/json_writer.cpp apps/output.cpp apps/kernel_command.cpp
     apps/reproduce_command.cpp apps/rectangular_command.cpp apps/parabolic_command.cpp
     apps/bench_report_command.cpp apps/solve_command.cpp apps/sweep_command.cpp apps/plot.cpp apps/files.cpp)
-  target_link_libraries(punchkit_app PUBLIC punchkit CLI11::CLI11)
+  target_link_libraries(punchkit_app PUBLIC punchkit_internal CLI11::CLI11)
   target_compile_options(punchkit_app PRIVATE -Wall -Wextra)
   add_executable(punchkit_cli apps/main.cpp)
   set_target_properties(punchkit_cli PROPERTIES OUTPUT_NAME punchkit)
@@ -81,7 +88,7 @@ if(PUNCHKIT_BUILD_FUZZERS)
   target_compile_options(cli_fuzzer PRIVATE -fsanitize=fuzzer)
   target_link_options(cli_fuzzer PRIVATE -fsanitize=fuzzer)
   add_executable(config_fuzzer fuzz/config_fuzzer.cpp)
-  target_link_libraries(config_fuzzer PRIVATE punchkit)
+  target_link_libraries(config_fuzzer PRIVATE punchkit_internal)
   target_compile_options(config_fuzzer PRIVATE -fsanitize=fuzzer)
   target_link_options(config_fuzzer PRIVATE -fsanitize=fuzzer)
 endif()

@@ -13,7 +13,7 @@
 #include "json_writer.hpp"
 #include "plot.hpp"
 #include "punchkit/errors.hpp"
-#include "punchkit/coefficient_matrices.hpp"
+#include "spectral/assembly/coefficient_matrices.hpp"
 #include "punchkit/flat_punch.hpp"
 #include "punchkit/parabolic_punch.hpp"
 

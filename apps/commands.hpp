@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "output.hpp"
-#include "punchkit/collocation_matrix.hpp"
+#include "spectral/assembly/collocation_matrix.hpp"
 #include "punchkit/parameters.hpp"
 
 namespace punchkit::app {

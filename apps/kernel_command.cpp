@@ -1,7 +1,7 @@
 // punchkit kernel: the layer kernel's functions at given w, by the fast or the reference path.
 #include "commands.hpp"
 #include "punchkit/errors.hpp"
-#include "punchkit/kernel_table.hpp"
+#include "punchkit/kernel.hpp"
 #include "punchkit/reference_kernel.hpp"
 
 namespace punchkit::app {

@@ -1,5 +1,5 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_kernel bench_kernel.cpp)
-target_link_libraries(bench_kernel PRIVATE punchkit benchmark::benchmark)
+target_link_libraries(bench_kernel PRIVATE punchkit_internal benchmark::benchmark)
 add_executable(bench_assembly bench_assembly.cpp)
-target_link_libraries(bench_assembly PRIVATE punchkit benchmark::benchmark)
+target_link_libraries(bench_assembly PRIVATE punchkit_internal benchmark::benchmark)

@@ -8,12 +8,12 @@
 #include <cmath>
 #include <map>
 
-#include "punchkit/adaptive_coefficients.hpp"
-#include "punchkit/chebyshev.hpp"
-#include "punchkit/coefficient_matrices.hpp"
+#include "quadrature/src/adaptive_coefficients.hpp"
+#include "spectral/bases/chebyshev.hpp"
+#include "spectral/assembly/coefficient_matrices.hpp"
 #include "punchkit/flat_punch.hpp"
 #include "punchkit/parabolic_punch.hpp"
-#include "punchkit/sine_map.hpp"
+#include "spectral/bases/sine_map.hpp"
 
 using namespace punchkit;
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <vector>
 
-#include "punchkit/kernel_table.hpp"
+#include "punchkit/kernel.hpp"
 #include "punchkit/reference_kernel.hpp"
 
 using namespace punchkit;

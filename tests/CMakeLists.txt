@@ -17,12 +17,12 @@ add_executable(punchkit_tests
   test_cache_threads.cpp
   test_friction.cpp
 )
-target_link_libraries(punchkit_tests PRIVATE punchkit GTest::gtest_main)
+target_link_libraries(punchkit_tests PRIVATE punchkit_internal GTest::gtest_main)
 gtest_discover_tests(punchkit_tests DISCOVERY_TIMEOUT 60)
 
 # A separate program: floating-point traps must not leak into other tests.
 add_executable(punchkit_fpe_tests test_fpe.cpp)
-target_link_libraries(punchkit_fpe_tests PRIVATE punchkit GTest::gtest_main)
+target_link_libraries(punchkit_fpe_tests PRIVATE punchkit_internal GTest::gtest_main)
 gtest_discover_tests(punchkit_fpe_tests DISCOVERY_TIMEOUT 60)
 
 if(PUNCHKIT_BUILD_APPS)

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "punchkit/flat_punch.hpp"
-#include "punchkit/kernel_table.hpp"
+#include "punchkit/kernel.hpp"
 
 using namespace punchkit;
 

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "punchkit/closed_forms.hpp"
+#include "spectral/kernel/closed_forms.hpp"
 #include "punchkit/reference_kernel.hpp"
 
 using namespace punchkit;

@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "punchkit/chebyshev.hpp"
-#include "punchkit/coefficient_matrices.hpp"
-#include "punchkit/gauss_rules.hpp"
+#include "spectral/bases/chebyshev.hpp"
+#include "spectral/assembly/coefficient_matrices.hpp"
+#include "spectral/bases/gauss_rules.hpp"
 
 using namespace punchkit;
 

@@ -5,7 +5,7 @@
 
 #include <map>
 
-#include "../solvers/src/doubling.hpp"
+#include "solvers/src/doubling.hpp"
 
 namespace {
 

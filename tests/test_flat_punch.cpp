@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "convergence_checks.hpp"
-#include "punchkit/chebyshev.hpp"
+#include "spectral/bases/chebyshev.hpp"
 #include "punchkit/errors.hpp"
 #include "punchkit/flat_punch.hpp"
 

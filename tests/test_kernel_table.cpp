@@ -6,7 +6,7 @@
 
 #include "parameter_box.hpp"
 #include "punchkit/errors.hpp"
-#include "punchkit/kernel_table.hpp"
+#include "punchkit/kernel.hpp"
 #include "punchkit/reference_kernel.hpp"
 
 using namespace punchkit;

@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "convergence_checks.hpp"
-#include "punchkit/chebyshev.hpp"
-#include "punchkit/coefficient_matrices.hpp"
+#include "spectral/bases/chebyshev.hpp"
+#include "spectral/assembly/coefficient_matrices.hpp"
 #include "punchkit/errors.hpp"
 #include "punchkit/parabolic_punch.hpp"
 

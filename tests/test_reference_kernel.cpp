@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "parameter_box.hpp"
-#include "punchkit/closed_forms.hpp"
-#include "punchkit/kernel_table.hpp"
+#include "spectral/kernel/closed_forms.hpp"
+#include "punchkit/kernel.hpp"
 #include "punchkit/reference_kernel.hpp"
 
 using namespace punchkit;

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <functional>
 
-#include "punchkit/sine_map.hpp"
+#include "spectral/bases/sine_map.hpp"
 
 using namespace punchkit;
 

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "punchkit/chebyshev.hpp"
+#include "spectral/bases/chebyshev.hpp"
 #include "punchkit/unilateral_flat_punch.hpp"
 
 using namespace punchkit;

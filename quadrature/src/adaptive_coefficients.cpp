@@ -1,4 +1,4 @@
-#include "punchkit/adaptive_coefficients.hpp"
+#include "quadrature/src/adaptive_coefficients.hpp"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <functional>
 
-#include "punchkit/chebyshev.hpp"
-#include "doubling.hpp"
+#include "spectral/bases/chebyshev.hpp"
+#include "solvers/src/doubling.hpp"
 #include "punchkit/supported_range.hpp"
 #include "punchkit/errors.hpp"
-#include "punchkit/sine_map.hpp"
+#include "spectral/bases/sine_map.hpp"
 
 namespace punchkit {
 

@@ -8,14 +8,14 @@
 #include <algorithm>
 #include <cmath>
 
-#include "../../spectral/src/fftw_lock.hpp"
-#include "punchkit/chebyshev.hpp"
-#include "punchkit/coefficient_matrices.hpp"
-#include "doubling.hpp"
+#include "spectral/detail/fftw_lock.hpp"
+#include "spectral/bases/chebyshev.hpp"
+#include "spectral/assembly/coefficient_matrices.hpp"
+#include "solvers/src/doubling.hpp"
 #include "punchkit/supported_range.hpp"
 #include "punchkit/errors.hpp"
-#include "punchkit/sine_map.hpp"
-#include "punchkit/windowed_log.hpp"
+#include "spectral/bases/sine_map.hpp"
+#include "spectral/bases/windowed_log.hpp"
 
 namespace punchkit {
 

@@ -9,7 +9,7 @@
 #include "punchkit/errors.hpp"
 #include "punchkit/flat_punch.hpp"
 #include "punchkit/parabolic_punch.hpp"
-#include "punchkit/root_finding.hpp"
+#include "solvers/src/root_finding.hpp"
 #include "punchkit/supported_range.hpp"
 #include "punchkit/unilateral_flat_punch.hpp"
 

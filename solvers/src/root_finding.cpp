@@ -1,4 +1,4 @@
-#include "punchkit/root_finding.hpp"
+#include "solvers/src/root_finding.hpp"
 
 #include <algorithm>
 #include <cmath>

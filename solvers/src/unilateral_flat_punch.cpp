@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "punchkit/errors.hpp"
-#include "punchkit/root_finding.hpp"
+#include "solvers/src/root_finding.hpp"
 
 namespace punchkit {
 

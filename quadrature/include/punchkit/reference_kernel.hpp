@@ -4,7 +4,7 @@
 /// defining integral in the paper (QAWO/QAWF for the Fourier integrals, QAGS/QAGP/QAGIU
 /// elsewhere), with GSL's error estimate returned next to the value. Slow (~1 ms per value) and
 /// independent of the FFT tables: tests hold the fast path against it.
-#include "punchkit/kernel_table.hpp"
+#include "punchkit/kernel.hpp"
 #include "punchkit/parameters.hpp"
 
 namespace punchkit {

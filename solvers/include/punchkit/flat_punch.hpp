@@ -6,10 +6,10 @@
 #include <functional>
 #include <vector>
 
-#include "punchkit/collocation_matrix.hpp"
+#include "spectral/assembly/collocation_matrix.hpp"
 #include "punchkit/errors.hpp"
-#include "punchkit/kernel_table.hpp"
-#include "punchkit/sine_map.hpp"
+#include "punchkit/kernel.hpp"
+#include "spectral/bases/sine_map.hpp"
 
 namespace punchkit {
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "punchkit/collocation_matrix.hpp"
+#include "spectral/assembly/collocation_matrix.hpp"
 #include "punchkit/errors.hpp"
 
 namespace punchkit {

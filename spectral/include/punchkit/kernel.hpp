@@ -23,7 +23,7 @@
 #include <memory>
 
 #include "punchkit/parameters.hpp"
-#include "punchkit/uniform_grid.hpp"
+#include "spectral/kernel/uniform_grid.hpp"
 
 namespace punchkit {
 

@@ -1,10 +1,10 @@
-#include "punchkit/chebyshev.hpp"
+#include "spectral/bases/chebyshev.hpp"
 
 #include <fftw3.h>
 
 #include <cmath>
 
-#include "fftw_lock.hpp"
+#include "spectral/detail/fftw_lock.hpp"
 #include "punchkit/errors.hpp"
 
 namespace punchkit {

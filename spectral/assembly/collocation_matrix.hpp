@@ -4,7 +4,7 @@
 /// T_N, from the kernel tables (no quadrature per entry).
 #include <Eigen/Dense>
 
-#include "punchkit/kernel_table.hpp"
+#include "punchkit/kernel.hpp"
 
 namespace punchkit {
 

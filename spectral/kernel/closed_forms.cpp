@@ -1,4 +1,4 @@
-#include "punchkit/closed_forms.hpp"
+#include "spectral/kernel/closed_forms.hpp"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_sf_expint.h>

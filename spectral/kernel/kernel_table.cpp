@@ -1,4 +1,4 @@
-#include "punchkit/kernel_table.hpp"
+#include "punchkit/kernel.hpp"
 
 #include <fftw3.h>
 
@@ -8,11 +8,11 @@
 #include <mutex>
 #include <tuple>
 
-#include "fftw_lock.hpp"
-#include "shared_cache.hpp"
-#include "punchkit/closed_forms.hpp"
+#include "spectral/detail/fftw_lock.hpp"
+#include "spectral/detail/shared_cache.hpp"
+#include "spectral/kernel/closed_forms.hpp"
 #include "punchkit/errors.hpp"
-#include "punchkit/gauss_rules.hpp"
+#include "spectral/bases/gauss_rules.hpp"
 #include "punchkit/layer_symbol.hpp"
 
 namespace punchkit {

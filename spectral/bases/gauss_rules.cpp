@@ -1,4 +1,4 @@
-#include "punchkit/gauss_rules.hpp"
+#include "spectral/bases/gauss_rules.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <cmath>

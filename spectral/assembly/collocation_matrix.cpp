@@ -1,15 +1,15 @@
-#include "punchkit/collocation_matrix.hpp"
+#include "spectral/assembly/collocation_matrix.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
 
-#include "punchkit/chebyshev.hpp"
-#include "fftw_lock.hpp"
+#include "spectral/bases/chebyshev.hpp"
+#include "spectral/detail/fftw_lock.hpp"
 #include "punchkit/errors.hpp"
-#include "punchkit/sine_map.hpp"
-#include "punchkit/windowed_log.hpp"
+#include "spectral/bases/sine_map.hpp"
+#include "spectral/bases/windowed_log.hpp"
 
 namespace punchkit {
 

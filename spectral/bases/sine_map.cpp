@@ -1,4 +1,4 @@
-#include "punchkit/sine_map.hpp"
+#include "spectral/bases/sine_map.hpp"
 
 #include <algorithm>
 #include <array>
@@ -6,10 +6,10 @@
 #include <map>
 #include <mutex>
 
-#include "punchkit/chebyshev.hpp"
+#include "spectral/bases/chebyshev.hpp"
 #include "punchkit/errors.hpp"
-#include "punchkit/gauss_rules.hpp"
-#include "shared_cache.hpp"
+#include "spectral/bases/gauss_rules.hpp"
+#include "spectral/detail/shared_cache.hpp"
 #include <Eigen/Eigenvalues>
 
 namespace punchkit {

@@ -1,8 +1,8 @@
-#include "punchkit/windowed_log.hpp"
+#include "spectral/bases/windowed_log.hpp"
 
 #include <cmath>
 
-#include "fftw_lock.hpp"
+#include "spectral/detail/fftw_lock.hpp"
 
 namespace punchkit {
 

@@ -1,4 +1,4 @@
-#include "punchkit/coefficient_matrices.hpp"
+#include "spectral/assembly/coefficient_matrices.hpp"
 
 #include <fftw3.h>
 #include <gsl/gsl_errno.h>
@@ -9,7 +9,7 @@
 #include <cmath>
 #include <memory>
 
-#include "fftw_lock.hpp"
+#include "spectral/detail/fftw_lock.hpp"
 #include "punchkit/errors.hpp"
 
 namespace punchkit {

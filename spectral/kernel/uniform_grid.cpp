@@ -1,4 +1,4 @@
-#include "punchkit/uniform_grid.hpp"
+#include "spectral/kernel/uniform_grid.hpp"
 
 #include <cmath>
 

@@ -7,7 +7,7 @@
 #include <Eigen/SparseCore>
 #include <functional>
 
-#include "punchkit/kernel_table.hpp"
+#include "punchkit/kernel.hpp"
 
 namespace punchkit {
 
