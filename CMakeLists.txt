@@ -25,28 +25,43 @@ find_package(OpenMP REQUIRED)  # Eigen's dense LU and punchkit's kernel sampling
 
 include(GNUInstallDirs)
 
-# One library, one folder per step of the data flow:
-#   spectral/   parameters, layer symbol, FFT kernel tables, Chebyshev coefficient matrices
-#   quadrature/ the independent GSL reference path for the kernel
-#   solvers/    flat and parabolic punch solvers
+# One library; the data flow parameters -> kernel -> bases -> assembly -> solvers (README, "Layout"):
+#   spectral/core      parameters, schemes, errors          spectral/kernel    layer symbol, FFT kernel tables
+#   spectral/bases     Chebyshev, mapped variable, rules    spectral/assembly  collocation and coefficient matrices
+#   quadrature/        the independent GSL reference path   solvers/           flat and parabolic punch solvers
+# Public headers (installed): */include/punchkit; the rest are building blocks or private.
 add_library(punchkit
   spectral/core/errors.cpp
   spectral/core/parameters.cpp
   spectral/core/memory.cpp
+  spectral/core/schemes.cpp
+  spectral/detail/threading.cpp
+  spectral/detail/gsl_calls.cpp
   spectral/kernel/layer_symbol.cpp
   spectral/kernel/closed_forms.cpp
   spectral/kernel/uniform_grid.cpp
+  spectral/kernel/elastic_table.cpp
+  spectral/kernel/viscous_table.cpp
   spectral/kernel/kernel_table.cpp
   spectral/bases/gauss_rules.cpp
   spectral/bases/chebyshev.cpp
-  spectral/bases/sine_map.cpp
+  spectral/bases/edge_map.cpp
+  spectral/bases/legendre.cpp
+  spectral/bases/lobatto_grid.cpp
+  spectral/bases/mapped_log_matrix.cpp
+  spectral/bases/mapped_derivative_rows.cpp
+  spectral/bases/series.cpp
   spectral/bases/windowed_log.cpp
   spectral/assembly/collocation_matrix.cpp
   spectral/assembly/coefficient_matrices.cpp
+  spectral/assembly/parabolic_system.cpp
   quadrature/src/reference_kernel.cpp
   quadrature/src/adaptive_coefficients.cpp
   solvers/src/flat_punch.cpp
+  solvers/src/scheme_policy.cpp
   solvers/src/parabolic_punch.cpp
+  solvers/src/parabolic_orthogonal.cpp
+  solvers/src/parabolic_mapped.cpp
   solvers/src/physical_case.cpp
   solvers/src/root_finding.cpp
   solvers/src/unilateral_flat_punch.cpp
@@ -66,7 +81,7 @@ target_include_directories(punchkit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_library(punchkit_internal INTERFACE)
 target_include_directories(punchkit_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(punchkit_internal INTERFACE punchkit PkgConfig::FFTW3)
-target_link_libraries(punchkit PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE PkgConfig::FFTW3 GSL::gsl Threads::Threads nlohmann_json::nlohmann_json)
+target_link_libraries(punchkit PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE PkgConfig::FFTW3 GSL::gsl Threads::Threads)
 target_compile_options(punchkit PRIVATE -Wall -Wextra)
 
 if(PUNCHKIT_BUILD_APPS OR PUNCHKIT_BUILD_FUZZERS)
@@ -74,8 +89,8 @@ if(PUNCHKIT_BUILD_APPS OR PUNCHKIT_BUILD_FUZZERS)
   # The commands as a library: the program's main and the fuzz target share it.
   add_library(punchkit_app STATIC apps/cli.cpp apps/json_writer.cpp apps/output.cpp apps/kernel_command.cpp
     apps/reproduce_command.cpp apps/rectangular_command.cpp apps/parabolic_command.cpp
-    apps/bench_report_command.cpp apps/solve_command.cpp apps/sweep_command.cpp apps/plot.cpp apps/files.cpp)
-  target_link_libraries(punchkit_app PUBLIC punchkit_internal CLI11::CLI11)
+    apps/bench_report_command.cpp apps/solve_command.cpp apps/sweep_command.cpp apps/plot.cpp apps/files.cpp apps/case_file.cpp)
+  target_link_libraries(punchkit_app PUBLIC punchkit_internal CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
   target_compile_options(punchkit_app PRIVATE -Wall -Wextra)
   add_executable(punchkit_cli apps/main.cpp)
   set_target_properties(punchkit_cli PROPERTIES OUTPUT_NAME punchkit)
@@ -88,7 +103,7 @@ if(PUNCHKIT_BUILD_FUZZERS)
   target_compile_options(cli_fuzzer PRIVATE -fsanitize=fuzzer)
   target_link_options(cli_fuzzer PRIVATE -fsanitize=fuzzer)
   add_executable(config_fuzzer fuzz/config_fuzzer.cpp)
-  target_link_libraries(config_fuzzer PRIVATE punchkit_internal)
+  target_link_libraries(config_fuzzer PRIVATE punchkit_app)
   target_compile_options(config_fuzzer PRIVATE -fsanitize=fuzzer)
   target_link_options(config_fuzzer PRIVATE -fsanitize=fuzzer)
 endif()

@@ -14,6 +14,7 @@
 #include "plot.hpp"
 #include "punchkit/errors.hpp"
 #include "spectral/assembly/coefficient_matrices.hpp"
+#include "spectral/assembly/parabolic_system.hpp"
 #include "punchkit/flat_punch.hpp"
 #include "punchkit/parabolic_punch.hpp"
 

@@ -32,8 +32,7 @@ void add_parabolic_command(CLI::App& app, Command& cmd) {
             out.set("friction", s.friction());  // T/P sqrt(Theta_f R/P) = gamma - e (docs/physics.md)
             out.set("error_estimate", s.error_estimate);
             out.set("resolved", resolved);
-            out.set("scheme", s.sine_mapped ? std::string("sine-mapped")
-                                             : std::string(singular_scheme(variant, args->p, 1.0, Nodes::chebyshev)));
+            out.set("scheme", std::string(s.scheme));
             out.columns = {"x", "p"};
             for (double x : args->xs) out.rows.push_back({x, s.pressure(x)});
             return out;

@@ -76,7 +76,7 @@ void add_rectangular_command(CLI::App& app, Command& cmd) {
             out.set("error_P_per_g", s.error_P);
             out.set("error_e_over_a", s.error_e);
             out.set("error_Phi", s.error_Phi);
-            out.set("scheme", std::string(singular_scheme(variant, args->p, 1.0, args->nd)));
+            out.set("scheme", std::string(s.scheme));
             out.set("condition_estimate", s.condition_estimate);
             out.set("contact", std::vector<double>{-1.0, 1.0});
             out.columns = {"x", "Phi", "p"};

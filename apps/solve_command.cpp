@@ -13,6 +13,7 @@
 #include "plot.hpp"
 #include "punchkit/errors.hpp"
 #include "punchkit/physical_case.hpp"
+#include "case_file.hpp"
 #include "punchkit/version.hpp"
 
 namespace punchkit::app {

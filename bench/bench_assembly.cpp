@@ -11,9 +11,15 @@
 #include "quadrature/src/adaptive_coefficients.hpp"
 #include "spectral/bases/chebyshev.hpp"
 #include "spectral/assembly/coefficient_matrices.hpp"
+#include "solvers/src/scheme_policy.hpp"
+#include "spectral/assembly/parabolic_system.hpp"
+#include "spectral/assembly/collocation_matrix.hpp"
 #include "punchkit/flat_punch.hpp"
 #include "punchkit/parabolic_punch.hpp"
-#include "spectral/bases/sine_map.hpp"
+#include "spectral/bases/legendre.hpp"
+#include "spectral/bases/lobatto_grid.hpp"
+#include "spectral/bases/mapped_derivative_rows.hpp"
+#include "spectral/bases/mapped_log_matrix.hpp"
 
 using namespace punchkit;
 

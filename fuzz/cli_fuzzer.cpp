@@ -11,6 +11,7 @@
 #include "../apps/cli.hpp"
 #include "punchkit/errors.hpp"
 #include "punchkit/physical_case.hpp"
+#include "../apps/case_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (size > 4096) return 0;

@@ -7,6 +7,7 @@
 
 #include "punchkit/errors.hpp"
 #include "punchkit/physical_case.hpp"
+#include "../apps/case_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     try {

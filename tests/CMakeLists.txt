@@ -25,12 +25,20 @@ add_executable(punchkit_fpe_tests test_fpe.cpp)
 target_link_libraries(punchkit_fpe_tests PRIVATE punchkit_internal GTest::gtest_main)
 gtest_discover_tests(punchkit_fpe_tests DISCOVERY_TIMEOUT 60)
 
+# Another separate program: it installs a host's GSL handler before punchkit runs.
+add_executable(punchkit_process_tests test_process_state.cpp)
+target_link_libraries(punchkit_process_tests PRIVATE punchkit_internal GSL::gsl GTest::gtest_main)
+gtest_discover_tests(punchkit_process_tests DISCOVERY_TIMEOUT 60)
+
 if(PUNCHKIT_BUILD_APPS)
   add_executable(punchkit_cli_tests test_cli.cpp test_cli_reliability.cpp test_cli_friction.cpp)
   target_link_libraries(punchkit_cli_tests PRIVATE GTest::gtest_main)
   target_compile_definitions(punchkit_cli_tests PRIVATE PUNCHKIT_CLI="$<TARGET_FILE:punchkit_cli>")
   add_dependencies(punchkit_cli_tests punchkit_cli)
   gtest_discover_tests(punchkit_cli_tests DISCOVERY_TIMEOUT 60)
+  add_executable(punchkit_app_tests test_case_file.cpp)
+  target_link_libraries(punchkit_app_tests PRIVATE punchkit_app GTest::gtest_main)
+  gtest_discover_tests(punchkit_app_tests DISCOVERY_TIMEOUT 60)
 endif()
 
 # The installed package works for a user's project: install to a scratch prefix, build

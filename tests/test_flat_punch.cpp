@@ -6,6 +6,7 @@
 
 #include "convergence_checks.hpp"
 #include "spectral/bases/chebyshev.hpp"
+#include "solvers/src/scheme_policy.hpp"
 #include "punchkit/errors.hpp"
 #include "punchkit/flat_punch.hpp"
 
@@ -180,7 +181,7 @@ TEST(FlatPunch, ToleranceDrivenNResolvesTheEdgeLayer) {
     const FlatPunchSolution s = solve_flat_punch_to_tolerance(k, 1e-12, {32, Variant::spectral, true});
     const FlatPunchSolution r = solve_flat_punch(k, {2 * s.n, Variant::spectral, false});
     std::printf("  tolerance 1e-12 reached at n = %d (error_P %.1e)\n", s.n, s.error_P);
-    EXPECT_TRUE(s.sine_mapped);
+    EXPECT_TRUE((std::string(s.scheme) == "sine-mapped"));
     EXPECT_LE(s.n, 4096);
     EXPECT_LE(std::max(s.error_P, s.error_e), 1e-12);
     EXPECT_NEAR(s.P_per_g, r.P_per_g, 1e-12 * r.P_per_g);
@@ -201,7 +202,7 @@ TEST(FlatPunch, SineMappedNodesResolveTheEdgeLayerAtN128) {
         const FlatPunchSolution old = solve_flat_punch(k, {128, Variant::spectral, false, 1.0, Nodes::chebyshev});
         std::printf("  eps=%g mu=%g kl=%g: |dP|/P sine-mapped N=128 %.1e, Chebyshev N=128 %.1e\n", c.eps, c.mu, c.kl,
                     std::fabs(m.P_per_g - r.P_per_g) / r.P_per_g, std::fabs(old.P_per_g - r.P_per_g) / r.P_per_g);
-        EXPECT_TRUE(m.sine_mapped);
+        EXPECT_TRUE((std::string(m.scheme) == "sine-mapped"));
         EXPECT_NEAR(m.P_per_g, r.P_per_g, 1e-12 * r.P_per_g);
         EXPECT_NEAR(m.e_over_a, r.e_over_a, 1e-12);
         // Pointwise Phi relative to its largest value (the edge layer: |Phi(-1)| = 80–210 here); the

@@ -23,7 +23,7 @@ double friction_from_pressure(const ParabolicPunchSolution& s) {
     double sum = 0;
     for (int k = 0; k < m; ++k) {
         const double th = M_PI * (k + 0.5) / m, x = std::cos(th);
-        sum += s.pressure(x) * (s.gamma1 - x) * std::sin(th);
+        sum += s.pressure(x) * (s.rho_gamma - x) * std::sin(th);
     }
     return sum * M_PI / m;
 }
@@ -36,7 +36,7 @@ TEST(Friction, EqualsTheIntegralOfPressureTimesSlope) {
                    Case{0.25, 0.5, 1000, 512} /* windowed */}) {
         const ParabolicPunchSolution s = solve(c.eps, c.mu, c.kl, c.n);
         const double from_pressure = friction_from_pressure(s);       // T/P at rho = 1
-        EXPECT_NEAR(from_pressure, s.gamma1 - s.e1, 1e-10 * std::fabs(s.gamma1)) << c.eps << " " << c.mu;
+        EXPECT_NEAR(from_pressure, s.rho_gamma - s.e_over_a, 1e-10 * std::fabs(s.rho_gamma)) << c.eps << " " << c.mu;
         // the paper's normalization: (T/P) sqrt(Theta_f R/P) = (gamma1 - e1)/sqrt(P_hat) = gamma - e
         EXPECT_NEAR(s.friction(), from_pressure / std::sqrt(s.P_hat), 1e-10 * std::fabs(s.friction()));
         std::printf("  eps=%g mu=%g: friction %.12f, from the pressure %.12f\n", c.eps, c.mu, s.friction(),

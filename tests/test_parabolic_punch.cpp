@@ -8,6 +8,7 @@
 #include "convergence_checks.hpp"
 #include "spectral/bases/chebyshev.hpp"
 #include "spectral/assembly/coefficient_matrices.hpp"
+#include "solvers/src/scheme_policy.hpp"
 #include "punchkit/errors.hpp"
 #include "punchkit/parabolic_punch.hpp"
 
@@ -205,8 +206,8 @@ TEST(ParabolicPunch, SineMappedCollocationCrossChecksTheOrthogonalPolynomialMeth
         const KernelTable k(c.p);
         const ParabolicPunchSolution m = solve_parabolic_punch(k, {c.n_mapped, Variant::spectral, false, true, Nodes::sine_mapped});
         const ParabolicPunchSolution r = solve_parabolic_punch(k, {c.n_reference, Variant::spectral, false, true});
-        ASSERT_TRUE(m.sine_mapped);
-        ASSERT_FALSE(r.sine_mapped);
+        ASSERT_TRUE((std::string(m.scheme) == "sine-mapped"));
+        ASSERT_FALSE((std::string(r.scheme) == "sine-mapped"));
         auto rel = [](double x, double y) { return std::fabs(x - y) / std::max(1e-3, std::fabs(y)); };
         const double worst = std::max({rel(m.a, r.a), rel(m.gamma, r.gamma), rel(m.e, r.e), rel(m.g, r.g)});
         std::printf("  %s: worst relative difference %.1e\n", c.p.describe().c_str(), worst);
@@ -231,7 +232,7 @@ TEST(ParabolicPunch, SineMappedNodesResolveTheEdgeLayer) {
         const ParabolicPunchSolution r = solve_parabolic_punch(k, fine);
         const ParabolicPunchSolution m = solve_parabolic_punch(k, {c.n, Variant::spectral, true, true});
         const ParabolicPunchSolution coarse = solve_parabolic_punch(k, {128, Variant::spectral, false, true, Nodes::chebyshev});
-        ASSERT_TRUE(m.sine_mapped);
+        ASSERT_TRUE((std::string(m.scheme) == "sine-mapped"));
         auto worst = [&r](const ParabolicPunchSolution& s) {
             auto rel = [](double x, double y) { return std::fabs(x - y) / std::fabs(y); };
             return std::max({rel(s.a, r.a), rel(s.gamma, r.gamma), rel(s.e, r.e), rel(s.g, r.g)});

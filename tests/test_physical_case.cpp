@@ -23,8 +23,8 @@ TEST(PhysicalCase, ParabolicRootFindingRecoversTheContactWidth) {
     EXPECT_NEAR(r.a / a, 1.0, 1e-12);
     EXPECT_NEAR(r.P / c.P, 1.0, 1e-12);
     EXPECT_NEAR(r.eps, 8.0, 1e-10);
-    EXPECT_NEAR(r.gamma, s.gamma1 * a / R, 1e-12 * std::fabs(r.gamma));
-    EXPECT_NEAR(r.e, s.e1 * a, 1e-12 * std::fabs(r.e));
+    EXPECT_NEAR(r.gamma, s.rho_gamma * a / R, 1e-12 * std::fabs(r.gamma));
+    EXPECT_NEAR(r.e, s.e_over_a * a, 1e-12 * std::fabs(r.e));
     // the pressure integrates to P (trapezoid on 2001 points, p vanishes like a square root at the edges)
     const PhysicalSolution dense = solve_physical_case(c, 2001);
     double integral = 0;
@@ -42,23 +42,4 @@ TEST(PhysicalCase, RectangularForceFromIndentation) {
     EXPECT_NEAR(r.kl, 1000.0, 1e-9);  // lambda/beta - 1
     EXPECT_NEAR(r.P, s.P_per_g * c.G / (1 - c.nu) * c.delta, 1e-9 * r.P);
     EXPECT_NEAR(r.e, s.e_over_a * c.a, 1e-12);
-}
-
-TEST(PhysicalCase, ConfigErrorsNameTheField) {
-    auto field_of = [](const std::string& json) {
-        try {
-            physical_case_from_json(json).validate();
-        } catch (const InvalidParameter& e) {
-            return e.parameter();
-        }
-        return std::string("none");
-    };
-    EXPECT_EQ(field_of("{\"punch\":\"parabolic\",\"P\":\"lots\"}"), "P");
-    EXPECT_EQ(field_of("{\"height\":1}"), "height");
-    EXPECT_EQ(field_of("[1,2]"), "config");
-    EXPECT_EQ(field_of("{\"P\":1,"), "config");
-    EXPECT_EQ(field_of("{\"punch\":\"round\"}"), "punch");
-    EXPECT_EQ(field_of("{\"punch\":\"parabolic\",\"P\":1,\"R\":1,\"h\":1,\"V\":1,\"lambda\":1,\"beta\":2,\"G\":1}"), "beta");
-    EXPECT_EQ(field_of("{\"punch\":\"parabolic\",\"P\":1,\"R\":1,\"h\":1,\"V\":1,\"lambda\":1,\"beta\":0.5,\"G\":1,\"nu\":0.7}"), "nu");
-    EXPECT_EQ(field_of("{\"punch\":\"parabolic\",\"P\":1,\"R\":1,\"h\":1,\"V\":1,\"lambda\":1,\"beta\":0.5,\"G\":1,\"n\":2.5}"), "n");
 }

@@ -5,7 +5,11 @@
 #include <cmath>
 #include <functional>
 
-#include "spectral/bases/sine_map.hpp"
+#include "spectral/bases/legendre.hpp"
+#include "spectral/detail/gsl_calls.hpp"
+#include "spectral/bases/lobatto_grid.hpp"
+#include "spectral/bases/mapped_derivative_rows.hpp"
+#include "spectral/bases/mapped_log_matrix.hpp"
 
 using namespace punchkit;
 
@@ -18,6 +22,7 @@ double call(double t, void* p) { return (*static_cast<const Fn*>(p))(t); }
 // int_a^b f(t) dt by GSL QAGS (adaptive, extrapolating: handles near-singular endpoints).
 // A round-off status (18, 21, 22) is accepted when the error estimate is still < 2e-12.
 double qags(const Fn& f, double a, double b) {
+    const detail::QuietGsl quiet;  // statuses are checked here
     gsl_integration_workspace* w = gsl_integration_workspace_alloc(4000);
     gsl_function g{&call, const_cast<Fn*>(&f)};
     double r = 0, err = 0;
@@ -29,6 +34,7 @@ double qags(const Fn& f, double a, double b) {
 
 // int_{-1}^{1} f(t) ln|z - t| dt with the logarithm as an exact QAWS weight when |z| < 1.
 double log_integral(const Fn& f, double z) {
+    const detail::QuietGsl quiet;  // statuses are checked here
     if (std::fabs(z) == 1) {  // ln(1 + t) or ln(1 - t): one QAWS endpoint weight
         gsl_integration_workspace* w = gsl_integration_workspace_alloc(4000);
         gsl_integration_qaws_table* t = gsl_integration_qaws_table_alloc(0, 0, z < 0, z > 0);

@@ -70,7 +70,7 @@ TEST(UnilateralFlatPunch, SatisfiesTheIntegralEquationOffTheGrid) {
     for (double r : {-0.93, -0.41, 0.17, 0.66}) {  // zone coordinate of x
         // P * phi(xi) dxi = Phi_zone(s)/sqrt(1 - s^2) ds * P, with g = 1: scale by P_per_g
         double log_part = 0, f_part = 0;
-        const std::vector<double>& c = u.zone.chebyshev;  // normalized Phi = c_0/2 + sum c_m T_m
+        const std::vector<double>& c = u.zone.Phi_series.coefficients;  // normalized Phi = c_0/2 + sum c_m T_m
         log_part += 0.5 * c[0] * M_PI * std::log(2.0 * eps / l);
         for (std::size_t j = 1; j < c.size(); ++j) log_part += c[j] * M_PI * std::cos(j * std::acos(r)) / j;
         for (int i = 0; i < q; ++i) f_part += (M_PI / q) * u.zone.Phi(s[i]) * k.F(l * (s[i] - r));

@@ -1,5 +1,7 @@
 #include "quadrature/src/adaptive_coefficients.hpp"
 
+#include "spectral/detail/gsl_calls.hpp"
+
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
 
@@ -19,7 +21,7 @@ Estimate qag(const Fn& f, double tol, gsl_integration_workspace* w) {
 }  // namespace
 
 Estimate adaptive_coefficient(const std::function<double(double)>& k, int m, int n, double abs_tol) {
-    gsl_set_error_handler_off();
+    const detail::QuietGsl quiet;
     gsl_integration_workspace* outer = gsl_integration_workspace_alloc(1000);
     gsl_integration_workspace* inner = gsl_integration_workspace_alloc(1000);
     const double un = std::sqrt(2.0 / M_PI), vm = m == 0 ? 1.0 / std::sqrt(M_PI) : un;

@@ -1,5 +1,7 @@
 #include "punchkit/reference_kernel.hpp"
 
+#include "spectral/detail/gsl_calls.hpp"
+
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
 #include <gsl/gsl_sf_expint.h>
@@ -41,8 +43,7 @@ void check(int status, const char* what) {
 
 // int over [breaks[0], breaks.back()] (and to infinity when tail) of f(u) * weight(omega u).
 Estimate fourier_integral(const Fn& f, double omega, Weight weight, std::vector<double> breaks, bool tail) {
-    static const bool quiet = (gsl_set_error_handler_off(), true);
-    (void)quiet;
+    const detail::QuietGsl quiet;
     Estimate sum;
     if (weight == Weight::sine && omega == 0.0) return sum;
     Workspace ws;
@@ -123,8 +124,7 @@ Estimate reference_F3(double t, double kappa, double b) {
 }
 
 Estimate reference_F4(double s) {
-    static const bool quiet = (gsl_set_error_handler_off(), true);
-    (void)quiet;
+    const detail::QuietGsl quiet;
     Workspace ws;
     double r = 0, e = 0;
     if (s == 0) return {0.57721566490153286, 0.0};
@@ -177,6 +177,7 @@ Estimate reference_tanh_transform(double t) {
     // [0, 20] by QAWO; beyond, tanh u = 1 to 1e-17 and int_20^inf cos(ut)/u du = -Ci(20|t|).
     Fn f = [](double u) { return u < 1e-8 ? 1.0 : std::tanh(u) / u; };
     Estimate e = fourier_integral(f, t, Weight::cosine, {0.0, 1.0, 5.0, 20.0}, false);
+    const detail::QuietGsl quiet;
     if (t != 0.0) e.value -= gsl_sf_Ci(20.0 * std::fabs(t));
     return e;
 }

@@ -5,18 +5,18 @@
 #include <cmath>
 #include <functional>
 
+#include "solvers/src/scheme_policy.hpp"
+#include "spectral/assembly/collocation_matrix.hpp"
 #include "spectral/bases/chebyshev.hpp"
 #include "solvers/src/doubling.hpp"
 #include "punchkit/supported_range.hpp"
 #include "punchkit/errors.hpp"
-#include "spectral/bases/sine_map.hpp"
+#include "spectral/bases/legendre.hpp"
+#include "spectral/bases/lobatto_grid.hpp"
+#include "spectral/bases/mapped_derivative_rows.hpp"
+#include "spectral/bases/mapped_log_matrix.hpp"
 
 namespace punchkit {
-
-double FlatPunchSolution::Phi(double x) const {
-    require_in_range("x", x, -1.0, 1.0);
-    return chebyshev_evaluate(chebyshev, sine_mapped ? map.c_of_x(x) : x);
-}
 
 double FlatPunchSolution::pressure(double x) const {
     if (!(std::fabs(x) < 1.0)) throw InvalidParameter("x", x, "in (-1, 1) (p is singular at the edges)");
@@ -45,12 +45,13 @@ FlatPunchSolution from_nodal(const KernelTable& kernel, int n, Variant variant, 
     for (int j = 0; j < n; ++j) P += d.w[j] * d.phi(j), moment += d.w[j] * d.phi(j) * d.x[j];
     s.P_per_g = P;
     s.e_over_a = moment / P;
-    s.chebyshev = coefficients(d.phi / P);
-    s.sif_left = chebyshev_evaluate(s.chebyshev, -1.0);
-    s.sif_right = chebyshev_evaluate(s.chebyshev, 1.0);
+    s.Phi_series.coefficients = coefficients(d.phi / P);
+    const std::vector<double>& c = s.Phi_series.coefficients;  // in the series' variable, which spans [-1, 1]
+    s.sif_left = chebyshev_evaluate(c, -1.0);
+    s.sif_right = chebyshev_evaluate(c, 1.0);
     double mn = std::min(s.sif_left, s.sif_right);
     const int samples = 8 * n + 1000;
-    for (int i = 0; i <= samples; ++i) mn = std::min(mn, chebyshev_evaluate(s.chebyshev, std::cos(M_PI * i / samples)));
+    for (int i = 0; i <= samples; ++i) mn = std::min(mn, chebyshev_evaluate(c, std::cos(M_PI * i / samples)));
     s.min_Phi = mn;
     return s;
 }
@@ -72,8 +73,9 @@ FlatPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant, 
         FlatPunchSolution s = from_nodal(kernel, n, variant, d, [&g](const Eigen::VectorXd& v) {
             return chebyshev_coefficients_of_legendre_interpolant(g, v);
         });
-        s.sine_mapped = true;
-        s.map = g.map;
+        s.Phi_series.basis = Series::Basis::mapped_chebyshev;
+        s.Phi_series.beta = beta;
+        s.scheme = "sine-mapped";
         return s;
     }
     const Eigen::PartialPivLU<Eigen::MatrixXd> lu(flat_punch_matrix(kernel, n, variant, l));
@@ -81,7 +83,9 @@ FlatPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant, 
     d.rcond = lu.rcond();
     d.x = chebyshev_nodes(n);
     d.w.assign(n, M_PI / n);  // Gauss–Chebyshev, exact for the interpolant
-    return from_nodal(kernel, n, variant, d, nodal_chebyshev);
+    FlatPunchSolution s = from_nodal(kernel, n, variant, d, nodal_chebyshev);
+    s.scheme = singular_scheme(variant, kernel.parameters(), l, Nodes::chebyshev);
+    return s;
 }
 
 }  // namespace

@@ -9,7 +9,8 @@
 #include <cmath>
 #include <memory>
 
-#include "spectral/detail/fftw_lock.hpp"
+#include "spectral/detail/fftw_plan.hpp"
+#include "spectral/detail/gsl_calls.hpp"
 #include "punchkit/errors.hpp"
 
 namespace punchkit {
@@ -56,34 +57,38 @@ Eigen::MatrixXd kernel_coefficient_matrix(const PairKernel& k, int rows, int col
     // transforms split over the threads (FFTW itself is single-threaded here), the second pruned to
     // the `cols` columns that are kept: RODFT10 along theta for every psi row, then REDFT10 along psi.
     double* x = X.get();
-#pragma omp parallel
-    {
-        const int nt = omp_get_num_threads(), t = omp_get_thread_num();
-        auto chunk = [nt, t](int total, int& first, int& count) {
-            first = static_cast<int>(static_cast<long>(total) * t / nt);
-            count = static_cast<int>(static_cast<long>(total) * (t + 1) / nt) - first;
-        };
+    // One plan per thread and batch, made before the parallel region (a failed plan throws); the in-place
+    // plans are made on the data itself (FFTW_ESTIMATE does not touch it) and executed once.
+    const int nt = omp_get_max_threads();
+    auto chunk = [nt](int total, int t, int& first, int& count) {
+        first = static_cast<int>(static_cast<long>(total) * t / nt);
+        count = static_cast<int>(static_cast<long>(total) * (t + 1) / nt) - first;
+    };
+    const fftw_r2r_kind sine = FFTW_RODFT10, cosine = FFTW_REDFT10;
+    std::vector<FftwPlan> rows_plans(nt), cols_plans(nt);
+    for (int t = 0; t < nt; ++t) {
         int r0, nr, c0, nc;
-        chunk(q, r0, nr);
-        chunk(cols, c0, nc);
-        const fftw_r2r_kind sine = FFTW_RODFT10, cosine = FFTW_REDFT10;
-        fftw_plan rows_plan = nullptr, cols_plan = nullptr;
+        chunk(q, t, r0, nr);
+        chunk(cols, t, c0, nc);
         double* rp = x + static_cast<std::size_t>(r0) * q;
         double* cp = x + c0;
         if (nr > 0)
-            rows_plan = fftw_locked_plan([&] {
+            rows_plans[t] = FftwPlan([&] {
                 return fftw_plan_many_r2r(1, &q, nr, rp, nullptr, 1, q, rp, nullptr, 1, q, &sine, FFTW_ESTIMATE);
             });
-        if (nr > 0) fftw_execute(rows_plan);
-#pragma omp barrier
-        if (nc > 0) {
-            cols_plan = fftw_locked_plan([&] {
+        if (nc > 0)
+            cols_plans[t] = FftwPlan([&] {
                 return fftw_plan_many_r2r(1, &q, nc, cp, nullptr, q, 1, cp, nullptr, q, 1, &cosine, FFTW_ESTIMATE);
             });
-            fftw_execute(cols_plan);
-        }
-        if (rows_plan) fftw_locked_destroy(rows_plan);
-        if (cols_plan) fftw_locked_destroy(cols_plan);
+    }
+#pragma omp parallel num_threads(nt)
+    {  // a smaller team than asked for (nested regions) still executes every chunk
+        const int first = omp_get_thread_num(), stride = omp_get_num_threads();
+        for (int t = first; t < nt; t += stride)
+            if (rows_plans[t]) rows_plans[t].execute();
+#pragma omp barrier
+        for (int t = first; t < nt; t += stride)
+            if (cols_plans[t]) cols_plans[t].execute();
     }
     Eigen::MatrixXd C(rows, cols);
     const double h2 = (M_PI / q) * (M_PI / q) / 4.0, un = std::sqrt(2.0 / M_PI);
@@ -129,7 +134,7 @@ namespace {
 std::vector<double> bessel_i(int kmax, double z) {
     // I_k(z) one order at a time (the array routine leaves garbage once high orders underflow).
     std::vector<double> I(kmax + 1, 0.0);
-    gsl_set_error_handler_off();
+    const detail::QuietGsl quiet;
     const double ez = std::exp(z);
     for (int k = 0; k <= kmax; ++k) {
         gsl_sf_result r;

@@ -1,63 +1,22 @@
 #include "spectral/assembly/collocation_matrix.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
 
 #include "spectral/bases/chebyshev.hpp"
-#include "spectral/detail/fftw_lock.hpp"
+#include "spectral/detail/fftw_plan.hpp"
 #include "punchkit/errors.hpp"
-#include "spectral/bases/sine_map.hpp"
+#include "spectral/bases/legendre.hpp"
+#include "spectral/bases/lobatto_grid.hpp"
+#include "spectral/bases/mapped_derivative_rows.hpp"
+#include "spectral/bases/mapped_log_matrix.hpp"
 #include "spectral/bases/windowed_log.hpp"
 
 namespace punchkit {
-
-const char* to_string(Variant v) { return v == Variant::paper ? "paper" : "spectral"; }
-
-Variant parse_variant(const std::string& s) {
-    if (s == "paper") return Variant::paper;
-    if (s == "spectral") return Variant::spectral;
-    throw InvalidParameter("variant", s, "paper or spectral");
-}
-
-const char* to_string(Nodes m) {
-    return m == Nodes::automatic ? "auto" : m == Nodes::chebyshev ? "chebyshev" : "sine-mapped";
-}
-
-Nodes parse_nodes(const std::string& s) {
-    if (s == "auto") return Nodes::automatic;
-    if (s == "chebyshev") return Nodes::chebyshev;
-    if (s == "sine-mapped") return Nodes::sine_mapped;
-    throw InvalidParameter("nodes", s, "auto, chebyshev or sine-mapped");
-}
-
-double sine_map_beta(const LayerParameters& p, double l) {
-    if (!p.viscous()) return 0.0;
-    const double r = p.kl * l / p.mu;
-    return r < sine_map_stretch_from ? 0.0 : std::min(sine_map_max_beta, sine_map_beta_per_decade * std::log10(r / sine_map_stretch_from));
-}
-
-bool uses_sine_map(Variant v, const LayerParameters& p, double l, Nodes nodes) {
-    if (v == Variant::paper || nodes == Nodes::chebyshev) return false;
-    const bool separable = !p.viscous() || p.mu >= separable_mu_min;
-    if (nodes == Nodes::sine_mapped) {
-        if (!separable) throw InvalidParameter("mu", p.mu, ">= 1 (or kl = 0) for sine-mapped nodes");
-        return true;
-    }
-    return p.viscous() && separable && p.kl * l >= sine_map_min_kl_over_mu * p.mu && !thin_layer_on_chebyshev_nodes(p, l);
-}
-
-bool thin_layer_on_chebyshev_nodes(const LayerParameters& p, double l) {
-    return p.eps / l < thin_layer_chebyshev_eps_max && p.kl * l <= thin_layer_chebyshev_max_kl_over_mu * p.mu;
-}
-
-const char* singular_scheme(Variant v, const LayerParameters& p, double l, Nodes nodes) {
-    if (v == Variant::paper) return "paper";
-    if (uses_sine_map(v, p, l, nodes)) return "sine-mapped";
-    if (!p.viscous()) return "elastic";
-    return p.mu >= separable_mu_min ? "separable" : "windowed";
-}
 
 namespace {
 int power_of_two_at_least(double m) {
@@ -85,22 +44,27 @@ template <class Fill>
 void add_fine_rows(int n, int m, Eigen::MatrixXd& A, const Fill& fill) {
     std::vector<double> xf(m), thf(m);
     for (int q = 0; q < m; ++q) thf[q] = M_PI * (q + 0.5) / m, xf[q] = std::cos(thf[q]);
+    struct Workspace {  // per thread; planned here, outside the parallel region (a failed plan throws)
+        std::vector<double> c, v, head, r;
+        FftwPlan to_cos, to_nodes;
+    };
+    std::vector<Workspace> ws(omp_get_max_threads());
+    for (Workspace& w : ws) {
+        w.c.resize(m), w.v.resize(m), w.head.resize(n), w.r.resize(n);
+        w.to_cos = FftwPlan([&] { return fftw_plan_r2r_1d(m, w.c.data(), w.v.data(), FFTW_REDFT10, FFTW_ESTIMATE); });
+        w.to_nodes = FftwPlan([&] { return fftw_plan_r2r_1d(n, w.head.data(), w.r.data(), FFTW_REDFT01, FFTW_ESTIMATE); });
+    }
 #pragma omp parallel
     {
-        std::vector<double> c(m), v(m), head(n), r(n);
-        fftw_plan to_cos = fftw_locked_plan([&] { return fftw_plan_r2r_1d(m, c.data(), v.data(), FFTW_REDFT10, FFTW_ESTIMATE); });
-        fftw_plan to_nodes =
-            fftw_locked_plan([&] { return fftw_plan_r2r_1d(n, head.data(), r.data(), FFTW_REDFT01, FFTW_ESTIMATE); });
+        Workspace& w = ws[omp_get_thread_num()];
 #pragma omp for schedule(dynamic, 4)
         for (int k = 0; k < n; ++k) {
-            fill(k, xf, thf, c);
-            fftw_execute(to_cos);  // v_j = 2 sum_q c_q cos(j psi_q)
-            for (int j = 0; j < n; ++j) head[j] = 0.5 * v[j];
-            fftw_execute(to_nodes);  // r_i = head_0 + 2 sum_j head_j cos(j theta_i)
-            for (int i = 0; i < n; ++i) A(k, i) += r[i] / m;
+            fill(k, xf, thf, w.c);
+            w.to_cos.execute();  // v_j = 2 sum_q c_q cos(j psi_q)
+            for (int j = 0; j < n; ++j) w.head[j] = 0.5 * w.v[j];
+            w.to_nodes.execute();  // r_i = head_0 + 2 sum_j head_j cos(j theta_i)
+            for (int i = 0; i < n; ++i) A(k, i) += w.r[i] / m;
         }
-        fftw_locked_destroy(to_cos);
-        fftw_locked_destroy(to_nodes);
     }
 }
 

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "spectral/detail/fftw_lock.hpp"
+#include "spectral/detail/fftw_plan.hpp"
 #include "punchkit/errors.hpp"
 
 namespace punchkit {
@@ -25,11 +25,7 @@ std::vector<double> chebyshev_coefficients(const std::vector<double>& values) {
     const int n = static_cast<int>(values.size());
     std::vector<double> in(values), out(n);
     // REDFT10: Y_m = 2 sum_n v_n cos(pi m (n + 1/2)/N) = 2 sum_n v_n cos(m theta_n)
-    fftw_plan plan = fftw_locked_plan([&] {
-        return fftw_plan_r2r_1d(n, in.data(), out.data(), FFTW_REDFT10, FFTW_ESTIMATE);
-    });
-    fftw_execute(plan);
-    fftw_locked_destroy(plan);
+    FftwPlan([&] { return fftw_plan_r2r_1d(n, in.data(), out.data(), FFTW_REDFT10, FFTW_ESTIMATE); }).execute();
     for (double& v : out) v /= n;
     return out;
 }
@@ -51,10 +47,7 @@ Eigen::MatrixXd log_operator_matrix(int n) {
     std::vector<double> x(n + 1, 0.0), S(n + 1, 0.0);
     for (int m = 1; m < n; ++m) x[m] = 1.0 / m;
     if (n >= 2) {
-        fftw_plan plan = fftw_locked_plan(
-            [&] { return fftw_plan_r2r_1d(n + 1, x.data(), S.data(), FFTW_REDFT00, FFTW_ESTIMATE); });
-        fftw_execute(plan);
-        fftw_locked_destroy(plan);
+        FftwPlan([&] { return fftw_plan_r2r_1d(n + 1, x.data(), S.data(), FFTW_REDFT00, FFTW_ESTIMATE); }).execute();
         for (double& v : S) v *= 0.5;
     }
     Eigen::MatrixXd L(n, n);

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "spectral/detail/fftw_lock.hpp"
+#include "spectral/detail/fftw_plan.hpp"
 
 namespace punchkit {
 
@@ -27,16 +27,17 @@ WindowedLogRow::WindowedLogRow(int m) : m_(m), x_(m), psi_(m), in_(m), out_(m) {
         psi_[q] = M_PI * (q + 0.5) / m;
         x_[q] = std::cos(psi_[q]);
     }
-    plan_ = fftw_locked_plan([&] { return fftw_plan_r2r_1d(m, in_.data(), out_.data(), FFTW_REDFT01, FFTW_ESTIMATE); });
+    plan_ = std::make_unique<FftwPlan>(
+        [&] { return fftw_plan_r2r_1d(m, in_.data(), out_.data(), FFTW_REDFT01, FFTW_ESTIMATE); });
 }
 
-WindowedLogRow::~WindowedLogRow() { fftw_locked_destroy(plan_); }
+WindowedLogRow::~WindowedLogRow() = default;
 
 const std::vector<double>& WindowedLogRow::row(double theta, const std::function<double(double)>& h) {
     in_[0] = std::log(2.0);
     // cos(k theta) by the recurrence is cheaper than m cosines and accurate to ~k ulps; use cos directly
     for (int k = 1; k < m_; ++k) in_[k] = std::cos(k * theta) / k;
-    fftw_execute(plan_);  // out_q = ln 2 + 2 sum_k cos(k theta) cos(k psi_q)/k
+    plan_->execute();  // out_q = ln 2 + 2 sum_k cos(k theta) cos(k psi_q)/k
     const double x = std::cos(theta);
     for (int q = 0; q < m_; ++q) out_[q] *= h(x_[q] - x);
     return out_;

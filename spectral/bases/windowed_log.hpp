@@ -10,12 +10,14 @@
 /// exactly for the degree-(M-1) Chebyshev interpolant of (density x h) on M >= N fine nodes:
 ///   -int_0^pi f(psi) h(cos psi - x) ln|cos psi - x| dpsi ~ (pi/M) sum_q Lg^M(x, x_q) h(x_q - x) f(psi_q),
 /// Lg^M(x, x_q) = ln 2 + 2 sum_{m<M} cos(m psi_q) cos(m arccos x)/m (relation 3.5), one FFTW REDFT01 per x.
-#include <fftw3.h>
 
 #include <functional>
+#include <memory>
 #include <vector>
 
 namespace punchkit {
+
+class FftwPlan;  // spectral/detail/fftw_plan.hpp
 
 /// The window chi(s) = exp(-(s/1.5)^8) (chi(0) = 1, chi < 1e-17 for |s| > 2.4; exactly 0 for |s| > 3).
 double log_window(double s);
@@ -39,7 +41,7 @@ public:
 private:
     int m_;
     std::vector<double> x_, psi_, in_, out_;
-    fftw_plan plan_;
+    std::unique_ptr<FftwPlan> plan_;
 };
 
 /// Suggested fine size for a coarse size n and wake length mu: resolves h (scale mu) and the

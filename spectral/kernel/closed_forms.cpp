@@ -6,12 +6,10 @@
 #include <cmath>
 
 #include "punchkit/errors.hpp"
+#include "spectral/detail/gsl_calls.hpp"
 
 namespace punchkit {
 namespace {
-
-// GSL's default error handler aborts the process; punchkit checks status codes instead.
-[[maybe_unused]] const bool gsl_handler_off = (gsl_set_error_handler_off(), true);
 
 constexpr double pi = 3.14159265358979323846;
 
@@ -22,6 +20,7 @@ constexpr double one_minus_y_over_sinh[] = {
     2.1923271344567640864e-7,  -2.2213930853920414559e-8, 2.2507674795567867297e-9,
     -2.2805107707218211705e-10, 2.3106421580996967376e-11, -2.3411704028931946797e-12};
 
+// GSL's handler is bypassed for these calls (detail::QuietGsl): the status is checked here.
 double checked(int status, const gsl_sf_result& r, const char* what) {
     if (status != GSL_SUCCESS && status != GSL_EUNDRFLW)
         throw NumericalFailure(std::string("GSL failed in ") + what + ": " + gsl_strerror(status));
@@ -57,6 +56,7 @@ double log_t_coth_derivative(double t) {
 double ein(double z) {
     if (std::fabs(z) > 2.0) {
         // Ein(z) = E1(z) + gamma + ln z for z > 0; for z < 0: Ein(z) = -Ei(-z) + gamma + ln|z|.
+        const detail::QuietGsl quiet;
         gsl_sf_result r;
         if (z > 0) return checked(gsl_sf_expint_E1_e(z, &r), r, "E1") + euler_gamma + std::log(z);
         return -checked(gsl_sf_expint_Ei_e(-z, &r), r, "Ei") + euler_gamma + std::log(-z);
@@ -98,12 +98,14 @@ double f4(double s) {
         // e^s (gamma - Ein(s) + ...) : gamma + sum_{n>=1} (-s)^n/(n n!) = gamma - Ein(s)
         return std::expm1(s) * std::log(as) + std::exp(s) * (euler_gamma - ein(s));
     }
+    const detail::QuietGsl quiet;
     gsl_sf_result r;
     if (s > 0) return -checked(gsl_sf_expint_E1_scaled_e(s, &r), r, "E1_scaled") - std::log(s);
     return checked(gsl_sf_expint_Ei_scaled_e(as, &r), r, "Ei_scaled") - std::log(as);
 }
 
 double expint_e1_scaled(double x) {
+    const detail::QuietGsl quiet;
     gsl_sf_result r;
     return checked(gsl_sf_expint_E1_scaled_e(x, &r), r, "E1_scaled");
 }

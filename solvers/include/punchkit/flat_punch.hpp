@@ -2,14 +2,18 @@
 /// \file flat_punch.hpp
 /// The rectangular (flat, sharp-edged) punch of section 3: eq (2.4) with g(x) = g constant and
 /// phi(x) = Phi(x)/sqrt(1 - x^2) (eq 3.1), solved by Multhopp–Kalandiya collocation (3.7) on the
-/// N zeros of T_N (3.3).
+/// N zeros of T_N (3.3), or (spectral variant, edge layers) on Gauss–Lobatto nodes of an edge-clustered
+/// variable. Public API.
+///
+/// Errors: InvalidParameter (naming the option or parameter) for n out of [2, max_n], invalid parameters
+/// or an unsupported range (supported_range.hpp); NumericalFailure for a singular system.
+/// Thread safety: solves share only thread-safe caches; solve from any number of threads.
 #include <functional>
-#include <vector>
 
-#include "spectral/assembly/collocation_matrix.hpp"
 #include "punchkit/errors.hpp"
 #include "punchkit/kernel.hpp"
-#include "spectral/bases/sine_map.hpp"
+#include "punchkit/schemes.hpp"
+#include "punchkit/series.hpp"
 
 namespace punchkit {
 
@@ -21,13 +25,16 @@ struct FlatPunchOptions {
     Nodes nodes = Nodes::automatic;      ///< spectral variant: Chebyshev or sine-mapped collocation
     /// solve_*_to_tolerance: called after each n with that n and its error estimate (e.g. a progress line)
     std::function<void(int n, double estimate)> progress{};
-    static constexpr int max_n = 4096;   // 134 MB matrix, ~20 s LU on 2 cores
+    static constexpr int max_n = punchkit::max_n;  // 134 MB matrix, ~20 s LU on 2 cores
 };
 
 struct FlatPunchSolution {
     LayerParameters parameters;
     int n = 0;
     Variant variant = Variant::spectral;
+    /// How the kernel's singular part was treated: "paper", "separable", "sine-mapped", "windowed" or
+    /// "elastic" (kl = 0: nothing to split).
+    const char* scheme = "";
     double P_per_g = 0;         ///< P/(Theta_f a g) = int phi dxi / g   (eq 4.6)
     double e_over_a = 0;        ///< eccentricity of the resultant, int q x dx / (P a)
     double sif_left = 0;        ///< Phi(-1) normalized by P/(Theta_f a): lim sqrt(1-x^2) q a/P
@@ -38,24 +45,23 @@ struct FlatPunchSolution {
     double error_e = 0;         ///< |e(n) - e(n/2)|/a
     double error_Phi = 0;       ///< max over 65 points of |Phi_n - Phi_{n/2}| (normalized Phi; edges included)
     double condition_estimate = 0;  ///< reciprocal condition estimate of the collocation matrix (LU)
-    std::vector<double> chebyshev;  ///< Chebyshev coefficients of the normalized Phi (c_0/2 + sum c_m T_m)
-    bool sine_mapped = false;       ///< chebyshev is in c = map.c_of_x(x) (scheme "sine-mapped"), else in x
-    EdgeMap map;                    ///< the sine-mapped scheme's map (beta = 0: c = (2/pi) asin x)
+    /// The normalized Phi = p(x) sqrt(1 - x^2) as a Chebyshev series in x (Chebyshev nodes) or in the mapped
+    /// variable (scheme "sine-mapped").
+    Series Phi_series;
 
     /// True when the error estimate is at most `tolerance` (default: punchkit's threshold for a resolved
     /// result, 1e-6); false when it is larger or was not computed (NaN).
     bool resolved(double tolerance = resolved_threshold) const { return error_estimate <= tolerance; }
-    double Phi(double x) const;       ///< normalized Phi(x) = p(x) sqrt(1 - x^2), |x| <= 1
+    double Phi(double x) const { return Phi_series(x); }  ///< normalized Phi(x), |x| <= 1
     double pressure(double x) const;  ///< p(x) = q(x) a / P, |x| < 1
 };
 
 /// Solves the flat-punch problem. The kernel table must have w_max >= 2.
-/// Throws InvalidParameter for n out of range, NumericalFailure for a singular system.
 FlatPunchSolution solve_flat_punch(const KernelTable& kernel, const FlatPunchOptions& options = {});
 
 /// Doubles n from options.n until max(error_P, error_e) <= tolerance or n would exceed max_n;
 /// returns the last solution (its n and estimates tell whether the tolerance was met).
 FlatPunchSolution solve_flat_punch_to_tolerance(const KernelTable& kernel, double tolerance, FlatPunchOptions options = {},
-                                                int max_n = 4096);
+                                                int max_n = punchkit::max_n);
 
 }  // namespace punchkit

@@ -5,14 +5,14 @@
 /// k lambda = lambda/beta - 1 (the paper's k = (1/beta)(1 - beta/lambda)) unless kl is given.
 /// For the parabolic punch the contact half-width a is unknown (eps and mu depend on it): it is the
 /// root of a^2 P_hat(h/a, lambda V/a) = P R / Theta_f, found by a bracketed search in log a and
-/// Brent's method.
+/// Brent's method. Public API; solve from any number of threads.
 #include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "spectral/assembly/collocation_matrix.hpp"
 #include "punchkit/errors.hpp"
+#include "punchkit/schemes.hpp"
 
 namespace punchkit {
 
@@ -32,7 +32,7 @@ struct PhysicalCase {
     int n = 64;         ///< modes / collocation points
     Variant variant = Variant::spectral;
     double tol = 0;     ///< > 0: double n until the error estimate is below tol (as the dimensionless commands)
-    int max_n = 4096;   ///< the largest n that tol may use
+    int max_n = punchkit::max_n;  ///< the largest n that tol may use
     Nodes nodes = Nodes::automatic;
     bool unilateral = false;  ///< rectangular: unknown contact zone with p >= 0 (unilateral_flat_punch.hpp)
     std::vector<double> x_over_a{};  ///< pressure samples at these x/a in [-1, 1] (empty: `points` uniform ones)
@@ -79,12 +79,5 @@ using PhysicalProgress = std::function<void(const std::string&)>;
 /// input (P, h, V, ...) when a derived eps or mu is out of range or no admissible a can carry P;
 /// NumericalFailure when no root is found or a result overflows.
 PhysicalSolution solve_physical_case(const PhysicalCase& c, int points = 21, const PhysicalProgress& progress = {});
-
-/// Limits of a JSON case file: its size and its nesting (a case is one flat object).
-inline constexpr std::size_t max_config_bytes = 1 << 20;
-inline constexpr int max_config_depth = 8;
-/// Reads a case from JSON text (fields as in PhysicalCase; "variant": "spectral"|"paper"). Throws
-/// InvalidParameter naming 'config' for text over the limits or not a JSON object, else the field.
-PhysicalCase physical_case_from_json(const std::string& text);
 
 }  // namespace punchkit

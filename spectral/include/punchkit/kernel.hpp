@@ -1,7 +1,7 @@
 #pragma once
-/// \file kernel_table.hpp
-/// The fast path for the layer kernel: FFT-built tables, planned once per parameter set and
-/// evaluated anywhere on |w| <= w_max in O(1).
+/// \file kernel.hpp
+/// The layer kernel of eq (2.4), fast path: FFT-built tables, planned once per parameter set and
+/// evaluated anywhere on |w| <= w_max in O(1). Public API.
 ///
 /// Notation (paper, sections 1-2): t = w/eps, s = w/mu, c = mu/eps.
 ///  - Elastic part: K1(t) = int_0^inf L(u)/u cos(ut) du = -ln|t| + F1(t)                (eq 2.2)
@@ -20,69 +20,23 @@
 ///
 /// Accuracy (measured against the GSL reference path over the parameter box, see tests):
 /// ~1e-15 absolute for F1, F2, F3, K2. With kl = 0 no viscous table is built.
+///
+/// Errors: InvalidParameter for invalid parameters or |w| > w_max. Thread safety: a KernelTable is
+/// immutable after construction; evaluate one from any number of threads; construct them concurrently
+/// (the table cache is locked).
 #include <memory>
+#include <vector>
 
 #include "punchkit/parameters.hpp"
-#include "spectral/kernel/uniform_grid.hpp"
 
 namespace punchkit {
 
-/// F1 and F1' of one kappa on t_k = k pi/256, |t| <= 100 (beyond |t| = 90: F1 = ln|t| to rounding).
-class ElasticTable {
-public:
-    explicit ElasticTable(double kappa);
-    double kappa() const noexcept { return kappa_; }
-    const UniformGrid& grid() const noexcept { return grid_; }
-    double F1(double t) const;      ///< F1(t), any real t
-    double dF1dt(double t) const;   ///< F1'(t), any real t
-    /// K1(t) - (-ln|t|) evaluated at a grid stencil (requires |t| <= asymptotic_limit()).
-    double F1(const UniformGrid::Stencil& s) const { return grid_.apply(f1_, s); }
-    double dF1dt(const UniformGrid::Stencil& s) const { return grid_.apply(df1_, s); }
-    static constexpr double asymptotic_limit = 90.0;
-
-private:
-    double kappa_;
-    UniformGrid grid_;
-    std::vector<double> f1_, df1_;
-};
+class ElasticTable;  // spectral/kernel/elastic_table.hpp
+class ViscousTable;  // spectral/kernel/viscous_table.hpp
 
 /// A kernel value at +|w| and at -|w| (assembly uses w_kn = -w_nk).
 struct ValuePair {
     double plus, minus;
-};
-
-/// B(t) = K2 - F4(t/c) + gamma = F1 + F2 + F3 - ln c + gamma for one (kappa, c = mu/eps) on
-/// |t| <= t_max, on the elastic grid. B is analytic, and small where K2 is small (large c), so that
-/// K2 = B + (F4 - gamma) keeps its absolute accuracy without the O(ln c) cancellation of eq 2.4.
-class ViscousTable {
-public:
-    ViscousTable(const ElasticTable& elastic, double c, double t_max);
-    double c() const noexcept { return c_; }
-    const UniformGrid& grid() const noexcept { return grid_; }
-    double B(const UniformGrid::Stencil& s) const { return grid_.apply(b_, s); }
-    /// B at -t from the stencil of t (the grid is symmetric about 0): mirrored nodes, reversed weights.
-    double B_mirrored(const UniformGrid::Stencil& s) const { return mirrored(b_, s); }
-    /// Tables of E4(t/c) - gamma and expm1(t/c) for the spectral remainders; present when |t/c| <= 3
-    /// over the table (mu >= w_max/3), else the closed forms are evaluated directly.
-    bool has_exponential_tables() const noexcept { return !e4_.empty(); }
-    /// Node values (index k - grid().first()), for tables built on top of this one.
-    const std::vector<double>& B_nodes() const noexcept { return b_; }
-    const std::vector<double>& e4_nodes() const noexcept { return e4_; }
-    const std::vector<double>& expm1_nodes() const noexcept { return em1_; }
-    bool covers(double t) const noexcept { return grid_.covers(t) && grid_.covers(-t); }
-
-private:
-    void build_by_laguerre(const ElasticTable& e);
-    void build_by_recursion(const ElasticTable& e);
-    double mirrored(const std::vector<double>& v, const UniformGrid::Stencil& s) const {
-        const double* p = v.data() + (-s.first - grid_.first());
-        double acc = 0.0;
-        for (int j = 0; j < UniformGrid::points; ++j) acc += s.weight[j] * p[-j];
-        return acc;
-    }
-    double c_;
-    UniformGrid grid_;
-    std::vector<double> b_, e4_, em1_;
 };
 
 struct KernelTableOptions {
@@ -105,9 +59,8 @@ public:
     const LayerParameters& parameters() const noexcept { return p_; }
     double w_max() const noexcept { return w_max_; }
     bool has_viscous_table() const noexcept { return static_cast<bool>(viscous_); }
-    const ElasticTable& elastic() const noexcept { return *elastic_; }
 
-    double F1(double t) const { return elastic_->F1(t); }  ///< eq 2.2, t = w/eps
+    double F1(double t) const;   ///< eq 2.2, t = w/eps, any real t
     double F2(double t) const;   ///< eq 2.5 (F2), t = w/eps; requires kl > 0
     double F3(double t) const;   ///< eq 2.5 (F3), t = w/eps; requires kl > 0
     static double F4(double s);  ///< eq 2.5, s = w/mu
@@ -117,8 +70,10 @@ public:
     double G(double w) const;    ///< section 4: -dF/dw + (kl/mu) ln|w/mu|, continuous
     KernelValues all(double w) const;
 
-    /// Values at +|w| and -|w| sharing one table lookup (matrix assembly: w_kn = -w_nk).
+    // ---- Building blocks of the assembly (spectral/assembly): values at +|w| and -|w| sharing one table
+    // lookup (w_kn = -w_nk), and the tables themselves.
     using Pair = ValuePair;
+    const ElasticTable& elastic() const noexcept { return *elastic_; }
     /// F(|w|), F(-|w|) (eq 2.4), the kernel of the paper's scheme (3.7).
     Pair F_pair(double abs_w) const;
     /// The analytic remainder R of K(w) = -(1 + kl) ln|w| + kl e^{w/mu} ln|w| + R(w), i.e.
@@ -133,16 +88,10 @@ public:
     Pair derivative_regular_pair(double abs_w) const;
 
 private:
-    struct Local {  // table values at +|w| shared by the pair functions
-        double t, f1, df1, b_plus, b_minus, s;
-        UniformGrid::Stencil stencil;  // on the common grid (valid for the viscous table)
-    };
+    struct Local;   // table values at +|w| shared by the pair functions (kernel_table.cpp)
+    struct Pieces;  // shared evaluation of one w
     Local local(double abs_w, bool need_b = true) const;
     Pair viscous_remainder(const Local& l) const;
-    struct Pieces {  // shared evaluation of one w
-        double t, f1, df1, b, f4;
-        double k2() const { return b + (f4 - 0.57721566490153286061); }
-    };
     Pieces pieces(double w, bool need_derivative) const;
     double B(double t) const;
     double S(const Pieces& q) const;  ///< F2 + F3 at q.t

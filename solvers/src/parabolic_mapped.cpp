@@ -1,0 +1,63 @@
+#include <Eigen/QR>
+#include <cmath>
+
+#include "punchkit/errors.hpp"
+#include "solvers/src/parabolic_schemes.hpp"
+#include "solvers/src/scheme_policy.hpp"
+#include "spectral/assembly/collocation_matrix.hpp"
+#include "spectral/bases/lobatto_grid.hpp"
+#include "spectral/bases/mapped_derivative_rows.hpp"
+
+namespace punchkit {
+
+// Sine-mapped scheme: the x-derivative of (1/pi) int phi K dxi = g0 + gamma x - x^2/2 at the m ~ 1.5 n
+// Gauss–Legendre points in c (sine_mapped_derivative_matrix), solved in the least-squares sense (pivoted Householder
+// QR) for the unknowns Phi(x_j) at the interior Gauss–Lobatto nodes (Phi(+-1) = 0, eq 4.9) and gamma; g0 from
+// the undifferentiated equation, averaged over the nodes with the weight of int phi (no edge values involved).
+// Square collocation (m = n - 1) stalls at 1.6e-10 at n = 128, kl/mu = 1e4; the oversampled system reaches
+// 1.6e-13 there (measured against the orthogonal-polynomial method at n = 2048).
+ParabolicPunchSolution solve_parabolic_mapped(const KernelTable& kernel, int n, bool indentation) {
+    const double beta = parabolic_sine_map_beta(kernel.parameters());
+    const SineMappedGrid& g = sine_mapped_grid(n, beta);
+    const Eigen::MatrixXd D = sine_mapped_derivative_matrix(kernel, n, beta);
+    if (!D.allFinite()) throw NumericalFailure("parabolic punch: non-finite sine-mapped collocation matrix");
+    const std::shared_ptr<const SineMappedCollocationRows> rows = sine_mapped_derivative_rows(n, beta);
+    const int m = static_cast<int>(rows->c.size());
+    Eigen::MatrixXd A(m, n - 1);
+    A.leftCols(n - 2) = D.middleCols(1, n - 2);
+    A.col(n - 2).setConstant(-1.0);  // gamma
+    Eigen::VectorXd rhs(m);
+    for (int k = 0; k < m; ++k) rhs(k) = -rows->x[k];
+    const Eigen::VectorXd u = Eigen::ColPivHouseholderQR<Eigen::MatrixXd>(A).solve(rhs);
+    if (!u.allFinite()) throw NumericalFailure("parabolic punch: the collocation system is singular");
+    Eigen::VectorXd phi = Eigen::VectorXd::Zero(n);
+    phi.segment(1, n - 2) = u.head(n - 2);
+    ParabolicPunchSolution s;
+    s.parameters = kernel.parameters();
+    s.n = n;
+    s.variant = Variant::spectral;
+    s.scheme = "sine-mapped";
+    s.rho_gamma = u(n - 2);
+    double P = 0.0, moment = 0.0;
+    for (int j = 0; j < n; ++j) P += g.density_weight(j) * phi(j), moment += g.density_weight(j) * phi(j) * g.x[j];
+    s.P_hat = P;
+    if (!(s.P_hat > 0)) throw NumericalFailure("parabolic punch: non-positive force; no contact solution");
+    s.e_over_a = moment / P;
+    s.rho_g0 = std::nan("");
+    if (indentation) {
+        const Eigen::VectorXd lhs = sine_mapped_flat_punch_matrix(kernel, n, 1.0, beta) * phi;
+        double sum = 0.0, weight = 0.0;
+        for (int j = 0; j < n; ++j) {
+            sum += g.density_weight(j) * (lhs(j) - s.rho_gamma * g.x[j] + 0.5 * g.x[j] * g.x[j]);
+            weight += g.density_weight(j);
+        }
+        s.rho_g0 = sum / weight;
+    }
+    s.Phi_series.basis = Series::Basis::mapped_chebyshev;
+    s.Phi_series.beta = beta;
+    s.Phi_series.coefficients = chebyshev_coefficients_of_legendre_interpolant(g, phi / P);
+    set_paper_normalization(s);
+    return s;
+}
+
+}  // namespace punchkit

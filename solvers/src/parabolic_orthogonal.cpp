@@ -1,0 +1,55 @@
+#include <Eigen/LU>
+#include <cmath>
+#include <string>
+
+#include "punchkit/errors.hpp"
+#include "solvers/src/parabolic_schemes.hpp"
+#include "solvers/src/scheme_policy.hpp"
+#include "spectral/assembly/parabolic_system.hpp"
+
+namespace punchkit {
+namespace {
+
+// Phi = p sqrt(1 - x^2) from p = sum c_n u_n(theta) (c = phi/P_hat): sin(n th) sin(th) = (T_{n-1} - T_{n+1})/2,
+// u_n = sqrt(2/pi) sin(n th); as a Chebyshev series c_0/2 + sum d_m T_m.
+Series chebyshev_Phi(const Eigen::VectorXd& phi, double P_hat) {
+    const int n = static_cast<int>(phi.size());
+    Series s;
+    s.coefficients.assign(n + 2, 0.0);
+    const double f = 1.0 / (std::sqrt(2.0 * M_PI) * P_hat);
+    for (int k = 1; k <= n; ++k) {
+        s.coefficients[k - 1] += (k == 1 ? 2.0 : 1.0) * f * phi(k - 1);
+        s.coefficients[k + 1] -= f * phi(k - 1);
+    }
+    return s;
+}
+
+}  // namespace
+
+ParabolicPunchSolution solve_parabolic_orthogonal(const KernelTable& kernel, int n, Variant variant, bool indentation) {
+    const LayerParameters& p = kernel.parameters();
+    const Eigen::MatrixXd M = parabolic_system_matrix(kernel, n, variant);
+    Eigen::MatrixXd A = Eigen::MatrixXd::Identity(n, n) - M.bottomRows(n);
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
+    rhs(0) = std::sqrt(M_PI / 2.0);  // -g_1 with g'(x) = gamma - x (rho = 1)
+    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(A);
+    const Eigen::VectorXd phi = lu.solve(rhs);
+    if (!phi.allFinite()) throw NumericalFailure("parabolic punch: the system (4.14) is singular");
+    ParabolicPunchSolution s;
+    s.parameters = p;
+    s.n = n;
+    s.variant = variant;
+    s.scheme = singular_scheme(variant, p, 1.0, Nodes::chebyshev);
+    s.P_hat = std::sqrt(M_PI / 2.0) * phi(0);
+    if (!(s.P_hat > 0)) throw NumericalFailure("parabolic punch: non-positive force; no contact solution");
+    s.rho_gamma = M.row(0).dot(phi) / std::sqrt(M_PI);
+    s.e_over_a = (n >= 2 ? phi(1) : 0.0) * std::sqrt(2.0 * M_PI) / 4.0 / s.P_hat;
+    s.rho_g0 = indentation
+                   ? (s.P_hat * std::log(2.0 * p.eps) + M_PI / 4.0 + parabolic_force_kernel_moment(kernel, phi, variant)) / M_PI
+                   : std::nan("");
+    s.Phi_series = chebyshev_Phi(phi, s.P_hat);
+    set_paper_normalization(s);
+    return s;
+}
+
+}  // namespace punchkit

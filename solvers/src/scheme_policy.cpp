@@ -1,0 +1,59 @@
+#include "solvers/src/scheme_policy.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "punchkit/errors.hpp"
+#include "spectral/assembly/collocation_matrix.hpp"
+
+namespace punchkit {
+
+double sine_map_beta(const LayerParameters& p, double l) {
+    if (!p.viscous()) return 0.0;
+    const double r = p.kl * l / p.mu;
+    return r < sine_map_stretch_from ? 0.0 : std::min(sine_map_max_beta, sine_map_beta_per_decade * std::log10(r / sine_map_stretch_from));
+}
+
+bool uses_sine_map(Variant v, const LayerParameters& p, double l, Nodes nodes) {
+    if (v == Variant::paper || nodes == Nodes::chebyshev) return false;
+    const bool separable = !p.viscous() || p.mu >= separable_mu_min;
+    if (nodes == Nodes::sine_mapped) {
+        if (!separable) throw InvalidParameter("mu", p.mu, ">= 1 (or kl = 0) for sine-mapped nodes");
+        return true;
+    }
+    return p.viscous() && separable && p.kl * l >= sine_map_min_kl_over_mu * p.mu && !thin_layer_on_chebyshev_nodes(p, l);
+}
+
+bool thin_layer_on_chebyshev_nodes(const LayerParameters& p, double l) {
+    return p.eps / l < thin_layer_chebyshev_eps_max && p.kl * l <= thin_layer_chebyshev_max_kl_over_mu * p.mu;
+}
+
+const char* singular_scheme(Variant v, const LayerParameters& p, double l, Nodes nodes) {
+    if (v == Variant::paper) return "paper";
+    if (uses_sine_map(v, p, l, nodes)) return "sine-mapped";
+    if (!p.viscous()) return "elastic";
+    return p.mu >= separable_mu_min ? "separable" : "windowed";
+}
+
+bool parabolic_uses_sine_map(Variant v, const LayerParameters& p, Nodes nodes, int n) {
+    if (nodes != Nodes::automatic) {
+        const bool mapped = uses_sine_map(v, p, 1.0, nodes);
+        if (mapped && n > 2 * parabolic_sine_map_max_n)
+            throw InvalidParameter("n", n, "<= " + std::to_string(2 * parabolic_sine_map_max_n) +
+                                               " for sine-mapped nodes (O(n^3) set-up); use chebyshev nodes");
+        return mapped;
+    }
+    return v == Variant::spectral && p.viscous() && p.mu >= separable_mu_min &&
+           p.kl >= parabolic_sine_map_min_kl_over_mu * p.mu && n <= parabolic_sine_map_max_n &&
+           !thin_layer_on_chebyshev_nodes(p);
+}
+
+double parabolic_sine_map_beta(const LayerParameters& p) {
+    const double r = p.viscous() ? p.kl / p.mu : 0.0;
+    if (r < 1000.0) return sine_map_beta(p);  // log10(kl/(100 mu)) in [0, 1)
+    return std::min(1.0 + 2.0 * std::log10(r / 1000.0), 2.5);
+}
+
+
+}  // namespace punchkit

@@ -1,0 +1,50 @@
+#pragma once
+// The solvers' automatic scheme choice (Nodes::automatic) and its measured thresholds: which collocation
+// nodes and which stretching a parameter set gets. Solver policy, kept out of the assembly.
+#include "punchkit/parameters.hpp"
+#include "punchkit/schemes.hpp"
+
+namespace punchkit {
+
+// ---- flat punch (and the unilateral flat punch's zones of half-length l)
+/// From this kl l/mu on (mu >= separable_mu_min, spectral/assembly/collocation_matrix.hpp) the spectral
+/// variant collocates in the sine-mapped variable (spectral/bases/edge_map.hpp): the solution has an edge layer of width ~mu/(kl l), which Chebyshev
+/// nodes in x resolve only with n ~ 16 sqrt(kl l/mu) (n ~ 2000 at kl/mu = 1e4), the mapped nodes
+/// to 12+ digits at n = 128 up to kl/mu = 1e4 (measured; docs/method.md §4). Below 150 the
+/// Chebyshev nodes converge faster (measured crossover 150–200 at n = 64).
+inline constexpr double sine_map_min_kl_over_mu = 150.0;
+/// The tanh stretching (EdgeMap) of the sine-mapped scheme: beta = log10(kl l/mu) - 2, in [0, 3]
+/// (measured best at N = 64..128: beta ~ 1 at kl/mu = 1e3, 1.5-2 at 3e3, 2 at 1e4; docs/method.md).
+inline constexpr double sine_map_stretch_from = 100.0, sine_map_beta_per_decade = 1.0, sine_map_max_beta = 3.0;
+/// Automatic nodes on a thin layer: the sine-mapped scheme integrates the regular part (scale eps) on its n nodes
+/// (measured at N = 256, eps = 0.01, mu = 1, kl = 1e3: flat 7.4e-5, parabolic 8.5e-2), the Chebyshev-node scheme on
+/// the fine grid (2e-14, 1e-14; at kl/mu = 3e3 6.5e-14, 2e-14). So below eps/l = 0.05 and up to kl l/mu = 3000
+/// Chebyshev nodes are used.
+inline constexpr double thin_layer_chebyshev_eps_max = 0.05, thin_layer_chebyshev_max_kl_over_mu = 3000.0;
+bool thin_layer_on_chebyshev_nodes(const LayerParameters& p, double half_length = 1.0);
+/// Whether the spectral variant uses the sine-mapped scheme on a zone of half-length l.
+bool uses_sine_map(Variant v, const LayerParameters& p, double half_length = 1.0, Nodes nodes = Nodes::automatic);
+/// "paper", "separable", "sine-mapped", "windowed" or "elastic" (kl = 0: nothing to split).
+const char* singular_scheme(Variant v, const LayerParameters& p, double half_length = 1.0,
+                            Nodes nodes = Nodes::automatic);
+/// The stretching the sine-mapped scheme uses on a zone of half-length l (EdgeMap::beta).
+double sine_map_beta(const LayerParameters& p, double half_length = 1.0);
+
+// ---- parabolic punch
+/// From this kl/mu on (mu >= 1) the automatic nodes are sine-mapped: measured crossover of the two schemes
+/// against the orthogonal-polynomial method at n = 2048 (docs/method.md §4): at kl/mu = 200 the mapped
+/// scheme is better for n <= 64 (2e-10 against 2e-9), at 300 for n <= 96, both ~1e-14 at n = 128.
+inline constexpr double parabolic_sine_map_min_kl_over_mu = 300.0;
+/// Automatic nodes are sine-mapped only up to this n: its set-up is O(n^3) partly in extended precision
+/// (whole solve with estimate at kl/mu = 1e4: 1.1 s at n = 512, 10.5 s at 1024, measured), while from
+/// n = 1024 the orthogonal-polynomial method has converged over the whole box (kl/mu = 1e4: 1.3e-14 at
+/// n = 1024 against n = 4096, 0.3 s). Forced sine-mapped nodes allow n <= 2 * this.
+inline constexpr int parabolic_sine_map_max_n = 512;
+/// Whether n modes use the sine-mapped scheme (throws InvalidParameter for forced nodes that cannot).
+bool parabolic_uses_sine_map(Variant v, const LayerParameters& p, Nodes nodes = Nodes::automatic, int n = 0);
+/// The tanh stretching of the parabolic punch's sine-mapped scheme: the flat punch's log10(kl/(100 mu)) below
+/// kl/mu = 1e3, then 1 + 2 log10(kl/(1000 mu)) up to 2.5 (measured best at n = 128: 1 at kl/mu = 1e3, 1.7 at
+/// 2e3, 1.5-2 at 3e3, 2-2.5 at 1e4; at kl/mu = 300, n = 64: 0.5 gives 4e-11, 1 gives 2e-10).
+double parabolic_sine_map_beta(const LayerParameters& p);
+
+}  // namespace punchkit

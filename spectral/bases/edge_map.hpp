@@ -1,0 +1,45 @@
+#pragma once
+/// \file edge_map.hpp
+/// Edge-clustered collocation for densities with edge layers: x = sin(pi c/2), c in [-1, 1]
+/// (optionally after a tanh stretching, EdgeMap).
+///
+/// With xi = sin(pi c'/2), dxi/sqrt(1 - xi^2) = (pi/2) dc': the density Phi(xi)/sqrt(1 - xi^2) of
+/// eq (3.1) becomes the smooth, unweighted Phi(sin(pi c'/2)) in c', and a feature of width d at an
+/// edge in x has width ~sqrt(d) in c. The log kernel splits as
+///   ln|xi - x| = ln|c' - c| + ln|c' - (2 - c)| + ln|c' - (-2 - c)| + A(c, c'),
+///   A = ln|2 sin(pi (c' - c)/4)/(c' - c)| + ln|cos(pi (c + c')/4)/((2 - c - c')(2 + c + c'))|,
+/// A analytic on [-1, 1]^2 (sin a - sin b = 2 cos((a+b)/2) sin((a-b)/2)). The three logarithms are
+/// integrated exactly against Legendre series (product integration), A by Gauss–Lobatto.
+#include <array>
+#include <cmath>
+
+namespace punchkit {
+
+/// The stretching h(c) = tanh(beta c)/tanh(beta) (the identity at beta = 0) before the sine map,
+/// x = sin(pi h(c)/2): beta > 0 clusters the nodes further toward both edges (h'(+-1) = 2 beta/sinh 2 beta)
+/// for edge layers thinner than the sine map alone resolves. With h, the log kernel splits as
+///   ln|xi - x| = ln|c' - c| + ln|c' - c+*| + ln|c' - c-*| + A(c, c'),
+/// where c+* > 1 solves h(c+*) = 2 - h(c) and c-* < -1 solves h(c-*) = -2 - h(c) (beta = 0: 2 - c and
+/// -2 - c). When c+* is complex or beyond 3 (beta > 0, c away from the edge) that image is at least
+/// pi/(2 beta) off the real axis or 2 off the interval, and stays in the analytic A.
+struct EdgeMap {
+    double beta = 0;
+    double h(double c) const;
+    double dh(double c) const;           ///< h'(c)
+    double one_minus_h(double c) const;  ///< 1 - h(c), to full relative accuracy near c = 1
+    double one_plus_h(double c) const;   ///< 1 + h(c), likewise near c = -1
+    double x(double c) const { return std::sin(0.5 * M_PI * h(c)); }
+    double c_of_x(double x) const;       ///< the inverse map, |x| <= 1
+    /// The real image of c (side +1: c+*, side -1: c-*), or NaN when it is not within |c*| < 3.
+    double image(double c, int side) const;
+    /// ln|(h(b) - h(a))/(b - a)| (ln h'(a) at b = a): analytic, the divided difference never vanishes.
+    double log_divided_difference(double a, double b) const;
+};
+
+/// A(c, c') of the split above (the analytic part of ln|x(c') - x(c)|).
+double sine_map_log_remainder(const EdgeMap& map, double c, double cp);
+/// The same with the row's real images {image(c, 1), image(c, -1)} given (they depend on c only).
+double sine_map_log_remainder(const EdgeMap& map, double c, double cp, const std::array<double, 2>& images);
+inline double sine_map_log_remainder(double c, double cp) { return sine_map_log_remainder(EdgeMap{}, c, cp); }
+
+}  // namespace punchkit

@@ -1,0 +1,89 @@
+#include "spectral/bases/lobatto_grid.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <map>
+#include <mutex>
+
+#include "punchkit/errors.hpp"
+#include "spectral/bases/chebyshev.hpp"
+#include "spectral/bases/legendre.hpp"
+
+namespace punchkit {
+
+namespace {
+
+// Newton steps on P'_{m}(c) = 0 in extended precision: the eigenvalues are good to ~1e-15 absolute, which
+// near the edges (spacing ~5/m^2) is up to 3e-11 of the spacing at m = 1024 and spoils the discrete
+// orthogonality the product-integration weights rely on; after this the nodes are correctly rounded.
+double refine_lobatto_node(double c0, int m) {
+    long double c = c0;
+    for (int it = 0; it < 3; ++it) {
+        long double p0 = 1.0L, p1 = c;  // P_{m-1}, P_m
+        for (int k = 1; k < m; ++k) {
+            const long double p2 = ((2.0L * k + 1.0L) * c * p1 - k * p0) / (k + 1.0L);
+            p0 = p1;
+            p1 = p2;
+        }
+        const long double d1 = m * (p0 - c * p1) / (1.0L - c * c);                 // P'_m
+        const long double d2 = (2.0L * c * d1 - m * (m + 1.0L) * p1) / (1.0L - c * c);  // P''_m
+        c -= d1 / d2;
+    }
+    return static_cast<double>(c);
+}
+
+// Gauss–Lobatto–Legendre: +-1 and the zeros of P'_{n-1} (eigenvalues of the Jacobi(1,1) matrix, refined);
+// weights 2/(n (n-1) P_{n-1}(c)^2).
+SineMappedGrid lobatto_grid(int n, double beta) {
+    SineMappedGrid g{std::vector<double>(n), std::vector<double>(n), std::vector<double>(n), Eigen::MatrixXd(n, n),
+                     EdgeMap{beta}, std::vector<double>(n)};
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(n - 2, n - 2);
+    for (int k = 1; k < n - 2; ++k) J(k - 1, k) = J(k, k - 1) = std::sqrt(k * (k + 2.0) / ((2.0 * k + 1.0) * (2.0 * k + 3.0)));
+    const Eigen::VectorXd inner = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(J, Eigen::EigenvaluesOnly).eigenvalues();
+    g.c[0] = -1.0, g.c[n - 1] = 1.0;
+    for (int j = 1; j < n - 1; ++j) g.c[j] = refine_lobatto_node(inner(j - 1), n - 1);
+    for (int j = 0; j < n / 2; ++j) g.c[n - 1 - j] = 0.5 * (g.c[n - 1 - j] - g.c[j]), g.c[j] = -g.c[n - 1 - j];
+    if (n % 2) g.c[n / 2] = 0.0;
+    for (int j = 0; j < n; ++j) {
+        g.x[j] = g.map.x(g.c[j]);
+        g.dh[j] = g.map.dh(g.c[j]);
+        const std::vector<long double> p = legendre_values(g.c[j], n);
+        for (int k = 0; k < n; ++k) g.legendre(k, j) = static_cast<double>(p[k]);
+        g.weight[j] = static_cast<double>(2.0L / (n * (n - 1.0L) * p[n - 1] * p[n - 1]));
+    }
+    return g;
+}
+
+}  // namespace
+
+const SineMappedGrid& sine_mapped_grid(int n, double beta) {
+    if (n < 3) throw InvalidParameter("n", n, ">= 3 for the sine-mapped (Gauss–Lobatto) grid");
+    require_in_range("beta", beta, 0.0, 5.0);
+    static std::map<std::pair<int, double>, SineMappedGrid> cache;
+    static std::mutex m;
+    std::lock_guard<std::mutex> lock(m);
+    auto it = cache.find({n, beta});
+    if (it != cache.end()) return it->second;
+    return cache.emplace(std::make_pair(n, beta), lobatto_grid(n, beta)).first->second;
+}
+
+std::vector<double> legendre_coefficients(const SineMappedGrid& g, const Eigen::VectorXd& values) {
+    const int n = static_cast<int>(g.c.size());
+    std::vector<double> a(n);
+    for (int m = 0; m < n; ++m) {
+        double s = 0.0;
+        for (int j = 0; j < n; ++j) s += g.weight[j] * g.legendre(m, j) * values(j);
+        a[m] = (m + 1 < n ? m + 0.5 : 0.5 * (n - 1.0)) * s;  // Lobatto: ||P_{n-1}||^2 = 2/(n-1) discretely
+    }
+    return a;
+}
+
+std::vector<double> chebyshev_coefficients_of_legendre_interpolant(const SineMappedGrid& grid,
+                                                                    const Eigen::VectorXd& values) {
+    const std::vector<double> a = legendre_coefficients(grid, values), t = chebyshev_nodes(static_cast<int>(a.size()));
+    std::vector<double> v(t.size());
+    for (std::size_t i = 0; i < t.size(); ++i) v[i] = legendre_evaluate(a, t[i]);
+    return chebyshev_coefficients(v);
+}
+
+}  // namespace punchkit

@@ -1,0 +1,30 @@
+#pragma once
+/// \file lobatto_grid.hpp
+/// The Gauss–Lobatto–Legendre grid of the mapped variable c (edge values are nodes) and interpolation on it.
+#include <Eigen/Dense>
+#include <vector>
+
+#include "spectral/bases/edge_map.hpp"
+
+namespace punchkit {
+
+/// Gauss–Lobatto–Legendre nodes c_j (c_0 = -1, c_{n-1} = 1: edge values are unknowns, not
+/// extrapolations) and weights w_j, x_j = x(c_j), h'(c_j), and P(m, j) = P_m(c_j).
+struct SineMappedGrid {
+    std::vector<double> c, weight, x;
+    Eigen::MatrixXd legendre;  ///< P_m(c_j), m, j = 0..n-1
+    EdgeMap map;
+    std::vector<double> dh;    ///< h'(c_j)
+    /// (pi/2) w_j h'(c_j): int phi dxi = sum_j density_weight(j) Phi(x_j) (dxi/sqrt(1 - xi^2) = (pi/2) h' dc)
+    double density_weight(int j) const { return 0.5 * M_PI * weight[j] * dh[j]; }
+};
+const SineMappedGrid& sine_mapped_grid(int n, double beta = 0.0);  ///< n >= 3; cached, thread-safe
+
+/// Legendre coefficients a_m of the interpolant of values at the Gauss–Lobatto nodes (sum_m a_m P_m).
+std::vector<double> legendre_coefficients(const SineMappedGrid& grid, const Eigen::VectorXd& values);
+/// Chebyshev coefficients in c (c_0/2 + sum c_m T_m(c), as chebyshev_coefficients) of the interpolant
+/// of values at the Gauss–Lobatto nodes: the same polynomial, evaluable by chebyshev_evaluate.
+std::vector<double> chebyshev_coefficients_of_legendre_interpolant(const SineMappedGrid& grid,
+                                                                    const Eigen::VectorXd& values);
+
+}  // namespace punchkit

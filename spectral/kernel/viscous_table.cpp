@@ -1,0 +1,118 @@
+#include "spectral/kernel/viscous_table.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+
+#include "punchkit/layer_symbol.hpp"
+#include "spectral/bases/gauss_rules.hpp"
+#include "spectral/kernel/closed_forms.hpp"
+
+namespace punchkit {
+namespace {
+
+constexpr double laguerre_limit = 0.05;      // c below which the wake average uses Gauss–Laguerre
+constexpr int halo = UniformGrid::points;    // extra nodes so that the stencil never leaves the grid
+
+std::atomic<long> build_count{0};
+
+// Distance beyond which K1(t) = -ln|t| + F1(t) is below 1e-19: K1 decays like exp(-u0 |t|).
+double decay_length(double kappa) { return 44.0 / layer_symbol_strip(kappa) + 5.0; }
+
+}  // namespace
+
+long ViscousTable::builds() noexcept { return build_count.load(); }
+
+// ---------------------------------------------------------------- ViscousTable
+ViscousTable::ViscousTable(const ElasticTable& e, double c, double t_max) : c_(c) {
+    ++build_count;
+    const double step = e.grid().step();
+    const long K = static_cast<long>(std::ceil(t_max / step)) + halo;
+    grid_ = UniformGrid(step, -K, K);
+    b_.assign(grid_.size(), 0.0);
+    if (c <= laguerre_limit)
+        build_by_laguerre(e);
+    else
+        build_by_recursion(e);
+    if (grid_.node(K) / c <= 3.0) {
+        e4_.resize(grid_.size());
+        em1_.resize(grid_.size());
+        for (long k = 0; k <= K; ++k) {
+            const auto [ep, em] = f4_regular_pair(grid_.node(k) / c);
+            e4_[k + K] = ep, e4_[K - k] = em;
+            em1_[k + K] = std::expm1(grid_.node(k) / c), em1_[K - k] = std::expm1(-grid_.node(k) / c);
+        }
+    }
+}
+
+// A(t) = F1 + F2 + F3 = int_0^inf e^{-y} F1(t + c y) dy, B = A - ln c + gamma; F1 is analytic in
+// |Im t| < 2, so the 20-point rule errs by about (20!)^2 (c/2)^40 < 1e-27 for c <= 0.05.
+void ViscousTable::build_by_laguerre(const ElasticTable& e) {
+    const QuadratureRule& rule = gauss_laguerre(20);
+    const double shift = std::log(c_) - euler_gamma;
+    for (long k = grid_.first(); k <= grid_.last(); ++k) {
+        const double t = grid_.node(k);
+        double a = 0.0;
+        for (std::size_t i = 0; i < rule.node.size(); ++i) a += rule.weight[i] * e.F1(t + c_ * rule.node[i]);
+        b_[k - grid_.first()] = a - shift;
+    }
+}
+
+// K2(t_k) = (1/c) int_{t_k}^{t_{k+1}} e^{-(tau - t_k)/c} K1(tau) dtau + e^{-step/c} K2(t_{k+1}),
+// swept down from a node beyond which K1 < 1e-19 (K2 = 0 there). The step integral uses
+// 8-point Gauss–Legendre on the smooth F1 and, on the two cells next to tau = 0, the exact
+// integral of -ln|tau| (via Ein). Then B = K2 - (F4(t/c) - gamma).
+void ViscousTable::build_by_recursion(const ElasticTable& e) {
+    const double step = grid_.step(), c = c_;
+    const QuadratureRule& gl = gauss_legendre(8);
+    const double rho = std::exp(-step / c);
+    const double a = step / c;
+    const double log_step = std::log(step);
+    // (1/c) int over [0, step] of e^{-tau/c} (-ln tau), and over [-step, 0] of e^{-(tau+step)/c} (-ln|tau|)
+    const double log_cell_right = std::expm1(-a) * log_step + ein(a);
+    const double log_cell_left = std::expm1(-a) * log_step - rho * ein(-a);
+
+    std::vector<double> gx(gl.node.size()), gw(gl.node.size());
+    for (std::size_t i = 0; i < gl.node.size(); ++i) {
+        const double x = 0.5 * step * (1.0 + gl.node[i]);  // offset from the cell's left node
+        gx[i] = x;
+        gw[i] = 0.5 * step * gl.weight[i] * std::exp(-x / c) / c;
+    }
+    // The Gauss points sit at the same offsets in every cell and the viscous grid is the elastic one,
+    // so sum_i gw_i F1(t_k + gx_i) is one fixed 10-weight stencil on the F1 nodes (mirrored for t < 0):
+    // one dot product per cell instead of 8 interpolations.
+    const UniformGrid& eg = e.grid();
+    UniformGrid::Stencil right, left;  // cells [t_k, t_k+1] with k >= 0, and their mirror images
+    for (std::size_t i = 0; i < gx.size(); ++i) {
+        const UniformGrid::Stencil a = eg.stencil(eg.node(10) + gx[i]), b = eg.stencil(eg.node(11) - gx[i]);
+        for (int p = 0; p < UniformGrid::points; ++p) right.weight[p] += gw[i] * a.weight[p], left.weight[p] += gw[i] * b.weight[p];
+        right.first = a.first - 10, left.first = b.first - 10;  // relative to the cell index
+    }
+    auto cell_F1 = [&](long k, double t) {
+        const long m = k >= 0 ? k : -k - 1;  // |tau| lies in cell m of the elastic grid
+        UniformGrid::Stencil s = k >= 0 ? right : left;
+        s.first += m;
+        if (std::fabs(t) + step < ElasticTable::asymptotic_limit && s.first >= eg.first() &&
+            s.first + UniformGrid::points - 1 <= eg.last())
+            return e.F1(s);
+        double sum = 0.0;
+        for (std::size_t i = 0; i < gx.size(); ++i) sum += gw[i] * e.F1(t + gx[i]);
+        return sum;
+    };
+    const long top = std::max(grid_.last(), static_cast<long>(std::ceil(decay_length(e.kappa()) / step)));
+    double k2 = 0.0;
+    for (long k = top - 1; k >= grid_.first(); --k) {
+        const double t = grid_.node(k);
+        const bool next_to_zero = (k == 0 || k == -1);
+        double cell = cell_F1(k, t);
+        if (!next_to_zero)
+            for (std::size_t i = 0; i < gx.size(); ++i) cell -= gw[i] * std::log(std::fabs(t + gx[i]));
+        if (k == 0) cell += log_cell_right;
+        if (k == -1) cell += log_cell_left;
+        k2 = cell + rho * k2;
+        if (k <= grid_.last()) b_[k - grid_.first()] = k2 - f4_minus_gamma(t / c);
+    }
+    if (top == grid_.last()) b_.back() = -f4_minus_gamma(grid_.node(top) / c);
+}
+
+}  // namespace punchkit

@@ -1,0 +1,46 @@
+#pragma once
+/// \file viscous_table.hpp
+/// The viscous part of the kernel on the elastic grid: B = K2 - F4 + gamma (eq 2.3 as an exponential moving
+/// average of K1 along the wake; derivation: punchkit/kernel.hpp).
+#include <vector>
+
+#include "spectral/kernel/elastic_table.hpp"
+
+namespace punchkit {
+
+/// B(t) = K2 - F4(t/c) + gamma = F1 + F2 + F3 - ln c + gamma for one (kappa, c = mu/eps) on
+/// |t| <= t_max, on the elastic grid. B is analytic, and small where K2 is small (large c), so that
+/// K2 = B + (F4 - gamma) keeps its absolute accuracy without the O(ln c) cancellation of eq 2.4.
+class ViscousTable {
+public:
+    ViscousTable(const ElasticTable& elastic, double c, double t_max);
+    double c() const noexcept { return c_; }
+    const UniformGrid& grid() const noexcept { return grid_; }
+    double B(const UniformGrid::Stencil& s) const { return grid_.apply(b_, s); }
+    /// B at -t from the stencil of t (the grid is symmetric about 0): mirrored nodes, reversed weights.
+    double B_mirrored(const UniformGrid::Stencil& s) const { return mirrored(b_, s); }
+    /// Tables of E4(t/c) - gamma and expm1(t/c) for the spectral remainders; present when |t/c| <= 3
+    /// over the table (mu >= w_max/3), else the closed forms are evaluated directly.
+    bool has_exponential_tables() const noexcept { return !e4_.empty(); }
+    /// Node values (index k - grid().first()), for tables built on top of this one.
+    const std::vector<double>& B_nodes() const noexcept { return b_; }
+    const std::vector<double>& e4_nodes() const noexcept { return e4_; }
+    const std::vector<double>& expm1_nodes() const noexcept { return em1_; }
+    static long builds() noexcept;  ///< tables built so far (process-wide)
+    bool covers(double t) const noexcept { return grid_.covers(t) && grid_.covers(-t); }
+
+private:
+    void build_by_laguerre(const ElasticTable& e);
+    void build_by_recursion(const ElasticTable& e);
+    double mirrored(const std::vector<double>& v, const UniformGrid::Stencil& s) const {
+        const double* p = v.data() + (-s.first - grid_.first());
+        double acc = 0.0;
+        for (int j = 0; j < UniformGrid::points; ++j) acc += s.weight[j] * p[-j];
+        return acc;
+    }
+    double c_;
+    UniformGrid grid_;
+    std::vector<double> b_, e4_, em1_;
+};
+
+}  // namespace punchkit

@@ -1,0 +1,58 @@
+// punchkit leaves process-wide state to the host (issue 16): GSL's error handler and FFTW's planner lock.
+// A separate program: it installs its own GSL handler first, as a host would, before any punchkit call.
+#include <gtest/gtest.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_sf_expint.h>
+
+#include <atomic>
+#include <cmath>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "punchkit/flat_punch.hpp"
+#include "punchkit/threading.hpp"
+#include "spectral/kernel/closed_forms.hpp"
+
+using namespace punchkit;
+
+namespace {
+std::atomic<int> host_handler_calls{0};
+void host_handler(const char*, const char*, int, int) { ++host_handler_calls; }
+
+std::mutex host_mutex;
+std::atomic<int> host_locks{0};
+void host_lock(void*) { host_mutex.lock(), ++host_locks; }
+void host_unlock(void*) { host_mutex.unlock(); }
+}  // namespace
+
+TEST(ProcessState, GslErrorsOutsidePunchkitStillReachTheHostsHandler) {
+    gsl_set_error_handler(&host_handler);
+    // Ein(800) = E1(800) + gamma + ln 800: E1 underflows inside punchkit (GSL_EUNDRFLW, checked there).
+    const double v = ein(800.0);
+    EXPECT_NEAR(v, euler_gamma + std::log(800.0), 1e-13);
+    EXPECT_EQ(host_handler_calls.load(), 0) << "punchkit's own GSL error reached the host's handler";
+    gsl_sf_result r;
+    EXPECT_EQ(gsl_sf_expint_E1_e(800.0, &r), GSL_EUNDRFLW);  // the host's own call
+    EXPECT_EQ(host_handler_calls.load(), 1) << "the host's GSL error did not reach its handler";
+    // From several threads at once: punchkit's calls stay quiet, the host's are all reported.
+    std::vector<std::thread> threads;
+    for (int t = 0; t < 4; ++t)
+        threads.emplace_back([] {
+            for (int i = 0; i < 200; ++i) (void)ein(800.0 + i);
+        });
+    for (std::thread& t : threads) t.join();
+    EXPECT_EQ(host_handler_calls.load(), 1);
+}
+
+TEST(ProcessState, FftwPlansUseTheHostsPlannerLock) {
+    set_fftw_planner_lock(&host_lock, &host_unlock, nullptr);
+    const KernelTable k({1.8, 0.5, 2.0, 10.0}, {.w_max = 2.0, .use_cache = false});
+    const FlatPunchSolution s = solve_flat_punch(k, {.n = 32});
+    EXPECT_GT(s.P_per_g, 0.0);
+    EXPECT_GT(host_locks.load(), 0) << "no plan was made under the host's lock";
+    set_fftw_planner_lock(nullptr, nullptr, nullptr);
+    const int before = host_locks.load();
+    (void)solve_flat_punch(k, {.n = 16});
+    EXPECT_EQ(host_locks.load(), before) << "the default lock was not restored";
+}
