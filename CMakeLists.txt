@@ -14,6 +14,7 @@ option(PUNCHKIT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PUNCHKIT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(PUNCHKIT_BUILD_APPS "Build the punchkit command-line program" ON)
 option(PUNCHKIT_BUILD_FUZZERS "Build the libFuzzer target (clang)" OFF)
+option(PUNCHKIT_BUILD_PYTHON "Build the Python module punchkit (needs pybind11, Python 3 and NumPy; skipped if absent)" ON)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
@@ -93,6 +94,10 @@ endif()
 
 if(PUNCHKIT_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+
+if(PUNCHKIT_BUILD_PYTHON)
+  add_subdirectory(python)  # skipped there, with a message, when pybind11 or NumPy is missing
 endif()
 
 # ---- install and package export: find_package(punchkit) gives punchkit::punchkit
