@@ -6,7 +6,8 @@ pkgs=(cmake g++ make pkg-config
       libfftw3-dev libeigen3-dev libgsl-dev
       libgtest-dev libgmock-dev libbenchmark-dev
       libcli11-dev nlohmann-json3-dev
-      gnuplot-nox)
+      gnuplot-nox
+      pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib python3-distributed)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -12,6 +12,7 @@
 #include <omp.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
+#include <pybind11/eval.h>
 #include <pybind11/stl.h>
 
 #include <algorithm>
@@ -158,7 +159,7 @@ py::object map_array(py::handle x, const char* name, F&& f) {
         }
     }
     if (in.ndim() == 0) return py::float_(dst[0]);
-    return std::move(out);
+    return out;
 }
 
 py::array_t<double> to_numpy(const std::vector<double>& v) {

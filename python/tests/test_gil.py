@@ -86,3 +86,15 @@ def test_threads_solve_at_once_consistently():
     for t in ts:
         t.join()
     assert all(np.array_equal(r, ref) for r in res)
+
+
+def test_check_detects_a_call_holding_the_gil():
+    # the control: builtin sum over a range runs in C without releasing the GIL, so the other thread cannot run
+    n = 10**7
+    while True:
+        t0 = time.perf_counter()
+        sum(range(n))
+        if time.perf_counter() - t0 >= 0.3:
+            break
+        n *= 2
+    assert ran_during(lambda: sum(range(n)), min_seconds=0.2) == 0
