@@ -90,7 +90,9 @@ def sweep(punch="parabolic", *, eps=(0.25, 8), mu=(1, 10, 100, 600, 1000, 10000)
             workers = 2
         chunks = 4 * max(1, workers)
     if not isinstance(chunks, (int, np.integer)) or isinstance(chunks, bool) or chunks < 1:
-        raise InvalidParameter(f"invalid parameter 'chunks' = {chunks!r}: must be a positive integer")
+        error = InvalidParameter(f"invalid parameter 'chunks' = {chunks!r}: must be a positive integer")
+        error.parameter = "chunks"
+        raise error
     chunks = int(min(chunks, count))
     bounds = np.linspace(0, count, chunks + 1).round().astype(int)
     task_threads = 1 if threads is None else threads

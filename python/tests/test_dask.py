@@ -52,7 +52,8 @@ def test_dask_chunks(client):
     for chunks in (1, 4, 100):
         equal(punchkit.sweep("rectangular", outputs=["P_per_g", "e_over_a"], n=16, client=client, chunks=chunks, **axes),
               local)
-    with pytest.raises(ValueError, match="chunks"):
+    with pytest.raises(ValueError, match="'chunks'") as e:
         punchkit.sweep("rectangular", n=16, client=client, chunks=0, **axes)
+    assert e.value.parameter == "chunks"
     with pytest.raises(ValueError, match="'outputs'"):  # checked before anything is sent to the cluster
         punchkit.sweep("rectangular", outputs=["a"], client=client, **axes)
