@@ -3,6 +3,12 @@
 # ${CMAKE_BINARY_DIR}/python/punchkit so that PYTHONPATH=build/python python3 -c "import punchkit" works.
 # Skipped with a message when Python 3 (interpreter, headers, NumPy) or Debian's pybind11 is missing.
 
+# A sanitized library (scripts/sanitize.sh, tsan.sh, fuzz.sh) cannot be loaded into an uninstrumented python3.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  message(STATUS "punchkit: Python bindings skipped (sanitizer flags in CMAKE_CXX_FLAGS: python3 cannot load the module)")
+  return()
+endif()
+
 # Debian's interpreter first (its python3-numpy, python3-distributed): a python3 earlier on PATH (pyenv, a venv)
 # may lack them. -DPython3_EXECUTABLE=... chooses another one.
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
