@@ -83,3 +83,21 @@ def test_bad_input(kwargs, name):
     with pytest.raises(ValueError, match=f"'{name}'") as e:
         punchkit.sweep(**kwargs)
     assert e.value.parameter == name
+
+
+def test_ctrl_c_stops_a_sweep():
+    import signal
+    import subprocess
+    import sys
+    import time
+    code = ("import sys, punchkit\nprint('ready', flush=True)\ntry:\n"
+            "    punchkit.sweep('parabolic', eps=[0.25, 0.5, 1, 2, 4, 8], mu=[10, 100, 1000, 3000], kl=1000, n=512,"
+            " threads=2)\n    print('finished')\nexcept KeyboardInterrupt:\n    print('interrupted')\n")
+    p = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True)
+    assert p.stdout.readline().strip() == "ready"
+    time.sleep(0.5)
+    t0 = time.perf_counter()
+    p.send_signal(signal.SIGINT)
+    out, _ = p.communicate(timeout=120)
+    assert out.strip() == "interrupted" and p.returncode == 0
+    assert time.perf_counter() - t0 < 30  # the workers stop after their current case
