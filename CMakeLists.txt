@@ -14,6 +14,17 @@ option(PUNCHKIT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PUNCHKIT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(PUNCHKIT_BUILD_APPS "Build the punchkit command-line program" ON)
 option(PUNCHKIT_BUILD_FUZZERS "Build the libFuzzer target (clang)" OFF)
+option(PUNCHKIT_WERROR "Treat warnings as errors (CI)" OFF)
+# The warning set every punchkit target builds clean under (CI builds with PUNCHKIT_WERROR=ON).
+set(PUNCHKIT_WARNINGS -Wall -Wextra -Wshadow)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12's -Wrestrict reports std::string's own operator+(const char*, string&&) once inlined
+  # (GCC bug 105329, fixed in GCC 13): a false positive in the standard library, not in punchkit.
+  list(APPEND PUNCHKIT_WARNINGS -Wno-restrict)
+endif()
+if(PUNCHKIT_WERROR)
+  list(APPEND PUNCHKIT_WARNINGS -Werror)
+endif()
 option(PUNCHKIT_BUILD_PYTHON "Build the Python module punchkit (needs pybind11, Python 3 and NumPy; skipped if absent)" ON)
 
 find_package(PkgConfig REQUIRED)
@@ -81,9 +92,10 @@ target_include_directories(punchkit PUBLIC
 target_include_directories(punchkit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_library(punchkit_internal INTERFACE)
 target_include_directories(punchkit_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(punchkit_internal INTERFACE punchkit PkgConfig::FFTW3)
-target_link_libraries(punchkit PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE PkgConfig::FFTW3 GSL::gsl Threads::Threads)
-target_compile_options(punchkit PRIVATE -Wall -Wextra)
+target_link_libraries(punchkit_internal INTERFACE punchkit Eigen3::Eigen PkgConfig::FFTW3)
+# Public headers use the standard library only: Eigen, FFTW and GSL are private (link-only for the static library).
+target_link_libraries(punchkit PUBLIC OpenMP::OpenMP_CXX PRIVATE Eigen3::Eigen PkgConfig::FFTW3 GSL::gsl Threads::Threads)
+target_compile_options(punchkit PRIVATE ${PUNCHKIT_WARNINGS})
 
 if(PUNCHKIT_BUILD_APPS OR PUNCHKIT_BUILD_FUZZERS)
   find_package(CLI11 CONFIG REQUIRED)
@@ -92,8 +104,9 @@ if(PUNCHKIT_BUILD_APPS OR PUNCHKIT_BUILD_FUZZERS)
     apps/reproduce_command.cpp apps/rectangular_command.cpp apps/parabolic_command.cpp
     apps/bench_report_command.cpp apps/solve_command.cpp apps/sweep_command.cpp apps/plot.cpp apps/files.cpp apps/case_file.cpp)
   target_link_libraries(punchkit_app PUBLIC punchkit_internal CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
-  target_compile_options(punchkit_app PRIVATE -Wall -Wextra)
+  target_compile_options(punchkit_app PRIVATE ${PUNCHKIT_WARNINGS})
   add_executable(punchkit_cli apps/main.cpp)
+  target_compile_options(punchkit_cli PRIVATE ${PUNCHKIT_WARNINGS})
   set_target_properties(punchkit_cli PROPERTIES OUTPUT_NAME punchkit)
   target_link_libraries(punchkit_cli PRIVATE punchkit_app)
 endif()

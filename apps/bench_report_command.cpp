@@ -48,10 +48,10 @@ struct Sample {
 std::vector<double> outputs(const std::string& punch, const LayerParameters& p, int n, Variant v) {
     const KernelTable k(p, {.w_max = 2.0, .use_cache = false});  // the table is part of the cost
     if (punch == "flat") {
-        const FlatPunchSolution s = solve_flat_punch(k, {n, v, false});
+        const FlatPunchSolution s = solve_flat_punch(k, {.n = n, .variant = v, .error_estimate = false});
         return {s.P_per_g, s.e_over_a};
     }
-    const ParabolicPunchSolution s = solve_parabolic_punch(k, {n, v, false, true});
+    const ParabolicPunchSolution s = solve_parabolic_punch(k, {.n = n, .variant = v, .error_estimate = false, .indentation = true});
     return {s.a, s.gamma, s.e, s.g};
 }
 

@@ -74,9 +74,9 @@ PhysicalCase physical_case_from_json(const std::string& text) {
         else if (k == "nu") c.nu = number();
         else if (k == "n") {
             // range-checked as a number before the conversion (4294967360 must not wrap to 64)
-            if (!v.is_number_integer()) throw InvalidParameter("n", shown(v), "an integer in [2, " + std::to_string(max_n) + "]");
+            if (!v.is_number_integer()) throw InvalidParameter("n", shown(v), "an integer in [2, " + std::to_string(largest_n) + "]");
             const double n = v.get<double>();
-            if (!(n >= 2 && n <= max_n)) throw InvalidParameter("n", shown(v), "an integer in [2, " + std::to_string(max_n) + "]");
+            if (!(n >= 2 && n <= largest_n)) throw InvalidParameter("n", shown(v), "an integer in [2, " + std::to_string(largest_n) + "]");
             c.n = static_cast<int>(n);
         } else {
             throw InvalidParameter(k, shown(v), "a known field (punch, P, R, a, delta, h, V, lambda, beta, kl, G, nu, n, variant)");

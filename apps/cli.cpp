@@ -160,7 +160,9 @@ void PunchArgs::check() {
 
 std::function<void(int, double)> PunchArgs::progress() const {
     if (!(tol > 0) || !isatty(STDERR_FILENO)) return {};
-    return [](int n, double estimate) { std::fprintf(stderr, "punchkit: --tol: n = %d, error estimate %.2g\n", n, estimate); };
+    return [](int n_now, double estimate) {
+        std::fprintf(stderr, "punchkit: --tol: n = %d, error estimate %.2g\n", n_now, estimate);
+    };
 }
 
 bool PunchArgs::report(Output& out, int n_used, double tol_error, double error_estimate) {

@@ -23,7 +23,10 @@ std::string scalar_text(const Scalar& v) {
     if (auto s = std::get_if<std::string>(&v)) return *s;
     if (auto b = std::get_if<bool>(&v)) return *b ? "true" : "false";
     std::string t = "[";
-    for (double x : std::get<std::vector<double>>(v)) t += (t.size() > 1 ? "," : "") + format_number(x);
+    for (double x : std::get<std::vector<double>>(v)) {
+        if (t.size() > 1) t += ',';
+        t += format_number(x);
+    }
     return t + "]";
 }
 

@@ -15,7 +15,7 @@ namespace {
 Output unilateral_output(PunchArgs& args) {
     if (args.tol > 0) throw InvalidParameter("tol", args.tol, "not given with --contact unilateral (choose --n)");
     const KernelTable kernel(args.p);
-    const UnilateralFlatPunchSolution u = solve_unilateral_flat_punch(kernel, {args.n, args.v, true});
+    const UnilateralFlatPunchSolution u = solve_unilateral_flat_punch(kernel, {.n = args.n, .variant = args.v, .error_estimate = true});
     Output out;
     args.describe(out);
     const bool resolved = args.report(out, args.n, u.error_estimate, u.error_estimate);

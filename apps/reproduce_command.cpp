@@ -56,7 +56,7 @@ std::string csv_text(const Profiles& p) {
     f += "\n";
     for (std::size_t i = 0; i < p.x.size(); ++i) {
         f += format_number(p.x[i]);
-        for (const auto& col : p.y) f += "," + format_number(col[i]);
+        for (const auto& col : p.y) f.append(",").append(format_number(col[i]));
         f += "\n";
     }
     return f;
@@ -194,12 +194,12 @@ void add_reproduce_command(CLI::App& app, Command& cmd) {
                         std::vector<double> y;
                         j.begin_object().number("figure", fig).number("eps", eps).number("mu", p.mu).number("kl", p.kl);
                         if (fig == 2) {
-                            const FlatPunchSolution s = solve_flat_punch(k, {2 * n, Variant::spectral, true});
+                            const FlatPunchSolution s = solve_flat_punch(k, {.n = 2 * n, .variant = Variant::spectral, .error_estimate = true});
                             for (double x : pr.x) y.push_back(s.pressure(x));
                             j.number("P_per_g", s.P_per_g).number("e_over_a", s.e_over_a).number("min_Phi", s.min_Phi)
                                 .number("error_estimate", s.error_estimate);
                         } else {
-                            const ParabolicPunchSolution s = solve_parabolic_punch(k, {n, Variant::spectral, true, true});
+                            const ParabolicPunchSolution s = solve_parabolic_punch(k, {.n = n, .variant = Variant::spectral, .error_estimate = true, .indentation = true});
                             for (double x : pr.x) y.push_back(s.pressure(x));
                             j.number("a", s.a).number("gamma", s.gamma).number("e", s.e).number("g", s.g)
                                 .number("error_estimate", s.error_estimate);
@@ -233,8 +233,8 @@ void add_reproduce_command(CLI::App& app, Command& cmd) {
                 std::vector<std::vector<double>> lin, uni;
                 for (double mu : mu_values) {
                     const KernelTable k({kappa, eps, mu, 1000});
-                    const FlatPunchSolution s = solve_flat_punch(k, {2 * n, Variant::spectral, false});
-                    const UnilateralFlatPunchSolution u = solve_unilateral_flat_punch(k, {2 * n, Variant::spectral, true});
+                    const FlatPunchSolution s = solve_flat_punch(k, {.n = 2 * n, .variant = Variant::spectral, .error_estimate = false});
+                    const UnilateralFlatPunchSolution u = solve_unilateral_flat_punch(k, {.n = 2 * n, .variant = Variant::spectral, .error_estimate = true});
                     any = any || !u.full_contact;
                     std::vector<double> a, b;
                     for (double x : pr.x) {

@@ -157,7 +157,7 @@ void BM_ParabolicEdgeLayerSolve(benchmark::State& state) {
     const bool mapped = state.range(0) != 0;
     const int n = static_cast<int>(state.range(1));
     static const KernelTable k({1.8, 0.25, 1.0, 1e4});
-    const ParabolicPunchOptions o{n, Variant::spectral, false, true, mapped ? Nodes::sine_mapped : Nodes::chebyshev};
+    const ParabolicPunchOptions o{.n = n, .variant = Variant::spectral, .error_estimate = false, .indentation = true, .nodes = mapped ? Nodes::sine_mapped : Nodes::chebyshev};
     ParabolicPunchSolution s = solve_parabolic_punch(k, o);
     for (auto _ : state) benchmark::DoNotOptimize(s = solve_parabolic_punch(k, o));
     const ParabolicPunchSolution& r = edge_layer_reference();

@@ -1,7 +1,6 @@
 // Example: the paper's eps = 8, mu = 600 case through the installed library.
 #include <cstdio>
-#include <punchkit/flat_punch.hpp>
-#include <punchkit/parabolic_punch.hpp>
+#include <punchkit/punchkit.hpp>  // the whole public API (no third-party headers)
 
 int main() {
     punchkit::KernelTable kernel({.kappa = 1.8, .eps = 8, .mu = 600, .kl = 1001});  // plan once

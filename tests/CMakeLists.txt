@@ -18,16 +18,19 @@ add_executable(punchkit_tests
   test_friction.cpp
 )
 target_link_libraries(punchkit_tests PRIVATE punchkit_internal GTest::gtest_main)
+target_compile_options(punchkit_tests PRIVATE ${PUNCHKIT_WARNINGS})
 gtest_discover_tests(punchkit_tests DISCOVERY_TIMEOUT 60)
 
 # A separate program: floating-point traps must not leak into other tests.
 add_executable(punchkit_fpe_tests test_fpe.cpp)
 target_link_libraries(punchkit_fpe_tests PRIVATE punchkit_internal GTest::gtest_main)
+target_compile_options(punchkit_fpe_tests PRIVATE ${PUNCHKIT_WARNINGS})
 gtest_discover_tests(punchkit_fpe_tests DISCOVERY_TIMEOUT 60)
 
 # Another separate program: it installs a host's GSL handler before punchkit runs.
 add_executable(punchkit_process_tests test_process_state.cpp)
 target_link_libraries(punchkit_process_tests PRIVATE punchkit_internal GSL::gsl GTest::gtest_main)
+target_compile_options(punchkit_process_tests PRIVATE ${PUNCHKIT_WARNINGS})
 gtest_discover_tests(punchkit_process_tests DISCOVERY_TIMEOUT 60)
 
 if(PUNCHKIT_BUILD_APPS)
@@ -35,9 +38,11 @@ if(PUNCHKIT_BUILD_APPS)
   target_link_libraries(punchkit_cli_tests PRIVATE GTest::gtest_main)
   target_compile_definitions(punchkit_cli_tests PRIVATE PUNCHKIT_CLI="$<TARGET_FILE:punchkit_cli>")
   add_dependencies(punchkit_cli_tests punchkit_cli)
+  target_compile_options(punchkit_cli_tests PRIVATE ${PUNCHKIT_WARNINGS})
   gtest_discover_tests(punchkit_cli_tests DISCOVERY_TIMEOUT 60)
   add_executable(punchkit_app_tests test_case_file.cpp)
   target_link_libraries(punchkit_app_tests PRIVATE punchkit_app GTest::gtest_main)
+  target_compile_options(punchkit_app_tests PRIVATE ${PUNCHKIT_WARNINGS})
   gtest_discover_tests(punchkit_app_tests DISCOVERY_TIMEOUT 60)
 endif()
 

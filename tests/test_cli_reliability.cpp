@@ -78,7 +78,7 @@ TEST(CliReliability, OutputPathsNeverReachAShellOrTheGnuplotScript) {
     const std::string dir = scratch("inj");
     fs::create_directories(dir);
     // a shell command substitution, and a newline that would start a gnuplot command of its own
-    for (const std::string out : {dir + "/a'$(touch " + dir + "/PWNED)'", dir + "/b'\nsystem \"touch " + dir + "/PWNED2\"\n'"}) {
+    for (const std::string& out : std::vector<std::string>{dir + "/a'$(touch " + dir + "/PWNED)'", dir + "/b'\nsystem \"touch " + dir + "/PWNED2\"\n'"}) {
         const auto r = run_argv({"bench-report", "--max-n", "16", "--out", out});
         EXPECT_EQ(r.code, 0) << r.err;
         EXPECT_TRUE(fs::exists(out + "/report.md")) << out;

@@ -31,7 +31,7 @@ std::pair<FakeSolution, std::vector<int>> run(const std::map<int, double>& estim
             tried.push_back(opt.n);
             return FakeSolution{opt.n, estimates.at(opt.n)};
         },
-        [](const FakeSolution& s) { return s.error_estimate; });
+        [](const FakeSolution& f) { return f.error_estimate; });
     return {s, tried};
 }
 

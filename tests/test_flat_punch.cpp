@@ -47,7 +47,7 @@ TEST(FlatPunch, HalfSpaceLimitForAThickElasticLayer) {
     double prev = 1.0;
     for (double eps : {10.0, 100.0, 1000.0}) {  // prev: rel * eps^2 of the previous eps
         const KernelTable k({1.8, eps, 1.0, 0.0});
-        const FlatPunchSolution s = solve_flat_punch(k, {32, Variant::spectral, true});
+        const FlatPunchSolution s = solve_flat_punch(k, {.n = 32, .variant = Variant::spectral, .error_estimate = true});
         const double limit = M_PI / (std::log(2 * eps) + k.F1(0.0));
         const double rel = std::fabs(s.P_per_g / limit - 1);
         // the next term of F1 is F1''(0) w^2/(2 eps^2), so rel * eps^2 stays bounded (it falls like 1/ln eps)
@@ -63,7 +63,7 @@ TEST(FlatPunch, ElasticLayerIsSymmetricAndMatchesGalerkin) {
     for (double eps : {0.25, 1.0, 8.0}) {
         for (double kappa : {1.0, 1.8, 3.0}) {
             const KernelTable k({kappa, eps, 1.0, 0.0});
-            const FlatPunchSolution s = solve_flat_punch(k, {96, Variant::spectral, true});
+            const FlatPunchSolution s = solve_flat_punch(k, {.n = 96, .variant = Variant::spectral, .error_estimate = true});
             EXPECT_NEAR(s.e_over_a, 0.0, 1e-14);
             EXPECT_NEAR(s.Phi(0.7), s.Phi(-0.7), 1e-13);
             EXPECT_NEAR(s.sif_left, s.sif_right, 1e-13);
@@ -101,8 +101,8 @@ TEST(FlatPunch, SmallMuGivesTheRelaxedElasticLayer) {
 TEST(FlatPunch, SpectralConvergesGeometricallyPaperAlgebraically) {
     const KernelTable k({1.8, 0.25, 600, 1000});
     std::vector<double> spectral, paper;
-    for (int n : {8, 16, 32, 64}) spectral.push_back(solve_flat_punch(k, {n, Variant::spectral, true}).error_estimate);
-    for (int n : {64, 128, 256, 512}) paper.push_back(solve_flat_punch(k, {n, Variant::paper, true}).error_estimate);
+    for (int n : {8, 16, 32, 64}) spectral.push_back(solve_flat_punch(k, {.n = n, .variant = Variant::spectral, .error_estimate = true}).error_estimate);
+    for (int n : {64, 128, 256, 512}) paper.push_back(solve_flat_punch(k, {.n = n, .variant = Variant::paper, .error_estimate = true}).error_estimate);
     // geometric: log(error) falls at least linearly in n (fitted rate over 8..64 below -0.25 per point)
     const double rate = (std::log(spectral[3]) - std::log(spectral[0])) / (64 - 8);
     std::printf("  spectral estimates n=8..64: %.2e %.2e %.2e %.2e, rate %.3f per point\n", spectral[0], spectral[1],
@@ -110,8 +110,8 @@ TEST(FlatPunch, SpectralConvergesGeometricallyPaperAlgebraically) {
     EXPECT_LT(rate, -0.25);
     test_support::expect_algebraic_orders(paper, 64);
     // both agree where converged: the paper variant at n = 1024 within its own estimate
-    const FlatPunchSolution a = solve_flat_punch(k, {128, Variant::spectral, true});
-    const FlatPunchSolution b = solve_flat_punch(k, {1024, Variant::paper, true});
+    const FlatPunchSolution a = solve_flat_punch(k, {.n = 128, .variant = Variant::spectral, .error_estimate = true});
+    const FlatPunchSolution b = solve_flat_punch(k, {.n = 1024, .variant = Variant::paper, .error_estimate = true});
     EXPECT_NEAR(a.P_per_g, b.P_per_g, b.error_estimate * b.P_per_g);
     EXPECT_NEAR(a.e_over_a, b.e_over_a, b.error_estimate);
 }
@@ -120,8 +120,8 @@ TEST(FlatPunch, TwelveDigitsAtN128AtThePapersCases) {
     for (double eps : {0.25, 8.0})
         for (double mu : {600.0, 800.0, 1000.0}) {
             const KernelTable k({1.8, eps, mu, 1000});
-            const FlatPunchSolution s = solve_flat_punch(k, {128, Variant::spectral, true});
-            const FlatPunchSolution r = solve_flat_punch(k, {512, Variant::spectral, false});
+            const FlatPunchSolution s = solve_flat_punch(k, {.n = 128, .variant = Variant::spectral, .error_estimate = true});
+            const FlatPunchSolution r = solve_flat_punch(k, {.n = 512, .variant = Variant::spectral, .error_estimate = false});
             EXPECT_NEAR(s.P_per_g, r.P_per_g, 1e-12 * std::fabs(r.P_per_g)) << eps << " " << mu;
             EXPECT_NEAR(s.e_over_a, r.e_over_a, 1e-12 * std::fabs(r.e_over_a)) << eps << " " << mu;
             // the estimate is honest: it bounds the difference to the n = 512 solution
@@ -139,11 +139,11 @@ TEST(FlatPunch, ThickLayerAtThePapersSpeedsHasTension) {
 
 TEST(FlatPunch, RejectsBadInput) {
     const KernelTable k({1.8, 0.25, 600, 1000});
-    EXPECT_THROW(solve_flat_punch(k, {1, Variant::spectral, true}), InvalidParameter);
-    EXPECT_THROW(solve_flat_punch(k, {FlatPunchOptions::max_n + 1, Variant::spectral, true}), InvalidParameter);
+    EXPECT_THROW(solve_flat_punch(k, {.n = 1, .variant = Variant::spectral, .error_estimate = true}), InvalidParameter);
+    EXPECT_THROW(solve_flat_punch(k, {.n = FlatPunchOptions::max_n + 1, .variant = Variant::spectral, .error_estimate = true}), InvalidParameter);
     const KernelTable narrow({1.8, 0.25, 600, 1000}, {.w_max = 1.0});
-    EXPECT_THROW(solve_flat_punch(narrow, {16, Variant::spectral, true}), InvalidParameter);
-    const FlatPunchSolution s = solve_flat_punch(k, {16, Variant::spectral, false});
+    EXPECT_THROW(solve_flat_punch(narrow, {.n = 16, .variant = Variant::spectral, .error_estimate = true}), InvalidParameter);
+    const FlatPunchSolution s = solve_flat_punch(k, {.n = 16, .variant = Variant::spectral, .error_estimate = false});
     EXPECT_THROW(s.Phi(1.5), InvalidParameter);
     EXPECT_THROW(s.pressure(1.0), InvalidParameter);
     EXPECT_THROW(parse_variant("fast"), InvalidParameter);
@@ -155,9 +155,9 @@ TEST(FlatPunch, WindowedSplitBelowMuOneConvergesAndAgreesWithThePaperScheme) {
     // windowed scheme's own convergence between n = 512 and 1024.
     const KernelTable k({1.8, 0.25, 0.5, 1000});
     EXPECT_STREQ(singular_scheme(Variant::spectral, k.parameters()), "windowed");
-    const FlatPunchSolution w = solve_flat_punch(k, {1024, Variant::spectral, false});
-    const FlatPunchSolution w2 = solve_flat_punch(k, {512, Variant::spectral, false});
-    const FlatPunchSolution pp = solve_flat_punch(k, {2048, Variant::paper, false});
+    const FlatPunchSolution w = solve_flat_punch(k, {.n = 1024, .variant = Variant::spectral, .error_estimate = false});
+    const FlatPunchSolution w2 = solve_flat_punch(k, {.n = 512, .variant = Variant::spectral, .error_estimate = false});
+    const FlatPunchSolution pp = solve_flat_punch(k, {.n = 2048, .variant = Variant::paper, .error_estimate = false});
     EXPECT_NEAR(w.P_per_g, w2.P_per_g, 1e-10 * w.P_per_g);
     EXPECT_NEAR(w.e_over_a, w2.e_over_a, 1e-10);
     EXPECT_NEAR(w.P_per_g, pp.P_per_g, 1e-7 * w.P_per_g);
@@ -166,8 +166,8 @@ TEST(FlatPunch, WindowedSplitBelowMuOneConvergesAndAgreesWithThePaperScheme) {
 
 TEST(FlatPunch, EightDigitsAtMuPointOneWithN1024) {
     const KernelTable k({1.8, 1.0, 0.1, 100});
-    const FlatPunchSolution a = solve_flat_punch(k, {512, Variant::spectral, false});
-    const FlatPunchSolution b = solve_flat_punch(k, {1024, Variant::spectral, true});
+    const FlatPunchSolution a = solve_flat_punch(k, {.n = 512, .variant = Variant::spectral, .error_estimate = false});
+    const FlatPunchSolution b = solve_flat_punch(k, {.n = 1024, .variant = Variant::spectral, .error_estimate = true});
     std::printf("  mu=0.1: P %.15g vs %.15g, estimate %.2e\n", a.P_per_g, b.P_per_g, b.error_estimate);
     EXPECT_NEAR(a.P_per_g, b.P_per_g, 1e-8 * b.P_per_g);
     EXPECT_NEAR(a.e_over_a, b.e_over_a, 1e-8);
@@ -178,8 +178,8 @@ TEST(FlatPunch, ToleranceDrivenNResolvesTheEdgeLayer) {
     // from N ~ 200 (docs/method.md); doubling N until the estimate meets 1e-12 must end with 12 correct
     // digits (checked at 2N).
     const KernelTable k({1.8, 0.25, 1.0, 1e4});
-    const FlatPunchSolution s = solve_flat_punch_to_tolerance(k, 1e-12, {32, Variant::spectral, true});
-    const FlatPunchSolution r = solve_flat_punch(k, {2 * s.n, Variant::spectral, false});
+    const FlatPunchSolution s = solve_flat_punch_to_tolerance(k, 1e-12, {.n = 32, .variant = Variant::spectral, .error_estimate = true});
+    const FlatPunchSolution r = solve_flat_punch(k, {.n = 2 * s.n, .variant = Variant::spectral, .error_estimate = false});
     std::printf("  tolerance 1e-12 reached at n = %d (error_P %.1e)\n", s.n, s.error_P);
     EXPECT_TRUE((std::string(s.scheme) == "sine-mapped"));
     EXPECT_LE(s.n, 4096);
@@ -197,9 +197,9 @@ TEST(FlatPunch, SineMappedNodesResolveTheEdgeLayerAtN128) {
     for (Case c : {Case{0.25, 1, 1000}, Case{8, 1, 1000}, Case{0.25, 10, 1e4}, Case{0.25, 1, 1e4}, Case{8, 1, 1e4}}) {
         const KernelTable k({1.8, c.eps, c.mu, c.kl});
         EXPECT_STREQ(singular_scheme(Variant::spectral, k.parameters()), "sine-mapped");
-        const FlatPunchSolution m = solve_flat_punch(k, {128, Variant::spectral, false});
-        const FlatPunchSolution r = solve_flat_punch(k, {2048, Variant::spectral, false, 1.0, Nodes::chebyshev});
-        const FlatPunchSolution old = solve_flat_punch(k, {128, Variant::spectral, false, 1.0, Nodes::chebyshev});
+        const FlatPunchSolution m = solve_flat_punch(k, {.n = 128, .variant = Variant::spectral, .error_estimate = false});
+        const FlatPunchSolution r = solve_flat_punch(k, {.n = 2048, .variant = Variant::spectral, .error_estimate = false, .half_length = 1.0, .nodes = Nodes::chebyshev});
+        const FlatPunchSolution old = solve_flat_punch(k, {.n = 128, .variant = Variant::spectral, .error_estimate = false, .half_length = 1.0, .nodes = Nodes::chebyshev});
         std::printf("  eps=%g mu=%g kl=%g: |dP|/P sine-mapped N=128 %.1e, Chebyshev N=128 %.1e\n", c.eps, c.mu, c.kl,
                     std::fabs(m.P_per_g - r.P_per_g) / r.P_per_g, std::fabs(old.P_per_g - r.P_per_g) / r.P_per_g);
         EXPECT_TRUE((std::string(m.scheme) == "sine-mapped"));
@@ -227,7 +227,7 @@ TEST(FlatPunch, SchemeSelection) {
 TEST(FlatPunch, SineMappedElasticLayerMatchesGalerkin) {
     // kl = 0 with forced sine-mapped nodes against the independent Galerkin solution above.
     const KernelTable k({1.8, 0.5, 1, 0});
-    const FlatPunchSolution s = solve_flat_punch(k, {64, Variant::spectral, false, 1.0, Nodes::sine_mapped});
+    const FlatPunchSolution s = solve_flat_punch(k, {.n = 64, .variant = Variant::spectral, .error_estimate = false, .half_length = 1.0, .nodes = Nodes::sine_mapped});
     const double galerkin = galerkin_elastic_force(k, 48, 160);
     EXPECT_NEAR(s.P_per_g, galerkin, 1e-10 * galerkin);
     EXPECT_NEAR(s.e_over_a, 0.0, 1e-13);
@@ -240,7 +240,7 @@ TEST(FlatPunch, ThinLayerMatchesGalerkinAtN256) {
     for (double eps : {0.01, 0.03})
         for (double kappa : {1.2, 3.0}) {
             const KernelTable k({kappa, eps, 1.0, 0.0});
-            const FlatPunchSolution s = solve_flat_punch(k, {256, Variant::spectral, false});
+            const FlatPunchSolution s = solve_flat_punch(k, {.n = 256, .variant = Variant::spectral, .error_estimate = false});
             const double galerkin = galerkin_elastic_force(k, 256, 2048);
             std::printf("  eps=%g kappa=%g: P %.15g, Galerkin %.15g, rel %.1e\n", eps, kappa, s.P_per_g, galerkin,
                         std::fabs(s.P_per_g / galerkin - 1));
@@ -259,7 +259,9 @@ TEST(FlatPunch, ThinLayerTendsToTheLocalLimit) {
         std::printf("  eps=%g: P/limit - 1 = %.4e (/eps %.4f)\n", eps, d, d / eps);
         EXPECT_GT(d, 0.0);
         EXPECT_LT(d, 0.5 * eps);
-        if (prev > 0) EXPECT_NEAR(prev / d, 2.0, 0.2) << "first order in eps";
+        if (prev > 0) {
+            EXPECT_NEAR(prev / d, 2.0, 0.2) << "first order in eps";
+        }
         prev = d;
     }
 }
@@ -270,8 +272,8 @@ TEST(FlatPunch, WindowedSplitTwelveDigitsAtN256) {
     for (const LayerParameters& p : {LayerParameters{1.8, 0.25, 0.01, 10}, LayerParameters{2.5, 1.0, 0.1, 10},
                                      LayerParameters{1.2, 0.05, 0.03, 3}}) {
         const KernelTable k(p);
-        const FlatPunchSolution s = solve_flat_punch(k, {256, Variant::spectral, false});
-        const FlatPunchSolution r = solve_flat_punch(k, {2048, Variant::spectral, false});
+        const FlatPunchSolution s = solve_flat_punch(k, {.n = 256, .variant = Variant::spectral, .error_estimate = false});
+        const FlatPunchSolution r = solve_flat_punch(k, {.n = 2048, .variant = Variant::spectral, .error_estimate = false});
         const double dP = std::fabs(s.P_per_g / r.P_per_g - 1), de = std::fabs(s.e_over_a - r.e_over_a);
         std::printf("  %s: |dP|/P %.1e, |de| %.1e\n", p.describe().c_str(), dP, de);
         EXPECT_LT(dP, 1e-12) << p.describe();
@@ -284,8 +286,8 @@ TEST(FlatPunch, ThinLayerWithAnEdgeLayerStaysOnChebyshevNodes) {
     // integrates the scale-eps regular part on its own nodes: 7.4e-5 here at N = 256). Reference: N = 2048.
     const KernelTable k({1.8, 0.01, 1.0, 1000.0});
     EXPECT_STREQ(singular_scheme(Variant::spectral, k.parameters()), "separable");
-    const FlatPunchSolution s = solve_flat_punch(k, {256, Variant::spectral, false});
-    const FlatPunchSolution r = solve_flat_punch(k, {2048, Variant::spectral, false, 1.0, Nodes::chebyshev});
+    const FlatPunchSolution s = solve_flat_punch(k, {.n = 256, .variant = Variant::spectral, .error_estimate = false});
+    const FlatPunchSolution r = solve_flat_punch(k, {.n = 2048, .variant = Variant::spectral, .error_estimate = false, .half_length = 1.0, .nodes = Nodes::chebyshev});
     EXPECT_NEAR(s.P_per_g, r.P_per_g, 1e-12 * r.P_per_g);
     EXPECT_NEAR(s.e_over_a, r.e_over_a, 1e-12);
 }

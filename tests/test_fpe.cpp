@@ -18,8 +18,8 @@ TEST(FloatingPointExceptions, NoneOnThePapersCases) {
             for (double kl : {1000.0, 0.0})
                 for (Variant v : {Variant::spectral, Variant::paper}) {
                     const KernelTable k({1.8, eps, mu, kl});
-                    const FlatPunchSolution f = solve_flat_punch(k, {64, v, true});
-                    const ParabolicPunchSolution s = solve_parabolic_punch(k, {64, v, true, true});
+                    const FlatPunchSolution f = solve_flat_punch(k, {.n = 64, .variant = v, .error_estimate = true});
+                    const ParabolicPunchSolution s = solve_parabolic_punch(k, {.n = 64, .variant = v, .error_estimate = true, .indentation = true});
                     EXPECT_TRUE(std::isfinite(f.P_per_g + s.a + s.g + f.Phi(0.3) + s.pressure(-0.2)));
                     for (double w : {-2.0, -0.3, 0.0, 0.7, 2.0}) {
                         const KernelValues kv = k.all(w);

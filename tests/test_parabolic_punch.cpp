@@ -102,7 +102,7 @@ TEST(ParabolicPunch, MatchesAnIndependentCollocationMethod) {
     for (const LayerParameters& p : {LayerParameters{1.8, 0.25, 600, 1000}, LayerParameters{1.8, 8, 600, 1000},
                                      LayerParameters{2.5, 1.0, 3.0, 50}, LayerParameters{1.2, 0.5, 1.0, 0.0}}) {
         const KernelTable k(p);
-        const ParabolicPunchSolution s = solve_parabolic_punch(k, {64, Variant::spectral, false, true});
+        const ParabolicPunchSolution s = solve_parabolic_punch(k, {.n = 64, .variant = Variant::spectral, .error_estimate = false, .indentation = true});
         const Collocated c = collocation(k, 48, 400);
         auto close = [](double x, double y) { return std::fabs(x - y) <= 1e-10 * std::max(1.0, std::fabs(y)); };
         EXPECT_TRUE(close(s.a, c.a)) << p.describe() << " a " << s.a << " vs " << c.a;
@@ -131,14 +131,14 @@ TEST(ParabolicPunch, MuLimitsGiveInstantaneousAndRelaxedLayers) {
 TEST(ParabolicPunch, SpectralConvergesGeometricallyPaperAlgebraically) {
     const KernelTable k({1.8, 0.25, 600, 1000});
     std::vector<double> s, p;
-    for (int n : {4, 8, 16, 24}) s.push_back(solve_parabolic_punch(k, {n, Variant::spectral, true, true}).error_estimate);
-    for (int n : {32, 64, 128, 256}) p.push_back(solve_parabolic_punch(k, {n, Variant::paper, true, true}).error_estimate);
+    for (int n : {4, 8, 16, 24}) s.push_back(solve_parabolic_punch(k, {.n = n, .variant = Variant::spectral, .error_estimate = true, .indentation = true}).error_estimate);
+    for (int n : {32, 64, 128, 256}) p.push_back(solve_parabolic_punch(k, {.n = n, .variant = Variant::paper, .error_estimate = true, .indentation = true}).error_estimate);
     const double rate = (std::log(s[3]) - std::log(s[0])) / 20.0;
     std::printf("  spectral estimates n=4..24: %.2e %.2e %.2e %.2e, rate %.3f per mode\n", s[0], s[1], s[2], s[3], rate);
     EXPECT_LT(rate, -0.5);
     test_support::expect_algebraic_orders(p, 32);
-    const ParabolicPunchSolution a = solve_parabolic_punch(k, {64, Variant::spectral, true, true});
-    const ParabolicPunchSolution b = solve_parabolic_punch(k, {1024, Variant::paper, true, true});
+    const ParabolicPunchSolution a = solve_parabolic_punch(k, {.n = 64, .variant = Variant::spectral, .error_estimate = true, .indentation = true});
+    const ParabolicPunchSolution b = solve_parabolic_punch(k, {.n = 1024, .variant = Variant::paper, .error_estimate = true, .indentation = true});
     for (auto [x, y] : {std::pair{a.a, b.a}, {a.gamma, b.gamma}, {a.e, b.e}, {a.g, b.g}})
         EXPECT_NEAR(x, y, b.error_estimate * std::fabs(y));
 }
@@ -147,8 +147,8 @@ TEST(ParabolicPunch, TwelveDigitsAtN128OnThePapersCases) {
     for (double eps : {0.25, 8.0})
         for (double mu : {600.0, 800.0, 1000.0}) {
             const KernelTable k({1.8, eps, mu, 1000});
-            const ParabolicPunchSolution s = solve_parabolic_punch(k, {128, Variant::spectral, true, true});
-            const ParabolicPunchSolution r = solve_parabolic_punch(k, {256, Variant::spectral, false, true});
+            const ParabolicPunchSolution s = solve_parabolic_punch(k, {.n = 128, .variant = Variant::spectral, .error_estimate = true, .indentation = true});
+            const ParabolicPunchSolution r = solve_parabolic_punch(k, {.n = 256, .variant = Variant::spectral, .error_estimate = false, .indentation = true});
             for (auto [x, y] : {std::pair{s.a, r.a}, {s.gamma, r.gamma}, {s.e, r.e}, {s.g, r.g}})
                 EXPECT_NEAR(x, y, 1e-12 * std::fabs(y)) << eps << " " << mu;
             EXPECT_LT(s.error_estimate, 1e-12);
@@ -177,18 +177,18 @@ TEST(ParabolicPunch, TheOtherMuReadingGivesTheRelaxedContactWidth) {
 
 TEST(ParabolicPunch, RejectsBadInput) {
     const KernelTable k({1.8, 0.25, 600, 1000});
-    EXPECT_THROW(solve_parabolic_punch(k, {1, Variant::spectral, true, true}), InvalidParameter);
-    EXPECT_THROW(solve_parabolic_punch(k, {ParabolicPunchOptions::max_n + 1, Variant::spectral, true, true}),
+    EXPECT_THROW(solve_parabolic_punch(k, {.n = 1, .variant = Variant::spectral, .error_estimate = true, .indentation = true}), InvalidParameter);
+    EXPECT_THROW(solve_parabolic_punch(k, {.n = ParabolicPunchOptions::max_n + 1, .variant = Variant::spectral, .error_estimate = true, .indentation = true}),
                  InvalidParameter);
-    const ParabolicPunchSolution s = solve_parabolic_punch(k, {16, Variant::spectral, false, false});
+    const ParabolicPunchSolution s = solve_parabolic_punch(k, {.n = 16, .variant = Variant::spectral, .error_estimate = false, .indentation = false});
     EXPECT_TRUE(std::isnan(s.g));
     EXPECT_THROW(s.pressure(1.2), InvalidParameter);
 }
 
 TEST(ParabolicPunch, WindowedSplitBelowMuOneAgreesWithThePaperScheme) {
     const KernelTable k({1.8, 0.25, 0.5, 1000});
-    const ParabolicPunchSolution w = solve_parabolic_punch(k, {512, Variant::spectral, true, true});
-    const ParabolicPunchSolution pp = solve_parabolic_punch(k, {1024, Variant::paper, false, true});
+    const ParabolicPunchSolution w = solve_parabolic_punch(k, {.n = 512, .variant = Variant::spectral, .error_estimate = true, .indentation = true});
+    const ParabolicPunchSolution pp = solve_parabolic_punch(k, {.n = 1024, .variant = Variant::paper, .error_estimate = false, .indentation = true});
     std::printf("  mu=0.5: windowed a=%.15g (est %.1e), paper n=1024 a=%.15g\n", w.a, w.error_estimate, pp.a);
     EXPECT_LT(w.error_estimate, 1e-10);
     for (auto [x, y] : {std::pair{w.a, pp.a}, {w.gamma, pp.gamma}, {w.e, pp.e}, {w.g, pp.g}})
@@ -204,8 +204,8 @@ TEST(ParabolicPunch, SineMappedCollocationCrossChecksTheOrthogonalPolynomialMeth
     for (const Case& c : {Case{{1.8, 8, 1000, 1000}, 128, 128, 1e-12}, Case{{1.8, 0.25, 600, 1000}, 128, 128, 1e-12},
                           Case{{1.8, 8, 10, 3000}, 256, 2048, 1e-12}, Case{{1.8, 1, 1, 0}, 64, 64, 1e-13}}) {
         const KernelTable k(c.p);
-        const ParabolicPunchSolution m = solve_parabolic_punch(k, {c.n_mapped, Variant::spectral, false, true, Nodes::sine_mapped});
-        const ParabolicPunchSolution r = solve_parabolic_punch(k, {c.n_reference, Variant::spectral, false, true});
+        const ParabolicPunchSolution m = solve_parabolic_punch(k, {.n = c.n_mapped, .variant = Variant::spectral, .error_estimate = false, .indentation = true, .nodes = Nodes::sine_mapped});
+        const ParabolicPunchSolution r = solve_parabolic_punch(k, {.n = c.n_reference, .variant = Variant::spectral, .error_estimate = false, .indentation = true});
         ASSERT_TRUE((std::string(m.scheme) == "sine-mapped"));
         ASSERT_FALSE((std::string(r.scheme) == "sine-mapped"));
         auto rel = [](double x, double y) { return std::fabs(x - y) / std::max(1e-3, std::fabs(y)); };
@@ -228,10 +228,10 @@ TEST(ParabolicPunch, SineMappedNodesResolveTheEdgeLayer) {
                           Case{{1.8, 1, 5, 10000}, 128, 1e-12}, Case{{1.8, 0.25, 1, 10000}, 128, 1e-12},
                           Case{{1.8, 1, 1, 1000}, 129, 1e-12}}) {  // odd n: c = 0 is a node and a collocation point
         const KernelTable k(c.p);
-        ParabolicPunchOptions fine{2048, Variant::spectral, true, true, Nodes::chebyshev};
+        ParabolicPunchOptions fine{.n = 2048, .variant = Variant::spectral, .error_estimate = true, .indentation = true, .nodes = Nodes::chebyshev};
         const ParabolicPunchSolution r = solve_parabolic_punch(k, fine);
-        const ParabolicPunchSolution m = solve_parabolic_punch(k, {c.n, Variant::spectral, true, true});
-        const ParabolicPunchSolution coarse = solve_parabolic_punch(k, {128, Variant::spectral, false, true, Nodes::chebyshev});
+        const ParabolicPunchSolution m = solve_parabolic_punch(k, {.n = c.n, .variant = Variant::spectral, .error_estimate = true, .indentation = true});
+        const ParabolicPunchSolution coarse = solve_parabolic_punch(k, {.n = 128, .variant = Variant::spectral, .error_estimate = false, .indentation = true, .nodes = Nodes::chebyshev});
         ASSERT_TRUE((std::string(m.scheme) == "sine-mapped"));
         auto worst = [&r](const ParabolicPunchSolution& s) {
             auto rel = [](double x, double y) { return std::fabs(x - y) / std::fabs(y); };
@@ -252,7 +252,7 @@ TEST(ParabolicPunch, ThinLayerMatchesTheIndependentCollocationAtN256) {
     for (const LayerParameters& p : {LayerParameters{1.8, 0.01, 1.0, 0.0}, LayerParameters{3.0, 0.03, 1.0, 0.0},
                                      LayerParameters{1.8, 0.01, 100.0, 10.0}}) {
         const KernelTable k(p);
-        const ParabolicPunchSolution s = solve_parabolic_punch(k, {256, Variant::spectral, false, true});
+        const ParabolicPunchSolution s = solve_parabolic_punch(k, {.n = 256, .variant = Variant::spectral, .error_estimate = false, .indentation = true});
         const Collocated c = collocation(k, 192, 3600);  // its own spread (n 160..192, quad 2400..3600) ~1e-11 in a, g
         const double err = std::max(std::fabs(s.a / c.a - 1), std::fabs(s.g / c.g - 1));
         const double derr = std::max(std::fabs(s.gamma - c.gamma), std::fabs(s.e - c.e)) / s.a;  // collocation noise ~1e-12
@@ -267,8 +267,8 @@ TEST(ParabolicPunch, ThinLayerWithAnEdgeLayerStaysOnChebyshevNodes) {
     // As the flat punch's test (sine-mapped nodes: 8.5e-2 here at N = 256). Reference: Chebyshev nodes at N = 1024.
     const KernelTable k({1.8, 0.01, 1.0, 1000.0});
     EXPECT_FALSE(parabolic_uses_sine_map(Variant::spectral, k.parameters(), Nodes::automatic, 256));
-    const ParabolicPunchSolution s = solve_parabolic_punch(k, {256, Variant::spectral, false, true});
-    const ParabolicPunchSolution r = solve_parabolic_punch(k, {1024, Variant::spectral, false, true, Nodes::chebyshev});
+    const ParabolicPunchSolution s = solve_parabolic_punch(k, {.n = 256, .variant = Variant::spectral, .error_estimate = false, .indentation = true});
+    const ParabolicPunchSolution r = solve_parabolic_punch(k, {.n = 1024, .variant = Variant::spectral, .error_estimate = false, .indentation = true, .nodes = Nodes::chebyshev});
     EXPECT_NEAR(s.a, r.a, 1e-12 * r.a);
     EXPECT_NEAR(s.gamma, r.gamma, 1e-12 * std::fabs(r.gamma));
     EXPECT_NEAR(s.e, r.e, 1e-12 * std::fabs(r.e));

@@ -25,10 +25,10 @@ Outcome run(bool flat, const LayerParameters& p, int n) {
     try {
         const KernelTable k(p);
         if (flat) {
-            const FlatPunchSolution s = solve_flat_punch(k, {n, Variant::spectral, true});
+            const FlatPunchSolution s = solve_flat_punch(k, {.n = n, .variant = Variant::spectral, .error_estimate = true});
             return {false, {s.P_per_g, s.e_over_a, s.sif_left, s.sif_right, s.min_Phi, s.condition_estimate, s.error_P}};
         }
-        const ParabolicPunchSolution s = solve_parabolic_punch(k, {n, Variant::spectral, true, true});
+        const ParabolicPunchSolution s = solve_parabolic_punch(k, {.n = n, .variant = Variant::spectral, .error_estimate = true, .indentation = true});
         return {false, {s.a, s.gamma, s.e, s.g, s.P_hat, s.error_estimate}};
     } catch (const NumericalFailure& e) {
         std::printf("  refused (%s): %s\n", p.describe().c_str(), e.what());

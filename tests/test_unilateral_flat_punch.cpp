@@ -10,8 +10,8 @@ using namespace punchkit;
 
 TEST(UnilateralFlatPunch, AdmissibleLinearSolutionIsReturnedUnchanged) {
     const KernelTable k({1.8, 0.5, 1.0, 0.0});  // kl = 0: symmetric, positive
-    const UnilateralFlatPunchSolution u = solve_unilateral_flat_punch(k, {64});
-    const FlatPunchSolution f = solve_flat_punch(k, {64});
+    const UnilateralFlatPunchSolution u = solve_unilateral_flat_punch(k, {.n = 64});
+    const FlatPunchSolution f = solve_flat_punch(k, {.n = 64});
     EXPECT_TRUE(u.full_contact);
     EXPECT_EQ(u.c1, -1.0);
     EXPECT_EQ(u.c2, 1.0);
@@ -22,7 +22,7 @@ TEST(UnilateralFlatPunch, AdmissibleLinearSolutionIsReturnedUnchanged) {
 TEST(UnilateralFlatPunch, ThickLayerSeparatesBehindAndThePressureIsAdmissible) {
     for (double mu : {600.0, 800.0, 1000.0}) {
         const KernelTable k({1.8, 8.0, mu, 1000});
-        const UnilateralFlatPunchSolution u = solve_unilateral_flat_punch(k, {64});
+        const UnilateralFlatPunchSolution u = solve_unilateral_flat_punch(k, {.n = 64});
         std::printf("  mu=%g: contact [%.12f, %.12f], P/(Theta a g) = %.12f, e/a = %.10f, estimate %.1e\n", mu, u.c1,
                     u.c2, u.P_per_g, u.e_over_a, u.error_estimate);
         EXPECT_FALSE(u.full_contact);
@@ -36,7 +36,7 @@ TEST(UnilateralFlatPunch, ThickLayerSeparatesBehindAndThePressureIsAdmissible) {
         EXPECT_EQ(u.pressure(0.9), 0.0);  // off the zone
         EXPECT_LT(u.error_estimate, 1e-10);
         // spectral convergence: the separation point at n = 32 and 128 agree
-        const UnilateralFlatPunchSolution v = solve_unilateral_flat_punch(k, {128, Variant::spectral, false});
+        const UnilateralFlatPunchSolution v = solve_unilateral_flat_punch(k, {.n = 128, .variant = Variant::spectral, .error_estimate = false});
         EXPECT_NEAR(u.c2, v.c2, 1e-10);
         EXPECT_NEAR(u.P_per_g, v.P_per_g, 1e-11 * v.P_per_g);
     }
@@ -46,11 +46,11 @@ TEST(UnilateralFlatPunch, BruteForceScanOfTheSeparationCondition) {
     // Independent of the root finder: scan c on a grid with the full-contact machinery and locate
     // the sign change of Phi at the zone's right end by linear interpolation.
     const KernelTable k({1.8, 8.0, 600, 1000});
-    const UnilateralFlatPunchSolution u = solve_unilateral_flat_punch(k, {48});
+    const UnilateralFlatPunchSolution u = solve_unilateral_flat_punch(k, {.n = 48});
     double prev_c = 0, prev_f = 0, crossing = NAN;
     for (int i = 0; i <= 200; ++i) {
         const double c = -0.9 + 0.5 * i / 200;  // [-0.9, -0.4]
-        FlatPunchOptions o{48, Variant::spectral, false};
+        FlatPunchOptions o{.n = 48, .variant = Variant::spectral, .error_estimate = false};
         o.half_length = 0.5 * (c + 1);
         const double fc = solve_flat_punch(k, o).sif_right;
         if (i > 0 && (fc > 0) != (prev_f > 0)) crossing = prev_c + (c - prev_c) * prev_f / (prev_f - fc);
@@ -63,7 +63,7 @@ TEST(UnilateralFlatPunch, SatisfiesTheIntegralEquationOffTheGrid) {
     // Residual of int_{c1}^{c2} phi(xi) K(xi - x) dxi = pi g at points between the collocation nodes,
     // with the log part exact (relation 3.5 on the zone) and F by a 4096-point Gauss–Chebyshev rule.
     const KernelTable k({1.8, 8.0, 800, 1000});
-    const UnilateralFlatPunchSolution u = solve_unilateral_flat_punch(k, {64});
+    const UnilateralFlatPunchSolution u = solve_unilateral_flat_punch(k, {.n = 64});
     const double l = 0.5 * (u.c2 - u.c1), m = 0.5 * (u.c1 + u.c2), eps = 8.0;
     const int q = 4096;
     const std::vector<double> th = chebyshev_angles(q), s = chebyshev_nodes(q);

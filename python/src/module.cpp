@@ -29,15 +29,7 @@
 #include <thread>
 #include <vector>
 
-#include "punchkit/collocation_matrix.hpp"
-#include "punchkit/errors.hpp"
-#include "punchkit/flat_punch.hpp"
-#include "punchkit/kernel_table.hpp"
-#include "punchkit/parabolic_punch.hpp"
-#include "punchkit/parameters.hpp"
-#include "punchkit/physical_case.hpp"
-#include "punchkit/unilateral_flat_punch.hpp"
-#include "punchkit/version.hpp"
+#include "punchkit/punchkit.hpp"
 
 namespace py = pybind11;
 using namespace punchkit;
@@ -69,14 +61,6 @@ void raise_invalid(const std::string& parameter, const char* message) {
 }
 
 // ------------------------------------------------------------------------------------------------ helpers
-// The scheme string of a solution (the JSON "scheme" of the CLI). The lead replaces this by a field of the
-// solution (issue 16).
-std::string scheme_of(bool parabolic, Variant v, const LayerParameters& p, Nodes nodes, bool sine_mapped) {
-    if (parabolic)  // as apps/parabolic_command.cpp: the solution says whether the mapped scheme ran
-        return sine_mapped ? "sine-mapped" : singular_scheme(v, p, 1.0, Nodes::chebyshev);
-    return singular_scheme(v, p, 1.0, nodes);  // as apps/rectangular_command.cpp
-}
-
 // Validates the options the CLI's PunchArgs::check validates beyond what the solvers check themselves.
 struct SolveOptions {
     LayerParameters p;
@@ -93,9 +77,9 @@ SolveOptions solve_options(double kappa, double eps, double mu, double kl, int n
     o.p.validate();
     if (o.nodes == Nodes::sine_mapped && o.v != Variant::spectral)
         invalid("nodes", nodes, "auto or chebyshev with variant 'paper'");
-    require_in_range("n", n, 2, 4096);
+    require_in_range("n", n, 2, punchkit::largest_n);
     if (tol) require_in_range("tol", *tol, 1e-15, 1.0);
-    require_in_range("max_n", max_n, 4, 4096);
+    require_in_range("max_n", max_n, 4, punchkit::largest_n);
     if (max_n < n) throw InvalidParameter("max_n", max_n, ">= n (" + std::to_string(n) + ")");
     return o;
 }
@@ -209,7 +193,7 @@ Parabolic solve_parabolic(double kappa, double eps, double mu, double kl, int n,
                                    .nodes = o.nodes};
     Parabolic r;
     r.s = o.tol ? solve_parabolic_punch_to_tolerance(kernel, *o.tol, po, o.max_n) : solve_parabolic_punch(kernel, po);
-    r.scheme = scheme_of(true, o.v, o.p, o.nodes, r.s.sine_mapped);
+    r.scheme = r.s.scheme;
     r.tolerance_met = !o.tol || r.s.error_estimate <= *o.tol;
     return r;
 }
@@ -236,7 +220,7 @@ py::object solve_rectangular(double kappa, double eps, double mu, double kl, int
         py::gil_scoped_release release;
         const KernelTable kernel(o.p);
         r.s = o.tol ? solve_flat_punch_to_tolerance(kernel, *o.tol, fo, o.max_n) : solve_flat_punch(kernel, fo);
-        r.scheme = scheme_of(false, o.v, o.p, o.nodes, r.s.sine_mapped);
+        r.scheme = r.s.scheme;
         r.tolerance_met = !o.tol || std::max(r.s.error_P, r.s.error_e) <= *o.tol;  // as the CLI: tol judges P and e
     }
     return py::cast(std::move(r));
@@ -266,7 +250,7 @@ SweepSpec sweep_spec(const std::string& punch, const std::optional<std::vector<s
     s.flat = punch == "rectangular";
     s.v = parse_variant(variant);
     s.nodes = parse_nodes(nodes);
-    require_in_range("n", n, 2, 4096);
+    require_in_range("n", n, 2, punchkit::largest_n);
     s.n = n;
     s.estimate = estimate;
     const auto& known = s.flat ? flat_outputs : parabolic_outputs;
@@ -683,6 +667,18 @@ in all(), F2, F3, K2 when kl = 0 (not computed).)")
             "(F1, F2, F3 at t = w/eps, F4 at s = w/mu; F2, F3, K2 are NaN when kl = 0).");
 
     // ---------------------------------------------------------------- parabolic punch
+    py::class_<Series>(m, "Series", R"(A function on [-1, 1] as a Chebyshev series c_0/2 + sum c_m T_m(v) in the variable v = x
+(basis "chebyshev") or v = c(x), x = sin(pi h(c)/2), h(c) = tanh(beta c)/tanh(beta) (basis "mapped_chebyshev",
+the sine-mapped schemes' edge-clustered variable). Both solutions return Phi = p sqrt(1 - x^2) in it.)")
+        .def_property_readonly("basis", [](const Series& f) {
+            return std::string(f.basis == Series::Basis::chebyshev ? "chebyshev" : "mapped_chebyshev");
+        })
+        .def_property_readonly("beta", [](const Series& f) { return f.beta; })
+        .def_property_readonly("coefficients", [](const Series& f) { return to_numpy(f.coefficients); })
+        .def(
+            "__call__", [](const Series& f, py::handle x) { return map_array(x, "x", [&f](double v) { return f(v); }); },
+            py::arg("x"), "The series at x, |x| <= 1; arrays of any shape.");
+
     py::class_<Parabolic>(m, "ParabolicSolution", R"(The parabolic punch of section 4 (the orthogonal-polynomial method (4.10)-(4.14)).
 
 In the paper's normalization (the table of section 5, not multiplied by 100):
@@ -701,9 +697,9 @@ estimate is <= 1e-6 (and a tolerance given was met); scheme: which discretizatio
         .def_property_readonly("g", [](const Parabolic& r) { return r.s.g; })
         .def_property_readonly("P_hat", [](const Parabolic& r) { return r.s.P_hat; })
         .def_property_readonly("friction", [](const Parabolic& r) { return r.s.friction(); })
-        .def_property_readonly("gamma1", [](const Parabolic& r) { return r.s.gamma1; }, "rotation at rho = R/a = 1")
-        .def_property_readonly("e1", [](const Parabolic& r) { return r.s.e1; }, "e/a at rho = 1")
-        .def_property_readonly("g1", [](const Parabolic& r) { return r.s.g1; }, "indentation g0 at rho = 1")
+        .def_property_readonly("rho_gamma", [](const Parabolic& r) { return r.s.rho_gamma; }, "rho gamma: the rotation at rho = R/a = 1")
+        .def_property_readonly("e_over_a", [](const Parabolic& r) { return r.s.e_over_a; }, "e/a (independent of rho)")
+        .def_property_readonly("rho_g0", [](const Parabolic& r) { return r.s.rho_g0; }, "rho g0: the indentation at rho = 1")
         .def_property_readonly("error_estimate", [](const Parabolic& r) { return r.s.error_estimate; })
         .def_property_readonly("n", [](const Parabolic& r) { return r.s.n; }, "the number of modes used")
         .def_property_readonly("scheme", [](const Parabolic& r) { return r.scheme; })
@@ -717,9 +713,8 @@ estimate is <= 1e-6 (and a tolerance given was met); scheme: which discretizatio
         .def_property_readonly("tolerance_met", [](const Parabolic& r) { return r.tolerance_met; })
         .def("is_resolved", [](const Parabolic& r, double tol) { return r.s.resolved(tol); }, py::arg("tolerance") = resolved_threshold,
              "error_estimate <= tolerance (False when no estimate was computed)")
-        .def_property_readonly("phi", [](const Parabolic& r) { return to_numpy(r.s.phi); },
-                               "the coefficients phi_1..phi_N in the orthonormal system (4.11) at rho = 1 (empty for the "
-                               "sine-mapped scheme)")
+        .def_property_readonly("Phi_series", [](const Parabolic& r) { return r.s.Phi_series; },
+                               "Phi(x) = p(x) sqrt(1 - x^2) as a punchkit.Series (Chebyshev in x or in the mapped variable)")
         .def(
             "pressure",
             [](const Parabolic& r, py::handle x) {
@@ -735,7 +730,7 @@ estimate is <= 1e-6 (and a tolerance given was met); scheme: which discretizatio
 
     m.def("solve_parabolic", &solve_parabolic, py::kw_only(), py::arg("kappa") = 1.8, py::arg("eps") = 0.25,
           py::arg("mu") = 600.0, py::arg("kl") = 1000.0, py::arg("n") = 64, py::arg("tol") = py::none(),
-          py::arg("max_n") = 4096, py::arg("variant") = "spectral", py::arg("nodes") = "auto",
+          py::arg("max_n") = punchkit::largest_n, py::arg("variant") = "spectral", py::arg("nodes") = "auto",
           py::arg("error_estimate") = true, py::arg("indentation") = true,
           R"(The parabolic punch g(x) = g0 + gamma x - x^2/(2 rho) with smooth edges (section 4, eqs 4.5-4.14).
 
@@ -775,7 +770,8 @@ Raises ValueError (punchkit.InvalidParameter) naming an invalid argument, punchk
         .def_property_readonly("eps", [](const Rectangular& r) { return r.s.parameters.eps; })
         .def_property_readonly("mu", [](const Rectangular& r) { return r.s.parameters.mu; })
         .def_property_readonly("kl", [](const Rectangular& r) { return r.s.parameters.kl; })
-        .def_property_readonly("chebyshev", [](const Rectangular& r) { return to_numpy(r.s.chebyshev); })
+        .def_property_readonly("Phi_series", [](const Rectangular& r) { return r.s.Phi_series; },
+                               "the normalized Phi(x) as a punchkit.Series (Chebyshev in x or in the mapped variable)")
         .def_property_readonly("resolved", &Rectangular::resolved,
                                "error_estimate <= 1e-6 and, with tol, max(error_P_per_g, error_e_over_a) <= tol")
         .def_property_readonly("tolerance_met", [](const Rectangular& r) { return r.tolerance_met; })
@@ -829,7 +825,7 @@ separation point is fixed by the boundedness condition Phi(end) = 0 (unilateral_
 
     m.def("solve_rectangular", &solve_rectangular, py::kw_only(), py::arg("kappa") = 1.8, py::arg("eps") = 0.25,
           py::arg("mu") = 600.0, py::arg("kl") = 1000.0, py::arg("n") = 64, py::arg("tol") = py::none(),
-          py::arg("max_n") = 4096, py::arg("variant") = "spectral", py::arg("nodes") = "auto",
+          py::arg("max_n") = punchkit::largest_n, py::arg("variant") = "spectral", py::arg("nodes") = "auto",
           py::arg("contact") = "full", py::arg("error_estimate") = true,
           R"(The rectangular (flat, sharp-edged) punch of section 3: eq (2.4) with g constant, phi = Phi/sqrt(1 - x^2)
 (eq 3.1), Multhopp-Kalandiya collocation (3.7) on the n zeros of T_n (or sine-mapped nodes for large kl/mu).
@@ -880,7 +876,7 @@ punchkit.NumericalFailure.)");
     m.def("solve", &solve_physical, py::kw_only(), py::arg("punch") = "parabolic", py::arg("P") = 0.0, py::arg("R") = 0.0,
           py::arg("a") = 0.0, py::arg("delta") = 0.0, py::arg("h") = 0.0, py::arg("V") = 0.0, py::arg("lambda_") = 0.0,
           py::arg("beta") = 0.0, py::arg("kl") = py::none(), py::arg("G") = 0.0, py::arg("nu") = 0.3, py::arg("n") = 64,
-          py::arg("variant") = "spectral", py::arg("tol") = py::none(), py::arg("max_n") = 4096, py::arg("nodes") = "auto",
+          py::arg("variant") = "spectral", py::arg("tol") = py::none(), py::arg("max_n") = punchkit::largest_n, py::arg("nodes") = "auto",
           py::arg("contact") = "full", py::arg("x") = py::none(), py::arg("points") = 21,
           R"(An engineer's case in SI units (section 2): kappa = 3 - 4 nu, Theta_f = G/(1 - nu) (eq 1.4), eps = h/a,
 mu = lambda V/a, kl = lambda/beta - 1 (the paper's k = (1/beta)(1 - beta/lambda)) unless kl is given.

@@ -12,7 +12,7 @@ import pytest
 import punchkit
 
 
-def ran_during(call, min_seconds=0.2):
+def ran_during(call, min_seconds=0.05):  # 10 switch intervals (5 ms) in the middle 60%
     stamps, stop = [], threading.Event()
     started = threading.Event()
 
@@ -36,11 +36,11 @@ def ran_during(call, min_seconds=0.2):
 
 
 def long_parabolic():
-    punchkit.solve_parabolic(eps=0.25, mu=600, kl=1000, n=512)
+    punchkit.solve_parabolic(eps=0.25, mu=600, kl=1000, n=1024)
 
 
 def long_rectangular():
-    punchkit.solve_rectangular(eps=0.25, mu=600, kl=1000, n=1024)
+    punchkit.solve_rectangular(eps=0.25, mu=600, kl=1000, n=2048)
 
 
 def long_kernel():

@@ -169,7 +169,9 @@ def test_numerical_failure_is_runtime_error():
 def test_solution_api():
     s = punchkit.solve_parabolic(n=32, error_estimate=False)
     assert np.isnan(s.error_estimate) and s.resolved is False and s.is_resolved(1.0) is False
-    assert s.phi.shape == (32,)
+    assert s.Phi_series.basis == "chebyshev" and s.Phi_series.coefficients.shape == (34,)  # T_0..T_{n+1}
+    xs = np.linspace(-0.9, 0.9, 7)
+    assert np.allclose(s.Phi_series(xs), s.pressure(xs) * np.sqrt(1 - xs**2), rtol=0, atol=1e-15)
     x = np.linspace(-1, 1, 12).reshape(3, 4)
     assert s.pressure(x).shape == (3, 4) and isinstance(s.pressure(0.0), float)
     assert "ParabolicSolution" in repr(s)

@@ -87,7 +87,15 @@ void KernelTable::check_w(double w) const {
         throw InvalidParameter("w", w, "in [-w_max, w_max] with w_max = " + std::to_string(w_max_));
 }
 
-double KernelTable::F1(double t) const { return elastic_->F1(t); }
+double KernelTable::F1(double t) const {
+    require_finite("t", t);
+    return elastic_->F1(t);
+}
+
+void KernelTable::check_t(double t) const {
+    if (!(std::fabs(t) <= w_max_ / p_.eps))  // t = w/eps is monotone in w: the table edge w = w_max passes
+        throw InvalidParameter("t", t, "in [-w_max/eps, w_max/eps] with w_max/eps = " + std::to_string(w_max_ / p_.eps));
+}
 
 double KernelTable::B(double t) const { return viscous_->B(viscous_->grid().stencil(t)); }
 
@@ -95,15 +103,20 @@ double KernelTable::S(const Pieces& q) const { return q.b + std::log(viscous_->c
 
 double KernelTable::F2(double t) const {
     if (!viscous_) throw InvalidParameter("kl", p_.kl, "> 0 for the viscous functions F2, F3, K2");
+    check_t(t);
     return 0.5 * (B(t) + B(-t)) + std::log(viscous_->c()) - euler_gamma - elastic_->F1(t);
 }
 
 double KernelTable::F3(double t) const {
     if (!viscous_) throw InvalidParameter("kl", p_.kl, "> 0 for the viscous functions F2, F3, K2");
+    check_t(t);
     return 0.5 * (B(t) - B(-t));
 }
 
-double KernelTable::F4(double s) { return f4(s); }
+double KernelTable::F4(double s) {
+    require_finite("s", s);
+    return f4(s);
+}
 
 KernelTable::Pieces KernelTable::pieces(double w, bool need_derivative) const {
     check_w(w);

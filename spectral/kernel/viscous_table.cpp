@@ -66,11 +66,11 @@ void ViscousTable::build_by_recursion(const ElasticTable& e) {
     const double step = grid_.step(), c = c_;
     const QuadratureRule& gl = gauss_legendre(8);
     const double rho = std::exp(-step / c);
-    const double a = step / c;
+    const double s_step = step / c;
     const double log_step = std::log(step);
     // (1/c) int over [0, step] of e^{-tau/c} (-ln tau), and over [-step, 0] of e^{-(tau+step)/c} (-ln|tau|)
-    const double log_cell_right = std::expm1(-a) * log_step + ein(a);
-    const double log_cell_left = std::expm1(-a) * log_step - rho * ein(-a);
+    const double log_cell_right = std::expm1(-s_step) * log_step + ein(s_step);
+    const double log_cell_left = std::expm1(-s_step) * log_step - rho * ein(-s_step);
 
     std::vector<double> gx(gl.node.size()), gw(gl.node.size());
     for (std::size_t i = 0; i < gl.node.size(); ++i) {

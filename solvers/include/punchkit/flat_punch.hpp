@@ -25,7 +25,7 @@ struct FlatPunchOptions {
     Nodes nodes = Nodes::automatic;      ///< spectral variant: Chebyshev or sine-mapped collocation
     /// solve_*_to_tolerance: called after each n with that n and its error estimate (e.g. a progress line)
     std::function<void(int n, double estimate)> progress{};
-    static constexpr int max_n = punchkit::max_n;  // 134 MB matrix, ~20 s LU on 2 cores
+    static constexpr int max_n = punchkit::largest_n;  // 134 MB matrix, ~20 s LU on 2 cores
 };
 
 struct FlatPunchSolution {
@@ -62,6 +62,6 @@ FlatPunchSolution solve_flat_punch(const KernelTable& kernel, const FlatPunchOpt
 /// Doubles n from options.n until max(error_P, error_e) <= tolerance or n would exceed max_n;
 /// returns the last solution (its n and estimates tell whether the tolerance was met).
 FlatPunchSolution solve_flat_punch_to_tolerance(const KernelTable& kernel, double tolerance, FlatPunchOptions options = {},
-                                                int max_n = punchkit::max_n);
+                                                int max_n = punchkit::largest_n);
 
 }  // namespace punchkit

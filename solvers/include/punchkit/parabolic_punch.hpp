@@ -33,7 +33,7 @@ struct ParabolicPunchOptions {
     Nodes nodes = Nodes::automatic;
     /// solve_*_to_tolerance: called after each n with that n and its error estimate (e.g. a progress line)
     std::function<void(int n, double estimate)> progress{};
-    static constexpr int max_n = punchkit::max_n;
+    static constexpr int max_n = punchkit::largest_n;
 };
 
 struct ParabolicPunchSolution {
@@ -74,6 +74,6 @@ ParabolicPunchSolution solve_parabolic_punch(const KernelTable& kernel, const Pa
 
 /// Doubles n from options.n until error_estimate <= tolerance or n would exceed max_n.
 ParabolicPunchSolution solve_parabolic_punch_to_tolerance(const KernelTable& kernel, double tolerance,
-                                                          ParabolicPunchOptions options = {}, int max_n = punchkit::max_n);
+                                                          ParabolicPunchOptions options = {}, int max_n = punchkit::largest_n);
 
 }  // namespace punchkit

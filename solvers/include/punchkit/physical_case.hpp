@@ -32,7 +32,7 @@ struct PhysicalCase {
     int n = 64;         ///< modes / collocation points
     Variant variant = Variant::spectral;
     double tol = 0;     ///< > 0: double n until the error estimate is below tol (as the dimensionless commands)
-    int max_n = punchkit::max_n;  ///< the largest n that tol may use
+    int max_n = punchkit::largest_n;  ///< the largest n that tol may use
     Nodes nodes = Nodes::automatic;
     bool unilateral = false;  ///< rectangular: unknown contact zone with p >= 0 (unilateral_flat_punch.hpp)
     std::vector<double> x_over_a{};  ///< pressure samples at these x/a in [-1, 1] (empty: `points` uniform ones)

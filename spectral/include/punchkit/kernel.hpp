@@ -60,10 +60,10 @@ public:
     double w_max() const noexcept { return w_max_; }
     bool has_viscous_table() const noexcept { return static_cast<bool>(viscous_); }
 
-    double F1(double t) const;   ///< eq 2.2, t = w/eps, any real t
-    double F2(double t) const;   ///< eq 2.5 (F2), t = w/eps; requires kl > 0
-    double F3(double t) const;   ///< eq 2.5 (F3), t = w/eps; requires kl > 0
-    static double F4(double s);  ///< eq 2.5, s = w/mu
+    double F1(double t) const;   ///< eq 2.2, t = w/eps, any finite t
+    double F2(double t) const;   ///< eq 2.5 (F2), t = w/eps, |t| <= w_max/eps; requires kl > 0
+    double F3(double t) const;   ///< eq 2.5 (F3), t = w/eps, |t| <= w_max/eps; requires kl > 0
+    static double F4(double s);  ///< eq 2.5, s = w/mu, any finite s
     double K2(double w) const;   ///< eq 2.3; requires kl > 0
     double F(double w) const;    ///< eq 2.4
     double dFdw(double w) const; ///< dF/dw (NaN at w = 0 when kl > 0)
@@ -96,6 +96,7 @@ private:
     double B(double t) const;
     double S(const Pieces& q) const;  ///< F2 + F3 at q.t
     void check_w(double w) const;
+    void check_t(double t) const;
 
     LayerParameters p_;
     double w_max_;

@@ -6,7 +6,7 @@
 namespace punchkit {
 
 /// The largest number of collocation points or modes any solver accepts (memory ~ 8 max_n^2 bytes per matrix).
-inline constexpr int max_n = 4096;
+inline constexpr int largest_n = 4096;
 
 /// How the kernel's non-analytic part is discretized.
 ///  - paper:    eq (3.7) as written: A_kn = Lg_kn + ln eps + F(x_n - x_k). F contains
