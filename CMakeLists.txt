@@ -50,6 +50,7 @@ add_library(punchkit
   solvers/src/physical_case.cpp
   solvers/src/root_finding.cpp
   solvers/src/unilateral_flat_punch.cpp
+  solvers/src/dense_lu.cpp
 )
 add_library(punchkit::punchkit ALIAS punchkit)
 configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/punchkit/version.hpp @ONLY)
@@ -61,6 +62,13 @@ target_include_directories(punchkit PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(punchkit PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE PkgConfig::FFTW3 GSL::gsl Threads::Threads nlohmann_json::nlohmann_json)
 target_compile_options(punchkit PRIVATE -Wall -Wextra)
+include(cmake/dense_lu.cmake)  # LAPACK (OpenBLAS) for the solvers' dense LU when found
+# Opt-in: code for the building machine's CPU (AVX2/AVX-512 in Eigen). PUBLIC: everything that uses
+# Eigen types with punchkit must agree on their alignment, so users' code gets the flag too. Not portable.
+option(PUNCHKIT_NATIVE "Compile for this machine's CPU (-march=native); the result runs only on such CPUs" OFF)
+if(PUNCHKIT_NATIVE)
+  target_compile_options(punchkit PUBLIC -march=native)
+endif()
 
 if(PUNCHKIT_BUILD_APPS OR PUNCHKIT_BUILD_FUZZERS)
   find_package(CLI11 CONFIG REQUIRED)
@@ -70,7 +78,7 @@ if(PUNCHKIT_BUILD_APPS OR PUNCHKIT_BUILD_FUZZERS)
     apps/bench_report_command.cpp apps/solve_command.cpp apps/sweep_command.cpp apps/plot.cpp apps/files.cpp)
   target_link_libraries(punchkit_app PUBLIC punchkit CLI11::CLI11)
   target_compile_options(punchkit_app PRIVATE -Wall -Wextra)
-  add_executable(punchkit_cli apps/main.cpp)
+  add_executable(punchkit_cli apps/main.cpp apps/wait_policy.cpp)
   set_target_properties(punchkit_cli PROPERTIES OUTPUT_NAME punchkit)
   target_link_libraries(punchkit_cli PRIVATE punchkit_app)
 endif()

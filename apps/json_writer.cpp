@@ -3,20 +3,31 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <string_view>
 
 namespace punchkit::app {
 
 std::string format_number(double v) {
-    if (!std::isfinite(v)) return "null";
+    std::string s;
+    append_number(s, v);
+    return s;
+}
+
+void append_number(std::string& out, double v) {
+    if (!std::isfinite(v)) {
+        out += "null";
+        return;
+    }
     char buf[40];
     // the text of printf("%.17g") (the standard specifies it so), about 5x faster than snprintf
     const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 17);
-    return std::string(buf, r.ptr);
+    out.append(buf, r.ptr);
 }
 
 namespace {
-std::string quoted(const std::string& s) {
-    std::string q = "\"";
+// Appends s quoted and escaped to q (no temporary strings: keys are written once per value).
+void append_quoted(std::string& q, std::string_view s) {
+    q += '"';
     for (char c : s) {
         if (c == '"' || c == '\\') q += '\\', q += c;
         else if (static_cast<unsigned char>(c) < 0x20) {
@@ -25,14 +36,17 @@ std::string quoted(const std::string& s) {
             q += buf;
         } else q += c;
     }
-    return q + "\"";
+    q += '"';
 }
 }  // namespace
 
 void JsonWriter::prefix(const char* key) {
     if (!first_.back()) out_ += ',';
     first_.back() = false;
-    if (key) out_ += quoted(key) + ':';
+    if (key) {
+        append_quoted(out_, key);
+        out_ += ':';
+    }
 }
 
 JsonWriter& JsonWriter::begin_object(const char* key) {
@@ -59,7 +73,7 @@ JsonWriter& JsonWriter::end_array() {
 }
 JsonWriter& JsonWriter::number(const char* key, double v) {
     prefix(key);
-    out_ += format_number(v);
+    append_number(out_, v);
     return *this;
 }
 JsonWriter& JsonWriter::integer(const char* key, long v) {
@@ -69,7 +83,7 @@ JsonWriter& JsonWriter::integer(const char* key, long v) {
 }
 JsonWriter& JsonWriter::string(const char* key, const std::string& v) {
     prefix(key);
-    out_ += quoted(v);
+    append_quoted(out_, v);
     return *this;
 }
 JsonWriter& JsonWriter::boolean(const char* key, bool v) {

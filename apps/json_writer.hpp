@@ -2,7 +2,9 @@
 // Minimal streaming JSON writer: numbers with 17 significant digits (round-trip exact),
 // NaN/inf written as null. (nlohmann::json prints shortest round-trip forms instead, and
 // users' scripts here expect %.17g.)
+#include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace punchkit::app {
@@ -21,6 +23,8 @@ public:
     JsonWriter& null(const char* key);
     JsonWriter& numbers(const char* key, const std::vector<double>& v);
     const std::string& str() const { return out_; }
+    std::string release() && { return std::move(out_); }  // the text, without a copy
+    void reserve(std::size_t bytes) { out_.reserve(bytes); }
 
 private:
     void prefix(const char* key);
@@ -30,5 +34,7 @@ private:
 
 /// "%.17g", or "null" when not finite.
 std::string format_number(double v);
+/// format_number(v) appended to out (no temporary string).
+void append_number(std::string& out, double v);
 
 }  // namespace punchkit::app

@@ -11,6 +11,7 @@
 #include "files.hpp"
 #include "plot.hpp"
 #include "punchkit/memory.hpp"
+#include "wait_policy.hpp"
 
 namespace {
 
@@ -32,6 +33,7 @@ void on_signal(int sig) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    punchkit::app::reexec_with_passive_openmp_wait(argv);  // idle OpenMP workers sleep (wait_policy.hpp)
     // A closed stdout would let the first file opened take descriptor 1 and receive the output.
     if (fcntl(STDOUT_FILENO, F_GETFD) < 0) {
         std::fputs("punchkit: error: standard output is closed\n", stderr);

@@ -29,6 +29,11 @@ std::string scalar_text(const Scalar& v) {
 
 std::string render_json(const Output& out) {
     JsonWriter j;
+    // One allocation for the rows (a growing buffer touches about twice the memory: fresh pages cost
+    // more than the formatting here): about 26 characters per number plus its quoted key.
+    std::size_t row_bytes = 3;
+    for (const auto& c : out.columns) row_bytes += c.size() + 30;
+    j.reserve(256 + out.rows.size() * row_bytes);
     j.begin_object();
     for (const auto& [key, v] : out.scalars) {
         if (auto d = std::get_if<double>(&v)) j.number(key.c_str(), *d);
@@ -44,7 +49,9 @@ std::string render_json(const Output& out) {
         j.end_object();
     }
     j.end_array().end_object();
-    return j.str() + "\n";
+    std::string s = std::move(j).release();
+    s += '\n';
+    return s;
 }
 
 std::string render_csv(const Output& out) {
@@ -52,8 +59,12 @@ std::string render_csv(const Output& out) {
     for (const auto& [key, v] : out.scalars) s += "# " + key + "=" + scalar_text(v) + "\n";
     for (std::size_t c = 0; c < out.columns.size(); ++c) s += (c ? "," : "") + out.columns[c];
     s += "\n";
+    s.reserve(s.size() + out.rows.size() * (out.columns.size() * 26 + 1));
     for (const auto& row : out.rows) {
-        for (std::size_t c = 0; c < row.size(); ++c) s += (c ? "," : "") + format_number(row[c]);
+        for (std::size_t c = 0; c < row.size(); ++c) {
+            if (c) s += ',';
+            append_number(s, row[c]);
+        }
         s += "\n";
     }
     return s;

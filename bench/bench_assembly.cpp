@@ -5,6 +5,7 @@
 #include "bench_main.hpp"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -14,10 +15,12 @@
 #include "punchkit/flat_punch.hpp"
 #include "punchkit/parabolic_punch.hpp"
 #include "punchkit/sine_map.hpp"
+#include "dense_lu.hpp"  // private (solvers/src)
 
 using namespace punchkit;
 
 namespace {
+double min_of(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
 const LayerParameters paper{1.8, 0.25, 600, 1000};
 const KernelTable& kernel() {
     static const KernelTable k(paper);
@@ -177,15 +180,37 @@ void BM_FreshMatrixFill(benchmark::State& state) {
 }
 BENCHMARK(BM_FreshMatrixFill)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
+// The factorization the solvers use (solvers/src/dense_lu.hpp: LAPACK from DenseLU::lapack_min_n when
+// OpenBLAS was found, else Eigen), beside plain Eigen on the same matrix. Counter gflops: (2/3) n^3 / time.
+// Ratios in one run: --benchmark_filter='DenseLU|EigenPartialPivLU' --benchmark_repetitions=5
+// --benchmark_enable_random_interleaving=true (README "Performance").
+double lu_flops(int n) { return 2.0 / 3.0 * n * static_cast<double>(n) * n; }
 void BM_DenseLU(benchmark::State& state) {
+    const int n = static_cast<int>(state.range(0));
+    const Eigen::MatrixXd A = flat_punch_matrix(kernel(), n, Variant::spectral);
+    bool lapack = false;
+    for (auto _ : state) {
+        const detail::DenseLU lu(A);
+        lapack = lu.used_lapack();
+        benchmark::DoNotOptimize(lu.matrixLU().data());
+    }
+    state.counters["gflops"] = benchmark::Counter(lu_flops(n) * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
+    state.SetLabel(lapack ? "LAPACK" : "Eigen");
+}
+BENCHMARK(BM_DenseLU)->RangeMultiplier(2)->Range(16, 2048)->Unit(benchmark::kMillisecond)->UseRealTime()
+    ->ComputeStatistics("min", min_of);
+
+void BM_EigenPartialPivLU(benchmark::State& state) {
     const int n = static_cast<int>(state.range(0));
     const Eigen::MatrixXd A = flat_punch_matrix(kernel(), n, Variant::spectral);
     for (auto _ : state) {
         Eigen::PartialPivLU<Eigen::MatrixXd> lu(A);
         benchmark::DoNotOptimize(lu.matrixLU().data());
     }
+    state.counters["gflops"] = benchmark::Counter(lu_flops(n) * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
 }
-BENCHMARK(BM_DenseLU)->RangeMultiplier(2)->Range(16, 2048)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EigenPartialPivLU)->RangeMultiplier(2)->Range(16, 2048)->Unit(benchmark::kMillisecond)->UseRealTime()
+    ->ComputeStatistics("min", min_of);
 
 // End-to-end solves: error of the outputs against the spectral solution at N = 256.
 template <bool Flat>

@@ -6,7 +6,7 @@ pkgs=(cmake g++ make pkg-config
       libfftw3-dev libeigen3-dev libgsl-dev
       libgtest-dev libgmock-dev libbenchmark-dev
       libcli11-dev nlohmann-json3-dev
-      gnuplot-nox)
+      gnuplot-nox libopenblas-openmp-dev)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -6,6 +6,7 @@
 #include <functional>
 
 #include "punchkit/chebyshev.hpp"
+#include "dense_lu.hpp"
 #include "doubling.hpp"
 #include "punchkit/supported_range.hpp"
 #include "punchkit/errors.hpp"
@@ -64,7 +65,7 @@ FlatPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant, 
     if (uses_sine_map(variant, kernel.parameters(), l, nodes)) {
         const double beta = sine_map_beta(kernel.parameters(), l);
         const SineMappedGrid& g = sine_mapped_grid(n, beta);
-        const Eigen::PartialPivLU<Eigen::MatrixXd> lu(sine_mapped_flat_punch_matrix(kernel, n, l, beta));
+        const detail::DenseLU lu(sine_mapped_flat_punch_matrix(kernel, n, l, beta));
         d.phi = lu.solve(Eigen::VectorXd::Ones(n));  // g = 1
         d.rcond = lu.rcond();
         d.x = g.x;
@@ -76,7 +77,7 @@ FlatPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant, 
         s.map = g.map;
         return s;
     }
-    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(flat_punch_matrix(kernel, n, variant, l));
+    const detail::DenseLU lu(flat_punch_matrix(kernel, n, variant, l));
     d.phi = lu.solve(Eigen::VectorXd::Constant(n, static_cast<double>(n)));  // g = 1
     d.rcond = lu.rcond();
     d.x = chebyshev_nodes(n);

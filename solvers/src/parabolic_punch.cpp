@@ -11,6 +11,7 @@
 #include "../../spectral/src/fftw_lock.hpp"
 #include "punchkit/chebyshev.hpp"
 #include "punchkit/coefficient_matrices.hpp"
+#include "dense_lu.hpp"
 #include "doubling.hpp"
 #include "punchkit/supported_range.hpp"
 #include "punchkit/errors.hpp"
@@ -272,7 +273,7 @@ ParabolicPunchSolution solve_once(const KernelTable& kernel, int n, Variant vari
     Eigen::MatrixXd A = Eigen::MatrixXd::Identity(n, n) - M.bottomRows(n);
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
     rhs(0) = std::sqrt(M_PI / 2.0);  // -g_1 with g'(x) = gamma - x (rho = 1)
-    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(A);
+    const detail::DenseLU lu(std::move(A));
     const Eigen::VectorXd phi = lu.solve(rhs);
     if (!phi.allFinite()) throw NumericalFailure("parabolic punch: the system (4.14) is singular");
     ParabolicPunchSolution s;

@@ -1,0 +1,39 @@
+#pragma once
+// Private: the dense LU with partial pivoting that the solvers use (flat_punch.cpp, parabolic_punch.cpp).
+// From lapack_min_n on, when OpenBLAS was found at configure time (cmake/dense_lu.cmake), it is LAPACK's
+// dgetrf/dgetrs/dgecon from OpenBLAS, loaded on first use (dlopen: loading OpenBLAS costs ~7 ms of CPU,
+// which a process that only solves small systems, or runs `punchkit kernel`, should not pay); below
+// that size, or without OpenBLAS, Eigen::PartialPivLU. Both factor P A = L U with the same pivoting
+// rule (largest |entry| in the column), so results agree to rounding. Measured in
+// bench/bench_assembly.cpp (BM_DenseLU/N against BM_EigenPartialPivLU/N); numbers in README "Performance".
+#include <Eigen/Core>
+#include <memory>
+
+namespace punchkit::detail {
+
+class DenseLU {
+public:
+    // From this size on LAPACK is used when available: below it Eigen's LU was as fast or faster
+    // (BM_DenseLU against BM_EigenPartialPivLU; README "Performance").
+    static constexpr Eigen::Index lapack_min_n = 128;
+
+    // Factorizes the square matrix a (taken by value and factorized in place). A singular matrix is not
+    // an error here (as with Eigen::PartialPivLU): solve() then returns non-finite values, which the
+    // callers check, and rcond() returns 0.
+    explicit DenseLU(Eigen::MatrixXd a);
+    Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
+    // Estimate of 1 / (||A||_1 ||A^-1||_1) (LAPACK dgecon, or Eigen's estimator); computed on each call.
+    double rcond() const;
+    // The packed factors (unit-lower L below the diagonal, U on and above it).
+    const Eigen::MatrixXd& matrixLU() const;
+    // True when this factorization ran in LAPACK.
+    bool used_lapack() const;
+    // True when LAPACK can be loaded (configured and found at run time).
+    static bool lapack_available();
+
+private:
+    struct Impl;  // LAPACK's or Eigen's factorization (the header does not depend on which)
+    std::shared_ptr<const Impl> impl_;
+};
+
+}  // namespace punchkit::detail
