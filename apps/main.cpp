@@ -33,7 +33,7 @@ void on_signal(int sig) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    punchkit::app::reexec_with_passive_openmp_wait(argv);  // idle OpenMP workers sleep (wait_policy.hpp)
+    punchkit::app::reexec_with_passive_openmp_wait(argc, argv);  // idle OpenMP workers sleep (wait_policy.hpp)
     // A closed stdout would let the first file opened take descriptor 1 and receive the output.
     if (fcntl(STDOUT_FILENO, F_GETFD) < 0) {
         std::fputs("punchkit: error: standard output is closed\n", stderr);

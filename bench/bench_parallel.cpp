@@ -92,18 +92,6 @@ void BM_SineMappedLoop(benchmark::State& state) {
     for (auto _ : state) benchmark::DoNotOptimize(sine_mapped_flat_punch_matrix(edge_kernel(), n, 1.0, beta));
     label(state);
 }
-// Parameter-free sine-map rows (legendre moments per row; built once per (n, beta) in a program).
-void BM_SineMapBuildLoop(benchmark::State& state) {
-    Threads t(state);
-    const int n = static_cast<int>(state.range(0));
-    double beta = 2.0;
-    for (auto _ : state) {
-        beta += 1e-9;  // a new cache key each time: the build is timed
-        benchmark::DoNotOptimize(sine_mapped_log_matrix(n, beta));
-    }
-    label(state);
-}
-
 void BM_SolveFlatThreads(benchmark::State& state) {
     Threads t(state);
     const int n = static_cast<int>(state.range(0));
@@ -127,9 +115,10 @@ PUNCHKIT_THREADS_BENCH(BM_ElementLoop, benchmark::CreateRange(16, 2048, 2));
 PUNCHKIT_THREADS_BENCH(BM_FineRowLoop, benchmark::CreateRange(16, 512, 2));
 PUNCHKIT_THREADS_BENCH(BM_CoefficientLoop, benchmark::CreateRange(16, 1024, 2));
 PUNCHKIT_THREADS_BENCH(BM_SineMappedLoop, benchmark::CreateRange(16, 1024, 2));
-PUNCHKIT_THREADS_BENCH(BM_SineMapBuildLoop, benchmark::CreateRange(16, 256, 2));
-PUNCHKIT_THREADS_BENCH(BM_SolveFlatThreads, benchmark::CreateRange(16, 1024, 2));
-PUNCHKIT_THREADS_BENCH(BM_SolveParabolicThreads, benchmark::CreateRange(16, 1024, 2));
+// Solves up to the target's N = 256 only: from DenseLU::lapack_min_n the LU is OpenBLAS's, whose thread
+// count (0.3.21) stays at 1 for the whole process once a call came with one OpenMP thread.
+PUNCHKIT_THREADS_BENCH(BM_SolveFlatThreads, benchmark::CreateRange(16, 256, 2));
+PUNCHKIT_THREADS_BENCH(BM_SolveParabolicThreads, benchmark::CreateRange(16, 256, 2));
 
 }  // namespace
 

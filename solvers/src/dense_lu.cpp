@@ -1,5 +1,7 @@
 #include "dense_lu.hpp"
 
+#include <omp.h>
+
 #include <Eigen/LU>
 #include <cstddef>
 #include <limits>
@@ -65,7 +67,14 @@ DenseLU::DenseLU(Eigen::MatrixXd a) {
     if (a.rows() > std::numeric_limits<int>::max()) throw std::length_error("DenseLU: matrix too large");
     auto d = std::make_shared<Impl>();
     if (a.rows() >= lapack_min_n) d->lapack = lapack();
-    if (!d->lapack) {
+    if (!d->lapack && a.rows() < serial_below_n) {
+        struct OneThread {  // the calling thread's OpenMP thread count (a per-thread setting), restored
+            int saved = omp_get_max_threads();
+            OneThread() { omp_set_num_threads(1); }
+            ~OneThread() { omp_set_num_threads(saved); }
+        } one;
+        d->eigen.compute(a);
+    } else if (!d->lapack) {
         d->eigen.compute(a);
     } else {
         d->lu = std::move(a);

@@ -13,9 +13,14 @@ namespace punchkit::detail {
 
 class DenseLU {
 public:
-    // From this size on LAPACK is used when available: below it Eigen's LU was as fast or faster
-    // (BM_DenseLU against BM_EigenPartialPivLU; README "Performance").
-    static constexpr Eigen::Index lapack_min_n = 128;
+    // From this size on LAPACK is used when available (BM_DenseLU against BM_EigenPartialPivLU, min of 5
+    // interleaved runs, load ~6 on 2 cores: N = 128 0.63 against 0.17 ms, 256 4.5 against 6.0 ms,
+    // 512 9.7 against 48 ms; README "Performance"): from 512 the gain is large, below it small or negative,
+    // and loading OpenBLAS costs ~7 ms of CPU once per process.
+    static constexpr Eigen::Index lapack_min_n = 512;
+    // Below this size Eigen's LU runs on the calling thread only (its blocked products would start
+    // parallel regions; spectral/src/parallel_policy.hpp explains why small work stays on one thread).
+    static constexpr Eigen::Index serial_below_n = 384;
 
     // Factorizes the square matrix a (taken by value and factorized in place). A singular matrix is not
     // an error here (as with Eigen::PartialPivLU): solve() then returns non-finite values, which the

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "fftw_lock.hpp"
+#include "parallel_policy.hpp"
 #include "punchkit/errors.hpp"
 
 namespace punchkit {
@@ -59,7 +60,7 @@ Eigen::MatrixXd log_operator_matrix(int n) {
     }
     Eigen::MatrixXd L(n, n);
     const double ln2 = std::log(2.0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= detail::parallel_min_element_n)
     for (int j = 0; j < n; ++j)
         for (int k = 0; k < n; ++k) {
             const int d = j + k + 1;

@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "fftw_lock.hpp"
+#include "parallel_policy.hpp"
 #include "punchkit/errors.hpp"
 
 namespace punchkit {
@@ -37,7 +38,7 @@ Eigen::MatrixXd kernel_coefficient_matrix(const PairKernel& k, int rows, int col
         double* get() const { return p; }
     } X{bx.data()}, L{bl.data()};
     auto at = [q](double* v, int i, int j) -> double& { return v[static_cast<std::size_t>(i) * q + j]; };
-#pragma omp parallel for schedule(dynamic, 16)
+#pragma omp parallel for schedule(dynamic, 16) if (q >= detail::parallel_min_lookup_n)
     for (int i = 0; i < q; ++i)
         for (int j = i; j < q; ++j) {
             const double w = c[j] - c[i];  // psi index i, theta index j; w <= 0 for j >= i
@@ -46,7 +47,7 @@ Eigen::MatrixXd kernel_coefficient_matrix(const PairKernel& k, int rows, int col
             at(L.get(), i, j) = (w <= 0 ? v.plus : v.minus) * s[i];
         }
     constexpr int block = 64;
-#pragma omp parallel for schedule(dynamic, 1)
+#pragma omp parallel for schedule(dynamic, 1) if (q >= detail::parallel_min_element_n)
     for (int ib = 0; ib < q; ib += block)
         for (int jb = ib; jb < q; jb += block)
             for (int i = ib; i < std::min(q, ib + block); ++i)
@@ -56,7 +57,7 @@ Eigen::MatrixXd kernel_coefficient_matrix(const PairKernel& k, int rows, int col
     // transforms split over the threads (FFTW itself is single-threaded here), the second pruned to
     // the `cols` columns that are kept: RODFT10 along theta for every psi row, then REDFT10 along psi.
     double* x = X.get();
-#pragma omp parallel
+#pragma omp parallel if (q >= detail::parallel_min_row_n)
     {
         const int nt = omp_get_num_threads(), t = omp_get_thread_num();
         auto chunk = [nt, t](int total, int& first, int& count) {

@@ -7,6 +7,7 @@
 
 #include "punchkit/chebyshev.hpp"
 #include "fftw_lock.hpp"
+#include "parallel_policy.hpp"
 #include "punchkit/errors.hpp"
 #include "punchkit/sine_map.hpp"
 #include "punchkit/windowed_log.hpp"
@@ -85,7 +86,7 @@ template <class Fill>
 void add_fine_rows(int n, int m, Eigen::MatrixXd& A, const Fill& fill) {
     std::vector<double> xf(m), thf(m);
     for (int q = 0; q < m; ++q) thf[q] = M_PI * (q + 0.5) / m, xf[q] = std::cos(thf[q]);
-#pragma omp parallel
+#pragma omp parallel if (n >= detail::parallel_min_row_n)
     {
         std::vector<double> c(m), v(m), head(n), r(n);
         fftw_plan to_cos = fftw_locked_plan([&] { return fftw_plan_r2r_1d(m, c.data(), v.data(), FFTW_REDFT10, FFTW_ESTIMATE); });
@@ -160,7 +161,7 @@ Eigen::MatrixXd flat_punch_matrix(const KernelTable& kernel, int n, Variant vari
     Eigen::MatrixXd A = log_operator_matrix(n);
     if (variant == Variant::paper) {
         const double log_eps = std::log(p.eps / l);
-#pragma omp parallel for schedule(dynamic, 8)
+#pragma omp parallel for schedule(dynamic, 8) if (n >= detail::parallel_min_lookup_n)
         for (int k = 0; k < n; ++k)
             for (int j = k; j < n; ++j) {  // one lookup serves (k, j) and (j, k): w_jk = -w_kj
                 const KernelTable::Pair f = kernel.F_pair(l * (x[k] - x[j]));
@@ -177,7 +178,7 @@ Eigen::MatrixXd flat_punch_matrix(const KernelTable& kernel, int n, Variant vari
     const double log_l = std::log(l);
     const bool fine = uses_fine_grid(p, l);
     // Spectral split: A_kj = (1 + kl - kl e^{(x_j - x_k)/mu}) Lg_kj + R(x_j - x_k).
-#pragma omp parallel for schedule(dynamic, 8)
+#pragma omp parallel for schedule(dynamic, 8) if (n >= detail::parallel_min_lookup_n)
     for (int k = 0; k < n; ++k)
         for (int j = k; j < n; ++j) {
             const double d = x[k] - x[j];  // = -(x_j - x_k) >= 0
@@ -229,7 +230,7 @@ void resample_edge_rows(const KernelTable& kernel, const SineMappedGrid& g, cons
         for (int k = 0; k < n; ++k)
             if (1.0 - std::fabs(g.x[k]) < band && (g.x[k] > 0) == (side > 0)) rows.push_back(k);
         if (rows.empty()) continue;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= detail::parallel_min_lookup_n)
         for (int j = 0; j < n; ++j) {
             double R[16], C[16];
             for (int i = 0; i < m; ++i) {
@@ -264,7 +265,7 @@ Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, 
     const std::shared_ptr<const Eigen::MatrixXd> L = sine_mapped_log_matrix(n, beta);
     const double log_l = std::log(l);
     Eigen::MatrixXd A(n, n);
-#pragma omp parallel for schedule(dynamic, 8)
+#pragma omp parallel for schedule(dynamic, 8) if (n >= detail::parallel_min_lookup_n)
     for (int k = 0; k < n; ++k)
         for (int j = k; j < n; ++j) {  // x ascending: d = x_j - x_k >= 0
             const double d = l * (g.x[j] - g.x[k]);
@@ -287,7 +288,7 @@ Eigen::MatrixXd sine_mapped_derivative_matrix(const KernelTable& kernel, int n, 
     const std::shared_ptr<const SineMappedCollocationRows> rows = sine_mapped_derivative_rows(n, beta);
     const int m = static_cast<int>(rows->c.size());
     Eigen::MatrixXd D(m, n);
-#pragma omp parallel for schedule(dynamic, 8)
+#pragma omp parallel for schedule(dynamic, 8) if (n >= detail::parallel_min_lookup_n)
     for (int k = 0; k < m; ++k)
         for (int j = 0; j < n; ++j) {
             const double w = g.x[j] - rows->x[k];

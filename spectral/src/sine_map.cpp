@@ -9,6 +9,7 @@
 #include "punchkit/chebyshev.hpp"
 #include "punchkit/errors.hpp"
 #include "punchkit/gauss_rules.hpp"
+#include "parallel_policy.hpp"
 #include "shared_cache.hpp"
 #include <Eigen/Eigenvalues>
 
@@ -226,7 +227,7 @@ Eigen::MatrixXd log_matrix(int n, double beta) {
     std::vector<std::array<double, 2>> images(n);  // c+* and c-* of each row
     for (int k = 0; k < n; ++k) images[k] = {g.map.image(g.c[k], 1), g.map.image(g.c[k], -1)};
     Eigen::MatrixXd moments(n, n);  // row k: mu_m at c_k and at its real images, scaled by m + 1/2
-#pragma omp parallel for schedule(dynamic, 4)
+#pragma omp parallel for schedule(dynamic, 4) if (n >= detail::parallel_min_build_n)
     for (int k = 0; k < n; ++k) {
         std::vector<double> sum = legendre_log_moments(g.c[k], n);
         for (double star : images[k]) {
@@ -237,7 +238,7 @@ Eigen::MatrixXd log_matrix(int n, double beta) {
         for (int j = 0; j < n; ++j) moments(k, j) = sum[j] * (j + 1 < n ? j + 0.5 : 0.5 * (n - 1.0));
     }
     Eigen::MatrixXd L = moments * g.legendre;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= detail::parallel_min_build_n)
     for (int j = 0; j < n; ++j)
         for (int k = 0; k < n; ++k) L(k, j) = g.weight[j] * (L(k, j) + log_remainder(g.map, g.c[k], g.c[j], images[k]));
     return L;
@@ -266,7 +267,7 @@ Eigen::MatrixXd corrected_transform_of(const SineMappedGrid& g) {
     std::vector<std::vector<long double>> p(half);
     for (int j = 0; j < half; ++j) p[j] = legendre_values(g.c[j], n);
     Eigen::MatrixXd E = Eigen::MatrixXd::Identity(n, n);  // I - T V
-#pragma omp parallel for schedule(dynamic, 8)
+#pragma omp parallel for schedule(dynamic, 8) if (n >= detail::parallel_min_build_n)
     for (int m = 0; m < n; ++m)
         for (int q = m; q < n; q += 2) {
             long double sum = 0.0L;
@@ -306,7 +307,7 @@ Eigen::MatrixXd exact_weights(const SineMappedGrid& g, const std::vector<std::ve
     std::vector<std::vector<long double>> p(n);
     for (int j = 0; j < n; ++j) p[j] = legendre_values(g.c[j], n);
     Eigen::MatrixXd R(which.size(), n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= detail::parallel_min_build_n)
     for (int i = 0; i < static_cast<int>(which.size()); ++i) {
         std::vector<long double> r(moments[which[i]].begin(), moments[which[i]].end());
         for (int j = 0; j < n; ++j) {
@@ -396,7 +397,7 @@ SineMappedCollocationRows derivative_rows(int n, double beta) {
     std::vector<std::array<double, 2>> images(rows);
     std::vector<std::vector<long double>> moments(2 * rows);  // log rows, then Cauchy rows
     std::vector<char> refine(2 * rows, 0);
-#pragma omp parallel for schedule(dynamic, 4)
+#pragma omp parallel for schedule(dynamic, 4) if (n >= detail::parallel_min_build_n)
     for (int k = 0; k < rows; ++k) {
         const double c = r.c[k];
         r.x[k] = g.map.x(c);
@@ -416,7 +417,7 @@ SineMappedCollocationRows derivative_rows(int n, double beta) {
         refine[rows + k] = !poles.empty() && std::fabs(poles[0].z) < 1.25L;  // an image within 0.25 of an edge
     }
     const Eigen::MatrixXd w = exact_weights(g, moments, refine);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= detail::parallel_min_build_n)
     for (int k = 0; k < rows; ++k)
         for (int j = 0; j < n; ++j) {
             const double a = log_remainder(g.map, r.c[k], g.c[j], images[k]);
