@@ -8,6 +8,7 @@
 #include <functional>
 #include <iostream>
 
+#include "../solvers/src/dense_lu.hpp"  // private: the solvers' LU
 #include "commands.hpp"
 #include "files.hpp"
 #include "json_writer.hpp"
@@ -137,9 +138,9 @@ void add_bench_report_command(CLI::App& app, Command& cmd) {
                 Eigen::MatrixXd A, M;
                 const int r = repeats_for(n);
                 const double tfa = median_seconds([&] { A = flat_punch_matrix(k, n, Variant::spectral); }, r);
-                const double tfl = median_seconds([&] { Eigen::PartialPivLU<Eigen::MatrixXd> lu(A); }, r);
+                const double tfl = median_seconds([&] { detail::DenseLU lu(A); }, r);  // the solvers' LU
                 const double tpa = median_seconds([&] { M = parabolic_system_matrix(k, n, Variant::spectral); }, r);
-                const double tpl = median_seconds([&] { Eigen::PartialPivLU<Eigen::MatrixXd> lu(M.bottomRows(n)); }, r);
+                const double tpl = median_seconds([&] { detail::DenseLU lu(M.bottomRows(n)); }, r);
                 md += "| " + std::to_string(n) + " | " + fmt("%.3e", tfa) + " | " + fmt("%.3e", tfl) + " | " +
                       fmt("%.3e", tpa) + " | " + fmt("%.3e", tpl) + " |\n";
                 if (n >= 256) fa.push_back({n, tfa}), fl.push_back({n, tfl}), pa.push_back({n, tpa}), pl.push_back({n, tpl});
