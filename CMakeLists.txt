@@ -77,6 +77,7 @@ add_library(punchkit
   solvers/src/physical_case.cpp
   solvers/src/root_finding.cpp
   solvers/src/unilateral_flat_punch.cpp
+  solvers/src/dense_lu.cpp
 )
 add_library(punchkit::punchkit ALIAS punchkit)
 configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/punchkit/version.hpp @ONLY)
@@ -96,6 +97,13 @@ target_link_libraries(punchkit_internal INTERFACE punchkit Eigen3::Eigen PkgConf
 # Public headers use the standard library only: Eigen, FFTW and GSL are private (link-only for the static library).
 target_link_libraries(punchkit PUBLIC OpenMP::OpenMP_CXX PRIVATE Eigen3::Eigen PkgConfig::FFTW3 GSL::gsl Threads::Threads)
 target_compile_options(punchkit PRIVATE ${PUNCHKIT_WARNINGS})
+include(cmake/dense_lu.cmake)  # LAPACK (OpenBLAS) for the solvers' dense LU when found
+# Opt-in: code for the building machine's CPU (AVX2/AVX-512 in Eigen). PUBLIC: the tests, benchmarks and the
+# program pass Eigen types to the building blocks, so their alignment must agree. Not portable.
+option(PUNCHKIT_NATIVE "Compile for this machine's CPU (-march=native); the result runs only on such CPUs" OFF)
+if(PUNCHKIT_NATIVE)
+  target_compile_options(punchkit PUBLIC -march=native)
+endif()
 
 if(PUNCHKIT_BUILD_APPS OR PUNCHKIT_BUILD_FUZZERS)
   find_package(CLI11 CONFIG REQUIRED)
@@ -105,7 +113,7 @@ if(PUNCHKIT_BUILD_APPS OR PUNCHKIT_BUILD_FUZZERS)
     apps/bench_report_command.cpp apps/solve_command.cpp apps/sweep_command.cpp apps/plot.cpp apps/files.cpp apps/case_file.cpp)
   target_link_libraries(punchkit_app PUBLIC punchkit_internal CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
   target_compile_options(punchkit_app PRIVATE ${PUNCHKIT_WARNINGS})
-  add_executable(punchkit_cli apps/main.cpp)
+  add_executable(punchkit_cli apps/main.cpp apps/wait_policy.cpp)
   target_compile_options(punchkit_cli PRIVATE ${PUNCHKIT_WARNINGS})
   set_target_properties(punchkit_cli PROPERTIES OUTPUT_NAME punchkit)
   target_link_libraries(punchkit_cli PRIVATE punchkit_app)

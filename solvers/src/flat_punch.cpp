@@ -1,6 +1,5 @@
 #include "punchkit/flat_punch.hpp"
 
-#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -8,6 +7,7 @@
 #include "solvers/src/scheme_policy.hpp"
 #include "spectral/assembly/collocation_matrix.hpp"
 #include "spectral/bases/chebyshev.hpp"
+#include "solvers/src/dense_lu.hpp"
 #include "solvers/src/doubling.hpp"
 #include "punchkit/supported_range.hpp"
 #include "punchkit/errors.hpp"
@@ -65,7 +65,7 @@ FlatPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant, 
     if (uses_sine_map(variant, kernel.parameters(), l, nodes)) {
         const double beta = sine_map_beta(kernel.parameters(), l);
         const SineMappedGrid& g = sine_mapped_grid(n, beta);
-        const Eigen::PartialPivLU<Eigen::MatrixXd> lu(sine_mapped_flat_punch_matrix(kernel, n, l, beta));
+        const detail::DenseLU lu(sine_mapped_flat_punch_matrix(kernel, n, l, beta));
         d.phi = lu.solve(Eigen::VectorXd::Ones(n));  // g = 1
         d.rcond = lu.rcond();
         d.x = g.x;
@@ -78,7 +78,7 @@ FlatPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant, 
         s.scheme = "sine-mapped";
         return s;
     }
-    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(flat_punch_matrix(kernel, n, variant, l));
+    const detail::DenseLU lu(flat_punch_matrix(kernel, n, variant, l));
     d.phi = lu.solve(Eigen::VectorXd::Constant(n, static_cast<double>(n)));  // g = 1
     d.rcond = lu.rcond();
     d.x = chebyshev_nodes(n);

@@ -1,8 +1,9 @@
-#include <Eigen/LU>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "punchkit/errors.hpp"
+#include "solvers/src/dense_lu.hpp"
 #include "solvers/src/parabolic_schemes.hpp"
 #include "solvers/src/scheme_policy.hpp"
 #include "spectral/assembly/parabolic_system.hpp"
@@ -32,7 +33,7 @@ ParabolicPunchSolution solve_parabolic_orthogonal(const KernelTable& kernel, int
     Eigen::MatrixXd A = Eigen::MatrixXd::Identity(n, n) - M.bottomRows(n);
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
     rhs(0) = std::sqrt(M_PI / 2.0);  // -g_1 with g'(x) = gamma - x (rho = 1)
-    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(A);
+    const detail::DenseLU lu(std::move(A));
     const Eigen::VectorXd phi = lu.solve(rhs);
     if (!phi.allFinite()) throw NumericalFailure("parabolic punch: the system (4.14) is singular");
     ParabolicPunchSolution s;

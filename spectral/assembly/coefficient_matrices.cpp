@@ -12,6 +12,7 @@
 #include "spectral/detail/fftw_plan.hpp"
 #include "spectral/detail/gsl_calls.hpp"
 #include "punchkit/errors.hpp"
+#include "spectral/detail/parallel_policy.hpp"
 
 namespace punchkit {
 
@@ -38,7 +39,7 @@ Eigen::MatrixXd kernel_coefficient_matrix(const PairKernel& k, int rows, int col
         double* get() const { return p; }
     } X{bx.data()}, L{bl.data()};
     auto at = [q](double* v, int i, int j) -> double& { return v[static_cast<std::size_t>(i) * q + j]; };
-#pragma omp parallel for schedule(dynamic, 16)
+#pragma omp parallel for schedule(dynamic, 16) if (q >= detail::parallel_min_lookup_n)
     for (int i = 0; i < q; ++i)
         for (int j = i; j < q; ++j) {
             const double w = c[j] - c[i];  // psi index i, theta index j; w <= 0 for j >= i
@@ -47,7 +48,7 @@ Eigen::MatrixXd kernel_coefficient_matrix(const PairKernel& k, int rows, int col
             at(L.get(), i, j) = (w <= 0 ? v.plus : v.minus) * s[i];
         }
     constexpr int block = 64;
-#pragma omp parallel for schedule(dynamic, 1)
+#pragma omp parallel for schedule(dynamic, 1) if (q >= detail::parallel_min_element_n)
     for (int ib = 0; ib < q; ib += block)
         for (int jb = ib; jb < q; jb += block)
             for (int i = ib; i < std::min(q, ib + block); ++i)
@@ -81,7 +82,7 @@ Eigen::MatrixXd kernel_coefficient_matrix(const PairKernel& k, int rows, int col
                 return fftw_plan_many_r2r(1, &q, nc, cp, nullptr, q, 1, cp, nullptr, q, 1, &cosine, FFTW_ESTIMATE);
             });
     }
-#pragma omp parallel num_threads(nt)
+#pragma omp parallel num_threads(nt) if (q >= detail::parallel_min_row_n)
     {  // a smaller team than asked for (nested regions) still executes every chunk
         const int first = omp_get_thread_num(), stride = omp_get_num_threads();
         for (int t = first; t < nt; t += stride)

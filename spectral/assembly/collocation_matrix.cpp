@@ -10,6 +10,7 @@
 #include "spectral/bases/chebyshev.hpp"
 #include "spectral/detail/fftw_plan.hpp"
 #include "punchkit/errors.hpp"
+#include "spectral/detail/parallel_policy.hpp"
 #include "spectral/bases/legendre.hpp"
 #include "spectral/bases/lobatto_grid.hpp"
 #include "spectral/bases/mapped_derivative_rows.hpp"
@@ -54,7 +55,7 @@ void add_fine_rows(int n, int m, Eigen::MatrixXd& A, const Fill& fill) {
         w.to_cos = FftwPlan([&] { return fftw_plan_r2r_1d(m, w.c.data(), w.v.data(), FFTW_REDFT10, FFTW_ESTIMATE); });
         w.to_nodes = FftwPlan([&] { return fftw_plan_r2r_1d(n, w.head.data(), w.r.data(), FFTW_REDFT01, FFTW_ESTIMATE); });
     }
-#pragma omp parallel
+#pragma omp parallel if (n >= detail::parallel_min_row_n)
     {
         Workspace& w = ws[omp_get_thread_num()];
 #pragma omp for schedule(dynamic, 4)
@@ -124,7 +125,7 @@ Eigen::MatrixXd flat_punch_matrix(const KernelTable& kernel, int n, Variant vari
     Eigen::MatrixXd A = log_operator_matrix(n);
     if (variant == Variant::paper) {
         const double log_eps = std::log(p.eps / l);
-#pragma omp parallel for schedule(dynamic, 8)
+#pragma omp parallel for schedule(dynamic, 8) if (n >= detail::parallel_min_lookup_n)
         for (int k = 0; k < n; ++k)
             for (int j = k; j < n; ++j) {  // one lookup serves (k, j) and (j, k): w_jk = -w_kj
                 const KernelTable::Pair f = kernel.F_pair(l * (x[k] - x[j]));
@@ -141,7 +142,7 @@ Eigen::MatrixXd flat_punch_matrix(const KernelTable& kernel, int n, Variant vari
     const double log_l = std::log(l);
     const bool fine = uses_fine_grid(p, l);
     // Spectral split: A_kj = (1 + kl - kl e^{(x_j - x_k)/mu}) Lg_kj + R(x_j - x_k).
-#pragma omp parallel for schedule(dynamic, 8)
+#pragma omp parallel for schedule(dynamic, 8) if (n >= detail::parallel_min_lookup_n)
     for (int k = 0; k < n; ++k)
         for (int j = k; j < n; ++j) {
             const double d = x[k] - x[j];  // = -(x_j - x_k) >= 0
@@ -193,7 +194,7 @@ void resample_edge_rows(const KernelTable& kernel, const SineMappedGrid& g, cons
         for (int k = 0; k < n; ++k)
             if (1.0 - std::fabs(g.x[k]) < band && (g.x[k] > 0) == (side > 0)) rows.push_back(k);
         if (rows.empty()) continue;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= detail::parallel_min_lookup_n)
         for (int j = 0; j < n; ++j) {
             double R[16], C[16];
             for (int i = 0; i < m; ++i) {
@@ -228,7 +229,7 @@ Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, 
     const std::shared_ptr<const Eigen::MatrixXd> L = sine_mapped_log_matrix(n, beta);
     const double log_l = std::log(l);
     Eigen::MatrixXd A(n, n);
-#pragma omp parallel for schedule(dynamic, 8)
+#pragma omp parallel for schedule(dynamic, 8) if (n >= detail::parallel_min_lookup_n)
     for (int k = 0; k < n; ++k)
         for (int j = k; j < n; ++j) {  // x ascending: d = x_j - x_k >= 0
             const double d = l * (g.x[j] - g.x[k]);
@@ -251,7 +252,7 @@ Eigen::MatrixXd sine_mapped_derivative_matrix(const KernelTable& kernel, int n, 
     const std::shared_ptr<const SineMappedCollocationRows> rows = sine_mapped_derivative_rows(n, beta);
     const int m = static_cast<int>(rows->c.size());
     Eigen::MatrixXd D(m, n);
-#pragma omp parallel for schedule(dynamic, 8)
+#pragma omp parallel for schedule(dynamic, 8) if (n >= detail::parallel_min_lookup_n)
     for (int k = 0; k < m; ++k)
         for (int j = 0; j < n; ++j) {
             const double w = g.x[j] - rows->x[k];

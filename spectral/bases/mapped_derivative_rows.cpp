@@ -10,6 +10,7 @@
 #include "spectral/bases/legendre.hpp"
 #include "spectral/bases/lobatto_grid.hpp"
 #include "spectral/detail/shared_cache.hpp"
+#include "spectral/detail/parallel_policy.hpp"
 
 namespace punchkit {
 
@@ -27,7 +28,7 @@ Eigen::MatrixXd corrected_transform_of(const SineMappedGrid& g) {
     std::vector<std::vector<long double>> p(half);
     for (int j = 0; j < half; ++j) p[j] = legendre_values(g.c[j], n);
     Eigen::MatrixXd E = Eigen::MatrixXd::Identity(n, n);  // I - T V
-#pragma omp parallel for schedule(dynamic, 8)
+#pragma omp parallel for schedule(dynamic, 8) if (n >= detail::parallel_min_build_n)
     for (int m = 0; m < n; ++m)
         for (int q = m; q < n; q += 2) {
             long double sum = 0.0L;
@@ -67,7 +68,7 @@ Eigen::MatrixXd exact_weights(const SineMappedGrid& g, const std::vector<std::ve
     std::vector<std::vector<long double>> p(n);
     for (int j = 0; j < n; ++j) p[j] = legendre_values(g.c[j], n);
     Eigen::MatrixXd R(which.size(), n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= detail::parallel_min_build_n)
     for (int i = 0; i < static_cast<int>(which.size()); ++i) {
         std::vector<long double> r(moments[which[i]].begin(), moments[which[i]].end());
         for (int j = 0; j < n; ++j) {
@@ -157,7 +158,7 @@ SineMappedCollocationRows derivative_rows(int n, double beta) {
     std::vector<std::array<double, 2>> images(rows);
     std::vector<std::vector<long double>> moments(2 * rows);  // log rows, then Cauchy rows
     std::vector<char> refine(2 * rows, 0);
-#pragma omp parallel for schedule(dynamic, 4)
+#pragma omp parallel for schedule(dynamic, 4) if (n >= detail::parallel_min_build_n)
     for (int k = 0; k < rows; ++k) {
         const double c = r.c[k];
         r.x[k] = g.map.x(c);
@@ -177,7 +178,7 @@ SineMappedCollocationRows derivative_rows(int n, double beta) {
         refine[rows + k] = !poles.empty() && std::fabs(poles[0].z) < 1.25L;  // an image within 0.25 of an edge
     }
     const Eigen::MatrixXd w = exact_weights(g, moments, refine);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= detail::parallel_min_build_n)
     for (int k = 0; k < rows; ++k)
         for (int j = 0; j < n; ++j) {
             const double a = sine_map_log_remainder(g.map, r.c[k], g.c[j], images[k]);

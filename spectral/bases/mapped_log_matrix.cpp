@@ -8,6 +8,7 @@
 #include "spectral/bases/legendre.hpp"
 #include "spectral/bases/lobatto_grid.hpp"
 #include "spectral/detail/shared_cache.hpp"
+#include "spectral/detail/parallel_policy.hpp"
 
 namespace punchkit {
 
@@ -18,7 +19,7 @@ Eigen::MatrixXd log_matrix(int n, double beta) {
     std::vector<std::array<double, 2>> images(n);  // c+* and c-* of each row
     for (int k = 0; k < n; ++k) images[k] = {g.map.image(g.c[k], 1), g.map.image(g.c[k], -1)};
     Eigen::MatrixXd moments(n, n);  // row k: mu_m at c_k and at its real images, scaled by m + 1/2
-#pragma omp parallel for schedule(dynamic, 4)
+#pragma omp parallel for schedule(dynamic, 4) if (n >= detail::parallel_min_build_n)
     for (int k = 0; k < n; ++k) {
         std::vector<double> sum = legendre_log_moments(g.c[k], n);
         for (double star : images[k]) {
@@ -29,7 +30,7 @@ Eigen::MatrixXd log_matrix(int n, double beta) {
         for (int j = 0; j < n; ++j) moments(k, j) = sum[j] * (j + 1 < n ? j + 0.5 : 0.5 * (n - 1.0));
     }
     Eigen::MatrixXd L = moments * g.legendre;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= detail::parallel_min_build_n)
     for (int j = 0; j < n; ++j)
         for (int k = 0; k < n; ++k) L(k, j) = g.weight[j] * (L(k, j) + sine_map_log_remainder(g.map, g.c[k], g.c[j], images[k]));
     return L;
