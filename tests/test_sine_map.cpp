@@ -99,7 +99,8 @@ TEST(SineMap, RemainderIsTheAnalyticPartOfTheMappedLog) {
 
 // max over sampled rows of |sum_j L_kj f(c_j) - int f(c') ln|x(c') - x(c_k)| dc'| (GSL reference).
 double log_matrix_error(int n, double beta, const Fn& f) {
-    const SineMappedGrid& g = sine_mapped_grid(n, beta);
+    const std::shared_ptr<const SineMappedGrid> grid = sine_mapped_grid(n, beta);
+    const SineMappedGrid& g = *grid;
     const Eigen::MatrixXd& L = *sine_mapped_log_matrix(n, beta);
     const EdgeMap& map = g.map;
     double worst = 0;
@@ -173,7 +174,8 @@ TEST(SineMap, DerivativeRowsReproduceClosedFormsUpToTheEdges) {
     for (double beta : {0.0, 1.0, 2.0, 2.5}) {
         for (int n : {64, 192}) {
             if (beta >= 2.0 && n < 128) continue;  // the test functions are not resolved there
-            const SineMappedGrid& g = sine_mapped_grid(n, beta);
+            const std::shared_ptr<const SineMappedGrid> grid = sine_mapped_grid(n, beta);
+            const SineMappedGrid& g = *grid;
             const auto rows = sine_mapped_derivative_rows(n, beta);
             double worst_c = 0, worst_l = 0;
             for (int K : {1, 2, 3, 7}) {

@@ -585,44 +585,16 @@ in all(), F2, F3, K2 when kl = 0 (not computed).)")
             "K2", [](const KernelTable& k, py::handle w) { return map_array(w, "w", [&k](double x) { return k.K2(x); }); },
             py::arg("w"), "K2(w) = int_0^inf e^{-y} K1(w/eps + (mu/eps) y) dy, the viscous kernel (eq 2.3); needs kl > 0.")
         .def(
-            "F1",
-            [](const KernelTable& k, py::handle t) {
-                return map_array(t, "t", [&k](double x) {
-                    require_finite("t", x);
-                    return k.F1(x);
-                });
-            },
+            "F1", [](const KernelTable& k, py::handle t) { return map_array(t, "t", [&k](double x) { return k.F1(x); }); },
             py::arg("t"), "F1(t) = K1(t) + ln|t|, the elastic kernel's regular part (eq 2.2), any finite t = w/eps.")
         .def(
-            "F2",
-            [](const KernelTable& k, py::handle t) {
-                const double t_max = k.w_max() / k.parameters().eps;
-                return map_array(t, "t", [&k, t_max](double x) {
-                    if (!(std::fabs(x) <= t_max))
-                        throw InvalidParameter("t", x, "in [-w_max/eps, w_max/eps] = [-" + std::to_string(t_max) + ", " + std::to_string(t_max) + "]");
-                    return k.F2(x);
-                });
-            },
+            "F2", [](const KernelTable& k, py::handle t) { return map_array(t, "t", [&k](double x) { return k.F2(x); }); },
             py::arg("t"), "F2(t), the even part of the viscous kernel's regular part (eq 2.5), |t| <= w_max/eps; needs kl > 0.")
         .def(
-            "F3",
-            [](const KernelTable& k, py::handle t) {
-                const double t_max = k.w_max() / k.parameters().eps;
-                return map_array(t, "t", [&k, t_max](double x) {
-                    if (!(std::fabs(x) <= t_max))
-                        throw InvalidParameter("t", x, "in [-w_max/eps, w_max/eps] = [-" + std::to_string(t_max) + ", " + std::to_string(t_max) + "]");
-                    return k.F3(x);
-                });
-            },
+            "F3", [](const KernelTable& k, py::handle t) { return map_array(t, "t", [&k](double x) { return k.F3(x); }); },
             py::arg("t"), "F3(t), the odd part of the viscous kernel's regular part (eq 2.5), |t| <= w_max/eps; needs kl > 0.")
         .def_static(
-            "F4",
-            [](py::handle s) {
-                return map_array(s, "s", [](double x) {
-                    require_finite("s", x);
-                    return KernelTable::F4(x);
-                });
-            },
+            "F4", [](py::handle s) { return map_array(s, "s", [](double x) { return KernelTable::F4(x); }); },
             py::arg("s"), "F4(s) = e^s (gamma - Ein(s)) + (e^s - 1) ln|s| (eq 2.5, closed form), any finite s = w/mu.")
         .def(
             "all",

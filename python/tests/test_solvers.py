@@ -22,16 +22,21 @@ PARABOLIC = [
 ]
 
 
-@pytest.mark.parametrize("case", PARABOLIC, ids=lambda c: "-".join(f"{k}{v}" for k, v in c.items()))
-def test_parabolic_equals_cli(case):
-    c = dict(case)
-    args = ["parabolic", *layer_args(c), "--n", c["n"], "--x", ",".join(map(repr, X))]
+def command_args(punch, c):
+    """The CLI command equivalent to the keyword arguments c."""
+    args = [punch, *layer_args(c), "--n", c["n"], "--x", ",".join(map(repr, X))]
     for k in ("variant", "nodes", "tol"):
         if k in c:
             args += [f"--{k}", c[k]]
     if "max_n" in c:
         args += ["--max-n", c["max_n"]]
-    ref = cli(*args, expect_rc=(0, 4))
+    return args
+
+
+@pytest.mark.parametrize("case", PARABOLIC, ids=lambda c: "-".join(f"{k}{v}" for k, v in c.items()))
+def test_parabolic_equals_cli(case):
+    c = dict(case)
+    ref = cli(*command_args("parabolic", c), expect_rc=(0, 4))
     s = punchkit.solve_parabolic(**c)
     for name in ("a", "gamma", "e", "g", "P_hat", "friction", "error_estimate", "kappa", "eps", "mu", "kl"):
         assert_same(getattr(s, name), ref[name], name)
@@ -62,13 +67,7 @@ RECTANGULAR = [
 @pytest.mark.parametrize("case", RECTANGULAR, ids=lambda c: "-".join(f"{k}{v}" for k, v in c.items()))
 def test_rectangular_equals_cli(case):
     c = dict(case)
-    args = ["rectangular", *layer_args(c), "--n", c["n"], "--x", ",".join(map(repr, X))]
-    for k in ("variant", "nodes", "tol"):
-        if k in c:
-            args += [f"--{k}", c[k]]
-    if "max_n" in c:
-        args += ["--max-n", c["max_n"]]
-    ref = cli(*args, expect_rc=(0, 4))
+    ref = cli(*command_args("rectangular", c), expect_rc=(0, 4))
     s = punchkit.solve_rectangular(**c)
     for name in ("P_per_g", "e_over_a", "sif_left", "sif_right", "min_Phi", "error_estimate", "error_P_per_g",
                  "error_e_over_a", "error_Phi", "condition_estimate"):

@@ -64,7 +64,8 @@ FlatPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant, 
     Nodal d;
     if (uses_sine_map(variant, kernel.parameters(), l, nodes)) {
         const double beta = sine_map_beta(kernel.parameters(), l);
-        const SineMappedGrid& g = sine_mapped_grid(n, beta);
+        const std::shared_ptr<const SineMappedGrid> grid = sine_mapped_grid(n, beta);
+        const SineMappedGrid& g = *grid;
         const detail::DenseLU lu(sine_mapped_flat_punch_matrix(kernel, n, l, beta));
         d.phi = lu.solve(Eigen::VectorXd::Ones(n));  // g = 1
         d.rcond = lu.rcond();

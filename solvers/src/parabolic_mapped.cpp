@@ -18,7 +18,8 @@ namespace punchkit {
 // 1.6e-13 there (measured against the orthogonal-polynomial method at n = 2048).
 ParabolicPunchSolution solve_parabolic_mapped(const KernelTable& kernel, int n, bool indentation) {
     const double beta = parabolic_sine_map_beta(kernel.parameters());
-    const SineMappedGrid& g = sine_mapped_grid(n, beta);
+    const std::shared_ptr<const SineMappedGrid> grid = sine_mapped_grid(n, beta);
+    const SineMappedGrid& g = *grid;
     const Eigen::MatrixXd D = sine_mapped_derivative_matrix(kernel, n, beta);
     if (!D.allFinite()) throw NumericalFailure("parabolic punch: non-finite sine-mapped collocation matrix");
     const std::shared_ptr<const SineMappedCollocationRows> rows = sine_mapped_derivative_rows(n, beta);

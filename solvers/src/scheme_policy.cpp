@@ -9,10 +9,18 @@
 
 namespace punchkit {
 
+namespace {
+// The stretching is a rule of thumb (measured optimum broad: docs/method.md §4); on a grid of 1/32 nearby
+// parameter sets share one set of cached O(n^3) mapped rules instead of building one each.
+double quantized_beta(double beta) { return std::round(beta * 32.0) / 32.0; }
+}  // namespace
+
 double sine_map_beta(const LayerParameters& p, double l) {
     if (!p.viscous()) return 0.0;
     const double r = p.kl * l / p.mu;
-    return r < sine_map_stretch_from ? 0.0 : std::min(sine_map_max_beta, sine_map_beta_per_decade * std::log10(r / sine_map_stretch_from));
+    return r < sine_map_stretch_from
+               ? 0.0
+               : quantized_beta(std::min(sine_map_max_beta, sine_map_beta_per_decade * std::log10(r / sine_map_stretch_from)));
 }
 
 bool uses_sine_map(Variant v, const LayerParameters& p, double l, Nodes nodes) {
@@ -52,7 +60,7 @@ bool parabolic_uses_sine_map(Variant v, const LayerParameters& p, Nodes nodes, i
 double parabolic_sine_map_beta(const LayerParameters& p) {
     const double r = p.viscous() ? p.kl / p.mu : 0.0;
     if (r < 1000.0) return sine_map_beta(p);  // log10(kl/(100 mu)) in [0, 1)
-    return std::min(1.0 + 2.0 * std::log10(r / 1000.0), 2.5);
+    return quantized_beta(std::min(1.0 + 2.0 * std::log10(r / 1000.0), 2.5));
 }
 
 

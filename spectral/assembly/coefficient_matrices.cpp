@@ -31,9 +31,18 @@ Eigen::MatrixXd kernel_coefficient_matrix(const PairKernel& k, int rows, int col
     // The q^2 work arrays are kept per thread between calls: fresh pages cost more than the
     // transform itself on this kind of machine (page faults).
     const std::size_t qq = static_cast<std::size_t>(q) * q;
+    // Kept only up to reuse_limit doubles each (q ~ 1450, 2 x 17 MB): a large-n solve's buffers (2 x 210 MB at
+    // n = 4096) are released when it returns rather than held by the thread for the process's life.
+    constexpr std::size_t reuse_limit = std::size_t(1) << 21;
     thread_local std::vector<double> bx, bl;
     for (auto* b : {&bx, &bl})
         if (b->size() < qq) b->resize(qq);
+    struct Release {
+        std::size_t size;
+        ~Release() {
+            if (size > reuse_limit) bx = std::vector<double>(), bl = std::vector<double>();
+        }
+    } release{qq};
     struct View {
         double* p;
         double* get() const { return p; }

@@ -225,7 +225,8 @@ Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, 
     if (kernel.w_max() < 2.0 * l) throw InvalidParameter("w_max", kernel.w_max(), ">= 2 half_length");
     const LayerParameters& p = kernel.parameters();
     require_separable_split(p);
-    const SineMappedGrid& g = sine_mapped_grid(n, beta);
+    const std::shared_ptr<const SineMappedGrid> grid = sine_mapped_grid(n, beta);
+    const SineMappedGrid& g = *grid;
     const std::shared_ptr<const Eigen::MatrixXd> L = sine_mapped_log_matrix(n, beta);
     const double log_l = std::log(l);
     Eigen::MatrixXd A(n, n);
@@ -248,7 +249,8 @@ Eigen::MatrixXd sine_mapped_derivative_matrix(const KernelTable& kernel, int n, 
     if (kernel.w_max() < 2.0) throw InvalidParameter("w_max", kernel.w_max(), ">= 2 for contact on [-1, 1]");
     const LayerParameters& p = kernel.parameters();
     require_separable_split(p);
-    const SineMappedGrid& g = sine_mapped_grid(n, beta);
+    const std::shared_ptr<const SineMappedGrid> grid = sine_mapped_grid(n, beta);
+    const SineMappedGrid& g = *grid;
     const std::shared_ptr<const SineMappedCollocationRows> rows = sine_mapped_derivative_rows(n, beta);
     const int m = static_cast<int>(rows->c.size());
     Eigen::MatrixXd D(m, n);

@@ -8,6 +8,7 @@
 #include "punchkit/errors.hpp"
 #include "spectral/bases/chebyshev.hpp"
 #include "spectral/bases/legendre.hpp"
+#include "spectral/detail/shared_cache.hpp"
 
 namespace punchkit {
 
@@ -56,15 +57,14 @@ SineMappedGrid lobatto_grid(int n, double beta) {
 
 }  // namespace
 
-const SineMappedGrid& sine_mapped_grid(int n, double beta) {
+std::shared_ptr<const SineMappedGrid> sine_mapped_grid(int n, double beta) {
     if (n < 3) throw InvalidParameter("n", n, ">= 3 for the sine-mapped (Gauss–Lobatto) grid");
     require_in_range("beta", beta, 0.0, 5.0);
-    static std::map<std::pair<int, double>, SineMappedGrid> cache;
+    static std::map<std::pair<int, double>, std::shared_ptr<const SineMappedGrid>> cache;
     static std::mutex m;
-    std::lock_guard<std::mutex> lock(m);
-    auto it = cache.find({n, beta});
-    if (it != cache.end()) return it->second;
-    return cache.emplace(std::make_pair(n, beta), lobatto_grid(n, beta)).first->second;
+    return detail::shared_cached(cache, m, std::make_pair(n, beta),
+                                 [&] { return std::make_shared<const SineMappedGrid>(lobatto_grid(n, beta)); },
+                                 detail::mapped_cache_entries);
 }
 
 std::vector<double> legendre_coefficients(const SineMappedGrid& g, const Eigen::VectorXd& values) {

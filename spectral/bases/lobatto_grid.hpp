@@ -2,6 +2,7 @@
 /// \file lobatto_grid.hpp
 /// The Gauss–Lobatto–Legendre grid of the mapped variable c (edge values are nodes) and interpolation on it.
 #include <Eigen/Dense>
+#include <memory>
 #include <vector>
 
 #include "spectral/bases/edge_map.hpp"
@@ -18,7 +19,8 @@ struct SineMappedGrid {
     /// (pi/2) w_j h'(c_j): int phi dxi = sum_j density_weight(j) Phi(x_j) (dxi/sqrt(1 - xi^2) = (pi/2) h' dc)
     double density_weight(int j) const { return 0.5 * M_PI * weight[j] * dh[j]; }
 };
-const SineMappedGrid& sine_mapped_grid(int n, double beta = 0.0);  ///< n >= 3; cached, thread-safe
+/// n >= 3, beta in [0, 5]; cached (at most detail::mapped_cache_entries grids), thread-safe.
+std::shared_ptr<const SineMappedGrid> sine_mapped_grid(int n, double beta = 0.0);
 
 /// Legendre coefficients a_m of the interpolant of values at the Gauss–Lobatto nodes (sum_m a_m P_m).
 std::vector<double> legendre_coefficients(const SineMappedGrid& grid, const Eigen::VectorXd& values);

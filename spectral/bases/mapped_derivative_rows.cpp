@@ -46,7 +46,8 @@ std::shared_ptr<const Eigen::MatrixXd> corrected_transform(const SineMappedGrid&
     static std::map<int, std::shared_ptr<const Eigen::MatrixXd>> cache;  // depends on n only
     static std::mutex m;
     return detail::shared_cached(cache, m, static_cast<int>(g.c.size()),
-                                 [&] { return std::make_shared<const Eigen::MatrixXd>(corrected_transform_of(g)); });
+                                 [&] { return std::make_shared<const Eigen::MatrixXd>(corrected_transform_of(g)); },
+                                 detail::mapped_cache_entries);
 }
 
 // Rows of product-integration weights: sum_j W_kj f(c_j) = sum_m moments_km a_m(f), U = M T'. Where the
@@ -151,7 +152,8 @@ double cauchy_factor(double log_remainder_value, const std::array<double, 2>& im
 }
 
 SineMappedCollocationRows derivative_rows(int n, double beta) {
-    const SineMappedGrid& g = sine_mapped_grid(n, beta);
+    const std::shared_ptr<const SineMappedGrid> grid = sine_mapped_grid(n, beta);
+    const SineMappedGrid& g = *grid;
     const int rows = sine_mapped_collocation_points(n);
     const QuadratureRule& gauss = gauss_legendre(rows);
     SineMappedCollocationRows r{gauss.node, std::vector<double>(rows), Eigen::MatrixXd(rows, n), Eigen::MatrixXd(rows, n)};
@@ -197,7 +199,7 @@ std::shared_ptr<const SineMappedCollocationRows> sine_mapped_derivative_rows(int
     static std::mutex m;
     return detail::shared_cached(cache, m, std::make_pair(n, beta), [&] {
         return std::make_shared<const SineMappedCollocationRows>(derivative_rows(n, beta));
-    });
+    }, detail::mapped_cache_entries);
 }
 
 }  // namespace punchkit

@@ -15,7 +15,8 @@ namespace punchkit {
 namespace {
 
 Eigen::MatrixXd log_matrix(int n, double beta) {
-    const SineMappedGrid& g = sine_mapped_grid(n, beta);
+    const std::shared_ptr<const SineMappedGrid> grid = sine_mapped_grid(n, beta);
+    const SineMappedGrid& g = *grid;
     std::vector<std::array<double, 2>> images(n);  // c+* and c-* of each row
     for (int k = 0; k < n; ++k) images[k] = {g.map.image(g.c[k], 1), g.map.image(g.c[k], -1)};
     Eigen::MatrixXd moments(n, n);  // row k: mu_m at c_k and at its real images, scaled by m + 1/2
@@ -42,7 +43,8 @@ std::shared_ptr<const Eigen::MatrixXd> sine_mapped_log_matrix(int n, double beta
     static std::map<std::pair<int, double>, std::shared_ptr<const Eigen::MatrixXd>> cache;
     static std::mutex m;
     return detail::shared_cached(cache, m, std::make_pair(n, beta),
-                                 [&] { return std::make_shared<const Eigen::MatrixXd>(log_matrix(n, beta)); });
+                                 [&] { return std::make_shared<const Eigen::MatrixXd>(log_matrix(n, beta)); },
+                                 detail::mapped_cache_entries);
 }
 
 }  // namespace punchkit

@@ -10,6 +10,10 @@
 
 namespace punchkit::detail {
 
+/// Bound of each cache of the mapped-variable set-ups, keyed on (n, beta): up to n^2 doubles an entry
+/// (134 MB at n = 4096), so a long parameter study keeps at most this many per kind.
+inline constexpr std::size_t mapped_cache_entries = 8;
+
 template <class Key, class Value, class Build>
 std::shared_ptr<const Value> shared_cached(std::map<Key, std::shared_ptr<const Value>>& cache, std::mutex& m,
                                            const Key& key, Build build,
