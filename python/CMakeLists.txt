@@ -1,4 +1,4 @@
-# The Python package punchkit (issue 19): the pybind11 module punchkit._core (python/src/module.cpp, the only
+# The Python package punchkit (issue 19): the pybind11 module punchkit.punchkit_core (python/src/module.cpp, the only
 # binding C++) and the pure-Python layer python/punchkit/__init__.py (sweep on a Dask cluster), built into
 # ${CMAKE_BINARY_DIR}/python/punchkit so that PYTHONPATH=build/python python3 -c "import punchkit" works.
 # Skipped with a message when Python 3 (interpreter, headers, NumPy) or Debian's pybind11 is missing.
@@ -28,7 +28,7 @@ message(STATUS "punchkit: Python bindings for ${Python3_EXECUTABLE} (${Python3_V
 
 set(PUNCHKIT_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/punchkit)
 pybind11_add_module(punchkit_python MODULE src/module.cpp)
-set_target_properties(punchkit_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${PUNCHKIT_PYTHON_DIR})
+set_target_properties(punchkit_python PROPERTIES OUTPUT_NAME punchkit_core LIBRARY_OUTPUT_DIRECTORY ${PUNCHKIT_PYTHON_DIR})
 target_link_libraries(punchkit_python PRIVATE punchkit)
 target_compile_options(punchkit_python PRIVATE -Wall -Wextra)
 # The pure-Python layer: copied into the package folder at build time (edits reach the build tree).

@@ -14,7 +14,7 @@ import timeit
 import numpy as np
 
 import punchkit
-from punchkit import _core
+from punchkit import punchkit_core
 
 
 def main():
@@ -29,7 +29,7 @@ def main():
     py, cpp = [], []
     for _ in range(a.repeats):
         py.append(timeit.timeit(lambda: punchkit.solve_parabolic(**case, n=a.n), number=1))
-        cpp.append(_core._cpp_seconds_per_parabolic_solve(**case, n=a.n, repeats=1))
+        cpp.append(punchkit_core._cpp_seconds_per_parabolic_solve(**case, n=a.n, repeats=1))
     print(f"solve_parabolic (kappa=1.8, eps=0.25, mu=600, kl=1000, n={a.n}, with error estimate and g), "
           f"{a.repeats} alternating single calls:")
     for what, f in (("min", np.min), ("median", np.median)):
@@ -42,7 +42,7 @@ def main():
     fp, fc = [], []
     for _ in range(a.rounds):
         fp.append(timeit.timeit(lambda: k.F(w), number=3) / 3 / w.size)
-        fc.append(_core._cpp_seconds_per_kernel_F_point(k, w.size, 3))
+        fc.append(punchkit_core._cpp_seconds_per_kernel_F_point(k, w.size, 3))
     tp, tc = min(fp), min(fc)
     print("Kernel.F on 1e6 points in [-2, 2]:")
     print(f"  Python {tp * 1e9:.2f} ns/point ({tp * w.size * 1e3:.1f} ms/call), C++ {tc * 1e9:.2f} ns/point,"

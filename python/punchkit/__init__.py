@@ -17,7 +17,22 @@ RuntimeError).
 Threads: every computation runs in C++ with the GIL released; Kernel objects are immutable and may be
 shared between threads; solves in several Python threads at once are safe and run in parallel.
 """
-from ._core import (  # noqa: F401
+
+import os as _os
+import sys as _sys
+
+# A program read from stdin (`python3 - < script.py`) has __main__.__file__ == "<stdin>", which
+# multiprocessing's spawn start method (Dask's LocalCluster(processes=True)) tries to re-run in every
+# worker and fails on, endlessly. Such a __main__ cannot be re-imported anyway: treat it as the
+# interactive interpreter's, which has no __file__ (the workers then start without it).
+_main = _sys.modules.get("__main__")
+if _main is not None and getattr(_main, "__spec__", None) is None:
+    _main_file = getattr(_main, "__file__", None)
+    if isinstance(_main_file, str) and _main_file.startswith("<") and not _os.path.exists(_main_file):
+        del _main.__file__
+del _main
+
+from .punchkit_core import (  # noqa: F401
     InvalidParameter,
     Kernel,
     NumericalFailure,
@@ -32,7 +47,7 @@ from ._core import (  # noqa: F401
     solve_rectangular,
     version_info,
 )
-from . import _core
+from . import punchkit_core
 
 __all__ = [
     "InvalidParameter", "Kernel", "NumericalFailure", "ParabolicSolution", "PhysicalSolution",
@@ -43,7 +58,7 @@ __all__ = [
 
 def _sweep_chunk(punch, kappa, eps, mu, kl, outputs, n, variant, nodes, estimate, threads):
     """One chunk of a sweep on a Dask worker (module level, so that the worker imports punchkit to run it)."""
-    return _core._sweep_cases(punch, kappa, eps, mu, kl, outputs=outputs, n=n, variant=variant, nodes=nodes,
+    return punchkit_core._sweep_cases(punch, kappa, eps, mu, kl, outputs=outputs, n=n, variant=variant, nodes=nodes,
                               estimate=estimate, threads=threads)
 
 
@@ -77,10 +92,10 @@ def sweep(punch="parabolic", *, eps=(0.25, 8), mu=(1, 10, 100, 600, 1000, 10000)
     """
     import numpy as np
 
-    names = _core._sweep_check(punch, outputs, n, variant, nodes, estimate, threads)
-    grid = _core._sweep_grid(kappa, eps, mu, kl)
+    names = punchkit_core._sweep_check(punch, outputs, n, variant, nodes, estimate, threads)
+    grid = punchkit_core._sweep_grid(kappa, eps, mu, kl)
     if client is None:
-        return _core._sweep_cases(punch, grid["kappa"], grid["eps"], grid["mu"], grid["kl"], outputs=names, n=n,
+        return punchkit_core._sweep_cases(punch, grid["kappa"], grid["eps"], grid["mu"], grid["kl"], outputs=names, n=n,
                                   variant=variant, nodes=nodes, estimate=estimate, threads=threads)
     count = len(grid["kappa"])
     if chunks is None:

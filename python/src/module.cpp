@@ -1,4 +1,4 @@
-// punchkit._core: Python bindings of the punchkit library (pybind11, issue 19).
+// punchkit.punchkit_core: Python bindings of the punchkit library (pybind11, issue 19).
 //
 // Everything the Python package needs from C++ is in this one file. It uses only the library's public entry
 // points (LayerParameters, KernelTable, the flat / unilateral / parabolic solvers, solve_physical_case, the
@@ -495,8 +495,8 @@ const char* variant_name(Variant v) { return to_string(v); }
 }  // namespace
 
 // ================================================================================================ module
-PYBIND11_MODULE(_core, m) {
-    m.doc() = "punchkit._core: C++ core of the punchkit Python package (use the package 'punchkit').";
+PYBIND11_MODULE(punchkit_core, m) {
+    m.doc() = "punchkit.punchkit_core: C++ core of the punchkit Python package (use the package 'punchkit').";
     m.attr("__version__") = version;
     m.attr("version_info") = py::make_tuple(version_major, version_minor, version_patch);
     m.attr("resolved_threshold") = resolved_threshold;

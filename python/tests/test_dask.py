@@ -57,3 +57,20 @@ def test_dask_chunks(client):
     assert e.value.parameter == "chunks"
     with pytest.raises(ValueError, match="'outputs'"):  # checked before anything is sent to the cluster
         punchkit.sweep("rectangular", outputs=["a"], client=client, **axes)
+
+
+def test_dask_from_a_script_on_stdin():
+    # `python3 - < script.py`: spawn-started workers must not try to re-run "<stdin>" (punchkit/__init__.py)
+    import subprocess
+    import sys
+    script = """
+import numpy as np, punchkit
+from dask.distributed import Client, LocalCluster
+local = punchkit.sweep("parabolic", eps=[0.25, 8], mu=[10, 1000], kl=1000, outputs=["a"])
+with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as lc, Client(lc) as c:
+    remote = punchkit.sweep("parabolic", eps=[0.25, 8], mu=[10, 1000], kl=1000, outputs=["a"], client=c)
+print("equal" if np.array_equal(local["a"], remote["a"]) else "different")
+"""
+    r = subprocess.run([sys.executable, "-"], input=script, capture_output=True, text=True, timeout=120,
+                       env=dict(os.environ))
+    assert r.returncode == 0 and r.stdout.strip().endswith("equal"), r.stderr[-2000:]
