@@ -55,6 +55,7 @@ add_library(punchkit
   spectral/kernel/elastic_table.cpp
   spectral/kernel/viscous_table.cpp
   spectral/kernel/kernel_table.cpp
+  spectral/kernel/kernel_spectrum.cpp
   spectral/bases/gauss_rules.cpp
   spectral/bases/chebyshev.cpp
   spectral/bases/edge_map.cpp
@@ -75,6 +76,7 @@ add_library(punchkit
   solvers/src/parabolic_orthogonal.cpp
   solvers/src/parabolic_mapped.cpp
   solvers/src/physical_case.cpp
+  solvers/src/material.cpp
   solvers/src/root_finding.cpp
   solvers/src/unilateral_flat_punch.cpp
   solvers/src/dense_lu.cpp

@@ -53,11 +53,60 @@ CLI::Option* add_integer(CLI::App& sub, const std::string& name, int& target, in
     return sub.add_option(name, target, help + " (" + allowed + ")")->check(check)->capture_default_str();
 }
 
+std::vector<ViscousTerm> parse_spectrum(const std::string& text, const char* option) {
+    std::vector<ViscousTerm> out;
+    std::size_t pos = 0;
+    const std::string allowed = "KL:MU[,KL:MU...] with finite KL >= 0 and MU > 0, at most " +
+                                std::to_string(max_spectrum_terms) + " terms (e.g. 300:20,700:2000)";
+    while (pos <= text.size()) {
+        const std::size_t comma = text.find(',', pos);
+        const std::string item = text.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
+        const std::string name = std::string(option) + "[" + std::to_string(out.size()) + "]";  // 0-based, as spectrum[i]
+        const std::size_t colon = item.find(':');
+        if (colon == std::string::npos) throw InvalidParameter(name, item, allowed);
+        const std::string a = item.substr(0, colon), b = item.substr(colon + 1);
+        char *ea = nullptr, *eb = nullptr;
+        const double kl = std::strtod(a.c_str(), &ea), mu = std::strtod(b.c_str(), &eb);
+        if (a.empty() || b.empty() || *ea != '\0' || *eb != '\0' || !std::isfinite(kl) || !std::isfinite(mu))
+            throw InvalidParameter(name, item, allowed);
+        if (!(kl >= 0)) throw InvalidParameter(name + " KL", item, allowed);
+        if (!(mu > 0)) throw InvalidParameter(name + " MU", item, allowed);
+        out.push_back({kl, mu});
+        if (out.size() > static_cast<std::size_t>(max_spectrum_terms)) throw InvalidParameter(option, "(" + std::to_string(out.size()) + "+ terms)", allowed);
+        if (comma == std::string::npos) break;
+        pos = comma + 1;
+    }
+    return out;
+}
+
 void add_layer_options(CLI::App& sub, LayerParameters& p) {
     sub.add_option("--kappa", p.kappa, "kappa = 3 - 4 nu, in [1, 3]")->capture_default_str();
     sub.add_option("--eps", p.eps, "eps = h/a > 0 (relative layer thickness)")->capture_default_str();
-    sub.add_option("--mu", p.mu, "mu = lambda V / a > 0 (relative wake length)")->capture_default_str();
-    sub.add_option("--kl", p.kl, "kl = k lambda >= 0 (viscous weight)")->capture_default_str();
+    CLI::Option* mu = sub.add_option("--mu", p.mu, "mu = lambda V / a > 0 (relative wake length)")->capture_default_str();
+    CLI::Option* kl = sub.add_option("--kl", p.kl, "kl = k lambda >= 0 (viscous weight)")->capture_default_str();
+    sub.add_option_function<std::string>(
+           "--spectrum",
+           [&p](const std::string& text) {
+               try {
+                   p.spectrum = parse_spectrum(text, "--spectrum");
+               } catch (const InvalidParameter& e) {
+                   throw CLI::ValidationError("--spectrum", e.what());
+               }
+           },
+           "a retardation spectrum KL:MU[,KL:MU...] (kl_i, mu_i = lambda_i V/a; at most " +
+               std::to_string(max_spectrum_terms) + " terms) instead of --kl/--mu, e.g. 300:20,700:2000")
+        ->excludes(mu)
+        ->excludes(kl);
+}
+
+std::string spectrum_text(const LayerParameters& p) {
+    std::string s;
+    char b[64];
+    for (const ViscousTerm& t : p.spectrum) {
+        std::snprintf(b, sizeof b, "%s%.17g:%.17g", s.empty() ? "" : ",", t.kl, t.mu);
+        s += b;
+    }
+    return s;
 }
 
 std::vector<double> parse_number_list(const std::string& text, const char* option) {
@@ -177,10 +226,12 @@ bool PunchArgs::report(Output& out, int n_used, double tol_error, double error_e
 }
 
 void PunchArgs::describe(Output& out) const {
+    const LayerParameters q = p.spectrum.empty() ? p : p.normalized_fields();
     out.set("kappa", p.kappa);
     out.set("eps", p.eps);
-    out.set("mu", p.mu);
-    out.set("kl", p.kl);
+    out.set("mu", q.mu);  // with a spectrum: the dominant term's (largest kl_i/mu_i)
+    out.set("kl", q.kl);
+    if (!p.spectrum.empty()) out.set("spectrum", spectrum_text(p));
     out.set("n", static_cast<long>(n));  // the commands overwrite it with the n actually used
     out.set("variant", std::string(to_string(v)));
 }

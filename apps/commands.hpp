@@ -23,7 +23,11 @@ struct Command {
 };
 
 /// --kappa --eps --mu --kl on a subcommand (defaults: the paper's example, eps = 0.25, mu = 600).
-void add_layer_options(CLI::App& sub, LayerParameters& p);
+void add_layer_options(CLI::App& sub, LayerParameters& p);  // --kappa --eps --mu --kl --spectrum
+/// "KL:MU[,KL:MU...]" (option names the option in errors: "--spectrum term 2"). Throws InvalidParameter.
+std::vector<ViscousTerm> parse_spectrum(const std::string& text, const char* option);
+/// The spectrum as KL:MU,... (empty without one).
+std::string spectrum_text(const LayerParameters& p);
 /// Adds an int option whose text must be an integer in [lo, hi] (the error quotes the text and the range).
 CLI::Option* add_integer(CLI::App& sub, const std::string& name, int& target, int lo, int hi, const std::string& help);
 /// Warns on stderr (naming `what`) when an error estimate is missing or above resolved_threshold.

@@ -36,8 +36,10 @@ void add_kernel_command(CLI::App& app, Command& cmd) {
             Output out;
             out.set("kappa", p.kappa);
             out.set("eps", p.eps);
-            out.set("mu", p.mu);
-            out.set("kl", p.kl);
+            const LayerParameters q = p.spectrum.empty() ? p : p.normalized_fields();
+            out.set("mu", q.mu);  // with a spectrum: the dominant term's; F2, F3, F4, K2 are kl-weighted means
+            out.set("kl", q.kl);
+            if (!p.spectrum.empty()) out.set("spectrum", spectrum_text(p));
             out.set("method", args->method);
             out.columns = {"w", "F1", "F2", "F3", "F4", "K2", "F", "dFdw", "G"};
             auto add = [&out](const KernelValues& v) {

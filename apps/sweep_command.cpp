@@ -77,6 +77,7 @@ void progress(std::size_t done, std::size_t total, double elapsed) {
 
 struct Args {
     std::string punch = "parabolic", kappa = "1.8", eps = "0.25,8", mu = "1,10,100,600,1000,10000", kl = "1000";
+    std::string spectrum;  // KL:MU,...: then the mu axis scales every mu_i (mu_0 = the axis value), kl is not an axis
     std::string outputs, variant = "spectral", nodes = "auto", format = "csv", plot, out_dir = "sweep";
     int n = 64, threads = 0;
     bool no_estimate = false;
@@ -85,7 +86,9 @@ struct Args {
 // The grid, validated: its size is checked from the list lengths before anything is built.
 std::vector<LayerParameters> grid(const Args& a) {
     const auto ks = parse_number_list(a.kappa, "kappa"), es = parse_number_list(a.eps, "eps");
-    const auto ms = parse_number_list(a.mu, "mu"), ls = parse_number_list(a.kl, "kl");
+    const auto ms = parse_number_list(a.mu, "mu");
+    const std::vector<ViscousTerm> spectrum = a.spectrum.empty() ? std::vector<ViscousTerm>{} : parse_spectrum(a.spectrum, "--spectrum");
+    const auto ls = spectrum.empty() ? parse_number_list(a.kl, "kl") : std::vector<double>{0.0};
     const double count = static_cast<double>(ks.size()) * es.size() * ms.size() * ls.size();
     if (count > max_cases)
         throw InvalidParameter("grid", count, "at most " + std::to_string(max_cases) + " cases (kappa x eps x mu x kl values)");
@@ -94,7 +97,13 @@ std::vector<LayerParameters> grid(const Args& a) {
         for (double e : es)
             for (double m : ms)
                 for (double l : ls) {
-                    const LayerParameters p{k, e, m, l};
+                    LayerParameters p{k, e, m, l};
+                    if (!spectrum.empty()) {  // the speed axis: mu_i = mu_i (m / mu_0), term 0 exactly m
+                        std::vector<ViscousTerm> t = spectrum;
+                        for (ViscousTerm& x : t) x.mu *= m / spectrum[0].mu;
+                        t[0].mu = m;
+                        p = LayerParameters::with_spectrum(k, e, std::move(t));
+                    }
                     p.validate();
                     cases.push_back(p);
                 }
@@ -256,7 +265,9 @@ Output run_sweep(const Args& a, const OutputSink& sink, bool dry_run) {
         if (!ok) std::fprintf(stderr, "punchkit: sweep: %s: %s\n", cases[i].describe().c_str(), r.failure.c_str());
         failed += !ok;
         if (ok && !resolved && ++unresolved <= 3) first_unresolved += "\n  " + cases[i].describe();
-        std::vector<double> row{cases[i].kappa, cases[i].eps, cases[i].mu, cases[i].kl};
+        const bool sp = !cases[i].spectrum.empty();  // a spectrum: mu = mu_0 (the axis), kl = sum kl_i
+        std::vector<double> row{cases[i].kappa, cases[i].eps, sp ? cases[i].spectrum[0].mu : cases[i].mu,
+                                sp ? cases[i].total_kl() : cases[i].kl};
         for (const auto& w : want) row.push_back(ok ? r.values.at(w) : std::nan(""));
         if (streamed) sink(writer.row(i, row, resolved, r.failure));
         row.push_back(resolved ? 1.0 : 0.0);
@@ -286,7 +297,11 @@ void add_sweep_command(CLI::App& app, Command& cmd) {
     sub->add_option("--kappa", args->kappa, "comma-separated kappa values")->capture_default_str();
     sub->add_option("--eps", args->eps, "comma-separated eps values")->capture_default_str();
     sub->add_option("--mu", args->mu, "comma-separated mu values")->capture_default_str();
-    sub->add_option("--kl", args->kl, "comma-separated kl values")->capture_default_str();
+    CLI::Option* kl = sub->add_option("--kl", args->kl, "comma-separated kl values")->capture_default_str();
+    sub->add_option("--spectrum", args->spectrum,
+                    "a retardation spectrum KL:MU[,KL:MU...] instead of --kl: the --mu values are then mu_0, the first term's, "
+                    "and every mu_i is scaled with it (mu_i = lambda_i V/a: the mu axis is the speed); the kl column is sum kl_i")
+        ->excludes(kl);
     add_integer(*sub, "--n", args->n, 2, 4096, "modes / collocation points");
     sub->add_option("--variant", args->variant, "spectral or paper")->capture_default_str();
     sub->add_option("--nodes", args->nodes, "auto, chebyshev or sine-mapped (spectral variant)")->capture_default_str();

@@ -182,10 +182,40 @@ Estimate reference_tanh_transform(double t) {
     return e;
 }
 
-ReferenceKernel::ReferenceKernel(const LayerParameters& p) : p_(p) { p_.validate(); }
+ReferenceKernel::ReferenceKernel(const LayerParameters& p) : p_(p) {
+    p_.validate();
+    p_ = p_.normalized();
+}
 
 ReferenceKernel::Result ReferenceKernel::evaluate(double w) const {
     require_finite("w", w);
+    if (p_.term_count() > 1) {  // a retardation spectrum: the sum of the one-term kernels' viscous parts (linear
+        // in the creep function); F2, F3, F4, K2 as kl-weighted means, as KernelTable reports them
+        const Result e = ReferenceKernel(LayerParameters{p_.kappa, p_.eps, 1.0, 0.0}).evaluate(w);
+        Result r = e;
+        double kl_total = 0.0, k2 = 0.0;
+        for (double KernelValues::*f : {&KernelValues::F2, &KernelValues::F3, &KernelValues::F4, &KernelValues::K2})
+            r.value.*f = r.error.*f = 0.0;
+        for (int i = 0; i < p_.term_count(); ++i) {
+            const LayerParameters q = p_.term(i);
+            const Result t = ReferenceKernel(q).evaluate(w);
+            kl_total += q.kl;
+            for (double KernelValues::*f : {&KernelValues::F2, &KernelValues::F3, &KernelValues::F4})
+                r.value.*f += q.kl * (t.value.*f), r.error.*f += q.kl * (t.error.*f);
+            k2 += q.kl * t.value.K2;
+            r.error.K2 += q.kl * t.error.K2;
+            r.value.dFdw += t.value.dFdw - e.value.dFdw;
+            r.value.G += t.value.G - e.value.G;
+            r.error.dFdw += t.error.dFdw;
+            r.error.G += t.error.G;
+            r.error.F += t.error.F;
+        }
+        r.value.F = e.value.F1 + k2;
+        r.value.K2 = k2 / kl_total;
+        for (double KernelValues::*f : {&KernelValues::F2, &KernelValues::F3, &KernelValues::F4, &KernelValues::K2})
+            r.value.*f /= (f == &KernelValues::K2 ? 1.0 : kl_total), r.error.*f /= kl_total;
+        return r;
+    }
     const double t = w / p_.eps, s = w / p_.mu, b = p_.eps / p_.mu, nan = std::nan("");
     const Estimate f1 = reference_F1(t, p_.kappa), d1 = reference_dF1dt(t, p_.kappa), f4 = reference_F4(s);
     Result r;

@@ -76,7 +76,7 @@ ParabolicPunchSolution solve_parabolic_punch(const KernelTable& kernel, const Pa
             // from 96 to 128), hence a factor 10, and a rounding floor 5e-17 (1 + kl) (measured: up to 2.5e-13 at
             // kl = 1e4, N = 128, 9.5e-14 at N = 192). Used only while the changes decrease.
             const double d_tq = change_at(3 * opt.n / 4);
-            const double floor = 5e-17 * (1.0 + kernel.parameters().kl);
+            const double floor = 5e-17 * (1.0 + kernel.parameters().total_kl());
             s.error_estimate = d_tq < d_half ? std::max(10.0 * d_tq * d_tq / d_half, floor) : std::max(d_tq, d_half);
         }
     }

@@ -27,6 +27,9 @@ void PhysicalCase::validate() const {
     }
     require_positive("h", h);
     require_positive("V", V);
+    if (material) {
+        material->validate();
+    } else {
     require_positive("lambda", lambda);
     require_in_range("G", G, 1e-300, max_modulus);
     require_in_range("nu", nu, 0.0, 0.5);
@@ -35,6 +38,7 @@ void PhysicalCase::validate() const {
     } else {
         require_positive("beta", beta);
         if (!(beta <= lambda)) throw InvalidParameter("beta", beta, "<= lambda (so that k lambda = lambda/beta - 1 >= 0)");
+    }
     }
     if (n < 2 || n > 4096) throw InvalidParameter("n", n, "an integer in [2, 4096]");
     if (tol != 0) require_in_range("tol", tol, 1e-15, 1.0);
@@ -55,6 +59,7 @@ std::string num(double v) {
 }
 
 LayerParameters layer(const PhysicalCase& c, double a) {
+    if (c.material) return c.material->layer(c.h, a, c.V);
     return {3.0 - 4.0 * c.nu, c.h / a, c.lambda * c.V / a, c.kl ? *c.kl : c.lambda / c.beta - 1.0};
 }
 
@@ -255,8 +260,18 @@ PhysicalSolution solve_parabolic(const PhysicalCase& c, int points, const Physic
 
 }  // namespace
 
-PhysicalSolution solve_physical_case(const PhysicalCase& c, int points, const PhysicalProgress& progress) {
-    c.validate();
+PhysicalSolution solve_physical_case(const PhysicalCase& c0, int points, const PhysicalProgress& progress) {
+    c0.validate();
+    PhysicalCase c = c0;
+    if (c.material) {  // the moduli from the material; lambda = the shortest retardation time (the a-range bound
+        // mu_j >= min_viscous_mu is the tightest for it), kl = sum kl_j
+        c.G = c.material->creep.G_f;
+        c.nu = c.material->nu;
+        c.lambda = c.material->creep.terms.front().lambda;
+        double kl = 0;
+        for (const CreepTerm& t : c.material->creep.terms) c.lambda = std::min(c.lambda, t.lambda), kl += t.kl;
+        c.kl = kl;
+    }
     if (points < 2) throw InvalidParameter("points", points, ">= 2");
     return c.punch == "rectangular" ? solve_rectangular(c, points) : solve_parabolic(c, points, progress);
 }

@@ -9,23 +9,41 @@
 
 namespace punchkit {
 
-double sine_map_beta(const LayerParameters& p, double l) {
-    if (!p.viscous()) return 0.0;
+// Retardation spectra: the choices below are made on the dominant term (largest kl_i/mu_i, the thinnest edge
+// layer, LayerParameters::dominant); a separable split needs every term's mu_i >= 1. One term: p itself.
+namespace {
+bool all_separable(const LayerParameters& p) {
+    for (const ViscousTerm& t : p.terms())
+        if (t.mu < separable_mu_min) return false;
+    return true;
+}
+double min_mu(const LayerParameters& p) {
+    double m = p.mu;
+    for (const ViscousTerm& t : p.terms()) m = std::min(m, t.mu);
+    return m;
+}
+}  // namespace
+
+double sine_map_beta(const LayerParameters& q, double l) {
+    if (!q.viscous()) return 0.0;
+    const LayerParameters p = q.dominant();
     const double r = p.kl * l / p.mu;
     return r < sine_map_stretch_from ? 0.0 : std::min(sine_map_max_beta, sine_map_beta_per_decade * std::log10(r / sine_map_stretch_from));
 }
 
-bool uses_sine_map(Variant v, const LayerParameters& p, double l, Nodes nodes) {
+bool uses_sine_map(Variant v, const LayerParameters& q, double l, Nodes nodes) {
     if (v == Variant::paper || nodes == Nodes::chebyshev) return false;
-    const bool separable = !p.viscous() || p.mu >= separable_mu_min;
+    const LayerParameters p = q.dominant();
+    const bool separable = !q.viscous() || all_separable(q);
     if (nodes == Nodes::sine_mapped) {
-        if (!separable) throw InvalidParameter("mu", p.mu, ">= 1 (or kl = 0) for sine-mapped nodes");
+        if (!separable) throw InvalidParameter("mu", min_mu(q), ">= 1 (or kl = 0) for sine-mapped nodes");
         return true;
     }
     return p.viscous() && separable && p.kl * l >= sine_map_min_kl_over_mu * p.mu && !thin_layer_on_chebyshev_nodes(p, l);
 }
 
-bool thin_layer_on_chebyshev_nodes(const LayerParameters& p, double l) {
+bool thin_layer_on_chebyshev_nodes(const LayerParameters& q, double l) {
+    const LayerParameters p = q.dominant();
     return p.eps / l < thin_layer_chebyshev_eps_max && p.kl * l <= thin_layer_chebyshev_max_kl_over_mu * p.mu;
 }
 
@@ -33,6 +51,11 @@ const char* singular_scheme(Variant v, const LayerParameters& p, double l, Nodes
     if (v == Variant::paper) return "paper";
     if (uses_sine_map(v, p, l, nodes)) return "sine-mapped";
     if (!p.viscous()) return "elastic";
+    if (p.term_count() > 1) {  // each term its own split
+        bool separable = false, windowed = false;
+        for (const ViscousTerm& t : p.terms()) (t.mu >= separable_mu_min ? separable : windowed) = true;
+        return separable && windowed ? "separable+windowed" : separable ? "separable" : "windowed";
+    }
     return p.mu >= separable_mu_min ? "separable" : "windowed";
 }
 
@@ -44,12 +67,14 @@ bool parabolic_uses_sine_map(Variant v, const LayerParameters& p, Nodes nodes, i
                                                " for sine-mapped nodes (O(n^3) set-up); use chebyshev nodes");
         return mapped;
     }
-    return v == Variant::spectral && p.viscous() && p.mu >= separable_mu_min &&
-           p.kl >= parabolic_sine_map_min_kl_over_mu * p.mu && n <= parabolic_sine_map_max_n &&
+    const LayerParameters d = p.dominant();
+    return v == Variant::spectral && p.viscous() && all_separable(p) &&
+           d.kl >= parabolic_sine_map_min_kl_over_mu * d.mu && n <= parabolic_sine_map_max_n &&
            !thin_layer_on_chebyshev_nodes(p);
 }
 
-double parabolic_sine_map_beta(const LayerParameters& p) {
+double parabolic_sine_map_beta(const LayerParameters& q) {
+    const LayerParameters p = q.dominant();
     const double r = p.viscous() ? p.kl / p.mu : 0.0;
     if (r < 1000.0) return sine_map_beta(p);  // log10(kl/(100 mu)) in [0, 1)
     return std::min(1.0 + 2.0 * std::log10(r / 1000.0), 2.5);

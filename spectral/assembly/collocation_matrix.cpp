@@ -1,4 +1,5 @@
 #include "spectral/assembly/collocation_matrix.hpp"
+#include "spectral/assembly/spectrum_superposition.hpp"
 
 #include <omp.h>
 
@@ -118,6 +119,8 @@ void add_fine_regular_part(const KernelTable& kernel, int n, double l, Eigen::Ma
 }  // namespace
 
 Eigen::MatrixXd flat_punch_matrix(const KernelTable& kernel, int n, Variant variant, double l) {
+    if (kernel.term_count() > 1)
+        return superpose_spectrum(kernel, [&](const KernelTable& k) { return flat_punch_matrix(k, n, variant, l); });
     if (!(l > 0 && l <= 1)) throw InvalidParameter("half_length", l, "in (0, 1]");
     if (kernel.w_max() < 2.0 * l) throw InvalidParameter("w_max", kernel.w_max(), ">= 2 half_length");
     const LayerParameters& p = kernel.parameters();
@@ -221,6 +224,8 @@ void resample_edge_rows(const KernelTable& kernel, const SineMappedGrid& g, cons
 }  // namespace
 
 Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, double l, double beta) {
+    if (kernel.term_count() > 1)
+        return superpose_spectrum(kernel, [&](const KernelTable& k) { return sine_mapped_flat_punch_matrix(k, n, l, beta); });
     if (!(l > 0 && l <= 1)) throw InvalidParameter("half_length", l, "in (0, 1]");
     if (kernel.w_max() < 2.0 * l) throw InvalidParameter("w_max", kernel.w_max(), ">= 2 half_length");
     const LayerParameters& p = kernel.parameters();
@@ -245,6 +250,8 @@ Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, 
 
 
 Eigen::MatrixXd sine_mapped_derivative_matrix(const KernelTable& kernel, int n, double beta) {
+    if (kernel.term_count() > 1)
+        return superpose_spectrum(kernel, [&](const KernelTable& k) { return sine_mapped_derivative_matrix(k, n, beta); });
     if (kernel.w_max() < 2.0) throw InvalidParameter("w_max", kernel.w_max(), ">= 2 for contact on [-1, 1]");
     const LayerParameters& p = kernel.parameters();
     require_separable_split(p);

@@ -1,4 +1,5 @@
 #include "spectral/assembly/parabolic_system.hpp"
+#include "spectral/assembly/spectrum_superposition.hpp"
 
 #include <fftw3.h>
 
@@ -123,6 +124,8 @@ double density_moment(const Eigen::VectorXd& phi, const std::vector<double>& th,
 }  // namespace
 
 double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::VectorXd& phi, Variant variant) {
+    if (kernel.term_count() > 1)  // linear in the kernel: one pass per term (spectrum_superposition.hpp)
+        return superpose_spectrum(kernel, [&](const KernelTable& k) { return parabolic_force_kernel_moment(k, phi, variant); });
     const int n = static_cast<int>(phi.size());
     const LayerParameters& p = kernel.parameters();
     if (variant == Variant::paper) {
@@ -179,6 +182,8 @@ double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::Vec
 
 
 Eigen::MatrixXd parabolic_system_matrix(const KernelTable& kernel, int n, Variant variant) {
+    if (kernel.term_count() > 1)  // one pass per term (spectrum_superposition.hpp)
+        return superpose_spectrum(kernel, [&](const KernelTable& k) { return system_matrix_of(k, n, variant); });
     return system_matrix_of(kernel, n, variant);
 }
 

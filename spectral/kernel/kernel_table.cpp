@@ -66,6 +66,13 @@ struct KernelTable::Pieces {  // shared evaluation of one w
 KernelTable::KernelTable(const LayerParameters& p, const KernelTableOptions& opt) : p_(p), w_max_(opt.w_max) {
     p_.validate();
     require_positive("w_max", opt.w_max);
+    if (!p_.spectrum.empty()) {  // a one-term spectrum is folded into (kl, mu): today's path, bit for bit
+        p_ = p_.normalized();
+        if (p_.term_count() > 1) {
+            build_spectrum(opt);
+            return;
+        }
+    }
     const double t_max = opt.w_max / p.eps;
     if (p.viscous() && t_max > 1e6)
         throw InvalidParameter("eps", p.eps, "large enough that w_max/eps <= 1e6 (table size)");
@@ -102,12 +109,14 @@ double KernelTable::B(double t) const { return viscous_->B(viscous_->grid().sten
 double KernelTable::S(const Pieces& q) const { return q.b + std::log(viscous_->c()) - euler_gamma - q.f1; }
 
 double KernelTable::F2(double t) const {
+    if (spectrum_) return spectrum_weighted(t * p_.eps, &KernelValues::F2);
     if (!viscous_) throw InvalidParameter("kl", p_.kl, "> 0 for the viscous functions F2, F3, K2");
     check_t(t);
     return 0.5 * (B(t) + B(-t)) + std::log(viscous_->c()) - euler_gamma - elastic_->F1(t);
 }
 
 double KernelTable::F3(double t) const {
+    if (spectrum_) return spectrum_weighted(t * p_.eps, &KernelValues::F3);
     if (!viscous_) throw InvalidParameter("kl", p_.kl, "> 0 for the viscous functions F2, F3, K2");
     check_t(t);
     return 0.5 * (B(t) - B(-t));
@@ -139,11 +148,13 @@ KernelTable::Pieces KernelTable::pieces(double w, bool need_derivative) const {
 }
 
 double KernelTable::K2(double w) const {
+    if (spectrum_) return spectrum_weighted(w, &KernelValues::K2);
     if (!viscous_) throw InvalidParameter("kl", p_.kl, "> 0 for the viscous functions F2, F3, K2");
     return pieces(w, false).k2();
 }
 
 double KernelTable::F(double w) const {
+    if (spectrum_) return spectrum_all(w).F;
     const Pieces q = pieces(w, false);
     return viscous_ ? q.f1 + p_.kl * q.k2() : q.f1;
 }
@@ -188,6 +199,7 @@ KernelTable::Pair KernelTable::viscous_remainder(const Local& l) const {
 }
 
 KernelTable::Pair KernelTable::G_pair(double abs_w) const {
+    if (spectrum_) return spectrum_pair(abs_w, &KernelTable::G_pair);
     const Local l = local(abs_w);
     const double d = -l.df1 / p_.eps;  // -F1'(t)/eps at +|w|; odd in w
     if (!viscous_) return {d, -d};
@@ -196,6 +208,7 @@ KernelTable::Pair KernelTable::G_pair(double abs_w) const {
 }
 
 KernelTable::Pair KernelTable::derivative_regular_pair(double abs_w) const {
+    if (spectrum_) return spectrum_pair(abs_w, &KernelTable::derivative_regular_pair);
     const Local l = local(abs_w, bx_.empty());
     const double d = -l.df1 / p_.eps;
     if (!viscous_) return {d, -d};
@@ -205,6 +218,7 @@ KernelTable::Pair KernelTable::derivative_regular_pair(double abs_w) const {
 }
 
 KernelValues KernelTable::all(double w) const {
+    if (spectrum_) return spectrum_all(w);
     const Pieces q = pieces(w, true);
     const double nan = std::nan("");
     KernelValues v{w, q.f1, nan, nan, f4(w / p_.mu), nan, q.f1, q.df1 / p_.eps, -q.df1 / p_.eps};
@@ -221,12 +235,14 @@ KernelValues KernelTable::all(double w) const {
 }
 
 KernelTable::Pair KernelTable::F_pair(double abs_w) const {
+    if (spectrum_) return spectrum_pair(abs_w, &KernelTable::F_pair);
     const Local l = local(abs_w);
     if (!viscous_) return {l.f1, l.f1};
     return {l.f1 + p_.kl * (l.b_plus + f4_minus_gamma(l.s)), l.f1 + p_.kl * (l.b_minus + f4_minus_gamma(-l.s))};
 }
 
 KernelTable::Pair KernelTable::regular_pair(double abs_w) const {
+    if (spectrum_) return spectrum_pair(abs_w, &KernelTable::regular_pair);
     // R = ln eps + F1 + kl [B + (E4(s) - gamma) - (e^s - 1) ln mu]: every bracketed term is small
     // when mu is large, so nothing cancels.
     const Local l = local(abs_w, bx_.empty());

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "punchkit/errors.hpp"
+#include "punchkit/material.hpp"
 #include "punchkit/schemes.hpp"
 
 namespace punchkit {
@@ -36,6 +37,9 @@ struct PhysicalCase {
     Nodes nodes = Nodes::automatic;
     bool unilateral = false;  ///< rectangular: unknown contact zone with p >= 0 (unilateral_flat_punch.hpp)
     std::vector<double> x_over_a{};  ///< pressure samples at these x/a in [-1, 1] (empty: `points` uniform ones)
+    /// A material with a retardation spectrum (material.hpp): when set it replaces G, nu, lambda, beta, kl
+    /// (mu_j = lambda_j V / a for each term; the solution's mu, kl are the dominant term's).
+    std::optional<Material> material{};
 
     void validate() const;  ///< InvalidParameter naming the field and the reason
 };

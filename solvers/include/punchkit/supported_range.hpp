@@ -7,6 +7,8 @@
 #include "punchkit/errors.hpp"
 #include "punchkit/parameters.hpp"
 
+#include <string>
+
 namespace punchkit {
 
 inline constexpr double min_viscous_mu = 0.01;
@@ -14,8 +16,16 @@ inline constexpr double min_viscous_mu = 0.01;
 /// Throws InvalidParameter naming mu when kl > 0 and mu < min_viscous_mu (p itself validated first).
 inline void require_solvable(const LayerParameters& p) {
     p.validate();
-    if (p.kl > 0 && p.mu < min_viscous_mu)
-        throw InvalidParameter("mu", p.mu,
+    if (p.spectrum.size() > 1) {  // every term of a retardation spectrum
+        for (std::size_t i = 0; i < p.spectrum.size(); ++i)
+            if (p.spectrum[i].kl > 0 && p.spectrum[i].mu < min_viscous_mu)
+                throw InvalidParameter("spectrum[" + std::to_string(i) + "].mu", p.spectrum[i].mu,
+                                       ">= 0.01 when kl_i > 0 (below, that term is within O(mu_i) of its relaxed limit)");
+        return;
+    }
+    const LayerParameters q = p.normalized();
+    if (q.kl > 0 && q.mu < min_viscous_mu)
+        throw InvalidParameter("mu", q.mu,
                                ">= 0.01 when kl > 0 (below, the layer is within O(mu) of the relaxed elastic layer: solve "
                                "kl = 0 and divide the force by 1 + kl)");
 }

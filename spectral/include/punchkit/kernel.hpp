@@ -58,7 +58,19 @@ public:
 
     const LayerParameters& parameters() const noexcept { return p_; }
     double w_max() const noexcept { return w_max_; }
-    bool has_viscous_table() const noexcept { return static_cast<bool>(viscous_); }
+    bool has_viscous_table() const noexcept { return static_cast<bool>(viscous_) || static_cast<bool>(spectrum_); }
+
+    // ---- Retardation spectra (LayerParameters::spectrum with >= 2 terms). The kernel is linear in the creep
+    // function: F = F1 + sum_i kl_i K2(w; mu_i). Such a table holds one one-term table per term (their viscous
+    // tables shared through the cache, keyed per (kappa, mu_i/eps)) and evaluates every function as the sum
+    // over the terms; F2, F3, F4, K2 are then the kl-weighted means sum_i kl_i X_i / sum_i kl_i (so that
+    // F = F1 + (sum kl_i) K2 still holds). The assembly superposes the terms' matrices (spectrum_superposition.hpp).
+    /// Number of viscous terms with kl_i > 0 (0: elastic, 1: the paper's one retardation time).
+    int term_count() const noexcept;
+    /// Term i's one-term kernel (term_count() >= 2 only).
+    const KernelTable& term_kernel(int i) const;
+    /// The elastic kernel (kl = 0) on the same kappa, eps, w_max (term_count() >= 2 only).
+    const KernelTable& elastic_kernel() const;
 
     double F1(double t) const;   ///< eq 2.2, t = w/eps, any finite t
     double F2(double t) const;   ///< eq 2.5 (F2), t = w/eps, |t| <= w_max/eps; requires kl > 0
@@ -88,6 +100,11 @@ public:
     Pair derivative_regular_pair(double abs_w) const;
 
 private:
+    struct Spectrum;  // kernel_spectrum.cpp
+    void build_spectrum(const KernelTableOptions& opt);
+    double spectrum_weighted(double w, double KernelValues::*field) const;
+    KernelValues spectrum_all(double w) const;
+    Pair spectrum_pair(double abs_w, Pair (KernelTable::*f)(double) const) const;
     struct Local;   // table values at +|w| shared by the pair functions (kernel_table.cpp)
     struct Pieces;  // shared evaluation of one w
     Local local(double abs_w, bool need_b = true) const;
@@ -106,6 +123,7 @@ private:
     std::vector<double> bx_;
     std::shared_ptr<const ElasticTable> elastic_;
     std::shared_ptr<const ViscousTable> viscous_;
+    std::shared_ptr<const Spectrum> spectrum_;  // term_count() >= 2 only
 };
 
 /// Counters of table builds (for tests and benchmarks: e.g. kl = 0 builds no viscous table).
