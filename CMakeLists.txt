@@ -112,7 +112,7 @@ if(PUNCHKIT_BUILD_APPS OR PUNCHKIT_BUILD_FUZZERS)
   # The commands as a library: the program's main and the fuzz target share it.
   add_library(punchkit_app STATIC apps/cli.cpp apps/json_writer.cpp apps/output.cpp apps/kernel_command.cpp
     apps/reproduce_command.cpp apps/rectangular_command.cpp apps/parabolic_command.cpp
-    apps/bench_report_command.cpp apps/solve_command.cpp apps/sweep_command.cpp apps/plot.cpp apps/files.cpp apps/case_file.cpp)
+    apps/bench_report_command.cpp apps/solve_command.cpp apps/sweep_command.cpp apps/plot.cpp apps/files.cpp apps/case_file.cpp apps/material_file.cpp)
   target_link_libraries(punchkit_app PUBLIC punchkit_internal CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
   target_compile_options(punchkit_app PRIVATE ${PUNCHKIT_WARNINGS})
   add_executable(punchkit_cli apps/main.cpp apps/wait_policy.cpp)

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "commands.hpp"
+#include "material_file.hpp"
 #include "files.hpp"
 #include "json_writer.hpp"
 #include "plot.hpp"
@@ -28,6 +29,7 @@ PhysicalProgress progress_line() {
 struct Args {
     PhysicalCase c;
     double kl = -1;
+    std::string material;  // --material FILE
     std::string config, variant = "spectral", nodes = "auto", contact = "full", format = "json", V, P, x, plot,
         out_dir = "solve";
     int points = 21;
@@ -147,6 +149,7 @@ PhysicalCase assemble_case(Args& a, bool kl_given, bool punch_given, bool n_give
     if (a.contact != "full" && a.contact != "unilateral") throw InvalidParameter("contact", a.contact, "full or unilateral");
     c.unilateral = a.contact == "unilateral";
     if (!a.x.empty()) c.x_over_a = parse_number_list(a.x, "x");
+    if (!a.material.empty()) c.material = material_from_text(read_file_prefix(a.material, max_config_bytes, "material", a.material), a.material);
     return c;
 }
 
@@ -240,9 +243,16 @@ void add_solve_command(CLI::App& app, Command& cmd) {
     list("--V", args->V, c.V, "speed [m/s], or a comma-separated list (one row per speed)");
     number("--lambda", c.lambda, "relaxation constant lambda [s]");
     number("--beta", c.beta, "relaxation constant beta [s]");
-    sub->add_option("--kl", args->kl, "k lambda directly (default lambda/beta - 1)");
+    CLI::Option* kl = sub->add_option("--kl", args->kl, "k lambda directly (default lambda/beta - 1)");
     number("--G", c.G, "instantaneous shear modulus G_f [Pa]");
     number("--nu", c.nu, "Poisson's ratio in [0, 0.5]");
+    CLI::Option* material =
+        sub->add_option("--material", args->material,
+                        "a material with a retardation spectrum, JSON ({\"nu\", \"G_f\", \"creep\": [{\"kl\", \"lambda\"}]} or "
+                        "{\"nu\", \"relaxation\": {\"G_inf\", \"terms\": [{\"G\", \"tau\"}]}}) or CSV; replaces "
+                        "--lambda, --beta, --kl, --G, --nu (at most " + std::to_string(max_spectrum_terms) + " terms)");
+    material->excludes(kl);
+    for (const char* o : {"--lambda", "--beta", "--G", "--nu"}) material->excludes(sub->get_option(o));
     add_integer(*sub, "--n", c.n, 2, 4096, "modes / collocation points");
     sub->add_option("--tol", c.tol, "target relative error: double n until the estimate is below it; exit code 4 if not");
     add_integer(*sub, "--max-n", c.max_n, 4, 4096, "the largest n that --tol may use");
