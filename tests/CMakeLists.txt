@@ -16,6 +16,7 @@ add_executable(punchkit_tests
   test_doubling.cpp
   test_cache_threads.cpp
   test_friction.cpp
+  test_spectrum.cpp
 )
 target_link_libraries(punchkit_tests PRIVATE punchkit_internal GTest::gtest_main)
 target_compile_options(punchkit_tests PRIVATE ${PUNCHKIT_WARNINGS})

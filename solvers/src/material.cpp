@@ -133,7 +133,7 @@ RelaxationSpectrum relaxation_from_creep(const CreepSpectrum& c0) {
             const ld q = 1 - ld(y.lambda) / tau;
             d += ld(y.kl) * y.lambda / (q * q);
         }
-        r.terms.push_back({static_cast<double>(ld(c0.G_f) / (tau * d)), static_cast<double>(tau)});
+        r.terms.push_back({static_cast<double>(ld(c0.G_f) * tau / d), static_cast<double>(tau)});
     }
     return r;
 }

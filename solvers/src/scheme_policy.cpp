@@ -9,9 +9,19 @@
 
 namespace punchkit {
 
-// Retardation spectra: the choices below are made on the dominant term (largest kl_i/mu_i, the thinnest edge
-// layer, LayerParameters::dominant); a separable split needs every term's mu_i >= 1. One term: p itself.
+// Retardation spectra: the choices below are made on one effective term with the dominant term's mu (largest
+// kl_i/mu_i, LayerParameters::dominant) and kl/mu = sum_i kl_i/mu_i: the coefficient of the kernel's w ln|w| part,
+// which sets the edge layer's width ~1/sum(kl_i/mu_i) (terms of equal mu then choose as their sum does). A separable
+// split needs every term's mu_i >= 1. One term: p itself.
 namespace {
+LayerParameters policy_term(const LayerParameters& p) {
+    if (p.term_count() <= 1) return p.dominant();
+    LayerParameters d = p.dominant();
+    double r = 0;
+    for (const ViscousTerm& t : p.terms()) r += t.kl / t.mu;
+    d.kl = r * d.mu;
+    return d;
+}
 bool all_separable(const LayerParameters& p) {
     for (const ViscousTerm& t : p.terms())
         if (t.mu < separable_mu_min) return false;
@@ -26,14 +36,14 @@ double min_mu(const LayerParameters& p) {
 
 double sine_map_beta(const LayerParameters& q, double l) {
     if (!q.viscous()) return 0.0;
-    const LayerParameters p = q.dominant();
+    const LayerParameters p = policy_term(q);
     const double r = p.kl * l / p.mu;
     return r < sine_map_stretch_from ? 0.0 : std::min(sine_map_max_beta, sine_map_beta_per_decade * std::log10(r / sine_map_stretch_from));
 }
 
 bool uses_sine_map(Variant v, const LayerParameters& q, double l, Nodes nodes) {
     if (v == Variant::paper || nodes == Nodes::chebyshev) return false;
-    const LayerParameters p = q.dominant();
+    const LayerParameters p = policy_term(q);
     const bool separable = !q.viscous() || all_separable(q);
     if (nodes == Nodes::sine_mapped) {
         if (!separable) throw InvalidParameter("mu", min_mu(q), ">= 1 (or kl = 0) for sine-mapped nodes");
@@ -43,7 +53,7 @@ bool uses_sine_map(Variant v, const LayerParameters& q, double l, Nodes nodes) {
 }
 
 bool thin_layer_on_chebyshev_nodes(const LayerParameters& q, double l) {
-    const LayerParameters p = q.dominant();
+    const LayerParameters p = policy_term(q);
     return p.eps / l < thin_layer_chebyshev_eps_max && p.kl * l <= thin_layer_chebyshev_max_kl_over_mu * p.mu;
 }
 
@@ -67,14 +77,14 @@ bool parabolic_uses_sine_map(Variant v, const LayerParameters& p, Nodes nodes, i
                                                " for sine-mapped nodes (O(n^3) set-up); use chebyshev nodes");
         return mapped;
     }
-    const LayerParameters d = p.dominant();
+    const LayerParameters d = policy_term(p);
     return v == Variant::spectral && p.viscous() && all_separable(p) &&
            d.kl >= parabolic_sine_map_min_kl_over_mu * d.mu && n <= parabolic_sine_map_max_n &&
            !thin_layer_on_chebyshev_nodes(p);
 }
 
 double parabolic_sine_map_beta(const LayerParameters& q) {
-    const LayerParameters p = q.dominant();
+    const LayerParameters p = policy_term(q);
     const double r = p.viscous() ? p.kl / p.mu : 0.0;
     if (r < 1000.0) return sine_map_beta(p);  // log10(kl/(100 mu)) in [0, 1)
     return std::min(1.0 + 2.0 * std::log10(r / 1000.0), 2.5);

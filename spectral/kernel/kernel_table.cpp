@@ -73,15 +73,15 @@ KernelTable::KernelTable(const LayerParameters& p, const KernelTableOptions& opt
             return;
         }
     }
-    const double t_max = opt.w_max / p.eps;
-    if (p.viscous() && t_max > 1e6)
-        throw InvalidParameter("eps", p.eps, "large enough that w_max/eps <= 1e6 (table size)");
-    elastic_ = elastic_for(p.kappa, opt.use_cache);
-    log_eps_ = std::log(p.eps);
-    log_mu_ = std::log(p.mu);
-    log_c_ = std::log(p.mu / p.eps);
-    if (!p.viscous()) return;
-    viscous_ = viscous_for(*elastic_, p.mu / p.eps, t_max, opt.use_cache);
+    const double t_max = opt.w_max / p_.eps;
+    if (p_.viscous() && t_max > 1e6)
+        throw InvalidParameter("eps", p_.eps, "large enough that w_max/eps <= 1e6 (table size)");
+    elastic_ = elastic_for(p_.kappa, opt.use_cache);
+    log_eps_ = std::log(p_.eps);
+    log_mu_ = std::log(p_.mu);
+    log_c_ = std::log(p_.mu / p_.eps);
+    if (!p_.viscous()) return;
+    viscous_ = viscous_for(*elastic_, p_.mu / p_.eps, t_max, opt.use_cache);
     if (viscous_->has_exponential_tables()) {  // same grid indexing for all three node arrays
         const std::vector<double>&b = viscous_->B_nodes(), &e4 = viscous_->e4_nodes(), &em1 = viscous_->expm1_nodes();
         bx_.resize(b.size());
