@@ -35,9 +35,10 @@ target_compile_options(punchkit_process_tests PRIVATE ${PUNCHKIT_WARNINGS})
 gtest_discover_tests(punchkit_process_tests DISCOVERY_TIMEOUT 60)
 
 if(PUNCHKIT_BUILD_APPS)
-  add_executable(punchkit_cli_tests test_cli.cpp test_cli_reliability.cpp test_cli_friction.cpp)
+  add_executable(punchkit_cli_tests test_cli.cpp test_cli_reliability.cpp test_cli_friction.cpp test_cli_spectrum.cpp)
   target_link_libraries(punchkit_cli_tests PRIVATE GTest::gtest_main)
-  target_compile_definitions(punchkit_cli_tests PRIVATE PUNCHKIT_CLI="$<TARGET_FILE:punchkit_cli>")
+  target_compile_definitions(punchkit_cli_tests PRIVATE PUNCHKIT_CLI="$<TARGET_FILE:punchkit_cli>"
+                             PUNCHKIT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_dependencies(punchkit_cli_tests punchkit_cli)
   target_compile_options(punchkit_cli_tests PRIVATE ${PUNCHKIT_WARNINGS})
   gtest_discover_tests(punchkit_cli_tests DISCOVERY_TIMEOUT 60)

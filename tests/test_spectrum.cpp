@@ -240,3 +240,31 @@ TEST(Interconversion, Validation) {
         EXPECT_EQ(e.parameter(), "creep[1].lambda");
     }
 }
+
+// ---------------------------------------------------------------- a 10-term material to 12 digits at N <= 256
+// 10 terms kl_i = 300 s 0.7^i, mu_i = 10^(i/2) (1 to 3e4), eps = 0.5: s = 0.1 (sum kl_i/mu_i = 39, Chebyshev nodes)
+// and s = 1 (385, sine-mapped nodes, edge layers of widths 1/300 to 1e4 at once), at N = 128 against Chebyshev
+// nodes at N = 1024 (an independent node set; the mapped scheme's and the reference's errors are unrelated).
+// Measured at N = 128: flat 9e-16 / 4e-15 in P, e; parabolic 2e-15 / 1e-14 in a, gamma, e, g.
+TEST(Spectrum, TenTermsTo12DigitsAtN128) {
+    for (double s : {0.1, 1.0}) {
+        std::vector<ViscousTerm> t;
+        for (int i = 0; i < 10; ++i) t.push_back({s * 300.0 * std::pow(0.7, i), std::pow(10.0, 0.5 * i)});
+        const KernelTable k(LayerParameters::with_spectrum(1.8, 0.5, t));
+        ASSERT_EQ(k.term_count(), 10);
+        const FlatPunchSolution fr = solve_flat_punch(k, {.n = 1024, .error_estimate = false, .nodes = Nodes::chebyshev});
+        const FlatPunchSolution f = solve_flat_punch(k, {.n = 128});
+        EXPECT_EQ(std::string(f.scheme), s == 1.0 ? "sine-mapped" : "separable");
+        EXPECT_LT(rel(f.P_per_g, fr.P_per_g), 1e-12) << s;
+        EXPECT_LT(std::fabs(f.e_over_a - fr.e_over_a), 1e-12) << s;
+        EXPECT_LT(std::max(f.error_P, f.error_e), 1e-9) << s;  // the estimate (the change from n/2) is below too
+        const ParabolicPunchSolution pr = solve_parabolic_punch(k, {.n = 1024, .error_estimate = false, .nodes = Nodes::chebyshev});
+        const ParabolicPunchSolution p = solve_parabolic_punch(k, {.n = 128});
+        EXPECT_EQ(std::string(p.scheme), s == 1.0 ? "sine-mapped" : "separable");
+        EXPECT_LT(rel(p.a, pr.a), 1e-12) << s;
+        EXPECT_LT(std::fabs(p.gamma - pr.gamma), 1e-12 * pr.a) << s;
+        EXPECT_LT(std::fabs(p.e - pr.e), 1e-12 * pr.a) << s;
+        EXPECT_LT(std::fabs(p.g - pr.g), 1e-12 * pr.a) << s;
+        EXPECT_LT(p.error_estimate, 1e-12) << s;
+    }
+}
