@@ -184,9 +184,22 @@ struct Physical {
     bool resolved() const { return s.resolved() && s.tolerance_met; }
 };
 
+using Spectrum = std::optional<std::vector<std::pair<double, double>>>;
+
+// spectrum=[(kl, mu), ...] (a retardation spectrum, issue 17): replaces kl and mu (validated with the layer).
+void apply_spectrum(LayerParameters& p, const Spectrum& spectrum) {
+    if (!spectrum) return;
+    p.spectrum.clear();
+    for (const auto& [kl, mu] : *spectrum) p.spectrum.push_back({kl, mu});
+    p = p.normalized_fields();
+    p.validate();
+}
+
 Parabolic solve_parabolic(double kappa, double eps, double mu, double kl, int n, std::optional<double> tol, int max_n,
-                          const std::string& variant, const std::string& nodes, bool error_estimate, bool indentation) {
-    const SolveOptions o = solve_options(kappa, eps, mu, kl, n, tol, max_n, variant, nodes);
+                          const std::string& variant, const std::string& nodes, bool error_estimate, bool indentation,
+                          const Spectrum& spectrum) {
+    SolveOptions o = solve_options(kappa, eps, mu, kl, n, tol, max_n, variant, nodes);
+    apply_spectrum(o.p, spectrum);
     py::gil_scoped_release release;
     const KernelTable kernel(o.p);
     const ParabolicPunchOptions po{.n = o.n, .variant = o.v, .error_estimate = error_estimate, .indentation = indentation,
@@ -200,8 +213,9 @@ Parabolic solve_parabolic(double kappa, double eps, double mu, double kl, int n,
 
 py::object solve_rectangular(double kappa, double eps, double mu, double kl, int n, std::optional<double> tol, int max_n,
                              const std::string& variant, const std::string& nodes, const std::string& contact,
-                             bool error_estimate) {
-    const SolveOptions o = solve_options(kappa, eps, mu, kl, n, tol, max_n, variant, nodes);
+                             bool error_estimate, const Spectrum& spectrum) {
+    SolveOptions o = solve_options(kappa, eps, mu, kl, n, tol, max_n, variant, nodes);
+    apply_spectrum(o.p, spectrum);
     if (contact != "full" && contact != "unilateral") invalid("contact", contact, "full or unilateral");
     const FlatPunchOptions fo{.n = o.n, .variant = o.v, .error_estimate = error_estimate, .nodes = o.nodes};
     if (contact == "unilateral") {
@@ -541,7 +555,11 @@ class NumericalFailure(RuntimeError):
     // ---------------------------------------------------------------- Kernel
     py::class_<KernelTable>(m, "Kernel", R"(The layer kernel of eq (2.4) for one parameter set (the fast FFT-table path).
 
-Kernel(*, kappa=1.8, eps=0.25, mu=600, kl=1000)
+Kernel(*, kappa=1.8, eps=0.25, mu=600, kl=1000, spectrum=None)
+
+  spectrum=[(kl_1, mu_1), (kl_2, mu_2), ...]: a retardation spectrum (at most 32 terms) instead of kl, mu:
+  F = F1 + sum_i kl_i K2(w; mu_i); F2, F3, F4, K2 are then kl-weighted means (docs/method.md section 7).
+  solve_parabolic and solve_rectangular take the same spectrum= argument.
 
   kappa = 3 - 4 nu in [1, 3] (eq 1.3); eps = h/a in (0, 1e12]; mu = lambda V/a in (0, 1e15];
   kl = k lambda in [0, 1e12] (the paper's example lambda/beta = 1001 gives kl = 1000).
@@ -555,12 +573,19 @@ Arguments: w = xi - x in [-w_max, w_max] (w_max = 2), t = w/eps, s = w/mu. A NaN
 out-of-range element raises ValueError (punchkit.InvalidParameter) naming the argument and the index;
 the only NaN results are the ones the C++ documents: dFdw(0) when kl > 0 (logarithmic singularity) and,
 in all(), F2, F3, K2 when kl = 0 (not computed).)")
-        .def(py::init([](double kappa, double eps, double mu, double kl) {
-                 const LayerParameters p{kappa, eps, mu, kl};
+        .def(py::init([](double kappa, double eps, double mu, double kl, const Spectrum& spectrum) {
+                 LayerParameters p{kappa, eps, mu, kl};
+                 apply_spectrum(p, spectrum);
                  py::gil_scoped_release release;
                  return KernelTable(p);
              }),
-             py::kw_only(), py::arg("kappa") = 1.8, py::arg("eps") = 0.25, py::arg("mu") = 600.0, py::arg("kl") = 1000.0)
+             py::kw_only(), py::arg("kappa") = 1.8, py::arg("eps") = 0.25, py::arg("mu") = 600.0, py::arg("kl") = 1000.0,
+             py::arg("spectrum") = py::none())
+        .def_property_readonly("spectrum", [](const KernelTable& k) {
+                 std::vector<std::pair<double, double>> out;
+                 for (const ViscousTerm& t : k.parameters().terms()) out.push_back({t.kl, t.mu});
+                 return out;
+             }, "the viscous terms [(kl_i, mu_i), ...] (one term: [(kl, mu)]; none when kl = 0)")
         .def_property_readonly("kappa", [](const KernelTable& k) { return k.parameters().kappa; })
         .def_property_readonly("eps", [](const KernelTable& k) { return k.parameters().eps; })
         .def_property_readonly("mu", [](const KernelTable& k) { return k.parameters().mu; })
@@ -731,7 +756,7 @@ estimate is <= 1e-6 (and a tolerance given was met); scheme: which discretizatio
     m.def("solve_parabolic", &solve_parabolic, py::kw_only(), py::arg("kappa") = 1.8, py::arg("eps") = 0.25,
           py::arg("mu") = 600.0, py::arg("kl") = 1000.0, py::arg("n") = 64, py::arg("tol") = py::none(),
           py::arg("max_n") = punchkit::largest_n, py::arg("variant") = "spectral", py::arg("nodes") = "auto",
-          py::arg("error_estimate") = true, py::arg("indentation") = true,
+          py::arg("error_estimate") = true, py::arg("indentation") = true, py::arg("spectrum") = py::none(),
           R"(The parabolic punch g(x) = g0 + gamma x - x^2/(2 rho) with smooth edges (section 4, eqs 4.5-4.14).
 
 kappa, eps, mu, kl: the layer (see Kernel). n: modes phi_1..phi_n, 2 <= n <= 4096.
@@ -826,7 +851,7 @@ separation point is fixed by the boundedness condition Phi(end) = 0 (unilateral_
     m.def("solve_rectangular", &solve_rectangular, py::kw_only(), py::arg("kappa") = 1.8, py::arg("eps") = 0.25,
           py::arg("mu") = 600.0, py::arg("kl") = 1000.0, py::arg("n") = 64, py::arg("tol") = py::none(),
           py::arg("max_n") = punchkit::largest_n, py::arg("variant") = "spectral", py::arg("nodes") = "auto",
-          py::arg("contact") = "full", py::arg("error_estimate") = true,
+          py::arg("contact") = "full", py::arg("error_estimate") = true, py::arg("spectrum") = py::none(),
           R"(The rectangular (flat, sharp-edged) punch of section 3: eq (2.4) with g constant, phi = Phi/sqrt(1 - x^2)
 (eq 3.1), Multhopp-Kalandiya collocation (3.7) on the n zeros of T_n (or sine-mapped nodes for large kl/mu).
 
