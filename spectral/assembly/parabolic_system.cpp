@@ -75,6 +75,20 @@ Eigen::MatrixXd windowed_system_matrix(const KernelTable& kernel, int n) {
     return M;
 }
 
+// Adds k e^{-xi/mu} Log[phi e^{tau/mu}] (the separable split's log part, mu >= 1) to M, with intermediate sizes large
+// enough that the Bessel tails vanish; all three factors are banded (I_k(1/mu) < 1e-17 I_0 for k > ~25 when
+// mu >= 1), so the product is formed sparsely in O(n * band^2) instead of O(n^3).
+void add_separable_log_part(Eigen::MatrixXd& M, int n, double k, double mu) {
+    const int pad = 40, mid = n + pad;
+    const double z = 1.0 / mu;
+    const Eigen::SparseMatrix<double> E = sine_exponential_multiplier_sparse(mid, n, z);
+    const Eigen::SparseMatrix<double> a = log_coefficient_matrix_sparse(mid + 1, mid, 1.0);
+    const Eigen::SparseMatrix<double> Ep = cosine_exponential_multiplier_sparse(n + 1, mid + 1, z);
+    const Eigen::SparseMatrix<double> product = Ep * (a * E);  // banded: add its non-zeros in place
+    for (int c = 0; c < product.outerSize(); ++c)
+        for (Eigen::SparseMatrix<double>::InnerIterator it(product, c); it; ++it) M(it.row(), it.col()) += k * it.value();
+}
+
 // Rows m = 0..n of M (row 0 gives gamma), columns n = 1..n.
 Eigen::MatrixXd system_matrix_of(const KernelTable& kernel, int n, Variant variant) {
     const LayerParameters& p = kernel.parameters();
@@ -92,18 +106,23 @@ Eigen::MatrixXd system_matrix_of(const KernelTable& kernel, int n, Variant varia
     Eigen::MatrixXd M =
         kernel_coefficient_matrix([&kernel](double w) { return kernel.derivative_regular_pair(w); }, n + 1, n, q);
     M /= M_PI;
-    if (p.viscous()) {
-        // e^{-xi/mu} Log[phi e^{tau/mu}] with intermediate sizes large enough that the Bessel tails
-        // vanish; all three factors are banded (I_k(1/mu) < 1e-17 I_0 for k > ~25 when mu >= 1), so the
-        // product is formed sparsely in O(n * band^2) instead of O(n^3).
-        const int pad = 40, mid = n + pad;
-        const double z = 1.0 / p.mu;
-        const Eigen::SparseMatrix<double> E = sine_exponential_multiplier_sparse(mid, n, z);
-        const Eigen::SparseMatrix<double> a = log_coefficient_matrix_sparse(mid + 1, mid, 1.0);
-        const Eigen::SparseMatrix<double> Ep = cosine_exponential_multiplier_sparse(n + 1, mid + 1, z);
-        const Eigen::SparseMatrix<double> product = Ep * (a * E);  // banded: add its non-zeros in place
-        for (int c = 0; c < product.outerSize(); ++c)
-            for (Eigen::SparseMatrix<double>::InnerIterator it(product, c); it; ++it) M(it.row(), it.col()) += k * it.value();
+    if (p.viscous()) add_separable_log_part(M, n, k, p.mu);
+    return M;
+}
+
+// A retardation spectrum whose terms all take the separable split (or the paper variant): the regular part's
+// coefficient matrix is linear in the kernel, so one 2-D transform of the summed samples (KernelTable sums the
+// terms' pairs) serves all terms; only the log parts are per term. Equal to the superposition up to rounding.
+Eigen::MatrixXd fused_spectrum_system_matrix(const KernelTable& kernel, int n, Variant variant) {
+    const LayerParameters& p = kernel.parameters();
+    const int q = variant == Variant::paper ? coefficient_grid_size(n, false) : grid_size(p, n, true);
+    Eigen::MatrixXd M = kernel_coefficient_matrix(
+        [&kernel, variant](double w) { return variant == Variant::paper ? kernel.G_pair(w) : kernel.derivative_regular_pair(w); },
+        n + 1, n, q);
+    M /= M_PI;
+    for (const ViscousTerm& t : p.terms()) {
+        if (variant == Variant::paper) M += (t.kl / t.mu) * log_coefficient_matrix(n + 1, n, t.mu);
+        else add_separable_log_part(M, n, t.kl / t.mu, t.mu);
     }
     return M;
 }
@@ -182,8 +201,12 @@ double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::Vec
 
 
 Eigen::MatrixXd parabolic_system_matrix(const KernelTable& kernel, int n, Variant variant) {
-    if (kernel.term_count() > 1)  // one pass per term (spectrum_superposition.hpp)
+    if (kernel.term_count() > 1) {  // one transform for all terms when they all split separably, else one pass per term
+        bool separable = true;
+        for (const ViscousTerm& t : kernel.parameters().terms()) separable = separable && t.mu >= separable_mu_min;
+        if (separable || variant == Variant::paper) return fused_spectrum_system_matrix(kernel, n, variant);
         return superpose_spectrum(kernel, [&](const KernelTable& k) { return system_matrix_of(k, n, variant); });
+    }
     return system_matrix_of(kernel, n, variant);
 }
 
