@@ -35,7 +35,9 @@ void expect_kernels_equal(const KernelTable& a, const KernelTable& b, double tol
             if (std::isnan(y.*f)) continue;
             EXPECT_NEAR(x.*f, y.*f, tol * std::max(1.0, std::fabs(y.*f))) << "w = " << w;
         }
-        if (w != 0) EXPECT_NEAR(x.dFdw, y.dFdw, tol * std::max(1.0, std::fabs(y.dFdw))) << "w = " << w;
+        if (w != 0) {
+            EXPECT_NEAR(x.dFdw, y.dFdw, tol * std::max(1.0, std::fabs(y.dFdw))) << "w = " << w;
+        }
         for (auto pf : {&KernelTable::F_pair, &KernelTable::G_pair, &KernelTable::regular_pair, &KernelTable::derivative_regular_pair}) {
             if (w <= 0) continue;
             const ValuePair u = (a.*pf)(w), v = (b.*pf)(w);
