@@ -107,14 +107,30 @@ Eigen::MatrixXd system_matrix_of(const KernelTable& kernel, int n, Variant varia
     return M;
 }
 
-// (1/pi) int_0^pi phi(cos th) sin(th) Psi(cos th) dth by the midpoint rule on the angles th.
-double density_moment(const Eigen::VectorXd& phi, const std::vector<double>& th, const std::vector<double>& psi) {
+// sin(pi m/(2q)) for m = 0..4q-1: sin(k th_j) = sin(pi k (2j+1)/(2q)) and cos(k th_j) by index, for the
+// midpoint angles th_j = pi (j + 1/2)/q, with 4q sines instead of one per (k, j).
+std::vector<double> quarter_angle_sines(int q) {
+    std::vector<double> t(4 * static_cast<std::size_t>(q));
+    for (int m = 0; m < 4 * q; ++m) t[m] = std::sin(M_PI * m / (2.0 * q));
+    return t;
+}
+
+// (1/pi) int_0^pi phi(cos th) sin(th) Psi(cos th) dth by the midpoint rule on the q angles th_j = pi (j+1/2)/q.
+double density_moment(const Eigen::VectorXd& phi, const std::vector<double>& th, const std::vector<double>& psi,
+                      const std::vector<double>& sines) {
     const int q = static_cast<int>(th.size());
+    const long period = 4L * q;
     double sum = 0.0;
     for (int j = 0; j < q; ++j) {
         double f = 0.0;
-        for (int k = 0; k < phi.size(); ++k) f += phi(k) * std::sin((k + 1) * th[j]);
-        sum += (M_PI / q) * std::sqrt(2.0 / M_PI) * f * std::sin(th[j]) * psi[j];
+        const long step = 2L * j + 1;  // sin((k+1) th_j) = sines[(k+1)(2j+1) mod 4q]
+        long m = step;
+        for (int k = 0; k < phi.size(); ++k) {
+            f += phi(k) * sines[m];
+            m += step;
+            if (m >= period) m -= period;
+        }
+        sum += (M_PI / q) * std::sqrt(2.0 / M_PI) * f * sines[step] * psi[j];
     }
     return sum / M_PI;
 }
@@ -152,29 +168,41 @@ double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::Vec
             for (double v : c) sum += v;
             psi[j] -= p.kl * (M_PI / fine.size()) * sum;
         }
-        return density_moment(phi, th, psi);
+        return density_moment(phi, th, psi, quarter_angle_sines(q));
     }
     // Spectral: Psi = sum_i (pi/q) F_reg(tau - x_i) + kl [pi ln 2 - pi e^{tau/mu} L(tau)], where
     // L(tau) = I_0 ln 2 + 2 sum_k (-1)^k I_k T_k(tau)/k is the log potential of e^{-x/mu} (exact),
     // and F_reg = R - ln eps (KernelTable::regular_pair). Psi is analytic: Gauss rules converge fast.
     const int q = std::max(2 * n + 32, thin_layer_size(p));
-    const std::vector<double> th = chebyshev_angles(q), x = chebyshev_nodes(q);
+    const std::vector<double> th = chebyshev_angles(q), x = chebyshev_nodes(q), sines = quarter_angle_sines(q);
+    const double log_eps = std::log(p.eps), h = M_PI / q;
     std::vector<double> psi(q, 0.0);
-    for (int j = 0; j < q; ++j)
+    for (int j = 0; j < q; ++j) {
+        double own = 0.0;  // psi[j] summed locally: the row j is a dot product
         for (int i = j; i < q; ++i) {
             const KernelTable::Pair r = kernel.regular_pair(x[j] - x[i]);  // x_j >= x_i
-            psi[j] += (M_PI / q) * (r.plus - std::log(p.eps));
-            if (i != j) psi[i] += (M_PI / q) * (r.minus - std::log(p.eps));
+            own += r.plus - log_eps;
+            if (i != j) psi[i] += h * (r.minus - log_eps);
         }
+        psi[j] += h * own;
+    }
     if (p.viscous()) {
         const std::vector<double> b = exponential_chebyshev_coefficients(60, 1.0 / p.mu);  // e^{-x/mu}
+        const long period = 4L * q;
         for (int j = 0; j < q; ++j) {
             double L = b[0] * std::log(2.0);
-            for (int m = 1; m < 60; ++m) L += b[m] * std::cos(m * th[j]) / m;
+            const long step = 2L * j + 1;  // cos(m th_j) = sin(pi (m (2j+1) + q)/(2q))
+            long a = q + step;
+            if (a >= period) a -= period;
+            for (int m = 1; m < 60; ++m) {
+                L += b[m] * sines[a] / m;
+                a += step;
+                if (a >= period) a -= period;
+            }
             psi[j] += p.kl * (M_PI * std::log(2.0) - M_PI * std::exp(x[j] / p.mu) * L);
         }
     }
-    return density_moment(phi, th, psi);
+    return density_moment(phi, th, psi, sines);
 }
 
 

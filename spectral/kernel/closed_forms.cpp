@@ -3,6 +3,7 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_sf_expint.h>
 
+#include <array>
 #include <cmath>
 
 #include "punchkit/errors.hpp"
@@ -19,6 +20,14 @@ constexpr double one_minus_y_over_sinh[] = {
     -0.00020998677248677248677, 0.000021336045641601197157, -2.1633474427786597099e-6,
     2.1923271344567640864e-7,  -2.2213930853920414559e-8, 2.2507674795567867297e-9,
     -2.2805107707218211705e-10, 2.3106421580996967376e-11, -2.3411704028931946797e-12};
+
+// 1/n for the power series below: a multiplication per term instead of a division.
+constexpr int series_terms = 80;
+constexpr auto reciprocal = [] {
+    std::array<double, series_terms> r{};
+    for (int n = 1; n < series_terms; ++n) r[n] = 1.0 / n;
+    return r;
+}();
 
 // GSL's handler is bypassed for these calls (detail::QuietGsl): the status is checked here.
 double checked(int status, const gsl_sf_result& r, const char* what) {
@@ -63,8 +72,8 @@ double ein(double z) {
     }
     double term = 1.0, sum = 0.0;  // term = z^n / n!
     for (int n = 1; n < 40; ++n) {
-        term *= z / n;
-        const double add = (n % 2 ? 1.0 : -1.0) * term / n;
+        term *= z * reciprocal[n];
+        const double add = (n % 2 ? 1.0 : -1.0) * term * reciprocal[n];
         sum += add;
         if (std::fabs(add) < 1e-18 * std::fabs(sum)) break;
     }
@@ -74,9 +83,9 @@ double ein(double z) {
 EvenOddPair f4_regular_pair(double s) {
     // Ein(s) = A - B, Ein(-s) = -A - B with A = sum_{n odd} s^n/(n n!), B = sum_{n even} s^n/(n n!).
     double term = 1.0, odd = 0.0, even = 0.0;
-    for (int n = 1; n < 80; ++n) {
-        term *= s / n;
-        const double add = term / n;
+    for (int n = 1; n < series_terms; ++n) {
+        term *= s * reciprocal[n];
+        const double add = term * reciprocal[n];
         (n % 2 ? odd : even) += add;
         if (std::fabs(add) < 1e-18 * (std::fabs(odd) + std::fabs(even))) break;
     }

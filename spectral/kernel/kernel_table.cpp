@@ -123,16 +123,20 @@ KernelTable::Pieces KernelTable::pieces(double w, bool need_derivative) const {
     Pieces q{};
     q.t = w / p_.eps;
     const double at = std::fabs(q.t);
+    // One stencil at |t| for both tables (same grid step, symmetric viscous grid): B at t < 0 from the
+    // mirrored nodes, as in local().
+    UniformGrid::Stencil st;
     if (at <= ElasticTable::asymptotic_limit) {
-        const auto st = elastic_->grid().stencil(at);
+        st = elastic_->grid().stencil(at);
         q.f1 = elastic_->F1(st);
         if (need_derivative) q.df1 = (q.t < 0 ? -1.0 : 1.0) * elastic_->dF1dt(st);
     } else {
+        if (viscous_) st = viscous_->grid().stencil(at);
         q.f1 = std::log(at);
         q.df1 = 1.0 / q.t;
     }
     if (viscous_) {
-        q.b = B(q.t);
+        q.b = q.t < 0 ? viscous_->B_mirrored(st) : viscous_->B(st);
         q.f4 = f4(w / p_.mu);
     }
     return q;
@@ -144,6 +148,17 @@ double KernelTable::K2(double w) const {
 }
 
 double KernelTable::F(double w) const {
+    if (!bx_.empty()) {
+        // F = F1 + kl [B + F4(s) - gamma], F4(s) - gamma = E4(s) - gamma + expm1(s) ln|s|: with the table
+        // bx = B + (E4 - gamma) - expm1 ln mu, F = F1 + kl [bx + expm1(s) ln|w|] (one stencil, two dot products).
+        check_w(w);
+        const double abs_w = std::fabs(w), t = abs_w / p_.eps;
+        const bool near = t <= ElasticTable::asymptotic_limit;  // else F1 = ln t
+        const UniformGrid::Stencil st = near ? elastic_->grid().stencil(t) : viscous_->grid().stencil(t);
+        const double f1 = near ? elastic_->F1(st) : std::log(t);
+        const double x = w < 0 ? viscous_->mirrored_apply(bx_, st) : viscous_->grid().apply(bx_, st);
+        return f1 + p_.kl * (w == 0.0 ? x : x + std::expm1(w / p_.mu) * std::log(abs_w));
+    }
     const Pieces q = pieces(w, false);
     return viscous_ ? q.f1 + p_.kl * q.k2() : q.f1;
 }
@@ -213,7 +228,7 @@ KernelValues KernelTable::all(double w) const {
         v.F2 = F2(q.t);
         v.F3 = F3(q.t);
         v.K2 = q.k2();
-        v.F = q.f1 + p_.kl * v.K2;
+        v.F = bx_.empty() ? q.f1 + p_.kl * v.K2 : F(w);  // the same value as F(w)
         v.dFdw = w == 0.0 ? nan : q.df1 / p_.eps + (p_.kl / p_.mu) * (s + q.f4 + std::log(std::fabs(w / p_.mu)));
         v.G = -q.df1 / p_.eps - (p_.kl / p_.mu) * (s + q.f4);
     }

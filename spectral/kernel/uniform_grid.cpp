@@ -22,7 +22,7 @@ UniformGrid::Stencil UniformGrid::stencil(double t) const {
     // Lagrange weights l_j(theta) = c_j prod_{i != j} (theta - i) from prefix and suffix products:
     // no divisions, exact at the nodes.
     Stencil s;
-    const double x = t / step_;
+    const double x = t * inv_step_;
     const long k = static_cast<long>(std::floor(x));
     s.first = k - (points / 2 - 1);
     if (s.first < first_) s.first = first_;

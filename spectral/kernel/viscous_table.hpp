@@ -19,6 +19,8 @@ public:
     double B(const UniformGrid::Stencil& s) const { return grid_.apply(b_, s); }
     /// B at -t from the stencil of t (the grid is symmetric about 0): mirrored nodes, reversed weights.
     double B_mirrored(const UniformGrid::Stencil& s) const { return mirrored(b_, s); }
+    /// Any node array v on this grid at -t from the stencil of t.
+    double mirrored_apply(const std::vector<double>& v, const UniformGrid::Stencil& s) const { return mirrored(v, s); }
     /// Tables of E4(t/c) - gamma and expm1(t/c) for the spectral remainders; present when |t/c| <= 3
     /// over the table (mu >= w_max/3), else the closed forms are evaluated directly.
     bool has_exponential_tables() const noexcept { return !e4_.empty(); }

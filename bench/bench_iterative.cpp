@@ -1,0 +1,122 @@
+// Issue 18 item 7: GMRES preconditioned by the exact log operator against the dense LU the solvers use,
+// for the parabolic system (4.14) A phi = r, A = I - M (rows 1..n), M = (kl/mu) E' a E + H/pi (spectral,
+// mu >= 1). The preconditioner is the exact banded log part P = I - (kl/mu) (E' a E) (rows 1..n), factored
+// sparsely once per solve; the matrix-vector products are dense (the smooth remainder H has no structure an
+// FFT could use at these sizes without re-deriving the assembly). Both benchmarks take the assembled A
+// (assembly excluded: it is the same for both). Counters: iterations, rel_residual, error (max |phi_gmres -
+// phi_lu| / max |phi_lu|). Run: ./build/bench/bench_iterative --benchmark_repetitions=3
+// --benchmark_enable_random_interleaving=true
+#include "bench_main.hpp"
+
+#include <Eigen/Dense>
+#include <Eigen/SparseLU>
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <unsupported/Eigen/IterativeSolvers>
+
+#include "punchkit/kernel.hpp"
+#include "solvers/src/dense_lu.hpp"
+#include "spectral/assembly/coefficient_matrices.hpp"
+#include "spectral/assembly/parabolic_system.hpp"
+
+using namespace punchkit;
+
+namespace {
+double min_of(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
+const LayerParameters paper{1.8, 0.25, 600, 1000};
+const KernelTable& kernel() {
+    static const KernelTable k(paper);
+    return k;
+}
+
+struct System {
+    Eigen::MatrixXd A;                       // I - M.bottomRows(n)
+    Eigen::SparseMatrix<double> P;           // I - (kl/mu) (E' a E).bottomRows(n): the exact log operator
+    Eigen::VectorXd rhs;
+};
+const System& parabolic(int n) {
+    static std::map<int, System> cache;
+    auto it = cache.find(n);
+    if (it != cache.end()) return it->second;
+    System s;
+    const Eigen::MatrixXd M = parabolic_system_matrix(kernel(), n, Variant::spectral);
+    s.A = Eigen::MatrixXd::Identity(n, n) - M.bottomRows(n);
+    const int pad = 40, mid = n + pad;
+    const double z = 1.0 / paper.mu, k = paper.kl / paper.mu;
+    const Eigen::SparseMatrix<double> E = sine_exponential_multiplier_sparse(mid, n, z);
+    const Eigen::SparseMatrix<double> a = log_coefficient_matrix_sparse(mid + 1, mid, 1.0);
+    const Eigen::SparseMatrix<double> Ep = cosine_exponential_multiplier_sparse(n + 1, mid + 1, z);
+    const Eigen::SparseMatrix<double> L = Ep * (a * E);
+    Eigen::SparseMatrix<double> I(n, n);
+    I.setIdentity();
+    s.P = I - k * Eigen::SparseMatrix<double>(L.bottomRows(n));
+    s.P.makeCompressed();
+    s.rhs = Eigen::VectorXd::Zero(n);
+    s.rhs(0) = std::sqrt(M_PI / 2.0);
+    return cache.emplace(n, std::move(s)).first->second;
+}
+
+// Eigen preconditioner interface around a sparse LU of the exact log operator.
+class LogPreconditioner {
+public:
+    using StorageIndex = int;
+    LogPreconditioner() = default;
+    template <class Mat>
+    LogPreconditioner& analyzePattern(const Mat&) { return *this; }
+    template <class Mat>
+    LogPreconditioner& factorize(const Mat&) { return *this; }
+    template <class Mat>
+    LogPreconditioner& compute(const Mat&) { return *this; }
+    void set(const Eigen::SparseMatrix<double>& P) {
+        lu_.analyzePattern(P);
+        lu_.factorize(P);
+    }
+    template <class Rhs>
+    Eigen::VectorXd solve(const Eigen::MatrixBase<Rhs>& b) const { return lu_.solve(b); }
+    Eigen::ComputationInfo info() const { return Eigen::Success; }
+
+private:
+    Eigen::SparseLU<Eigen::SparseMatrix<double>> lu_;
+};
+
+void BM_ParabolicDenseLU(benchmark::State& state) {
+    const int n = static_cast<int>(state.range(0));
+    const System& s = parabolic(n);
+    Eigen::VectorXd phi;
+    for (auto _ : state) {
+        const detail::DenseLU lu(s.A);
+        phi = lu.solve(s.rhs);
+        benchmark::DoNotOptimize(phi.data());
+    }
+    state.counters["rel_residual"] = (s.A * phi - s.rhs).norm() / s.rhs.norm();
+}
+
+void BM_ParabolicGMRES(benchmark::State& state) {
+    const int n = static_cast<int>(state.range(0));
+    const System& s = parabolic(n);
+    Eigen::VectorXd phi;
+    long iterations = 0;
+    for (auto _ : state) {
+        Eigen::GMRES<Eigen::MatrixXd, LogPreconditioner> gmres;
+        gmres.preconditioner().set(s.P);
+        gmres.setTolerance(1e-15);
+        gmres.set_restart(200);
+        gmres.setMaxIterations(400);
+        gmres.compute(s.A);
+        phi = gmres.solve(s.rhs);
+        iterations = gmres.iterations();
+        benchmark::DoNotOptimize(phi.data());
+    }
+    const Eigen::VectorXd ref = detail::DenseLU(s.A).solve(s.rhs);
+    state.counters["iterations"] = static_cast<double>(iterations);
+    state.counters["rel_residual"] = (s.A * phi - s.rhs).norm() / s.rhs.norm();
+    state.counters["error"] = (phi - ref).cwiseAbs().maxCoeff() / ref.cwiseAbs().maxCoeff();
+}
+BENCHMARK(BM_ParabolicDenseLU)->RangeMultiplier(2)->Range(64, 2048)->Unit(benchmark::kMillisecond)->UseRealTime()
+    ->ComputeStatistics("min", min_of);
+BENCHMARK(BM_ParabolicGMRES)->RangeMultiplier(2)->Range(64, 2048)->Unit(benchmark::kMillisecond)->UseRealTime()
+    ->ComputeStatistics("min", min_of);
+}  // namespace
+
+PUNCHKIT_BENCHMARK_MAIN()
