@@ -10,3 +10,7 @@ target_link_libraries(bench_parallel PRIVATE punchkit_internal benchmark::benchm
 target_compile_options(bench_parallel PRIVATE ${PUNCHKIT_WARNINGS})
 add_executable(bench_iterative bench_iterative.cpp)
 target_link_libraries(bench_iterative PRIVATE punchkit_internal benchmark::benchmark)
+target_compile_options(bench_iterative PRIVATE ${PUNCHKIT_WARNINGS})
+add_executable(bench_sweep bench_sweep.cpp)
+target_link_libraries(bench_sweep PRIVATE punchkit_internal benchmark::benchmark)
+target_compile_options(bench_sweep PRIVATE ${PUNCHKIT_WARNINGS})

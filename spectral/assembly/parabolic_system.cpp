@@ -173,7 +173,7 @@ double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::Vec
     // Spectral: Psi = sum_i (pi/q) F_reg(tau - x_i) + kl [pi ln 2 - pi e^{tau/mu} L(tau)], where
     // L(tau) = I_0 ln 2 + 2 sum_k (-1)^k I_k T_k(tau)/k is the log potential of e^{-x/mu} (exact),
     // and F_reg = R - ln eps (KernelTable::regular_pair). Psi is analytic: Gauss rules converge fast.
-    const int q = std::max(2 * n + 32, thin_layer_size(p));
+    const int q = grid_size(p, n, true);  // the assembly's grid (system_matrix_of): the same resolution of the kernel
     const std::vector<double> th = chebyshev_angles(q), x = chebyshev_nodes(q), sines = quarter_angle_sines(q);
     const double log_eps = std::log(p.eps), h = M_PI / q;
     std::vector<double> psi(q, 0.0);

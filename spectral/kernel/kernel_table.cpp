@@ -211,6 +211,15 @@ KernelTable::Pair KernelTable::G_pair(double abs_w) const {
 }
 
 KernelTable::Pair KernelTable::derivative_regular_pair(double abs_w) const {
+    if (!bx_.empty()) {  // local() and viscous_remainder() inlined by hand: one stencil, four dot products
+        check_w(abs_w);
+        const double t = abs_w / p_.eps;
+        const bool near = t <= ElasticTable::asymptotic_limit;  // else F1 = ln t, F1' = 1/t
+        const UniformGrid::Stencil st = near ? elastic_->grid().stencil(t) : viscous_->grid().stencil(t);
+        const double f1 = near ? elastic_->F1(st) : std::log(t), df1 = near ? elastic_->dF1dt(st) : 1.0 / t;
+        const double d = -df1 / p_.eps, k = p_.kl / p_.mu, base = -f1 - log_eps_;
+        return {d - k * (base + viscous_->grid().apply(bx_, st)), -d - k * (base + viscous_->mirrored_apply(bx_, st))};
+    }
     const Local l = local(abs_w, bx_.empty());
     const double d = -l.df1 / p_.eps;
     if (!viscous_) return {d, -d};
@@ -244,6 +253,14 @@ KernelTable::Pair KernelTable::F_pair(double abs_w) const {
 KernelTable::Pair KernelTable::regular_pair(double abs_w) const {
     // R = ln eps + F1 + kl [B + (E4(s) - gamma) - (e^s - 1) ln mu]: every bracketed term is small
     // when mu is large, so nothing cancels.
+    if (!bx_.empty()) {  // the lookups of local() without F1' (not needed here): one stencil, three dot products
+        check_w(abs_w);
+        const double t = abs_w / p_.eps;
+        const bool near = t <= ElasticTable::asymptotic_limit;  // else F1 = ln t
+        const UniformGrid::Stencil st = near ? elastic_->grid().stencil(t) : viscous_->grid().stencil(t);
+        const double base = log_eps_ + (near ? elastic_->F1(st) : std::log(t));
+        return {base + p_.kl * viscous_->grid().apply(bx_, st), base + p_.kl * viscous_->mirrored_apply(bx_, st)};
+    }
     const Local l = local(abs_w, bx_.empty());
     const double base = log_eps_ + l.f1;
     if (!viscous_) return {base, base};
