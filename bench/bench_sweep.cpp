@@ -2,7 +2,7 @@
 // process (arg 1: g computed). The grid is the README's 400-case sweep: kappa 1.8, kl 1000, 10 eps values
 // (0.25 .. 128, doubling) x 40 mu values (1 .. 1e4, log-spaced), n = 64 with the error estimate, one thread,
 // the kernel cache cleared at the start of every iteration (tables built as in a fresh `punchkit sweep`).
-// Counter ms_per_case (CPU). Ratios in one run: --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true
+// CPU per case: the CPU time / 400. Ratios in one run: --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true
 #include "bench_main.hpp"
 
 #include <omp.h>
@@ -43,8 +43,7 @@ void BM_ParabolicSweep(benchmark::State& state) {
         }
     }
     benchmark::DoNotOptimize(sum);
-    state.counters["ms_per_case"] = benchmark::Counter(grid.size() * 1e-3, benchmark::Counter::kIsIterationInvariantRate |
-                                                                               benchmark::Counter::kInvert);
+    state.counters["cases"] = static_cast<double>(grid.size());
     state.SetLabel(g ? "a, gamma, e, g" : "a, gamma, e");
 }
 BENCHMARK(BM_ParabolicSweep)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->ComputeStatistics("min", min_of);
