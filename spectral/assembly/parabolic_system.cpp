@@ -177,15 +177,19 @@ double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::Vec
     const std::vector<double> th = chebyshev_angles(q), x = chebyshev_nodes(q), sines = quarter_angle_sines(q);
     const double log_eps = std::log(p.eps), h = M_PI / q;
     std::vector<double> psi(q, 0.0);
-    for (int j = 0; j < q; ++j) {
-        double own = 0.0;  // psi[j] summed locally: the row j is a dot product
-        for (int i = j; i < q; ++i) {
+    // x_{q-1-k} = -x_k, so the pair (j, i) and its mirror (q-1-i, q-1-j) have the same difference (to
+    // rounding): one lookup serves both.
+    for (int j = 0; j < q; ++j)
+        for (int i = j; i + j <= q - 1; ++i) {
             const KernelTable::Pair r = kernel.regular_pair(x[j] - x[i]);  // x_j >= x_i
-            own += r.plus - log_eps;
-            if (i != j) psi[i] += h * (r.minus - log_eps);
+            const double plus = h * (r.plus - log_eps), minus = h * (r.minus - log_eps);
+            psi[j] += plus;
+            if (i != j) psi[i] += minus;
+            if (i + j != q - 1) {
+                psi[q - 1 - i] += plus;
+                if (i != j) psi[q - 1 - j] += minus;
+            }
         }
-        psi[j] += h * own;
-    }
     if (p.viscous()) {
         const std::vector<double> b = exponential_chebyshev_coefficients(60, 1.0 / p.mu);  // e^{-x/mu}
         const long period = 4L * q;
