@@ -136,7 +136,9 @@ TEST(Spectrum, EqualLambdaTermsAddUp) {
         const KernelTable split(LayerParameters::with_spectrum(1.8, eps, {{300, mu}, {700, mu}})),
             merged(LayerParameters{1.8, eps, mu, 1000});
         EXPECT_EQ(split.term_count(), 2);
-        expect_kernels_equal(split, merged, 1e-13);
+        // the one-term F has its own fast formula (one stencil on B + E4 - expm1 ln mu): the two paths round
+        // differently, and kl = 1000 multiplies K2's ~1e-15 rounding (seen: 4.4e-13 in F at w = 2)
+        expect_kernels_equal(split, merged, 1e-12);
         const FlatPunchSolution a = solve_flat_punch(split, {.n = 48}), b = solve_flat_punch(merged, {.n = 48});
         EXPECT_NEAR(a.P_per_g, b.P_per_g, 1e-13 * b.P_per_g);
         EXPECT_NEAR(a.e_over_a, b.e_over_a, 1e-13);
