@@ -15,6 +15,7 @@
 #include "plot.hpp"
 #include "punchkit/errors.hpp"
 #include "spectral/assembly/coefficient_matrices.hpp"
+#include "spectral/assembly/collocation_matrix.hpp"
 #include "spectral/assembly/parabolic_system.hpp"
 #include "punchkit/flat_punch.hpp"
 #include "punchkit/parabolic_punch.hpp"
@@ -91,11 +92,11 @@ void add_bench_report_command(CLI::App& app, Command& cmd) {
     auto max_n = std::make_shared<int>(2048);
     CLI::App* sub = app.add_subcommand("bench-report", "Error against run time, assembly against LU, scaling exponents");
     sub->add_option("--out", *out_dir, "output directory")->capture_default_str();
-    add_integer(*sub, "--max-n", *max_n, 16, 4096, "largest N (powers of two from 8)");
+    add_integer(*sub, "--max-n", *max_n, 16, largest_n, "largest N (powers of two from 8)");
     sub->callback([out_dir, max_n, &cmd] {
         cmd.report = true;
         cmd.action = [out_dir, max_n](bool dry_run) {
-            require_in_range("max-n", *max_n, 16, 4096);
+            require_in_range("max-n", *max_n, 16, largest_n);
             if (dry_run) return Output{};
             OutputDir dir(*out_dir, "out");  // checked before anything is computed
             std::vector<Sample> samples;

@@ -168,10 +168,10 @@ std::vector<double> parse_points(const std::string& text, const char* option) {
 void add_punch_options(CLI::App& sub, PunchArgs& a, const std::string& x_default) {
     a.x = x_default;
     add_layer_options(sub, a.p);
-    add_integer(sub, "--n", a.n, 2, 4096, "collocation points / modes N");
+    add_integer(sub, "--n", a.n, 2, largest_n, "collocation points / modes N");
     sub.add_option("--tol", a.tol, "target relative error: double N from --n until the estimate is below it (N <= --max-n); "
                                    "exit code 4 when it is not reached");
-    add_integer(sub, "--max-n", a.max_n, 4, 4096, "the largest N that --tol may use");
+    add_integer(sub, "--max-n", a.max_n, 4, largest_n, "the largest N that --tol may use");
     sub.add_option("--variant", a.variant, "spectral (singular part exact) or paper (as written)")->capture_default_str();
     sub.add_option("--nodes", a.nodes,
                    "spectral variant: auto, chebyshev or sine-mapped (x = sin(pi c/2), edge-clustered; auto uses it for "
@@ -202,7 +202,7 @@ void PunchArgs::check() {
     if (nd == Nodes::sine_mapped && v != Variant::spectral) throw InvalidParameter("nodes", nodes, "auto or chebyshev with --variant paper");
     xs = parse_number_list(x, "x");
     for (double xv : xs) require_in_range("x", xv, -1.0, 1.0);
-    require_in_range("n", n, 2, 4096);
+    require_in_range("n", n, 2, largest_n);
     if (tol != 0) require_in_range("tol", tol, 1e-15, 1.0);
     if (max_n < n) throw InvalidParameter("max-n", max_n, ">= --n (" + std::to_string(n) + ")");
 }

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "output.hpp"
-#include "spectral/assembly/collocation_matrix.hpp"
+#include "punchkit/schemes.hpp"
 #include "punchkit/parameters.hpp"
 
 namespace punchkit::app {
@@ -43,7 +43,7 @@ struct PunchArgs {
     LayerParameters p;
     int n = 64;
     double tol = 0;  ///< > 0: double n from --n until the estimate is below tol (at most max_n)
-    int max_n = 4096;
+    int max_n = largest_n;
     std::string variant = "spectral";
     std::string nodes = "auto";
     std::string x;

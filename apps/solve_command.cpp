@@ -253,9 +253,9 @@ void add_solve_command(CLI::App& app, Command& cmd) {
                         "--lambda, --beta, --kl, --G, --nu (at most " + std::to_string(max_spectrum_terms) + " terms)");
     material->excludes(kl);
     for (const char* o : {"--lambda", "--beta", "--G", "--nu"}) material->excludes(sub->get_option(o));
-    add_integer(*sub, "--n", c.n, 2, 4096, "modes / collocation points");
+    add_integer(*sub, "--n", c.n, 2, largest_n, "modes / collocation points");
     sub->add_option("--tol", c.tol, "target relative error: double n until the estimate is below it; exit code 4 if not");
-    add_integer(*sub, "--max-n", c.max_n, 4, 4096, "the largest n that --tol may use");
+    add_integer(*sub, "--max-n", c.max_n, 4, largest_n, "the largest n that --tol may use");
     sub->add_option("--variant", args->variant, "spectral or paper")->capture_default_str();
     sub->add_option("--nodes", args->nodes, "auto, chebyshev or sine-mapped (spectral variant)")->capture_default_str();
     sub->add_option("--contact", args->contact, "rectangular: full (linear) or unilateral (unknown contact zone)")

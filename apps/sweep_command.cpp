@@ -302,7 +302,7 @@ void add_sweep_command(CLI::App& app, Command& cmd) {
                     "a retardation spectrum KL:MU[,KL:MU...] instead of --kl: the --mu values are then mu_0, the first term's, "
                     "and every mu_i is scaled with it (mu_i = lambda_i V/a: the mu axis is the speed); the kl column is sum kl_i")
         ->excludes(kl);
-    add_integer(*sub, "--n", args->n, 2, 4096, "modes / collocation points");
+    add_integer(*sub, "--n", args->n, 2, largest_n, "modes / collocation points");
     sub->add_option("--variant", args->variant, "spectral or paper")->capture_default_str();
     sub->add_option("--nodes", args->nodes, "auto, chebyshev or sine-mapped (spectral variant)")->capture_default_str();
     sub->add_option("--outputs", args->outputs, "comma-separated outputs (default: all of the punch)");

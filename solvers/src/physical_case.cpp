@@ -40,9 +40,10 @@ void PhysicalCase::validate() const {
         if (!(beta <= lambda)) throw InvalidParameter("beta", beta, "<= lambda (so that k lambda = lambda/beta - 1 >= 0)");
     }
     }
-    if (n < 2 || n > 4096) throw InvalidParameter("n", n, "an integer in [2, 4096]");
+    if (n < 2 || n > largest_n) throw InvalidParameter("n", n, "an integer in [2, " + std::to_string(largest_n) + "]");
     if (tol != 0) require_in_range("tol", tol, 1e-15, 1.0);
-    if (max_n < n || max_n > 4096) throw InvalidParameter("max-n", max_n, "an integer in [n, 4096]");
+    if (max_n < n || max_n > largest_n)
+        throw InvalidParameter("max-n", max_n, "an integer in [n, " + std::to_string(largest_n) + "]");
     if (unilateral && punch != "rectangular") throw InvalidParameter("contact", "unilateral", "full for the parabolic punch");
     if (unilateral && tol > 0) throw InvalidParameter("tol", tol, "not given with unilateral contact (choose n)");
     if (nodes == Nodes::sine_mapped && variant != Variant::spectral)
