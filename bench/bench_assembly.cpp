@@ -24,14 +24,9 @@
 #include "spectral/bases/mapped_log_matrix.hpp"
 
 using namespace punchkit;
+using namespace punchkit::bench;
 
 namespace {
-double min_of(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
-const LayerParameters paper{1.8, 0.25, 600, 1000};
-const KernelTable& kernel() {
-    static const KernelTable k(paper);
-    return k;
-}
 PairKernel H() {
     return [](double w) { return kernel().derivative_regular_pair(w); };
 }

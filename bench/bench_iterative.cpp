@@ -21,15 +21,9 @@
 #include "spectral/assembly/parabolic_system.hpp"
 
 using namespace punchkit;
+using namespace punchkit::bench;
 
 namespace {
-double min_of(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
-const LayerParameters paper{1.8, 0.25, 600, 1000};
-const KernelTable& kernel() {
-    static const KernelTable k(paper);
-    return k;
-}
-
 struct System {
     Eigen::MatrixXd A;                       // I - M.bottomRows(n)
     Eigen::SparseMatrix<double> P;           // I - (kl/mu) (E' a E).bottomRows(n): the exact log operator

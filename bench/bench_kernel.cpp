@@ -10,10 +10,9 @@
 #include "punchkit/reference_kernel.hpp"
 
 using namespace punchkit;
+using namespace punchkit::bench;
 
 namespace {
-const LayerParameters paper{1.8, 0.25, 600, 1000};
-
 std::vector<double> points(int n) {
     std::vector<double> w(n);
     for (int i = 0; i < n; ++i) w[i] = -2.0 + 4.0 * (i + 0.5) / n;

@@ -8,6 +8,8 @@
 //       --benchmark_report_aggregates_only=true   (one command line; see README "Performance")
 // Waiting policy: as in the punchkit program, OMP_WAIT_POLICY=passive unless the environment sets it.
 #include <benchmark/benchmark.h>
+
+#include "bench_main.hpp"
 #include <omp.h>
 
 #include <algorithm>
@@ -26,9 +28,9 @@
 #include "solvers/src/scheme_policy.hpp"
 
 using namespace punchkit;
+using namespace punchkit::bench;
 
 namespace {
-
 int default_threads = 1;
 
 // Sets the calling thread's OpenMP thread count for one benchmark, restores it after.
@@ -40,13 +42,7 @@ struct Threads {
     ~Threads() { omp_set_num_threads(default_threads); }
 };
 
-double min_of(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
 
-const LayerParameters paper{1.8, 0.25, 600, 1000};
-const KernelTable& kernel() {
-    static const KernelTable k(paper);
-    return k;
-}
 const KernelTable& thin_kernel() {  // eps = 0.05: regular part on the fine grid (add_fine_rows)
     static const KernelTable k({1.8, 0.05, 600, 1000});
     return k;

@@ -16,10 +16,9 @@
 #include "punchkit/parabolic_punch.hpp"
 
 using namespace punchkit;
+using namespace punchkit::bench;
 
 namespace {
-double min_of(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
-
 std::vector<LayerParameters> cases() {
     std::vector<LayerParameters> c;
     for (int e = 0; e < 10; ++e)
