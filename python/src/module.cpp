@@ -146,6 +146,13 @@ py::object map_array(py::handle x, const char* name, F&& f) {
     return out;
 }
 
+// A KernelTable member function of one variable (named `name` in errors) on arrays of any shape; the member is a
+// template argument so that the per-element call stays direct (inlinable) in the loop.
+template <double (KernelTable::*f)(double) const>
+auto on_arrays(const char* name) {
+    return [name](const KernelTable& k, py::handle x) { return map_array(x, name, [&k](double v) { return (k.*f)(v); }); };
+}
+
 py::array_t<double> to_numpy(const std::vector<double>& v) {
     py::array_t<double> a(static_cast<py::ssize_t>(v.size()));
     std::copy(v.begin(), v.end(), a.mutable_data());
@@ -153,18 +160,16 @@ py::array_t<double> to_numpy(const std::vector<double>& v) {
 }
 
 // ------------------------------------------------------------------------------------------------ solutions
-// The solution structs with what the CLI adds to them: the scheme string and whether a tolerance was met
-// (the CLI's "resolved" = tolerance met and error estimate <= 1e-6).
+// The solution structs with what the CLI adds to them: whether a tolerance was met (the CLI's "resolved" =
+// tolerance met and error estimate <= 1e-6).
 struct Parabolic {
     ParabolicPunchSolution s;
-    std::string scheme;
     bool tolerance_met = true;
     bool resolved() const { return tolerance_met && s.resolved(); }
 };
 
 struct Rectangular {
     FlatPunchSolution s;
-    std::string scheme;
     bool tolerance_met = true;
     bool resolved() const { return tolerance_met && s.resolved(); }
 };
@@ -206,7 +211,6 @@ Parabolic solve_parabolic(double kappa, double eps, double mu, double kl, int n,
                                    .nodes = o.nodes};
     Parabolic r;
     r.s = o.tol ? solve_parabolic_punch_to_tolerance(kernel, *o.tol, po, o.max_n) : solve_parabolic_punch(kernel, po);
-    r.scheme = r.s.scheme;
     r.tolerance_met = !o.tol || r.s.error_estimate <= *o.tol;
     return r;
 }
@@ -234,8 +238,7 @@ py::object solve_rectangular(double kappa, double eps, double mu, double kl, int
         py::gil_scoped_release release;
         const KernelTable kernel(o.p);
         r.s = o.tol ? solve_flat_punch_to_tolerance(kernel, *o.tol, fo, o.max_n) : solve_flat_punch(kernel, fo);
-        r.scheme = r.s.scheme;
-        r.tolerance_met = !o.tol || std::max(r.s.error_P, r.s.error_e) <= *o.tol;  // as the CLI: tol judges P and e
+            r.tolerance_met = !o.tol || std::max(r.s.error_P, r.s.error_e) <= *o.tol;  // as the CLI: tol judges P and e
     }
     return py::cast(std::move(r));
 }
@@ -597,26 +600,26 @@ in all(), F2, F3, K2 when kl = 0 (not computed).)")
             return "punchkit.Kernel(" + k.parameters().describe() + ")";
         })
         .def(
-            "F", [](const KernelTable& k, py::handle w) { return map_array(w, "w", [&k](double x) { return k.F(x); }); },
+            "F", on_arrays<&KernelTable::F>("w"),
             py::arg("w"), "F(w) = F1(w/eps) + kl K2(w), the regular part of the kernel (eq 2.4).")
         .def(
-            "dFdw", [](const KernelTable& k, py::handle w) { return map_array(w, "w", [&k](double x) { return k.dFdw(x); }); },
+            "dFdw", on_arrays<&KernelTable::dFdw>("w"),
             py::arg("w"),
             "dF/dw = F1'(t)/eps + (kl/mu)(F2 + F3 + F4 + ln|w/mu|) (eq 2.4 differentiated; NaN at w = 0 when kl > 0).")
         .def(
-            "G", [](const KernelTable& k, py::handle w) { return map_array(w, "w", [&k](double x) { return k.G(x); }); },
+            "G", on_arrays<&KernelTable::G>("w"),
             py::arg("w"), "G(w) = -F1'(t)/eps - (kl/mu)(F2 + F3 + F4(w/mu)) = -dF/dw + (kl/mu) ln|w/mu| (section 4, continuous).")
         .def(
-            "K2", [](const KernelTable& k, py::handle w) { return map_array(w, "w", [&k](double x) { return k.K2(x); }); },
+            "K2", on_arrays<&KernelTable::K2>("w"),
             py::arg("w"), "K2(w) = int_0^inf e^{-y} K1(w/eps + (mu/eps) y) dy, the viscous kernel (eq 2.3); needs kl > 0.")
         .def(
-            "F1", [](const KernelTable& k, py::handle t) { return map_array(t, "t", [&k](double x) { return k.F1(x); }); },
+            "F1", on_arrays<&KernelTable::F1>("t"),
             py::arg("t"), "F1(t) = K1(t) + ln|t|, the elastic kernel's regular part (eq 2.2), any finite t = w/eps.")
         .def(
-            "F2", [](const KernelTable& k, py::handle t) { return map_array(t, "t", [&k](double x) { return k.F2(x); }); },
+            "F2", on_arrays<&KernelTable::F2>("t"),
             py::arg("t"), "F2(t), the even part of the viscous kernel's regular part (eq 2.5), |t| <= w_max/eps; needs kl > 0.")
         .def(
-            "F3", [](const KernelTable& k, py::handle t) { return map_array(t, "t", [&k](double x) { return k.F3(x); }); },
+            "F3", on_arrays<&KernelTable::F3>("t"),
             py::arg("t"), "F3(t), the odd part of the viscous kernel's regular part (eq 2.5), |t| <= w_max/eps; needs kl > 0.")
         .def_static(
             "F4", [](py::handle s) { return map_array(s, "s", [](double x) { return KernelTable::F4(x); }); },
@@ -699,7 +702,7 @@ estimate is <= 1e-6 (and a tolerance given was met); scheme: which discretizatio
         .def_property_readonly("rho_g0", [](const Parabolic& r) { return r.s.rho_g0; }, "rho g0: the indentation at rho = 1")
         .def_property_readonly("error_estimate", [](const Parabolic& r) { return r.s.error_estimate; })
         .def_property_readonly("n", [](const Parabolic& r) { return r.s.n; }, "the number of modes used")
-        .def_property_readonly("scheme", [](const Parabolic& r) { return r.scheme; })
+        .def_property_readonly("scheme", [](const Parabolic& r) { return std::string(r.s.scheme); })
         .def_property_readonly("variant", [](const Parabolic& r) { return std::string(variant_name(r.s.variant)); })
         .def_property_readonly("kappa", [](const Parabolic& r) { return r.s.parameters.kappa; })
         .def_property_readonly("eps", [](const Parabolic& r) { return r.s.parameters.eps; })
@@ -721,7 +724,7 @@ estimate is <= 1e-6 (and a tolerance given was met); scheme: which discretizatio
         .def("__repr__", [](const Parabolic& r) {
             char buf[256];
             std::snprintf(buf, sizeof buf, "<punchkit.ParabolicSolution a=%.12g gamma=%.12g e=%.12g n=%d scheme=%s resolved=%s>",
-                          r.s.a, r.s.gamma, r.s.e, r.s.n, r.scheme.c_str(), r.resolved() ? "True" : "False");
+                          r.s.a, r.s.gamma, r.s.e, r.s.n, r.s.scheme, r.resolved() ? "True" : "False");
             return std::string(buf);
         });
 
@@ -760,7 +763,7 @@ Raises ValueError (punchkit.InvalidParameter) naming an invalid argument, punchk
         .def_property_readonly("error_Phi", [](const Rectangular& r) { return r.s.error_Phi; })
         .def_property_readonly("condition_estimate", [](const Rectangular& r) { return r.s.condition_estimate; })
         .def_property_readonly("n", [](const Rectangular& r) { return r.s.n; })
-        .def_property_readonly("scheme", [](const Rectangular& r) { return r.scheme; })
+        .def_property_readonly("scheme", [](const Rectangular& r) { return std::string(r.s.scheme); })
         .def_property_readonly("variant", [](const Rectangular& r) { return std::string(variant_name(r.s.variant)); })
         .def_property_readonly("contact", [](const Rectangular&) { return py::make_tuple(-1.0, 1.0); })
         .def_property_readonly("kappa", [](const Rectangular& r) { return r.s.parameters.kappa; })
@@ -782,7 +785,7 @@ Raises ValueError (punchkit.InvalidParameter) naming an invalid argument, punchk
         .def("__repr__", [](const Rectangular& r) {
             char buf[256];
             std::snprintf(buf, sizeof buf, "<punchkit.RectangularSolution P_per_g=%.12g e_over_a=%.12g n=%d scheme=%s resolved=%s>",
-                          r.s.P_per_g, r.s.e_over_a, r.s.n, r.scheme.c_str(), r.resolved() ? "True" : "False");
+                          r.s.P_per_g, r.s.e_over_a, r.s.n, r.s.scheme, r.resolved() ? "True" : "False");
             return std::string(buf);
         });
 

@@ -116,13 +116,18 @@ void add_fine_regular_part(const KernelTable& kernel, int n, double l, Eigen::Ma
     });
 }
 
+// A contact zone of half-length l in (0, 1] whose differences |w| <= 2 l the kernel's tables cover.
+void require_zone(const KernelTable& kernel, double l) {
+    if (!(l > 0 && l <= 1)) throw InvalidParameter("half_length", l, "in (0, 1]");
+    if (kernel.w_max() < 2.0 * l) throw InvalidParameter("w_max", kernel.w_max(), ">= 2 half_length");
+}
+
 }  // namespace
 
 Eigen::MatrixXd flat_punch_matrix(const KernelTable& kernel, int n, Variant variant, double l) {
     if (kernel.term_count() > 1)
         return superpose_spectrum(kernel, [&](const KernelTable& k) { return flat_punch_matrix(k, n, variant, l); });
-    if (!(l > 0 && l <= 1)) throw InvalidParameter("half_length", l, "in (0, 1]");
-    if (kernel.w_max() < 2.0 * l) throw InvalidParameter("w_max", kernel.w_max(), ">= 2 half_length");
+    require_zone(kernel, l);
     const LayerParameters& p = kernel.parameters();
     const std::vector<double> x = chebyshev_nodes(n);
     Eigen::MatrixXd A = log_operator_matrix(n);
@@ -226,8 +231,7 @@ void resample_edge_rows(const KernelTable& kernel, const SineMappedGrid& g, cons
 Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, double l, double beta) {
     if (kernel.term_count() > 1)
         return superpose_spectrum(kernel, [&](const KernelTable& k) { return sine_mapped_flat_punch_matrix(k, n, l, beta); });
-    if (!(l > 0 && l <= 1)) throw InvalidParameter("half_length", l, "in (0, 1]");
-    if (kernel.w_max() < 2.0 * l) throw InvalidParameter("w_max", kernel.w_max(), ">= 2 half_length");
+    require_zone(kernel, l);
     const LayerParameters& p = kernel.parameters();
     require_separable_split(p);
     const std::shared_ptr<const SineMappedGrid> grid = sine_mapped_grid(n, beta);
