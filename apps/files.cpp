@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -78,12 +79,14 @@ void write_file_atomic(const std::string& path, const std::string& content) {
 std::string read_file_prefix(const std::string& path, std::size_t max_bytes, const char* option, const std::string& shown) {
     std::FILE* f = std::fopen(path.c_str(), "rb");
     if (!f) throw InvalidParameter(option, shown, std::string("a readable file (") + std::strerror(errno) + ")");
-    std::string text(max_bytes + 1, '\0');
-    const std::size_t got = std::fread(text.data(), 1, text.size(), f);
+    std::string text;  // grown as read: a limit of hundreds of MB must not be allocated (and zeroed) up front
+    char chunk[65536];
+    std::size_t got = 0;
+    while (text.size() <= max_bytes && (got = std::fread(chunk, 1, sizeof chunk, f)) > 0)
+        text.append(chunk, std::min(got, max_bytes + 1 - text.size()));
     const bool bad = std::ferror(f);
     std::fclose(f);
     if (bad) throw InvalidParameter(option, shown, "a readable file (reading failed; a directory?)");
-    text.resize(got);
     return text;
 }
 
