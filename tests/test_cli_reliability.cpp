@@ -255,16 +255,16 @@ TEST(CliReliability, SweepJsonMarksEachPointAndFailuresExitThree) {
     const json j = json::parse(r.out);
     EXPECT_EQ(j["n"], 64);
     EXPECT_EQ(j["points"][0]["resolved"], true);
-    // forced sine-mapped nodes cannot run at mu < 1: that case fails, the other is printed, exit 3
-    const auto f = run_argv({"sweep", "--punch", "rectangular", "--eps", "1", "--mu", "0.5,10", "--kl", "1000", "--nodes",
-                             "sine-mapped", "--outputs", "P_per_g", "--format", "jsonl"});
+    // the parabolic punch's forced sine-mapped nodes cannot run at mu < 1: that case fails, the other is printed, exit 3
+    const auto f = run_argv({"sweep", "--punch", "parabolic", "--eps", "1", "--mu", "0.5,10", "--kl", "1000", "--nodes",
+                             "sine-mapped", "--outputs", "a", "--format", "jsonl"});
     EXPECT_EQ(f.code, 3) << f.err;
     std::stringstream lines(f.out);
     std::string first, second;
     std::getline(lines, first), std::getline(lines, second);
-    EXPECT_TRUE(json::parse(first)["P_per_g"].is_null());
+    EXPECT_TRUE(json::parse(first)["a"].is_null());
     EXPECT_TRUE(json::parse(first).contains("failure"));
-    EXPECT_TRUE(json::parse(second)["P_per_g"].is_number());
+    EXPECT_TRUE(json::parse(second)["a"].is_number());
     EXPECT_EQ(json::parse(second)["index"], 1);
 }
 

@@ -154,8 +154,8 @@ TEST(FlatPunch, WindowedSplitBelowMuOneConvergesAndAgreesWithThePaperScheme) {
     // Reference: the paper's scheme (3.7) at n = 2048 (algebraic, error ~1e-8 here), and the
     // windowed scheme's own convergence between n = 512 and 1024.
     const KernelTable k({1.8, 0.25, 0.5, 1000});
-    EXPECT_STREQ(singular_scheme(Variant::spectral, k.parameters()), "windowed");
     const FlatPunchSolution w = solve_flat_punch(k, {.n = 1024, .variant = Variant::spectral, .error_estimate = false});
+    EXPECT_STREQ(w.scheme, "windowed");  // n >= 8 sqrt(kl/mu): Chebyshev nodes
     const FlatPunchSolution w2 = solve_flat_punch(k, {.n = 512, .variant = Variant::spectral, .error_estimate = false});
     const FlatPunchSolution pp = solve_flat_punch(k, {.n = 2048, .variant = Variant::paper, .error_estimate = false});
     EXPECT_NEAR(w.P_per_g, w2.P_per_g, 1e-10 * w.P_per_g);
@@ -217,10 +217,15 @@ TEST(FlatPunch, SchemeSelection) {
     EXPECT_STREQ(singular_scheme(Variant::spectral, {1.8, 0.25, 1, 149}), "separable");
     EXPECT_STREQ(singular_scheme(Variant::spectral, {1.8, 0.25, 1, 150}), "sine-mapped");
     EXPECT_STREQ(singular_scheme(Variant::spectral, {1.8, 0.25, 1, 1000}, 0.1), "separable");  // short zone
-    EXPECT_STREQ(singular_scheme(Variant::spectral, {1.8, 0.25, 0.5, 1000}), "windowed");
+    EXPECT_STREQ(singular_scheme(Variant::spectral, {1.8, 0.25, 0.5, 500}), "windowed");
+    EXPECT_STREQ(singular_scheme(Variant::spectral, {1.8, 0.25, 0.5, 1000}), "sine-mapped");  // kl/mu >= 2000
+    EXPECT_FALSE(uses_sine_map(Variant::spectral, {1.8, 0.25, 0.5, 1000}, 1.0, Nodes::automatic, 512));  // 8 sqrt(2000) = 358
+    EXPECT_TRUE(uses_sine_map(Variant::spectral, {1.8, 0.25, 0.5, 1000}, 1.0, Nodes::automatic, 256));
     EXPECT_STREQ(singular_scheme(Variant::paper, {1.8, 0.25, 1, 1000}), "paper");
     EXPECT_STREQ(singular_scheme(Variant::spectral, {1.8, 0.25, 600, 0}, 1.0, Nodes::sine_mapped), "sine-mapped");
-    EXPECT_THROW(singular_scheme(Variant::spectral, {1.8, 0.25, 0.5, 1000}, 1.0, Nodes::sine_mapped), InvalidParameter);
+    EXPECT_STREQ(singular_scheme(Variant::spectral, {1.8, 0.25, 0.5, 1000}, 1.0, Nodes::sine_mapped), "sine-mapped");
+    // the parabolic punch's mapped scheme still needs the separable split
+    EXPECT_THROW(parabolic_uses_sine_map(Variant::spectral, {1.8, 0.25, 0.5, 1000}, Nodes::sine_mapped, 64), InvalidParameter);
     EXPECT_THROW(parse_nodes("gauss"), InvalidParameter);
 }
 
@@ -278,6 +283,28 @@ TEST(FlatPunch, WindowedSplitTwelveDigitsAtN256) {
         std::printf("  %s: |dP|/P %.1e, |de| %.1e\n", p.describe().c_str(), dP, de);
         EXPECT_LT(dP, 1e-12) << p.describe();
         EXPECT_LT(de, 1e-12) << p.describe();
+    }
+}
+
+TEST(FlatPunch, WindowedSplitOnSineMappedNodesResolvesTheEdgeLayer) {
+    // mu < 1 and kl/mu >= 3000: the edge layer of width mu/kl, which Chebyshev nodes resolve only from N ~ 8 sqrt(kl/mu)
+    // (at N = 256 before: 6.6e-5 at kl/mu = 1e4, 4.3e-10 at 3.3e3). Automatic nodes are now sine-mapped with the windowed
+    // split on a fine grid in x. Reference: the independent Chebyshev-node scheme at N = 2048 (converged there: N = 4096
+    // agrees to 6e-16 in P at kl/mu = 1e4, measured).
+    for (const LayerParameters& p : {LayerParameters{1.8, 0.25, 0.1, 1000}, LayerParameters{1.8, 1.0, 0.3, 1000},
+                                     LayerParameters{2.6, 0.25, 0.1, 300}}) {
+        const KernelTable k(p);
+        const FlatPunchSolution s = solve_flat_punch(k, {.n = 256, .variant = Variant::spectral, .error_estimate = false});
+        EXPECT_STREQ(s.scheme, "sine-mapped") << p.describe();
+        const FlatPunchSolution r = solve_flat_punch(
+            k, {.n = 2048, .variant = Variant::spectral, .error_estimate = false, .half_length = 1.0, .nodes = Nodes::chebyshev});
+        const FlatPunchSolution c = solve_flat_punch(
+            k, {.n = 256, .variant = Variant::spectral, .error_estimate = false, .half_length = 1.0, .nodes = Nodes::chebyshev});
+        const double dP = std::fabs(s.P_per_g / r.P_per_g - 1), de = std::fabs(s.e_over_a - r.e_over_a);
+        std::printf("  %s: |dP|/P %.1e, |de| %.1e (Chebyshev nodes at N = 256: %.1e, %.1e)\n", p.describe().c_str(), dP,
+                    de, std::fabs(c.P_per_g / r.P_per_g - 1), std::fabs(c.e_over_a - r.e_over_a));
+        EXPECT_LT(dP, 2e-11) << p.describe();  // measured 2e-13 ... 5e-12: a floor ~1e-15 kl (docs/method.md §6)
+        EXPECT_LT(de, 2e-11) << p.describe();
     }
 }
 

@@ -62,7 +62,7 @@ std::vector<double> nodal_chebyshev(const Eigen::VectorXd& v) {
 
 FlatPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant, double l, Nodes nodes) {
     Nodal d;
-    if (uses_sine_map(variant, kernel.parameters(), l, nodes)) {
+    if (uses_sine_map(variant, kernel.parameters(), l, nodes, n)) {
         const double beta = sine_map_beta(kernel.parameters(), l);
         const std::shared_ptr<const SineMappedGrid> grid = sine_mapped_grid(n, beta);
         const SineMappedGrid& g = *grid;
@@ -97,7 +97,7 @@ FlatPunchSolution solve_flat_punch(const KernelTable& kernel, const FlatPunchOpt
     require_solvable(kernel.parameters());
     FlatPunchSolution s = solve_once(kernel, opt.n, opt.variant, opt.half_length, opt.nodes);
     s.error_estimate = s.error_P = s.error_e = s.error_Phi = std::nan("");
-    const int min_n = uses_sine_map(opt.variant, kernel.parameters(), opt.half_length, opt.nodes) ? 3 : 2;
+    const int min_n = uses_sine_map(opt.variant, kernel.parameters(), opt.half_length, opt.nodes, opt.n / 2) ? 3 : 2;
     const int coarse = std::max(opt.n / 2, min_n);  // the sine-mapped grid needs 3 nodes
     if (opt.error_estimate && opt.n >= 4 && coarse < opt.n) {
         const FlatPunchSolution h = solve_once(kernel, coarse, opt.variant, opt.half_length, opt.nodes);

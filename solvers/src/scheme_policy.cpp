@@ -46,15 +46,16 @@ double sine_map_beta(const LayerParameters& q, double l) {
                : quantized_beta(std::min(sine_map_max_beta, sine_map_beta_per_decade * std::log10(r / sine_map_stretch_from)));
 }
 
-bool uses_sine_map(Variant v, const LayerParameters& q, double l, Nodes nodes) {
+bool uses_sine_map(Variant v, const LayerParameters& q, double l, Nodes nodes, int n) {
     if (v == Variant::paper || nodes == Nodes::chebyshev) return false;
+    if (nodes == Nodes::sine_mapped) return true;
     const LayerParameters p = policy_term(q);
-    const bool separable = !q.viscous() || all_separable(q);
-    if (nodes == Nodes::sine_mapped) {
-        if (!separable) throw InvalidParameter("mu", min_mu(q), ">= 1 (or kl = 0) for sine-mapped nodes");
-        return true;
+    if (!p.viscous()) return false;
+    if (!all_separable(q)) {
+        const double r = p.kl * l / p.mu;
+        return n > 0 ? n < windowed_chebyshev_n_per_sqrt_ratio * std::sqrt(r) : r >= windowed_sine_map_min_kl_over_mu;
     }
-    return p.viscous() && separable && p.kl * l >= sine_map_min_kl_over_mu * p.mu && !thin_layer_on_chebyshev_nodes(p, l);
+    return p.kl * l >= sine_map_min_kl_over_mu * p.mu && !thin_layer_on_chebyshev_nodes(p, l);
 }
 
 bool thin_layer_on_chebyshev_nodes(const LayerParameters& q, double l) {
@@ -77,6 +78,8 @@ const char* singular_scheme(Variant v, const LayerParameters& p, double l, Nodes
 bool parabolic_uses_sine_map(Variant v, const LayerParameters& p, Nodes nodes, int n) {
     if (nodes != Nodes::automatic) {
         const bool mapped = uses_sine_map(v, p, 1.0, nodes);
+        if (mapped && p.viscous() && !all_separable(p))
+            throw InvalidParameter("mu", min_mu(p), ">= 1 (or kl = 0) for the parabolic punch on sine-mapped nodes");
         if (mapped && n > 2 * parabolic_sine_map_max_n)
             throw InvalidParameter("n", n, "<= " + std::to_string(2 * parabolic_sine_map_max_n) +
                                                " for sine-mapped nodes (O(n^3) set-up); use chebyshev nodes");

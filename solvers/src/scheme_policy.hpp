@@ -13,6 +13,11 @@ namespace punchkit {
 /// to 12+ digits at n = 128 up to kl/mu = 1e4 (measured; docs/method.md §4). Below 150 the
 /// Chebyshev nodes converge faster (measured crossover 150–200 at n = 64).
 inline constexpr double sine_map_min_kl_over_mu = 150.0;
+/// With mu < 1 (windowed split; on sine-mapped nodes the part beyond the exact log on a fine grid in x:
+/// collocation_matrix.hpp) n Chebyshev nodes resolve the edge layer from n ~ 8 sqrt(kl l/mu) (measured at n = 256:
+/// 1e-15 at kl/mu = 1e3, 1.6e-11 at 3e3, 4.3e-10 at 3.3e3), the mapped nodes reach ~1e-15 kl (docs/method.md §6):
+/// below that n the mapped nodes are used; without n from kl l/mu = windowed_sine_map_min_kl_over_mu.
+inline constexpr double windowed_chebyshev_n_per_sqrt_ratio = 8.0, windowed_sine_map_min_kl_over_mu = 2000.0;
 /// The tanh stretching (EdgeMap) of the sine-mapped scheme: beta = log10(kl l/mu) - 2, in [0, 3]
 /// (measured best at N = 64..128: beta ~ 1 at kl/mu = 1e3, 1.5-2 at 3e3, 2 at 1e4; docs/method.md).
 inline constexpr double sine_map_stretch_from = 100.0, sine_map_beta_per_decade = 1.0, sine_map_max_beta = 3.0;
@@ -23,7 +28,9 @@ inline constexpr double sine_map_stretch_from = 100.0, sine_map_beta_per_decade 
 inline constexpr double thin_layer_chebyshev_eps_max = 0.05, thin_layer_chebyshev_max_kl_over_mu = 3000.0;
 bool thin_layer_on_chebyshev_nodes(const LayerParameters& p, double half_length = 1.0);
 /// Whether the spectral variant uses the sine-mapped scheme on a zone of half-length l.
-bool uses_sine_map(Variant v, const LayerParameters& p, double half_length = 1.0, Nodes nodes = Nodes::automatic);
+/// n: the number of nodes (0: unknown), which decides for mu < 1.
+bool uses_sine_map(Variant v, const LayerParameters& p, double half_length = 1.0, Nodes nodes = Nodes::automatic,
+                   int n = 0);
 /// "paper", "separable", "sine-mapped", "windowed" or "elastic" (kl = 0: nothing to split).
 const char* singular_scheme(Variant v, const LayerParameters& p, double half_length = 1.0,
                             Nodes nodes = Nodes::automatic);

@@ -81,21 +81,35 @@ double signed_lookup(const Lookup& f, double w) {
 // F_w = ln(eps/l) + F - kl h ln|v| with h(v) = chi(l v/mu) expm1(l v/mu) (windowed_log.hpp): the windowed
 // log part is integrated exactly for the fine interpolant, the C^8 remainder F_w by the fine Gauss rule,
 // both on M >= windowed_fine_size points (the remainder on the n coarse nodes erred like (spacing/mu)^10).
+// The m fine-grid samples c_q of the windowed split's row at x = cos(theta) (x_q = xf[q], zeros of T_m): the row's
+// part beyond the exact -ln|v| is (1/m) sum_q c_q Phi(x_q) (Gauss–Chebyshev in x), with
+// c_q = F_w(x_q - x) - kl Lg^m(x, x_q) h(x_q - x) (windowed_log.hpp: the windowed log part integrated exactly).
+void windowed_row_samples(const KernelTable& kernel, double l, double theta, const std::vector<double>& xf,
+                          double* c) {
+    const LayerParameters& p = kernel.parameters();
+    const int m = static_cast<int>(xf.size());
+    const double log_eps = std::log(p.eps / l), x = std::cos(theta);
+    auto F = [&kernel](double a) { return kernel.F_pair(a); };
+    if (!p.viscous()) {  // a spectrum's elastic part: no windowed log
+        for (int q = 0; q < m; ++q) c[q] = log_eps + signed_lookup(F, l * (xf[q] - x));
+        return;
+    }
+    auto h = [scale = l / p.mu](double v) { return windowed_expm1(v * scale); };
+    thread_local std::unique_ptr<WindowedLogRow> fine;
+    if (!fine || fine->size() != m) fine = std::make_unique<WindowedLogRow>(m);
+    const std::vector<double>& lg = fine->row(theta, h);  // Lg^m(x, x_q) h(x_q - x)
+    for (int q = 0; q < m; ++q) {
+        const double v = xf[q] - x, f = signed_lookup(F, l * v);
+        c[q] = log_eps + f - (v == 0.0 ? 0.0 : p.kl * h(v) * std::log(std::fabs(v))) - p.kl * lg[q];
+    }
+}
+
 void add_windowed_part(const KernelTable& kernel, int n, double l, Eigen::MatrixXd& A) {
     const LayerParameters& p = kernel.parameters();
-    const std::vector<double> theta = chebyshev_angles(n), x = chebyshev_nodes(n);
-    auto h = [scale = l / p.mu](double v) { return windowed_expm1(v * scale); };
-    const double log_eps = std::log(p.eps / l);
+    const std::vector<double> theta = chebyshev_angles(n);
     const int m = std::max(windowed_fine_size(n, p.mu / l), fine_grid_size(n, p.eps / l, p.mu / l));
-    auto F = [&kernel](double a) { return kernel.F_pair(a); };
     add_fine_rows(n, m, A, [&](int k, const std::vector<double>& xf, const std::vector<double>&, std::vector<double>& c) {
-        thread_local std::unique_ptr<WindowedLogRow> fine;
-        if (!fine || fine->size() != m) fine = std::make_unique<WindowedLogRow>(m);
-        const std::vector<double>& lg = fine->row(theta[k], h);  // Lg^M(x_k, x_q) h(x_q - x_k)
-        for (int q = 0; q < m; ++q) {
-            const double v = xf[q] - x[k];
-            c[q] = log_eps + signed_lookup(F, l * v) - p.kl * h(v) * std::log(std::fabs(v)) - p.kl * lg[q];
-        }
+        windowed_row_samples(kernel, l, theta[k], xf, c.data());
     });
 }
 
@@ -228,12 +242,42 @@ void resample_edge_rows(const KernelTable& kernel, const SineMappedGrid& g, cons
 
 }  // namespace
 
-Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, double l, double beta) {
-    if (kernel.term_count() > 1)
-        return superpose_spectrum(kernel, [&](const KernelTable& k) { return sine_mapped_flat_punch_matrix(k, n, l, beta); });
-    require_zone(kernel, l);
+int mapped_fine_grid_size(int n, const LayerParameters& p, double l) {
+    double ratio = 0, mu = p.mu;  // a spectrum: the layer of sum kl_i/mu_i, the smallest mu_i
+    for (const ViscousTerm& t : p.terms()) ratio += t.kl / t.mu, mu = std::min(mu, t.mu);
+    const double layer = mapped_fine_points_per_layer * std::sqrt(ratio * l);
+    const int m = std::max(windowed_fine_size(n, mu / l), fine_grid_size(n, p.eps / l, mu / l));
+    return std::max(m, power_of_two_at_least(std::min(layer, mapped_fine_grid_cap)));
+}
+
+namespace {
+// Windowed split on the sine-mapped nodes (mu < 1): A_kj = -(1/2) L_kj h'_j + (1/m) sum_q c_kq ell_j(x_q), the exact
+// -ln|v| in c and the rest on the fine Chebyshev grid in x (windowed_row_samples), where the coarse nodal Phi is
+// carried by its Lobatto interpolant ell_j in c: the fine grid resolves the scale mu, the mapped nodes the edge layer.
+// m: the fine grid, one for all terms of a spectrum (their superposition is exact for one discretization).
+Eigen::MatrixXd windowed_sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, double l, double beta, int m) {
+    const std::shared_ptr<const SineMappedGrid> grid = sine_mapped_grid(n, beta);
+    const SineMappedGrid& g = *grid;
+    const std::shared_ptr<const Eigen::MatrixXd> L = sine_mapped_log_matrix(n, beta);
+    const std::shared_ptr<const Eigen::MatrixXd> I = lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
+    std::vector<double> xf(m);
+    for (int q = 0; q < m; ++q) xf[q] = std::cos(M_PI * (q + 0.5) / m);
+    Eigen::MatrixXd C(m, n);  // column k: the samples of row k
+#pragma omp parallel for schedule(dynamic, 4) if (n >= detail::parallel_min_row_n)
+    for (int k = 0; k < n; ++k) {
+        const double theta = 0.5 * M_PI * (g.c[k] >= 0 ? g.map.one_minus_h(g.c[k]) : 2.0 - g.map.one_plus_h(g.c[k]));
+        windowed_row_samples(kernel, l, theta, xf, C.col(k).data());
+    }
+    Eigen::MatrixXd A = C.transpose() * *I / m;
+    for (int j = 0; j < n; ++j) A.col(j) -= 0.5 * g.dh[j] * L->col(j);
+    return A;
+}
+
+// windowed: every term of the spectrum (and its elastic part) on the fine grid m, as soon as one term has mu < 1.
+Eigen::MatrixXd one_term_sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, double l, double beta, int m,
+                                                       bool windowed) {
     const LayerParameters& p = kernel.parameters();
-    require_separable_split(p);
+    if (windowed) return windowed_sine_mapped_flat_punch_matrix(kernel, n, l, beta, m);
     const std::shared_ptr<const SineMappedGrid> grid = sine_mapped_grid(n, beta);
     const SineMappedGrid& g = *grid;
     const std::shared_ptr<const Eigen::MatrixXd> L = sine_mapped_log_matrix(n, beta);
@@ -251,6 +295,17 @@ Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, 
     resample_edge_rows(kernel, g, *L, l, A);
     for (int j = 0; j < n; ++j) A.col(j) *= g.dh[j];  // density Phi h' in c
     return A;
+}
+}  // namespace
+
+Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, double l, double beta) {
+    require_zone(kernel, l);
+    const LayerParameters& p = kernel.parameters();
+    const int m = mapped_fine_grid_size(n, p, l);
+    bool windowed = false;
+    for (const ViscousTerm& t : p.terms()) windowed = windowed || t.mu < separable_mu_min;
+    auto build = [&](const KernelTable& k) { return one_term_sine_mapped_flat_punch_matrix(k, n, l, beta, m, windowed); };
+    return kernel.term_count() > 1 ? superpose_spectrum(kernel, build) : build(kernel);
 }
 
 

@@ -22,6 +22,10 @@ inline constexpr double fine_grid_eps_max = 0.2, fine_points_per_eps = 16.0, fin
 inline constexpr double fine_grid_mu_cap = 16384.0;
 int fine_grid_size(int n, double eps, double mu);
 bool uses_fine_grid(const LayerParameters& p, double half_length = 1.0);
+/// The fine grid of the sine-mapped flat punch's windowed split (mu < 1): fine_grid_size and windowed_fine_size, and
+/// mapped_fine_points_per_layer sqrt(kl l/mu) for the edge layer of width ~mu/(kl l) at the edges (capped).
+inline constexpr double mapped_fine_points_per_layer = 32.0, mapped_fine_grid_cap = 32768.0;
+int mapped_fine_grid_size(int n, const LayerParameters& p, double half_length = 1.0);
 /// N x N matrix A with A Phi = N g for the nodal values Phi_n = Phi(x_n) (eq 3.7), on a contact
 /// zone of half-length `half_length` <= 1 (in units of the base half-width a; the kernel depends on
 /// xi - x only, so the zone's centre does not matter): the zone is mapped to [-1, 1], w = l (s - r),

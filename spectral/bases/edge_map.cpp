@@ -26,10 +26,17 @@ double EdgeMap::one_minus_h(double c) const {  // (tanh b - tanh bc)/tanh b = si
 
 double EdgeMap::one_plus_h(double c) const { return one_minus_h(-c); }  // h is odd
 
-double EdgeMap::c_of_x(double x) const {
-    const double y = std::clamp(std::asin(x) * M_2_PI, -1.0, 1.0);
+double EdgeMap::c_of_h(double y) const {
+    y = std::clamp(y, -1.0, 1.0);
     return beta == 0.0 ? y : std::clamp(std::atanh(y * std::tanh(beta)) / beta, -1.0, 1.0);
 }
+double EdgeMap::one_minus_c(double u) const {
+    if (beta == 0.0) return u;
+    // atanh(T) - atanh((1 - u) T) = atanh(u T/(1 - (1 - u) T^2)), 1 - (1 - u) T^2 = sech^2 beta + u T^2
+    const double T = std::tanh(beta), sech = 1.0 / std::cosh(beta);
+    return std::atanh(u * T / (sech * sech + u * T * T)) / beta;
+}
+double EdgeMap::c_of_x(double x) const { return c_of_h(std::asin(x) * M_2_PI); }
 
 double EdgeMap::image(double c, int side) const {
     // h(c*) = side (1 + (1 - side h(c))): beyond the edge by as much as c is inside it, in h.

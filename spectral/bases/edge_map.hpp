@@ -30,6 +30,8 @@ struct EdgeMap {
     double one_plus_h(double c) const;   ///< 1 + h(c), likewise near c = -1
     double x(double c) const { return std::sin(0.5 * M_PI * h(c)); }
     double c_of_x(double x) const;       ///< the inverse map, |x| <= 1
+    double one_minus_c(double u) const;  ///< 1 - c where 1 - h(c) = u in [0, 2], to full relative accuracy near c = 1
+    double c_of_h(double y) const;       ///< the inverse of h, |y| <= 1 (x = cos theta: y = 1 - 2 theta/pi, exact at the edges)
     /// The real image of c (side +1: c+*, side -1: c-*), or NaN when it is not within |c*| < 3.
     double image(double c, int side) const;
     /// ln|(h(b) - h(a))/(b - a)| (ln h'(a) at b = a): analytic, the divided difference never vanishes.

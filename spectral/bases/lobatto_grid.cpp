@@ -2,7 +2,9 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <algorithm>
 #include <map>
+#include <tuple>
 #include <mutex>
 
 #include "punchkit/errors.hpp"
@@ -64,6 +66,58 @@ std::shared_ptr<const SineMappedGrid> sine_mapped_grid(int n, double beta) {
     static std::mutex m;
     return detail::shared_cached(cache, m, std::make_pair(n, beta),
                                  [&] { return std::make_shared<const SineMappedGrid>(lobatto_grid(n, beta)); },
+                                 detail::mapped_cache_entries);
+}
+
+namespace {
+// Barycentric weights 1/prod_{i != j} (c_j - c_i), scaled by their largest magnitude (through logarithms: the
+// products over- and underflow for n in the hundreds).
+std::vector<double> barycentric_weights(const std::vector<double>& c) {
+    const int n = static_cast<int>(c.size());
+    std::vector<double> log_w(n);
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i)
+            if (i != j) log_w[j] -= std::log(std::fabs(c[j] - c[i]));
+    const double top = *std::max_element(log_w.begin(), log_w.end());
+    std::vector<double> w(n);
+    for (int j = 0; j < n; ++j) w[j] = ((n - 1 - j) % 2 ? -1.0 : 1.0) * std::exp(log_w[j] - top);
+    return w;
+}
+
+Eigen::MatrixXd interpolation_at_chebyshev_zeros(const SineMappedGrid& g, int m) {
+    const int n = static_cast<int>(g.c.size());
+    const std::vector<double> lambda = barycentric_weights(g.c);
+    Eigen::MatrixXd I = Eigen::MatrixXd::Zero(m, n);
+    std::vector<double> d(n);
+    for (int q = 0; q < m; ++q) {
+        // h(c_q) = 1 - 2 theta_q/pi; c_q - c_j from the distance s of c_q to its nearer edge, to full relative
+        // accuracy (ell_j varies on the node spacing ~1e-4 there: rounding c_q itself would cost ~1e-12)
+        const int side = 2 * q < m ? 1 : -1;
+        const double s = g.map.one_minus_c(2.0 * (side > 0 ? q + 0.5 : m - q - 0.5) / m);
+        int exact = -1;
+        double den = 0.0;
+        for (int j = 0; j < n; ++j) {
+            d[j] = side > 0 ? (1.0 - g.c[j]) - s : s - (1.0 + g.c[j]);  // c_q - c_j
+            if (d[j] == 0.0) exact = j;
+            else den += lambda[j] / d[j];
+        }
+        if (exact >= 0) {
+            I(q, exact) = 1.0;
+            continue;
+        }
+        for (int j = 0; j < n; ++j) I(q, j) = lambda[j] / d[j] / den;
+    }
+    return I;
+}
+}  // namespace
+
+std::shared_ptr<const Eigen::MatrixXd> lobatto_interpolation_at_chebyshev_zeros(int n, double beta, int m) {
+    if (m < 1) throw InvalidParameter("m", m, ">= 1");
+    const std::shared_ptr<const SineMappedGrid> g = sine_mapped_grid(n, beta);
+    static std::map<std::tuple<int, double, int>, std::shared_ptr<const Eigen::MatrixXd>> cache;
+    static std::mutex mutex;
+    return detail::shared_cached(cache, mutex, std::make_tuple(n, beta, m),
+                                 [&] { return std::make_shared<const Eigen::MatrixXd>(interpolation_at_chebyshev_zeros(*g, m)); },
                                  detail::mapped_cache_entries);
 }
 

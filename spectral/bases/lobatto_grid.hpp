@@ -22,6 +22,10 @@ struct SineMappedGrid {
 /// n >= 3, beta in [0, 5]; cached (at most detail::mapped_cache_entries grids), thread-safe.
 std::shared_ptr<const SineMappedGrid> sine_mapped_grid(int n, double beta = 0.0);
 
+/// The m x n matrix of the grid's Lagrange basis at the zeros of T_m in x (x_q = cos theta_q, theta_q = pi (q + 1/2)/m,
+/// c_q from theta_q, exact near the edges): row q interpolates the nodal values to x_q. Barycentric; cached per
+/// (n, beta, m), at most detail::mapped_cache_entries.
+std::shared_ptr<const Eigen::MatrixXd> lobatto_interpolation_at_chebyshev_zeros(int n, double beta, int m);
 /// Legendre coefficients a_m of the interpolant of values at the Gauss–Lobatto nodes (sum_m a_m P_m).
 std::vector<double> legendre_coefficients(const SineMappedGrid& grid, const Eigen::VectorXd& values);
 /// Chebyshev coefficients in c (c_0/2 + sum c_m T_m(c), as chebyshev_coefficients) of the interpolant
