@@ -161,7 +161,7 @@ TEST(CliNodes, SineMappedNodesAreSelectableAndReported) {
     const json p = json::parse(run_cli("parabolic --eps 8 --mu 1000 --kl 1000 --n 64 --nodes sine-mapped").out);
     EXPECT_EQ(p["scheme"], "sine-mapped");
     for (const char* bad : {"rectangular --nodes gauss", "parabolic --nodes sine-mapped --variant paper",
-                            "parabolic --mu 0.5 --nodes sine-mapped"}) {
+                            "parabolic --mu 0.005 --nodes sine-mapped"}) {
         const auto r = run_cli(bad);
         EXPECT_EQ(r.code, 2) << bad;
         EXPECT_TRUE(r.out.empty()) << bad;

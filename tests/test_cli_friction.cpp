@@ -74,10 +74,14 @@ TEST(CliFriction, SolveTakesTheDimensionlessCommandsOptions) {
     EXPECT_LT(k["contact"][1].get<double>(), 0.01);  // eps = 8, mu = 600: the trailing part separates
     EXPECT_EQ(k["T"].get<double>(), 0.0);
     EXPECT_DOUBLE_EQ(k["moment"].get<double>(), k["P"].get<double>() * k["e"].get<double>());
-    // a silent unresolved result was the complaint: the slow-speed case now warns
-    const auto slow = run_argv(with({"solve", "--punch", "parabolic", "--P", "1000", "--V", "0.01"}, material));
+    // a silent unresolved result was the complaint: an unresolved case warns (this slow-speed case, mu = 0.019, kl = 9, is
+    // resolved at the default n since the windowed split runs on sine-mapped nodes: estimate 1.5e-7, error 4.5e-9
+    // against Chebyshev nodes at n = 1024; at n = 16 it is not)
+    const auto slow = run_argv(with({"solve", "--punch", "parabolic", "--P", "1000", "--V", "0.01", "--n", "16"}, material));
     EXPECT_EQ(json::parse(slow.out)["resolved"], false);
     EXPECT_NE(slow.err.find("not resolved"), std::string::npos) << slow.err;
+    const auto fine = run_argv(with({"solve", "--punch", "parabolic", "--P", "1000", "--V", "0.01"}, material));
+    EXPECT_EQ(json::parse(fine.out)["resolved"], true) << fine.err;
 }
 
 TEST(CliFriction, SolvePlotsFrictionAgainstSpeed) {

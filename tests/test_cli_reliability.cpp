@@ -255,9 +255,9 @@ TEST(CliReliability, SweepJsonMarksEachPointAndFailuresExitThree) {
     const json j = json::parse(r.out);
     EXPECT_EQ(j["n"], 64);
     EXPECT_EQ(j["points"][0]["resolved"], true);
-    // the parabolic punch's forced sine-mapped nodes cannot run at mu < 1: that case fails, the other is printed, exit 3
-    const auto f = run_argv({"sweep", "--punch", "parabolic", "--eps", "1", "--mu", "0.5,10", "--kl", "1000", "--nodes",
-                             "sine-mapped", "--outputs", "a", "--format", "jsonl"});
+    // mu < 0.01 with kl > 0 is refused: that case fails, the other is printed, exit 3
+    const auto f = run_argv({"sweep", "--punch", "parabolic", "--eps", "1", "--mu", "0.005,10", "--kl", "1000",
+                             "--outputs", "a", "--format", "jsonl"});
     EXPECT_EQ(f.code, 3) << f.err;
     std::stringstream lines(f.out);
     std::string first, second;

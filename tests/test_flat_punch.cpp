@@ -224,8 +224,8 @@ TEST(FlatPunch, SchemeSelection) {
     EXPECT_STREQ(singular_scheme(Variant::paper, {1.8, 0.25, 1, 1000}), "paper");
     EXPECT_STREQ(singular_scheme(Variant::spectral, {1.8, 0.25, 600, 0}, 1.0, Nodes::sine_mapped), "sine-mapped");
     EXPECT_STREQ(singular_scheme(Variant::spectral, {1.8, 0.25, 0.5, 1000}, 1.0, Nodes::sine_mapped), "sine-mapped");
-    // the parabolic punch's mapped scheme still needs the separable split
-    EXPECT_THROW(parabolic_uses_sine_map(Variant::spectral, {1.8, 0.25, 0.5, 1000}, Nodes::sine_mapped, 64), InvalidParameter);
+    EXPECT_TRUE(parabolic_uses_sine_map(Variant::spectral, {1.8, 0.25, 0.5, 1000}, Nodes::automatic, 256));
+    EXPECT_FALSE(parabolic_uses_sine_map(Variant::spectral, {1.8, 0.25, 0.5, 1000}, Nodes::automatic, 512));
     EXPECT_THROW(parse_nodes("gauss"), InvalidParameter);
 }
 

@@ -246,6 +246,25 @@ TEST(ParabolicPunch, SineMappedNodesResolveTheEdgeLayer) {
     }
 }
 
+TEST(ParabolicPunch, WindowedSplitOnSineMappedNodesResolvesTheEdgeLayer) {
+    // mu < 1 with an edge layer (kl/mu >= 3000): the mapped scheme with the windowed split on the fine grid (before,
+    // automatic Chebyshev nodes at n = 256 gave 3.5e-9 and 3.3e-10 here, 1.5e-3 at mu = 0.1, kl = 1000). Reference: the
+    // independent orthogonal-polynomial method at n = 2048 (its own estimate ~1e-13; n = 1024 differs by up to 1.3e-13).
+    for (const LayerParameters& p : {LayerParameters{1.8, 1, 0.3, 1000}, LayerParameters{2.4, 0.25, 0.1, 300}}) {
+        const KernelTable k(p);
+        const ParabolicPunchSolution r = solve_parabolic_punch(
+            k, {.n = 2048, .variant = Variant::spectral, .error_estimate = false, .indentation = true, .nodes = Nodes::chebyshev});
+        const ParabolicPunchSolution m = solve_parabolic_punch(k, {.n = 128, .variant = Variant::spectral, .error_estimate = true, .indentation = true});
+        ASSERT_STREQ(m.scheme, "sine-mapped") << p.describe();
+        auto rel = [](double x, double y) { return std::fabs(x - y) / std::fabs(y); };
+        const double worst = std::max({rel(m.a, r.a), rel(m.gamma, r.gamma), rel(m.e, r.e), rel(m.g, r.g)});
+        std::printf("  %s: sine-mapped n = 128: %.1e, its estimate %.1e\n", p.describe().c_str(), worst, m.error_estimate);
+        EXPECT_LT(worst, 1e-12) << p.describe();  // measured 8.9e-14 (estimate 7.6e-13), 4.2e-14 (4.8e-14)
+        EXPECT_GT(m.error_estimate, std::min(worst, 1e-13)) << p.describe();  // honest above the reference's own ~1e-13
+        EXPECT_LT(m.error_estimate, 1e-10) << p.describe();
+    }
+}
+
 TEST(ParabolicPunch, ThinLayerMatchesTheIndependentCollocationAtN256) {
     // eps < 0.2: coefficient grids of 16/eps points. Reference: the collocation method above with a 3000-point
     // rule on the regular part. Before: 3e-4 (kl = 0) and 7e-4 (kl = 10) at eps = 0.01, N = 256.

@@ -27,11 +27,6 @@ bool all_separable(const LayerParameters& p) {
         if (t.mu < separable_mu_min) return false;
     return true;
 }
-double min_mu(const LayerParameters& p) {
-    double m = p.mu;
-    for (const ViscousTerm& t : p.terms()) m = std::min(m, t.mu);
-    return m;
-}
 // The stretching is a rule of thumb (measured optimum broad: docs/method.md §4); on a grid of 1/32 nearby
 // parameter sets share one set of cached O(n^3) mapped rules instead of building one each.
 double quantized_beta(double beta) { return std::round(beta * 32.0) / 32.0; }
@@ -78,17 +73,15 @@ const char* singular_scheme(Variant v, const LayerParameters& p, double l, Nodes
 bool parabolic_uses_sine_map(Variant v, const LayerParameters& p, Nodes nodes, int n) {
     if (nodes != Nodes::automatic) {
         const bool mapped = uses_sine_map(v, p, 1.0, nodes);
-        if (mapped && p.viscous() && !all_separable(p))
-            throw InvalidParameter("mu", min_mu(p), ">= 1 (or kl = 0) for the parabolic punch on sine-mapped nodes");
         if (mapped && n > 2 * parabolic_sine_map_max_n)
             throw InvalidParameter("n", n, "<= " + std::to_string(2 * parabolic_sine_map_max_n) +
                                                " for sine-mapped nodes (O(n^3) set-up); use chebyshev nodes");
         return mapped;
     }
     const LayerParameters d = policy_term(p);
-    return v == Variant::spectral && p.viscous() && all_separable(p) &&
-           d.kl >= parabolic_sine_map_min_kl_over_mu * d.mu && n <= parabolic_sine_map_max_n &&
-           !thin_layer_on_chebyshev_nodes(p);
+    if (v != Variant::spectral || !p.viscous() || n > parabolic_sine_map_max_n) return false;
+    if (!all_separable(p)) return uses_sine_map(v, p, 1.0, nodes, n);  // mu < 1: as the flat punch
+    return d.kl >= parabolic_sine_map_min_kl_over_mu * d.mu && !thin_layer_on_chebyshev_nodes(p);
 }
 
 double parabolic_sine_map_beta(const LayerParameters& q) {

@@ -104,6 +104,31 @@ void windowed_row_samples(const KernelTable& kernel, double l, double theta, con
     }
 }
 
+// The same for the x-derivative of the row (contact zone [-1, 1]): d/dx (1/pi) int phi K dxi beyond the exact Cauchy
+// part is -(1/m) sum_q c_q Phi(x_q) with c_q = K_w'(x_q - x), where K' = 1/v + dF/dw, dF/dw = -G + (kl/mu) ln|v/mu|
+// (KernelTable::G) and the windowed log part kl h'(v) ln|v|, h' = (1/mu) d/ds[chi expm1], integrated exactly:
+//   c_q = -G(v) - (kl/mu) ln mu + kl (1/mu - h'(v)) ln|v| - kl Lg^m(x, x_q) h'(v).
+void windowed_derivative_row_samples(const KernelTable& kernel, double theta, const std::vector<double>& xf, double* c) {
+    const LayerParameters& p = kernel.parameters();
+    const int m = static_cast<int>(xf.size());
+    const double x = std::cos(theta);
+    auto G = [&kernel](double a) { return kernel.G_pair(a); };
+    if (!p.viscous()) {
+        for (int q = 0; q < m; ++q) c[q] = -signed_lookup(G, xf[q] - x);
+        return;
+    }
+    auto dh = [mu = p.mu](double v) { return windowed_expm1_derivative(v / mu) / mu; };
+    thread_local std::unique_ptr<WindowedLogRow> fine;
+    if (!fine || fine->size() != m) fine = std::make_unique<WindowedLogRow>(m);
+    const std::vector<double>& lg = fine->row(theta, dh);  // Lg^m(x, x_q) h'(x_q - x)
+    const double shift = -p.kl / p.mu * std::log(p.mu);
+    for (int q = 0; q < m; ++q) {
+        const double v = xf[q] - x;
+        const double log_part = v == 0.0 ? 0.0 : p.kl * (1.0 / p.mu - dh(v)) * std::log(std::fabs(v));
+        c[q] = -signed_lookup(G, v) + shift + log_part - p.kl * lg[q];
+    }
+}
+
 void add_windowed_part(const KernelTable& kernel, int n, double l, Eigen::MatrixXd& A) {
     const LayerParameters& p = kernel.parameters();
     const std::vector<double> theta = chebyshev_angles(n);
@@ -185,11 +210,6 @@ Eigen::MatrixXd flat_punch_matrix(const KernelTable& kernel, int n, Variant vari
 
 namespace {
 
-// Both sine-mapped matrices use the separable split of the kernel's log coefficient.
-void require_separable_split(const LayerParameters& p) {
-    if (p.viscous() && p.mu < separable_mu_min)
-        throw InvalidParameter("mu", p.mu, ">= 1 for the sine-mapped scheme (separable split)");
-}
 
 // Rows whose nodes lie within edge_band of x = +-1 are up to ~1/n^4 apart in x, so their smooth parts
 // (R and the log coefficient, functions of x_k) differ by less than their rounding: the differences,
@@ -254,21 +274,39 @@ namespace {
 // Windowed split on the sine-mapped nodes (mu < 1): A_kj = -(1/2) L_kj h'_j + (1/m) sum_q c_kq ell_j(x_q), the exact
 // -ln|v| in c and the rest on the fine Chebyshev grid in x (windowed_row_samples), where the coarse nodal Phi is
 // carried by its Lobatto interpolant ell_j in c: the fine grid resolves the scale mu, the mapped nodes the edge layer.
+// The rows (1/m) sum_q c_kq ell_j(x_q) at the points c_k of the map, from fill(theta_k, x_fine, c_k.) (x_k = cos theta_k,
+// the angle from the distance to the nearer edge); I: the m x n interpolation of the nodal values to the fine grid.
+template <class Fill>
+Eigen::MatrixXd fine_rows_on_mapped_nodes(const EdgeMap& map, const std::vector<double>& c, const Eigen::MatrixXd& I,
+                                          const Fill& fill) {
+    const int m = static_cast<int>(I.rows()), rows = static_cast<int>(c.size());
+    std::vector<double> xf(m);
+    for (int q = 0; q < m; ++q) xf[q] = std::cos(M_PI * (q + 0.5) / m);
+    Eigen::MatrixXd C(m, rows);  // column k: the samples of row k
+#pragma omp parallel for schedule(dynamic, 4) if (rows >= detail::parallel_min_row_n)
+    for (int k = 0; k < rows; ++k)
+        fill(0.5 * M_PI * (c[k] >= 0 ? map.one_minus_h(c[k]) : 2.0 - map.one_plus_h(c[k])), xf, C.col(k).data());
+    // In fixed blocks of rows, each a single-threaded product: the result does not depend on the thread count
+    // (one multi-threaded product differed at rounding level between 1 and 2 threads, measured).
+    constexpr int block = 16;
+    Eigen::MatrixXd A(rows, I.cols());
+#pragma omp parallel for schedule(dynamic, 1) if (rows >= detail::parallel_min_row_n)
+    for (int k0 = 0; k0 < rows; k0 += block) {
+        const int b = std::min(block, rows - k0);
+        A.middleRows(k0, b).noalias() = C.middleCols(k0, b).transpose().lazyProduct(I) / m;
+    }
+    return A;
+}
+
 // m: the fine grid, one for all terms of a spectrum (their superposition is exact for one discretization).
 Eigen::MatrixXd windowed_sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, double l, double beta, int m) {
     const std::shared_ptr<const SineMappedGrid> grid = sine_mapped_grid(n, beta);
     const SineMappedGrid& g = *grid;
     const std::shared_ptr<const Eigen::MatrixXd> L = sine_mapped_log_matrix(n, beta);
     const std::shared_ptr<const Eigen::MatrixXd> I = lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
-    std::vector<double> xf(m);
-    for (int q = 0; q < m; ++q) xf[q] = std::cos(M_PI * (q + 0.5) / m);
-    Eigen::MatrixXd C(m, n);  // column k: the samples of row k
-#pragma omp parallel for schedule(dynamic, 4) if (n >= detail::parallel_min_row_n)
-    for (int k = 0; k < n; ++k) {
-        const double theta = 0.5 * M_PI * (g.c[k] >= 0 ? g.map.one_minus_h(g.c[k]) : 2.0 - g.map.one_plus_h(g.c[k]));
-        windowed_row_samples(kernel, l, theta, xf, C.col(k).data());
-    }
-    Eigen::MatrixXd A = C.transpose() * *I / m;
+    Eigen::MatrixXd A = fine_rows_on_mapped_nodes(g.map, g.c, *I, [&](double theta, const std::vector<double>& xf, double* c) {
+        windowed_row_samples(kernel, l, theta, xf, c);
+    });
     for (int j = 0; j < n; ++j) A.col(j) -= 0.5 * g.dh[j] * L->col(j);
     return A;
 }
@@ -309,12 +347,37 @@ Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, 
 }
 
 
+namespace {
+// Windowed split (mu < 1): D_kj = (1/2) h'_j C_kj - (1/m) sum_q c'_kq ell_j(x_q), the exact Cauchy part of -ln|v| in c
+// and the rest on the fine grid (windowed_derivative_row_samples), as windowed_sine_mapped_flat_punch_matrix.
+Eigen::MatrixXd windowed_sine_mapped_derivative_matrix(const KernelTable& kernel, int n, double beta, int m) {
+    const std::shared_ptr<const SineMappedGrid> grid = sine_mapped_grid(n, beta);
+    const std::shared_ptr<const SineMappedCollocationRows> rows = sine_mapped_derivative_rows(n, beta);
+    const std::shared_ptr<const Eigen::MatrixXd> I = lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
+    Eigen::MatrixXd D = -fine_rows_on_mapped_nodes(grid->map, rows->c, *I, [&](double theta, const std::vector<double>& xf, double* c) {
+        windowed_derivative_row_samples(kernel, theta, xf, c);
+    });
+    for (int j = 0; j < n; ++j) D.col(j) += 0.5 * grid->dh[j] * rows->cauchy.col(j);
+    return D;
+}
+
+Eigen::MatrixXd one_term_sine_mapped_derivative_matrix(const KernelTable& kernel, int n, double beta, int fine, bool windowed);
+}  // namespace
+
 Eigen::MatrixXd sine_mapped_derivative_matrix(const KernelTable& kernel, int n, double beta) {
-    if (kernel.term_count() > 1)
-        return superpose_spectrum(kernel, [&](const KernelTable& k) { return sine_mapped_derivative_matrix(k, n, beta); });
     if (kernel.w_max() < 2.0) throw InvalidParameter("w_max", kernel.w_max(), ">= 2 for contact on [-1, 1]");
     const LayerParameters& p = kernel.parameters();
-    require_separable_split(p);
+    const int m = mapped_fine_grid_size(n, p, 1.0);
+    bool windowed = false;
+    for (const ViscousTerm& t : p.terms()) windowed = windowed || t.mu < separable_mu_min;
+    auto build = [&](const KernelTable& k) { return one_term_sine_mapped_derivative_matrix(k, n, beta, m, windowed); };
+    return kernel.term_count() > 1 ? superpose_spectrum(kernel, build) : build(kernel);
+}
+
+namespace {
+Eigen::MatrixXd one_term_sine_mapped_derivative_matrix(const KernelTable& kernel, int n, double beta, int fine, bool windowed) {
+    if (windowed) return windowed_sine_mapped_derivative_matrix(kernel, n, beta, fine);
+    const LayerParameters& p = kernel.parameters();
     const std::shared_ptr<const SineMappedGrid> grid = sine_mapped_grid(n, beta);
     const SineMappedGrid& g = *grid;
     const std::shared_ptr<const SineMappedCollocationRows> rows = sine_mapped_derivative_rows(n, beta);
@@ -336,5 +399,6 @@ Eigen::MatrixXd sine_mapped_derivative_matrix(const KernelTable& kernel, int n, 
         }
     return D;
 }
+}  // namespace
 
 }  // namespace punchkit

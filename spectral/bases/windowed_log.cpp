@@ -14,6 +14,11 @@ double log_window(double s) {
 
 double windowed_expm1(double s) { return std::fabs(s) > 3.0 ? 0.0 : log_window(s) * std::expm1(s); }
 double windowed_exp(double s) { return std::fabs(s) > 3.0 ? 0.0 : log_window(s) * std::exp(s); }
+double windowed_expm1_derivative(double s) {
+    if (std::fabs(s) > 3.0) return 0.0;
+    const double r = s / 1.5, r2 = r * r, r4 = r2 * r2;  // chi' = -(8/1.5) r^7 chi
+    return log_window(s) * (std::exp(s) - (8.0 / 1.5) * r4 * r2 * r * std::expm1(s));
+}
 
 int windowed_fine_size(int n, double mu) {
     int m = std::max(2 * n, static_cast<int>(std::ceil(48.0 / mu)));

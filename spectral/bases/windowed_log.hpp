@@ -24,6 +24,8 @@ double log_window(double s);
 /// chi(s) expm1(s) and chi(s) exp(s), 0 where chi vanishes (no 0 * inf for large s).
 double windowed_expm1(double s);
 double windowed_exp(double s);
+/// d/ds [chi(s) expm1(s)] (the windowed log coefficient of dF/dw, times mu).
+double windowed_expm1_derivative(double s);
 
 class WindowedLogRow {
 public:
