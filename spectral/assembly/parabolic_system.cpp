@@ -6,12 +6,17 @@
 #include <Eigen/SparseCore>
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <utility>
 
 #include "spectral/assembly/coefficient_matrices.hpp"
 #include "spectral/assembly/collocation_matrix.hpp"
 #include "spectral/bases/chebyshev.hpp"
 #include "spectral/bases/windowed_log.hpp"
 #include "spectral/detail/fftw_plan.hpp"
+#include "spectral/detail/shared_cache.hpp"
 
 namespace punchkit {
 namespace {
@@ -75,18 +80,35 @@ Eigen::MatrixXd windowed_system_matrix(const KernelTable& kernel, int n) {
     return M;
 }
 
-// Adds k e^{-xi/mu} Log[phi e^{tau/mu}] (the separable split's log part, mu >= 1) to M, with intermediate sizes large
-// enough that the Bessel tails vanish; all three factors are banded (I_k(1/mu) < 1e-17 I_0 for k > ~25 when
-// mu >= 1), so the product is formed sparsely in O(n * band^2) instead of O(n^3).
-void add_separable_log_part(Eigen::MatrixXd& M, int n, double k, double mu) {
+// k e^{-xi/mu} Log[phi e^{tau/mu}] is k times E' a E (the separable split's log part, mu >= 1), with intermediate
+// sizes large enough that the Bessel tails vanish; all three factors are banded (I_k(1/mu) < 1e-17 I_0 for
+// k > ~25 when mu >= 1), so the product is formed sparsely in O(n * band^2) instead of O(n^3).
+Eigen::SparseMatrix<double> separable_log_product(int n, double mu) {
     const int pad = 40, mid = n + pad;
     const double z = 1.0 / mu;
     const Eigen::SparseMatrix<double> E = sine_exponential_multiplier_sparse(mid, n, z);
     const Eigen::SparseMatrix<double> a = log_coefficient_matrix_sparse(mid + 1, mid, 1.0);
     const Eigen::SparseMatrix<double> Ep = cosine_exponential_multiplier_sparse(n + 1, mid + 1, z);
-    const Eigen::SparseMatrix<double> product = Ep * (a * E);  // banded: add its non-zeros in place
-    for (int c = 0; c < product.outerSize(); ++c)
-        for (Eigen::SparseMatrix<double>::InnerIterator it(product, c); it; ++it) M(it.row(), it.col()) += k * it.value();
+    return Ep * (a * E);
+}
+
+// The product depends on (n, mu) alone: a sweep solves many cases per mu, each at n and n/2, so it is built once per
+// (n, mu) and shared (the same computation, so the same bits). Only up to n = 256 (at most ~0.2 MB an entry).
+constexpr int separable_cache_max_n = 256;
+std::shared_ptr<const Eigen::SparseMatrix<double>> shared_separable_log_product(int n, double mu) {
+    using Product = Eigen::SparseMatrix<double>;
+    auto build = [&] { return std::make_shared<const Product>(separable_log_product(n, mu)); };
+    if (n > separable_cache_max_n) return build();
+    static std::mutex m;
+    static std::map<std::pair<int, double>, std::shared_ptr<const Product>> cache;
+    return detail::shared_cached(cache, m, std::make_pair(n, mu), build, 256);
+}
+
+// Adds k E' a E to M: the product's non-zeros in place.
+void add_separable_log_part(Eigen::MatrixXd& M, int n, double k, double mu) {
+    const std::shared_ptr<const Eigen::SparseMatrix<double>> product = shared_separable_log_product(n, mu);
+    for (int c = 0; c < product->outerSize(); ++c)
+        for (Eigen::SparseMatrix<double>::InnerIterator it(*product, c); it; ++it) M(it.row(), it.col()) += k * it.value();
 }
 
 // Rows m = 0..n of M (row 0 gives gamma), columns n = 1..n.
