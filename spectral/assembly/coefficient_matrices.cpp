@@ -7,7 +7,10 @@
 #include <omp.h>
 
 #include <cmath>
+#include <map>
 #include <memory>
+#include <tuple>
+#include <vector>
 
 #include "spectral/detail/fftw_plan.hpp"
 #include "spectral/detail/gsl_calls.hpp"
@@ -15,6 +18,55 @@
 #include "spectral/detail/parallel_policy.hpp"
 
 namespace punchkit {
+
+namespace {
+
+// The transforms' plans: for each of nt threads, its chunk of the RODFT10 rows and of the REDFT10 columns of the
+// row-major q x q array x (in place; FFTW_ESTIMATE does not touch the data). Made outside the parallel region:
+// a failed plan throws.
+struct BatchPlans {
+    std::vector<FftwPlan> rows, cols;
+};
+
+BatchPlans make_batch_plans(double* x, int q, int cols, int nt) {
+    auto chunk = [nt](int total, int t, int& first, int& count) {
+        first = static_cast<int>(static_cast<long>(total) * t / nt);
+        count = static_cast<int>(static_cast<long>(total) * (t + 1) / nt) - first;
+    };
+    const fftw_r2r_kind sine = FFTW_RODFT10, cosine = FFTW_REDFT10;
+    BatchPlans b{std::vector<FftwPlan>(nt), std::vector<FftwPlan>(nt)};
+    for (int t = 0; t < nt; ++t) {
+        int r0, nr, c0, nc;
+        chunk(q, t, r0, nr);
+        chunk(cols, t, c0, nc);
+        double* rp = x + static_cast<std::size_t>(r0) * q;
+        double* cp = x + c0;
+        if (nr > 0)
+            b.rows[t] = FftwPlan([&] {
+                return fftw_plan_many_r2r(1, &q, nr, rp, nullptr, 1, q, rp, nullptr, 1, q, &sine, FFTW_ESTIMATE);
+            });
+        if (nc > 0)
+            b.cols[t] = FftwPlan([&] {
+                return fftw_plan_many_r2r(1, &q, nc, cp, nullptr, q, 1, cp, nullptr, q, 1, &cosine, FFTW_ESTIMATE);
+            });
+    }
+    return b;
+}
+
+// Planning (even FFTW_ESTIMATE) costs more than the small transforms of a sweep's solves, so the plans for the
+// thread's reused work array are kept per thread, keyed on everything a plan depends on (the array's address
+// too: a plan is bound to it). A kept plan is the one a new planning would make (the same problem and flags).
+const BatchPlans& kept_batch_plans(double* x, int q, int cols, int nt) {
+    using Key = std::tuple<const double*, int, int, int>;
+    thread_local std::map<Key, BatchPlans> kept;
+    const Key key{x, q, cols, nt};
+    auto it = kept.find(key);
+    if (it != kept.end()) return it->second;
+    if (kept.size() >= 16) kept.clear();
+    return kept.emplace(key, make_batch_plans(x, q, cols, nt)).first->second;
+}
+
+}  // namespace
 
 Eigen::MatrixXd kernel_coefficient_matrix(const PairKernel& k, int rows, int cols, int q) {
     if (q < rows || q < cols) throw InvalidParameter("q", q, ">= the number of rows and columns");
@@ -67,38 +119,17 @@ Eigen::MatrixXd kernel_coefficient_matrix(const PairKernel& k, int rows, int col
     // transforms split over the threads (FFTW itself is single-threaded here), the second pruned to
     // the `cols` columns that are kept: RODFT10 along theta for every psi row, then REDFT10 along psi.
     double* x = X.get();
-    // One plan per thread and batch, made before the parallel region (a failed plan throws); the in-place
-    // plans are made on the data itself (FFTW_ESTIMATE does not touch it) and executed once.
     const int nt = omp_get_max_threads();
-    auto chunk = [nt](int total, int t, int& first, int& count) {
-        first = static_cast<int>(static_cast<long>(total) * t / nt);
-        count = static_cast<int>(static_cast<long>(total) * (t + 1) / nt) - first;
-    };
-    const fftw_r2r_kind sine = FFTW_RODFT10, cosine = FFTW_REDFT10;
-    std::vector<FftwPlan> rows_plans(nt), cols_plans(nt);
-    for (int t = 0; t < nt; ++t) {
-        int r0, nr, c0, nc;
-        chunk(q, t, r0, nr);
-        chunk(cols, t, c0, nc);
-        double* rp = x + static_cast<std::size_t>(r0) * q;
-        double* cp = x + c0;
-        if (nr > 0)
-            rows_plans[t] = FftwPlan([&] {
-                return fftw_plan_many_r2r(1, &q, nr, rp, nullptr, 1, q, rp, nullptr, 1, q, &sine, FFTW_ESTIMATE);
-            });
-        if (nc > 0)
-            cols_plans[t] = FftwPlan([&] {
-                return fftw_plan_many_r2r(1, &q, nc, cp, nullptr, q, 1, cp, nullptr, q, 1, &cosine, FFTW_ESTIMATE);
-            });
-    }
+    BatchPlans own;  // for an array released after this call
+    const BatchPlans& plans = qq <= reuse_limit ? kept_batch_plans(x, q, cols, nt) : (own = make_batch_plans(x, q, cols, nt));
 #pragma omp parallel num_threads(nt) if (q >= detail::parallel_min_row_n)
     {  // a smaller team than asked for (nested regions) still executes every chunk
         const int first = omp_get_thread_num(), stride = omp_get_num_threads();
         for (int t = first; t < nt; t += stride)
-            if (rows_plans[t]) rows_plans[t].execute();
+            if (plans.rows[t]) plans.rows[t].execute();
 #pragma omp barrier
         for (int t = first; t < nt; t += stride)
-            if (cols_plans[t]) cols_plans[t].execute();
+            if (plans.cols[t]) plans.cols[t].execute();
     }
     Eigen::MatrixXd C(rows, cols);
     const double h2 = (M_PI / q) * (M_PI / q) / 4.0, un = std::sqrt(2.0 / M_PI);
