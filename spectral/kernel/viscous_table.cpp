@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <memory>
+#include <mutex>
 
 #include "punchkit/layer_symbol.hpp"
 #include "spectral/bases/gauss_rules.hpp"
@@ -15,6 +17,43 @@ constexpr double laguerre_limit = 0.05;      // c below which the wake average u
 constexpr int halo = UniformGrid::points;    // extra nodes so that the stencil never leaves the grid
 
 std::atomic<long> build_count{0};
+
+// ln|t_k + x_i| at the Gauss offsets x_i of the cells k = first..last-1 of the grid t_k = k step: the same for every
+// (kappa, c), so one process-wide table, widened when a build needs more cells (every value computed as in the
+// recursion: the same bits), saves the recursion 8 logarithms per cell. Up to max_cells (8 MB); beyond, the
+// recursion takes the logarithms itself.
+class WakeLogs {
+public:
+    static constexpr long max_cells = 1L << 17;
+    WakeLogs(double step, const std::vector<double>& gx, long first, long last)
+        : step_(step), first_(first), last_(last), stride_(gx.size()), v_((last - first) * gx.size()) {
+        for (long k = first; k < last; ++k)
+            for (std::size_t i = 0; i < stride_; ++i)
+                v_[(k - first) * stride_ + i] = std::log(std::fabs(static_cast<double>(k) * step + gx[i]));
+    }
+    double step() const { return step_; }
+    bool covers(long first, long last) const { return first >= first_ && last <= last_; }
+    long first() const { return first_; }
+    long last() const { return last_; }
+    const double* cell(long k) const { return v_.data() + (k - first_) * stride_; }
+
+private:
+    double step_;
+    long first_, last_;
+    std::size_t stride_;
+    std::vector<double> v_;
+};
+
+std::shared_ptr<const WakeLogs> wake_logs(double step, const std::vector<double>& gx, long first, long last) {
+    static std::mutex m;
+    static std::shared_ptr<const WakeLogs> shared;
+    std::lock_guard<std::mutex> lock(m);
+    const bool same_grid = shared && shared->step() == step;
+    if (same_grid && shared->covers(first, last)) return shared;
+    if (same_grid) first = std::min(first, shared->first()), last = std::max(last, shared->last());
+    if (last - first > WakeLogs::max_cells) return nullptr;
+    return shared = std::make_shared<const WakeLogs>(step, gx, first, last);
+}
 
 // Distance beyond which K1(t) = -ln|t| + F1(t) is below 1e-19: K1 decays like exp(-u0 |t|).
 double decay_length(double kappa) { return 44.0 / layer_symbol_strip(kappa) + 5.0; }
@@ -100,17 +139,25 @@ void ViscousTable::build_by_recursion(const ElasticTable& e) {
         return sum;
     };
     const long top = std::max(grid_.last(), static_cast<long>(std::ceil(decay_length(e.kappa()) / step)));
-    double k2 = 0.0;
-    for (long k = top - 1; k >= grid_.first(); --k) {
+    const std::shared_ptr<const WakeLogs> logs = wake_logs(step, gx, grid_.first(), top);
+    // The cells' integrals first (independent of each other, so they overlap in the pipeline), then the recursion.
+    std::vector<double> cells(top - grid_.first());
+    for (long k = grid_.first(); k < top; ++k) {
         const double t = grid_.node(k);
         const bool next_to_zero = (k == 0 || k == -1);
         double cell = cell_F1(k, t);
-        if (!next_to_zero)
-            for (std::size_t i = 0; i < gx.size(); ++i) cell -= gw[i] * std::log(std::fabs(t + gx[i]));
+        if (!next_to_zero) {
+            const double* log_x = logs ? logs->cell(k) : nullptr;
+            for (std::size_t i = 0; i < gx.size(); ++i) cell -= gw[i] * (log_x ? log_x[i] : std::log(std::fabs(t + gx[i])));
+        }
         if (k == 0) cell += log_cell_right;
         if (k == -1) cell += log_cell_left;
-        k2 = cell + rho * k2;
-        if (k <= grid_.last()) b_[k - grid_.first()] = k2 - f4_minus_gamma(t / c);
+        cells[k - grid_.first()] = cell;
+    }
+    double k2 = 0.0;
+    for (long k = top - 1; k >= grid_.first(); --k) {
+        k2 = cells[k - grid_.first()] + rho * k2;
+        if (k <= grid_.last()) b_[k - grid_.first()] = k2 - f4_minus_gamma(grid_.node(k) / c);
     }
     if (top == grid_.last()) b_.back() = -f4_minus_gamma(grid_.node(top) / c);
 }
