@@ -51,7 +51,6 @@ add_library(punchkit
   spectral/detail/gsl_calls.cpp
   spectral/kernel/layer_symbol.cpp
   spectral/kernel/closed_forms.cpp
-  spectral/kernel/uniform_grid.cpp
   spectral/kernel/elastic_table.cpp
   spectral/kernel/viscous_table.cpp
   spectral/kernel/kernel_table.cpp

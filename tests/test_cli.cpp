@@ -2,6 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
@@ -166,5 +169,42 @@ TEST(CliNodes, SineMappedNodesAreSelectableAndReported) {
         EXPECT_EQ(r.code, 2) << bad;
         EXPECT_TRUE(r.out.empty()) << bad;
         EXPECT_TRUE(r.err.find("nodes") != std::string::npos || r.err.find("mu") != std::string::npos) << r.err;
+    }
+}
+
+namespace {
+// "a,gamma,e,g,error_estimate" of `punchkit parabolic` (its "# name=value" lines), the sweep's CSV text.
+std::string single_case_values(const std::string& eps, const std::string& mu) {
+    const auto r = run_cli("parabolic --eps " + eps + " --mu " + mu + " --kl 1000 --format csv");
+    std::string out;
+    for (const char* name : {"a", "gamma", "e", "g", "error_estimate"}) {
+        const std::string key = std::string("# ") + name + "=";
+        const std::size_t at = r.out.find(key);
+        if (at == std::string::npos) return "missing " + key;
+        out += (out.empty() ? "" : ",") + r.out.substr(at + key.size(), r.out.find('\n', at) - at - key.size());
+    }
+    return out;
+}
+}  // namespace
+
+// A sweep shares kernel tables, FFTW plans and the separable log part between its cases (issue 18): every row must
+// hold the very digits of the case solved alone, whatever the sweep's order, size, repeats and thread count.
+TEST(CliSweep, RowsEqualTheSingleCaseSolveDigitForDigit) {
+    for (const std::string grid : {"--eps 8,0.25,1.3 --mu 600,10,600", "--eps 1.3,0.25,8 --mu 10,600 --threads 1"}) {
+        const auto r = run_cli("sweep --punch parabolic " + grid + " --kl 1000 --outputs a,gamma,e,g,error_estimate --format csv");
+        ASSERT_EQ(r.code, 0) << r.err;
+        std::istringstream lines(r.out);
+        int rows = 0;
+        for (std::string line; std::getline(lines, line);) {
+            if (line.empty() || line[0] == '#' || line[0] == 'k') continue;  // comments, header
+            std::vector<std::string> f;
+            std::istringstream cells(line);
+            for (std::string c; std::getline(cells, c, ',');) f.push_back(c);
+            ASSERT_EQ(f.size(), 10u) << line;
+            const std::string values = f[4] + "," + f[5] + "," + f[6] + "," + f[7] + "," + f[8];
+            EXPECT_EQ(values, single_case_values(f[1], f[2])) << grid << ": eps " << f[1] << " mu " << f[2];
+            ++rows;
+        }
+        EXPECT_GE(rows, 6) << grid;
     }
 }

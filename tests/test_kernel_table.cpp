@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <vector>
 
 #include "parameter_box.hpp"
 #include "punchkit/errors.hpp"
@@ -107,5 +109,28 @@ TEST(KernelTable, RejectsInvalidInput) {
     } catch (const InvalidParameter& e) {
         EXPECT_EQ(e.parameter(), "kappa");
         EXPECT_NE(std::string(e.what()).find("[1, 3]"), std::string::npos);
+    }
+}
+
+// The assembly's batched lookups (blocks of four stencils side by side) give the one-point functions' values bit
+// for bit, on and off the elastic table (eps = 0.01: t = |w|/eps passes 90 inside a block), with and without the
+// exponential tables (mu < 2/3: none) and for kl = 0.
+TEST(KernelTable, BatchedRemainderLookupsEqualTheOnePointOnes) {
+    const LayerParameters cases[] = {{1.8, 0.25, 600, 1000}, {1.8, 0.01, 10, 1000}, {2.2, 8, 1, 300}, {1.8, 0.25, 0.5, 1000},
+                                     {1.8, 0.25, 600, 0}};
+    std::vector<double> w;
+    for (int i = 0; i <= 1001; ++i) w.push_back(2.0 * i / 1001);  // not a multiple of the block
+    for (const LayerParameters& p : cases) {
+        const KernelTable k(p);
+        std::vector<KernelTable::Pair> d(w.size()), r(w.size());
+        const int keep = 700;
+        k.derivative_regular_pairs(w.data(), static_cast<int>(w.size()), d.data(), r.data(), keep);
+        for (std::size_t i = 0; i < w.size(); ++i) {
+            const KernelTable::Pair d1 = k.derivative_regular_pair(w[i]), r1 = k.regular_pair(w[i]);
+            ASSERT_EQ(std::memcmp(&d[i], &d1, sizeof d1), 0) << p.describe() << " w=" << w[i];
+            if (static_cast<int>(i) < keep) {
+                ASSERT_EQ(std::memcmp(&r[i], &r1, sizeof r1), 0) << p.describe() << " w=" << w[i];
+            }
+        }
     }
 }

@@ -4,10 +4,12 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstring>
 
 #include "convergence_checks.hpp"
 #include "spectral/bases/chebyshev.hpp"
 #include "spectral/assembly/coefficient_matrices.hpp"
+#include "spectral/assembly/parabolic_system.hpp"
 #include "solvers/src/scheme_policy.hpp"
 #include "punchkit/errors.hpp"
 #include "punchkit/parabolic_punch.hpp"
@@ -109,6 +111,25 @@ TEST(ParabolicPunch, MatchesAnIndependentCollocationMethod) {
         EXPECT_TRUE(close(s.gamma, c.gamma)) << p.describe() << " gamma " << s.gamma << " vs " << c.gamma;
         EXPECT_TRUE(close(s.e, c.e)) << p.describe() << " e " << s.e << " vs " << c.e;
         EXPECT_TRUE(close(s.g, c.g)) << p.describe() << " g " << s.g << " vs " << c.g;
+    }
+}
+
+// g from the samples the assembly keeps equals g from the moment's own lookups, bit for bit (the same points:
+// |cos theta_i - cos psi_j| = x_j - x_i on the same angles), and the matrix does not depend on keeping them.
+TEST(ParabolicPunch, ForceKernelSamplesFromTheAssemblyGiveTheSameMoment) {
+    for (const LayerParameters& p : {LayerParameters{1.8, 0.25, 600, 1000}, LayerParameters{1.8, 0.01, 10, 1000},
+                                     LayerParameters{2.5, 8, 1.0, 50}, LayerParameters{1.2, 0.5, 1.0, 0.0}}) {
+        const KernelTable k(p);
+        for (int n : {5, 32, 64}) {
+            ForceKernelSamples force;
+            const Eigen::MatrixXd M = parabolic_system_matrix(k, n, Variant::spectral, &force);
+            ASSERT_GT(force.q(), 0) << p.describe();
+            EXPECT_TRUE(M == parabolic_system_matrix(k, n, Variant::spectral)) << p.describe();
+            const Eigen::VectorXd phi = Eigen::VectorXd::LinSpaced(n, 1.0, -0.5);
+            const double kept = parabolic_force_kernel_moment(k, phi, Variant::spectral, &force);
+            const double looked_up = parabolic_force_kernel_moment(k, phi, Variant::spectral);
+            EXPECT_EQ(std::memcmp(&kept, &looked_up, sizeof kept), 0) << p.describe() << " n=" << n;
+        }
     }
 }
 

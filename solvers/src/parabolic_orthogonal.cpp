@@ -29,7 +29,8 @@ Series chebyshev_Phi(const Eigen::VectorXd& phi, double P_hat) {
 
 ParabolicPunchSolution solve_parabolic_orthogonal(const KernelTable& kernel, int n, Variant variant, bool indentation) {
     const LayerParameters& p = kernel.parameters();
-    const Eigen::MatrixXd M = parabolic_system_matrix(kernel, n, variant);
+    ForceKernelSamples force;  // kernel samples for g, kept from the assembly
+    const Eigen::MatrixXd M = parabolic_system_matrix(kernel, n, variant, indentation ? &force : nullptr);
     Eigen::MatrixXd A = Eigen::MatrixXd::Identity(n, n) - M.bottomRows(n);
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
     rhs(0) = std::sqrt(M_PI / 2.0);  // -g_1 with g'(x) = gamma - x (rho = 1)
@@ -46,7 +47,7 @@ ParabolicPunchSolution solve_parabolic_orthogonal(const KernelTable& kernel, int
     s.rho_gamma = M.row(0).dot(phi) / std::sqrt(M_PI);
     s.e_over_a = (n >= 2 ? phi(1) : 0.0) * std::sqrt(2.0 * M_PI) / 4.0 / s.P_hat;
     s.rho_g0 = indentation
-                   ? (s.P_hat * std::log(2.0 * p.eps) + M_PI / 4.0 + parabolic_force_kernel_moment(kernel, phi, variant)) / M_PI
+                   ? (s.P_hat * std::log(2.0 * p.eps) + M_PI / 4.0 + parabolic_force_kernel_moment(kernel, phi, variant, &force)) / M_PI
                    : std::nan("");
     s.Phi_series = chebyshev_Phi(phi, s.P_hat);
     set_paper_normalization(s);

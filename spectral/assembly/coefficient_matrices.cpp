@@ -69,6 +69,13 @@ const BatchPlans& kept_batch_plans(double* x, int q, int cols, int nt) {
 }  // namespace
 
 Eigen::MatrixXd kernel_coefficient_matrix(const PairKernel& k, int rows, int cols, int q) {
+    const PairKernelRow row = [&k](int, const double* abs_w, int count, KernelTable::Pair* out) {
+        for (int m = 0; m < count; ++m) out[m] = k(abs_w[m]);
+    };
+    return kernel_coefficient_matrix(row, rows, cols, q);
+}
+
+Eigen::MatrixXd kernel_coefficient_matrix(const PairKernelRow& k, int rows, int cols, int q) {
     if (q < rows || q < cols) throw InvalidParameter("q", q, ">= the number of rows and columns");
     // Sample X(i, j) = k(cos theta_j - cos psi_i) sin theta_j on the midpoint grid (same angles in
     // both directions, so w_ij = -w_ji and one pair lookup fills two samples).
@@ -100,14 +107,21 @@ Eigen::MatrixXd kernel_coefficient_matrix(const PairKernel& k, int rows, int col
         double* get() const { return p; }
     } X{bx.data()}, L{bl.data()};
     auto at = [q](double* v, int i, int j) -> double& { return v[static_cast<std::size_t>(i) * q + j]; };
-#pragma omp parallel for schedule(dynamic, 16) if (q >= detail::parallel_min_lookup_n)
-    for (int i = 0; i < q; ++i)
-        for (int j = i; j < q; ++j) {
-            const double w = c[j] - c[i];  // psi index i, theta index j; w <= 0 for j >= i
-            const KernelTable::Pair v = k(std::fabs(w));
-            at(X.get(), i, j) = (w <= 0 ? v.minus : v.plus) * s[j];
-            at(L.get(), i, j) = (w <= 0 ? v.plus : v.minus) * s[i];
+#pragma omp parallel if (q >= detail::parallel_min_lookup_n)
+    {
+        std::vector<double> abs_w(q);
+        std::vector<KernelTable::Pair> v(q);
+#pragma omp for schedule(dynamic, 16)
+        for (int i = 0; i < q; ++i) {
+            for (int j = i; j < q; ++j) abs_w[j - i] = std::fabs(c[j] - c[i]);
+            k(i, abs_w.data(), q - i, v.data());
+            for (int j = i; j < q; ++j) {
+                const bool nonpositive = c[j] - c[i] <= 0;  // psi index i, theta index j; w <= 0 for j >= i
+                at(X.get(), i, j) = (nonpositive ? v[j - i].minus : v[j - i].plus) * s[j];
+                at(L.get(), i, j) = (nonpositive ? v[j - i].plus : v[j - i].minus) * s[i];
+            }
         }
+    }
     constexpr int block = 64;
 #pragma omp parallel for schedule(dynamic, 1) if (q >= detail::parallel_min_element_n)
     for (int ib = 0; ib < q; ib += block)

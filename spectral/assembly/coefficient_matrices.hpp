@@ -21,6 +21,12 @@ using PairKernel = std::function<KernelTable::Pair(double abs_w)>;
 /// This is G_mn (eq 4.12) for k = G and F_mn (section 4, end) for k = F.
 Eigen::MatrixXd kernel_coefficient_matrix(const PairKernel& k, int rows, int cols, int q);
 
+/// The same with the kernel sampled a row at a time: k(i, abs_w, count, out) sets out[m] = k(abs_w[m]) for the
+/// points abs_w[m] = |cos theta_{i+m} - cos psi_i|, m < count = q - i (the angles pi (j + 1/2)/q), so that a table
+/// can interleave its lookups, or keep values for later (rows may come in any order, from several threads).
+using PairKernelRow = std::function<void(int i, const double* abs_w, int count, KernelTable::Pair* out)>;
+Eigen::MatrixXd kernel_coefficient_matrix(const PairKernelRow& k, int rows, int cols, int q);
+
 /// The transform size used by the solvers: the smallest 2^a 3^b >= n + max(32, n/4) for an analytic
 /// kernel, >= 2n + 16 otherwise (FFT-friendly).
 int coefficient_grid_size(int n, bool analytic);

@@ -111,8 +111,11 @@ void add_separable_log_part(Eigen::MatrixXd& M, int n, double k, double mu) {
         for (Eigen::SparseMatrix<double>::InnerIterator it(*product, c); it; ++it) M(it.row(), it.col()) += k * it.value();
 }
 
+// Samples kept for the kernel moment only up to this grid size (16 MB of them); beyond, the LU dominates anyway.
+constexpr int force_samples_max_q = 2048;
+
 // Rows m = 0..n of M (row 0 gives gamma), columns n = 1..n.
-Eigen::MatrixXd system_matrix_of(const KernelTable& kernel, int n, Variant variant) {
+Eigen::MatrixXd system_matrix_of(const KernelTable& kernel, int n, Variant variant, ForceKernelSamples* force) {
     const LayerParameters& p = kernel.parameters();
     const bool analytic = variant == Variant::spectral && (!p.viscous() || p.mu >= separable_mu_min);
     const int q = variant == Variant::paper ? coefficient_grid_size(n, analytic) : grid_size(p, n, analytic);
@@ -125,8 +128,14 @@ Eigen::MatrixXd system_matrix_of(const KernelTable& kernel, int n, Variant varia
         return M;
     }
     if (p.viscous() && p.mu < separable_mu_min) return windowed_system_matrix(kernel, n);
-    Eigen::MatrixXd M =
-        kernel_coefficient_matrix([&kernel](double w) { return kernel.derivative_regular_pair(w); }, n + 1, n, q);
+    if (force && q <= force_samples_max_q) force->reset(q);
+    else force = nullptr;
+    // Row i's first q - 2i points are those of the moment's row i (its mirror half): R from the same lookups.
+    const PairKernelRow derivative_rows = [&kernel, force](int i, const double* abs_w, int count, KernelTable::Pair* out) {
+        const int keep = force ? std::max(0, force->q() - 2 * i) : 0;
+        kernel.derivative_regular_pairs(abs_w, count, out, keep ? force->row(i) : nullptr, keep);
+    };
+    Eigen::MatrixXd M = kernel_coefficient_matrix(derivative_rows, n + 1, n, q);
     M /= M_PI;
     if (p.viscous()) add_separable_log_part(M, n, k, p.mu);
     return M;
@@ -180,7 +189,8 @@ double density_moment(const Eigen::VectorXd& phi, const std::vector<double>& th,
 // (1/pi) int phi(tau) Psi(tau) dtau with Psi(tau) = int_0^pi F(tau - cos psi) dpsi, for eq (4.7).
 }  // namespace
 
-double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::VectorXd& phi, Variant variant) {
+double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::VectorXd& phi, Variant variant,
+                                     const ForceKernelSamples* force) {
     if (kernel.term_count() > 1)  // linear in the kernel: one pass per term (spectrum_superposition.hpp)
         return superpose_spectrum(kernel, [&](const KernelTable& k) { return parabolic_force_kernel_moment(k, phi, variant); });
     const int n = static_cast<int>(phi.size());
@@ -220,12 +230,13 @@ double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::Vec
     const int q = grid_size(p, n, true);  // the assembly's grid (system_matrix_of): the same resolution of the kernel
     const std::vector<double> th = chebyshev_angles(q), x = chebyshev_nodes(q), sines = quarter_angle_sines(q);
     const double log_eps = std::log(p.eps), h = M_PI / q;
+    const bool sampled = force && force->q() == q;
     std::vector<double> psi(q, 0.0);
     // x_{q-1-k} = -x_k, so the pair (j, i) and its mirror (q-1-i, q-1-j) have the same difference (to
     // rounding): one lookup serves both.
     for (int j = 0; j < q; ++j)
         for (int i = j; i + j <= q - 1; ++i) {
-            const KernelTable::Pair r = kernel.regular_pair(x[j] - x[i]);  // x_j >= x_i
+            const KernelTable::Pair r = sampled ? force->at(j, i) : kernel.regular_pair(x[j] - x[i]);  // x_j >= x_i
             const double plus = h * (r.plus - log_eps), minus = h * (r.minus - log_eps);
             psi[j] += plus;
             if (i != j) psi[i] += minus;
@@ -254,14 +265,14 @@ double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::Vec
 }
 
 
-Eigen::MatrixXd parabolic_system_matrix(const KernelTable& kernel, int n, Variant variant) {
+Eigen::MatrixXd parabolic_system_matrix(const KernelTable& kernel, int n, Variant variant, ForceKernelSamples* force) {
     if (kernel.term_count() > 1) {  // one transform for all terms when they all split separably, else one pass per term
         bool separable = true;
         for (const ViscousTerm& t : kernel.parameters().terms()) separable = separable && t.mu >= separable_mu_min;
         if (separable || variant == Variant::paper) return fused_spectrum_system_matrix(kernel, n, variant);
-        return superpose_spectrum(kernel, [&](const KernelTable& k) { return system_matrix_of(k, n, variant); });
+        return superpose_spectrum(kernel, [&](const KernelTable& k) { return system_matrix_of(k, n, variant, nullptr); });
     }
-    return system_matrix_of(kernel, n, variant);
+    return system_matrix_of(kernel, n, variant, force);
 }
 
 }  // namespace punchkit

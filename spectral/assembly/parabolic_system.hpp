@@ -2,6 +2,7 @@
 /// \file parabolic_system.hpp
 /// Assembly of the parabolic punch's orthogonal-polynomial method (paper, section 4) in the systems (4.11).
 #include <Eigen/Dense>
+#include <vector>
 
 #include "punchkit/kernel.hpp"
 #include "punchkit/schemes.hpp"
@@ -11,10 +12,34 @@ namespace punchkit {
 /// The (n+1) x n matrix M of the system (rows m = 0..n, row 0 gives gamma; columns phi_1..phi_n): M = (kl/mu) a
 /// + G/pi (paper), (kl/mu) E' a' E + H/pi (spectral, mu >= 1), or the windowed split (spectral, mu < 1), with
 /// the coefficient matrices of coefficient_matrices.hpp on grids sized for thin layers and short wakes.
-Eigen::MatrixXd parabolic_system_matrix(const KernelTable& kernel, int n, Variant variant);
+/// `force`, if given, receives the samples the kernel moment below needs when the assembly has them at hand.
+class ForceKernelSamples;
+Eigen::MatrixXd parabolic_system_matrix(const KernelTable& kernel, int n, Variant variant, ForceKernelSamples* force = nullptr);
 
 /// (1/pi) int phi(tau) Psi(tau) dtau with Psi(tau) = int_0^pi F(tau - cos psi) dpsi, the kernel term of eq (4.7)
-/// for g0, for the density phi = sum phi_n u_n (coefficients phi_1..phi_n).
-double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::VectorXd& phi, Variant variant);
+/// for g0, for the density phi = sum phi_n u_n (coefficients phi_1..phi_n). With `force` filled by the assembly
+/// of the same n, its samples replace the kernel lookups (the same values).
+double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::VectorXd& phi, Variant variant,
+                                     const ForceKernelSamples* force = nullptr);
+
+/// KernelTable::regular_pair at x_j - x_i >= 0 (x = chebyshev_nodes(q)) for j <= i <= q-1-j: what the spectral
+/// kernel moment reads, taken by the spectral assembly (separable split) from the lookups it makes at the same
+/// points anyway (|cos theta_i - cos psi_j| on the same angles). Empty unless the assembly filled it.
+class ForceKernelSamples {
+public:
+    int q() const noexcept { return q_; }
+    void reset(int q) {
+        q_ = q;
+        v_.resize(offset(q / 2 + q % 2));
+    }
+    /// Entries i = j..q-1-j of row j.
+    KernelTable::Pair* row(int j) { return v_.data() + offset(j); }
+    KernelTable::Pair at(int j, int i) const { return v_[offset(j) + (i - j)]; }
+
+private:
+    std::size_t offset(int j) const { return static_cast<std::size_t>(j) * (q_ - j + 1); }  // rows of q - 2r
+    int q_ = 0;
+    std::vector<KernelTable::Pair> v_;
+};
 
 }  // namespace punchkit

@@ -1,5 +1,6 @@
 #include "punchkit/kernel.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -213,6 +214,48 @@ KernelTable::Pair KernelTable::viscous_remainder(const Local& l) const {
     return {l.b_plus + e4_plus - std::expm1(l.s) * log_mu_, l.b_minus + e4_minus - std::expm1(-l.s) * log_mu_};
 }
 
+// ---------------------------------------------------------------- the spectral remainders' fast path (bx_)
+// local() and viscous_remainder() inlined by hand: one stencil at t = |w|/eps (the elastic and viscous grids
+// share the step), then dot products: F1, F1' (when asked) and bx at +t and -t.
+struct KernelTable::Lookup {
+    double f1, df1, bx_plus, bx_minus;
+};
+
+// B points at a time: their stencils side by side when all are on the elastic grid (B = 1: one lookup).
+template <bool derivative, int B>
+void KernelTable::lookups(const double* abs_w, Lookup* out) const {
+    constexpr double limit = ElasticTable::asymptotic_limit;  // beyond, F1 = ln t and F1' = 1/t
+    double t[B];
+    bool near = true;
+    for (int l = 0; l < B; ++l) {
+        check_w(abs_w[l]);
+        t[l] = abs_w[l] / p_.eps;
+        near = near && t[l] <= limit;
+    }
+    UniformGrid::Stencil st[B];
+    if (near)
+        elastic_->grid().stencils<B>(t, st);
+    else
+        for (int l = 0; l < B; ++l) st[l] = t[l] <= limit ? elastic_->grid().stencil(t[l]) : viscous_->grid().stencil(t[l]);
+    for (int l = 0; l < B; ++l) {
+        const bool on_table = t[l] <= limit;
+        out[l].f1 = on_table ? elastic_->F1(st[l]) : std::log(t[l]);
+        if (derivative) out[l].df1 = on_table ? elastic_->dF1dt(st[l]) : 1.0 / t[l];
+        out[l].bx_plus = viscous_->grid().apply(bx_, st[l]);
+        out[l].bx_minus = viscous_->mirrored_apply(bx_, st[l]);
+    }
+}
+
+KernelTable::Pair KernelTable::derivative_regular_of(const Lookup& l) const {
+    const double d = -l.df1 / p_.eps, k = p_.kl / p_.mu, base = -l.f1 - log_eps_;
+    return {d - k * (base + l.bx_plus), -d - k * (base + l.bx_minus)};
+}
+
+KernelTable::Pair KernelTable::regular_of(const Lookup& l) const {
+    const double base = log_eps_ + l.f1;
+    return {base + p_.kl * l.bx_plus, base + p_.kl * l.bx_minus};
+}
+
 KernelTable::Pair KernelTable::G_pair(double abs_w) const {
     if (spectrum_) return spectrum_pair(abs_w, &KernelTable::G_pair);
     const Local l = local(abs_w);
@@ -224,14 +267,10 @@ KernelTable::Pair KernelTable::G_pair(double abs_w) const {
 
 KernelTable::Pair KernelTable::derivative_regular_pair(double abs_w) const {
     if (spectrum_) return spectrum_pair(abs_w, &KernelTable::derivative_regular_pair);
-    if (!bx_.empty()) {  // local() and viscous_remainder() inlined by hand: one stencil, four dot products
-        check_w(abs_w);
-        const double t = abs_w / p_.eps;
-        const bool near = t <= ElasticTable::asymptotic_limit;  // else F1 = ln t, F1' = 1/t
-        const UniformGrid::Stencil st = near ? elastic_->grid().stencil(t) : viscous_->grid().stencil(t);
-        const double f1 = near ? elastic_->F1(st) : std::log(t), df1 = near ? elastic_->dF1dt(st) : 1.0 / t;
-        const double d = -df1 / p_.eps, k = p_.kl / p_.mu, base = -f1 - log_eps_;
-        return {d - k * (base + viscous_->grid().apply(bx_, st)), -d - k * (base + viscous_->mirrored_apply(bx_, st))};
+    if (!bx_.empty()) {
+        Lookup l;
+        lookups<true, 1>(&abs_w, &l);
+        return derivative_regular_of(l);
     }
     const Local l = local(abs_w, bx_.empty());
     const double d = -l.df1 / p_.eps;
@@ -239,6 +278,30 @@ KernelTable::Pair KernelTable::derivative_regular_pair(double abs_w) const {
     const double k = p_.kl / p_.mu, base = -l.f1 - log_eps_;
     const Pair x = viscous_remainder(l);
     return {d - k * (base + x.plus), -d - k * (base + x.minus)};
+}
+
+void KernelTable::derivative_regular_pairs(const double* abs_w, int count, Pair* out, Pair* regular,
+                                           int regular_count) const {
+    if (spectrum_ || bx_.empty()) {
+        for (int i = 0; i < count; ++i) {
+            out[i] = derivative_regular_pair(abs_w[i]);
+            if (i < regular_count) regular[i] = regular_pair(abs_w[i]);
+        }
+        return;
+    }
+    constexpr int B = 4;
+    Lookup l[B];
+    for (int i = 0; i < count; i += B) {
+        const int m = std::min(B, count - i);
+        if (m == B)
+            lookups<true, B>(abs_w + i, l);
+        else
+            for (int j = 0; j < m; ++j) lookups<true, 1>(abs_w + i + j, l + j);
+        for (int j = 0; j < m; ++j) {
+            out[i + j] = derivative_regular_of(l[j]);
+            if (i + j < regular_count) regular[i + j] = regular_of(l[j]);
+        }
+    }
 }
 
 KernelValues KernelTable::all(double w) const {
@@ -269,13 +332,10 @@ KernelTable::Pair KernelTable::regular_pair(double abs_w) const {
     if (spectrum_) return spectrum_pair(abs_w, &KernelTable::regular_pair);
     // R = ln eps + F1 + kl [B + (E4(s) - gamma) - (e^s - 1) ln mu]: every bracketed term is small
     // when mu is large, so nothing cancels.
-    if (!bx_.empty()) {  // the lookups of local() without F1' (not needed here): one stencil, three dot products
-        check_w(abs_w);
-        const double t = abs_w / p_.eps;
-        const bool near = t <= ElasticTable::asymptotic_limit;  // else F1 = ln t
-        const UniformGrid::Stencil st = near ? elastic_->grid().stencil(t) : viscous_->grid().stencil(t);
-        const double base = log_eps_ + (near ? elastic_->F1(st) : std::log(t));
-        return {base + p_.kl * viscous_->grid().apply(bx_, st), base + p_.kl * viscous_->mirrored_apply(bx_, st)};
+    if (!bx_.empty()) {  // without F1' (not needed here)
+        Lookup l;
+        lookups<false, 1>(&abs_w, &l);
+        return regular_of(l);
     }
     const Local l = local(abs_w, bx_.empty());
     const double base = log_eps_ + l.f1;

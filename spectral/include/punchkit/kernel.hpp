@@ -98,6 +98,11 @@ public:
     /// The analytic remainder H of dF(tau - xi)/dxi = -(kl/mu) e^{w/mu} ln|w| + H(w) (w = tau - xi):
     /// H = -F1'(t)/eps - (kl/mu)[F2 + F3 + E4(w/mu) - e^{w/mu} ln mu]; full accuracy for mu >= 1.
     Pair derivative_regular_pair(double abs_w) const;
+    /// derivative_regular_pair at count points into out, and regular_pair at the first regular_count of them into
+    /// `regular` (may be null when 0): the same values, one table lookup per point for both, and the lookups of
+    /// neighbouring points interleaved (each is a chain of dependent multiplications).
+    void derivative_regular_pairs(const double* abs_w, int count, Pair* out, Pair* regular = nullptr,
+                                  int regular_count = 0) const;
 
 private:
     struct Spectrum;  // kernel_spectrum.cpp
@@ -106,6 +111,11 @@ private:
     KernelValues spectrum_all(double w) const;
     Pair spectrum_pair(double abs_w, Pair (KernelTable::*f)(double) const) const;
     struct Local;   // table values at +|w| shared by the pair functions (kernel_table.cpp)
+    struct Lookup;  // the spectral remainders' table values at +|w| (bx_ present)
+    template <bool derivative, int B>
+    void lookups(const double* abs_w, Lookup* out) const;
+    Pair derivative_regular_of(const Lookup& l) const;
+    Pair regular_of(const Lookup& l) const;
     struct Pieces;  // shared evaluation of one w
     Local local(double abs_w, bool need_b = true) const;
     Pair viscous_remainder(const Local& l) const;
