@@ -9,6 +9,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <tuple>
 #include <vector>
 
@@ -16,6 +17,7 @@
 #include "spectral/detail/gsl_calls.hpp"
 #include "punchkit/errors.hpp"
 #include "spectral/detail/parallel_policy.hpp"
+#include "spectral/detail/shared_cache.hpp"
 
 namespace punchkit {
 
@@ -66,6 +68,25 @@ const BatchPlans& kept_batch_plans(double* x, int q, int cols, int nt) {
     return kept.emplace(key, make_batch_plans(x, q, cols, nt)).first->second;
 }
 
+// cos and sin of the midpoint angles pi (i + 1/2)/q, shared per q: every solve's assembly needs them.
+struct MidpointAngles {
+    std::vector<double> c, s;
+};
+std::shared_ptr<const MidpointAngles> midpoint_angles(int q) {
+    static std::mutex m;
+    static std::map<int, std::shared_ptr<const MidpointAngles>> cache;
+    return detail::shared_cached(cache, m, q, [q] {
+        auto a = std::make_shared<MidpointAngles>();
+        a->c.resize(q), a->s.resize(q);
+        for (int i = 0; i < q; ++i) {
+            const double ang = M_PI * (i + 0.5) / q;
+            a->c[i] = std::cos(ang);
+            a->s[i] = std::sin(ang);
+        }
+        return std::shared_ptr<const MidpointAngles>(std::move(a));
+    }, 64);
+}
+
 }  // namespace
 
 Eigen::MatrixXd kernel_coefficient_matrix(const PairKernel& k, int rows, int cols, int q) {
@@ -79,12 +100,8 @@ Eigen::MatrixXd kernel_coefficient_matrix(const PairKernelRow& k, int rows, int 
     if (q < rows || q < cols) throw InvalidParameter("q", q, ">= the number of rows and columns");
     // Sample X(i, j) = k(cos theta_j - cos psi_i) sin theta_j on the midpoint grid (same angles in
     // both directions, so w_ij = -w_ji and one pair lookup fills two samples).
-    std::vector<double> ang(q), c(q), s(q);
-    for (int i = 0; i < q; ++i) {
-        ang[i] = M_PI * (i + 0.5) / q;
-        c[i] = std::cos(ang[i]);
-        s[i] = std::sin(ang[i]);
-    }
+    const std::shared_ptr<const MidpointAngles> angles = midpoint_angles(q);
+    const std::vector<double>&c = angles->c, &s = angles->s;
     // Upper triangle (j >= i) straight into X; the mirrored sample X(j, i) goes to L(i, j) and is
     // transposed in cache-sized blocks afterwards (strided writes would dominate otherwise).
     // The q^2 work arrays are kept per thread between calls: fresh pages cost more than the

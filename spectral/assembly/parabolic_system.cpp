@@ -158,12 +158,24 @@ Eigen::MatrixXd fused_spectrum_system_matrix(const KernelTable& kernel, int n, V
     return M;
 }
 
+// A table that depends on one number only, built once and shared: a sweep asks for the same few again and again.
+// One cache per call site (each passes its own lambda type).
+using SharedTable = std::shared_ptr<const std::vector<double>>;
+template <class Key, class Build>
+SharedTable shared_table(const Key& key, Build build) {
+    static std::mutex m;
+    static std::map<Key, SharedTable> cache;
+    return detail::shared_cached(cache, m, key, [&] { return std::make_shared<const std::vector<double>>(build()); }, 256);
+}
+
 // sin(pi m/(2q)) for m = 0..4q-1: sin(k th_j) = sin(pi k (2j+1)/(2q)) and cos(k th_j) by index, for the
 // midpoint angles th_j = pi (j + 1/2)/q, with 4q sines instead of one per (k, j).
-std::vector<double> quarter_angle_sines(int q) {
-    std::vector<double> t(4 * static_cast<std::size_t>(q));
-    for (int m = 0; m < 4 * q; ++m) t[m] = std::sin(M_PI * m / (2.0 * q));
-    return t;
+SharedTable quarter_angle_sines(int q) {
+    return shared_table(q, [q] {
+        std::vector<double> t(4 * static_cast<std::size_t>(q));
+        for (int m = 0; m < 4 * q; ++m) t[m] = std::sin(M_PI * m / (2.0 * q));
+        return t;
+    });
 }
 
 // (1/pi) int_0^pi phi(cos th) sin(th) Psi(cos th) dth by the midpoint rule on the q angles th_j = pi (j+1/2)/q.
@@ -222,13 +234,15 @@ double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::Vec
             for (double v : c) sum += v;
             psi[j] -= p.kl * (M_PI / fine.size()) * sum;
         }
-        return density_moment(phi, th, psi, quarter_angle_sines(q));
+        return density_moment(phi, th, psi, *quarter_angle_sines(q));
     }
     // Spectral: Psi = sum_i (pi/q) F_reg(tau - x_i) + kl [pi ln 2 - pi e^{tau/mu} L(tau)], where
     // L(tau) = I_0 ln 2 + 2 sum_k (-1)^k I_k T_k(tau)/k is the log potential of e^{-x/mu} (exact),
     // and F_reg = R - ln eps (KernelTable::regular_pair). Psi is analytic: Gauss rules converge fast.
     const int q = grid_size(p, n, true);  // the assembly's grid (system_matrix_of): the same resolution of the kernel
-    const std::vector<double> th = chebyshev_angles(q), x = chebyshev_nodes(q), sines = quarter_angle_sines(q);
+    const std::vector<double> th = chebyshev_angles(q), x = chebyshev_nodes(q);
+    const SharedTable shared_sines = quarter_angle_sines(q);
+    const std::vector<double>& sines = *shared_sines;
     const double log_eps = std::log(p.eps), h = M_PI / q;
     const bool sampled = force && force->q() == q;
     std::vector<double> psi(q, 0.0);
@@ -246,7 +260,9 @@ double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::Vec
             }
         }
     if (p.viscous()) {
-        const std::vector<double> b = exponential_chebyshev_coefficients(60, 1.0 / p.mu);  // e^{-x/mu}
+        const double z = 1.0 / p.mu;
+        const SharedTable shared_b = shared_table(z, [z] { return exponential_chebyshev_coefficients(60, z); });
+        const std::vector<double>& b = *shared_b;  // e^{-x/mu}
         const long period = 4L * q;
         for (int j = 0; j < q; ++j) {
             double L = b[0] * std::log(2.0);

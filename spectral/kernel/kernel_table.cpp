@@ -90,9 +90,8 @@ KernelTable::KernelTable(const LayerParameters& p, const KernelTableOptions& opt
     }
 }
 
-void KernelTable::check_w(double w) const {
-    if (!(std::fabs(w) <= w_max_))
-        throw InvalidParameter("w", w, "in [-w_max, w_max] with w_max = " + std::to_string(w_max_));
+void KernelTable::reject_w(double w) const {
+    throw InvalidParameter("w", w, "in [-w_max, w_max] with w_max = " + std::to_string(w_max_));
 }
 
 double KernelTable::F1(double t) const {
@@ -113,14 +112,18 @@ double KernelTable::F2(double t) const {
     if (spectrum_) return spectrum_weighted(t * p_.eps, &KernelValues::F2);
     if (!viscous_) throw InvalidParameter("kl", p_.kl, "> 0 for the viscous functions F2, F3, K2");
     check_t(t);
-    return 0.5 * (B(t) + B(-t)) + std::log(viscous_->c()) - euler_gamma - elastic_->F1(t);
+    return F2_of(B(t), B(-t), elastic_->F1(t));
+}
+
+double KernelTable::F2_of(double b_plus, double b_minus, double f1) const {
+    return 0.5 * (b_plus + b_minus) + std::log(viscous_->c()) - euler_gamma - f1;
 }
 
 double KernelTable::F3(double t) const {
     if (spectrum_) return spectrum_weighted(t * p_.eps, &KernelValues::F3);
     if (!viscous_) throw InvalidParameter("kl", p_.kl, "> 0 for the viscous functions F2, F3, K2");
     check_t(t);
-    return 0.5 * (B(t) - B(-t));
+    return F3_of(B(t), B(-t));
 }
 
 double KernelTable::F4(double s) {
@@ -246,12 +249,12 @@ void KernelTable::lookups(const double* abs_w, Lookup* out) const {
     }
 }
 
-KernelTable::Pair KernelTable::derivative_regular_of(const Lookup& l) const {
+inline KernelTable::Pair KernelTable::derivative_regular_of(const Lookup& l) const {
     const double d = -l.df1 / p_.eps, k = p_.kl / p_.mu, base = -l.f1 - log_eps_;
     return {d - k * (base + l.bx_plus), -d - k * (base + l.bx_minus)};
 }
 
-KernelTable::Pair KernelTable::regular_of(const Lookup& l) const {
+inline KernelTable::Pair KernelTable::regular_of(const Lookup& l) const {
     const double base = log_eps_ + l.f1;
     return {base + p_.kl * l.bx_plus, base + p_.kl * l.bx_minus};
 }
@@ -311,8 +314,10 @@ KernelValues KernelTable::all(double w) const {
     KernelValues v{w, q.f1, nan, nan, f4(w / p_.mu), nan, q.f1, q.df1 / p_.eps, -q.df1 / p_.eps};
     if (viscous_) {
         const double s = S(q);  // F2 + F3
-        v.F2 = F2(q.t);
-        v.F3 = F3(q.t);
+        check_t(q.t);
+        const double b_plus = B(q.t), b_minus = B(-q.t);  // shared by F2 and F3 (F1(t) is q.f1)
+        v.F2 = F2_of(b_plus, b_minus, q.f1);
+        v.F3 = F3_of(b_plus, b_minus);
         v.K2 = q.k2();
         v.F = bx_.empty() ? q.f1 + p_.kl * v.K2 : F(w);  // the same value as F(w)
         v.dFdw = w == 0.0 ? nan : q.df1 / p_.eps + (p_.kl / p_.mu) * (s + q.f4 + std::log(std::fabs(w / p_.mu)));

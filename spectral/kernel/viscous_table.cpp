@@ -155,9 +155,11 @@ void ViscousTable::build_by_recursion(const ElasticTable& e) {
         cells[k - grid_.first()] = cell;
     }
     double k2 = 0.0;
-    for (long k = top - 1; k >= grid_.first(); --k) {
+    long k = top - 1;
+    for (; k > grid_.last(); --k) k2 = cells[k - grid_.first()] + rho * k2;  // the wake beyond the table
+    for (; k >= grid_.first(); --k) {
         k2 = cells[k - grid_.first()] + rho * k2;
-        if (k <= grid_.last()) b_[k - grid_.first()] = k2 - f4_minus_gamma(grid_.node(k) / c);
+        b_[k - grid_.first()] = k2 - f4_minus_gamma(grid_.node(k) / c);
     }
     if (top == grid_.last()) b_.back() = -f4_minus_gamma(grid_.node(top) / c);
 }

@@ -24,6 +24,7 @@
 /// Errors: InvalidParameter for invalid parameters or |w| > w_max. Thread safety: a KernelTable is
 /// immutable after construction; evaluate one from any number of threads; construct them concurrently
 /// (the table cache is locked).
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -121,8 +122,13 @@ private:
     Pair viscous_remainder(const Local& l) const;
     Pieces pieces(double w, bool need_derivative) const;
     double B(double t) const;
+    double F2_of(double b_plus, double b_minus, double f1) const;  ///< from B(t), B(-t), F1(t)
+    static double F3_of(double b_plus, double b_minus) { return 0.5 * (b_plus - b_minus); }
     double S(const Pieces& q) const;  ///< F2 + F3 at q.t
-    void check_w(double w) const;
+    void check_w(double w) const {  // inline: on every lookup
+        if (!(std::fabs(w) <= w_max_)) reject_w(w);
+    }
+    [[noreturn]] void reject_w(double w) const;
     void check_t(double t) const;
 
     LayerParameters p_;
