@@ -279,7 +279,7 @@ int run_cli(int argc, const char* const* argv, const OutputSink& sink, std::stri
         Output result = cmd.action(dry_run);
         const Format f = cmd.report ? Format::json : parse_format(cmd.format, cmd.jsonl);  // reports: text
         if (f == Format::json) result.scalars.insert(result.scalars.begin(), {"version", std::string(version)});
-        if (!dry_run) sink(render(result, f));
+        if (!dry_run) write_output(result, f, sink);
         return result.exit_code;
     } catch (const InvalidParameter& e) {
         err = printable_utf8(std::string("punchkit: ") + e.what(), 2000) + "\n";

@@ -1,5 +1,6 @@
 #include "json_writer.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -14,14 +15,14 @@ std::string format_number(double v) {
 }
 
 void append_number(std::string& out, double v) {
-    if (!std::isfinite(v)) {
-        out += "null";
-        return;
-    }
-    char buf[40];
+    char buf[max_number_chars];
+    out.append(buf, write_number(buf, v));
+}
+
+char* write_number(char* p, double v) {
+    if (!std::isfinite(v)) return std::copy_n("null", 4, p);
     // the text of printf("%.17g") (the standard specifies it so), about 5x faster than snprintf
-    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 17);
-    out.append(buf, r.ptr);
+    return std::to_chars(p, p + max_number_chars, v, std::chars_format::general, 17).ptr;
 }
 
 namespace {

@@ -36,5 +36,9 @@ private:
 std::string format_number(double v);
 /// format_number(v) appended to out (no temporary string).
 void append_number(std::string& out, double v);
+/// The longest format_number() text ("-2.2250738585072014e-308").
+inline constexpr std::size_t max_number_chars = 24;
+/// format_number(v) written at p (room for max_number_chars); returns the end.
+char* write_number(char* p, double v);
 
 }  // namespace punchkit::app

@@ -1,4 +1,8 @@
 // punchkit kernel: the layer kernel's functions at given w, by the fast or the reference path.
+#include <algorithm>
+#include <iterator>
+#include <memory>
+
 #include "commands.hpp"
 #include "punchkit/errors.hpp"
 #include "punchkit/kernel.hpp"
@@ -42,15 +46,17 @@ void add_kernel_command(CLI::App& app, Command& cmd) {
             if (!p.spectrum.empty()) out.set("spectrum", spectrum_text(p));
             out.set("method", args->method);
             out.columns = {"w", "F1", "F2", "F3", "F4", "K2", "F", "dFdw", "G"};
-            auto add = [&out](const KernelValues& v) {
-                out.rows.push_back({v.w, v.F1, v.F2, v.F3, v.F4, v.K2, v.F, v.dFdw, v.G});
+            auto fill = [](const KernelValues& v, double* row) {
+                const double values[] = {v.w, v.F1, v.F2, v.F3, v.F4, v.K2, v.F, v.dFdw, v.G};
+                std::copy(std::begin(values), std::end(values), row);
             };
-            if (args->method == "fast") {
-                const KernelTable table(p);
-                for (double w : ws) add(table.all(w));
-            } else {
+            if (args->method == "fast") {  // evaluated as the rows are printed (w is checked: nothing throws)
+                auto table = std::make_shared<const KernelTable>(p);
+                out.generated_rows = ws.size();
+                out.row = [table, ws, fill](std::size_t i, double* row) { fill(table->all(ws[i]), row); };
+            } else {  // all evaluated here: a quadrature failure prints nothing
                 const ReferenceKernel ref(p);
-                for (double w : ws) add(ref.values(w));
+                for (double w : ws) fill(ref.values(w), out.rows.emplace_back(out.columns.size()).data());
             }
             return out;
         };

@@ -1,5 +1,6 @@
 #include "output.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "json_writer.hpp"
@@ -30,80 +31,113 @@ std::string scalar_text(const Scalar& v) {
     return t + "]";
 }
 
-std::string render_json(const Output& out) {
+// The text of an Output in three parts, head (scalars, column header), rows and tail, so that rows can be
+// written as they are formatted.
+class Renderer {
+public:
+    Renderer(const Output& out, Format f) : out_(out), f_(f) {
+        if (f_ == Format::json || f_ == Format::jsonl)  // what JsonWriter writes before each value of a row
+            for (std::size_t c = 0; c < out.columns.size(); ++c) {
+                JsonWriter key;
+                key.begin_object().number(out.columns[c].c_str(), 0.0);
+                const std::string& k = key.str();  // {"name":0
+                keys_.push_back((c ? "," : "") + k.substr(1, k.size() - 2));
+                json_row_bytes_ += keys_.back().size() + max_number_chars;
+            }
+    }
+    void head(std::string& s) const;
+    void row(std::string& s, const double* v, std::size_t count);
+    void tail(std::string& s) const {
+        if (f_ == Format::json || f_ == Format::jsonl) s += "]}\n";
+    }
+
+private:
+    const Output& out_;
+    Format f_;
+    std::vector<std::string> keys_;  // JSON: ,"column":
+    std::size_t json_row_bytes_ = 3;  // at most
+    std::size_t rows_ = 0;
+};
+
+void Renderer::head(std::string& s) const {
+    if (f_ == Format::csv) {
+        for (const auto& [key, v] : out_.scalars) s += "# " + key + "=" + scalar_text(v) + "\n";
+        for (std::size_t c = 0; c < out_.columns.size(); ++c) s += (c ? "," : "") + out_.columns[c];
+        s += "\n";
+        return;
+    }
+    if (f_ == Format::table) {
+        for (const auto& [key, v] : out_.scalars) s += key + " = " + scalar_text(v) + "\n";
+        char buf[64];
+        for (const auto& c : out_.columns) {
+            std::snprintf(buf, sizeof buf, "%24s", c.c_str());
+            s += buf;
+        }
+        s += "\n";
+        return;
+    }
     JsonWriter j;
-    // One allocation for the rows (a growing buffer touches about twice the memory: fresh pages cost
-    // more than the formatting here): about 26 characters per number plus its quoted key.
-    std::size_t row_bytes = 3;
-    for (const auto& c : out.columns) row_bytes += c.size() + 30;
-    j.reserve(256 + out.rows.size() * row_bytes);
     j.begin_object();
-    for (const auto& [key, v] : out.scalars) {
+    for (const auto& [key, v] : out_.scalars) {
         if (auto d = std::get_if<double>(&v)) j.number(key.c_str(), *d);
         else if (auto l = std::get_if<long>(&v)) j.integer(key.c_str(), *l);
-        else if (auto s = std::get_if<std::string>(&v)) j.string(key.c_str(), *s);
+        else if (auto t = std::get_if<std::string>(&v)) j.string(key.c_str(), *t);
         else if (auto b = std::get_if<bool>(&v)) j.boolean(key.c_str(), *b);
         else j.numbers(key.c_str(), std::get<std::vector<double>>(v));
     }
     j.begin_array("points");
-    for (const auto& row : out.rows) {
-        j.begin_object();
-        for (std::size_t c = 0; c < out.columns.size(); ++c) j.number(out.columns[c].c_str(), row[c]);
-        j.end_object();
-    }
-    j.end_array().end_object();
-    std::string s = std::move(j).release();
-    s += '\n';
-    return s;
+    s += j.str();
 }
 
-std::string render_csv(const Output& out) {
-    std::string s;
-    for (const auto& [key, v] : out.scalars) s += "# " + key + "=" + scalar_text(v) + "\n";
-    for (std::size_t c = 0; c < out.columns.size(); ++c) s += (c ? "," : "") + out.columns[c];
-    s += "\n";
-    s.reserve(s.size() + out.rows.size() * (out.columns.size() * 26 + 1));
-    for (const auto& row : out.rows) {
-        for (std::size_t c = 0; c < row.size(); ++c) {
+void Renderer::row(std::string& s, const double* v, std::size_t count) {
+    if (f_ == Format::csv) {
+        for (std::size_t c = 0; c < count; ++c) {
             if (c) s += ',';
-            append_number(s, row[c]);
+            append_number(s, v[c]);
         }
         s += "\n";
-    }
-    return s;
-}
-
-std::string render_table(const Output& out) {
-    std::string s;
-    for (const auto& [key, v] : out.scalars) s += key + " = " + scalar_text(v) + "\n";
-    char buf[64];
-    for (const auto& c : out.columns) {
-        std::snprintf(buf, sizeof buf, "%24s", c.c_str());
-        s += buf;
-    }
-    s += "\n";
-    for (const auto& row : out.rows) {
-        for (double x : row) {
-            std::snprintf(buf, sizeof buf, "%24s", format_number(x).c_str());
+    } else if (f_ == Format::table) {
+        char buf[64];
+        for (std::size_t c = 0; c < count; ++c) {
+            std::snprintf(buf, sizeof buf, "%24s", format_number(v[c]).c_str());
             s += buf;
         }
         s += "\n";
+    } else {  // written in place: one resize a row instead of an append (and its checks) per piece
+        const std::size_t start = s.size();
+        s.resize(start + json_row_bytes_);
+        char* p = s.data() + start;
+        if (rows_++) *p++ = ',';
+        *p++ = '{';
+        for (std::size_t c = 0; c < keys_.size(); ++c) {
+            p = std::copy(keys_[c].begin(), keys_[c].end(), p);
+            p = write_number(p, v[c]);
+        }
+        *p++ = '}';
+        s.resize(p - s.data());
     }
-    return s;
 }
 
 }  // namespace
 
-std::string render(const Output& out, Format f) {
-    if (out.streamed) return {};
-    if (!out.text.empty()) return out.text;
-    switch (f) {
-        case Format::json:
-        case Format::jsonl: return render_json(out);
-        case Format::csv: return render_csv(out);
-        case Format::table: return render_table(out);
+void write_output(const Output& out, Format f, const OutputSink& sink) {
+    if (out.streamed) return sink({});
+    if (!out.text.empty()) return sink(out.text);
+    constexpr std::size_t piece = 1 << 16;
+    Renderer r(out, f);
+    std::string s;
+    s.reserve(2 * piece);
+    r.head(s);
+    std::vector<double> values(out.columns.size());
+    const std::size_t rows = out.row ? out.generated_rows : out.rows.size();
+    for (std::size_t i = 0; i < rows; ++i) {
+        if (out.row) out.row(i, values.data());
+        const std::vector<double>& v = out.row ? values : out.rows[i];
+        r.row(s, v.data(), v.size());
+        if (s.size() >= piece) sink(s), s.clear();
     }
-    return {};
+    r.tail(s);
+    sink(s);
 }
 
 }  // namespace punchkit::app

@@ -17,6 +17,10 @@ struct Output {
     std::vector<std::pair<std::string, Scalar>> scalars;
     std::vector<std::string> columns;
     std::vector<std::vector<double>> rows;
+    /// Rows made while they are printed, instead of `rows` (many points: no table of rows in memory):
+    /// row(i, values) sets the columns.size() values of row i < generated_rows.
+    std::size_t generated_rows = 0;
+    std::function<void(std::size_t i, double* values)> row;
     std::string text;      ///< report commands: printed verbatim instead of the scalars and rows
     bool streamed = false;  ///< already written row by row (sweep): nothing more to print
     int exit_code = 0;      ///< 0, or 4 (a --tol not met), 3 (cases failed): results are still printed
@@ -28,9 +32,12 @@ struct Output {
 enum class Format { json, csv, table, jsonl };
 /// json, csv or table (and jsonl where `allow_jsonl`); anything else is InvalidParameter naming 'format'.
 Format parse_format(const std::string& s, bool allow_jsonl = false);
-std::string render(const Output& out, Format f);
 
 /// Where a command's standard output goes, as it is produced (throws IoError when it cannot be written).
 using OutputSink = std::function<void(std::string_view)>;
+
+/// Writes the output's text to the sink in pieces of about 64 KB (a streamed output: only an empty piece, the
+/// sink's last flush). Fresh pages for one big string cost more than the formatting on the measured VM.
+void write_output(const Output& out, Format f, const OutputSink& sink);
 
 }  // namespace punchkit::app
