@@ -138,7 +138,7 @@ KernelTable::Pieces KernelTable::pieces(double w, bool need_derivative) const {
     const double at = std::fabs(q.t);
     // One stencil at |t| for both tables (same grid step, symmetric viscous grid): B at t < 0 from the
     // mirrored nodes, as in local().
-    UniformGrid::Stencil st;
+    UniformGrid::Stencil st{};
     if (at <= ElasticTable::asymptotic_limit) {
         st = elastic_->grid().stencil(at);
         q.f1 = elastic_->F1(st);

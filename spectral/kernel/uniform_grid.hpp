@@ -12,9 +12,11 @@ class UniformGrid {
 public:
     static constexpr int points = 10;  ///< stencil size
 
+    /// No default member initializers: the lookups' stencil arrays are always filled before use, and zeroing
+    /// them cost 5% of a lookup; write Stencil{} for a zero one.
     struct Stencil {
-        long first = 0;                         ///< index of the first stencil node
-        std::array<double, points> weight{};    ///< Lagrange weights
+        long first;                         ///< index of the first stencil node
+        std::array<double, points> weight;  ///< Lagrange weights
     };
 
     UniformGrid() = default;

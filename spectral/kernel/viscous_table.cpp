@@ -20,27 +20,28 @@ std::atomic<long> build_count{0};
 
 // ln|t_k + x_i| at the Gauss offsets x_i of the cells k = first..last-1 of the grid t_k = k step: the same for every
 // (kappa, c), so one process-wide table, widened when a build needs more cells (every value computed as in the
-// recursion: the same bits), saves the recursion 8 logarithms per cell. Up to max_cells (8 MB); beyond, the
-// recursion takes the logarithms itself.
+// recursion: the same bits), saves the recursion 8 logarithms per cell. Stored one offset after the other (the
+// recursion subtracts one offset's term from all cells at a time). Up to max_cells (8 MB); beyond, the recursion
+// takes the logarithms itself.
 class WakeLogs {
 public:
     static constexpr long max_cells = 1L << 17;
     WakeLogs(double step, const std::vector<double>& gx, long first, long last)
-        : step_(step), first_(first), last_(last), stride_(gx.size()), v_((last - first) * gx.size()) {
-        for (long k = first; k < last; ++k)
-            for (std::size_t i = 0; i < stride_; ++i)
-                v_[(k - first) * stride_ + i] = std::log(std::fabs(static_cast<double>(k) * step + gx[i]));
+        : step_(step), first_(first), last_(last), v_((last - first) * gx.size()) {
+        for (std::size_t i = 0; i < gx.size(); ++i)
+            for (long k = first; k < last; ++k)
+                v_[i * (last - first) + (k - first)] = std::log(std::fabs(static_cast<double>(k) * step + gx[i]));
     }
     double step() const { return step_; }
     bool covers(long first, long last) const { return first >= first_ && last <= last_; }
     long first() const { return first_; }
     long last() const { return last_; }
-    const double* cell(long k) const { return v_.data() + (k - first_) * stride_; }
+    /// ln|t_k + x_i| for k = from.. (from >= first()).
+    const double* offset(std::size_t i, long from) const { return v_.data() + i * (last_ - first_) + (from - first_); }
 
 private:
     double step_;
     long first_, last_;
-    std::size_t stride_;
     std::vector<double> v_;
 };
 
@@ -121,39 +122,60 @@ void ViscousTable::build_by_recursion(const ElasticTable& e) {
     // so sum_i gw_i F1(t_k + gx_i) is one fixed 10-weight stencil on the F1 nodes (mirrored for t < 0):
     // one dot product per cell instead of 8 interpolations.
     const UniformGrid& eg = e.grid();
-    UniformGrid::Stencil right, left;  // cells [t_k, t_k+1] with k >= 0, and their mirror images
+    UniformGrid::Stencil right{}, left{};  // cells [t_k, t_k+1] with k >= 0, and their mirror images
     for (std::size_t i = 0; i < gx.size(); ++i) {
         const UniformGrid::Stencil a = eg.stencil(eg.node(10) + gx[i]), b = eg.stencil(eg.node(11) - gx[i]);
         for (int p = 0; p < UniformGrid::points; ++p) right.weight[p] += gw[i] * a.weight[p], left.weight[p] += gw[i] * b.weight[p];
         right.first = a.first - 10, left.first = b.first - 10;  // relative to the cell index
     }
-    auto cell_F1 = [&](long k, double t) {
+    auto on_table = [&](long k, double t) {  // the cell's stencil is the shifted right/left one
         const long m = k >= 0 ? k : -k - 1;  // |tau| lies in cell m of the elastic grid
+        const long s_first = (k >= 0 ? right.first : left.first) + m;
+        return std::fabs(t) + step < ElasticTable::asymptotic_limit && s_first >= eg.first() &&
+               s_first + UniformGrid::points - 1 <= eg.last();
+    };
+    auto cell_F1 = [&](long k, double t) {
         UniformGrid::Stencil s = k >= 0 ? right : left;
-        s.first += m;
-        if (std::fabs(t) + step < ElasticTable::asymptotic_limit && s.first >= eg.first() &&
-            s.first + UniformGrid::points - 1 <= eg.last())
-            return e.F1(s);
+        s.first += k >= 0 ? k : -k - 1;
+        if (on_table(k, t)) return e.F1(s);
         double sum = 0.0;
         for (std::size_t i = 0; i < gx.size(); ++i) sum += gw[i] * e.F1(t + gx[i]);
         return sum;
     };
     const long top = std::max(grid_.last(), static_cast<long>(std::ceil(decay_length(e.kappa()) / step)));
     const std::shared_ptr<const WakeLogs> logs = wake_logs(step, gx, grid_.first(), top);
-    // The cells' integrals first (independent of each other, so they overlap in the pipeline), then the recursion.
-    std::vector<double> cells(top - grid_.first());
-    for (long k = grid_.first(); k < top; ++k) {
-        const double t = grid_.node(k);
-        const bool next_to_zero = (k == 0 || k == -1);
-        double cell = cell_F1(k, t);
-        if (!next_to_zero) {
-            const double* log_x = logs ? logs->cell(k) : nullptr;
-            for (std::size_t i = 0; i < gx.size(); ++i) cell -= gw[i] * (log_x ? log_x[i] : std::log(std::fabs(t + gx[i])));
-        }
-        if (k == 0) cell += log_cell_right;
-        if (k == -1) cell += log_cell_left;
-        cells[k - grid_.first()] = cell;
+    // The cells' integrals first, then the recursion. Every cell gets the scalar code's operations in its order (the
+    // same bits) but the cells are independent, so each step runs over all cells at once (vectorizable): the F1
+    // part, then the log terms one Gauss offset at a time.
+    const long first = grid_.first(), count = top - first;
+    std::vector<double> cells(count);
+    long k0 = std::max(first, 0L), k1 = k0;  // cells k0..k1-1 >= 0 on the table: one correlation with the F1 nodes,
+    while (k1 < top && on_table(k1, grid_.node(k1))) ++k1;  // UniformGrid::apply()'s two chains per cell
+    if (k1 > k0) {
+        std::vector<double> odd(k1 - k0, 0.0);
+        double* even = cells.data() + (k0 - first);
+        std::fill(even, even + (k1 - k0), 0.0);
+        const double* f1 = e.F1_nodes().data() + (right.first + k0 - eg.first());
+        for (int p = 0; p < UniformGrid::points; p += 2)
+            for (long j = 0; j < k1 - k0; ++j)
+                even[j] += right.weight[p] * f1[j + p], odd[j] += right.weight[p + 1] * f1[j + p + 1];
+        for (long j = 0; j < k1 - k0; ++j) even[j] += odd[j];
     }
+    for (long k = first; k < top; ++k)
+        if (k < k0 || k >= k1) cells[k - first] = cell_F1(k, grid_.node(k));
+    auto subtract_logs = [&](long from, long to) {  // cells from..to-1, none next to tau = 0
+        if (from >= to) return;
+        double* cell = cells.data() + (from - first);
+        for (std::size_t i = 0; i < gx.size(); ++i) {
+            const double* log_x = logs ? logs->offset(i, from) : nullptr;
+            for (long j = 0; j < to - from; ++j)
+                cell[j] -= gw[i] * (log_x ? log_x[j] : std::log(std::fabs(grid_.node(from + j) + gx[i])));
+        }
+    };
+    subtract_logs(first, std::min(-1L, top));
+    subtract_logs(1, top);
+    if (first <= 0 && 0 < top) cells[-first] += log_cell_right;
+    if (first <= -1 && -1 < top) cells[-1 - first] += log_cell_left;
     double k2 = 0.0;
     long k = top - 1;
     for (; k > grid_.last(); --k) k2 = cells[k - grid_.first()] + rho * k2;  // the wake beyond the table
