@@ -311,7 +311,8 @@ KernelValues KernelTable::all(double w) const {
     if (spectrum_) return spectrum_all(w);
     const Pieces q = pieces(w, true);
     const double nan = std::nan("");
-    KernelValues v{w, q.f1, nan, nan, f4(w / p_.mu), nan, q.f1, q.df1 / p_.eps, -q.df1 / p_.eps};
+    // F4: pieces() has it when there is a viscous part (the same call)
+    KernelValues v{w, q.f1, nan, nan, viscous_ ? q.f4 : f4(w / p_.mu), nan, q.f1, q.df1 / p_.eps, -q.df1 / p_.eps};
     if (viscous_) {
         const double s = S(q);  // F2 + F3
         check_t(q.t);
