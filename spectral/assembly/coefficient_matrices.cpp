@@ -7,25 +7,101 @@
 #include <omp.h>
 
 #include <cmath>
+#include <map>
 #include <memory>
+#include <mutex>
+#include <tuple>
+#include <vector>
 
 #include "spectral/detail/fftw_plan.hpp"
 #include "spectral/detail/gsl_calls.hpp"
 #include "punchkit/errors.hpp"
 #include "spectral/detail/parallel_policy.hpp"
+#include "spectral/detail/shared_cache.hpp"
 
 namespace punchkit {
 
+namespace {
+
+// The transforms' plans: for each of nt threads, its chunk of the RODFT10 rows and of the REDFT10 columns of the
+// row-major q x q array x (in place; FFTW_ESTIMATE does not touch the data). Made outside the parallel region:
+// a failed plan throws.
+struct BatchPlans {
+    std::vector<FftwPlan> rows, cols;
+};
+
+BatchPlans make_batch_plans(double* x, int q, int cols, int nt) {
+    auto chunk = [nt](int total, int t, int& first, int& count) {
+        first = static_cast<int>(static_cast<long>(total) * t / nt);
+        count = static_cast<int>(static_cast<long>(total) * (t + 1) / nt) - first;
+    };
+    const fftw_r2r_kind sine = FFTW_RODFT10, cosine = FFTW_REDFT10;
+    BatchPlans b{std::vector<FftwPlan>(nt), std::vector<FftwPlan>(nt)};
+    for (int t = 0; t < nt; ++t) {
+        int r0, nr, c0, nc;
+        chunk(q, t, r0, nr);
+        chunk(cols, t, c0, nc);
+        double* rp = x + static_cast<std::size_t>(r0) * q;
+        double* cp = x + c0;
+        if (nr > 0)
+            b.rows[t] = FftwPlan([&] {
+                return fftw_plan_many_r2r(1, &q, nr, rp, nullptr, 1, q, rp, nullptr, 1, q, &sine, FFTW_ESTIMATE);
+            });
+        if (nc > 0)
+            b.cols[t] = FftwPlan([&] {
+                return fftw_plan_many_r2r(1, &q, nc, cp, nullptr, q, 1, cp, nullptr, q, 1, &cosine, FFTW_ESTIMATE);
+            });
+    }
+    return b;
+}
+
+// Planning (even FFTW_ESTIMATE) costs more than the small transforms of a sweep's solves, so the plans for the
+// thread's reused work array are kept per thread, keyed on everything a plan depends on (the array's address
+// too: a plan is bound to it). A kept plan is the one a new planning would make (the same problem and flags).
+const BatchPlans& kept_batch_plans(double* x, int q, int cols, int nt) {
+    using Key = std::tuple<const double*, int, int, int>;
+    thread_local std::map<Key, BatchPlans> kept;
+    const Key key{x, q, cols, nt};
+    auto it = kept.find(key);
+    if (it != kept.end()) return it->second;
+    if (kept.size() >= 16) kept.clear();
+    return kept.emplace(key, make_batch_plans(x, q, cols, nt)).first->second;
+}
+
+// cos and sin of the midpoint angles pi (i + 1/2)/q, shared per q: every solve's assembly needs them.
+struct MidpointAngles {
+    std::vector<double> c, s;
+};
+std::shared_ptr<const MidpointAngles> midpoint_angles(int q) {
+    static std::mutex m;
+    static std::map<int, std::shared_ptr<const MidpointAngles>> cache;
+    return detail::shared_cached(cache, m, q, [q] {
+        auto a = std::make_shared<MidpointAngles>();
+        a->c.resize(q), a->s.resize(q);
+        for (int i = 0; i < q; ++i) {
+            const double ang = M_PI * (i + 0.5) / q;
+            a->c[i] = std::cos(ang);
+            a->s[i] = std::sin(ang);
+        }
+        return std::shared_ptr<const MidpointAngles>(std::move(a));
+    }, 64);
+}
+
+}  // namespace
+
 Eigen::MatrixXd kernel_coefficient_matrix(const PairKernel& k, int rows, int cols, int q) {
+    const PairKernelRow row = [&k](int, const double* abs_w, int count, KernelTable::Pair* out) {
+        for (int m = 0; m < count; ++m) out[m] = k(abs_w[m]);
+    };
+    return kernel_coefficient_matrix(row, rows, cols, q);
+}
+
+Eigen::MatrixXd kernel_coefficient_matrix(const PairKernelRow& k, int rows, int cols, int q) {
     if (q < rows || q < cols) throw InvalidParameter("q", q, ">= the number of rows and columns");
     // Sample X(i, j) = k(cos theta_j - cos psi_i) sin theta_j on the midpoint grid (same angles in
     // both directions, so w_ij = -w_ji and one pair lookup fills two samples).
-    std::vector<double> ang(q), c(q), s(q);
-    for (int i = 0; i < q; ++i) {
-        ang[i] = M_PI * (i + 0.5) / q;
-        c[i] = std::cos(ang[i]);
-        s[i] = std::sin(ang[i]);
-    }
+    const std::shared_ptr<const MidpointAngles> angles = midpoint_angles(q);
+    const std::vector<double>&c = angles->c, &s = angles->s;
     // Upper triangle (j >= i) straight into X; the mirrored sample X(j, i) goes to L(i, j) and is
     // transposed in cache-sized blocks afterwards (strided writes would dominate otherwise).
     // The q^2 work arrays are kept per thread between calls: fresh pages cost more than the
@@ -48,14 +124,21 @@ Eigen::MatrixXd kernel_coefficient_matrix(const PairKernel& k, int rows, int col
         double* get() const { return p; }
     } X{bx.data()}, L{bl.data()};
     auto at = [q](double* v, int i, int j) -> double& { return v[static_cast<std::size_t>(i) * q + j]; };
-#pragma omp parallel for schedule(dynamic, 16) if (q >= detail::parallel_min_lookup_n)
-    for (int i = 0; i < q; ++i)
-        for (int j = i; j < q; ++j) {
-            const double w = c[j] - c[i];  // psi index i, theta index j; w <= 0 for j >= i
-            const KernelTable::Pair v = k(std::fabs(w));
-            at(X.get(), i, j) = (w <= 0 ? v.minus : v.plus) * s[j];
-            at(L.get(), i, j) = (w <= 0 ? v.plus : v.minus) * s[i];
+#pragma omp parallel if (q >= detail::parallel_min_lookup_n)
+    {
+        std::vector<double> abs_w(q);
+        std::vector<KernelTable::Pair> v(q);
+#pragma omp for schedule(dynamic, 16)
+        for (int i = 0; i < q; ++i) {
+            for (int j = i; j < q; ++j) abs_w[j - i] = std::fabs(c[j] - c[i]);
+            k(i, abs_w.data(), q - i, v.data());
+            for (int j = i; j < q; ++j) {
+                const bool nonpositive = c[j] - c[i] <= 0;  // psi index i, theta index j; w <= 0 for j >= i
+                at(X.get(), i, j) = (nonpositive ? v[j - i].minus : v[j - i].plus) * s[j];
+                at(L.get(), i, j) = (nonpositive ? v[j - i].plus : v[j - i].minus) * s[i];
+            }
         }
+    }
     constexpr int block = 64;
 #pragma omp parallel for schedule(dynamic, 1) if (q >= detail::parallel_min_element_n)
     for (int ib = 0; ib < q; ib += block)
@@ -67,38 +150,17 @@ Eigen::MatrixXd kernel_coefficient_matrix(const PairKernel& k, int rows, int col
     // transforms split over the threads (FFTW itself is single-threaded here), the second pruned to
     // the `cols` columns that are kept: RODFT10 along theta for every psi row, then REDFT10 along psi.
     double* x = X.get();
-    // One plan per thread and batch, made before the parallel region (a failed plan throws); the in-place
-    // plans are made on the data itself (FFTW_ESTIMATE does not touch it) and executed once.
     const int nt = omp_get_max_threads();
-    auto chunk = [nt](int total, int t, int& first, int& count) {
-        first = static_cast<int>(static_cast<long>(total) * t / nt);
-        count = static_cast<int>(static_cast<long>(total) * (t + 1) / nt) - first;
-    };
-    const fftw_r2r_kind sine = FFTW_RODFT10, cosine = FFTW_REDFT10;
-    std::vector<FftwPlan> rows_plans(nt), cols_plans(nt);
-    for (int t = 0; t < nt; ++t) {
-        int r0, nr, c0, nc;
-        chunk(q, t, r0, nr);
-        chunk(cols, t, c0, nc);
-        double* rp = x + static_cast<std::size_t>(r0) * q;
-        double* cp = x + c0;
-        if (nr > 0)
-            rows_plans[t] = FftwPlan([&] {
-                return fftw_plan_many_r2r(1, &q, nr, rp, nullptr, 1, q, rp, nullptr, 1, q, &sine, FFTW_ESTIMATE);
-            });
-        if (nc > 0)
-            cols_plans[t] = FftwPlan([&] {
-                return fftw_plan_many_r2r(1, &q, nc, cp, nullptr, q, 1, cp, nullptr, q, 1, &cosine, FFTW_ESTIMATE);
-            });
-    }
+    BatchPlans own;  // for an array released after this call
+    const BatchPlans& plans = qq <= reuse_limit ? kept_batch_plans(x, q, cols, nt) : (own = make_batch_plans(x, q, cols, nt));
 #pragma omp parallel num_threads(nt) if (q >= detail::parallel_min_row_n)
     {  // a smaller team than asked for (nested regions) still executes every chunk
         const int first = omp_get_thread_num(), stride = omp_get_num_threads();
         for (int t = first; t < nt; t += stride)
-            if (rows_plans[t]) rows_plans[t].execute();
+            if (plans.rows[t]) plans.rows[t].execute();
 #pragma omp barrier
         for (int t = first; t < nt; t += stride)
-            if (cols_plans[t]) cols_plans[t].execute();
+            if (plans.cols[t]) plans.cols[t].execute();
     }
     Eigen::MatrixXd C(rows, cols);
     const double h2 = (M_PI / q) * (M_PI / q) / 4.0, un = std::sqrt(2.0 / M_PI);

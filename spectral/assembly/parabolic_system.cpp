@@ -6,12 +6,17 @@
 #include <Eigen/SparseCore>
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <utility>
 
 #include "spectral/assembly/coefficient_matrices.hpp"
 #include "spectral/assembly/collocation_matrix.hpp"
 #include "spectral/bases/chebyshev.hpp"
 #include "spectral/bases/windowed_log.hpp"
 #include "spectral/detail/fftw_plan.hpp"
+#include "spectral/detail/shared_cache.hpp"
 
 namespace punchkit {
 namespace {
@@ -75,22 +80,42 @@ Eigen::MatrixXd windowed_system_matrix(const KernelTable& kernel, int n) {
     return M;
 }
 
-// Adds k e^{-xi/mu} Log[phi e^{tau/mu}] (the separable split's log part, mu >= 1) to M, with intermediate sizes large
-// enough that the Bessel tails vanish; all three factors are banded (I_k(1/mu) < 1e-17 I_0 for k > ~25 when
-// mu >= 1), so the product is formed sparsely in O(n * band^2) instead of O(n^3).
-void add_separable_log_part(Eigen::MatrixXd& M, int n, double k, double mu) {
+// k e^{-xi/mu} Log[phi e^{tau/mu}] is k times E' a E (the separable split's log part, mu >= 1), with intermediate
+// sizes large enough that the Bessel tails vanish; all three factors are banded (I_k(1/mu) < 1e-17 I_0 for
+// k > ~25 when mu >= 1), so the product is formed sparsely in O(n * band^2) instead of O(n^3).
+Eigen::SparseMatrix<double> separable_log_product(int n, double mu) {
     const int pad = 40, mid = n + pad;
     const double z = 1.0 / mu;
     const Eigen::SparseMatrix<double> E = sine_exponential_multiplier_sparse(mid, n, z);
     const Eigen::SparseMatrix<double> a = log_coefficient_matrix_sparse(mid + 1, mid, 1.0);
     const Eigen::SparseMatrix<double> Ep = cosine_exponential_multiplier_sparse(n + 1, mid + 1, z);
-    const Eigen::SparseMatrix<double> product = Ep * (a * E);  // banded: add its non-zeros in place
-    for (int c = 0; c < product.outerSize(); ++c)
-        for (Eigen::SparseMatrix<double>::InnerIterator it(product, c); it; ++it) M(it.row(), it.col()) += k * it.value();
+    return Ep * (a * E);
 }
 
+// The product depends on (n, mu) alone: a sweep solves many cases per mu, each at n and n/2, so it is built once per
+// (n, mu) and shared (the same computation, so the same bits). Only up to n = 256 (at most ~0.2 MB an entry).
+constexpr int separable_cache_max_n = 256;
+std::shared_ptr<const Eigen::SparseMatrix<double>> shared_separable_log_product(int n, double mu) {
+    using Product = Eigen::SparseMatrix<double>;
+    auto build = [&] { return std::make_shared<const Product>(separable_log_product(n, mu)); };
+    if (n > separable_cache_max_n) return build();
+    static std::mutex m;
+    static std::map<std::pair<int, double>, std::shared_ptr<const Product>> cache;
+    return detail::shared_cached(cache, m, std::make_pair(n, mu), build, 256);
+}
+
+// Adds k E' a E to M: the product's non-zeros in place.
+void add_separable_log_part(Eigen::MatrixXd& M, int n, double k, double mu) {
+    const std::shared_ptr<const Eigen::SparseMatrix<double>> product = shared_separable_log_product(n, mu);
+    for (int c = 0; c < product->outerSize(); ++c)
+        for (Eigen::SparseMatrix<double>::InnerIterator it(*product, c); it; ++it) M(it.row(), it.col()) += k * it.value();
+}
+
+// Samples kept for the kernel moment only up to this grid size (16 MB of them); beyond, the LU dominates anyway.
+constexpr int force_samples_max_q = 2048;
+
 // Rows m = 0..n of M (row 0 gives gamma), columns n = 1..n.
-Eigen::MatrixXd system_matrix_of(const KernelTable& kernel, int n, Variant variant) {
+Eigen::MatrixXd system_matrix_of(const KernelTable& kernel, int n, Variant variant, ForceKernelSamples* force) {
     const LayerParameters& p = kernel.parameters();
     const bool analytic = variant == Variant::spectral && (!p.viscous() || p.mu >= separable_mu_min);
     const int q = variant == Variant::paper ? coefficient_grid_size(n, analytic) : grid_size(p, n, analytic);
@@ -103,8 +128,14 @@ Eigen::MatrixXd system_matrix_of(const KernelTable& kernel, int n, Variant varia
         return M;
     }
     if (p.viscous() && p.mu < separable_mu_min) return windowed_system_matrix(kernel, n);
-    Eigen::MatrixXd M =
-        kernel_coefficient_matrix([&kernel](double w) { return kernel.derivative_regular_pair(w); }, n + 1, n, q);
+    if (force && q <= force_samples_max_q) force->reset(q);
+    else force = nullptr;
+    // Row i's first q - 2i points are those of the moment's row i (its mirror half): R from the same lookups.
+    const PairKernelRow derivative_rows = [&kernel, force](int i, const double* abs_w, int count, KernelTable::Pair* out) {
+        const int keep = force ? std::max(0, force->q() - 2 * i) : 0;
+        kernel.derivative_regular_pairs(abs_w, count, out, keep ? force->row(i) : nullptr, keep);
+    };
+    Eigen::MatrixXd M = kernel_coefficient_matrix(derivative_rows, n + 1, n, q);
     M /= M_PI;
     if (p.viscous()) add_separable_log_part(M, n, k, p.mu);
     return M;
@@ -127,12 +158,24 @@ Eigen::MatrixXd fused_spectrum_system_matrix(const KernelTable& kernel, int n, V
     return M;
 }
 
+// A table that depends on one number only, built once and shared: a sweep asks for the same few again and again.
+// One cache per call site (each passes its own lambda type).
+using SharedTable = std::shared_ptr<const std::vector<double>>;
+template <class Key, class Build>
+SharedTable shared_table(const Key& key, Build build) {
+    static std::mutex m;
+    static std::map<Key, SharedTable> cache;
+    return detail::shared_cached(cache, m, key, [&] { return std::make_shared<const std::vector<double>>(build()); }, 256);
+}
+
 // sin(pi m/(2q)) for m = 0..4q-1: sin(k th_j) = sin(pi k (2j+1)/(2q)) and cos(k th_j) by index, for the
 // midpoint angles th_j = pi (j + 1/2)/q, with 4q sines instead of one per (k, j).
-std::vector<double> quarter_angle_sines(int q) {
-    std::vector<double> t(4 * static_cast<std::size_t>(q));
-    for (int m = 0; m < 4 * q; ++m) t[m] = std::sin(M_PI * m / (2.0 * q));
-    return t;
+SharedTable quarter_angle_sines(int q) {
+    return shared_table(q, [q] {
+        std::vector<double> t(4 * static_cast<std::size_t>(q));
+        for (int m = 0; m < 4 * q; ++m) t[m] = std::sin(M_PI * m / (2.0 * q));
+        return t;
+    });
 }
 
 // (1/pi) int_0^pi phi(cos th) sin(th) Psi(cos th) dth by the midpoint rule on the q angles th_j = pi (j+1/2)/q.
@@ -158,7 +201,8 @@ double density_moment(const Eigen::VectorXd& phi, const std::vector<double>& th,
 // (1/pi) int phi(tau) Psi(tau) dtau with Psi(tau) = int_0^pi F(tau - cos psi) dpsi, for eq (4.7).
 }  // namespace
 
-double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::VectorXd& phi, Variant variant) {
+double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::VectorXd& phi, Variant variant,
+                                     const ForceKernelSamples* force) {
     if (kernel.term_count() > 1)  // linear in the kernel: one pass per term (spectrum_superposition.hpp)
         return superpose_spectrum(kernel, [&](const KernelTable& k) { return parabolic_force_kernel_moment(k, phi, variant); });
     const int n = static_cast<int>(phi.size());
@@ -190,20 +234,23 @@ double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::Vec
             for (double v : c) sum += v;
             psi[j] -= p.kl * (M_PI / fine.size()) * sum;
         }
-        return density_moment(phi, th, psi, quarter_angle_sines(q));
+        return density_moment(phi, th, psi, *quarter_angle_sines(q));
     }
     // Spectral: Psi = sum_i (pi/q) F_reg(tau - x_i) + kl [pi ln 2 - pi e^{tau/mu} L(tau)], where
     // L(tau) = I_0 ln 2 + 2 sum_k (-1)^k I_k T_k(tau)/k is the log potential of e^{-x/mu} (exact),
     // and F_reg = R - ln eps (KernelTable::regular_pair). Psi is analytic: Gauss rules converge fast.
     const int q = grid_size(p, n, true);  // the assembly's grid (system_matrix_of): the same resolution of the kernel
-    const std::vector<double> th = chebyshev_angles(q), x = chebyshev_nodes(q), sines = quarter_angle_sines(q);
+    const std::vector<double> th = chebyshev_angles(q), x = chebyshev_nodes(q);
+    const SharedTable shared_sines = quarter_angle_sines(q);
+    const std::vector<double>& sines = *shared_sines;
     const double log_eps = std::log(p.eps), h = M_PI / q;
+    const bool sampled = force && force->q() == q;
     std::vector<double> psi(q, 0.0);
     // x_{q-1-k} = -x_k, so the pair (j, i) and its mirror (q-1-i, q-1-j) have the same difference (to
     // rounding): one lookup serves both.
     for (int j = 0; j < q; ++j)
         for (int i = j; i + j <= q - 1; ++i) {
-            const KernelTable::Pair r = kernel.regular_pair(x[j] - x[i]);  // x_j >= x_i
+            const KernelTable::Pair r = sampled ? force->at(j, i) : kernel.regular_pair(x[j] - x[i]);  // x_j >= x_i
             const double plus = h * (r.plus - log_eps), minus = h * (r.minus - log_eps);
             psi[j] += plus;
             if (i != j) psi[i] += minus;
@@ -213,7 +260,9 @@ double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::Vec
             }
         }
     if (p.viscous()) {
-        const std::vector<double> b = exponential_chebyshev_coefficients(60, 1.0 / p.mu);  // e^{-x/mu}
+        const double z = 1.0 / p.mu;
+        const SharedTable shared_b = shared_table(z, [z] { return exponential_chebyshev_coefficients(60, z); });
+        const std::vector<double>& b = *shared_b;  // e^{-x/mu}
         const long period = 4L * q;
         for (int j = 0; j < q; ++j) {
             double L = b[0] * std::log(2.0);
@@ -232,14 +281,14 @@ double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::Vec
 }
 
 
-Eigen::MatrixXd parabolic_system_matrix(const KernelTable& kernel, int n, Variant variant) {
+Eigen::MatrixXd parabolic_system_matrix(const KernelTable& kernel, int n, Variant variant, ForceKernelSamples* force) {
     if (kernel.term_count() > 1) {  // one transform for all terms when they all split separably, else one pass per term
         bool separable = true;
         for (const ViscousTerm& t : kernel.parameters().terms()) separable = separable && t.mu >= separable_mu_min;
         if (separable || variant == Variant::paper) return fused_spectrum_system_matrix(kernel, n, variant);
-        return superpose_spectrum(kernel, [&](const KernelTable& k) { return system_matrix_of(k, n, variant); });
+        return superpose_spectrum(kernel, [&](const KernelTable& k) { return system_matrix_of(k, n, variant, nullptr); });
     }
-    return system_matrix_of(kernel, n, variant);
+    return system_matrix_of(kernel, n, variant, force);
 }
 
 }  // namespace punchkit
