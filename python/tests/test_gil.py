@@ -51,7 +51,8 @@ def long_kernel():
 
 
 def long_sweep():
-    punchkit.sweep("parabolic", eps=[0.25, 0.5, 1, 2], mu=[10, 100], kl=1000, n=256, threads=2)
+    # n = 512: at n = 256 the warmed sweep (shared per-(n, mu) set-ups) took 0.048 s, below the 0.05 s the check needs
+    punchkit.sweep("parabolic", eps=[0.25, 0.5, 1, 2, 4, 8], mu=[10, 100, 1000], kl=1000, n=512, threads=2)
 
 
 @pytest.mark.parametrize("call", [long_parabolic, long_rectangular, long_kernel, long_sweep],
