@@ -77,10 +77,13 @@ double signed_lookup(const Lookup& f, double w) {
     return w >= 0 ? v.plus : v.minus;
 }
 
-// Windowed split (mu < 1): A_kj = Lg_kj + [fine-grid integral of F_w(l(x_q - x_k)) - kl h ln|x_q - x_k|]_kj,
-// F_w = ln(eps/l) + F - kl h ln|v| with h(v) = chi(l v/mu) expm1(l v/mu) (windowed_log.hpp): the windowed
-// log part is integrated exactly for the fine interpolant, the C^8 remainder F_w by the fine Gauss rule,
-// both on M >= windowed_fine_size points (the remainder on the n coarse nodes erred like (spacing/mu)^10).
+// The calling thread's windowed log row of size m (planned once per thread and size).
+WindowedLogRow& thread_windowed_log_row(int m) {
+    thread_local std::unique_ptr<WindowedLogRow> fine;
+    if (!fine || fine->size() != m) fine = std::make_unique<WindowedLogRow>(m);
+    return *fine;
+}
+
 // The m fine-grid samples c_q of the windowed split's row at x = cos(theta) (x_q = xf[q], zeros of T_m): the row's
 // part beyond the exact -ln|v| is (1/m) sum_q c_q Phi(x_q) (Gauss–Chebyshev in x), with
 // c_q = F_w(x_q - x) - kl Lg^m(x, x_q) h(x_q - x) (windowed_log.hpp: the windowed log part integrated exactly).
@@ -95,9 +98,7 @@ void windowed_row_samples(const KernelTable& kernel, double l, double theta, con
         return;
     }
     auto h = [scale = l / p.mu](double v) { return windowed_expm1(v * scale); };
-    thread_local std::unique_ptr<WindowedLogRow> fine;
-    if (!fine || fine->size() != m) fine = std::make_unique<WindowedLogRow>(m);
-    const std::vector<double>& lg = fine->row(theta, h);  // Lg^m(x, x_q) h(x_q - x)
+    const std::vector<double>& lg = thread_windowed_log_row(m).row(theta, h);  // Lg^m(x, x_q) h(x_q - x)
     for (int q = 0; q < m; ++q) {
         const double v = xf[q] - x, f = signed_lookup(F, l * v);
         c[q] = log_eps + f - (v == 0.0 ? 0.0 : p.kl * h(v) * std::log(std::fabs(v))) - p.kl * lg[q];
@@ -118,9 +119,7 @@ void windowed_derivative_row_samples(const KernelTable& kernel, double theta, co
         return;
     }
     auto dh = [mu = p.mu](double v) { return windowed_expm1_derivative(v / mu) / mu; };
-    thread_local std::unique_ptr<WindowedLogRow> fine;
-    if (!fine || fine->size() != m) fine = std::make_unique<WindowedLogRow>(m);
-    const std::vector<double>& lg = fine->row(theta, dh);  // Lg^m(x, x_q) h'(x_q - x)
+    const std::vector<double>& lg = thread_windowed_log_row(m).row(theta, dh);  // Lg^m(x, x_q) h'(x_q - x)
     const double shift = -p.kl / p.mu * std::log(p.mu);
     for (int q = 0; q < m; ++q) {
         const double v = xf[q] - x;
@@ -129,6 +128,10 @@ void windowed_derivative_row_samples(const KernelTable& kernel, double theta, co
     }
 }
 
+// Windowed split (mu < 1): A_kj = Lg_kj + [fine-grid integral of F_w(l(x_q - x_k)) - kl h ln|x_q - x_k|]_kj,
+// F_w = ln(eps/l) + F - kl h ln|v| with h(v) = chi(l v/mu) expm1(l v/mu) (windowed_log.hpp): the windowed
+// log part is integrated exactly for the fine interpolant, the C^8 remainder F_w by the fine Gauss rule,
+// both on M >= windowed_fine_size points (the remainder on the n coarse nodes erred like (spacing/mu)^10).
 void add_windowed_part(const KernelTable& kernel, int n, double l, Eigen::MatrixXd& A) {
     const LayerParameters& p = kernel.parameters();
     const std::vector<double> theta = chebyshev_angles(n);
@@ -271,9 +274,13 @@ int mapped_fine_grid_size(int n, const LayerParameters& p, double l) {
 }
 
 namespace {
-// Windowed split on the sine-mapped nodes (mu < 1): A_kj = -(1/2) L_kj h'_j + (1/m) sum_q c_kq ell_j(x_q), the exact
-// -ln|v| in c and the rest on the fine Chebyshev grid in x (windowed_row_samples), where the coarse nodal Phi is
-// carried by its Lobatto interpolant ell_j in c: the fine grid resolves the scale mu, the mapped nodes the edge layer.
+// Whether a term of the layer (any, for a spectrum) needs the windowed split (mu < separable_mu_min).
+bool has_windowed_term(const LayerParameters& p) {
+    for (const ViscousTerm& t : p.terms())
+        if (t.mu < separable_mu_min) return true;
+    return false;
+}
+
 // The rows (1/m) sum_q c_kq ell_j(x_q) at the points c_k of the map, from fill(theta_k, x_fine, c_k.) (x_k = cos theta_k,
 // the angle from the distance to the nearer edge); I: the m x n interpolation of the nodal values to the fine grid.
 template <class Fill>
@@ -298,6 +305,9 @@ Eigen::MatrixXd fine_rows_on_mapped_nodes(const EdgeMap& map, const std::vector<
     return A;
 }
 
+// Windowed split on the sine-mapped nodes (mu < 1): A_kj = -(1/2) L_kj h'_j + (1/m) sum_q c_kq ell_j(x_q), the exact
+// -ln|v| in c and the rest on the fine Chebyshev grid in x (windowed_row_samples), where the coarse nodal Phi is
+// carried by its Lobatto interpolant ell_j in c: the fine grid resolves the scale mu, the mapped nodes the edge layer.
 // m: the fine grid, one for all terms of a spectrum (their superposition is exact for one discretization).
 Eigen::MatrixXd windowed_sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, double l, double beta, int m) {
     const std::shared_ptr<const SineMappedGrid> grid = sine_mapped_grid(n, beta);
@@ -340,8 +350,7 @@ Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, 
     require_zone(kernel, l);
     const LayerParameters& p = kernel.parameters();
     const int m = mapped_fine_grid_size(n, p, l);
-    bool windowed = false;
-    for (const ViscousTerm& t : p.terms()) windowed = windowed || t.mu < separable_mu_min;
+    const bool windowed = has_windowed_term(p);
     auto build = [&](const KernelTable& k) { return one_term_sine_mapped_flat_punch_matrix(k, n, l, beta, m, windowed); };
     return kernel.term_count() > 1 ? superpose_spectrum(kernel, build) : build(kernel);
 }
@@ -361,20 +370,7 @@ Eigen::MatrixXd windowed_sine_mapped_derivative_matrix(const KernelTable& kernel
     return D;
 }
 
-Eigen::MatrixXd one_term_sine_mapped_derivative_matrix(const KernelTable& kernel, int n, double beta, int fine, bool windowed);
-}  // namespace
 
-Eigen::MatrixXd sine_mapped_derivative_matrix(const KernelTable& kernel, int n, double beta) {
-    if (kernel.w_max() < 2.0) throw InvalidParameter("w_max", kernel.w_max(), ">= 2 for contact on [-1, 1]");
-    const LayerParameters& p = kernel.parameters();
-    const int m = mapped_fine_grid_size(n, p, 1.0);
-    bool windowed = false;
-    for (const ViscousTerm& t : p.terms()) windowed = windowed || t.mu < separable_mu_min;
-    auto build = [&](const KernelTable& k) { return one_term_sine_mapped_derivative_matrix(k, n, beta, m, windowed); };
-    return kernel.term_count() > 1 ? superpose_spectrum(kernel, build) : build(kernel);
-}
-
-namespace {
 Eigen::MatrixXd one_term_sine_mapped_derivative_matrix(const KernelTable& kernel, int n, double beta, int fine, bool windowed) {
     if (windowed) return windowed_sine_mapped_derivative_matrix(kernel, n, beta, fine);
     const LayerParameters& p = kernel.parameters();
@@ -400,5 +396,14 @@ Eigen::MatrixXd one_term_sine_mapped_derivative_matrix(const KernelTable& kernel
     return D;
 }
 }  // namespace
+
+Eigen::MatrixXd sine_mapped_derivative_matrix(const KernelTable& kernel, int n, double beta) {
+    if (kernel.w_max() < 2.0) throw InvalidParameter("w_max", kernel.w_max(), ">= 2 for contact on [-1, 1]");
+    const LayerParameters& p = kernel.parameters();
+    const int m = mapped_fine_grid_size(n, p, 1.0);
+    const bool windowed = has_windowed_term(p);
+    auto build = [&](const KernelTable& k) { return one_term_sine_mapped_derivative_matrix(k, n, beta, m, windowed); };
+    return kernel.term_count() > 1 ? superpose_spectrum(kernel, build) : build(kernel);
+}
 
 }  // namespace punchkit
