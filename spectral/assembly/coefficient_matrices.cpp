@@ -98,12 +98,13 @@ Eigen::MatrixXd kernel_coefficient_matrix(const PairKernel& k, int rows, int col
 
 Eigen::MatrixXd kernel_coefficient_matrix(const PairKernelRow& k, int rows, int cols, int q) {
     if (q < rows || q < cols) throw InvalidParameter("q", q, ">= the number of rows and columns");
-    // Sample X(i, j) = k(cos theta_j - cos psi_i) sin theta_j on the midpoint grid (same angles in
-    // both directions, so w_ij = -w_ji and one pair lookup fills two samples).
+    // Sample X(i, j) = k(cos theta_j - cos psi_i) sin theta_j on the midpoint grid (same angles in both directions,
+    // c_{q-1-i} = -c_i): w_ij = -w_ji, and (i, j) and its mirror (q-1-j, q-1-i) have the same w (to rounding), so one
+    // pair lookup fills four samples. Row i < q/2 looks up its band j in [i, q-1-i] and fills rows i and q-1-i of X
+    // there; the transposed samples go to rows i and q-1-i of L and reach the rest of X by a transpose in cache-sized
+    // blocks afterwards (strided writes would dominate otherwise).
     const std::shared_ptr<const MidpointAngles> angles = midpoint_angles(q);
     const std::vector<double>&c = angles->c, &s = angles->s;
-    // Upper triangle (j >= i) straight into X; the mirrored sample X(j, i) goes to L(i, j) and is
-    // transposed in cache-sized blocks afterwards (strided writes would dominate otherwise).
     // The q^2 work arrays are kept per thread between calls: fresh pages cost more than the
     // transform itself on this kind of machine (page faults).
     const std::size_t qq = static_cast<std::size_t>(q) * q;
@@ -128,23 +129,31 @@ Eigen::MatrixXd kernel_coefficient_matrix(const PairKernelRow& k, int rows, int 
     {
         std::vector<double> abs_w(q);
         std::vector<KernelTable::Pair> v(q);
-#pragma omp for schedule(dynamic, 16)
-        for (int i = 0; i < q; ++i) {
-            for (int j = i; j < q; ++j) abs_w[j - i] = std::fabs(c[j] - c[i]);
-            k(i, abs_w.data(), q - i, v.data());
-            for (int j = i; j < q; ++j) {
-                const bool nonpositive = c[j] - c[i] <= 0;  // psi index i, theta index j; w <= 0 for j >= i
-                at(X.get(), i, j) = (nonpositive ? v[j - i].minus : v[j - i].plus) * s[j];
-                at(L.get(), i, j) = (nonpositive ? v[j - i].plus : v[j - i].minus) * s[i];
+#pragma omp for schedule(dynamic, 8)
+        for (int i = 0; i < (q + 1) / 2; ++i) {
+            const int count = q - 2 * i, r = q - 1 - i;
+            for (int t = 0; t < count; ++t) abs_w[t] = std::fabs(c[i + t] - c[i]);
+            k(i, abs_w.data(), count, v.data());
+            for (int t = 0; t < count; ++t) {
+                const int j = i + t;  // w_ij = c_j - c_i <= 0 for j >= i; the transposed sample has -w_ij >= 0
+                const double a = c[j] - c[i] <= 0 ? v[t].minus : v[t].plus, b = c[j] - c[i] >= 0 ? v[t].minus : v[t].plus;
+                at(X.get(), i, j) = a * s[j];
+                at(L.get(), i, j) = b * s[i];                  // X(j, i)
+                at(X.get(), r, q - 1 - j) = b * s[q - 1 - j];  // w = c_i - c_j
+                at(L.get(), r, q - 1 - j) = a * s[r];          // X(q-1-j, r), w = w_ij
             }
         }
     }
+    // Row a of X now holds the band [min(a, q-1-a), max(a, q-1-a)]; the rest is X(a, b) = L(b, a).
     constexpr int block = 64;
 #pragma omp parallel for schedule(dynamic, 1) if (q >= detail::parallel_min_element_n)
-    for (int ib = 0; ib < q; ib += block)
-        for (int jb = ib; jb < q; jb += block)
-            for (int i = ib; i < std::min(q, ib + block); ++i)
-                for (int j = std::max(jb, i + 1); j < std::min(q, jb + block); ++j) at(X.get(), j, i) = at(L.get(), i, j);
+    for (int ab = 0; ab < q; ab += block)
+        for (int bb = 0; bb < q; bb += block)
+            for (int a = ab; a < std::min(q, ab + block); ++a) {
+                const int lo = std::min(a, q - 1 - a), hi = std::max(a, q - 1 - a), end = std::min(q, bb + block);
+                for (int b = bb; b < std::min(lo, end); ++b) at(X.get(), a, b) = at(L.get(), b, a);
+                for (int b = std::max(bb, hi + 1); b < end; ++b) at(X.get(), a, b) = at(L.get(), b, a);
+            }
     // Row-major q x q: dimension 0 is psi (cosine), dimension 1 is theta (sine).
     // Y[m][k] = 4 sum_i sum_j X[i][j] cos(pi m (i+1/2)/q) sin(pi (k+1)(j+1/2)/q), as two batches of 1-D
     // transforms split over the threads (FFTW itself is single-threaded here), the second pruned to

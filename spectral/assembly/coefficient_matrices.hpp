@@ -16,14 +16,16 @@ using PairKernel = std::function<KernelTable::Pair(double abs_w)>;
 
 /// C_mn = int_0^pi int_0^pi k(cos theta - cos psi) sin(theta) v_m(psi) u_n(theta) dtheta dpsi,
 /// m = 0..rows-1, n = 1..cols, by the midpoint rule on a q x q grid (q >= max(rows, cols)),
-/// i.e. one 2-D FFTW r2r transform {REDFT10 in psi, RODFT10 in theta}: O(q^2 log q) plus q^2/2
-/// kernel evaluations. For k analytic near [-2, 2] the error falls geometrically in q.
+/// i.e. one 2-D FFTW r2r transform {REDFT10 in psi, RODFT10 in theta}: O(q^2 log q) plus q^2/4
+/// pair lookups (each serves four samples by symmetry). For k analytic near [-2, 2] the error falls
+/// geometrically in q.
 /// This is G_mn (eq 4.12) for k = G and F_mn (section 4, end) for k = F.
 Eigen::MatrixXd kernel_coefficient_matrix(const PairKernel& k, int rows, int cols, int q);
 
 /// The same with the kernel sampled a row at a time: k(i, abs_w, count, out) sets out[m] = k(abs_w[m]) for the
-/// points abs_w[m] = |cos theta_{i+m} - cos psi_i|, m < count = q - i (the angles pi (j + 1/2)/q), so that a table
-/// can interleave its lookups, or keep values for later (rows may come in any order, from several threads).
+/// points abs_w[m] = |cos theta_{i+m} - cos psi_i|, m < count = q - 2i, rows i < q/2 only (the angles pi (j + 1/2)/q;
+/// the other samples follow by symmetry), so that a table can interleave its lookups, or keep values for later
+/// (rows may come in any order, from several threads).
 using PairKernelRow = std::function<void(int i, const double* abs_w, int count, KernelTable::Pair* out)>;
 Eigen::MatrixXd kernel_coefficient_matrix(const PairKernelRow& k, int rows, int cols, int q);
 
