@@ -18,7 +18,7 @@ add_executable(punchkit_tests
   test_friction.cpp
   test_spectrum.cpp
 )
-target_link_libraries(punchkit_tests PRIVATE punchkit_internal GTest::gtest_main)
+target_link_libraries(punchkit_tests PRIVATE punchkit_internal GSL::gsl GTest::gtest_main)
 target_compile_options(punchkit_tests PRIVATE ${PUNCHKIT_WARNINGS})
 gtest_discover_tests(punchkit_tests DISCOVERY_TIMEOUT 60)
 

@@ -84,6 +84,18 @@ WindowedLogRow& thread_windowed_log_row(int m) {
     return *fine;
 }
 
+// The pairs at |l (xf[q] - x)| for all q from pairs(abs_w, count, out), in the calling thread's buffer.
+template <class Pairs>
+const KernelTable::Pair* thread_pairs(const std::vector<double>& xf, double x, double l, const Pairs& pairs) {
+    thread_local std::vector<double> abs_w;
+    thread_local std::vector<KernelTable::Pair> out;
+    const int m = static_cast<int>(xf.size());
+    abs_w.resize(m), out.resize(m);
+    for (int q = 0; q < m; ++q) abs_w[q] = std::fabs(l * (xf[q] - x));
+    pairs(abs_w.data(), m, out.data());
+    return out.data();
+}
+
 // The m fine-grid samples c_q of the windowed split's row at x = cos(theta) (x_q = xf[q], zeros of T_m): the row's
 // part beyond the exact -ln|v| is (1/m) sum_q c_q Phi(x_q) (Gauss–Chebyshev in x), with
 // c_q = F_w(x_q - x) - kl Lg^m(x, x_q) h(x_q - x) (windowed_log.hpp: the windowed log part integrated exactly).
@@ -92,16 +104,19 @@ void windowed_row_samples(const KernelTable& kernel, double l, double theta, con
     const LayerParameters& p = kernel.parameters();
     const int m = static_cast<int>(xf.size());
     const double log_eps = std::log(p.eps / l), x = std::cos(theta);
-    auto F = [&kernel](double a) { return kernel.F_pair(a); };
+    const KernelTable::Pair* f = thread_pairs(xf, x, l, [&kernel](const double* a, int k, KernelTable::Pair* out) {
+        kernel.F_pairs(a, k, out);
+    });
+    auto value = [&](int q) { return xf[q] - x >= 0 ? f[q].plus : f[q].minus; };
     if (!p.viscous()) {  // a spectrum's elastic part: no windowed log
-        for (int q = 0; q < m; ++q) c[q] = log_eps + signed_lookup(F, l * (xf[q] - x));
+        for (int q = 0; q < m; ++q) c[q] = log_eps + value(q);
         return;
     }
     auto h = [scale = l / p.mu](double v) { return windowed_expm1(v * scale); };
     const std::vector<double>& lg = thread_windowed_log_row(m).row(theta, h);  // Lg^m(x, x_q) h(x_q - x)
     for (int q = 0; q < m; ++q) {
-        const double v = xf[q] - x, f = signed_lookup(F, l * v);
-        c[q] = log_eps + f - (v == 0.0 ? 0.0 : p.kl * h(v) * std::log(std::fabs(v))) - p.kl * lg[q];
+        const double v = xf[q] - x;
+        c[q] = log_eps + value(q) - (v == 0.0 ? 0.0 : p.kl * h(v) * std::log(std::fabs(v))) - p.kl * lg[q];
     }
 }
 
@@ -113,9 +128,12 @@ void windowed_derivative_row_samples(const KernelTable& kernel, double theta, co
     const LayerParameters& p = kernel.parameters();
     const int m = static_cast<int>(xf.size());
     const double x = std::cos(theta);
-    auto G = [&kernel](double a) { return kernel.G_pair(a); };
+    const KernelTable::Pair* g = thread_pairs(xf, x, 1.0, [&kernel](const double* a, int k, KernelTable::Pair* out) {
+        kernel.G_pairs(a, k, out);
+    });
+    auto value = [&](int q) { return xf[q] - x >= 0 ? g[q].plus : g[q].minus; };
     if (!p.viscous()) {
-        for (int q = 0; q < m; ++q) c[q] = -signed_lookup(G, xf[q] - x);
+        for (int q = 0; q < m; ++q) c[q] = -value(q);
         return;
     }
     auto dh = [mu = p.mu](double v) { return windowed_expm1_derivative(v / mu) / mu; };
@@ -124,7 +142,7 @@ void windowed_derivative_row_samples(const KernelTable& kernel, double theta, co
     for (int q = 0; q < m; ++q) {
         const double v = xf[q] - x;
         const double log_part = v == 0.0 ? 0.0 : p.kl * (1.0 / p.mu - dh(v)) * std::log(std::fabs(v));
-        c[q] = -signed_lookup(G, v) + shift + log_part - p.kl * lg[q];
+        c[q] = -value(q) + shift + log_part - p.kl * lg[q];
     }
 }
 

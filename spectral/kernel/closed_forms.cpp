@@ -29,6 +29,37 @@ constexpr auto reciprocal = [] {
     return r;
 }();
 
+#include "spectral/kernel/scaled_expint_coefficients.inc"
+
+// e^x E1(x) and e^-x Ei(x) for x >= 1: one Clenshaw recurrence for both on the panel [2^k, 2^(k+1)] holding x
+// (the generated mpmath coefficients, rounding level), beyond 2^10 eight terms of the asymptotic series
+// (1/x) sum (-+1)^j j!/x^j (truncation < 4e-22). 5-10x faster than GSL's calls, which dominated the windowed
+// schemes' kernel samples (measured: 100-200 ns each).
+struct ScaledExpints {
+    double e1, ei;
+};
+ScaledExpints scaled_expints(double x) {
+    if (x >= 1024.0) {
+        const double r = 1.0 / x;
+        double term = r, e1 = 0.0, ei = 0.0;
+        for (int j = 0; j <= 8; ++j) {
+            e1 += j % 2 ? -term : term;
+            ei += term;
+            term *= (j + 1) * r;
+        }
+        return {e1, ei};
+    }
+    const int k = std::ilogb(x);
+    const double t = std::ldexp(x, 1 - k) - 3.0, t2 = 2.0 * t;  // exact: x in [2^k, 2^(k+1))
+    const double *a = e1_scaled_chebyshev[k], *b = ei_scaled_chebyshev[k];
+    double a1 = 0.0, a2 = 0.0, b1 = 0.0, b2 = 0.0;
+    for (int j = scaled_expint_degree; j >= 1; --j) {
+        const double na = t2 * a1 - a2 + a[j], nb = t2 * b1 - b2 + b[j];
+        a2 = a1, a1 = na, b2 = b1, b1 = nb;
+    }
+    return {t * a1 - a2 + a[0], t * b1 - b2 + b[0]};
+}
+
 // GSL's handler is bypassed for these calls (detail::QuietGsl): the status is checked here.
 double checked(int status, const gsl_sf_result& r, const char* what) {
     if (status != GSL_SUCCESS && status != GSL_EUNDRFLW)
@@ -107,10 +138,21 @@ double f4(double s) {
         // e^s (gamma - Ein(s) + ...) : gamma + sum_{n>=1} (-s)^n/(n n!) = gamma - Ein(s)
         return std::expm1(s) * std::log(as) + std::exp(s) * (euler_gamma - ein(s));
     }
-    const detail::QuietGsl quiet;
-    gsl_sf_result r;
-    if (s > 0) return -checked(gsl_sf_expint_E1_scaled_e(s, &r), r, "E1_scaled") - std::log(s);
-    return checked(gsl_sf_expint_Ei_scaled_e(as, &r), r, "Ei_scaled") - std::log(as);
+    // s > 0: e^s Ei(-s) = -e^s E1(s); s < 0: e^s Ei(|s|) = e^-|s| Ei(|s|)
+    const ScaledExpints e = scaled_expints(as);
+    return (s > 0 ? -e.e1 : e.ei) - std::log(as);
+}
+
+EvenOddPair f4_minus_gamma_pair(double s) {
+    if (s <= 1.0) {
+        if (s == 0.0) return {0.0, 0.0};
+        const EvenOddPair r = f4_regular_pair(s);  // E4 - gamma; F4 - gamma adds expm1(+-s) ln s
+        const double l = std::log(s);
+        return {r.plus + std::expm1(s) * l, r.minus + std::expm1(-s) * l};
+    }
+    const ScaledExpints e = scaled_expints(s);
+    const double l = std::log(s) + euler_gamma;
+    return {-e.e1 - l, e.ei - l};
 }
 
 double expint_e1_scaled(double x) {

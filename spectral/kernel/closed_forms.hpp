@@ -29,6 +29,9 @@ struct EvenOddPair {
 };
 EvenOddPair f4_regular_pair(double s);
 
+/// F4(s) - gamma and F4(-s) - gamma for s >= 0 (one series for s <= 1, one Chebyshev panel beyond).
+EvenOddPair f4_minus_gamma_pair(double s);
+
 /// Ein(z) = int_0^z (1 - e^{-x})/x dx = sum_{n>=1} (-1)^{n+1} z^n/(n n!), entire.
 double ein(double z);
 

@@ -224,9 +224,10 @@ struct KernelTable::Lookup {
     double f1, df1, bx_plus, bx_minus;
 };
 
-// B points at a time: their stencils side by side when all are on the elastic grid (B = 1: one lookup).
+// B points at a time: their stencils side by side when all are on the elastic grid (B = 1: one lookup). nodes: bx_,
+// or the viscous table's B (then bx_plus, bx_minus are B(t), B(-t)).
 template <bool derivative, int B>
-void KernelTable::lookups(const double* abs_w, Lookup* out) const {
+void KernelTable::lookups(const double* abs_w, Lookup* out, const std::vector<double>& nodes) const {
     constexpr double limit = ElasticTable::asymptotic_limit;  // beyond, F1 = ln t and F1' = 1/t
     double t[B];
     bool near = true;
@@ -244,8 +245,8 @@ void KernelTable::lookups(const double* abs_w, Lookup* out) const {
         const bool on_table = t[l] <= limit;
         out[l].f1 = on_table ? elastic_->F1(st[l]) : std::log(t[l]);
         if (derivative) out[l].df1 = on_table ? elastic_->dF1dt(st[l]) : 1.0 / t[l];
-        out[l].bx_plus = viscous_->grid().apply(bx_, st[l]);
-        out[l].bx_minus = viscous_->mirrored_apply(bx_, st[l]);
+        out[l].bx_plus = viscous_->grid().apply(nodes, st[l]);
+        out[l].bx_minus = viscous_->mirrored_apply(nodes, st[l]);
     }
 }
 
@@ -265,14 +266,15 @@ KernelTable::Pair KernelTable::G_pair(double abs_w) const {
     const double d = -l.df1 / p_.eps;  // -F1'(t)/eps at +|w|; odd in w
     if (!viscous_) return {d, -d};
     const double k = p_.kl / p_.mu, base = log_c_ - l.f1;
-    return {d - k * (l.b_plus + base + f4_minus_gamma(l.s)), -d - k * (l.b_minus + base + f4_minus_gamma(-l.s))};
+    const EvenOddPair f4 = f4_minus_gamma_pair(l.s);
+    return {d - k * (l.b_plus + base + f4.plus), -d - k * (l.b_minus + base + f4.minus)};
 }
 
 KernelTable::Pair KernelTable::derivative_regular_pair(double abs_w) const {
     if (spectrum_) return spectrum_pair(abs_w, &KernelTable::derivative_regular_pair);
     if (!bx_.empty()) {
         Lookup l;
-        lookups<true, 1>(&abs_w, &l);
+        lookups<true, 1>(&abs_w, &l, bx_);
         return derivative_regular_of(l);
     }
     const Local l = local(abs_w, bx_.empty());
@@ -297,14 +299,53 @@ void KernelTable::derivative_regular_pairs(const double* abs_w, int count, Pair*
     for (int i = 0; i < count; i += B) {
         const int m = std::min(B, count - i);
         if (m == B)
-            lookups<true, B>(abs_w + i, l);
+            lookups<true, B>(abs_w + i, l, bx_);
         else
-            for (int j = 0; j < m; ++j) lookups<true, 1>(abs_w + i + j, l + j);
+            for (int j = 0; j < m; ++j) lookups<true, 1>(abs_w + i + j, l + j, bx_);
         for (int j = 0; j < m; ++j) {
             out[i + j] = derivative_regular_of(l[j]);
             if (i + j < regular_count) regular[i + j] = regular_of(l[j]);
         }
     }
+}
+
+// count points through lookups() of the viscous table's B, four at a time; combine(lookup, abs_w) gives the pair.
+template <bool derivative, class Combine>
+void KernelTable::pairs_by_lookup(const double* abs_w, int count, Pair* out, const Combine& combine) const {
+    constexpr int B = 4;
+    const std::vector<double>& nodes = viscous_->B_nodes();
+    Lookup l[B];
+    for (int i = 0; i < count; i += B) {
+        const int m = std::min(B, count - i);
+        if (m == B)
+            lookups<derivative, B>(abs_w + i, l, nodes);
+        else
+            for (int j = 0; j < m; ++j) lookups<derivative, 1>(abs_w + i + j, l + j, nodes);
+        for (int j = 0; j < m; ++j) out[i + j] = combine(l[j], abs_w[i + j]);
+    }
+}
+
+void KernelTable::F_pairs(const double* abs_w, int count, Pair* out) const {
+    if (spectrum_ || !viscous_) {
+        for (int i = 0; i < count; ++i) out[i] = F_pair(abs_w[i]);
+        return;
+    }
+    pairs_by_lookup<false>(abs_w, count, out, [this](const Lookup& l, double a) {  // as F_pair
+        const EvenOddPair f4 = f4_minus_gamma_pair(a / p_.mu);
+        return Pair{l.f1 + p_.kl * (l.bx_plus + f4.plus), l.f1 + p_.kl * (l.bx_minus + f4.minus)};
+    });
+}
+
+void KernelTable::G_pairs(const double* abs_w, int count, Pair* out) const {
+    if (spectrum_ || !viscous_) {
+        for (int i = 0; i < count; ++i) out[i] = G_pair(abs_w[i]);
+        return;
+    }
+    pairs_by_lookup<true>(abs_w, count, out, [this](const Lookup& l, double a) {  // as G_pair
+        const double d = -l.df1 / p_.eps, k = p_.kl / p_.mu, base = log_c_ - l.f1;
+        const EvenOddPair f4 = f4_minus_gamma_pair(a / p_.mu);
+        return Pair{d - k * (l.bx_plus + base + f4.plus), -d - k * (l.bx_minus + base + f4.minus)};
+    });
 }
 
 KernelValues KernelTable::all(double w) const {
@@ -331,7 +372,8 @@ KernelTable::Pair KernelTable::F_pair(double abs_w) const {
     if (spectrum_) return spectrum_pair(abs_w, &KernelTable::F_pair);
     const Local l = local(abs_w);
     if (!viscous_) return {l.f1, l.f1};
-    return {l.f1 + p_.kl * (l.b_plus + f4_minus_gamma(l.s)), l.f1 + p_.kl * (l.b_minus + f4_minus_gamma(-l.s))};
+    const EvenOddPair f4 = f4_minus_gamma_pair(l.s);
+    return {l.f1 + p_.kl * (l.b_plus + f4.plus), l.f1 + p_.kl * (l.b_minus + f4.minus)};
 }
 
 KernelTable::Pair KernelTable::regular_pair(double abs_w) const {
@@ -340,7 +382,7 @@ KernelTable::Pair KernelTable::regular_pair(double abs_w) const {
     // when mu is large, so nothing cancels.
     if (!bx_.empty()) {  // without F1' (not needed here)
         Lookup l;
-        lookups<false, 1>(&abs_w, &l);
+        lookups<false, 1>(&abs_w, &l, bx_);
         return regular_of(l);
     }
     const Local l = local(abs_w, bx_.empty());

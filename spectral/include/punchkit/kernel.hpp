@@ -104,6 +104,9 @@ public:
     /// neighbouring points interleaved (each is a chain of dependent multiplications).
     void derivative_regular_pairs(const double* abs_w, int count, Pair* out, Pair* regular = nullptr,
                                   int regular_count = 0) const;
+    /// F_pair and G_pair at count points into out: the same values, the lookups four points at a time.
+    void F_pairs(const double* abs_w, int count, Pair* out) const;
+    void G_pairs(const double* abs_w, int count, Pair* out) const;
 
 private:
     struct Spectrum;  // kernel_spectrum.cpp
@@ -114,7 +117,9 @@ private:
     struct Local;   // table values at +|w| shared by the pair functions (kernel_table.cpp)
     struct Lookup;  // the spectral remainders' table values at +|w| (bx_ present)
     template <bool derivative, int B>
-    void lookups(const double* abs_w, Lookup* out) const;
+    void lookups(const double* abs_w, Lookup* out, const std::vector<double>& nodes) const;
+    template <bool derivative, class Combine>
+    void pairs_by_lookup(const double* abs_w, int count, Pair* out, const Combine& combine) const;
     Pair derivative_regular_of(const Lookup& l) const;
     Pair regular_of(const Lookup& l) const;
     struct Pieces;  // shared evaluation of one w
