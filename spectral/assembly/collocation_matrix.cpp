@@ -231,24 +231,39 @@ Eigen::MatrixXd flat_punch_matrix(const KernelTable& kernel, int n, Variant vari
 
 namespace {
 
+// The log coefficient at w for the viscous terms (one, or a spectrum's):
+// sum_i kl_i e^{w/mu_i} - 1 - sum_i kl_i (-1 without terms).
+double log_coefficient_at(const std::vector<ViscousTerm>& terms, double w) {
+    double s = 0.0, k = 0.0;
+    for (const ViscousTerm& t : terms) s += t.kl * std::exp(w / t.mu), k += t.kl;
+    return s - 1.0 - k;
+}
+// At +d and -d (d >= 0), e^{-d/mu} as 1/e^{d/mu}.
+KernelTable::Pair log_coefficients(const std::vector<ViscousTerm>& terms, double d) {
+    double plus = 0.0, minus = 0.0, k = 0.0;
+    for (const ViscousTerm& t : terms) {
+        const double e = std::exp(d / t.mu);
+        plus += t.kl * e, minus += t.kl * (1.0 / e), k += t.kl;
+    }
+    return {plus - 1.0 - k, minus - 1.0 - k};
+}
+// The sine-mapped entry from the log coefficient kl e^{w/mu} - 1 - kl at w = l (x_j - x_k) (e = e^{w/mu}),
+// the exact log weight L_kj, the quadrature weight w_j and the regular part R_kj.
+double mapped_entry(double coefficient, double L, double w, double R, double log_l) {
+    return 0.5 * (coefficient * L + w * (R + log_l * coefficient));
+}
 
 // Rows whose nodes lie within edge_band of x = +-1 are up to ~1/n^4 apart in x, so their smooth parts
 // (R and the log coefficient, functions of x_k) differ by less than their rounding: the differences,
 // which carry the edge value, would be noise. Resampling those parts from a 16-point Chebyshev
 // interpolant in x on the band makes their errors a smooth (polynomial) function of x_k.
 // Measured at n = 1024, kl = 0: edge-value noise 2.5e-11 -> (see tests).
-// The sine-mapped entry from the log coefficient kl e^{w/mu} - 1 - kl at w = l (x_j - x_k) (e = e^{w/mu}),
-// the exact log weight L_kj, the quadrature weight w_j and the regular part R_kj.
-double log_coefficient(const LayerParameters& p, double e) { return p.viscous() ? p.kl * e - 1.0 - p.kl : -1.0; }
-double mapped_entry(double coefficient, double L, double w, double R, double log_l) {
-    return 0.5 * (coefficient * L + w * (R + log_l * coefficient));
-}
-
 void resample_edge_rows(const KernelTable& kernel, const SineMappedGrid& g, const Eigen::MatrixXd& L, double l,
                         Eigen::MatrixXd& A) {
     const LayerParameters& p = kernel.parameters();
     const int n = static_cast<int>(g.x.size()), m = 16;
     const double band = 1e-3 * std::min(1.0, p.eps / l), log_l = std::log(l);
+    const std::vector<ViscousTerm> terms = p.terms();
     std::vector<double> lambda(m), y(m);  // Chebyshev points of the second kind, barycentric weights
     for (int i = 0; i < m; ++i) lambda[i] = (i % 2 ? -1.0 : 1.0) * (i == 0 || i == m - 1 ? 0.5 : 1.0);
     for (int side : {-1, 1}) {
@@ -264,7 +279,7 @@ void resample_edge_rows(const KernelTable& kernel, const SineMappedGrid& g, cons
                 const double w = l * (g.x[j] - y[i]);
                 const KernelTable::Pair r = kernel.regular_pair(std::fabs(w));
                 R[i] = w >= 0 ? r.plus : r.minus;
-                C[i] = log_coefficient(p, p.viscous() ? std::exp(w / p.mu) : 1.0);
+                C[i] = log_coefficient_at(terms, w);
             }
             for (int k : rows) {
                 double num_r = 0, num_c = 0, den = 0;
@@ -340,10 +355,13 @@ Eigen::MatrixXd windowed_sine_mapped_flat_punch_matrix(const KernelTable& kernel
 }
 
 // windowed: every term of the spectrum (and its elastic part) on the fine grid m, as soon as one term has mu < 1.
-Eigen::MatrixXd one_term_sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, double l, double beta, int m,
+// Separable (every term mu >= 1): one pass for all terms of a spectrum (the log coefficient and the regular part
+// are sums over the terms).
+Eigen::MatrixXd mapped_flat_punch_matrix_of(const KernelTable& kernel, int n, double l, double beta, int m,
                                                        bool windowed) {
     const LayerParameters& p = kernel.parameters();
     if (windowed) return windowed_sine_mapped_flat_punch_matrix(kernel, n, l, beta, m);
+    const std::vector<ViscousTerm> terms = p.terms();
     const std::shared_ptr<const SineMappedGrid> grid = sine_mapped_grid(n, beta);
     const SineMappedGrid& g = *grid;
     const std::shared_ptr<const Eigen::MatrixXd> L = sine_mapped_log_matrix(n, beta);
@@ -353,10 +371,9 @@ Eigen::MatrixXd one_term_sine_mapped_flat_punch_matrix(const KernelTable& kernel
     for (int k = 0; k < n; ++k)
         for (int j = k; j < n; ++j) {  // x ascending: d = x_j - x_k >= 0
             const double d = l * (g.x[j] - g.x[k]);
-            const KernelTable::Pair r = kernel.regular_pair(d);
-            const double e = p.viscous() ? std::exp(d / p.mu) : 1.0;
-            A(k, j) = mapped_entry(log_coefficient(p, e), (*L)(k, j), g.weight[j], r.plus, log_l);
-            if (j != k) A(j, k) = mapped_entry(log_coefficient(p, 1.0 / e), (*L)(j, k), g.weight[k], r.minus, log_l);
+            const KernelTable::Pair r = kernel.regular_pair(d), c = log_coefficients(terms, d);
+            A(k, j) = mapped_entry(c.plus, (*L)(k, j), g.weight[j], r.plus, log_l);
+            if (j != k) A(j, k) = mapped_entry(c.minus, (*L)(j, k), g.weight[k], r.minus, log_l);
         }
     resample_edge_rows(kernel, g, *L, l, A);
     for (int j = 0; j < n; ++j) A.col(j) *= g.dh[j];  // density Phi h' in c
@@ -369,8 +386,8 @@ Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, 
     const LayerParameters& p = kernel.parameters();
     const int m = mapped_fine_grid_size(n, p, l);
     const bool windowed = has_windowed_term(p);
-    auto build = [&](const KernelTable& k) { return one_term_sine_mapped_flat_punch_matrix(k, n, l, beta, m, windowed); };
-    return kernel.term_count() > 1 ? superpose_spectrum(kernel, build) : build(kernel);
+    auto build = [&](const KernelTable& k) { return mapped_flat_punch_matrix_of(k, n, l, beta, m, windowed); };
+    return kernel.term_count() > 1 && windowed ? superpose_spectrum(kernel, build) : build(kernel);
 }
 
 
@@ -389,26 +406,28 @@ Eigen::MatrixXd windowed_sine_mapped_derivative_matrix(const KernelTable& kernel
 }
 
 
-Eigen::MatrixXd one_term_sine_mapped_derivative_matrix(const KernelTable& kernel, int n, double beta, int fine, bool windowed) {
+Eigen::MatrixXd mapped_derivative_matrix_of(const KernelTable& kernel, int n, double beta, int fine, bool windowed) {
     if (windowed) return windowed_sine_mapped_derivative_matrix(kernel, n, beta, fine);
     const LayerParameters& p = kernel.parameters();
     const std::shared_ptr<const SineMappedGrid> grid = sine_mapped_grid(n, beta);
     const SineMappedGrid& g = *grid;
     const std::shared_ptr<const SineMappedCollocationRows> rows = sine_mapped_derivative_rows(n, beta);
     const int m = static_cast<int>(rows->c.size());
+    const std::vector<ViscousTerm> terms = p.terms();  // one pass for all terms of a spectrum
     Eigen::MatrixXd D(m, n);
 #pragma omp parallel for schedule(dynamic, 8) if (n >= detail::parallel_min_lookup_n)
     for (int k = 0; k < m; ++k)
         for (int j = 0; j < n; ++j) {
             const double w = g.x[j] - rows->x[k];
             const KernelTable::Pair hp = kernel.derivative_regular_pair(std::fabs(w));
-            double a = -1.0, da = 0.0, dr = -(w >= 0 ? hp.plus : hp.minus);
-            if (p.viscous()) {
-                const double e = std::exp(w / p.mu);
-                a = log_coefficient(p, e);
-                da = p.kl / p.mu * e;
-                dr -= p.kl * (w == 0.0 ? 1.0 / p.mu : std::expm1(w / p.mu) / w);  // c = 0 can be a node and a point
+            double a = 0.0, k_total = 0.0, da = 0.0, dr = -(w >= 0 ? hp.plus : hp.minus);
+            for (const ViscousTerm& t : terms) {
+                const double e = std::exp(w / t.mu);
+                a += t.kl * e, k_total += t.kl;
+                da += t.kl / t.mu * e;
+                dr -= t.kl * (w == 0.0 ? 1.0 / t.mu : std::expm1(w / t.mu) / w);  // c = 0 can be a node and a point
             }
+            a = a - 1.0 - k_total;
             D(k, j) = -0.5 * g.dh[j] * (a * rows->cauchy(k, j) + da * rows->log(k, j) + g.weight[j] * dr);
         }
     return D;
@@ -420,8 +439,8 @@ Eigen::MatrixXd sine_mapped_derivative_matrix(const KernelTable& kernel, int n, 
     const LayerParameters& p = kernel.parameters();
     const int m = mapped_fine_grid_size(n, p, 1.0);
     const bool windowed = has_windowed_term(p);
-    auto build = [&](const KernelTable& k) { return one_term_sine_mapped_derivative_matrix(k, n, beta, m, windowed); };
-    return kernel.term_count() > 1 ? superpose_spectrum(kernel, build) : build(kernel);
+    auto build = [&](const KernelTable& k) { return mapped_derivative_matrix_of(k, n, beta, m, windowed); };
+    return kernel.term_count() > 1 && windowed ? superpose_spectrum(kernel, build) : build(kernel);
 }
 
 }  // namespace punchkit

@@ -203,10 +203,14 @@ double density_moment(const Eigen::VectorXd& phi, const std::vector<double>& th,
 
 double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::VectorXd& phi, Variant variant,
                                      const ForceKernelSamples* force) {
-    if (kernel.term_count() > 1)  // linear in the kernel: one pass per term (spectrum_superposition.hpp)
-        return superpose_spectrum(kernel, [&](const KernelTable& k) { return parabolic_force_kernel_moment(k, phi, variant); });
     const int n = static_cast<int>(phi.size());
     const LayerParameters& p = kernel.parameters();
+    // Linear in the kernel: a spectrum whose terms all split separably takes one pass (the summed regular part,
+    // each term's log part below), otherwise one pass per term (spectrum_superposition.hpp).
+    bool separable = variant == Variant::spectral;
+    for (const ViscousTerm& t : p.terms()) separable = separable && t.mu >= separable_mu_min;
+    if (kernel.term_count() > 1 && !separable)
+        return superpose_spectrum(kernel, [&](const KernelTable& k) { return parabolic_force_kernel_moment(k, phi, variant); });
     if (variant == Variant::paper) {
         const Eigen::MatrixXd F =
             kernel_coefficient_matrix([&kernel](double w) { return kernel.F_pair(w); }, 1, n, coefficient_grid_size(n, false));
@@ -259,8 +263,8 @@ double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::Vec
                 if (i != j) psi[q - 1 - j] += minus;
             }
         }
-    if (p.viscous()) {
-        const double z = 1.0 / p.mu;
+    for (const ViscousTerm& t : p.terms()) {
+        const double z = 1.0 / t.mu;
         const SharedTable shared_b = shared_table(z, [z] { return exponential_chebyshev_coefficients(60, z); });
         const std::vector<double>& b = *shared_b;  // e^{-x/mu}
         const long period = 4L * q;
@@ -274,7 +278,7 @@ double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::Vec
                 a += step;
                 if (a >= period) a -= period;
             }
-            psi[j] += p.kl * (M_PI * std::log(2.0) - M_PI * std::exp(x[j] / p.mu) * L);
+            psi[j] += t.kl * (M_PI * std::log(2.0) - M_PI * std::exp(x[j] / t.mu) * L);
         }
     }
     return density_moment(phi, th, psi, sines);

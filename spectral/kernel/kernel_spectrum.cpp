@@ -7,6 +7,8 @@
 #include "punchkit/errors.hpp"
 #include "punchkit/kernel.hpp"
 #include "spectral/kernel/elastic_table.hpp"
+#include "spectral/kernel/uniform_grid.hpp"
+#include "spectral/kernel/viscous_table.hpp"
 
 namespace punchkit {
 
@@ -15,6 +17,7 @@ struct KernelTable::Spectrum {
     std::vector<double> kl;          // kl_i
     double kl_total = 0;
     std::unique_ptr<const KernelTable> elastic;  // kl = 0
+    bool fused = false;  // every term has the remainders' table bx_ on the first term's grid
 };
 
 void KernelTable::build_spectrum(const KernelTableOptions& opt) {
@@ -29,6 +32,14 @@ void KernelTable::build_spectrum(const KernelTableOptions& opt) {
         s->kl_total += s->kl.back();
     }
     log_eps_ = std::log(p_.eps);
+    const KernelTable& first = s->terms.front();
+    s->fused = true;
+    for (const KernelTable& t : s->terms) {
+        if (t.bx_.empty() || t.elastic_ != elastic_) s->fused = false;
+        if (!s->fused) break;
+        const UniformGrid &g = t.viscous_->grid(), &g0 = first.viscous_->grid();
+        s->fused = g.step() == g0.step() && g.first() == g0.first() && g.last() == g0.last();
+    }
     spectrum_ = std::move(s);
 }
 
@@ -76,6 +87,33 @@ KernelValues KernelTable::spectrum_all(double w) const {
     v.F4 /= spectrum_->kl_total;
     return v;
 }
+
+bool KernelTable::spectrum_fused() const noexcept { return spectrum_ && spectrum_->fused; }
+
+// The spectral remainders summed over the terms from one stencil at t = |w|/eps (one F1 lookup): the sum over i of the
+// one-term derivative_regular_pair (derivative) or regular_pair, minus the elastic part counted once per term.
+template <bool derivative>
+KernelTable::Pair KernelTable::fused_spectrum_pair(double abs_w) const {
+    check_w(abs_w);
+    const double t = abs_w / p_.eps;
+    const bool on_table = t <= ElasticTable::asymptotic_limit;  // beyond, F1 = ln t and F1' = 1/t
+    const UniformGrid& vg = spectrum_->terms.front().viscous_->grid();
+    const UniformGrid::Stencil st = on_table ? elastic_->grid().stencil(t) : vg.stencil(t);
+    const double f1 = on_table ? elastic_->F1(st) : std::log(t);
+    double plus = 0.0, minus = 0.0;  // sum_i w_i bx_i(+-t), w_i = kl_i/mu_i (derivative) or kl_i
+    double weight = 0.0;             // sum_i w_i
+    for (const KernelTable& term : spectrum_->terms) {
+        const double w = derivative ? term.p_.kl / term.p_.mu : term.p_.kl;
+        plus += w * vg.apply(term.bx_, st);
+        minus += w * term.viscous_->mirrored_apply(term.bx_, st);
+        weight += w;
+    }
+    if (!derivative) return {log_eps_ + f1 + plus, log_eps_ + f1 + minus};
+    const double d = -(on_table ? elastic_->dF1dt(st) : 1.0 / t) / p_.eps, base = -f1 - log_eps_;
+    return {d - weight * base - plus, -d - weight * base - minus};
+}
+template KernelTable::Pair KernelTable::fused_spectrum_pair<true>(double) const;
+template KernelTable::Pair KernelTable::fused_spectrum_pair<false>(double) const;
 
 KernelTable::Pair KernelTable::spectrum_pair(double abs_w, Pair (KernelTable::*f)(double) const) const {
     const Pair e = (spectrum_->elastic.get()->*f)(abs_w);

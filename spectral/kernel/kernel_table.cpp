@@ -271,7 +271,7 @@ KernelTable::Pair KernelTable::G_pair(double abs_w) const {
 }
 
 KernelTable::Pair KernelTable::derivative_regular_pair(double abs_w) const {
-    if (spectrum_) return spectrum_pair(abs_w, &KernelTable::derivative_regular_pair);
+    if (spectrum_) return spectrum_fused() ? fused_spectrum_pair<true>(abs_w) : spectrum_pair(abs_w, &KernelTable::derivative_regular_pair);
     if (!bx_.empty()) {
         Lookup l;
         lookups<true, 1>(&abs_w, &l, bx_);
@@ -377,7 +377,7 @@ KernelTable::Pair KernelTable::F_pair(double abs_w) const {
 }
 
 KernelTable::Pair KernelTable::regular_pair(double abs_w) const {
-    if (spectrum_) return spectrum_pair(abs_w, &KernelTable::regular_pair);
+    if (spectrum_) return spectrum_fused() ? fused_spectrum_pair<false>(abs_w) : spectrum_pair(abs_w, &KernelTable::regular_pair);
     // R = ln eps + F1 + kl [B + (E4(s) - gamma) - (e^s - 1) ln mu]: every bracketed term is small
     // when mu is large, so nothing cancels.
     if (!bx_.empty()) {  // without F1' (not needed here)

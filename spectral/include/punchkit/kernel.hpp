@@ -114,6 +114,9 @@ private:
     double spectrum_weighted(double w, double KernelValues::*field) const;
     KernelValues spectrum_all(double w) const;
     Pair spectrum_pair(double abs_w, Pair (KernelTable::*f)(double) const) const;
+    bool spectrum_fused() const noexcept;  // every term has bx_ on one grid: one stencil serves all
+    template <bool derivative>
+    Pair fused_spectrum_pair(double abs_w) const;
     struct Local;   // table values at +|w| shared by the pair functions (kernel_table.cpp)
     struct Lookup;  // the spectral remainders' table values at +|w| (bx_ present)
     template <bool derivative, int B>
