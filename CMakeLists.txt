@@ -79,6 +79,7 @@ add_library(punchkit
   solvers/src/root_finding.cpp
   solvers/src/unilateral_flat_punch.cpp
   solvers/src/dense_lu.cpp
+  solvers/src/gmres.cpp
 )
 add_library(punchkit::punchkit ALIAS punchkit)
 configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/punchkit/version.hpp @ONLY)

@@ -9,14 +9,14 @@
 #include "bench_main.hpp"
 
 #include <Eigen/Dense>
-#include <Eigen/SparseLU>
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <unsupported/Eigen/IterativeSolvers>
+#include <optional>
 
 #include "punchkit/kernel.hpp"
 #include "solvers/src/dense_lu.hpp"
+#include "solvers/src/gmres.hpp"
 #include "spectral/assembly/coefficient_matrices.hpp"
 #include "spectral/assembly/parabolic_system.hpp"
 
@@ -51,29 +51,6 @@ const System& parabolic(int n) {
     return cache.emplace(n, std::move(s)).first->second;
 }
 
-// Eigen preconditioner interface around a sparse LU of the exact log operator.
-class LogPreconditioner {
-public:
-    using StorageIndex = int;
-    LogPreconditioner() = default;
-    template <class Mat>
-    LogPreconditioner& analyzePattern(const Mat&) { return *this; }
-    template <class Mat>
-    LogPreconditioner& factorize(const Mat&) { return *this; }
-    template <class Mat>
-    LogPreconditioner& compute(const Mat&) { return *this; }
-    void set(const Eigen::SparseMatrix<double>& P) {
-        lu_.analyzePattern(P);
-        lu_.factorize(P);
-    }
-    template <class Rhs>
-    Eigen::VectorXd solve(const Eigen::MatrixBase<Rhs>& b) const { return lu_.solve(b); }
-    Eigen::ComputationInfo info() const { return Eigen::Success; }
-
-private:
-    Eigen::SparseLU<Eigen::SparseMatrix<double>> lu_;
-};
-
 void BM_ParabolicDenseLU(benchmark::State& state) {
     const int n = static_cast<int>(state.range(0));
     const System& s = parabolic(n);
@@ -86,26 +63,22 @@ void BM_ParabolicDenseLU(benchmark::State& state) {
     state.counters["rel_residual"] = (s.A * phi - s.rhs).norm() / s.rhs.norm();
 }
 
-void BM_ParabolicGMRES(benchmark::State& state) {
+void BM_ParabolicGMRES(benchmark::State& state) {  // the solver's own (solvers/src/gmres.hpp, its defaults)
     const int n = static_cast<int>(state.range(0));
     const System& s = parabolic(n);
-    Eigen::VectorXd phi;
-    long iterations = 0;
+    std::optional<detail::GmresResult> r;
     for (auto _ : state) {
-        Eigen::GMRES<Eigen::MatrixXd, LogPreconditioner> gmres;
-        gmres.preconditioner().set(s.P);
-        gmres.setTolerance(1e-15);
-        gmres.set_restart(200);
-        gmres.setMaxIterations(400);
-        gmres.compute(s.A);
-        phi = gmres.solve(s.rhs);
-        iterations = gmres.iterations();
-        benchmark::DoNotOptimize(phi.data());
+        r = detail::preconditioned_gmres(s.A, s.rhs, s.P);
+        benchmark::DoNotOptimize(r);
+    }
+    if (!r) {
+        state.SkipWithError("GMRES did not converge");
+        return;
     }
     const Eigen::VectorXd ref = detail::DenseLU(s.A).solve(s.rhs);
-    state.counters["iterations"] = static_cast<double>(iterations);
-    state.counters["rel_residual"] = (s.A * phi - s.rhs).norm() / s.rhs.norm();
-    state.counters["error"] = (phi - ref).cwiseAbs().maxCoeff() / ref.cwiseAbs().maxCoeff();
+    state.counters["iterations"] = r->iterations;
+    state.counters["rel_residual"] = r->relative_residual;
+    state.counters["error"] = (r->x - ref).cwiseAbs().maxCoeff() / ref.cwiseAbs().maxCoeff();
 }
 BENCHMARK(BM_ParabolicDenseLU)->RangeMultiplier(2)->Range(64, 2048)->Unit(benchmark::kMillisecond)->UseRealTime()
     ->ComputeStatistics("min", min_of);

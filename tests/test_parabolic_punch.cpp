@@ -10,6 +10,8 @@
 #include "spectral/bases/chebyshev.hpp"
 #include "spectral/assembly/coefficient_matrices.hpp"
 #include "spectral/assembly/parabolic_system.hpp"
+#include "solvers/src/dense_lu.hpp"
+#include "solvers/src/gmres.hpp"
 #include "solvers/src/scheme_policy.hpp"
 #include "punchkit/errors.hpp"
 #include "punchkit/parabolic_punch.hpp"
@@ -313,4 +315,42 @@ TEST(ParabolicPunch, ThinLayerWithAnEdgeLayerStaysOnChebyshevNodes) {
     EXPECT_NEAR(s.gamma, r.gamma, 1e-12 * std::fabs(r.gamma));
     EXPECT_NEAR(s.e, r.e, 1e-12 * std::fabs(r.e));
     EXPECT_NEAR(s.g, r.g, 1e-12 * r.g);
+}
+
+// The solver's GMRES (n >= 256, eps >= 0.2, separable split) against the dense LU (an independent solver) on the
+// assembled system (4.14): within its policy it must converge in its 20 iterations (else the solver falls back to the
+// LU: slower, not wrong) and agree to rounding. Thinner layers (outside the policy) printed with a larger budget.
+TEST(ParabolicPunch, GmresAgreesWithTheDenseLUOverTheBox) {
+    struct Case {
+        double kappa, eps, mu, kl;
+    };
+    double worst = 0.0;
+    for (Case c : {Case{1.8, 0.25, 600, 1000}, Case{1.2, 100, 1.0, 1e4}, Case{2.5, 8, 30, 1e4}, Case{1.8, 1.0, 1e3, 1e4},
+                   Case{3.0, 0.2, 1.0, 1e3}, Case{1.0, 0.25, 1e6, 10}, Case{1.8, 0.05, 3.0, 300}, Case{3.0, 0.01, 1e6, 10}})
+        for (int n : {256, 512}) {
+            const LayerParameters p{c.kappa, c.eps, c.mu, c.kl};
+            const KernelTable k(p);
+            const Eigen::MatrixXd M = parabolic_system_matrix(k, n, Variant::spectral);
+            const Eigen::MatrixXd A = Eigen::MatrixXd::Identity(n, n) - M.bottomRows(n);
+            Eigen::VectorXd b = Eigen::VectorXd::Zero(n);
+            b(0) = std::sqrt(M_PI / 2.0);
+            const auto L = separable_log_part(p, n, Variant::spectral);
+            ASSERT_TRUE(L) << p.describe();
+            Eigen::SparseMatrix<double> P(n, n);
+            P.setIdentity();
+            P -= (c.kl / c.mu) * Eigen::SparseMatrix<double>(L->bottomRows(n));
+            const bool in_policy = c.eps >= 0.2;
+            const auto r = in_policy ? detail::preconditioned_gmres(A, b, P) : detail::preconditioned_gmres(A, b, P, 1e-14, 400);
+            if (!in_policy && !r) {
+                std::printf("%s n=%d: no convergence in 400 iterations\n", p.describe().c_str(), n);
+                continue;
+            }
+            ASSERT_TRUE(r) << "GMRES did not converge in 20 iterations: " << p.describe() << " n=" << n;
+            const Eigen::VectorXd x = detail::DenseLU(A).solve(b);
+            const double d = (r->x - x).cwiseAbs().maxCoeff() / x.cwiseAbs().maxCoeff();
+            EXPECT_LT(d, 1e-13) << p.describe() << " n=" << n;
+            worst = std::max(worst, d);
+            std::printf("%s n=%d: %d iterations, GMRES - LU %.1e\n", p.describe().c_str(), n, r->iterations, d);
+        }
+    std::printf("worst difference from the LU %.1e\n", worst);
 }

@@ -4,6 +4,7 @@
 
 #include "punchkit/errors.hpp"
 #include "solvers/src/dense_lu.hpp"
+#include "solvers/src/gmres.hpp"
 #include "solvers/src/parabolic_schemes.hpp"
 #include "solvers/src/scheme_policy.hpp"
 #include "spectral/assembly/parabolic_system.hpp"
@@ -25,6 +26,28 @@ Series chebyshev_Phi(const Eigen::VectorXd& phi, double P_hat) {
     return s;
 }
 
+// From gmres_min_n on, for layers not thinner than gmres_min_eps, GMRES preconditioned by the exact log part where
+// the system has one (separable split); the dense LU otherwise and when GMRES does not converge within its 20
+// iterations (then it cost less than the LU). Measured (bench_iterative, one thread, CPU ms at N = 128 / 256 / 512 /
+// 1024 / 2048, paper's case): LU 0.137 / 1.39 / 2.80 / 18.5 / 134, GMRES (13 iterations) 0.264 / 0.626 / 1.97 / 5.77 /
+// 36.1. The iteration count does not depend on N but grows for thin layers (test
+// ParabolicPunch.GmresAgreesWithTheDenseLUOverTheBox: 4-13 for eps >= 0.25, 38 at eps = 0.05, 69 or more at 0.01).
+constexpr int gmres_min_n = 256;
+constexpr double gmres_min_eps = 0.2;
+
+Eigen::VectorXd solve_system(Eigen::MatrixXd A, const Eigen::VectorXd& rhs, const KernelTable& kernel, Variant variant) {
+    const int n = static_cast<int>(A.rows());
+    const LayerParameters& p = kernel.parameters();
+    if (n >= gmres_min_n && p.eps >= gmres_min_eps)
+        if (const auto L = separable_log_part(p, n, variant)) {
+            Eigen::SparseMatrix<double> P(n, n);
+            P.setIdentity();
+            P -= (p.kl / p.mu) * Eigen::SparseMatrix<double>(L->bottomRows(n));
+            if (const auto r = detail::preconditioned_gmres(A, rhs, P)) return r->x;
+        }
+    return detail::DenseLU(std::move(A)).solve(rhs);
+}
+
 }  // namespace
 
 ParabolicPunchSolution solve_parabolic_orthogonal(const KernelTable& kernel, int n, Variant variant, bool indentation) {
@@ -34,8 +57,7 @@ ParabolicPunchSolution solve_parabolic_orthogonal(const KernelTable& kernel, int
     Eigen::MatrixXd A = Eigen::MatrixXd::Identity(n, n) - M.bottomRows(n);
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
     rhs(0) = std::sqrt(M_PI / 2.0);  // -g_1 with g'(x) = gamma - x (rho = 1)
-    const detail::DenseLU lu(std::move(A));
-    const Eigen::VectorXd phi = lu.solve(rhs);
+    const Eigen::VectorXd phi = solve_system(std::move(A), rhs, kernel, variant);
     if (!phi.allFinite()) throw NumericalFailure("parabolic punch: the system (4.14) is singular");
     ParabolicPunchSolution s;
     s.parameters = p;

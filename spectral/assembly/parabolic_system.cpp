@@ -104,6 +104,14 @@ std::shared_ptr<const Eigen::SparseMatrix<double>> shared_separable_log_product(
     return detail::shared_cached(cache, m, std::make_pair(n, mu), build, 256);
 }
 
+}  // namespace
+
+std::shared_ptr<const Eigen::SparseMatrix<double>> separable_log_part(const LayerParameters& p, int n, Variant variant) {
+    if (variant != Variant::spectral || p.term_count() != 1 || p.mu < separable_mu_min) return nullptr;
+    return shared_separable_log_product(n, p.mu);
+}
+
+namespace {
 // Adds k E' a E to M: the product's non-zeros in place.
 void add_separable_log_part(Eigen::MatrixXd& M, int n, double k, double mu) {
     const std::shared_ptr<const Eigen::SparseMatrix<double>> product = shared_separable_log_product(n, mu);

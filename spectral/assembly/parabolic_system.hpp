@@ -2,6 +2,8 @@
 /// \file parabolic_system.hpp
 /// Assembly of the parabolic punch's orthogonal-polynomial method (paper, section 4) in the systems (4.11).
 #include <Eigen/Dense>
+#include <Eigen/SparseCore>
+#include <memory>
 #include <vector>
 
 #include "punchkit/kernel.hpp"
@@ -15,6 +17,11 @@ namespace punchkit {
 /// `force`, if given, receives the samples the kernel moment below needs when the assembly has them at hand.
 class ForceKernelSamples;
 Eigen::MatrixXd parabolic_system_matrix(const KernelTable& kernel, int n, Variant variant, ForceKernelSamples* force = nullptr);
+
+/// The separable split's exact log part of M (spectral, one term with mu >= 1): M = k L + H/pi with k = kl/mu and
+/// L = E' a' E, (n+1) x n and banded (shared per (n, mu) up to n = 256). Null when the system has no such part
+/// (paper variant, mu < 1, elastic, or a spectrum). The solvers' preconditioner (solvers/src/gmres.hpp).
+std::shared_ptr<const Eigen::SparseMatrix<double>> separable_log_part(const LayerParameters& p, int n, Variant variant);
 
 /// (1/pi) int phi(tau) Psi(tau) dtau with Psi(tau) = int_0^pi F(tau - cos psi) dpsi, the kernel term of eq (4.7)
 /// for g0, for the density phi = sum phi_n u_n (coefficients phi_1..phi_n). With `force` filled by the assembly
