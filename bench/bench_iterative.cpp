@@ -18,6 +18,8 @@
 #include "solvers/src/dense_lu.hpp"
 #include "solvers/src/gmres.hpp"
 #include "spectral/assembly/coefficient_matrices.hpp"
+#include "spectral/assembly/collocation_matrix.hpp"
+#include "spectral/bases/chebyshev.hpp"
 #include "spectral/assembly/parabolic_system.hpp"
 
 using namespace punchkit;
@@ -80,6 +82,49 @@ void BM_ParabolicGMRES(benchmark::State& state) {  // the solver's own (solvers/
     state.counters["rel_residual"] = r->relative_residual;
     state.counters["error"] = (r->x - ref).cwiseAbs().maxCoeff() / ref.cwiseAbs().maxCoeff();
 }
+// The flat punch's collocation system on Chebyshev nodes (3.7), A Phi = n 1 (g = 1), A = L + regular part with L the
+// exact log operator (3.5) of the nodes: GMRES preconditioned by L^-1 (n-only, a cached set-up: its dense inverse,
+// outside the timing) against the LU the solver uses. The solver also reports the LU's condition estimate.
+struct FlatSystem {
+    Eigen::MatrixXd A, L_inverse;
+    Eigen::VectorXd rhs;
+};
+const FlatSystem& flat(int n) {
+    static std::map<int, FlatSystem> cache;
+    auto it = cache.find(n);
+    if (it != cache.end()) return it->second;
+    FlatSystem s{flat_punch_matrix(kernel(), n, Variant::spectral), log_operator_matrix(n).inverse(),
+                 Eigen::VectorXd::Constant(n, static_cast<double>(n))};
+    return cache.emplace(n, std::move(s)).first->second;
+}
+void BM_FlatDenseLU(benchmark::State& state) {
+    const FlatSystem& s = flat(static_cast<int>(state.range(0)));
+    for (auto _ : state) {
+        const detail::DenseLU lu(s.A);
+        benchmark::DoNotOptimize(lu.solve(s.rhs).data());
+    }
+}
+void BM_FlatGMRES(benchmark::State& state) {
+    const FlatSystem& s = flat(static_cast<int>(state.range(0)));
+    const detail::Preconditioner p = [&s](const Eigen::VectorXd& r) -> Eigen::VectorXd { return s.L_inverse * r; };
+    std::optional<detail::GmresResult> r;
+    for (auto _ : state) {
+        r = detail::preconditioned_gmres(s.A, s.rhs, p, 1e-14, 200);
+        benchmark::DoNotOptimize(r);
+    }
+    if (!r) {
+        state.SkipWithError("GMRES did not converge");
+        return;
+    }
+    const Eigen::VectorXd ref = detail::DenseLU(s.A).solve(s.rhs);
+    state.counters["iterations"] = r->iterations;
+    state.counters["error"] = (r->x - ref).cwiseAbs().maxCoeff() / ref.cwiseAbs().maxCoeff();
+}
+BENCHMARK(BM_FlatDenseLU)->RangeMultiplier(2)->Range(64, 2048)->Unit(benchmark::kMillisecond)->UseRealTime()
+    ->ComputeStatistics("min", min_of);
+BENCHMARK(BM_FlatGMRES)->RangeMultiplier(2)->Range(64, 2048)->Unit(benchmark::kMillisecond)->UseRealTime()
+    ->ComputeStatistics("min", min_of);
+
 BENCHMARK(BM_ParabolicDenseLU)->RangeMultiplier(2)->Range(64, 2048)->Unit(benchmark::kMillisecond)->UseRealTime()
     ->ComputeStatistics("min", min_of);
 BENCHMARK(BM_ParabolicGMRES)->RangeMultiplier(2)->Range(64, 2048)->Unit(benchmark::kMillisecond)->UseRealTime()

@@ -6,35 +6,32 @@
 namespace punchkit::detail {
 namespace {
 
-// Eigen's preconditioner interface around a sparse LU of P (set before compute()).
-class SparseLUPreconditioner {
+// Eigen's preconditioner interface around a function z = M^-1 r (set before compute()).
+class FunctionPreconditioner {
 public:
     using StorageIndex = int;
     template <class Mat>
-    SparseLUPreconditioner& analyzePattern(const Mat&) { return *this; }
+    FunctionPreconditioner& analyzePattern(const Mat&) { return *this; }
     template <class Mat>
-    SparseLUPreconditioner& factorize(const Mat&) { return *this; }
+    FunctionPreconditioner& factorize(const Mat&) { return *this; }
     template <class Mat>
-    SparseLUPreconditioner& compute(const Mat&) { return *this; }
-    bool set(const Eigen::SparseMatrix<double>& P) {
-        lu_.compute(P);
-        return lu_.info() == Eigen::Success;
-    }
+    FunctionPreconditioner& compute(const Mat&) { return *this; }
+    void set(const Preconditioner* f) { f_ = f; }
     template <class Rhs>
-    Eigen::VectorXd solve(const Eigen::MatrixBase<Rhs>& b) const { return lu_.solve(b); }
+    Eigen::VectorXd solve(const Eigen::MatrixBase<Rhs>& b) const { return (*f_)(Eigen::VectorXd(b)); }
     Eigen::ComputationInfo info() const { return Eigen::Success; }
 
 private:
-    Eigen::SparseLU<Eigen::SparseMatrix<double>> lu_;
+    const Preconditioner* f_ = nullptr;
 };
 
 }  // namespace
 
 std::optional<GmresResult> preconditioned_gmres(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
-                                                const Eigen::SparseMatrix<double>& P, double tolerance,
+                                                const Preconditioner& preconditioner, double tolerance,
                                                 int max_iterations) {
-    Eigen::GMRES<Eigen::MatrixXd, SparseLUPreconditioner> gmres;
-    if (!gmres.preconditioner().set(P)) return std::nullopt;
+    Eigen::GMRES<Eigen::MatrixXd, FunctionPreconditioner> gmres;
+    gmres.preconditioner().set(&preconditioner);
     gmres.setTolerance(tolerance);
     gmres.set_restart(max_iterations);  // no restart within the budget
     gmres.setMaxIterations(max_iterations);
@@ -46,6 +43,15 @@ std::optional<GmresResult> preconditioned_gmres(const Eigen::MatrixXd& A, const 
     r.relative_residual = (A * r.x - b).norm() / b.norm();
     if (!(r.relative_residual <= tolerance)) return std::nullopt;
     return r;
+}
+
+std::optional<GmresResult> preconditioned_gmres(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
+                                                const Eigen::SparseMatrix<double>& P, double tolerance,
+                                                int max_iterations) {
+    Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(P);
+    if (lu.info() != Eigen::Success) return std::nullopt;
+    const Preconditioner f = [&lu](const Eigen::VectorXd& r) -> Eigen::VectorXd { return lu.solve(r); };
+    return preconditioned_gmres(A, b, f, tolerance, max_iterations);
 }
 
 }  // namespace punchkit::detail
