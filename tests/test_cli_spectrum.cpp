@@ -87,6 +87,8 @@ TEST(CliSpectrum, SolveWithTheRubberMaterialGivesAFrictionCurve) {
         EXPECT_TRUE(c["resolved"].get<bool>());
         EXPECT_GT(c["friction_coefficient"].get<double>(), 0.0);
         EXPECT_NEAR(c["kappa"].get<double>(), 1.04, 1e-15);
+        // never below one unit of double precision (2.2e-16): at V = 10 the n/2 change is below it
+        EXPECT_GE(c["error_estimate"].get<double>(), 2.220446049250313e-16);
     }
     // the same material as a CSV of the relaxation terms
     const std::string csv = write_temp("rubber.csv",

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 
 #include "solvers/src/scheme_policy.hpp"
 #include "spectral/assembly/collocation_matrix.hpp"
@@ -106,9 +107,14 @@ FlatPunchSolution solve_flat_punch(const KernelTable& kernel, const FlatPunchOpt
             const double x = std::cos(M_PI * i / 64);
             dphi = std::max(dphi, std::fabs(s.Phi(x) - h.Phi(x)));
         }
-        s.error_P = std::fabs(s.P_per_g - h.P_per_g) / std::fabs(s.P_per_g);
-        s.error_e = std::fabs(s.e_over_a - h.e_over_a);
-        s.error_Phi = dphi;
+        // Never below rounding: two solves agreeing to every digit (measured in material cases) do not make a
+        // result exact; the floor is one unit of double precision (relative for P, absolute for e and Phi/max Phi).
+        constexpr double rounding = std::numeric_limits<double>::epsilon();
+        double phi_max = 0.0;
+        for (int i = 0; i <= 64; ++i) phi_max = std::max(phi_max, std::fabs(s.Phi(std::cos(M_PI * i / 64))));
+        s.error_P = std::max(std::fabs(s.P_per_g - h.P_per_g) / std::fabs(s.P_per_g), rounding);
+        s.error_e = std::max(std::fabs(s.e_over_a - h.e_over_a), rounding);
+        s.error_Phi = std::max(dphi, rounding * phi_max);
         s.error_estimate = std::max({s.error_P, s.error_e, s.error_Phi});
     }
     return s;

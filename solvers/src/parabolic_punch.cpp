@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "punchkit/errors.hpp"
@@ -67,7 +68,8 @@ ParabolicPunchSolution solve_parabolic_punch(const KernelTable& kernel, const Pa
                 return 1.0;
             }
         };
-        const double d_half = change_at(coarse);
+        // Never below rounding (one unit of double precision): equal digits at n and n/2 do not make it exact.
+        const double d_half = std::max(change_at(coarse), std::numeric_limits<double>::epsilon());
         s.error_estimate = d_half;
         if (s.Phi_series.basis == Series::Basis::mapped_chebyshev && opt.n >= 16) {
             // The mapped scheme converges so fast that the change from n/2 (the error at n/2) overstates the
