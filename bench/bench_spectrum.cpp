@@ -14,9 +14,9 @@ using namespace punchkit;
 
 namespace {
 
-LayerParameters layer(int terms, double s) {
+LayerParameters layer(int terms, double s, double speed = 1.0) {
     std::vector<ViscousTerm> t;
-    for (int i = 0; i < 10; ++i) t.push_back({s * 300.0 * std::pow(0.7, i), std::pow(10.0, 0.5 * i)});
+    for (int i = 0; i < 10; ++i) t.push_back({s * 300.0 * std::pow(0.7, i), std::pow(10.0, 0.5 * i) / speed});
     if (terms == 10) return LayerParameters::with_spectrum(1.8, 0.5, t);
     double kl = 0, r = 0;
     for (const ViscousTerm& x : t) kl += x.kl, r += x.kl / x.mu;
@@ -35,6 +35,22 @@ void BM_SpectrumParabolicSolve(benchmark::State& state) {
     for (auto _ : state) benchmark::DoNotOptimize(solve_parabolic_punch(k, o).a);
 }
 BENCHMARK(BM_SpectrumFlatSolve)->ArgsProduct({{1, 10}, {64, 128}, {1, 10}})->Unit(benchmark::kMillisecond);
+
+// Slow motion: every mu_i / 30 (mu_i = 0.033 .. 1054; terms below mu = 1 take the windowed split, and with them the
+// whole spectrum on one fine grid). s = 0.1: sum kl_i/mu_i = 1170 (Chebyshev nodes at n = 64, 128), s = 1: 1.2e4
+// (sine-mapped nodes); the one term has mu = 0.083 resp. the same ratio.
+void BM_SpectrumSlowFlatSolve(benchmark::State& state) {
+    const KernelTable k(layer(static_cast<int>(state.range(0)), state.range(2) / 10.0, 30.0));
+    const FlatPunchOptions o{.n = static_cast<int>(state.range(1))};
+    for (auto _ : state) benchmark::DoNotOptimize(solve_flat_punch(k, o).P_per_g);
+}
+void BM_SpectrumSlowParabolicSolve(benchmark::State& state) {
+    const KernelTable k(layer(static_cast<int>(state.range(0)), state.range(2) / 10.0, 30.0));
+    const ParabolicPunchOptions o{.n = static_cast<int>(state.range(1))};
+    for (auto _ : state) benchmark::DoNotOptimize(solve_parabolic_punch(k, o).a);
+}
+BENCHMARK(BM_SpectrumSlowFlatSolve)->ArgsProduct({{1, 10}, {64, 128}, {1, 10}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SpectrumSlowParabolicSolve)->ArgsProduct({{1, 10}, {64, 128}, {1, 10}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SpectrumParabolicSolve)->ArgsProduct({{1, 10}, {64, 128}, {1, 10}})->Unit(benchmark::kMillisecond);
 
 // One viscous table (no cache) per term: mu_i = 10^(i/2), eps = 0.5.

@@ -338,6 +338,21 @@ Eigen::MatrixXd fine_rows_on_mapped_nodes(const EdgeMap& map, const std::vector<
     return A;
 }
 
+// A spectrum's fine-grid samples as M_el + sum_i (M_i - M_el) at the sample level (the rows are linear in them, so one
+// product serves all terms): fill(k, out) for the elastic kernel and each term's; a one-term kernel fills directly.
+template <class Fill>
+void superposed_samples(const KernelTable& kernel, int m, double* c, const Fill& fill) {
+    if (kernel.term_count() <= 1) return fill(kernel, c);
+    thread_local std::vector<double> elastic, term;
+    elastic.resize(m), term.resize(m);
+    fill(kernel.elastic_kernel(), elastic.data());
+    std::copy(elastic.begin(), elastic.end(), c);
+    for (int i = 0; i < kernel.term_count(); ++i) {
+        fill(kernel.term_kernel(i), term.data());
+        for (int q = 0; q < m; ++q) c[q] += term[q] - elastic[q];
+    }
+}
+
 // Windowed split on the sine-mapped nodes (mu < 1): A_kj = -(1/2) L_kj h'_j + (1/m) sum_q c_kq ell_j(x_q), the exact
 // -ln|v| in c and the rest on the fine Chebyshev grid in x (windowed_row_samples), where the coarse nodal Phi is
 // carried by its Lobatto interpolant ell_j in c: the fine grid resolves the scale mu, the mapped nodes the edge layer.
@@ -348,7 +363,7 @@ Eigen::MatrixXd windowed_sine_mapped_flat_punch_matrix(const KernelTable& kernel
     const std::shared_ptr<const Eigen::MatrixXd> L = sine_mapped_log_matrix(n, beta);
     const std::shared_ptr<const Eigen::MatrixXd> I = lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
     Eigen::MatrixXd A = fine_rows_on_mapped_nodes(g.map, g.c, *I, [&](double theta, const std::vector<double>& xf, double* c) {
-        windowed_row_samples(kernel, l, theta, xf, c);
+        superposed_samples(kernel, m, c, [&](const KernelTable& k, double* out) { windowed_row_samples(k, l, theta, xf, out); });
     });
     for (int j = 0; j < n; ++j) A.col(j) -= 0.5 * g.dh[j] * L->col(j);
     return A;
@@ -386,8 +401,8 @@ Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, 
     const LayerParameters& p = kernel.parameters();
     const int m = mapped_fine_grid_size(n, p, l);
     const bool windowed = has_windowed_term(p);
-    auto build = [&](const KernelTable& k) { return mapped_flat_punch_matrix_of(k, n, l, beta, m, windowed); };
-    return kernel.term_count() > 1 && windowed ? superpose_spectrum(kernel, build) : build(kernel);
+    // A spectrum in one pass: summed log coefficients (separable) or summed fine-grid samples (windowed).
+    return mapped_flat_punch_matrix_of(kernel, n, l, beta, m, windowed);
 }
 
 
@@ -399,7 +414,7 @@ Eigen::MatrixXd windowed_sine_mapped_derivative_matrix(const KernelTable& kernel
     const std::shared_ptr<const SineMappedCollocationRows> rows = sine_mapped_derivative_rows(n, beta);
     const std::shared_ptr<const Eigen::MatrixXd> I = lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
     Eigen::MatrixXd D = -fine_rows_on_mapped_nodes(grid->map, rows->c, *I, [&](double theta, const std::vector<double>& xf, double* c) {
-        windowed_derivative_row_samples(kernel, theta, xf, c);
+        superposed_samples(kernel, m, c, [&](const KernelTable& k, double* out) { windowed_derivative_row_samples(k, theta, xf, out); });
     });
     for (int j = 0; j < n; ++j) D.col(j) += 0.5 * grid->dh[j] * rows->cauchy.col(j);
     return D;
@@ -439,8 +454,7 @@ Eigen::MatrixXd sine_mapped_derivative_matrix(const KernelTable& kernel, int n, 
     const LayerParameters& p = kernel.parameters();
     const int m = mapped_fine_grid_size(n, p, 1.0);
     const bool windowed = has_windowed_term(p);
-    auto build = [&](const KernelTable& k) { return mapped_derivative_matrix_of(k, n, beta, m, windowed); };
-    return kernel.term_count() > 1 && windowed ? superpose_spectrum(kernel, build) : build(kernel);
+    return mapped_derivative_matrix_of(kernel, n, beta, m, windowed);  // a spectrum in one pass, as above
 }
 
 }  // namespace punchkit
