@@ -65,6 +65,19 @@ void BM_ParabolicDenseLU(benchmark::State& state) {
     state.counters["rel_residual"] = (s.A * phi - s.rhs).norm() / s.rhs.norm();
 }
 
+// The counters of a GMRES solve against the dense LU of the same system (or an error when it did not converge).
+void report_gmres(benchmark::State& state, const std::optional<detail::GmresResult>& r, const Eigen::MatrixXd& A,
+                  const Eigen::VectorXd& rhs) {
+    if (!r) {
+        state.SkipWithError("GMRES did not converge");
+        return;
+    }
+    const Eigen::VectorXd ref = detail::DenseLU(A).solve(rhs);
+    state.counters["iterations"] = r->iterations;
+    state.counters["rel_residual"] = r->relative_residual;
+    state.counters["error"] = (r->x - ref).cwiseAbs().maxCoeff() / ref.cwiseAbs().maxCoeff();
+}
+
 void BM_ParabolicGMRES(benchmark::State& state) {  // the solver's own (solvers/src/gmres.hpp, its defaults)
     const int n = static_cast<int>(state.range(0));
     const System& s = parabolic(n);
@@ -73,14 +86,7 @@ void BM_ParabolicGMRES(benchmark::State& state) {  // the solver's own (solvers/
         r = detail::preconditioned_gmres(s.A, s.rhs, s.P);
         benchmark::DoNotOptimize(r);
     }
-    if (!r) {
-        state.SkipWithError("GMRES did not converge");
-        return;
-    }
-    const Eigen::VectorXd ref = detail::DenseLU(s.A).solve(s.rhs);
-    state.counters["iterations"] = r->iterations;
-    state.counters["rel_residual"] = r->relative_residual;
-    state.counters["error"] = (r->x - ref).cwiseAbs().maxCoeff() / ref.cwiseAbs().maxCoeff();
+    report_gmres(state, r, s.A, s.rhs);
 }
 // The flat punch's collocation system on Chebyshev nodes (3.7), A Phi = n 1 (g = 1), A = L + regular part with L the
 // exact log operator (3.5) of the nodes: GMRES preconditioned by L^-1 (n-only, a cached set-up: its dense inverse,
@@ -112,13 +118,7 @@ void BM_FlatGMRES(benchmark::State& state) {
         r = detail::preconditioned_gmres(s.A, s.rhs, p, 1e-14, 200);
         benchmark::DoNotOptimize(r);
     }
-    if (!r) {
-        state.SkipWithError("GMRES did not converge");
-        return;
-    }
-    const Eigen::VectorXd ref = detail::DenseLU(s.A).solve(s.rhs);
-    state.counters["iterations"] = r->iterations;
-    state.counters["error"] = (r->x - ref).cwiseAbs().maxCoeff() / ref.cwiseAbs().maxCoeff();
+    report_gmres(state, r, s.A, s.rhs);
 }
 BENCHMARK(BM_FlatDenseLU)->RangeMultiplier(2)->Range(64, 2048)->Unit(benchmark::kMillisecond)->UseRealTime()
     ->ComputeStatistics("min", min_of);

@@ -294,26 +294,17 @@ void KernelTable::derivative_regular_pairs(const double* abs_w, int count, Pair*
         }
         return;
     }
-    constexpr int B = 4;
-    Lookup l[B];
-    for (int i = 0; i < count; i += B) {
-        const int m = std::min(B, count - i);
-        if (m == B)
-            lookups<true, B>(abs_w + i, l, bx_);
-        else
-            for (int j = 0; j < m; ++j) lookups<true, 1>(abs_w + i + j, l + j, bx_);
-        for (int j = 0; j < m; ++j) {
-            out[i + j] = derivative_regular_of(l[j]);
-            if (i + j < regular_count) regular[i + j] = regular_of(l[j]);
-        }
-    }
+    pairs_by_lookup<true>(abs_w, count, bx_, [&](const Lookup& l, int i) {
+        out[i] = derivative_regular_of(l);
+        if (i < regular_count) regular[i] = regular_of(l);
+    });
 }
 
-// count points through lookups() of the viscous table's B, four at a time; combine(lookup, abs_w) gives the pair.
-template <bool derivative, class Combine>
-void KernelTable::pairs_by_lookup(const double* abs_w, int count, Pair* out, const Combine& combine) const {
+// count points through lookups() on the node table `nodes` (bx_ or the viscous table's B), four at a time;
+// visit(lookup, i) for each point i.
+template <bool derivative, class Visit>
+void KernelTable::pairs_by_lookup(const double* abs_w, int count, const std::vector<double>& nodes, const Visit& visit) const {
     constexpr int B = 4;
-    const std::vector<double>& nodes = viscous_->B_nodes();
     Lookup l[B];
     for (int i = 0; i < count; i += B) {
         const int m = std::min(B, count - i);
@@ -321,7 +312,7 @@ void KernelTable::pairs_by_lookup(const double* abs_w, int count, Pair* out, con
             lookups<derivative, B>(abs_w + i, l, nodes);
         else
             for (int j = 0; j < m; ++j) lookups<derivative, 1>(abs_w + i + j, l + j, nodes);
-        for (int j = 0; j < m; ++j) out[i + j] = combine(l[j], abs_w[i + j]);
+        for (int j = 0; j < m; ++j) visit(l[j], i + j);
     }
 }
 
@@ -330,9 +321,9 @@ void KernelTable::F_pairs(const double* abs_w, int count, Pair* out) const {
         for (int i = 0; i < count; ++i) out[i] = F_pair(abs_w[i]);
         return;
     }
-    pairs_by_lookup<false>(abs_w, count, out, [this](const Lookup& l, double a) {  // as F_pair
-        const EvenOddPair f4 = f4_minus_gamma_pair(a / p_.mu);
-        return Pair{l.f1 + p_.kl * (l.bx_plus + f4.plus), l.f1 + p_.kl * (l.bx_minus + f4.minus)};
+    pairs_by_lookup<false>(abs_w, count, viscous_->B_nodes(), [&](const Lookup& l, int i) {  // as F_pair
+        const EvenOddPair f4 = f4_minus_gamma_pair(abs_w[i] / p_.mu);
+        out[i] = Pair{l.f1 + p_.kl * (l.bx_plus + f4.plus), l.f1 + p_.kl * (l.bx_minus + f4.minus)};
     });
 }
 
@@ -341,10 +332,10 @@ void KernelTable::G_pairs(const double* abs_w, int count, Pair* out) const {
         for (int i = 0; i < count; ++i) out[i] = G_pair(abs_w[i]);
         return;
     }
-    pairs_by_lookup<true>(abs_w, count, out, [this](const Lookup& l, double a) {  // as G_pair
+    pairs_by_lookup<true>(abs_w, count, viscous_->B_nodes(), [&](const Lookup& l, int i) {  // as G_pair
         const double d = -l.df1 / p_.eps, k = p_.kl / p_.mu, base = log_c_ - l.f1;
-        const EvenOddPair f4 = f4_minus_gamma_pair(a / p_.mu);
-        return Pair{d - k * (l.bx_plus + base + f4.plus), -d - k * (l.bx_minus + base + f4.minus)};
+        const EvenOddPair f4 = f4_minus_gamma_pair(abs_w[i] / p_.mu);
+        out[i] = Pair{d - k * (l.bx_plus + base + f4.plus), -d - k * (l.bx_minus + base + f4.minus)};
     });
 }
 

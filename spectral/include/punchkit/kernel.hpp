@@ -121,8 +121,8 @@ private:
     struct Lookup;  // the spectral remainders' table values at +|w| (bx_ present)
     template <bool derivative, int B>
     void lookups(const double* abs_w, Lookup* out, const std::vector<double>& nodes) const;
-    template <bool derivative, class Combine>
-    void pairs_by_lookup(const double* abs_w, int count, Pair* out, const Combine& combine) const;
+    template <bool derivative, class Visit>
+    void pairs_by_lookup(const double* abs_w, int count, const std::vector<double>& nodes, const Visit& visit) const;
     Pair derivative_regular_of(const Lookup& l) const;
     Pair regular_of(const Lookup& l) const;
     struct Pieces;  // shared evaluation of one w
