@@ -2,10 +2,12 @@
 // cases, timing of assembly against the dense LU, fitted scaling exponents. Writes DIR/report.csv
 // (punch,variant,eps,mu,n,error,seconds,...), DIR/report.md and DIR/error_vs_time.{png,svg}.
 #include <Eigen/LU>
+#include <omp.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <fstream>
 #include <iostream>
 
 #include "solvers/src/dense_lu.hpp"  // private: the solvers' LU
@@ -38,6 +40,13 @@ double median_seconds(const std::function<void()>& f, int repeats) {
 }
 
 int repeats_for(int n) { return n <= 128 ? 7 : n <= 1024 ? 3 : 1; }
+
+// The 1-minute load average (/proc/loadavg), or "unknown": the machine's load belongs next to its timings.
+std::string load_average() {
+    std::ifstream f("/proc/loadavg");
+    std::string one;
+    return f >> one ? one : std::string("unknown");
+}
 
 struct Sample {
     std::string punch, variant;
@@ -99,6 +108,7 @@ void add_bench_report_command(CLI::App& app, Command& cmd) {
             require_in_range("max-n", *max_n, 16, largest_n);
             if (dry_run) return Output{};
             OutputDir dir(*out_dir, "out");  // checked before anything is computed
+            const std::string load_at_start = load_average();
             std::vector<Sample> samples;
             std::string md = "# punchkit bench-report\n\nMedian wall time of a full solve (kernel table included, no cache) "
                              "against the relative error of its outputs (flat: P, e; parabolic: a, gamma, e, g) with "
@@ -156,6 +166,8 @@ void add_bench_report_command(CLI::App& app, Command& cmd) {
             } else {
                 md += "\nno scaling exponents: they need two sizes N >= 256 (--max-n >= 512)\n";
             }
+            md += "\nMeasured with " + std::to_string(omp_get_max_threads()) + " OpenMP thread(s); load average (1 min) " +
+                  load_at_start + " at the start, " + load_average() + " at the end.\n";
             // ---- files
             std::string csv = "punch,variant,eps,mu,n,error,seconds\n";
             for (const Sample& x : samples)

@@ -96,6 +96,7 @@ TEST(CliReliability, BenchReportWithASmallMaxNHasNoGarbage) {
     EXPECT_EQ(md.find("nan"), std::string::npos) << md;
     EXPECT_EQ(md.find("n = 0"), std::string::npos) << md;
     EXPECT_EQ(md.find("| 0 |"), std::string::npos) << md;
+    EXPECT_NE(md.find("openmp thread(s); load average (1 min) "), std::string::npos) << md;  // timings need their context
 }
 
 TEST(CliReliability, UnwritableOutputFailsWithTheFileNamed) {
