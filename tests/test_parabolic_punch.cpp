@@ -288,6 +288,23 @@ TEST(ParabolicPunch, WindowedSplitOnSineMappedNodesResolvesTheEdgeLayer) {
     }
 }
 
+TEST(ParabolicPunch, SlowMotionBelowTheChebyshevGridsTakesTheMappedNodes) {
+    // mu < 1/32: the Chebyshev-node windowed split samples the scale mu on at most 2048 points; at n = 256 (where the
+    // edge-layer rule alone would pick Chebyshev nodes at kl/mu = 1000) it gave 7.7e-3 here, with an honest estimate.
+    // Reference: the orthogonal-polynomial method at n = 2048 (Chebyshev nodes, its own estimate ~1e-12 here; its error
+    // ~1e-11: the mapped n = 128, 192, 256 agree to 5e-16).
+    const LayerParameters p{1.8, 1.0, 0.01, 10};
+    const KernelTable k(p);
+    const ParabolicPunchSolution r = solve_parabolic_punch(
+        k, {.n = 2048, .variant = Variant::spectral, .error_estimate = false, .indentation = true, .nodes = Nodes::chebyshev});
+    const ParabolicPunchSolution m = solve_parabolic_punch(k, {.n = 256, .variant = Variant::spectral, .error_estimate = false, .indentation = true});
+    EXPECT_STREQ(m.scheme, "sine-mapped");
+    auto rel = [](double x, double y) { return std::fabs(x - y) / std::fabs(y); };
+    const double worst = std::max({rel(m.a, r.a), rel(m.gamma, r.gamma), rel(m.e, r.e), rel(m.g, r.g)});
+    std::printf("  %s: automatic nodes, n = 256: %.1e from the n = 2048 reference\n", p.describe().c_str(), worst);
+    EXPECT_LT(worst, 1e-10);  // measured 9.1e-12 at n = 128 (reference-limited)
+}
+
 TEST(ParabolicPunch, ThinLayerMatchesTheIndependentCollocationAtN256) {
     // eps < 0.2: coefficient grids of 16/eps points. Reference: the collocation method above with a 3000-point
     // rule on the regular part. Before: 3e-4 (kl = 0) and 7e-4 (kl = 10) at eps = 0.01, N = 256.

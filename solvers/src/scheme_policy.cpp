@@ -80,7 +80,11 @@ bool parabolic_uses_sine_map(Variant v, const LayerParameters& p, Nodes nodes, i
     }
     const LayerParameters d = policy_term(p);
     if (v != Variant::spectral || !p.viscous() || n > parabolic_sine_map_max_n) return false;
-    if (!all_separable(p)) return uses_sine_map(v, p, 1.0, nodes, n);  // mu < 1: as the flat punch
+    if (!all_separable(p)) {  // mu < 1: as the flat punch, and always below the Chebyshev grids' resolution
+        double mu = p.mu;
+        for (const ViscousTerm& t : p.terms()) mu = std::min(mu, t.mu);
+        return uses_sine_map(v, p, 1.0, nodes, n) || mu < parabolic_windowed_chebyshev_mu_min;
+    }
     return d.kl >= parabolic_sine_map_min_kl_over_mu * d.mu && !thin_layer_on_chebyshev_nodes(p);
 }
 

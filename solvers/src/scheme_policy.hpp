@@ -18,6 +18,11 @@ inline constexpr double sine_map_min_kl_over_mu = 150.0;
 /// 1e-15 at kl/mu = 1e3, 1.6e-11 at 3e3, 4.3e-10 at 3.3e3), the mapped nodes reach ~1e-15 kl (docs/method.md §6):
 /// below that n the mapped nodes are used; without n from kl l/mu = windowed_sine_map_min_kl_over_mu.
 inline constexpr double windowed_chebyshev_n_per_sqrt_ratio = 8.0, windowed_sine_map_min_kl_over_mu = 2000.0;
+/// The parabolic punch's Chebyshev-node windowed split samples the scale mu on at most 2048 points per direction
+/// (64/mu, parabolic_system.cpp): below mu = 1/32 it does not resolve it (measured at N = 256, mu = 0.01, kl = 10:
+/// 3.7e-3 ... 0.7 against a reference, with honest estimates), while the mapped scheme's fine grid does (N = 128, 192,
+/// 256 agree to 5e-16). Below this mu the parabolic punch takes the mapped nodes at every n it allows.
+inline constexpr double parabolic_windowed_chebyshev_mu_min = 1.0 / 32.0;
 /// The tanh stretching (EdgeMap) of the sine-mapped scheme: beta = log10(kl l/mu) - 2, in [0, 3]
 /// (measured best at N = 64..128: beta ~ 1 at kl/mu = 1e3, 1.5-2 at 3e3, 2 at 1e4; docs/method.md).
 inline constexpr double sine_map_stretch_from = 100.0, sine_map_beta_per_decade = 1.0, sine_map_max_beta = 3.0;
