@@ -272,3 +272,55 @@ TEST(Spectrum, TenTermsTo12DigitsAtN128) {
         EXPECT_LT(p.error_estimate, 1e-12) << s;
     }
 }
+
+// Slow motion (every mu_i / 30: mu_i = 0.033 .. 1054, three terms below mu = 1 take the windowed split). The sine-mapped
+// scheme evaluates the whole spectrum in one pass per fine-grid sample (F or G from one stencil, the terms' windowed
+// log coefficients summed on one log row); the reference, Chebyshev nodes at N = 1024, superposes the one-term
+// matrices (each term's own kernel lookups and fine grid) on an independent node set.
+// Measured at N = 128: flat 2e-14 / 1e-14 in P, e; parabolic 1e-15 / 1e-14 / 1e-15 / 3e-16 in a, gamma, e, g.
+TEST(Spectrum, SlowTenTermsWithWindowedTermsTo12DigitsAtN128) {
+    std::vector<ViscousTerm> t;
+    for (int i = 0; i < 10; ++i) t.push_back({30.0 * std::pow(0.7, i), std::pow(10.0, 0.5 * i) / 30.0});
+    const KernelTable k(LayerParameters::with_spectrum(1.8, 0.5, t));
+    const FlatPunchSolution fr = solve_flat_punch(k, {.n = 1024, .error_estimate = false, .nodes = Nodes::chebyshev});
+    const FlatPunchSolution f = solve_flat_punch(k, {.n = 128});
+    EXPECT_EQ(std::string(f.scheme), "sine-mapped");
+    EXPECT_LT(rel(f.P_per_g, fr.P_per_g), 1e-12);
+    EXPECT_LT(std::fabs(f.e_over_a - fr.e_over_a), 1e-12);
+    const ParabolicPunchSolution pr = solve_parabolic_punch(k, {.n = 1024, .error_estimate = false, .nodes = Nodes::chebyshev});
+    const ParabolicPunchSolution p = solve_parabolic_punch(k, {.n = 128});
+    EXPECT_EQ(std::string(p.scheme), "sine-mapped");
+    EXPECT_LT(rel(p.a, pr.a), 1e-12);
+    EXPECT_LT(std::fabs(p.gamma - pr.gamma), 1e-12 * pr.a);
+    EXPECT_LT(std::fabs(p.e - pr.e), 1e-12 * pr.a);
+    EXPECT_LT(std::fabs(p.g - pr.g), 1e-12 * pr.a);
+    EXPECT_GE(p.error_estimate, std::fabs(p.a - pr.a) / pr.a);  // honest
+}
+
+// The one-stencil values of a spectrum (F_values, G_values: terms with and without the remainders' table bx) against
+// the superposition of the one-term kernels' pair lookups, at signed w including 0 and beyond the F1 table.
+TEST(Spectrum, OneStencilValuesAreTheSuperpositionOfOneTermPairs) {
+    for (double eps : {0.5, 0.01}) {
+        const std::vector<ViscousTerm> t{{30, 0.04}, {10, 0.5}, {5, 3.0}, {2, 800.0}};
+        const KernelTable k(LayerParameters::with_spectrum(1.8, eps, t));
+        const KernelTable el(LayerParameters{1.8, eps, 1, 0});
+        std::vector<double> w;
+        for (double x = -2.0; x <= 2.0; x += 0.0625) w.push_back(x);
+        for (double x : {1e-9, -1e-9, 0.9 * eps, -std::min(2.0, 30 * eps)}) w.push_back(x);
+        std::vector<double> F(w.size()), G(w.size());
+        k.F_values(w.data(), static_cast<int>(w.size()), F.data());
+        k.G_values(w.data(), static_cast<int>(w.size()), G.data());
+        for (std::size_t i = 0; i < w.size(); ++i) {
+            const double a = std::fabs(w[i]);
+            auto pick = [&](ValuePair v) { return w[i] >= 0 ? v.plus : v.minus; };
+            double f = pick(el.F_pair(a)), g = pick(el.G_pair(a));
+            for (const ViscousTerm& x : t) {
+                const KernelTable one(LayerParameters{1.8, eps, x.mu, x.kl});
+                f += pick(one.F_pair(a)) - pick(el.F_pair(a));
+                g += pick(one.G_pair(a)) - pick(el.G_pair(a));
+            }
+            EXPECT_NEAR(F[i], f, 1e-13 * std::max(1.0, std::fabs(f))) << "eps " << eps << " w " << w[i];
+            EXPECT_NEAR(G[i], g, 1e-13 * std::max(1.0, std::fabs(g))) << "eps " << eps << " w " << w[i];
+        }
+    }
+}

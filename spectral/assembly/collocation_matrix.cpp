@@ -84,65 +84,75 @@ WindowedLogRow& thread_windowed_log_row(int m) {
     return *fine;
 }
 
-// The pairs at |l (xf[q] - x)| for all q from pairs(abs_w, count, out), in the calling thread's buffer.
-template <class Pairs>
-const KernelTable::Pair* thread_pairs(const std::vector<double>& xf, double x, double l, const Pairs& pairs) {
-    thread_local std::vector<double> abs_w;
-    thread_local std::vector<KernelTable::Pair> out;
-    const int m = static_cast<int>(xf.size());
-    abs_w.resize(m), out.resize(m);
-    for (int q = 0; q < m; ++q) abs_w[q] = std::fabs(l * (xf[q] - x));
-    pairs(abs_w.data(), m, out.data());
-    return out.data();
+// The sample points w_q = l (xf[q] - x) in the calling thread's buffer.
+const std::vector<double>& thread_sample_points(const std::vector<double>& xf, double x, double l) {
+    thread_local std::vector<double> w;
+    w.resize(xf.size());
+    for (std::size_t q = 0; q < xf.size(); ++q) w[q] = l * (xf[q] - x);
+    return w;
+}
+
+// The windowed log coefficient at the samples w of the viscous terms (one, or a spectrum's), times their kl:
+// H_q = sum_i kl_i h(w_q/mu_i) with h = chi expm1 (derivative: h = (1/mu_i) d/ds[chi expm1]), into H.
+template <bool derivative>
+void windowed_coefficients(const std::vector<ViscousTerm>& terms, const std::vector<double>& w, std::vector<double>& H) {
+    H.assign(w.size(), 0.0);
+    for (const ViscousTerm& t : terms)
+        for (std::size_t q = 0; q < w.size(); ++q)
+            H[q] += derivative ? t.kl * (windowed_expm1_derivative(w[q] / t.mu) / t.mu) : t.kl * windowed_expm1(w[q] / t.mu);
 }
 
 // The m fine-grid samples c_q of the windowed split's row at x = cos(theta) (x_q = xf[q], zeros of T_m): the row's
 // part beyond the exact -ln|v| is (1/m) sum_q c_q Phi(x_q) (Gauss–Chebyshev in x), with
-// c_q = F_w(x_q - x) - kl Lg^m(x, x_q) h(x_q - x) (windowed_log.hpp: the windowed log part integrated exactly).
+// c_q = F_w(x_q - x) - H Lg^m(x, x_q) (windowed_log.hpp: the windowed log part integrated exactly), F_w = ln(eps/l)
+// + F - H ln|v|, H = sum_i kl_i h_i(x_q - x) over the terms: a spectrum in one pass (F from one stencil per sample,
+// one log row), the superposition of its terms' samples.
 void windowed_row_samples(const KernelTable& kernel, double l, double theta, const std::vector<double>& xf,
                           double* c) {
     const LayerParameters& p = kernel.parameters();
     const int m = static_cast<int>(xf.size());
     const double log_eps = std::log(p.eps / l), x = std::cos(theta);
-    const KernelTable::Pair* f = thread_pairs(xf, x, l, [&kernel](const double* a, int k, KernelTable::Pair* out) {
-        kernel.F_pairs(a, k, out);
-    });
-    auto value = [&](int q) { return xf[q] - x >= 0 ? f[q].plus : f[q].minus; };
-    if (!p.viscous()) {  // a spectrum's elastic part: no windowed log
-        for (int q = 0; q < m; ++q) c[q] = log_eps + value(q);
+    const std::vector<double>& w = thread_sample_points(xf, x, l);
+    kernel.F_values(w.data(), m, c);  // F at w_q
+    const std::vector<ViscousTerm> terms = p.terms();
+    if (terms.empty()) {  // elastic: no windowed log
+        for (int q = 0; q < m; ++q) c[q] += log_eps;
         return;
     }
-    auto h = [scale = l / p.mu](double v) { return windowed_expm1(v * scale); };
-    const std::vector<double>& lg = thread_windowed_log_row(m).row(theta, h);  // Lg^m(x, x_q) h(x_q - x)
+    thread_local std::vector<double> H;
+    windowed_coefficients<false>(terms, w, H);
+    const std::vector<double>& lg = thread_windowed_log_row(m).log_row(theta);  // Lg^m(x, x_q)
     for (int q = 0; q < m; ++q) {
         const double v = xf[q] - x;
-        c[q] = log_eps + value(q) - (v == 0.0 ? 0.0 : p.kl * h(v) * std::log(std::fabs(v))) - p.kl * lg[q];
+        c[q] += log_eps - (v == 0.0 ? 0.0 : H[q] * std::log(std::fabs(v))) - H[q] * lg[q];
     }
 }
 
 // The same for the x-derivative of the row (contact zone [-1, 1]): d/dx (1/pi) int phi K dxi beyond the exact Cauchy
 // part is -(1/m) sum_q c_q Phi(x_q) with c_q = K_w'(x_q - x), where K' = 1/v + dF/dw, dF/dw = -G + (kl/mu) ln|v/mu|
-// (KernelTable::G) and the windowed log part kl h'(v) ln|v|, h' = (1/mu) d/ds[chi expm1], integrated exactly:
-//   c_q = -G(v) - (kl/mu) ln mu + kl (1/mu - h'(v)) ln|v| - kl Lg^m(x, x_q) h'(v).
+// (KernelTable::G) and the windowed log part kl h'(v) ln|v|, h' = (1/mu) d/ds[chi expm1], integrated exactly; summed
+// over the terms (H' = sum_i kl_i h_i'):
+//   c_q = -G(v) - sum_i (kl_i/mu_i) ln mu_i + (sum_i kl_i/mu_i - H') ln|v| - H' Lg^m(x, x_q).
 void windowed_derivative_row_samples(const KernelTable& kernel, double theta, const std::vector<double>& xf, double* c) {
     const LayerParameters& p = kernel.parameters();
     const int m = static_cast<int>(xf.size());
     const double x = std::cos(theta);
-    const KernelTable::Pair* g = thread_pairs(xf, x, 1.0, [&kernel](const double* a, int k, KernelTable::Pair* out) {
-        kernel.G_pairs(a, k, out);
-    });
-    auto value = [&](int q) { return xf[q] - x >= 0 ? g[q].plus : g[q].minus; };
-    if (!p.viscous()) {
-        for (int q = 0; q < m; ++q) c[q] = -value(q);
-        return;
-    }
-    auto dh = [mu = p.mu](double v) { return windowed_expm1_derivative(v / mu) / mu; };
-    const std::vector<double>& lg = thread_windowed_log_row(m).row(theta, dh);  // Lg^m(x, x_q) h'(x_q - x)
-    const double shift = -p.kl / p.mu * std::log(p.mu);
+    const std::vector<double>& w = thread_sample_points(xf, x, 1.0);
+    kernel.G_values(w.data(), m, c);
+    const std::vector<ViscousTerm> terms = p.terms();
+    double shift = 0.0, slope = 0.0;  // sum_i (kl_i/mu_i) ln mu_i, sum_i kl_i/mu_i
+    for (const ViscousTerm& t : terms) shift += t.kl / t.mu * std::log(t.mu), slope += t.kl / t.mu;
+    thread_local std::vector<double> H;
+    windowed_coefficients<true>(terms, w, H);
+    const std::vector<double>* lg = terms.empty() ? nullptr : &thread_windowed_log_row(m).log_row(theta);
     for (int q = 0; q < m; ++q) {
+        if (!lg) {
+            c[q] = -c[q];
+            continue;
+        }
         const double v = xf[q] - x;
-        const double log_part = v == 0.0 ? 0.0 : p.kl * (1.0 / p.mu - dh(v)) * std::log(std::fabs(v));
-        c[q] = -value(q) + shift + log_part - p.kl * lg[q];
+        const double log_part = v == 0.0 ? 0.0 : (slope - H[q]) * std::log(std::fabs(v));
+        c[q] = -c[q] - shift + log_part - H[q] * (*lg)[q];
     }
 }
 
@@ -338,21 +348,6 @@ Eigen::MatrixXd fine_rows_on_mapped_nodes(const EdgeMap& map, const std::vector<
     return A;
 }
 
-// A spectrum's fine-grid samples as M_el + sum_i (M_i - M_el) at the sample level (the rows are linear in them, so one
-// product serves all terms): fill(k, out) for the elastic kernel and each term's; a one-term kernel fills directly.
-template <class Fill>
-void superposed_samples(const KernelTable& kernel, int m, double* c, const Fill& fill) {
-    if (kernel.term_count() <= 1) return fill(kernel, c);
-    thread_local std::vector<double> elastic, term;
-    elastic.resize(m), term.resize(m);
-    fill(kernel.elastic_kernel(), elastic.data());
-    std::copy(elastic.begin(), elastic.end(), c);
-    for (int i = 0; i < kernel.term_count(); ++i) {
-        fill(kernel.term_kernel(i), term.data());
-        for (int q = 0; q < m; ++q) c[q] += term[q] - elastic[q];
-    }
-}
-
 // Windowed split on the sine-mapped nodes (mu < 1): A_kj = -(1/2) L_kj h'_j + (1/m) sum_q c_kq ell_j(x_q), the exact
 // -ln|v| in c and the rest on the fine Chebyshev grid in x (windowed_row_samples), where the coarse nodal Phi is
 // carried by its Lobatto interpolant ell_j in c: the fine grid resolves the scale mu, the mapped nodes the edge layer.
@@ -363,7 +358,7 @@ Eigen::MatrixXd windowed_sine_mapped_flat_punch_matrix(const KernelTable& kernel
     const std::shared_ptr<const Eigen::MatrixXd> L = sine_mapped_log_matrix(n, beta);
     const std::shared_ptr<const Eigen::MatrixXd> I = lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
     Eigen::MatrixXd A = fine_rows_on_mapped_nodes(g.map, g.c, *I, [&](double theta, const std::vector<double>& xf, double* c) {
-        superposed_samples(kernel, m, c, [&](const KernelTable& k, double* out) { windowed_row_samples(k, l, theta, xf, out); });
+        windowed_row_samples(kernel, l, theta, xf, c);  // a spectrum: every term in one pass
     });
     for (int j = 0; j < n; ++j) A.col(j) -= 0.5 * g.dh[j] * L->col(j);
     return A;
@@ -414,7 +409,7 @@ Eigen::MatrixXd windowed_sine_mapped_derivative_matrix(const KernelTable& kernel
     const std::shared_ptr<const SineMappedCollocationRows> rows = sine_mapped_derivative_rows(n, beta);
     const std::shared_ptr<const Eigen::MatrixXd> I = lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
     Eigen::MatrixXd D = -fine_rows_on_mapped_nodes(grid->map, rows->c, *I, [&](double theta, const std::vector<double>& xf, double* c) {
-        superposed_samples(kernel, m, c, [&](const KernelTable& k, double* out) { windowed_derivative_row_samples(k, theta, xf, out); });
+        windowed_derivative_row_samples(kernel, theta, xf, c);
     });
     for (int j = 0; j < n; ++j) D.col(j) += 0.5 * grid->dh[j] * rows->cauchy.col(j);
     return D;

@@ -38,11 +38,16 @@ WindowedLogRow::WindowedLogRow(int m) : m_(m), x_(m), psi_(m), in_(m), out_(m) {
 
 WindowedLogRow::~WindowedLogRow() = default;
 
-const std::vector<double>& WindowedLogRow::row(double theta, const std::function<double(double)>& h) {
+const std::vector<double>& WindowedLogRow::log_row(double theta) {
     in_[0] = std::log(2.0);
     // cos(k theta) by the recurrence is cheaper than m cosines and accurate to ~k ulps; use cos directly
     for (int k = 1; k < m_; ++k) in_[k] = std::cos(k * theta) / k;
     plan_->execute();  // out_q = ln 2 + 2 sum_k cos(k theta) cos(k psi_q)/k
+    return out_;
+}
+
+const std::vector<double>& WindowedLogRow::row(double theta, const std::function<double(double)>& h) {
+    log_row(theta);
     const double x = std::cos(theta);
     for (int q = 0; q < m_; ++q) out_[q] *= h(x_[q] - x);
     return out_;

@@ -39,6 +39,8 @@ public:
     const std::vector<double>& angles() const noexcept { return psi_; }
     /// c_q = Lg^M(cos theta, x_q) h(x_q - cos theta), q = 0..M-1.
     const std::vector<double>& row(double theta, const std::function<double(double)>& h);
+    /// Lg^M(cos theta, x_q), q = 0..M-1 (the caller multiplies by its samples of h).
+    const std::vector<double>& log_row(double theta);
 
 private:
     int m_;

@@ -6,6 +6,7 @@
 
 #include "punchkit/errors.hpp"
 #include "punchkit/kernel.hpp"
+#include "spectral/kernel/closed_forms.hpp"
 #include "spectral/kernel/elastic_table.hpp"
 #include "spectral/kernel/uniform_grid.hpp"
 #include "spectral/kernel/viscous_table.hpp"
@@ -17,7 +18,8 @@ struct KernelTable::Spectrum {
     std::vector<double> kl;          // kl_i
     double kl_total = 0;
     std::unique_ptr<const KernelTable> elastic;  // kl = 0
-    bool fused = false;  // every term has the remainders' table bx_ on the first term's grid
+    bool aligned = false;  // every term's viscous table on the first term's grid, with the spectrum's elastic table
+    bool fused = false;    // aligned, and every term has the remainders' table bx_
 };
 
 void KernelTable::build_spectrum(const KernelTableOptions& opt) {
@@ -33,13 +35,14 @@ void KernelTable::build_spectrum(const KernelTableOptions& opt) {
     }
     log_eps_ = std::log(p_.eps);
     const KernelTable& first = s->terms.front();
-    s->fused = true;
+    s->aligned = true;
     for (const KernelTable& t : s->terms) {
-        if (t.bx_.empty() || t.elastic_ != elastic_) s->fused = false;
-        if (!s->fused) break;
         const UniformGrid &g = t.viscous_->grid(), &g0 = first.viscous_->grid();
-        s->fused = g.step() == g0.step() && g.first() == g0.first() && g.last() == g0.last();
+        s->aligned = s->aligned && t.elastic_ == elastic_ && g.step() == g0.step() && g.first() == g0.first() &&
+                     g.last() == g0.last();
     }
+    s->fused = s->aligned;
+    for (const KernelTable& t : s->terms) s->fused = s->fused && !t.bx_.empty();
     spectrum_ = std::move(s);
 }
 
@@ -114,6 +117,49 @@ KernelTable::Pair KernelTable::fused_spectrum_pair(double abs_w) const {
 }
 template KernelTable::Pair KernelTable::fused_spectrum_pair<true>(double) const;
 template KernelTable::Pair KernelTable::fused_spectrum_pair<false>(double) const;
+
+// F (derivative = false) or G at signed points, all terms from one stencil at t = |w|/eps: term i adds kl_i x_i
+// (F) or -(kl_i/mu_i)(x_i + ln(mu_i/eps) - F1) (G), x_i = B_i + F4(w/mu_i) - gamma, from bx_i + expm1(s) ln|w| where
+// term i has it (bx = B + F4 - gamma - expm1(s) ln|w|, no F4 call) and the closed form F4 otherwise.
+template <bool derivative>
+void KernelTable::spectrum_values(const double* w, int count, double* out) const {
+    if (!spectrum_->aligned) {
+        for (int i = 0; i < count; ++i) {
+            const Pair v = spectrum_pair(std::fabs(w[i]), derivative ? &KernelTable::G_pair : &KernelTable::F_pair);
+            out[i] = w[i] >= 0 ? v.plus : v.minus;
+        }
+        return;
+    }
+    const UniformGrid& vg = spectrum_->terms.front().viscous_->grid();
+    for (int i = 0; i < count; ++i) {
+        const double abs_w = std::fabs(w[i]), t = abs_w / p_.eps;
+        check_w(abs_w);
+        const bool on_table = t <= ElasticTable::asymptotic_limit, minus = w[i] < 0;  // beyond, F1 = ln t
+        const UniformGrid::Stencil st = on_table ? elastic_->grid().stencil(t) : vg.stencil(t);
+        const double f1 = on_table ? elastic_->F1(st) : std::log(t), log_w = std::log(abs_w);
+        double sum = 0.0;
+        for (const KernelTable& term : spectrum_->terms) {
+            const ViscousTable& v = *term.viscous_;
+            double x;
+            if (!term.bx_.empty()) {
+                x = minus ? v.mirrored_apply(term.bx_, st) : vg.apply(term.bx_, st);
+                if (abs_w > 0.0) x += std::expm1(w[i] / term.p_.mu) * log_w;
+            } else {
+                const EvenOddPair f4 = f4_minus_gamma_pair(abs_w / term.p_.mu);
+                x = minus ? v.B_mirrored(st) + f4.minus : v.B(st) + f4.plus;
+            }
+            sum += derivative ? term.p_.kl / term.p_.mu * (x + term.log_c_ - f1) : term.p_.kl * x;
+        }
+        if (!derivative) {
+            out[i] = f1 + sum;
+            continue;
+        }
+        const double d = -(on_table ? elastic_->dF1dt(st) : 1.0 / t) / p_.eps;  // -F1'(t)/eps at +|w|; odd
+        out[i] = (minus ? -d : d) - sum;
+    }
+}
+template void KernelTable::spectrum_values<true>(const double*, int, double*) const;
+template void KernelTable::spectrum_values<false>(const double*, int, double*) const;
 
 KernelTable::Pair KernelTable::spectrum_pair(double abs_w, Pair (KernelTable::*f)(double) const) const {
     const Pair e = (spectrum_->elastic.get()->*f)(abs_w);

@@ -107,6 +107,10 @@ public:
     /// F_pair and G_pair at count points into out: the same values, the lookups four points at a time.
     void F_pairs(const double* abs_w, int count, Pair* out) const;
     void G_pairs(const double* abs_w, int count, Pair* out) const;
+    /// F(w) and G(w) at count signed points w into out (the values of F_pair, G_pair). A spectrum whose terms share
+    /// one grid evaluates all terms from one stencil and one F1 lookup per point (instead of a pair lookup per term).
+    void F_values(const double* w, int count, double* out) const;
+    void G_values(const double* w, int count, double* out) const;
 
 private:
     struct Spectrum;  // kernel_spectrum.cpp
@@ -117,6 +121,10 @@ private:
     bool spectrum_fused() const noexcept;  // every term has bx_ on one grid: one stencil serves all
     template <bool derivative>
     Pair fused_spectrum_pair(double abs_w) const;
+    template <bool derivative>
+    void spectrum_values(const double* w, int count, double* out) const;
+    template <bool derivative>
+    void values(const double* w, int count, double* out) const;
     struct Local;   // table values at +|w| shared by the pair functions (kernel_table.cpp)
     struct Lookup;  // the spectral remainders' table values at +|w| (bx_ present)
     template <bool derivative, int B>
