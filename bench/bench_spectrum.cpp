@@ -20,10 +20,11 @@ LayerParameters layer(int terms, double s, double speed = 1.0) {
     if (terms == 10) return LayerParameters::with_spectrum(1.8, 0.5, t);
     double kl = 0, r = 0;
     for (const ViscousTerm& x : t) kl += x.kl, r += x.kl / x.mu;
+    if (terms == 0) return {1.8, 0.5, t[0].mu, r * t[0].mu};  // the smallest mu, the same sum kl/mu: the same fine grid
     return {1.8, 0.5, kl / r, kl};  // one term with the same sum kl and sum kl/mu (the same scheme)
 }
 
-// args: terms (1 or 10), n, s x 10
+// args: terms (1 or 10; slow motion also 0), n, s x 10
 void BM_SpectrumFlatSolve(benchmark::State& state) {
     const KernelTable k(layer(static_cast<int>(state.range(0)), state.range(2) / 10.0));
     const FlatPunchOptions o{.n = static_cast<int>(state.range(1))};
@@ -37,8 +38,9 @@ void BM_SpectrumParabolicSolve(benchmark::State& state) {
 BENCHMARK(BM_SpectrumFlatSolve)->ArgsProduct({{1, 10}, {64, 128}, {1, 10}})->Unit(benchmark::kMillisecond);
 
 // Slow motion: every mu_i / 30 (mu_i = 0.033 .. 1054; terms below mu = 1 take the windowed split, and with them the
-// whole spectrum on one fine grid). s = 0.1: sum kl_i/mu_i = 1170 (Chebyshev nodes at n = 64, 128), s = 1: 1.2e4
-// (sine-mapped nodes); the one term has mu = 0.083 resp. the same ratio.
+// whole spectrum on one fine grid). s = 0.1: sum kl_i/mu_i = 1157, s = 1: 1.2e4 (sine-mapped nodes at n = 64, 128);
+// terms = 1: one term with the same sum kl and sum kl/mu (mu = 0.084: a fine grid half the spectrum's, whose smallest
+// mu_i = 0.033 sets it), terms = 0: one term at mu = 0.033 with the same sum kl/mu (the same nodes and fine grid).
 void BM_SpectrumSlowFlatSolve(benchmark::State& state) {
     const KernelTable k(layer(static_cast<int>(state.range(0)), state.range(2) / 10.0, 30.0));
     const FlatPunchOptions o{.n = static_cast<int>(state.range(1))};
@@ -49,8 +51,8 @@ void BM_SpectrumSlowParabolicSolve(benchmark::State& state) {
     const ParabolicPunchOptions o{.n = static_cast<int>(state.range(1))};
     for (auto _ : state) benchmark::DoNotOptimize(solve_parabolic_punch(k, o).a);
 }
-BENCHMARK(BM_SpectrumSlowFlatSolve)->ArgsProduct({{1, 10}, {64, 128}, {1, 10}})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_SpectrumSlowParabolicSolve)->ArgsProduct({{1, 10}, {64, 128}, {1, 10}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SpectrumSlowFlatSolve)->ArgsProduct({{0, 1, 10}, {64, 128}, {1, 10}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SpectrumSlowParabolicSolve)->ArgsProduct({{0, 1, 10}, {64, 128}, {1, 10}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SpectrumParabolicSolve)->ArgsProduct({{1, 10}, {64, 128}, {1, 10}})->Unit(benchmark::kMillisecond);
 
 // One viscous table (no cache) per term: mu_i = 10^(i/2), eps = 0.5.

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 #include <cstdio>
 
 #include "spectral/kernel/closed_forms.hpp"
@@ -87,4 +88,24 @@ TEST(ClosedForms, F4PanelsMatchGslOverTheirWholeRange) {
         EXPECT_NEAR(p.minus, f4_minus_gamma(-s), 1e-15) << s;
     }
     std::printf("F4 panels against GSL: worst relative difference %.2e over |s| in [1, 1e6]\n", worst);
+}
+
+// The batched signed values (four recurrences side by side; mixed signs, panels and the series/asymptotic fallbacks
+// in one block) against GSL's scaled exponential integrals and, for |s| <= 1, the series of f4_minus_gamma.
+TEST(ClosedForms, BatchedF4ValuesMatchGsl) {
+    std::vector<double> s;
+    for (int i = 0; i <= 3001; ++i) s.push_back((i % 3 ? 1.0 : -1.0) * std::pow(10.0, -3.0 + 7.0 * i / 3001.0));
+    s.insert(s.begin() + 5, 0.0);
+    std::vector<double> v(s.size());
+    f4_minus_gamma_values(s.data(), static_cast<int>(s.size()), v.data());
+    double worst = 0.0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        const double x = std::fabs(s[i]);
+        double ref;
+        if (x <= 1.0) ref = f4_minus_gamma(s[i]);  // the single-point series (Ein)
+        else ref = (s[i] > 0 ? -gsl_sf_expint_E1_scaled(x) : gsl_sf_expint_Ei_scaled(x)) - std::log(x) - euler_gamma;
+        worst = std::max(worst, std::fabs(v[i] - ref) / std::max(1.0, std::fabs(ref)));
+    }
+    EXPECT_LT(worst, 2e-15);
+    std::printf("batched F4 - gamma against GSL: worst relative difference %.2e over |s| in [1e-3, 1e4]\n", worst);
 }

@@ -298,7 +298,8 @@ TEST(Spectrum, SlowTenTermsWithWindowedTermsTo12DigitsAtN128) {
 }
 
 // The one-stencil values of a spectrum (F_values, G_values: terms with and without the remainders' table bx) against
-// the superposition of the one-term kernels' pair lookups, at signed w including 0 and beyond the F1 table.
+// the superposition of the one-term kernels' pair lookups, at signed w including 0 and beyond the F1 table; with the
+// terms mu_i >= 1 split, against the same minus their log parts kl_i expm1(w/mu_i) ln|w| (closed form).
 TEST(Spectrum, OneStencilValuesAreTheSuperpositionOfOneTermPairs) {
     for (double eps : {0.5, 0.01}) {
         const std::vector<ViscousTerm> t{{30, 0.04}, {10, 0.5}, {5, 3.0}, {2, 800.0}};
@@ -307,20 +308,36 @@ TEST(Spectrum, OneStencilValuesAreTheSuperpositionOfOneTermPairs) {
         std::vector<double> w;
         for (double x = -2.0; x <= 2.0; x += 0.0625) w.push_back(x);
         for (double x : {1e-9, -1e-9, 0.9 * eps, -std::min(2.0, 30 * eps)}) w.push_back(x);
-        std::vector<double> F(w.size()), G(w.size());
-        k.F_values(w.data(), static_cast<int>(w.size()), F.data());
-        k.G_values(w.data(), static_cast<int>(w.size()), G.data());
+        const int count = static_cast<int>(w.size());
+        std::vector<double> F(w.size()), G(w.size()), Fs(w.size()), Gs(w.size());
+        k.F_values(w.data(), count, F.data());
+        k.G_values(w.data(), count, G.data());
+        k.F_values(w.data(), count, Fs.data(), 1.0);  // the terms with mu_i >= 1 split
+        k.G_values(w.data(), count, Gs.data(), 1.0);
         for (std::size_t i = 0; i < w.size(); ++i) {
             const double a = std::fabs(w[i]);
             auto pick = [&](ValuePair v) { return w[i] >= 0 ? v.plus : v.minus; };
-            double f = pick(el.F_pair(a)), g = pick(el.G_pair(a));
+            double f = pick(el.F_pair(a)), g = pick(el.G_pair(a)), fs = 0.0, gs = 0.0;
             for (const ViscousTerm& x : t) {
                 const KernelTable one(LayerParameters{1.8, eps, x.mu, x.kl});
                 f += pick(one.F_pair(a)) - pick(el.F_pair(a));
                 g += pick(one.G_pair(a)) - pick(el.G_pair(a));
+                if (x.mu >= 1.0 && w[i] != 0.0) {
+                    fs -= x.kl * std::expm1(w[i] / x.mu) * std::log(a);
+                    gs += x.kl / x.mu * std::expm1(w[i] / x.mu) * std::log(a);
+                }
             }
             EXPECT_NEAR(F[i], f, 1e-13 * std::max(1.0, std::fabs(f))) << "eps " << eps << " w " << w[i];
             EXPECT_NEAR(G[i], g, 1e-13 * std::max(1.0, std::fabs(g))) << "eps " << eps << " w " << w[i];
+            EXPECT_NEAR(Fs[i], f + fs, 1e-13 * std::max(1.0, std::fabs(f))) << "eps " << eps << " w " << w[i];
+            EXPECT_NEAR(Gs[i], g + gs, 1e-13 * std::max(1.0, std::fabs(g))) << "eps " << eps << " w " << w[i];
         }
+        // a one-term kernel splits the same way
+        const KernelTable one(LayerParameters{1.8, eps, 3.0, 5.0});
+        double a = 0.7, fs, gs;
+        one.F_values(&a, 1, &fs, 1.0);
+        one.G_values(&a, 1, &gs, 1.0);
+        EXPECT_NEAR(fs, one.F(a) - 5.0 * std::expm1(a / 3.0) * std::log(a), 1e-13 * std::fabs(one.F(a)));
+        EXPECT_NEAR(gs, one.G(a) + 5.0 / 3.0 * std::expm1(a / 3.0) * std::log(a), 1e-13 * std::fabs(one.G(a)));
     }
 }

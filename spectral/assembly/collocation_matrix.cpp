@@ -92,67 +92,78 @@ const std::vector<double>& thread_sample_points(const std::vector<double>& xf, d
     return w;
 }
 
-// The windowed log coefficient at the samples w of the viscous terms (one, or a spectrum's), times their kl:
-// H_q = sum_i kl_i h(w_q/mu_i) with h = chi expm1 (derivative: h = (1/mu_i) d/ds[chi expm1]), into H.
+// A spectrum's log coefficients at the samples w: the windowed terms' (mu_i < separable_mu_min), H_q = sum_i kl_i
+// h(w_q/mu_i) with h = chi expm1 (derivative: (1/mu_i) d/ds[chi expm1]), and the separable terms' (mu_i >= separable_mu_min,
+// split globally as on the Chebyshev nodes: no window, whose exp and expm1 per sample they would cost), E_q = sum_i kl_i
+// expm1(w_q/mu_i) (derivative: (kl_i/mu_i) e^{w_q/mu_i}).
 template <bool derivative>
-void windowed_coefficients(const std::vector<ViscousTerm>& terms, const std::vector<double>& w, std::vector<double>& H) {
-    H.assign(w.size(), 0.0);
-    for (const ViscousTerm& t : terms)
-        for (std::size_t q = 0; q < w.size(); ++q)
-            H[q] += derivative ? t.kl * (windowed_expm1_derivative(w[q] / t.mu) / t.mu) : t.kl * windowed_expm1(w[q] / t.mu);
+void log_coefficients_at_samples(const std::vector<ViscousTerm>& terms, const std::vector<double>& w, std::vector<double>& H,
+                                 std::vector<double>& E) {
+    H.assign(w.size(), 0.0), E.assign(w.size(), 0.0);
+    for (const ViscousTerm& t : terms) {
+        const double r = 1.0 / t.mu;
+        if (t.mu >= separable_mu_min)
+            for (std::size_t q = 0; q < w.size(); ++q) E[q] += derivative ? t.kl * r * std::exp(w[q] * r) : t.kl * std::expm1(w[q] * r);
+        else
+            for (std::size_t q = 0; q < w.size(); ++q)
+                H[q] += derivative ? t.kl * (windowed_expm1_derivative(w[q] * r) * r) : t.kl * windowed_expm1(w[q] * r);
+    }
 }
 
 // The m fine-grid samples c_q of the windowed split's row at x = cos(theta) (x_q = xf[q], zeros of T_m): the row's
-// part beyond the exact -ln|v| is (1/m) sum_q c_q Phi(x_q) (Gauss–Chebyshev in x), with
-// c_q = F_w(x_q - x) - H Lg^m(x, x_q) (windowed_log.hpp: the windowed log part integrated exactly), F_w = ln(eps/l)
-// + F - H ln|v|, H = sum_i kl_i h_i(x_q - x) over the terms: a spectrum in one pass (F from one stencil per sample,
-// one log row), the superposition of its terms' samples.
+// part beyond the exact -ln|v| is (1/m) sum_q c_q Phi(x_q) (Gauss–Chebyshev in x), with (v = x_q - x, w = l v)
+//   c_q = ln(eps/l) + F_s(w) + E ln l - H ln|v| - (H + E) Lg^m(x, x_q),
+// F_s = F - E ln|w| (KernelTable::F_values with the separable terms split), H, E the windowed and separable log
+// coefficients (log_coefficients_at_samples): the windowed log part H ln|v| and the separable E ln|v| integrated
+// exactly for the fine interpolant (windowed_log.hpp). A spectrum in one pass: F_s from one stencil per sample, one
+// log row for all terms (the superposition of the terms' samples).
 void windowed_row_samples(const KernelTable& kernel, double l, double theta, const std::vector<double>& xf,
                           double* c) {
     const LayerParameters& p = kernel.parameters();
     const int m = static_cast<int>(xf.size());
-    const double log_eps = std::log(p.eps / l), x = std::cos(theta);
+    const double log_eps = std::log(p.eps / l), log_l = std::log(l), x = std::cos(theta);
     const std::vector<double>& w = thread_sample_points(xf, x, l);
-    kernel.F_values(w.data(), m, c);  // F at w_q
+    kernel.F_values(w.data(), m, c, separable_mu_min);
     const std::vector<ViscousTerm> terms = p.terms();
-    if (terms.empty()) {  // elastic: no windowed log
+    if (terms.empty()) {  // elastic: no log coefficient
         for (int q = 0; q < m; ++q) c[q] += log_eps;
         return;
     }
-    thread_local std::vector<double> H;
-    windowed_coefficients<false>(terms, w, H);
+    thread_local std::vector<double> H, E;
+    log_coefficients_at_samples<false>(terms, w, H, E);
     const std::vector<double>& lg = thread_windowed_log_row(m).log_row(theta);  // Lg^m(x, x_q)
     for (int q = 0; q < m; ++q) {
         const double v = xf[q] - x;
-        c[q] += log_eps - (v == 0.0 ? 0.0 : H[q] * std::log(std::fabs(v))) - H[q] * lg[q];
+        c[q] += log_eps + E[q] * log_l - (v == 0.0 ? 0.0 : H[q] * std::log(std::fabs(v))) - (H[q] + E[q]) * lg[q];
     }
 }
 
-// The same for the x-derivative of the row (contact zone [-1, 1]): d/dx (1/pi) int phi K dxi beyond the exact Cauchy
-// part is -(1/m) sum_q c_q Phi(x_q) with c_q = K_w'(x_q - x), where K' = 1/v + dF/dw, dF/dw = -G + (kl/mu) ln|v/mu|
-// (KernelTable::G) and the windowed log part kl h'(v) ln|v|, h' = (1/mu) d/ds[chi expm1], integrated exactly; summed
-// over the terms (H' = sum_i kl_i h_i'):
-//   c_q = -G(v) - sum_i (kl_i/mu_i) ln mu_i + (sum_i kl_i/mu_i - H') ln|v| - H' Lg^m(x, x_q).
+// The same for the x-derivative of the row (contact zone [-1, 1], v = w): d/dx (1/pi) int phi K dxi beyond the exact
+// Cauchy part is -(1/m) sum_q c_q Phi(x_q) with c_q = K_w'(x_q - x), where K' = 1/v + dF/dw, dF/dw = -G + sum_i
+// (kl_i/mu_i) ln|v/mu_i| (KernelTable::G), the windowed log part H' ln|v| (H' = sum kl_i h_i', h' = (1/mu) d/ds[chi
+// expm1]) and the separable E' ln|v| (E' = sum (kl_i/mu_i) e^{v/mu_i}) integrated exactly:
+//   c_q = -G_s(v) - sum_i (kl_i/mu_i) ln mu_i + (sum_windowed kl_i/mu_i - H') ln|v| - (H' + E') Lg^m(x, x_q),
+// G_s = G + sum_separable (kl_i/mu_i) expm1(v/mu_i) ln|v| (KernelTable::G_values with the separable terms split).
 void windowed_derivative_row_samples(const KernelTable& kernel, double theta, const std::vector<double>& xf, double* c) {
     const LayerParameters& p = kernel.parameters();
     const int m = static_cast<int>(xf.size());
     const double x = std::cos(theta);
     const std::vector<double>& w = thread_sample_points(xf, x, 1.0);
-    kernel.G_values(w.data(), m, c);
+    kernel.G_values(w.data(), m, c, separable_mu_min);
     const std::vector<ViscousTerm> terms = p.terms();
-    double shift = 0.0, slope = 0.0;  // sum_i (kl_i/mu_i) ln mu_i, sum_i kl_i/mu_i
-    for (const ViscousTerm& t : terms) shift += t.kl / t.mu * std::log(t.mu), slope += t.kl / t.mu;
-    thread_local std::vector<double> H;
-    windowed_coefficients<true>(terms, w, H);
-    const std::vector<double>* lg = terms.empty() ? nullptr : &thread_windowed_log_row(m).log_row(theta);
+    if (terms.empty()) {
+        for (int q = 0; q < m; ++q) c[q] = -c[q];
+        return;
+    }
+    double shift = 0.0, slope = 0.0;  // sum_i (kl_i/mu_i) ln mu_i, sum over the windowed terms of kl_i/mu_i
+    for (const ViscousTerm& t : terms) shift += t.kl / t.mu * std::log(t.mu), slope += t.mu < separable_mu_min ? t.kl / t.mu : 0.0;
+    thread_local std::vector<double> H, E;
+    log_coefficients_at_samples<true>(terms, w, H, E);
+    const std::vector<double>& lg = thread_windowed_log_row(m).log_row(theta);
     for (int q = 0; q < m; ++q) {
-        if (!lg) {
-            c[q] = -c[q];
-            continue;
-        }
         const double v = xf[q] - x;
         const double log_part = v == 0.0 ? 0.0 : (slope - H[q]) * std::log(std::fabs(v));
-        c[q] = -c[q] - shift + log_part - H[q] * (*lg)[q];
+        c[q] = -c[q] - shift + log_part - (H[q] + E[q]) * lg[q];
     }
 }
 

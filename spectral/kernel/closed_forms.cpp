@@ -3,6 +3,7 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_sf_expint.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -153,6 +154,40 @@ EvenOddPair f4_minus_gamma_pair(double s) {
     const ScaledExpints e = scaled_expints(s);
     const double l = std::log(s) + euler_gamma;
     return {-e.e1 - l, e.ei - l};
+}
+
+void f4_minus_gamma_values(const double* s, int count, double* out) {
+    constexpr int B = 4;
+    for (int i = 0; i < count; i += B) {
+        const int b = std::min(B, count - i);
+        bool panels = b == B;
+        for (int j = 0; j < b; ++j) panels = panels && std::fabs(s[i + j]) > 1.0 && std::fabs(s[i + j]) < 1024.0;
+        if (!panels) {
+            for (int j = 0; j < b; ++j) {
+                const EvenOddPair v = f4_minus_gamma_pair(std::fabs(s[i + j]));
+                out[i + j] = s[i + j] >= 0 ? v.plus : v.minus;
+            }
+            continue;
+        }
+        // as scaled_expints: e^x E1(x) for s = x > 0 (F4 - gamma = -e^x E1(x) - ln x - gamma), e^-x Ei(x) for s = -x
+        const double* c[B];
+        double t[B], t2[B], a1[B] = {}, a2[B] = {};
+        for (int j = 0; j < B; ++j) {
+            const double x = std::fabs(s[i + j]);
+            const int k = std::ilogb(x);
+            t[j] = std::ldexp(x, 1 - k) - 3.0, t2[j] = 2.0 * t[j];
+            c[j] = s[i + j] > 0 ? e1_scaled_chebyshev[k] : ei_scaled_chebyshev[k];
+        }
+        for (int d = scaled_expint_degree; d >= 1; --d)
+            for (int j = 0; j < B; ++j) {
+                const double n = t2[j] * a1[j] - a2[j] + c[j][d];
+                a2[j] = a1[j], a1[j] = n;
+            }
+        for (int j = 0; j < B; ++j) {
+            const double v = t[j] * a1[j] - a2[j] + c[j][0], l = std::log(std::fabs(s[i + j])) + euler_gamma;
+            out[i + j] = s[i + j] > 0 ? -v - l : v - l;
+        }
+    }
 }
 
 double expint_e1_scaled(double x) {

@@ -1,5 +1,6 @@
 // KernelTable for a retardation spectrum (>= 2 viscous terms): one one-term table per term and the elastic
 // table, the kernel functions as sums over the terms (F = F1 + sum_i kl_i K2(w; mu_i), exact by linearity).
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -122,44 +123,67 @@ template KernelTable::Pair KernelTable::fused_spectrum_pair<false>(double) const
 // (F) or -(kl_i/mu_i)(x_i + ln(mu_i/eps) - F1) (G), x_i = B_i + F4(w/mu_i) - gamma, from bx_i + expm1(s) ln|w| where
 // term i has it (bx = B + F4 - gamma - expm1(s) ln|w|, no F4 call) and the closed form F4 otherwise.
 template <bool derivative>
-void KernelTable::spectrum_values(const double* w, int count, double* out) const {
+void KernelTable::spectrum_values(const double* w, int count, double* out, double split_mu) const {
     if (!spectrum_->aligned) {
         for (int i = 0; i < count; ++i) {
             const Pair v = spectrum_pair(std::fabs(w[i]), derivative ? &KernelTable::G_pair : &KernelTable::F_pair);
             out[i] = w[i] >= 0 ? v.plus : v.minus;
+            for (const KernelTable& term : spectrum_->terms)  // the split terms' log parts
+                if (term.p_.mu >= split_mu && w[i] != 0.0)
+                    out[i] -= (derivative ? -term.p_.kl / term.p_.mu : term.p_.kl) * std::expm1(w[i] / term.p_.mu) *
+                              std::log(std::fabs(w[i]));
         }
         return;
     }
+    constexpr int B = 4;  // points at a time: the terms' F4 recurrences side by side (f4_minus_gamma_values)
     const UniformGrid& vg = spectrum_->terms.front().viscous_->grid();
-    for (int i = 0; i < count; ++i) {
-        const double abs_w = std::fabs(w[i]), t = abs_w / p_.eps;
-        check_w(abs_w);
-        const bool on_table = t <= ElasticTable::asymptotic_limit, minus = w[i] < 0;  // beyond, F1 = ln t
-        const UniformGrid::Stencil st = on_table ? elastic_->grid().stencil(t) : vg.stencil(t);
-        const double f1 = on_table ? elastic_->F1(st) : std::log(t), log_w = std::log(abs_w);
-        double sum = 0.0;
+    for (int i0 = 0; i0 < count; i0 += B) {
+        const int b = std::min(B, count - i0);
+        double t[B], f1[B], log_w[B], s[B], f4[B], sum[B] = {};
+        UniformGrid::Stencil st[B];
+        for (int j = 0; j < b; ++j) {
+            const double abs_w = std::fabs(w[i0 + j]);
+            check_w(abs_w);
+            t[j] = abs_w / p_.eps;
+            const bool on_table = t[j] <= ElasticTable::asymptotic_limit;  // beyond, F1 = ln t
+            st[j] = on_table ? elastic_->grid().stencil(t[j]) : vg.stencil(t[j]);
+            f1[j] = on_table ? elastic_->F1(st[j]) : std::log(t[j]);
+            log_w[j] = std::log(abs_w);
+        }
         for (const KernelTable& term : spectrum_->terms) {
             const ViscousTable& v = *term.viscous_;
-            double x;
-            if (!term.bx_.empty()) {
-                x = minus ? v.mirrored_apply(term.bx_, st) : vg.apply(term.bx_, st);
-                if (abs_w > 0.0) x += std::expm1(w[i] / term.p_.mu) * log_w;
-            } else {
-                const EvenOddPair f4 = f4_minus_gamma_pair(abs_w / term.p_.mu);
-                x = minus ? v.B_mirrored(st) + f4.minus : v.B(st) + f4.plus;
+            const double mu = term.p_.mu, weight = derivative ? term.p_.kl / mu : term.p_.kl;
+            const bool split = mu >= split_mu;  // x without expm1(s) ln|w|
+            if (term.bx_.empty()) {
+                for (int j = 0; j < b; ++j) s[j] = w[i0 + j] / mu;
+                f4_minus_gamma_values(s, b, f4);
             }
-            sum += derivative ? term.p_.kl / term.p_.mu * (x + term.log_c_ - f1) : term.p_.kl * x;
+            for (int j = 0; j < b; ++j) {
+                const bool minus = w[i0 + j] < 0;
+                double x;
+                if (!term.bx_.empty()) {
+                    x = minus ? v.mirrored_apply(term.bx_, st[j]) : vg.apply(term.bx_, st[j]);
+                    if (!split && w[i0 + j] != 0.0) x += std::expm1(w[i0 + j] / mu) * log_w[j];
+                } else {
+                    x = (minus ? v.B_mirrored(st[j]) : v.B(st[j])) + f4[j];
+                    if (split && w[i0 + j] != 0.0) x -= std::expm1(w[i0 + j] / mu) * log_w[j];
+                }
+                sum[j] += weight * (derivative ? x + term.log_c_ - f1[j] : x);
+            }
         }
-        if (!derivative) {
-            out[i] = f1 + sum;
-            continue;
+        for (int j = 0; j < b; ++j) {
+            if (!derivative) {
+                out[i0 + j] = f1[j] + sum[j];
+                continue;
+            }
+            const bool on_table = t[j] <= ElasticTable::asymptotic_limit;
+            const double d = -(on_table ? elastic_->dF1dt(st[j]) : 1.0 / t[j]) / p_.eps;  // -F1'(t)/eps at +|w|; odd
+            out[i0 + j] = (w[i0 + j] < 0 ? -d : d) - sum[j];
         }
-        const double d = -(on_table ? elastic_->dF1dt(st) : 1.0 / t) / p_.eps;  // -F1'(t)/eps at +|w|; odd
-        out[i] = (minus ? -d : d) - sum;
     }
 }
-template void KernelTable::spectrum_values<true>(const double*, int, double*) const;
-template void KernelTable::spectrum_values<false>(const double*, int, double*) const;
+template void KernelTable::spectrum_values<true>(const double*, int, double*, double) const;
+template void KernelTable::spectrum_values<false>(const double*, int, double*, double) const;
 
 KernelTable::Pair KernelTable::spectrum_pair(double abs_w, Pair (KernelTable::*f)(double) const) const {
     const Pair e = (spectrum_->elastic.get()->*f)(abs_w);

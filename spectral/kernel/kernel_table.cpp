@@ -341,18 +341,27 @@ void KernelTable::G_pairs(const double* abs_w, int count, Pair* out) const {
 
 // The signed values from the pair lookups (F_pairs, G_pairs), or the spectrum's one-stencil path.
 template <bool derivative>
-void KernelTable::values(const double* w, int count, double* out) const {
-    if (spectrum_) return spectrum_values<derivative>(w, count, out);
+void KernelTable::values(const double* w, int count, double* out, double split_mu) const {
+    if (spectrum_) return spectrum_values<derivative>(w, count, out, split_mu);
     thread_local std::vector<double> abs_w;
     thread_local std::vector<Pair> pairs;
     abs_w.resize(count), pairs.resize(count);
     for (int i = 0; i < count; ++i) abs_w[i] = std::fabs(w[i]);
     derivative ? G_pairs(abs_w.data(), count, pairs.data()) : F_pairs(abs_w.data(), count, pairs.data());
-    for (int i = 0; i < count; ++i) out[i] = w[i] >= 0 ? pairs[i].plus : pairs[i].minus;
+    const bool split = viscous_ && p_.mu >= split_mu;
+    const double k = derivative ? -p_.kl / p_.mu : p_.kl;  // the split log part's weight
+    for (int i = 0; i < count; ++i) {
+        out[i] = w[i] >= 0 ? pairs[i].plus : pairs[i].minus;
+        if (split && w[i] != 0.0) out[i] -= k * std::expm1(w[i] / p_.mu) * std::log(abs_w[i]);
+    }
 }
 
-void KernelTable::F_values(const double* w, int count, double* out) const { values<false>(w, count, out); }
-void KernelTable::G_values(const double* w, int count, double* out) const { values<true>(w, count, out); }
+void KernelTable::F_values(const double* w, int count, double* out, double split_mu) const {
+    values<false>(w, count, out, split_mu);
+}
+void KernelTable::G_values(const double* w, int count, double* out, double split_mu) const {
+    values<true>(w, count, out, split_mu);
+}
 
 KernelValues KernelTable::all(double w) const {
     if (spectrum_) return spectrum_all(w);

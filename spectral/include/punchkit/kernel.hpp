@@ -109,8 +109,10 @@ public:
     void G_pairs(const double* abs_w, int count, Pair* out) const;
     /// F(w) and G(w) at count signed points w into out (the values of F_pair, G_pair). A spectrum whose terms share
     /// one grid evaluates all terms from one stencil and one F1 lookup per point (instead of a pair lookup per term).
-    void F_values(const double* w, int count, double* out) const;
-    void G_values(const double* w, int count, double* out) const;
+    /// The terms with mu_i >= split_mu have their logarithmic part split off (the separable split of eq. 2.4):
+    ///   F - sum kl_i expm1(w/mu_i) ln|w|,  G + sum (kl_i/mu_i) expm1(w/mu_i) ln|w|  (analytic in those terms).
+    void F_values(const double* w, int count, double* out, double split_mu = HUGE_VAL) const;
+    void G_values(const double* w, int count, double* out, double split_mu = HUGE_VAL) const;
 
 private:
     struct Spectrum;  // kernel_spectrum.cpp
@@ -122,9 +124,9 @@ private:
     template <bool derivative>
     Pair fused_spectrum_pair(double abs_w) const;
     template <bool derivative>
-    void spectrum_values(const double* w, int count, double* out) const;
+    void spectrum_values(const double* w, int count, double* out, double split_mu) const;
     template <bool derivative>
-    void values(const double* w, int count, double* out) const;
+    void values(const double* w, int count, double* out, double split_mu) const;
     struct Local;   // table values at +|w| shared by the pair functions (kernel_table.cpp)
     struct Lookup;  // the spectral remainders' table values at +|w| (bx_ present)
     template <bool derivative, int B>
