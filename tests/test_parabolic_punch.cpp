@@ -303,6 +303,10 @@ TEST(ParabolicPunch, SlowMotionBelowTheChebyshevGridsTakesTheMappedNodes) {
     const double worst = std::max({rel(m.a, r.a), rel(m.gamma, r.gamma), rel(m.e, r.e), rel(m.g, r.g)});
     std::printf("  %s: automatic nodes, n = 256: %.1e from the n = 2048 reference\n", p.describe().c_str(), worst);
     EXPECT_LT(worst, 1e-10);  // measured 9.1e-12 at n = 128 (reference-limited)
+    // and at n = 1024 (a --tol doubling step), where the Chebyshev nodes' estimate was 3.6e-4 at eps = mu = 0.01
+    EXPECT_TRUE(parabolic_uses_sine_map(Variant::spectral, p, Nodes::automatic, 2 * parabolic_sine_map_max_n));
+    EXPECT_FALSE(parabolic_uses_sine_map(Variant::spectral, p, Nodes::automatic, 4 * parabolic_sine_map_max_n));
+    EXPECT_FALSE(parabolic_uses_sine_map(Variant::spectral, LayerParameters{1.8, 1.0, 0.1, 1000}, Nodes::automatic, 1024));
 }
 
 TEST(ParabolicPunch, ThinLayerMatchesTheIndependentCollocationAtN256) {

@@ -79,13 +79,16 @@ bool parabolic_uses_sine_map(Variant v, const LayerParameters& p, Nodes nodes, i
         return mapped;
     }
     const LayerParameters d = policy_term(p);
-    if (v != Variant::spectral || !p.viscous() || n > parabolic_sine_map_max_n) return false;
+    if (v != Variant::spectral || !p.viscous()) return false;
     if (!all_separable(p)) {  // mu < 1: as the flat punch, and always below the Chebyshev grids' resolution
         double mu = p.mu;
         for (const ViscousTerm& t : p.terms()) mu = std::min(mu, t.mu);
-        return uses_sine_map(v, p, 1.0, nodes, n) || mu < parabolic_windowed_chebyshev_mu_min;
+        // there no n of Chebyshev nodes resolves the scale mu: the mapped nodes as far as they go (--tol doubling)
+        if (mu < parabolic_windowed_chebyshev_mu_min) return n <= 2 * parabolic_sine_map_max_n;
+        return n <= parabolic_sine_map_max_n && uses_sine_map(v, p, 1.0, nodes, n);
     }
-    return d.kl >= parabolic_sine_map_min_kl_over_mu * d.mu && !thin_layer_on_chebyshev_nodes(p);
+    return n <= parabolic_sine_map_max_n && d.kl >= parabolic_sine_map_min_kl_over_mu * d.mu &&
+           !thin_layer_on_chebyshev_nodes(p);
 }
 
 double parabolic_sine_map_beta(const LayerParameters& q) {

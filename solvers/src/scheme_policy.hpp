@@ -21,7 +21,8 @@ inline constexpr double windowed_chebyshev_n_per_sqrt_ratio = 8.0, windowed_sine
 /// The parabolic punch's Chebyshev-node windowed split samples the scale mu on at most 2048 points per direction
 /// (64/mu, parabolic_system.cpp): below mu = 1/32 it does not resolve it (measured at N = 256, mu = 0.01, kl = 10:
 /// 3.7e-3 ... 0.7 against a reference, with honest estimates), while the mapped scheme's fine grid does (N = 128, 192,
-/// 256 agree to 5e-16). Below this mu the parabolic punch takes the mapped nodes at every n it allows.
+/// 256 agree to 5e-16). Below this mu the parabolic punch takes the mapped nodes at every n it allows, up to
+/// 2 parabolic_sine_map_max_n (at eps = mu = 0.01, kl = 1e3, n = 1024: mapped 4.5e-12 in 23 s, Chebyshev 3.6e-4 in 5 s).
 inline constexpr double parabolic_windowed_chebyshev_mu_min = 1.0 / 32.0;
 /// The tanh stretching (EdgeMap) of the sine-mapped scheme: beta = log10(kl l/mu) - 2, in [0, 3]
 /// (measured best at N = 64..128: beta ~ 1 at kl/mu = 1e3, 1.5-2 at 3e3, 2 at 1e4; docs/method.md).
