@@ -18,25 +18,13 @@ grid=(--punch "$punch" --kappa "$KAPPA" --eps "$EPS" --mu "$MU" --kl "$KL" --for
 if [ "$punch" = rectangular ]; then out=P_per_g,e_over_a,error_P_per_g,error_e_over_a
 else out=a,gamma,e,g,error_estimate; fi
 ./build/punchkit sweep "${grid[@]}" --outputs "$out" --n "$REF" --nodes chebyshev | grep -v '^#' > "$tmp/ref.csv"
-# the columns below: the parameters, the outputs, then `resolved` (checked here, so a changed layout fails loudly)
-head -n 1 "$tmp/ref.csv" | grep -q ",$(echo "$out" | tr -d ' '),resolved$" || { echo "accuracy_check: unexpected columns: $(head -n 1 "$tmp/ref.csv")" >&2; exit 1; }
 for n in $NS; do
   ./build/punchkit sweep "${grid[@]}" --outputs "$out" --n "$n" | grep -v '^#' > "$tmp/n.csv"
-  paste -d, "$tmp/n.csv" "$tmp/ref.csv" | awk -F, -v n="$n" -v punch="$punch" '
-    function abs(v) { return v < 0 ? -v : v }
-    function max(a, b) { return a > b ? a : b }
-    NR == 1 { next }
-    {
-      if (punch == "rectangular") {  # cols: 1-4 params, 5 P, 6 e, 7 errP, 8 erre, 9 resolved | ref 10.. : 14 P, 15 e
-        err = max(abs($5 - $14) / abs($14), abs($6 - $15)); est = max($7, $8)
-      } else {  # 5 a, 6 gamma, 7 e, 8 g, 9 est, 10 resolved | ref 15 a, 16 gamma, 17 e, 18 g
-        s = max(abs($16), 1e-3 * $15); t = max(abs($17), 1e-3 * $15)
-        err = max(max(abs($5 - $15) / $15, abs($8 - $18) / abs($18)), max(abs($6 - $16) / s, abs($7 - $17) / t))
-        est = $9
-      }
-      printf "%s N=%d kappa=%s eps=%s mu=%s kl=%s error=%.1e estimate=%.1e\n", punch, n, $1, $2, $3, $4, err, est
-      if (err > worst) worst = err
-    }
-    END { printf "%s N=%d worst error %.1e\n", punch, n, worst }'
+  paste -d, "$tmp/n.csv" "$tmp/ref.csv" | awk -F, -v punch="$punch" -v solutions=1 -v references=1 -f scripts/true_error.awk |
+    awk -F, -v n="$n" -v punch="$punch" '
+      NR == 1 { next }
+      { printf "%s N=%d kappa=%s eps=%s mu=%s kl=%s error=%.1e estimate=%.1e\n", punch, n, $1, $2, $3, $4, $5, $6
+        if ($5 + 0 > worst) worst = $5 + 0 }
+      END { printf "%s N=%d worst error %.1e\n", punch, n, worst }'
 done
 rm -rf "$tmp"

@@ -1,43 +1,63 @@
 #!/usr/bin/env bash
-# Long run (not in CI): where each variant reaches 1e-12, 1e-8, 1e-4 in the (eps, mu) plane.
-# Uses `punchkit sweep` (error estimate N against N/2) for both punches and both variants at
-# N = ${N:-128}, kappa = 1.8, kl = 1000; writes OUT/accuracy_*.csv and OUT/accuracy_map.png.
-# Rectangular: the larger of the P and e estimates (the issue's quantities; the pointwise Phi
-# estimate at N/2 is dominated by the edge layer); parabolic: the estimate of a, gamma, e, g.
+# Long run (not in CI; about 40 min on 2 cores): the true error of both punches and both variants at N = ${N:-128}
+# in the (eps, mu) plane (kappa = 1.8, kl = 1000), next to the error estimate (N against N/2). Reference per case:
+# Chebyshev nodes at N = 2048 (an independent node set) or the automatic scheme at 4N, whichever reports the smaller
+# error estimate (scripts/true_error.awk; the errors are the issue's quantities: flat max(|dP|/P, |de|), parabolic
+# a, g relative, gamma, e relative to max(|v|, 1e-3 a)). Writes OUT/accuracy_PUNCH.csv (error_1, estimate_1: spectral;
+# error_2, estimate_2: paper; reference 1 = Chebyshev 2048, 2 = automatic 4N) and OUT/accuracy_map.png, where a
+# hollow marker is a case whose reference estimate is above a tenth of the plotted error (reference-limited).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-accuracy-map}
 n=${N:-128}
 mkdir -p "$out"
-eps=0.01,0.0316,0.1,0.316,1,3.16,10,31.6,100
-mu=0.01,0.0316,0.1,0.316,1,3.16,10,31.6,100,316,1000,3162,10000,1e5,1e6
+eps=${EPS:-0.01,0.0316,0.1,0.316,1,3.16,10,31.6,100}
+mu=${MU:-0.01,0.0316,0.1,0.316,1,3.16,10,31.6,100,316,1000,3162,10000,1e5,1e6}
+sweep() { ./build/punchkit sweep "$@" 2>/dev/null | grep -v '^#'; }  # unresolved cases: the estimate column
 for punch in rectangular parabolic; do
-  for variant in spectral paper; do
-    outputs=error_estimate,error_estimate
-    [ "$punch" = rectangular ] && outputs=error_P_per_g,error_e_over_a
-    ./build/punchkit sweep --punch "$punch" --variant "$variant" --n "$n" --eps "$eps" --mu "$mu" --kl 1000 \
-      --outputs "$outputs" --format csv | grep -v '^#' > "$out/accuracy_${punch}_${variant}.csv"
-  done
+  outputs=a,gamma,e,g,error_estimate
+  [ "$punch" = rectangular ] && outputs=P_per_g,e_over_a,error_P_per_g,error_e_over_a
+  grid=(--punch "$punch" --kappa 1.8 --eps "$eps" --mu "$mu" --kl 1000 --outputs "$outputs" --format csv)
+  sweep "${grid[@]}" --n "$n" --variant spectral > "$out/n_${punch}_spectral.csv"
+  sweep "${grid[@]}" --n "$n" --variant paper > "$out/n_${punch}_paper.csv"
+  sweep "${grid[@]}" --n 2048 --nodes chebyshev > "$out/ref_${punch}_chebyshev.csv"
+  sweep "${grid[@]}" --n $((4 * n)) > "$out/ref_${punch}_auto.csv"
+  paste -d, "$out/n_${punch}_spectral.csv" "$out/n_${punch}_paper.csv" "$out/ref_${punch}_chebyshev.csv" \
+    "$out/ref_${punch}_auto.csv" |
+    awk -F, -v punch="$punch" -v solutions=2 -v references=2 -f scripts/true_error.awk > "$out/accuracy_${punch}.csv"
 done
 cat > "$out/accuracy_map.gp" <<GP
 set datafile separator ','
-set terminal pngcairo size 1300,1000 enhanced
+set terminal pngcairo size 1500,1000 enhanced
 set output '$out/accuracy_map.png'
-set multiplot layout 2,2 title 'log10(error estimate), N = $n, kappa = 1.8, kl = 1000 (contours at -12, -8, -4)'
+set multiplot layout 2,3 title 'log10 of the true error (against a reference) and of the estimate, N = $n, kappa = 1.8, kl = 1000'
 set logscale xy
 set format x '10^{%T}'
 set format y '10^{%T}'
 set xlabel 'mu'
 set ylabel 'eps'
+set xrange [0.005:2e6]
+set yrange [0.005:200]
 set cbrange [-16:0]
 set palette defined (-16 'dark-green', -12 'green', -8 'yellow', -4 'orange', 0 'red')
-set view map
-set pm3d map interpolate 0,0
-do for [f in 'rectangular_spectral rectangular_paper parabolic_spectral parabolic_paper'] {
-  set title f noenhanced
-  splot '$out/accuracy_'.f.'.csv' every ::1 using 3:2:((\$5 > \$6 ? \$5 : \$6) > 0 ? log10(\$5 > \$6 ? \$5 : \$6) : -16) with points pt 5 ps 3.5 palette notitle
+lg(v) = v > 1e-16 ? log10(v) : -16
+do for [f in 'rectangular parabolic'] {
+  file = '$out/accuracy_'.f.'.csv'
+  set title f.', spectral: true error' noenhanced
+  plot file every ::1 using 3:2:(lg(\$5)) with points pt 5 ps 3.5 palette notitle, \
+       file every ::1 using 3:(\$10 > 0.1 * \$5 ? \$2 : 1/0) with points pt 4 ps 3.5 lc 'black' notitle
+  set title f.', spectral: estimate (N against N/2)' noenhanced
+  plot file every ::1 using 3:2:(lg(\$6)) with points pt 5 ps 3.5 palette notitle
+  set title f.', paper variant: true error' noenhanced
+  plot file every ::1 using 3:2:(lg(\$7)) with points pt 5 ps 3.5 palette notitle, \
+       file every ::1 using 3:(\$10 > 0.1 * \$7 ? \$2 : 1/0) with points pt 4 ps 3.5 lc 'black' notitle
 }
 unset multiplot
 GP
 gnuplot "$out/accuracy_map.gp"
+for punch in rectangular parabolic; do
+  awk -F, -v punch="$punch" 'NR > 1 { if ($5 <= 1e-12) a++; if ($5 <= 1e-8) b++; if ($10 > 0.1 * $5) r++; if ($5 > w) w = $5; c++ }
+    END { printf "%s, spectral, N = '"$n"': %d of %d cases at <= 1e-12, %d at <= 1e-8, worst %.1e (%d reference-limited)\n", punch, a, c, b, w, r }' \
+    "$out/accuracy_${punch}.csv"
+done
 echo "wrote $out/accuracy_map.png and the CSV files"

@@ -375,3 +375,22 @@ TEST(ParabolicPunch, GmresAgreesWithTheDenseLUOverTheBox) {
         }
     std::printf("worst difference from the LU %.1e\n", worst);
 }
+
+TEST(ParabolicPunch, SlowMotionEstimateIsHonestWhereTheConvergenceStalls) {
+    // eps = 0.25, mu = 0.1, kl = 1e3 on sine-mapped nodes: the error stalls between n = 64 and 72 (1.3e-8, 1.1e-8,
+    // then 2.9e-10 at 80), where the geometric extrapolation 10 d(3n/4)^2/d(n/2) gave 1.6e-9, 4.6e-10, 5.3e-12 (below
+    // the error). With windowed terms the estimate is the change from 3n/4. Reference: the independent
+    // orthogonal-polynomial method at n = 2048 (Chebyshev nodes; its own estimate 4e-16 here).
+    const LayerParameters p{1.8, 0.25, 0.1, 1000};
+    const KernelTable k(p);
+    const ParabolicPunchSolution r = solve_parabolic_punch(
+        k, {.n = 2048, .variant = Variant::spectral, .error_estimate = false, .indentation = true, .nodes = Nodes::chebyshev});
+    for (int n : {64, 72, 80, 128}) {
+        const ParabolicPunchSolution m = solve_parabolic_punch(k, {.n = n, .variant = Variant::spectral, .error_estimate = true, .indentation = true});
+        ASSERT_STREQ(m.scheme, "sine-mapped");
+        auto rel = [](double x, double y) { return std::fabs(x - y) / std::fabs(y); };
+        const double worst = std::max({rel(m.a, r.a), rel(m.gamma, r.gamma), rel(m.e, r.e), rel(m.g, r.g)});
+        std::printf("  n = %d: error %.1e, estimate %.1e\n", n, worst, m.error_estimate);
+        EXPECT_GT(m.error_estimate, worst) << n;
+    }
+}

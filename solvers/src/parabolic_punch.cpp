@@ -10,6 +10,7 @@
 #include "solvers/src/doubling.hpp"
 #include "solvers/src/parabolic_schemes.hpp"
 #include "solvers/src/scheme_policy.hpp"
+#include "spectral/assembly/collocation_matrix.hpp"
 
 namespace punchkit {
 
@@ -76,10 +77,15 @@ ParabolicPunchSolution solve_parabolic_punch(const KernelTable& kernel, const Pa
             // error at n by orders of magnitude. With the change from 3n/4, geometric convergence gives
             // e(n) ~ d(3n/4)^2 / d(n/2); the rate still grows with n (kl/mu = 3e3: x2500 from 64 to 96, x600
             // from 96 to 128), hence a factor 10, and a rounding floor 5e-17 (1 + kl) (measured: up to 2.5e-13 at
-            // kl = 1e4, N = 128, 9.5e-14 at N = 192). Used only while the changes decrease.
+            // kl = 1e4, N = 128, 9.5e-14 at N = 192). Used only while the changes decrease, and only with every
+            // term separable: in slow motion (windowed terms) the convergence can stall between the levels (eps =
+            // 0.25, mu = 0.1, kl = 1e3: errors 1.4e-7, 1.3e-8, 1.1e-8, 2.9e-10 at n = 48, 64, 72, 80, where the
+            // extrapolation gave 1.6e-9, 4.6e-10, 5.3e-12): there the change from 3n/4 itself.
             const double d_tq = change_at(3 * opt.n / 4);
             const double floor = 5e-17 * (1.0 + kernel.parameters().total_kl());
-            s.error_estimate = d_tq < d_half ? std::max(10.0 * d_tq * d_tq / d_half, floor) : std::max(d_tq, d_half);
+            const bool regular = kernel.parameters().smallest_mu() >= separable_mu_min;
+            const double extrapolated = regular ? 10.0 * d_tq * d_tq / d_half : d_tq;
+            s.error_estimate = d_tq < d_half ? std::max(extrapolated, floor) : std::max(d_tq, d_half);
         }
     }
     return s;

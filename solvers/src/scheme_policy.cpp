@@ -17,9 +17,7 @@ namespace {
 LayerParameters policy_term(const LayerParameters& p) {
     if (p.term_count() <= 1) return p.dominant();
     LayerParameters d = p.dominant();
-    double r = 0;
-    for (const ViscousTerm& t : p.terms()) r += t.kl / t.mu;
-    d.kl = r * d.mu;
+    d.kl = p.total_kl_over_mu() * d.mu;
     return d;
 }
 bool all_separable(const LayerParameters& p) {
@@ -81,8 +79,7 @@ bool parabolic_uses_sine_map(Variant v, const LayerParameters& p, Nodes nodes, i
     const LayerParameters d = policy_term(p);
     if (v != Variant::spectral || !p.viscous()) return false;
     if (!all_separable(p)) {  // mu < 1: as the flat punch, and always below the Chebyshev grids' resolution
-        double mu = p.mu;
-        for (const ViscousTerm& t : p.terms()) mu = std::min(mu, t.mu);
+        const double mu = p.smallest_mu();
         // there no n of Chebyshev nodes resolves the scale mu: the mapped nodes as far as they go (--tol doubling)
         if (mu < parabolic_windowed_chebyshev_mu_min) return n <= 2 * parabolic_sine_map_max_n;
         return n <= parabolic_sine_map_max_n && uses_sine_map(v, p, 1.0, nodes, n);

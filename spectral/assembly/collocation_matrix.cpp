@@ -320,8 +320,7 @@ void resample_edge_rows(const KernelTable& kernel, const SineMappedGrid& g, cons
 }  // namespace
 
 int mapped_fine_grid_size(int n, const LayerParameters& p, double l) {
-    double ratio = 0, mu = p.mu;  // a spectrum: the layer of sum kl_i/mu_i, the smallest mu_i
-    for (const ViscousTerm& t : p.terms()) ratio += t.kl / t.mu, mu = std::min(mu, t.mu);
+    const double ratio = p.total_kl_over_mu(), mu = p.smallest_mu();  // a spectrum: the layer of sum kl_i/mu_i
     const double layer = mapped_fine_points_per_layer * std::sqrt(ratio * l);
     const int m = std::max(windowed_fine_size(n, mu / l), fine_grid_size(n, p.eps / l, mu / l));
     return std::max(m, power_of_two_at_least(std::min(layer, mapped_fine_grid_cap)));

@@ -1,5 +1,6 @@
 #include "punchkit/parameters.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <utility>
 
@@ -67,6 +68,20 @@ LayerParameters LayerParameters::normalized() const {
 double LayerParameters::total_kl() const {
     double s = 0.0;
     for (const ViscousTerm& t : terms()) s += t.kl;
+    return s;
+}
+
+double LayerParameters::smallest_mu() const {
+    double m = mu;
+    const std::vector<ViscousTerm> t = terms();
+    if (!t.empty()) m = t.front().mu;
+    for (const ViscousTerm& x : t) m = std::min(m, x.mu);
+    return m;
+}
+
+double LayerParameters::total_kl_over_mu() const {
+    double s = 0.0;
+    for (const ViscousTerm& t : terms()) s += t.kl / t.mu;
     return s;
 }
 

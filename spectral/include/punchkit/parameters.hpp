@@ -53,6 +53,10 @@ struct LayerParameters {
     LayerParameters dominant() const;
     /// sum_i kl_i (the relaxed layer's modulus is Theta_f/(1 + sum kl_i)).
     double total_kl() const;
+    /// The smallest mu_i of the viscous terms (the shortest wake, which the windowed split resolves); mu without them.
+    double smallest_mu() const;
+    /// sum_i kl_i/mu_i (the coefficient of the kernel's w ln|w| part: the edge layer's width ~1/sum); 0 without terms.
+    double total_kl_over_mu() const;
     /// True when the viscous part K2 enters the kernel (some kl_i > 0).
     bool viscous() const noexcept {
         if (spectrum.empty()) return kl > 0.0;
