@@ -102,16 +102,15 @@ FlatPunchSolution solve_flat_punch(const KernelTable& kernel, const FlatPunchOpt
     const int coarse = std::max(opt.n / 2, min_n);  // the sine-mapped grid needs 3 nodes
     if (opt.error_estimate && opt.n >= 4 && coarse < opt.n) {
         const FlatPunchSolution h = solve_once(kernel, coarse, opt.variant, opt.half_length, opt.nodes);
-        double dphi = 0.0;
+        double dphi = 0.0, phi_max = 0.0;
         for (int i = 0; i <= 64; ++i) {
-            const double x = std::cos(M_PI * i / 64);
-            dphi = std::max(dphi, std::fabs(s.Phi(x) - h.Phi(x)));
+            const double x = std::cos(M_PI * i / 64), phi = s.Phi(x);
+            dphi = std::max(dphi, std::fabs(phi - h.Phi(x)));
+            phi_max = std::max(phi_max, std::fabs(phi));
         }
         // Never below rounding: two solves agreeing to every digit (measured in material cases) do not make a
         // result exact; the floor is one unit of double precision (relative for P, absolute for e and Phi/max Phi).
         constexpr double rounding = std::numeric_limits<double>::epsilon();
-        double phi_max = 0.0;
-        for (int i = 0; i <= 64; ++i) phi_max = std::max(phi_max, std::fabs(s.Phi(std::cos(M_PI * i / 64))));
         s.error_P = std::max(std::fabs(s.P_per_g - h.P_per_g) / std::fabs(s.P_per_g), rounding);
         s.error_e = std::max(std::fabs(s.e_over_a - h.e_over_a), rounding);
         s.error_Phi = std::max(dphi, rounding * phi_max);

@@ -262,12 +262,13 @@ inline KernelTable::Pair KernelTable::regular_of(const Lookup& l) const {
 
 KernelTable::Pair KernelTable::G_pair(double abs_w) const {
     if (spectrum_) return spectrum_pair(abs_w, &KernelTable::G_pair);
-    const Local l = local(abs_w);
-    const double d = -l.df1 / p_.eps;  // -F1'(t)/eps at +|w|; odd in w
-    if (!viscous_) return {d, -d};
-    const double k = p_.kl / p_.mu, base = log_c_ - l.f1;
-    const EvenOddPair f4 = f4_minus_gamma_pair(l.s);
-    return {d - k * (l.b_plus + base + f4.plus), -d - k * (l.b_minus + base + f4.minus)};
+    if (!viscous_) {
+        const double d = -local(abs_w).df1 / p_.eps;  // -F1'(t)/eps at +|w|; odd in w
+        return {d, -d};
+    }
+    Pair out;
+    G_pairs(&abs_w, 1, &out);
+    return out;
 }
 
 KernelTable::Pair KernelTable::derivative_regular_pair(double abs_w) const {
@@ -321,7 +322,8 @@ void KernelTable::F_pairs(const double* abs_w, int count, Pair* out) const {
         for (int i = 0; i < count; ++i) out[i] = F_pair(abs_w[i]);
         return;
     }
-    pairs_by_lookup<false>(abs_w, count, viscous_->B_nodes(), [&](const Lookup& l, int i) {  // as F_pair
+    // F = F1 + kl (B + F4 - gamma) at +-|w|
+    pairs_by_lookup<false>(abs_w, count, viscous_->B_nodes(), [&](const Lookup& l, int i) {
         const EvenOddPair f4 = f4_minus_gamma_pair(abs_w[i] / p_.mu);
         out[i] = Pair{l.f1 + p_.kl * (l.bx_plus + f4.plus), l.f1 + p_.kl * (l.bx_minus + f4.minus)};
     });
@@ -332,7 +334,8 @@ void KernelTable::G_pairs(const double* abs_w, int count, Pair* out) const {
         for (int i = 0; i < count; ++i) out[i] = G_pair(abs_w[i]);
         return;
     }
-    pairs_by_lookup<true>(abs_w, count, viscous_->B_nodes(), [&](const Lookup& l, int i) {  // as G_pair
+    // G = -F1'(t)/eps - (kl/mu)(B + ln(mu/eps) - F1 + F4 - gamma) at +-|w| (F2 + F3 = B + ln c - gamma - F1)
+    pairs_by_lookup<true>(abs_w, count, viscous_->B_nodes(), [&](const Lookup& l, int i) {
         const double d = -l.df1 / p_.eps, k = p_.kl / p_.mu, base = log_c_ - l.f1;
         const EvenOddPair f4 = f4_minus_gamma_pair(abs_w[i] / p_.mu);
         out[i] = Pair{d - k * (l.bx_plus + base + f4.plus), -d - k * (l.bx_minus + base + f4.minus)};
@@ -385,10 +388,13 @@ KernelValues KernelTable::all(double w) const {
 
 KernelTable::Pair KernelTable::F_pair(double abs_w) const {
     if (spectrum_) return spectrum_pair(abs_w, &KernelTable::F_pair);
-    const Local l = local(abs_w);
-    if (!viscous_) return {l.f1, l.f1};
-    const EvenOddPair f4 = f4_minus_gamma_pair(l.s);
-    return {l.f1 + p_.kl * (l.b_plus + f4.plus), l.f1 + p_.kl * (l.b_minus + f4.minus)};
+    if (!viscous_) {
+        const double f1 = local(abs_w).f1;
+        return {f1, f1};
+    }
+    Pair out;
+    F_pairs(&abs_w, 1, &out);
+    return out;
 }
 
 KernelTable::Pair KernelTable::regular_pair(double abs_w) const {
