@@ -10,10 +10,11 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-accuracy-map}
 n=${N:-128}
+punchkit=${PUNCHKIT:-./build/punchkit}  # a copy keeps a long run safe from rebuilds
 mkdir -p "$out"
 eps=${EPS:-0.01,0.0316,0.1,0.316,1,3.16,10,31.6,100}
 mu=${MU:-0.01,0.0316,0.1,0.316,1,3.16,10,31.6,100,316,1000,3162,10000,1e5,1e6}
-sweep() { ./build/punchkit sweep "$@" 2>/dev/null | grep -v '^#'; }  # unresolved cases: the estimate column
+sweep() { "$punchkit" sweep "$@" 2>/dev/null | grep -v '^#'; }  # unresolved cases: the estimate column
 for punch in rectangular parabolic; do
   outputs=a,gamma,e,g,error_estimate
   [ "$punch" = rectangular ] && outputs=P_per_g,e_over_a,error_P_per_g,error_e_over_a

@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -92,22 +93,67 @@ const std::vector<double>& thread_sample_points(const std::vector<double>& xf, d
     return w;
 }
 
+// sum_i a_i f(w/mu_i) over the separable terms (mu_i >= separable_mu_min) for |w| <= 2 as its degree-23 Chebyshev
+// interpolant in w/2: entire with |w/mu_i| <= 2, its coefficients fall like 1/k! (below 1e-22 of the sum from
+// degree 23), so one Clenshaw recurrence per sample replaces an expm1 (or exp) per term and sample.
+class SeparableCoefficientFit {
+public:
+    static constexpr int size = 24;
+    template <class F, class Weight>
+    SeparableCoefficientFit(const std::vector<ViscousTerm>& terms, const F& f, const Weight& weight) {
+        static const std::array<std::array<double, size>, size> cosines = [] {  // cos(k theta_j), theta_j zeros of T_24
+            std::array<std::array<double, size>, size> t{};
+            for (int k = 0; k < size; ++k)
+                for (int j = 0; j < size; ++j) t[k][j] = std::cos(k * M_PI * (j + 0.5) / size);
+            return t;
+        }();
+        std::array<double, size> v{};
+        for (const ViscousTerm& t : terms) {
+            if (t.mu < separable_mu_min) continue;
+            any_ = true;
+            for (int j = 0; j < size; ++j) v[j] += weight(t) * f(2.0 * cosines[1][j] / t.mu);
+        }
+        for (int k = 0; k < size; ++k) {
+            double c = 0.0;
+            for (int j = 0; j < size; ++j) c += v[j] * cosines[k][j];
+            c_[k] = (k == 0 ? 1.0 : 2.0) * c / size;
+        }
+    }
+    bool empty() const { return !any_; }
+    double operator()(double w) const {  // Clenshaw at x = w/2
+        const double x = 0.5 * w, x2 = 2.0 * x;
+        double b1 = 0.0, b2 = 0.0;
+        for (int k = size - 1; k >= 1; --k) {
+            const double b = x2 * b1 - b2 + c_[k];
+            b2 = b1, b1 = b;
+        }
+        return x * b1 - b2 + c_[0];
+    }
+
+private:
+    std::array<double, size> c_{};
+    bool any_ = false;
+};
+
 // A spectrum's log coefficients at the samples w: the windowed terms' (mu_i < separable_mu_min), H_q = sum_i kl_i
 // h(w_q/mu_i) with h = chi expm1 (derivative: (1/mu_i) d/ds[chi expm1]), and the separable terms' (mu_i >= separable_mu_min,
 // split globally as on the Chebyshev nodes: no window, whose exp and expm1 per sample they would cost), E_q = sum_i kl_i
-// expm1(w_q/mu_i) (derivative: (kl_i/mu_i) e^{w_q/mu_i}).
+// expm1(w_q/mu_i) (derivative: (kl_i/mu_i) e^{w_q/mu_i}; both from SeparableCoefficientFit).
 template <bool derivative>
 void log_coefficients_at_samples(const std::vector<ViscousTerm>& terms, const std::vector<double>& w, std::vector<double>& H,
                                  std::vector<double>& E) {
     H.assign(w.size(), 0.0), E.assign(w.size(), 0.0);
     for (const ViscousTerm& t : terms) {
+        if (t.mu >= separable_mu_min) continue;
         const double r = 1.0 / t.mu;
-        if (t.mu >= separable_mu_min)
-            for (std::size_t q = 0; q < w.size(); ++q) E[q] += derivative ? t.kl * r * std::exp(w[q] * r) : t.kl * std::expm1(w[q] * r);
-        else
-            for (std::size_t q = 0; q < w.size(); ++q)
-                H[q] += derivative ? t.kl * (windowed_expm1_derivative(w[q] * r) * r) : t.kl * windowed_expm1(w[q] * r);
+        for (std::size_t q = 0; q < w.size(); ++q)
+            H[q] += derivative ? t.kl * (windowed_expm1_derivative(w[q] * r) * r) : t.kl * windowed_expm1(w[q] * r);
     }
+    const SeparableCoefficientFit fit = derivative
+        ? SeparableCoefficientFit(terms, [](double s) { return std::exp(s); }, [](const ViscousTerm& t) { return t.kl / t.mu; })
+        : SeparableCoefficientFit(terms, [](double s) { return std::expm1(s); }, [](const ViscousTerm& t) { return t.kl; });
+    if (!fit.empty())
+        for (std::size_t q = 0; q < w.size(); ++q) E[q] = fit(w[q]);
 }
 
 // The m fine-grid samples c_q of the windowed split's row at x = cos(theta) (x_q = xf[q], zeros of T_m): the row's

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 
 #include "punchkit/errors.hpp"
@@ -157,34 +159,37 @@ EvenOddPair f4_minus_gamma_pair(double s) {
 }
 
 void f4_minus_gamma_values(const double* s, int count, double* out) {
-    constexpr int B = 4;
+    constexpr int B = 8;  // lanes: two FMA pipes of latency ~4 need ~8 independent chains
     for (int i = 0; i < count; i += B) {
         const int b = std::min(B, count - i);
-        bool panels = b == B;
-        for (int j = 0; j < b; ++j) panels = panels && std::fabs(s[i + j]) > 1.0 && std::fabs(s[i + j]) < 1024.0;
-        if (!panels) {
-            for (int j = 0; j < b; ++j) {
-                const EvenOddPair v = f4_minus_gamma_pair(std::fabs(s[i + j]));
-                out[i + j] = s[i + j] >= 0 ? v.plus : v.minus;
-            }
-            continue;
-        }
-        // as scaled_expints: e^x E1(x) for s = x > 0 (F4 - gamma = -e^x E1(x) - ln x - gamma), e^-x Ei(x) for s = -x
+        // as scaled_expints: e^x E1(x) for s = x > 0 (F4 - gamma = -e^x E1(x) - ln x - gamma), e^-x Ei(x) for s = -x;
+        // lanes outside the panels (|s| <= 1, |s| >= 1024, or past count) run a dummy chain and take the pair function
         const double* c[B];
         double t[B], t2[B], a1[B] = {}, a2[B] = {};
+        bool panel[B];
         for (int j = 0; j < B; ++j) {
-            const double x = std::fabs(s[i + j]);
-            const int k = std::ilogb(x);
-            t[j] = std::ldexp(x, 1 - k) - 3.0, t2[j] = 2.0 * t[j];
-            c[j] = s[i + j] > 0 ? e1_scaled_chebyshev[k] : ei_scaled_chebyshev[k];
+            const double x = j < b ? std::fabs(s[i + j]) : 0.0;
+            panel[j] = x > 1.0 && x < 1024.0;
+            // x in [2^k, 2^(k+1)) and 2^(1-k) from the exponent bits (exact, as ilogb and ldexp, without their calls)
+            const std::uint64_t bits = std::bit_cast<std::uint64_t>(x);
+            const int k = panel[j] ? static_cast<int>((bits >> 52) & 0x7ff) - 1023 : 0;
+            const double scale = std::bit_cast<double>(static_cast<std::uint64_t>(1024 - k) << 52);
+            t[j] = panel[j] ? x * scale - 3.0 : 0.0, t2[j] = 2.0 * t[j];
+            c[j] = panel[j] && s[i + j] < 0 ? ei_scaled_chebyshev[k] : e1_scaled_chebyshev[k];
         }
         for (int d = scaled_expint_degree; d >= 1; --d)
             for (int j = 0; j < B; ++j) {
                 const double n = t2[j] * a1[j] - a2[j] + c[j][d];
                 a2[j] = a1[j], a1[j] = n;
             }
-        for (int j = 0; j < B; ++j) {
-            const double v = t[j] * a1[j] - a2[j] + c[j][0], l = std::log(std::fabs(s[i + j])) + euler_gamma;
+        for (int j = 0; j < b; ++j) {
+            const double x = std::fabs(s[i + j]);
+            if (!panel[j]) {
+                const EvenOddPair v = f4_minus_gamma_pair(x);
+                out[i + j] = s[i + j] >= 0 ? v.plus : v.minus;
+                continue;
+            }
+            const double v = t[j] * a1[j] - a2[j] + c[j][0], l = std::log(x) + euler_gamma;
             out[i + j] = s[i + j] > 0 ? -v - l : v - l;
         }
     }

@@ -21,6 +21,10 @@ struct KernelTable::Spectrum {
     std::unique_ptr<const KernelTable> elastic;  // kl = 0
     bool aligned = false;  // every term's viscous table on the first term's grid, with the spectrum's elastic table
     bool fused = false;    // aligned, and every term has the remainders' table bx_
+    // aligned: the terms with bx_ combined, sum kl_i bx_i and sum (kl_i/mu_i) bx_i (one dot product for all of them),
+    // sum kl_i, sum kl_i/mu_i and sum (kl_i/mu_i) ln(mu_i/eps) over those terms
+    std::vector<double> bx_F, bx_G;
+    double weight_F = 0, weight_G = 0, log_c_G = 0;
 };
 
 void KernelTable::build_spectrum(const KernelTableOptions& opt) {
@@ -43,7 +47,14 @@ void KernelTable::build_spectrum(const KernelTableOptions& opt) {
                      g.last() == g0.last();
     }
     s->fused = s->aligned;
-    for (const KernelTable& t : s->terms) s->fused = s->fused && !t.bx_.empty();
+    for (const KernelTable& t : s->terms) {
+        s->fused = s->fused && !t.bx_.empty();
+        if (!s->aligned || t.bx_.empty()) continue;
+        const double k = t.p_.kl, r = t.p_.kl / t.p_.mu;
+        s->bx_F.resize(t.bx_.size()), s->bx_G.resize(t.bx_.size());
+        for (std::size_t i = 0; i < t.bx_.size(); ++i) s->bx_F[i] += k * t.bx_[i], s->bx_G[i] += r * t.bx_[i];
+        s->weight_F += k, s->weight_G += r, s->log_c_G += r * t.log_c_;
+    }
     spectrum_ = std::move(s);
 }
 
@@ -104,14 +115,10 @@ KernelTable::Pair KernelTable::fused_spectrum_pair(double abs_w) const {
     const UniformGrid& vg = spectrum_->terms.front().viscous_->grid();
     const UniformGrid::Stencil st = on_table ? elastic_->grid().stencil(t) : vg.stencil(t);
     const double f1 = on_table ? elastic_->F1(st) : std::log(t);
-    double plus = 0.0, minus = 0.0;  // sum_i w_i bx_i(+-t), w_i = kl_i/mu_i (derivative) or kl_i
-    double weight = 0.0;             // sum_i w_i
-    for (const KernelTable& term : spectrum_->terms) {
-        const double w = derivative ? term.p_.kl / term.p_.mu : term.p_.kl;
-        plus += w * vg.apply(term.bx_, st);
-        minus += w * term.viscous_->mirrored_apply(term.bx_, st);
-        weight += w;
-    }
+    // sum_i w_i bx_i(+-t), w_i = kl_i/mu_i (derivative) or kl_i: the combined table, and sum_i w_i
+    const std::vector<double>& bx = derivative ? spectrum_->bx_G : spectrum_->bx_F;
+    const double plus = vg.apply(bx, st), minus = spectrum_->terms.front().viscous_->mirrored_apply(bx, st);
+    const double weight = derivative ? spectrum_->weight_G : spectrum_->weight_F;
     if (!derivative) return {log_eps_ + f1 + plus, log_eps_ + f1 + minus};
     const double d = -(on_table ? elastic_->dF1dt(st) : 1.0 / t) / p_.eps, base = -f1 - log_eps_;
     return {d - weight * base - plus, -d - weight * base - minus};
@@ -121,7 +128,8 @@ template KernelTable::Pair KernelTable::fused_spectrum_pair<false>(double) const
 
 // F (derivative = false) or G at signed points, all terms from one stencil at t = |w|/eps: term i adds kl_i x_i
 // (F) or -(kl_i/mu_i)(x_i + ln(mu_i/eps) - F1) (G), x_i = B_i + F4(w/mu_i) - gamma, from bx_i + expm1(s) ln|w| where
-// term i has it (bx = B + F4 - gamma - expm1(s) ln|w|, no F4 call) and the closed form F4 otherwise.
+// term i has it (bx = B + F4 - gamma - expm1(s) ln|w|, no F4 call; those terms' bx through their combined table, one
+// dot product) and the closed form F4 otherwise. A split term (mu_i >= split_mu) drops its expm1(s) ln|w|.
 template <bool derivative>
 void KernelTable::spectrum_values(const double* w, int count, double* out, double split_mu) const {
     if (!spectrum_->aligned) {
@@ -136,10 +144,14 @@ void KernelTable::spectrum_values(const double* w, int count, double* out, doubl
         return;
     }
     constexpr int B = 4;  // points at a time: the terms' F4 recurrences side by side (f4_minus_gamma_values)
-    const UniformGrid& vg = spectrum_->terms.front().viscous_->grid();
+    const Spectrum& sp = *spectrum_;
+    thread_local std::vector<double> s, f4;  // B lanes per term without bx_
+    s.resize(B * sp.terms.size()), f4.resize(B * sp.terms.size());
+    const ViscousTable& v0 = *sp.terms.front().viscous_;
+    const UniformGrid& vg = v0.grid();
     for (int i0 = 0; i0 < count; i0 += B) {
         const int b = std::min(B, count - i0);
-        double t[B], f1[B], log_w[B], s[B], f4[B], sum[B] = {};
+        double t[B], f1[B], log_w[B], sum[B] = {};
         UniformGrid::Stencil st[B];
         for (int j = 0; j < b; ++j) {
             const double abs_w = std::fabs(w[i0 + j]);
@@ -150,24 +162,31 @@ void KernelTable::spectrum_values(const double* w, int count, double* out, doubl
             f1[j] = on_table ? elastic_->F1(st[j]) : std::log(t[j]);
             log_w[j] = std::log(abs_w);
         }
-        for (const KernelTable& term : spectrum_->terms) {
+        if (!sp.bx_F.empty())  // the terms with bx_: one dot product (their expm1(s) ln|w| below, where not split)
+            for (int j = 0; j < b; ++j) {
+                const std::vector<double>& bx = derivative ? sp.bx_G : sp.bx_F;
+                sum[j] = w[i0 + j] < 0 ? v0.mirrored_apply(bx, st[j]) : vg.apply(bx, st[j]);
+                if (derivative) sum[j] += sp.log_c_G - sp.weight_G * f1[j];
+            }
+        int lanes = 0;  // F4 - gamma of the terms without bx_, all in one call (their recurrences side by side)
+        for (const KernelTable& term : sp.terms)
+            if (term.bx_.empty())
+                for (int j = 0; j < b; ++j) s[lanes++] = w[i0 + j] / term.p_.mu;
+        f4_minus_gamma_values(s.data(), lanes, f4.data());
+        lanes = 0;
+        for (const KernelTable& term : sp.terms) {
             const ViscousTable& v = *term.viscous_;
             const double mu = term.p_.mu, weight = derivative ? term.p_.kl / mu : term.p_.kl;
             const bool split = mu >= split_mu;  // x without expm1(s) ln|w|
-            if (term.bx_.empty()) {
-                for (int j = 0; j < b; ++j) s[j] = w[i0 + j] / mu;
-                f4_minus_gamma_values(s, b, f4);
+            if (!term.bx_.empty()) {
+                if (!split)
+                    for (int j = 0; j < b; ++j)
+                        if (w[i0 + j] != 0.0) sum[j] += weight * std::expm1(w[i0 + j] / mu) * log_w[j];
+                continue;
             }
             for (int j = 0; j < b; ++j) {
-                const bool minus = w[i0 + j] < 0;
-                double x;
-                if (!term.bx_.empty()) {
-                    x = minus ? v.mirrored_apply(term.bx_, st[j]) : vg.apply(term.bx_, st[j]);
-                    if (!split && w[i0 + j] != 0.0) x += std::expm1(w[i0 + j] / mu) * log_w[j];
-                } else {
-                    x = (minus ? v.B_mirrored(st[j]) : v.B(st[j])) + f4[j];
-                    if (split && w[i0 + j] != 0.0) x -= std::expm1(w[i0 + j] / mu) * log_w[j];
-                }
+                double x = (w[i0 + j] < 0 ? v.B_mirrored(st[j]) : v.B(st[j])) + f4[lanes++];
+                if (split && w[i0 + j] != 0.0) x -= std::expm1(w[i0 + j] / mu) * log_w[j];
                 sum[j] += weight * (derivative ? x + term.log_c_ - f1[j] : x);
             }
         }

@@ -342,21 +342,37 @@ void KernelTable::G_pairs(const double* abs_w, int count, Pair* out) const {
     });
 }
 
-// The signed values from the pair lookups (F_pairs, G_pairs), or the spectrum's one-stencil path.
+// The signed values: one table lookup per point (both signs' dot products, the sign's kept) and F4 - gamma at the
+// signed s = w/mu four points at a time (f4_minus_gamma_values); the formulas of F_pairs, G_pairs. A spectrum: its
+// one-stencil path.
 template <bool derivative>
 void KernelTable::values(const double* w, int count, double* out, double split_mu) const {
     if (spectrum_) return spectrum_values<derivative>(w, count, out, split_mu);
-    thread_local std::vector<double> abs_w;
-    thread_local std::vector<Pair> pairs;
-    abs_w.resize(count), pairs.resize(count);
+    thread_local std::vector<double> abs_w, s, f4;
+    abs_w.resize(count), s.resize(count), f4.resize(count);
     for (int i = 0; i < count; ++i) abs_w[i] = std::fabs(w[i]);
-    derivative ? G_pairs(abs_w.data(), count, pairs.data()) : F_pairs(abs_w.data(), count, pairs.data());
-    const bool split = viscous_ && p_.mu >= split_mu;
-    const double k = derivative ? -p_.kl / p_.mu : p_.kl;  // the split log part's weight
-    for (int i = 0; i < count; ++i) {
-        out[i] = w[i] >= 0 ? pairs[i].plus : pairs[i].minus;
-        if (split && w[i] != 0.0) out[i] -= k * std::expm1(w[i] / p_.mu) * std::log(abs_w[i]);
+    if (!viscous_) {
+        for (int i = 0; i < count; ++i) {
+            const Pair v = derivative ? G_pair(abs_w[i]) : F_pair(abs_w[i]);
+            out[i] = w[i] >= 0 ? v.plus : v.minus;
+        }
+        return;
     }
+    for (int i = 0; i < count; ++i) s[i] = w[i] / p_.mu;
+    f4_minus_gamma_values(s.data(), count, f4.data());
+    const bool split = p_.mu >= split_mu;
+    const double k = derivative ? p_.kl / p_.mu : p_.kl;
+    pairs_by_lookup<derivative>(abs_w.data(), count, viscous_->B_nodes(), [&](const Lookup& l, int i) {
+        const bool minus = w[i] < 0;
+        double x = (minus ? l.bx_minus : l.bx_plus) + f4[i];  // B + F4 - gamma
+        if (split && w[i] != 0.0) x -= std::expm1(w[i] / p_.mu) * std::log(abs_w[i]);
+        if (!derivative) {
+            out[i] = l.f1 + k * x;
+            return;
+        }
+        const double d = -l.df1 / p_.eps;  // odd in w
+        out[i] = (minus ? -d : d) - k * (x + log_c_ - l.f1);
+    });
 }
 
 void KernelTable::F_values(const double* w, int count, double* out, double split_mu) const {
