@@ -5,7 +5,8 @@
 # error estimate (scripts/true_error.awk; the errors are the issue's quantities: flat max(|dP|/P, |de|), parabolic
 # a, g relative, gamma, e relative to max(|v|, 1e-3 a)). Writes OUT/accuracy_PUNCH.csv (error_1, estimate_1: spectral;
 # error_2, estimate_2: paper; reference 1 = Chebyshev 2048, 2 = automatic 4N) and OUT/accuracy_map.png, where a
-# hollow marker is a case whose reference estimate is above a tenth of the plotted error (reference-limited).
+# hollow marker is a case above 1e-13 whose reference estimate is above a tenth of its error (reference-limited).
+# PLOT_ONLY=1 redraws from the CSV files of an earlier run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-accuracy-map}
@@ -16,6 +17,7 @@ eps=${EPS:-0.01,0.0316,0.1,0.316,1,3.16,10,31.6,100}
 mu=${MU:-0.01,0.0316,0.1,0.316,1,3.16,10,31.6,100,316,1000,3162,10000,1e5,1e6}
 sweep() { "$punchkit" sweep "$@" 2>/dev/null | grep -v '^#'; }  # unresolved cases: the estimate column
 for punch in rectangular parabolic; do
+  [ "${PLOT_ONLY:-0}" = 1 ] && break
   outputs=a,gamma,e,g,error_estimate
   [ "$punch" = rectangular ] && outputs=P_per_g,e_over_a,error_P_per_g,error_e_over_a
   grid=(--punch "$punch" --kappa 1.8 --eps "$eps" --mu "$mu" --kl 1000 --outputs "$outputs" --format csv)
@@ -46,19 +48,23 @@ do for [f in 'rectangular parabolic'] {
   file = '$out/accuracy_'.f.'.csv'
   set title f.', spectral: true error' noenhanced
   plot file every ::1 using 3:2:(lg(\$5)) with points pt 5 ps 3.5 palette notitle, \
-       file every ::1 using 3:(\$10 > 0.1 * \$5 ? \$2 : 1/0) with points pt 4 ps 3.5 lc 'black' notitle
-  set title f.', spectral: estimate (N against N/2)' noenhanced
+       file every ::1 using 3:(\$5 > 1e-13 && \$10 > 0.1 * \$5 ? \$2 : 1/0) with points pt 4 ps 3.5 lc 'black' notitle
+  set title f.', spectral: error estimate' noenhanced
   plot file every ::1 using 3:2:(lg(\$6)) with points pt 5 ps 3.5 palette notitle
   set title f.', paper variant: true error' noenhanced
   plot file every ::1 using 3:2:(lg(\$7)) with points pt 5 ps 3.5 palette notitle, \
-       file every ::1 using 3:(\$10 > 0.1 * \$7 ? \$2 : 1/0) with points pt 4 ps 3.5 lc 'black' notitle
+       file every ::1 using 3:(\$7 > 1e-13 && \$10 > 0.1 * \$7 ? \$2 : 1/0) with points pt 4 ps 3.5 lc 'black' notitle
 }
 unset multiplot
 GP
 gnuplot "$out/accuracy_map.gp"
 for punch in rectangular parabolic; do
-  awk -F, -v punch="$punch" 'NR > 1 { if ($5 <= 1e-12) a++; if ($5 <= 1e-8) b++; if ($10 > 0.1 * $5) r++; if ($5 > w) w = $5; c++ }
-    END { printf "%s, spectral, N = '"$n"': %d of %d cases at <= 1e-12, %d at <= 1e-8, worst %.1e (%d reference-limited)\n", punch, a, c, b, w, r }' \
+  awk -F, -v punch="$punch" 'function max(a, b) { return a > b ? a : b }
+    NR > 1 { if ($5 <= 1e-12) a++; if ($5 <= 1e-8) b++; if ($5 > 1e-13 && $10 > 0.1 * $5) r++; if ($5 > w) w = $5; c++
+             if ($6 < $5 && $6 < 1e-6 && $10 <= 0.1 * $5) { d++; dw = max(dw, $5 / $6) }
+             if ($6 <= 1e-6 && $6 > 100 * max($5, 1e-14)) t++ }
+    END { printf "%s, spectral, N = '"$n"': %d of %d cases at <= 1e-12, %d at <= 1e-8, worst %.1e (%d reference-limited);", punch, a, c, b, w, r
+          printf " estimate below the error in %d (by up to %.1fx), more than 100x above max(error, 1e-14) in %d of the resolved\n", d, dw, t }' \
     "$out/accuracy_${punch}.csv"
 done
 echo "wrote $out/accuracy_map.png and the CSV files"
