@@ -159,7 +159,7 @@ EvenOddPair f4_minus_gamma_pair(double s) {
 }
 
 void f4_minus_gamma_values(const double* s, int count, double* out) {
-    constexpr int B = 8;  // lanes: two FMA pipes of latency ~4 need ~8 independent chains
+    constexpr int B = 4;  // lanes (8 was faster alone, 1.5x, but slower in the assembly: 20 against 16 ms, measured)
     for (int i = 0; i < count; i += B) {
         const int b = std::min(B, count - i);
         // as scaled_expints: e^x E1(x) for s = x > 0 (F4 - gamma = -e^x E1(x) - ln x - gamma), e^-x Ei(x) for s = -x;

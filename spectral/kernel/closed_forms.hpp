@@ -31,7 +31,7 @@ EvenOddPair f4_regular_pair(double s);
 
 /// F4(s) - gamma and F4(-s) - gamma for s >= 0 (one series for s <= 1, one Chebyshev panel beyond).
 EvenOddPair f4_minus_gamma_pair(double s);
-/// F4(s) - gamma at count signed points (the member of f4_minus_gamma_pair(|s|) for the sign of s): eight points
+/// F4(s) - gamma at count signed points (the member of f4_minus_gamma_pair(|s|) for the sign of s): four points
 /// at a time, the Chebyshev recurrences of those with 1 < |s| < 1024 side by side (one point's is a dependent chain).
 void f4_minus_gamma_values(const double* s, int count, double* out);
 
