@@ -17,9 +17,10 @@ tmp=$(mktemp -d)
 grid=(--punch "$punch" --kappa "$KAPPA" --eps "$EPS" --mu "$MU" --kl "$KL" --format csv)
 if [ "$punch" = rectangular ]; then out=P_per_g,e_over_a,error_P_per_g,error_e_over_a
 else out=a,gamma,e,g,error_estimate; fi
-./build/punchkit sweep "${grid[@]}" --outputs "$out" --n "$REF" --nodes chebyshev | grep -v '^#' > "$tmp/ref.csv"
+source scripts/sweep_rows.sh
+sweep_rows /dev/stderr "${grid[@]}" --outputs "$out" --n "$REF" --nodes chebyshev > "$tmp/ref.csv"
 for n in $NS; do
-  ./build/punchkit sweep "${grid[@]}" --outputs "$out" --n "$n" | grep -v '^#' > "$tmp/n.csv"
+  sweep_rows /dev/stderr "${grid[@]}" --outputs "$out" --n "$n" > "$tmp/n.csv"
   paste -d, "$tmp/n.csv" "$tmp/ref.csv" | awk -F, -v punch="$punch" -v solutions=1 -v references=1 -f scripts/true_error.awk |
     awk -F, -v n="$n" -v punch="$punch" '
       NR == 1 { next }

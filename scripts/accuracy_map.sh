@@ -15,7 +15,8 @@ punchkit=${PUNCHKIT:-./build/punchkit}  # a copy keeps a long run safe from rebu
 mkdir -p "$out"
 eps=${EPS:-0.01,0.0316,0.1,0.316,1,3.16,10,31.6,100}
 mu=${MU:-0.01,0.0316,0.1,0.316,1,3.16,10,31.6,100,316,1000,3162,10000,1e5,1e6}
-sweep() { "$punchkit" sweep "$@" 2>/dev/null | grep -v '^#'; }  # unresolved cases: the estimate column
+source scripts/sweep_rows.sh
+sweep() { sweep_rows "$out/sweep.log" "$@"; }  # warnings (unresolved cases: the estimate column) in the log
 for punch in rectangular parabolic; do
   [ "${PLOT_ONLY:-0}" = 1 ] && break
   outputs=a,gamma,e,g,error_estimate

@@ -332,6 +332,15 @@ TEST(Spectrum, OneStencilValuesAreTheSuperpositionOfOneTermPairs) {
             EXPECT_NEAR(Fs[i], f + fs, 1e-13 * std::max(1.0, std::fabs(f))) << "eps " << eps << " w " << w[i];
             EXPECT_NEAR(Gs[i], g + gs, 1e-13 * std::max(1.0, std::fabs(g))) << "eps " << eps << " w " << w[i];
         }
+        // without the cache the terms keep their own elastic tables: the per-term pair path (not one stencil)
+        const KernelTable own(LayerParameters::with_spectrum(1.8, eps, t), {.use_cache = false});
+        std::vector<double> Fo(w.size()), Go(w.size());
+        own.F_values(w.data(), count, Fo.data(), 1.0);
+        own.G_values(w.data(), count, Go.data(), 1.0);
+        for (std::size_t i = 0; i < w.size(); ++i) {
+            EXPECT_NEAR(Fo[i], Fs[i], 1e-13 * std::max(1.0, std::fabs(F[i]))) << "eps " << eps << " w " << w[i];
+            EXPECT_NEAR(Go[i], Gs[i], 1e-13 * std::max(1.0, std::fabs(G[i]))) << "eps " << eps << " w " << w[i];
+        }
         // a one-term kernel splits the same way
         const KernelTable one(LayerParameters{1.8, eps, 3.0, 5.0});
         double a = 0.7, fs, gs;
