@@ -20,7 +20,7 @@ namespace punchkit {
 struct FlatPunchOptions {
     int n = 64;                          ///< collocation points, 2 <= n <= max_n
     Variant variant = Variant::spectral;
-    bool error_estimate = true;          ///< also solve at n/2 and report the difference
+    bool error_estimate = true;          ///< also solve at n/2 (sine-mapped nodes, n >= 16: 3n/4) and report the difference
     double half_length = 1.0;            ///< contact zone half-length l in (0, 1] (unilateral solver)
     Nodes nodes = Nodes::automatic;      ///< spectral variant: Chebyshev or sine-mapped collocation
     /// solve_*_to_tolerance: called after each n with that n and its error estimate (e.g. a progress line)
@@ -41,9 +41,9 @@ struct FlatPunchSolution {
     double sif_right = 0;       ///< Phi(+1) normalized likewise
     double min_Phi = 0;         ///< min over [-1, 1] of the normalized Phi (< 0: tension, lift-off)
     double error_estimate = 0;  ///< max of the three below (NaN if not computed)
-    double error_P = 0;         ///< |P(n) - P(n/2)|/P
-    double error_e = 0;         ///< |e(n) - e(n/2)|/a
-    double error_Phi = 0;       ///< max over 65 points of |Phi_n - Phi_{n/2}| (normalized Phi; edges included)
+    double error_P = 0;         ///< |P(n) - P(n/2)|/P (sine-mapped nodes: 2 |P(n) - P(3n/4)|/P)
+    double error_e = 0;         ///< |e(n) - e(n/2)|/a (likewise)
+    double error_Phi = 0;       ///< max over 65 points of |Phi_n - Phi_{n/2}| (normalized Phi; edges included; likewise)
     double condition_estimate = 0;  ///< reciprocal condition estimate of the collocation matrix (LU)
     /// The normalized Phi = p(x) sqrt(1 - x^2) as a Chebyshev series in x (Chebyshev nodes) or in the mapped
     /// variable (scheme "sine-mapped").
