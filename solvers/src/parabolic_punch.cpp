@@ -83,8 +83,7 @@ ParabolicPunchSolution solve_parabolic_punch(const KernelTable& kernel, const Pa
             // extrapolation gave 1.6e-9, 4.6e-10, 5.3e-12): there the change from 3n/4 itself.
             const double d_tq = change_at(3 * opt.n / 4);
             const double floor = 5e-17 * (1.0 + kernel.parameters().total_kl());
-            const LayerParameters& q = kernel.parameters();  // no windowed term (an elastic layer has none)
-            const bool regular = q.terms().empty() || q.smallest_mu() >= separable_mu_min;
+            const bool regular = !has_windowed_term(kernel.parameters());
             const double extrapolated = regular ? 10.0 * d_tq * d_tq / d_half : d_tq;
             s.error_estimate = d_tq < d_half ? std::max(extrapolated, floor) : std::max(d_tq, d_half);
         }

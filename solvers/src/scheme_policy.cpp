@@ -20,11 +20,6 @@ LayerParameters policy_term(const LayerParameters& p) {
     d.kl = p.total_kl_over_mu() * d.mu;
     return d;
 }
-bool all_separable(const LayerParameters& p) {
-    for (const ViscousTerm& t : p.terms())
-        if (t.mu < separable_mu_min) return false;
-    return true;
-}
 // The stretching is a rule of thumb (measured optimum broad: docs/method.md §4); on a grid of 1/32 nearby
 // parameter sets share one set of cached O(n^3) mapped rules instead of building one each.
 double quantized_beta(double beta) { return std::round(beta * 32.0) / 32.0; }
@@ -44,7 +39,7 @@ bool uses_sine_map(Variant v, const LayerParameters& q, double l, Nodes nodes, i
     if (nodes == Nodes::sine_mapped) return true;
     const LayerParameters p = policy_term(q);
     if (!p.viscous()) return false;
-    if (!all_separable(q)) {
+    if (has_windowed_term(q)) {
         const double r = p.kl * l / p.mu;
         return n > 0 ? n < windowed_chebyshev_n_per_sqrt_ratio * std::sqrt(r) : r >= windowed_sine_map_min_kl_over_mu;
     }
@@ -78,7 +73,7 @@ bool parabolic_uses_sine_map(Variant v, const LayerParameters& p, Nodes nodes, i
     }
     const LayerParameters d = policy_term(p);
     if (v != Variant::spectral || !p.viscous()) return false;
-    if (!all_separable(p)) {  // mu < 1: as the flat punch, and always below the Chebyshev grids' resolution
+    if (has_windowed_term(p)) {  // mu < 1: as the flat punch, and always below the Chebyshev grids' resolution
         const double mu = p.smallest_mu();
         // there no n of Chebyshev nodes resolves the scale mu: the mapped nodes as far as they go (--tol doubling)
         if (mu < parabolic_windowed_chebyshev_mu_min) return n <= 2 * parabolic_sine_map_max_n;

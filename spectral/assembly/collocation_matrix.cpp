@@ -372,13 +372,13 @@ int mapped_fine_grid_size(int n, const LayerParameters& p, double l) {
     return std::max(m, power_of_two_at_least(std::min(layer, mapped_fine_grid_cap)));
 }
 
-namespace {
-// Whether a term of the layer (any, for a spectrum) needs the windowed split (mu < separable_mu_min).
 bool has_windowed_term(const LayerParameters& p) {
     for (const ViscousTerm& t : p.terms())
         if (t.mu < separable_mu_min) return true;
     return false;
 }
+
+namespace {
 
 // The rows (1/m) sum_q c_kq ell_j(x_q) at the points c_k of the map, from fill(theta_k, x_fine, c_k.) (x_k = cos theta_k,
 // the angle from the distance to the nearer edge); I: the m x n interpolation of the nodal values to the fine grid.

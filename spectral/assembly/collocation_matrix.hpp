@@ -11,6 +11,8 @@ namespace punchkit {
 
 /// Below this mu the spectral variant uses the windowed split instead of the separable one.
 inline constexpr double separable_mu_min = 1.0;
+/// Whether a term of the layer (any, for a spectrum) needs the windowed split (mu < separable_mu_min).
+bool has_windowed_term(const LayerParameters& p);
 /// Thin layers (eps/l < fine_grid_eps_max, Chebyshev nodes): the regular part R of the kernel is analytic only
 /// in |Im w| < ~2 eps, so its Gauss–Chebyshev rule on the n nodes errs like exp(-4 n eps) (9e-4 at eps = 0.01,
 /// n = 256, measured). It is then integrated against the degree-(n-1) interpolant of Phi on a fine grid of

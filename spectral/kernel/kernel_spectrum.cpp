@@ -149,6 +149,7 @@ void KernelTable::spectrum_values(const double* w, int count, double* out, doubl
     s.resize(B * sp.terms.size()), f4.resize(B * sp.terms.size());
     const ViscousTable& v0 = *sp.terms.front().viscous_;
     const UniformGrid& vg = v0.grid();
+    const std::vector<double>& bx = derivative ? sp.bx_G : sp.bx_F;
     for (int i0 = 0; i0 < count; i0 += B) {
         const int b = std::min(B, count - i0);
         double t[B], f1[B], log_w[B], sum[B] = {};
@@ -162,9 +163,8 @@ void KernelTable::spectrum_values(const double* w, int count, double* out, doubl
             f1[j] = on_table ? elastic_->F1(st[j]) : std::log(t[j]);
             log_w[j] = std::log(abs_w);
         }
-        if (!sp.bx_F.empty())  // the terms with bx_: one dot product (their expm1(s) ln|w| below, where not split)
+        if (!bx.empty())  // the terms with bx_: one dot product (their expm1(s) ln|w| below, where not split)
             for (int j = 0; j < b; ++j) {
-                const std::vector<double>& bx = derivative ? sp.bx_G : sp.bx_F;
                 sum[j] = w[i0 + j] < 0 ? v0.mirrored_apply(bx, st[j]) : vg.apply(bx, st[j]);
                 if (derivative) sum[j] += sp.log_c_G - sp.weight_G * f1[j];
             }

@@ -255,6 +255,16 @@ inline KernelTable::Pair KernelTable::derivative_regular_of(const Lookup& l) con
     return {d - k * (base + l.bx_plus), -d - k * (base + l.bx_minus)};
 }
 
+// F or G of one term at one sign from the lookup at |w| (bx_plus or bx_minus = B there) and f4 = F4 - gamma:
+// F = F1 + kl (B + F4 - gamma); G = -F1'(t)/eps - (kl/mu)(B + ln(mu/eps) - F1 + F4 - gamma), -F1'/eps odd in w
+// (F2 + F3 = B + ln c - gamma - F1).
+template <bool derivative>
+inline double KernelTable::one_term_value(const Lookup& l, double b, double f4, bool minus) const {
+    if (!derivative) return l.f1 + p_.kl * (b + f4);
+    const double d = -l.df1 / p_.eps, k = p_.kl / p_.mu, base = log_c_ - l.f1;
+    return (minus ? -d : d) - k * (b + base + f4);
+}
+
 inline KernelTable::Pair KernelTable::regular_of(const Lookup& l) const {
     const double base = log_eps_ + l.f1;
     return {base + p_.kl * l.bx_plus, base + p_.kl * l.bx_minus};
@@ -322,10 +332,9 @@ void KernelTable::F_pairs(const double* abs_w, int count, Pair* out) const {
         for (int i = 0; i < count; ++i) out[i] = F_pair(abs_w[i]);
         return;
     }
-    // F = F1 + kl (B + F4 - gamma) at +-|w|
     pairs_by_lookup<false>(abs_w, count, viscous_->B_nodes(), [&](const Lookup& l, int i) {
         const EvenOddPair f4 = f4_minus_gamma_pair(abs_w[i] / p_.mu);
-        out[i] = Pair{l.f1 + p_.kl * (l.bx_plus + f4.plus), l.f1 + p_.kl * (l.bx_minus + f4.minus)};
+        out[i] = Pair{one_term_value<false>(l, l.bx_plus, f4.plus, false), one_term_value<false>(l, l.bx_minus, f4.minus, true)};
     });
 }
 
@@ -334,16 +343,14 @@ void KernelTable::G_pairs(const double* abs_w, int count, Pair* out) const {
         for (int i = 0; i < count; ++i) out[i] = G_pair(abs_w[i]);
         return;
     }
-    // G = -F1'(t)/eps - (kl/mu)(B + ln(mu/eps) - F1 + F4 - gamma) at +-|w| (F2 + F3 = B + ln c - gamma - F1)
     pairs_by_lookup<true>(abs_w, count, viscous_->B_nodes(), [&](const Lookup& l, int i) {
-        const double d = -l.df1 / p_.eps, k = p_.kl / p_.mu, base = log_c_ - l.f1;
         const EvenOddPair f4 = f4_minus_gamma_pair(abs_w[i] / p_.mu);
-        out[i] = Pair{d - k * (l.bx_plus + base + f4.plus), -d - k * (l.bx_minus + base + f4.minus)};
+        out[i] = Pair{one_term_value<true>(l, l.bx_plus, f4.plus, false), one_term_value<true>(l, l.bx_minus, f4.minus, true)};
     });
 }
 
 // The signed values: one table lookup per point (both signs' dot products, the sign's kept) and F4 - gamma at the
-// signed s = w/mu four points at a time (f4_minus_gamma_values); the formulas of F_pairs, G_pairs. A spectrum: its
+// signed s = w/mu four points at a time (f4_minus_gamma_values); one_term_value, as F_pairs, G_pairs. A spectrum: its
 // one-stencil path.
 template <bool derivative>
 void KernelTable::values(const double* w, int count, double* out, double split_mu) const {
@@ -361,17 +368,11 @@ void KernelTable::values(const double* w, int count, double* out, double split_m
     for (int i = 0; i < count; ++i) s[i] = w[i] / p_.mu;
     f4_minus_gamma_values(s.data(), count, f4.data());
     const bool split = p_.mu >= split_mu;
-    const double k = derivative ? p_.kl / p_.mu : p_.kl;
     pairs_by_lookup<derivative>(abs_w.data(), count, viscous_->B_nodes(), [&](const Lookup& l, int i) {
         const bool minus = w[i] < 0;
-        double x = (minus ? l.bx_minus : l.bx_plus) + f4[i];  // B + F4 - gamma
+        double x = f4[i];  // F4 - gamma, less the split log part
         if (split && w[i] != 0.0) x -= std::expm1(w[i] / p_.mu) * std::log(abs_w[i]);
-        if (!derivative) {
-            out[i] = l.f1 + k * x;
-            return;
-        }
-        const double d = -l.df1 / p_.eps;  // odd in w
-        out[i] = (minus ? -d : d) - k * (x + log_c_ - l.f1);
+        out[i] = one_term_value<derivative>(l, minus ? l.bx_minus : l.bx_plus, x, minus);
     });
 }
 
