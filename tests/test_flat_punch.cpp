@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "convergence_checks.hpp"
+#include "spectral/assembly/collocation_matrix.hpp"
 #include "spectral/bases/chebyshev.hpp"
 #include "solvers/src/scheme_policy.hpp"
 #include "punchkit/errors.hpp"
@@ -306,6 +307,33 @@ TEST(FlatPunch, WindowedSplitOnSineMappedNodesResolvesTheEdgeLayer) {
         EXPECT_LT(dP, 2e-11) << p.describe();  // measured 2e-13 ... 5e-12: a floor ~1e-15 kl (docs/method.md §6)
         EXPECT_LT(de, 2e-11) << p.describe();
     }
+}
+
+TEST(FlatPunch, SeparableSplitOnSineMappedNodesBelowMuOneHasNoKlFloor) {
+    // 0.25 <= mu < 1 with a large kl: the mapped nodes keep the separable split (rounding ~1e-16 e^{2/mu}) instead of the
+    // windowed one, whose solutions carried ~1e-15 kl (before, at N = 256: 1.7e-12 ... 5.9e-12 at kl = 1e3, mu = 0.3;
+    // ~1e-9 at kl = 1e4). Reference: the independent Chebyshev-node scheme (windowed split on the fine grid) at
+    // N = 2048, which resolves the edge layer at these kl/mu (N >= 8 sqrt(kl/mu) = 462 ... 580).
+    for (const LayerParameters& p : {LayerParameters{1.8, 1.0, 0.3, 1000}, LayerParameters{1.8, 0.25, 0.3, 1000},
+                                     LayerParameters{2.6, 8.0, 0.5, 2000}, LayerParameters{1.2, 1.0, 0.99, 1000}}) {
+        const KernelTable k(p);
+        EXPECT_FALSE(mapped_flat_uses_window(p)) << p.describe();
+        const FlatPunchSolution r = solve_flat_punch(
+            k, {.n = 2048, .variant = Variant::spectral, .error_estimate = false, .half_length = 1.0, .nodes = Nodes::chebyshev});
+        for (int n : {128, 256}) {
+            const FlatPunchSolution s = solve_flat_punch(
+                k, {.n = n, .variant = Variant::spectral, .error_estimate = false, .half_length = 1.0, .nodes = Nodes::sine_mapped});
+            const double dP = std::fabs(s.P_per_g / r.P_per_g - 1), de = std::fabs(s.e_over_a - r.e_over_a);
+            std::printf("  %s, N = %d: |dP|/P %.1e, |de| %.1e\n", p.describe().c_str(), n, dP, de);
+            EXPECT_LT(dP, 3e-13) << p.describe() << " n = " << n;
+            EXPECT_LT(de, 3e-13) << p.describe() << " n = " << n;
+        }
+    }
+    // Where the window stays: mu < 0.25, thin layers (the fine grid resolves eps), small kl (windowed ~1e-15 kl).
+    EXPECT_TRUE(mapped_flat_uses_window({1.8, 1.0, 0.2, 1000}));
+    EXPECT_TRUE(mapped_flat_uses_window({1.8, 0.1, 0.5, 1000}));
+    EXPECT_TRUE(mapped_flat_uses_window({1.8, 1.0, 0.5, 1}));
+    EXPECT_FALSE(mapped_flat_uses_window({1.8, 1.0, 1.0, 1}));
 }
 
 TEST(FlatPunch, ThinLayerWithAnEdgeLayerStaysOnChebyshevNodes) {

@@ -351,8 +351,11 @@ void resample_edge_rows(const KernelTable& kernel, const SineMappedGrid& g, cons
             for (int k : rows) {
                 double num_r = 0, num_c = 0, den = 0;
                 int exact = -1;
-                for (int i = 0; i < m; ++i) {
-                    if (g.x[k] == y[i]) exact = i;
+                for (int i = 0; i < m && exact < 0; ++i) {
+                    if (g.x[k] == y[i]) {
+                        exact = i;  // a node on the band's grid (x = +-1): no division by zero
+                        break;
+                    }
                     const double t = lambda[i] / (g.x[k] - y[i]);
                     num_r += t * R[i], num_c += t * C[i], den += t;
                 }
@@ -376,6 +379,13 @@ bool has_windowed_term(const LayerParameters& p) {
     for (const ViscousTerm& t : p.terms())
         if (t.mu < separable_mu_min) return true;
     return false;
+}
+
+bool mapped_flat_uses_window(const LayerParameters& p, double l) {
+    if (!has_windowed_term(p)) return false;
+    const double mu = p.smallest_mu() / l;
+    return mu < mapped_separable_mu_min || p.eps / l < fine_grid_eps_max ||
+           std::exp(2.0 / mu) > mapped_separable_noise_ratio * p.total_kl();
 }
 
 namespace {
@@ -451,7 +461,7 @@ Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, 
     require_zone(kernel, l);
     const LayerParameters& p = kernel.parameters();
     const int m = mapped_fine_grid_size(n, p, l);
-    const bool windowed = has_windowed_term(p);
+    const bool windowed = mapped_flat_uses_window(p, l);
     // A spectrum in one pass: summed log coefficients (separable) or summed fine-grid samples (windowed).
     return mapped_flat_punch_matrix_of(kernel, n, l, beta, m, windowed);
 }

@@ -13,6 +13,16 @@ namespace punchkit {
 inline constexpr double separable_mu_min = 1.0;
 /// Whether a term of the layer (any, for a spectrum) needs the windowed split (mu < separable_mu_min).
 bool has_windowed_term(const LayerParameters& p);
+/// The sine-mapped flat punch keeps the separable split below mu = 1 where it is the more accurate of the two: its
+/// rounding grows like 1e-16 e^{2 l/mu} (the log coefficient kl e^{w/mu} and the cancelling regular part; measured
+/// at eps = 1, kl = 1e3, n = 128 ... 384: 1e-15 at mu = 0.5, 3e-14 at 0.3, 5e-13 at 0.25, 1e-11 at 0.2), while the
+/// windowed split's solutions carry ~1e-15 kl (its edge rows' fine-grid samples are kl-sized; 1e-12 ... 6e-11 at
+/// kl = 1e3, mu = 0.3 ... 0.99, and ~1e-9 at kl = 1e4, against ~1e-13 separable). So the separable split is kept
+/// while e^{2 l/mu} <= mapped_separable_noise_ratio * sum kl, mu/l >= mapped_separable_mu_min (the regular part's
+/// series stays accurate for |w/mu| <= 8) and eps/l >= fine_grid_eps_max (thinner layers need the windowed scheme's
+/// fine grid); below, the windowed split (docs/method.md, section 6).
+inline constexpr double mapped_separable_mu_min = 0.25, mapped_separable_noise_ratio = 10.0;
+bool mapped_flat_uses_window(const LayerParameters& p, double half_length = 1.0);
 /// Thin layers (eps/l < fine_grid_eps_max, Chebyshev nodes): the regular part R of the kernel is analytic only
 /// in |Im w| < ~2 eps, so its Gauss–Chebyshev rule on the n nodes errs like exp(-4 n eps) (9e-4 at eps = 0.01,
 /// n = 256, measured). It is then integrated against the degree-(n-1) interpolant of Phi on a fine grid of
