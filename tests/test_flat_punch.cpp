@@ -304,8 +304,10 @@ TEST(FlatPunch, WindowedSplitOnSineMappedNodesResolvesTheEdgeLayer) {
         const double dP = std::fabs(s.P_per_g / r.P_per_g - 1), de = std::fabs(s.e_over_a - r.e_over_a);
         std::printf("  %s: |dP|/P %.1e, |de| %.1e (Chebyshev nodes at N = 256: %.1e, %.1e)\n", p.describe().c_str(), dP,
                     de, std::fabs(c.P_per_g / r.P_per_g - 1), std::fabs(c.e_over_a - r.e_over_a));
-        EXPECT_LT(dP, 2e-11) << p.describe();  // measured 2e-13 ... 5e-12: a floor ~1e-15 kl (docs/method.md §6)
-        EXPECT_LT(de, 2e-11) << p.describe();
+        // measured 9e-15 ... 3.8e-14; 2e-13 ... 5e-12 (a floor ~1e-15 kl) while the force and moment took the Lobatto rule
+        // instead of the fine grid's integral of the interpolant the matrix integrates (sine_mapped_flat_punch_quadrature)
+        EXPECT_LT(dP, 2e-13) << p.describe();
+        EXPECT_LT(de, 2e-13) << p.describe();
     }
 }
 

@@ -26,11 +26,11 @@ double FlatPunchSolution::pressure(double x) const {
 
 namespace {
 
-// Nodal Phi at g = 1 on nodes x with weights w (int phi dxi = sum w_j Phi_j), the Chebyshev
-// coefficients (in the scheme's variable) of the normalized Phi: the solution's derived quantities.
+// Nodal Phi at g = 1 with the weights of int phi dxi = sum w_j Phi_j and int phi xi dxi = sum wx_j Phi_j, the
+// Chebyshev coefficients (in the scheme's variable) of the normalized Phi: the solution's derived quantities.
 struct Nodal {
     Eigen::VectorXd phi;
-    std::vector<double> x, w;
+    std::vector<double> w, wx;
     double rcond = 0;
 };
 
@@ -43,7 +43,7 @@ FlatPunchSolution from_nodal(const KernelTable& kernel, int n, Variant variant, 
     s.variant = variant;
     s.condition_estimate = d.rcond;
     double P = 0.0, moment = 0.0;
-    for (int j = 0; j < n; ++j) P += d.w[j] * d.phi(j), moment += d.w[j] * d.phi(j) * d.x[j];
+    for (int j = 0; j < n; ++j) P += d.w[j] * d.phi(j), moment += d.wx[j] * d.phi(j);
     s.P_per_g = P;
     s.e_over_a = moment / P;
     s.Phi_series.coefficients = coefficients(d.phi / P);
@@ -70,8 +70,8 @@ FlatPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant, 
         const detail::DenseLU lu(sine_mapped_flat_punch_matrix(kernel, n, l, beta));
         d.phi = lu.solve(Eigen::VectorXd::Ones(n));  // g = 1
         d.rcond = lu.rcond();
-        d.x = g.x;
-        for (int j = 0; j < n; ++j) d.w.push_back(g.density_weight(j));
+        NodalQuadrature q = sine_mapped_flat_punch_quadrature(kernel, n, l, beta);  // consistent with the matrix
+        d.w = std::move(q.weight), d.wx = std::move(q.moment);
         FlatPunchSolution s = from_nodal(kernel, n, variant, d, [&g](const Eigen::VectorXd& v) {
             return chebyshev_coefficients_of_legendre_interpolant(g, v);
         });
@@ -83,8 +83,8 @@ FlatPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant, 
     const detail::DenseLU lu(flat_punch_matrix(kernel, n, variant, l));
     d.phi = lu.solve(Eigen::VectorXd::Constant(n, static_cast<double>(n)));  // g = 1
     d.rcond = lu.rcond();
-    d.x = chebyshev_nodes(n);
     d.w.assign(n, M_PI / n);  // Gauss–Chebyshev, exact for the interpolant
+    for (double x : chebyshev_nodes(n)) d.wx.push_back(x * M_PI / n);
     FlatPunchSolution s = from_nodal(kernel, n, variant, d, nodal_chebyshev);
     s.scheme = singular_scheme(variant, kernel.parameters(), l, Nodes::chebyshev);
     return s;

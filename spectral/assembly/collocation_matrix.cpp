@@ -467,6 +467,23 @@ Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, 
 }
 
 
+NodalQuadrature sine_mapped_flat_punch_quadrature(const KernelTable& kernel, int n, double l, double beta) {
+    const std::shared_ptr<const SineMappedGrid> grid = sine_mapped_grid(n, beta);
+    NodalQuadrature r;
+    if (!mapped_flat_uses_window(kernel.parameters(), l)) {
+        for (int j = 0; j < n; ++j) r.weight.push_back(grid->density_weight(j)), r.moment.push_back(grid->density_weight(j) * grid->x[j]);
+        return r;
+    }
+    const int m = mapped_fine_grid_size(n, kernel.parameters(), l);
+    const std::shared_ptr<const Eigen::MatrixXd> I = lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
+    Eigen::VectorXd xf(m);
+    for (int q = 0; q < m; ++q) xf(q) = std::cos(M_PI * (q + 0.5) / m);
+    const Eigen::VectorXd w = (M_PI / m) * I->colwise().sum().transpose(), wx = (M_PI / m) * (I->transpose() * xf);
+    r.weight.assign(w.data(), w.data() + n);
+    r.moment.assign(wx.data(), wx.data() + n);
+    return r;
+}
+
 namespace {
 // Windowed split (mu < 1): D_kj = (1/2) h'_j C_kj - (1/m) sum_q c'_kq ell_j(x_q), the exact Cauchy part of -ln|v| in c
 // and the rest on the fine grid (windowed_derivative_row_samples), as windowed_sine_mapped_flat_punch_matrix.

@@ -53,6 +53,17 @@ Eigen::MatrixXd flat_punch_matrix(const KernelTable& kernel, int n, Variant vari
 /// With beta > 0 the nodes are c_k of the stretched map (EdgeMap) and column j carries h'(c_j).
 Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, double half_length = 1.0,
                                               double beta = 0.0);
+/// The quadrature of int phi dxi and int phi xi dxi (xi in the zone's variable) over the nodal Phi that is consistent
+/// with sine_mapped_flat_punch_matrix: with the separable split its Lobatto rule (the matrix's Nystrom weights), with
+/// the windowed split the fine grid's exact integral of the interpolant the matrix integrates, (pi/m) sum_q
+/// ell_j(x_q) (times x_q). The Lobatto rule is not exact for that interpolant when the map is stretched (beta > 0):
+/// the force then answered to the matrix's edge modes (its condition for P 1e5 against 2e2, measured at eps = 1,
+/// mu = 0.1, kl = 1e3, n = 256), whose rounding moved P by ~1e-15 kl (4.3e-12 there; 3.8e-15 with these weights).
+struct NodalQuadrature {
+    std::vector<double> weight, moment;
+};
+NodalQuadrature sine_mapped_flat_punch_quadrature(const KernelTable& kernel, int n, double half_length = 1.0,
+                                                  double beta = 0.0);
 /// The x-derivative of the same equation at the m collocation points of sine_mapped_derivative_rows
 /// (contact zone [-1, 1]): the m x n matrix D with sum_j D_kj Phi_j = d/dx (1/pi) int phi K dxi at x_k.
 /// With K = a(w) ln|w| + R(w), a = kl e^{w/mu} - 1 - kl, w = xi - x:
