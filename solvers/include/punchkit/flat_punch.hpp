@@ -20,13 +20,17 @@ namespace punchkit {
 struct FlatPunchOptions {
     int n = 64;                          ///< collocation points, 2 <= n <= max_n
     Variant variant = Variant::spectral;
-    bool error_estimate = true;          ///< also solve at n/2 (sine-mapped nodes, n >= 16: 3n/4) and report the difference
+    bool error_estimate = true;          ///< also solve at 3n/4 (n >= 16, spectral variant with automatic or sine-mapped nodes) or n/2 and report the difference
     double half_length = 1.0;            ///< contact zone half-length l in (0, 1] (unilateral solver)
     Nodes nodes = Nodes::automatic;      ///< spectral variant: Chebyshev or sine-mapped collocation
     /// solve_*_to_tolerance: called after each n with that n and its error estimate (e.g. a progress line)
     std::function<void(int n, double estimate)> progress{};
     static constexpr int max_n = punchkit::largest_n;  // 134 MB matrix, ~20 s LU on 2 cores
 };
+
+/// The least error_P and error_e a flat-punch estimate reports: P and e carry up to 1.2e-13 of rounding (measured on
+/// the accuracy map, docs/method.md section 6), which two agreeing solves cannot rule out.
+inline constexpr double flat_rounding_floor = 1e-13;
 
 struct FlatPunchSolution {
     LayerParameters parameters;
@@ -41,8 +45,8 @@ struct FlatPunchSolution {
     double sif_right = 0;       ///< Phi(+1) normalized likewise
     double min_Phi = 0;         ///< min over [-1, 1] of the normalized Phi (< 0: tension, lift-off)
     double error_estimate = 0;  ///< max of the three below (NaN if not computed)
-    double error_P = 0;         ///< |P(n) - P(n/2)|/P (sine-mapped nodes: 2 |P(n) - P(3n/4)|/P)
-    double error_e = 0;         ///< |e(n) - e(n/2)|/a (likewise)
+    double error_P = 0;         ///< 2 |P(n) - P(3n/4)|/P (paper variant, forced Chebyshev nodes: |P(n) - P(n/2)|/P), >= flat_rounding_floor
+    double error_e = 0;         ///< 2 |e(n) - e(3n/4)|/a (likewise), >= flat_rounding_floor
     double error_Phi = 0;       ///< max over 65 points of |Phi_n - Phi_{n/2}| (normalized Phi; edges included; likewise)
     double condition_estimate = 0;  ///< reciprocal condition estimate of the collocation matrix (LU)
     /// The normalized Phi = p(x) sqrt(1 - x^2) as a Chebyshev series in x (Chebyshev nodes) or in the mapped
