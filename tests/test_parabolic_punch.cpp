@@ -262,7 +262,7 @@ TEST(ParabolicPunch, SineMappedNodesResolveTheEdgeLayer) {
         };
         std::printf("  %s: sine-mapped n = %d: %.1e, its estimate %.1e (Chebyshev nodes n = 128: %.1e; reference "
                     "estimate %.1e)\n", c.p.describe().c_str(), c.n, worst(m), m.error_estimate, worst(coarse), r.error_estimate);
-        EXPECT_LT(r.error_estimate, 1e-13);
+        EXPECT_LE(r.error_estimate, parabolic_rounding_floor);
         EXPECT_LT(worst(m), c.tol);
         EXPECT_GT(m.error_estimate, worst(m));  // honest: not below the error
         EXPECT_LT(m.error_estimate, 1e-9);  // and useful (N vs N/2 alone: up to 1e-4 here)

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <string>
 
 #include "punchkit/errors.hpp"
@@ -69,8 +68,10 @@ ParabolicPunchSolution solve_parabolic_punch(const KernelTable& kernel, const Pa
                 return 1.0;
             }
         };
-        // Never below rounding (one unit of double precision): equal digits at n and n/2 do not make it exact.
-        const double d_half = std::max(change_at(coarse), std::numeric_limits<double>::epsilon());
+        // Never below the rounding of the solution (parabolic_rounding_floor): equal digits at n and n/2 do not make
+        // it exact (errors at rounding level up to 2.9e-13 on the accuracy map, where one unit of double precision was
+        // the floor and the estimate fell below the error in 37 of 135 cases).
+        const double d_half = std::max(change_at(coarse), parabolic_rounding_floor);
         s.error_estimate = d_half;
         if (s.Phi_series.basis == Series::Basis::mapped_chebyshev && opt.n >= 16) {
             // The mapped scheme converges so fast that the change from n/2 (the error at n/2) overstates the
@@ -82,7 +83,7 @@ ParabolicPunchSolution solve_parabolic_punch(const KernelTable& kernel, const Pa
             // 0.25, mu = 0.1, kl = 1e3: errors 1.4e-7, 1.3e-8, 1.1e-8, 2.9e-10 at n = 48, 64, 72, 80, where the
             // extrapolation gave 1.6e-9, 4.6e-10, 5.3e-12): there the change from 3n/4 itself.
             const double d_tq = change_at(3 * opt.n / 4);
-            const double floor = 5e-17 * (1.0 + kernel.parameters().total_kl());
+            const double floor = std::max(5e-17 * (1.0 + kernel.parameters().total_kl()), parabolic_rounding_floor);
             const bool regular = !has_windowed_term(kernel.parameters());
             const double extrapolated = regular ? 10.0 * d_tq * d_tq / d_half : d_tq;
             s.error_estimate = d_tq < d_half ? std::max(extrapolated, floor) : std::max(d_tq, d_half);

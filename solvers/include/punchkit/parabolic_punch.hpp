@@ -36,6 +36,10 @@ struct ParabolicPunchOptions {
     static constexpr int max_n = punchkit::largest_n;
 };
 
+/// The least error_estimate a parabolic-punch estimate reports: a, gamma, e and g carry up to 2.9e-13 of rounding
+/// (measured on the accuracy map at N = 128, docs/accuracy-map/), which two agreeing solves cannot rule out.
+inline constexpr double parabolic_rounding_floor = 3e-13;
+
 struct ParabolicPunchSolution {
     LayerParameters parameters;
     int n = 0;
@@ -53,7 +57,8 @@ struct ParabolicPunchSolution {
     double e = 0;        ///< e sqrt(Theta_f/(P R))
     double g = 0;        ///< g sqrt(Theta_f R/P)
     /// max relative change of a, gamma, e, g between n and n/2 (gamma and e relative to max(|value|, 1e-3 a):
-    /// they vanish for a symmetric contact); sine-mapped nodes: from the changes from n/2 and 3n/4 (docs/method.md §4)
+    /// they vanish for a symmetric contact); sine-mapped nodes: from the changes from n/2 and 3n/4 (docs/method.md §4);
+    /// at least parabolic_rounding_floor
     double error_estimate = 0;
     /// Phi(x) = p(x) sqrt(1 - x^2) with p = q a/P (zero at both edges), as a Chebyshev series in x
     /// (orthogonal-polynomial method: phi = sum phi_n u_n gives Phi = sum phi_n (T_{n-1} - T_{n+1})/sqrt(2 pi))
