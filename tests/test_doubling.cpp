@@ -20,7 +20,8 @@ struct FakeSolution {
 };
 
 // Runs the doubling over a table n -> estimate; returns the solution and the n's tried.
-std::pair<FakeSolution, std::vector<int>> run(const std::map<int, double>& estimates, int n0, double tol, int max_n = 4096) {
+std::pair<FakeSolution, std::vector<int>> run(const std::map<int, double>& estimates, int n0, double tol, int max_n = 4096,
+                                              double floor = 0.0) {
     std::vector<int> tried;
     FakeOptions o;
     o.n = n0;
@@ -31,7 +32,7 @@ std::pair<FakeSolution, std::vector<int>> run(const std::map<int, double>& estim
             tried.push_back(opt.n);
             return FakeSolution{opt.n, estimates.at(opt.n)};
         },
-        [](const FakeSolution& f) { return f.error_estimate; });
+        [](const FakeSolution& f) { return f.error_estimate; }, floor);
     return {s, tried};
 }
 
@@ -62,4 +63,16 @@ TEST(Doubling, StopsAtTheRoundingFloorAndAtMaxN) {
     const auto [t, tried_t] = run(floor, 16, 1e-16, 64);
     EXPECT_EQ(tried_t.back(), 64);
     EXPECT_EQ(run(floor, 16, 1e-10).first.n, 32);  // met: the first n that meets it
+}
+
+TEST(Doubling, StopsWhereTheEstimateReachesTheSolversFloor) {
+    // A solver whose estimates never go below its rounding floor (1e-13): a tolerance below it is out of reach, so the
+    // doubling stops at the first n at the floor instead of running four more (measured before: parabolic punch,
+    // eps = 0.25, mu = 1, kl = 1e4, --tol 1e-13 from n = 32 went on to n = 2048, 5.6 s, for the same 3e-13).
+    const std::map<int, double> e{{32, 1e-6}, {64, 1e-10}, {128, 1e-13}, {256, 1e-13}, {512, 1e-13}, {1024, 1e-13}, {2048, 1e-13}};
+    const auto [s, tried] = run(e, 32, 1e-14, 4096, 1e-13);
+    EXPECT_EQ(tried, (std::vector<int>{32, 64, 128}));
+    EXPECT_EQ(s.n, 128);
+    EXPECT_EQ(run(e, 32, 1e-14).second.back(), 2048);  // without the floor: the stall rule, four doublings later
+    EXPECT_EQ(run(e, 32, 1e-9, 4096, 1e-13).first.n, 64);  // a reachable tolerance: as before
 }

@@ -6,7 +6,8 @@
 // pre-asymptotic estimates do rise for two doublings before they fall (measured: parabolic punch at
 // eps = 0.01, mu = 1, kl = 1000 from n = 32: 1.2, 1.4, 6.5, 0.62, 1.3e-4), and the edge-layer scheme's
 // rounding floor gives way to Chebyshev nodes three doublings later (kl/mu = 1e4: 5e-13 from n = 128 to 512, 2e-14 at 2048). Returns the solution with the
-// smallest error(). A NumericalFailure below the last n only moves on to 2n.
+// smallest error(). A NumericalFailure below the last n only moves on to 2n. floor: the least error() the solver
+// reports (its rounding floor); a tolerance below it is out of reach, so the doubling stops where error() reaches it.
 #include <algorithm>
 #include <limits>
 #include <optional>
@@ -16,7 +17,7 @@
 namespace punchkit::detail {
 
 template <class Options, class Solve, class Error>
-auto solve_doubling_n(Options o, double tolerance, int max_n, Solve solve, Error error) {
+auto solve_doubling_n(Options o, double tolerance, int max_n, Solve solve, Error error, double floor = 0.0) {
     require_positive("tol", tolerance);
     o.error_estimate = true;
     o.n = std::max(o.n, 4);
@@ -33,7 +34,7 @@ auto solve_doubling_n(Options o, double tolerance, int max_n, Solve solve, Error
             if (s.error_estimate < lowest_estimate / 1.5) lowest_estimate = s.error_estimate, stalls = 0;
             else ++stalls;
             if (!best || e < best_error) best_error = e, best = std::move(s);  // NaN errors too: never empty
-            if (stalls >= 4) return *best;
+            if (stalls >= 4 || e <= floor) return *best;
         } catch (const NumericalFailure&) {
             if (last && !best) throw;
         }

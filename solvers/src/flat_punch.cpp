@@ -134,7 +134,7 @@ FlatPunchSolution solve_flat_punch_to_tolerance(const KernelTable& kernel, doubl
                                                 int max_n) {
     return detail::solve_doubling_n(
         o, tolerance, max_n, [&kernel](const FlatPunchOptions& opt) { return solve_flat_punch(kernel, opt); },
-        [](const FlatPunchSolution& s) { return std::max(s.error_P, s.error_e); });
+        [](const FlatPunchSolution& s) { return std::max(s.error_P, s.error_e); }, flat_rounding_floor);
 }
 
 }  // namespace punchkit

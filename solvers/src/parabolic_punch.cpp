@@ -42,6 +42,12 @@ ParabolicPunchSolution solve_once(const KernelTable& kernel, int n, Variant vari
 
 }  // namespace
 
+namespace {
+// The sine-mapped estimate's floor: the rounding of the solution, and of the kl-sized kernel, 5e-17 (1 + kl) (measured:
+// up to 2.5e-13 at kl = 1e4, N = 128, 9.5e-14 at N = 192).
+double mapped_estimate_floor(const LayerParameters& p) { return std::max(5e-17 * (1.0 + p.total_kl()), parabolic_rounding_floor); }
+}  // namespace
+
 ParabolicPunchSolution solve_parabolic_punch(const KernelTable& kernel, const ParabolicPunchOptions& opt) {
     if (opt.n < 2 || opt.n > ParabolicPunchOptions::max_n)
         throw InvalidParameter("n", opt.n, "an integer in [2, " + std::to_string(ParabolicPunchOptions::max_n) + "]");
@@ -83,7 +89,7 @@ ParabolicPunchSolution solve_parabolic_punch(const KernelTable& kernel, const Pa
             // 0.25, mu = 0.1, kl = 1e3: errors 1.4e-7, 1.3e-8, 1.1e-8, 2.9e-10 at n = 48, 64, 72, 80, where the
             // extrapolation gave 1.6e-9, 4.6e-10, 5.3e-12): there the change from 3n/4 itself.
             const double d_tq = change_at(3 * opt.n / 4);
-            const double floor = std::max(5e-17 * (1.0 + kernel.parameters().total_kl()), parabolic_rounding_floor);
+            const double floor = mapped_estimate_floor(kernel.parameters());
             const bool regular = !has_windowed_term(kernel.parameters());
             const double extrapolated = regular ? 10.0 * d_tq * d_tq / d_half : d_tq;
             s.error_estimate = d_tq < d_half ? std::max(extrapolated, floor) : std::max(d_tq, d_half);
@@ -96,7 +102,7 @@ ParabolicPunchSolution solve_parabolic_punch_to_tolerance(const KernelTable& ker
                                                           ParabolicPunchOptions o, int max_n) {
     return detail::solve_doubling_n(
         o, tolerance, max_n, [&kernel](const ParabolicPunchOptions& opt) { return solve_parabolic_punch(kernel, opt); },
-        [](const ParabolicPunchSolution& s) { return s.error_estimate; });
+        [](const ParabolicPunchSolution& s) { return s.error_estimate; }, mapped_estimate_floor(kernel.parameters()));
 }
 
 }  // namespace punchkit
