@@ -40,9 +40,6 @@ ParabolicPunchSolution solve_once(const KernelTable& kernel, int n, Variant vari
     return solve_parabolic_orthogonal(kernel, n, variant, indentation);
 }
 
-}  // namespace
-
-namespace {
 // The sine-mapped estimate's floor: the rounding of the solution, and of the kl-sized kernel, 5e-17 (1 + kl) (measured:
 // up to 2.5e-13 at kl = 1e4, N = 128, 9.5e-14 at N = 192).
 double mapped_estimate_floor(const LayerParameters& p) { return std::max(5e-17 * (1.0 + p.total_kl()), parabolic_rounding_floor); }

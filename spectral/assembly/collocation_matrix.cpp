@@ -351,7 +351,7 @@ void resample_edge_rows(const KernelTable& kernel, const SineMappedGrid& g, cons
             for (int k : rows) {
                 double num_r = 0, num_c = 0, den = 0;
                 int exact = -1;
-                for (int i = 0; i < m && exact < 0; ++i) {
+                for (int i = 0; i < m; ++i) {
                     if (g.x[k] == y[i]) {
                         exact = i;  // a node on the band's grid (x = +-1): no division by zero
                         break;
@@ -476,9 +476,9 @@ NodalQuadrature sine_mapped_flat_punch_quadrature(const KernelTable& kernel, int
     }
     const int m = mapped_fine_grid_size(n, kernel.parameters(), l);
     const std::shared_ptr<const Eigen::MatrixXd> I = lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
-    Eigen::VectorXd xf(m);
-    for (int q = 0; q < m; ++q) xf(q) = std::cos(M_PI * (q + 0.5) / m);
-    const Eigen::VectorXd w = (M_PI / m) * I->colwise().sum().transpose(), wx = (M_PI / m) * (I->transpose() * xf);
+    const std::vector<double> x = chebyshev_nodes(m);  // the fine grid of the matrix's rows
+    const Eigen::VectorXd w = (M_PI / m) * I->colwise().sum().transpose(),
+                          wx = (M_PI / m) * (I->transpose() * Eigen::Map<const Eigen::VectorXd>(x.data(), m));
     r.weight.assign(w.data(), w.data() + n);
     r.moment.assign(wx.data(), wx.data() + n);
     return r;

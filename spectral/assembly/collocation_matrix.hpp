@@ -16,8 +16,8 @@ bool has_windowed_term(const LayerParameters& p);
 /// The sine-mapped flat punch keeps the separable split below mu = 1 where it is the more accurate of the two: its
 /// rounding grows like 1e-16 e^{2 l/mu} (the log coefficient kl e^{w/mu} and the cancelling regular part; measured
 /// at eps = 1, kl = 1e3, n = 128 ... 384: 1e-15 at mu = 0.5, 3e-14 at 0.3, 5e-13 at 0.25, 1e-11 at 0.2), while the
-/// windowed split's solutions carry ~1e-15 kl (its edge rows' fine-grid samples are kl-sized; 1e-12 ... 6e-11 at
-/// kl = 1e3, mu = 0.3 ... 0.99, and ~1e-9 at kl = 1e4, against ~1e-13 separable). So the separable split is kept
+/// windowed split's grows with kl (with the consistent force, sine_mapped_flat_punch_quadrature: ~5e-14 at kl = 1e3,
+/// up to 1.2e-12 at kl = 1e4, mu = 0.3, against ~1e-13 separable). So the separable split is kept
 /// while e^{2 l/mu} <= mapped_separable_noise_ratio * sum kl, mu/l >= mapped_separable_mu_min (the regular part's
 /// series stays accurate for |w/mu| <= 8) and eps/l >= fine_grid_eps_max (thinner layers need the windowed scheme's
 /// fine grid); below, the windowed split (docs/method.md, section 6).
