@@ -49,6 +49,7 @@ add_library(punchkit
   spectral/core/schemes.cpp
   spectral/detail/threading.cpp
   spectral/detail/gsl_calls.cpp
+  spectral/detail/openblas.cpp
   spectral/kernel/layer_symbol.cpp
   spectral/kernel/closed_forms.cpp
   spectral/kernel/elastic_table.cpp

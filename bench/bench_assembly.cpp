@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <string>
 
 #include "quadrature/src/adaptive_coefficients.hpp"
 #include "spectral/bases/chebyshev.hpp"
@@ -166,6 +167,54 @@ void BM_ParabolicEdgeLayerSolve(benchmark::State& state) {
 BENCHMARK(BM_ParabolicEdgeLayerSolve)
     ->Args({0, 1024})->Args({0, 2048})->Args({1, 128})->Args({1, 192})
     ->Unit(benchmark::kMillisecond);
+
+// Issue 13's hard region (slow motion, mu < 1): a whole solve at the automatic scheme (no error estimate; set-ups
+// cached after the first iteration), one thread. Arg: case index. Counter error: worst relative error (flat: P, and
+// e absolute; parabolic: a, g relative, gamma, e relative to max(|v|, 1e-3 a)) against the Chebyshev-node solution
+// at n = 2048 (an independent discretization; docs/method.md section 6).
+// Run: OMP_NUM_THREADS=1 ./build/bench/bench_assembly --benchmark_filter=HardRegion --benchmark_repetitions=5
+const std::vector<LayerParameters> hard_cases{
+    {1.8, 0.25, 0.1, 1e3}, {1.8, 1.0, 0.03, 1e3}, {1.8, 0.25, 0.3, 1e3}, {1.8, 0.05, 0.1, 1e2}};
+const KernelTable& hard_kernel(int i) {
+    static std::map<int, KernelTable> cache;
+    auto it = cache.find(i);
+    if (it == cache.end()) it = cache.emplace(i, KernelTable(hard_cases[i])).first;
+    return it->second;
+}
+std::string hard_label(int i) {
+    const LayerParameters& p = hard_cases[i];
+    return "eps=" + std::to_string(p.eps).substr(0, 4) + " mu=" + std::to_string(p.mu).substr(0, 4) +
+           " kl=" + std::to_string(static_cast<int>(p.kl));
+}
+void BM_HardRegionFlatSolve(benchmark::State& state) {
+    const int i = static_cast<int>(state.range(0)), n = static_cast<int>(state.range(1));
+    const KernelTable& k = hard_kernel(i);
+    const FlatPunchOptions o{.n = n, .variant = Variant::spectral, .error_estimate = false};
+    FlatPunchSolution s = solve_flat_punch(k, o);
+    for (auto _ : state) benchmark::DoNotOptimize(s = solve_flat_punch(k, o));
+    const FlatPunchSolution r =
+        solve_flat_punch(k, {.n = 2048, .variant = Variant::spectral, .error_estimate = false, .nodes = Nodes::chebyshev});
+    state.counters["error"] = std::max(std::fabs(s.P_per_g / r.P_per_g - 1), std::fabs(s.e_over_a - r.e_over_a));
+    state.SetLabel(hard_label(i));
+}
+BENCHMARK(BM_HardRegionFlatSolve)->ArgsProduct({{0, 1, 2, 3}, {256}})->Unit(benchmark::kMillisecond)
+    ->ComputeStatistics("min", min_of);
+void BM_HardRegionParabolicSolve(benchmark::State& state) {
+    const int i = static_cast<int>(state.range(0)), n = static_cast<int>(state.range(1));
+    const KernelTable& k = hard_kernel(i);
+    const ParabolicPunchOptions o{.n = n, .variant = Variant::spectral, .error_estimate = false};
+    ParabolicPunchSolution s = solve_parabolic_punch(k, o);
+    for (auto _ : state) benchmark::DoNotOptimize(s = solve_parabolic_punch(k, o));
+    const ParabolicPunchSolution r = solve_parabolic_punch(
+        k, {.n = 2048, .variant = Variant::spectral, .error_estimate = false, .nodes = Nodes::chebyshev});
+    const double v = 1e-3 * r.a;
+    state.counters["error"] = std::max({std::fabs(s.a / r.a - 1), std::fabs(s.g / r.g - 1),
+                                        std::fabs(s.gamma - r.gamma) / std::max(std::fabs(r.gamma), v),
+                                        std::fabs(s.e - r.e) / std::max(std::fabs(r.e), v)});
+    state.SetLabel(hard_label(i));
+}
+BENCHMARK(BM_HardRegionParabolicSolve)->ArgsProduct({{0, 1, 2, 3}, {256}})->Unit(benchmark::kMillisecond)
+    ->ComputeStatistics("min", min_of);
 
 // Filling a fresh 1024 x 1024 matrix with glibc's default large-block policy (128 KiB threshold:
 // mmap per block, fresh pages each time) against reuse_large_allocations() (memory.hpp).

@@ -1,56 +1,16 @@
 #include "solvers/src/dense_lu.hpp"
-
-#include <omp.h>
+#include "spectral/detail/openblas.hpp"
 
 #include <Eigen/LU>
 #include <cstddef>
 #include <limits>
-#include <mutex>
-#include <optional>
 #include <stdexcept>
 #include <vector>
 
-#ifdef PUNCHKIT_LAPACK_LIBRARY_PATH
-#include <dlfcn.h>
-#endif
-
 namespace punchkit::detail {
 
-namespace {
-
-// The Fortran LAPACK symbols, resolved from OpenBLAS; character arguments carry their hidden lengths
-// (gfortran convention), which the C implementations in OpenBLAS ignore.
-struct Lapack {
-    void (*getrf)(const int* m, const int* n, double* a, const int* lda, int* ipiv, int* info) = nullptr;
-    void (*getrs)(const char* trans, const int* n, const int* nrhs, const double* a, const int* lda, const int* ipiv,
-                  double* b, const int* ldb, int* info, std::size_t trans_len) = nullptr;
-    void (*gecon)(const char* norm, const int* n, const double* a, const int* lda, const double* anorm, double* rcond,
-                  double* work, int* iwork, int* info, std::size_t norm_len) = nullptr;
-};
-
-// Loaded once (thread-safe); nullptr when not configured or not loadable (then Eigen is used).
-const Lapack* lapack() {
-#ifdef PUNCHKIT_LAPACK_LIBRARY_PATH
-    static const std::optional<Lapack> l = []() -> std::optional<Lapack> {
-        void* h = dlopen(PUNCHKIT_LAPACK_LIBRARY_PATH, RTLD_NOW | RTLD_LOCAL);
-        if (!h) return std::nullopt;
-        Lapack f;
-        f.getrf = reinterpret_cast<decltype(f.getrf)>(dlsym(h, "dgetrf_"));
-        f.getrs = reinterpret_cast<decltype(f.getrs)>(dlsym(h, "dgetrs_"));
-        f.gecon = reinterpret_cast<decltype(f.gecon)>(dlsym(h, "dgecon_"));
-        if (!f.getrf || !f.getrs || !f.gecon) return std::nullopt;  // the handle stays open: harmless
-        return f;
-    }();
-    return l ? &*l : nullptr;
-#else
-    return nullptr;
-#endif
-}
-
-}  // namespace
-
 struct DenseLU::Impl {
-    const Lapack* lapack = nullptr;
+    const OpenBlas* lapack = nullptr;
     // LAPACK
     Eigen::MatrixXd lu;
     std::vector<int> pivots;  // 1-based row interchanges
@@ -60,19 +20,15 @@ struct DenseLU::Impl {
     Eigen::PartialPivLU<Eigen::MatrixXd> eigen;
 };
 
-bool DenseLU::lapack_available() { return lapack() != nullptr; }
+bool DenseLU::lapack_available() { return openblas() != nullptr; }
 
 DenseLU::DenseLU(Eigen::MatrixXd a) {
     if (a.rows() != a.cols()) throw std::invalid_argument("DenseLU: the matrix is not square");
     if (a.rows() > std::numeric_limits<int>::max()) throw std::length_error("DenseLU: matrix too large");
     auto d = std::make_shared<Impl>();
-    if (a.rows() >= lapack_min_n) d->lapack = lapack();
+    if (a.rows() >= lapack_min_n) d->lapack = openblas();
     if (!d->lapack && a.rows() < serial_below_n) {
-        struct OneThread {  // the calling thread's OpenMP thread count (a per-thread setting), restored
-            int saved = omp_get_max_threads();
-            OneThread() { omp_set_num_threads(1); }
-            ~OneThread() { omp_set_num_threads(saved); }
-        } one;
+        const OneOpenMPThread one;
         d->eigen.compute(a);
     } else if (!d->lapack) {
         d->eigen.compute(a);

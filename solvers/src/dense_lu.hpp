@@ -1,7 +1,7 @@
 #pragma once
 // Private: the dense LU with partial pivoting that the solvers use (flat_punch.cpp, parabolic_punch.cpp).
 // From lapack_min_n on, when OpenBLAS was found at configure time (cmake/dense_lu.cmake), it is LAPACK's
-// dgetrf/dgetrs/dgecon from OpenBLAS, loaded on first use (dlopen: loading OpenBLAS costs ~7 ms of CPU,
+// dgetrf/dgetrs/dgecon from OpenBLAS, loaded on first use (spectral/detail/openblas.hpp; loading costs ~7 ms of CPU,
 // which a process that only solves small systems, or runs `punchkit kernel`, should not pay); below
 // that size, or without OpenBLAS, Eigen::PartialPivLU. Both factor P A = L U with the same pivoting
 // rule (largest |entry| in the column), so results agree to rounding. Measured in

@@ -11,6 +11,7 @@
 
 #include "spectral/bases/chebyshev.hpp"
 #include "spectral/detail/fftw_plan.hpp"
+#include "spectral/detail/openblas.hpp"
 #include "punchkit/errors.hpp"
 #include "spectral/detail/parallel_policy.hpp"
 #include "spectral/bases/legendre.hpp"
@@ -403,13 +404,16 @@ Eigen::MatrixXd fine_rows_on_mapped_nodes(const EdgeMap& map, const std::vector<
     for (int k = 0; k < rows; ++k)
         fill(0.5 * M_PI * (c[k] >= 0 ? map.one_minus_h(c[k]) : 2.0 - map.one_plus_h(c[k])), xf, C.col(k).data());
     // In fixed blocks of rows, each a single-threaded product: the result does not depend on the thread count
-    // (one multi-threaded product differed at rounding level between 1 and 2 threads, measured).
-    constexpr int block = 16;
+    // (one multi-threaded product differed at rounding level between 1 and 2 threads, measured). dgemm from
+    // blas_min_product multiply-adds on (below, loading OpenBLAS would cost more than it saves).
+    constexpr int block = 32;
+    constexpr double blas_min_product = 1 << 24;
+    const bool blas = static_cast<double>(rows) * m * I.cols() >= blas_min_product;
     Eigen::MatrixXd A(rows, I.cols());
 #pragma omp parallel for schedule(dynamic, 1) if (rows >= detail::parallel_min_row_n)
     for (int k0 = 0; k0 < rows; k0 += block) {
         const int b = std::min(block, rows - k0);
-        A.middleRows(k0, b).noalias() = C.middleCols(k0, b).transpose().lazyProduct(I) / m;
+        detail::product_transposed(1.0 / m, C, k0, b, I, A.middleRows(k0, b), blas);
     }
     return A;
 }

@@ -1,5 +1,6 @@
 #include "spectral/bases/windowed_log.hpp"
 
+#include <array>
 #include <cmath>
 
 #include "spectral/detail/fftw_plan.hpp"
@@ -27,7 +28,8 @@ int windowed_fine_size(int n, double mu) {
     return p;
 }
 
-WindowedLogRow::WindowedLogRow(int m) : m_(m), x_(m), psi_(m), in_(m), out_(m) {
+WindowedLogRow::WindowedLogRow(int m) : m_(m), x_(m), psi_(m), inverse_(m), in_(m), out_(m) {
+    for (int k = 1; k < m; ++k) inverse_[k] = 1.0 / k;
     for (int q = 0; q < m; ++q) {
         psi_[q] = M_PI * (q + 0.5) / m;
         x_[q] = std::cos(psi_[q]);
@@ -39,9 +41,17 @@ WindowedLogRow::WindowedLogRow(int m) : m_(m), x_(m), psi_(m), in_(m), out_(m) {
 WindowedLogRow::~WindowedLogRow() = default;
 
 const std::vector<double>& WindowedLogRow::log_row(double theta) {
+    // cos(k theta) for k = k0 + j by the addition theorem from anchors cos, sin(k0 theta) (k0 a multiple of 32) and
+    // cos, sin(j theta), j < 32: a few ulps like cos(k theta) itself (whose argument already carries k ulps), at
+    // 1/16 of the sines and cosines (the plain recurrence would lose ~k ulps).
+    constexpr int span = 32;
+    std::array<double, span> cj, sj;
+    for (int j = 0; j < span; ++j) cj[j] = std::cos(j * theta), sj[j] = std::sin(j * theta);
+    for (int k0 = 0; k0 < m_; k0 += span) {
+        const double c0 = std::cos(k0 * theta), s0 = std::sin(k0 * theta);
+        for (int j = 0, k = k0; j < span && k < m_; ++j, ++k) in_[k] = (c0 * cj[j] - s0 * sj[j]) * inverse_[k];
+    }
     in_[0] = std::log(2.0);
-    // cos(k theta) by the recurrence is cheaper than m cosines and accurate to ~k ulps; use cos directly
-    for (int k = 1; k < m_; ++k) in_[k] = std::cos(k * theta) / k;
     plan_->execute();  // out_q = ln 2 + 2 sum_k cos(k theta) cos(k psi_q)/k
     return out_;
 }

@@ -44,7 +44,7 @@ public:
 
 private:
     int m_;
-    std::vector<double> x_, psi_, in_, out_;
+    std::vector<double> x_, psi_, inverse_, in_, out_;  // inverse_[k] = 1/k
     std::unique_ptr<FftwPlan> plan_;
 };
 

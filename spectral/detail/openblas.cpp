@@ -1,0 +1,55 @@
+#include "spectral/detail/openblas.hpp"
+
+#include <omp.h>
+
+#include <limits>
+#include <optional>
+#include <stdexcept>
+
+#ifdef PUNCHKIT_LAPACK_LIBRARY_PATH
+#include <dlfcn.h>
+#endif
+
+namespace punchkit::detail {
+
+const OpenBlas* openblas() {
+#ifdef PUNCHKIT_LAPACK_LIBRARY_PATH
+    static const std::optional<OpenBlas> l = []() -> std::optional<OpenBlas> {
+        void* h = dlopen(PUNCHKIT_LAPACK_LIBRARY_PATH, RTLD_NOW | RTLD_LOCAL);
+        if (!h) return std::nullopt;
+        OpenBlas f;
+        f.gemm = reinterpret_cast<decltype(f.gemm)>(dlsym(h, "dgemm_"));
+        f.getrf = reinterpret_cast<decltype(f.getrf)>(dlsym(h, "dgetrf_"));
+        f.getrs = reinterpret_cast<decltype(f.getrs)>(dlsym(h, "dgetrs_"));
+        f.gecon = reinterpret_cast<decltype(f.gecon)>(dlsym(h, "dgecon_"));
+        if (!f.gemm || !f.getrf || !f.getrs || !f.gecon) return std::nullopt;  // the handle stays open: harmless
+        return f;
+    }();
+    return l ? &*l : nullptr;
+#else
+    return nullptr;
+#endif
+}
+
+OneOpenMPThread::OneOpenMPThread() : saved_(omp_get_max_threads()) { omp_set_num_threads(1); }
+OneOpenMPThread::~OneOpenMPThread() { omp_set_num_threads(saved_); }
+
+void product_transposed(double alpha, const Eigen::MatrixXd& a, Eigen::Index a_col, Eigen::Index r,
+                        const Eigen::MatrixXd& b, Eigen::Ref<Eigen::MatrixXd, 0, Eigen::OuterStride<>> out,
+                        bool use_blas) {
+    if (a.rows() != b.rows() || out.rows() != r || out.cols() != b.cols() || a_col + r > a.cols())
+        throw std::invalid_argument("product_transposed: operand sizes do not match");
+    const OpenBlas* blas = use_blas ? openblas() : nullptr;
+    constexpr Eigen::Index int_max = std::numeric_limits<int>::max();
+    if (!blas || a.rows() > int_max || b.cols() > int_max || out.outerStride() > int_max) {
+        out.noalias() = alpha * a.middleCols(a_col, r).transpose().lazyProduct(b);
+        return;
+    }
+    const int m = static_cast<int>(r), n = static_cast<int>(b.cols()), k = static_cast<int>(a.rows());
+    const int lda = k, ldb = k, ldc = static_cast<int>(out.outerStride());
+    const double beta = 0.0;
+    const OneOpenMPThread one;  // inside a parallel region OpenBLAS runs serially anyway; outside, make it so
+    blas->gemm("T", "N", &m, &n, &k, &alpha, a.col(a_col).data(), &lda, b.data(), &ldb, &beta, out.data(), &ldc, 1, 1);
+}
+
+}  // namespace punchkit::detail
