@@ -211,9 +211,10 @@ void BM_HardRegionParabolicSolve(benchmark::State& state) {
     state.counters["error"] = std::max({std::fabs(s.a / r.a - 1), std::fabs(s.g / r.g - 1),
                                         std::fabs(s.gamma - r.gamma) / std::max(std::fabs(r.gamma), v),
                                         std::fabs(s.e - r.e) / std::max(std::fabs(r.e), v)});
+    state.counters["error_g"] = std::fabs(s.g / r.g - 1);
     state.SetLabel(hard_label(i));
 }
-BENCHMARK(BM_HardRegionParabolicSolve)->ArgsProduct({{0, 1, 2, 3}, {256}})->Unit(benchmark::kMillisecond)
+BENCHMARK(BM_HardRegionParabolicSolve)->ArgsProduct({{0, 1, 2, 3}, {128, 256}})->Unit(benchmark::kMillisecond)
     ->ComputeStatistics("min", min_of);
 
 // Filling a fresh 1024 x 1024 matrix with glibc's default large-block policy (128 KiB threshold:

@@ -1,5 +1,7 @@
 #include <Eigen/QR>
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "punchkit/errors.hpp"
 #include "solvers/src/parabolic_schemes.hpp"
@@ -13,7 +15,8 @@ namespace punchkit {
 // Sine-mapped scheme: the x-derivative of (1/pi) int phi K dxi = g0 + gamma x - x^2/2 at the m ~ 1.5 n
 // Gauss–Legendre points in c (sine_mapped_derivative_matrix), solved in the least-squares sense (pivoted Householder
 // QR) for the unknowns Phi(x_j) at the interior Gauss–Lobatto nodes (Phi(+-1) = 0, eq 4.9) and gamma; g0 from
-// the undifferentiated equation, averaged over the nodes with the weight of int phi (no edge values involved).
+// the undifferentiated equation, averaged over (every stride-th of) the nodes with the weight of int phi (no edge
+// values involved).
 // Square collocation (m = n - 1) stalls at 1.6e-10 at n = 128, kl/mu = 1e4; the oversampled system reaches
 // 1.6e-13 there (measured against the orthogonal-polynomial method at n = 2048).
 ParabolicPunchSolution solve_parabolic_mapped(const KernelTable& kernel, int n, bool indentation) {
@@ -46,10 +49,17 @@ ParabolicPunchSolution solve_parabolic_mapped(const KernelTable& kernel, int n, 
     s.e_over_a = moment / P;
     s.rho_g0 = std::nan("");
     if (indentation) {
-        const Eigen::VectorXd lhs = sine_mapped_flat_punch_matrix(kernel, n, 1.0, beta) * phi;
+        // With the windowed split every row costs m kernel samples: every stride-th node (32 rows) is enough, g0 is
+        // superconvergent (against Chebyshev n = 2048 at n = 128, 256, mu = 0.03 ... 0.3: g to 1e-15 … 6e-15
+        // with 32 rows as with all n, BM_HardRegionParabolicSolve; the solve at mu = 0.1, n = 256 210 -> 140 ms).
+        const int stride = mapped_flat_uses_window(kernel.parameters()) ? std::max(1, n / 32) : 1;
+        std::vector<int> at;
+        for (int j = stride / 2; j < n; j += stride) at.push_back(j);
+        const Eigen::VectorXd lhs = sine_mapped_flat_punch_rows(kernel, n, at, 1.0, beta) * phi;
         double sum = 0.0, weight = 0.0;
-        for (int j = 0; j < n; ++j) {
-            sum += g.density_weight(j) * (lhs(j) - s.rho_gamma * g.x[j] + 0.5 * g.x[j] * g.x[j]);
+        for (std::size_t r = 0; r < at.size(); ++r) {
+            const int j = at[r];
+            sum += g.density_weight(j) * (lhs(r) - s.rho_gamma * g.x[j] + 0.5 * g.x[j] * g.x[j]);
             weight += g.density_weight(j);
         }
         s.rho_g0 = sum / weight;

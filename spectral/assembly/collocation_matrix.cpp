@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "spectral/bases/chebyshev.hpp"
@@ -26,6 +27,14 @@ namespace {
 int power_of_two_at_least(double m) {
     int p = 64;
     while (p < m) p *= 2;
+    return p;
+}
+// The least 2^k {1, 5/4, 3/2, 7/4} (k >= 6) >= m: FFT-friendly (FFTW's codelets for 5 and 7), few distinct sizes for the
+// caches keyed by it, at most 25% above m (a power of two: up to 100%, and the fine grid's cost is linear in it).
+int quarter_octave_at_least(double m) {
+    const int p = power_of_two_at_least(m);
+    for (int q : {p * 5 / 8, p * 3 / 4, p * 7 / 8})
+        if (q >= std::max(m, 64.0)) return q;
     return p;
 }
 }  // namespace
@@ -369,11 +378,11 @@ void resample_edge_rows(const KernelTable& kernel, const SineMappedGrid& g, cons
 
 }  // namespace
 
-int mapped_fine_grid_size(int n, const LayerParameters& p, double l) {
+int mapped_fine_grid_size(int n, const LayerParameters& p, double l, bool derivative) {
     const double ratio = p.total_kl_over_mu(), mu = p.smallest_mu();  // a spectrum: the layer of sum kl_i/mu_i
-    const double layer = mapped_fine_points_per_layer * std::sqrt(ratio * l);
+    const double layer = std::min(mapped_fine_points_per_layer * std::sqrt(ratio * l), mapped_fine_grid_cap);
     const int m = std::max(windowed_fine_size(n, mu / l), fine_grid_size(n, p.eps / l, mu / l));
-    return std::max(m, power_of_two_at_least(std::min(layer, mapped_fine_grid_cap)));
+    return std::max(m, derivative ? power_of_two_at_least(layer) : quarter_octave_at_least(layer));
 }
 
 bool has_windowed_term(const LayerParameters& p) {
@@ -422,15 +431,23 @@ Eigen::MatrixXd fine_rows_on_mapped_nodes(const EdgeMap& map, const std::vector<
 // -ln|v| in c and the rest on the fine Chebyshev grid in x (windowed_row_samples), where the coarse nodal Phi is
 // carried by its Lobatto interpolant ell_j in c: the fine grid resolves the scale mu, the mapped nodes the edge layer.
 // m: the fine grid, one for all terms of a spectrum (their superposition is exact for one discretization).
-Eigen::MatrixXd windowed_sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, double l, double beta, int m) {
+// rows: the matrix's rows at these nodes (all when empty).
+Eigen::MatrixXd windowed_sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, double l, double beta, int m,
+                                                       const std::vector<int>& rows = {}) {
     const std::shared_ptr<const SineMappedGrid> grid = sine_mapped_grid(n, beta);
     const SineMappedGrid& g = *grid;
     const std::shared_ptr<const Eigen::MatrixXd> L = sine_mapped_log_matrix(n, beta);
     const std::shared_ptr<const Eigen::MatrixXd> I = lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
-    Eigen::MatrixXd A = fine_rows_on_mapped_nodes(g.map, g.c, *I, [&](double theta, const std::vector<double>& xf, double* c) {
+    std::vector<double> at;
+    for (int k : rows) at.push_back(g.c[k]);
+    Eigen::MatrixXd A = fine_rows_on_mapped_nodes(g.map, rows.empty() ? g.c : at, *I, [&](double theta, const std::vector<double>& xf, double* c) {
         windowed_row_samples(kernel, l, theta, xf, c);  // a spectrum: every term in one pass
     });
-    for (int j = 0; j < n; ++j) A.col(j) -= 0.5 * g.dh[j] * L->col(j);
+    for (int j = 0; j < n; ++j)
+        if (rows.empty())
+            A.col(j) -= 0.5 * g.dh[j] * L->col(j);
+        else
+            for (std::size_t r = 0; r < rows.size(); ++r) A(r, j) -= 0.5 * g.dh[j] * (*L)(rows[r], j);
     return A;
 }
 
@@ -470,6 +487,15 @@ Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, 
     return mapped_flat_punch_matrix_of(kernel, n, l, beta, m, windowed);
 }
 
+Eigen::MatrixXd sine_mapped_flat_punch_rows(const KernelTable& kernel, int n, const std::vector<int>& rows,
+                                            double l, double beta) {
+    for (int k : rows)
+        if (k < 0 || k >= n) throw std::invalid_argument("sine_mapped_flat_punch_rows: row index out of range");
+    const LayerParameters& p = kernel.parameters();
+    if (!mapped_flat_uses_window(p, l)) return sine_mapped_flat_punch_matrix(kernel, n, l, beta)(rows, Eigen::all);
+    require_zone(kernel, l);
+    return windowed_sine_mapped_flat_punch_matrix(kernel, n, l, beta, mapped_fine_grid_size(n, p, l), rows);
+}
 
 NodalQuadrature sine_mapped_flat_punch_quadrature(const KernelTable& kernel, int n, double l, double beta) {
     const std::shared_ptr<const SineMappedGrid> grid = sine_mapped_grid(n, beta);
@@ -534,7 +560,7 @@ Eigen::MatrixXd mapped_derivative_matrix_of(const KernelTable& kernel, int n, do
 Eigen::MatrixXd sine_mapped_derivative_matrix(const KernelTable& kernel, int n, double beta) {
     if (kernel.w_max() < 2.0) throw InvalidParameter("w_max", kernel.w_max(), ">= 2 for contact on [-1, 1]");
     const LayerParameters& p = kernel.parameters();
-    const int m = mapped_fine_grid_size(n, p, 1.0);
+    const int m = mapped_fine_grid_size(n, p, 1.0, true);
     const bool windowed = has_windowed_term(p);
     return mapped_derivative_matrix_of(kernel, n, beta, m, windowed);  // a spectrum in one pass, as above
 }

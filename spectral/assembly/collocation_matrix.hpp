@@ -3,6 +3,7 @@
 /// The Multhopp–Kalandiya collocation matrix of the flat punch (paper, eq 3.7) on the N zeros of
 /// T_N, from the kernel tables (no quadrature per entry).
 #include <Eigen/Dense>
+#include <vector>
 
 #include "punchkit/kernel.hpp"
 #include "punchkit/schemes.hpp"
@@ -35,9 +36,12 @@ inline constexpr double fine_grid_mu_cap = 16384.0;
 int fine_grid_size(int n, double eps, double mu);
 bool uses_fine_grid(const LayerParameters& p, double half_length = 1.0);
 /// The fine grid of the sine-mapped flat punch's windowed split (mu < 1): fine_grid_size and windowed_fine_size, and
-/// mapped_fine_points_per_layer sqrt(kl l/mu) for the edge layer of width ~mu/(kl l) at the edges (capped).
+/// mapped_fine_points_per_layer sqrt(kl l/mu) for the edge layer of width ~mu/(kl l) at the edges (capped; rounded up to
+/// 2^k {1, 5/4, 3/2, 7/4}, not to a power of 2: 12-25% fewer samples at mu = 0.1 ... 0.03, kl = 1e3). derivative: the
+/// parabolic punch's derivative rows, rounded up to a power of 2 (their Cauchy part needs the margin: at mu = 0.03,
+/// kl = 1e3, n = 128 6144 points gave 2.2e-12 against 4.7e-13 with 8192, measured against Chebyshev n = 2048).
 inline constexpr double mapped_fine_points_per_layer = 32.0, mapped_fine_grid_cap = 32768.0;
-int mapped_fine_grid_size(int n, const LayerParameters& p, double half_length = 1.0);
+int mapped_fine_grid_size(int n, const LayerParameters& p, double half_length = 1.0, bool derivative = false);
 /// N x N matrix A with A Phi = N g for the nodal values Phi_n = Phi(x_n) (eq 3.7), on a contact
 /// zone of half-length `half_length` <= 1 (in units of the base half-width a; the kernel depends on
 /// xi - x only, so the zone's centre does not matter): the zone is mapped to [-1, 1], w = l (s - r),
@@ -53,6 +57,10 @@ Eigen::MatrixXd flat_punch_matrix(const KernelTable& kernel, int n, Variant vari
 /// With beta > 0 the nodes are c_k of the stretched map (EdgeMap) and column j carries h'(c_j).
 Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, double half_length = 1.0,
                                               double beta = 0.0);
+/// The rows of sine_mapped_flat_punch_matrix at the nodes `rows` (indices 0..n-1): with the windowed split only
+/// those rows' fine-grid samples are computed (the parabolic punch's g0 needs a few rows, not the matrix).
+Eigen::MatrixXd sine_mapped_flat_punch_rows(const KernelTable& kernel, int n, const std::vector<int>& rows,
+                                            double half_length = 1.0, double beta = 0.0);
 /// The quadrature of int phi dxi and int phi xi dxi (xi in the zone's variable) over the nodal Phi that is consistent
 /// with sine_mapped_flat_punch_matrix: with the separable split its Lobatto rule (the matrix's Nystrom weights), with
 /// the windowed split the fine grid's exact integral of the interpolant the matrix integrates, (pi/m) sum_q
