@@ -87,9 +87,9 @@ std::vector<double> barycentric_weights(const std::vector<double>& c) {
 Eigen::MatrixXd interpolation_at_chebyshev_zeros(const SineMappedGrid& g, int m) {
     const int n = static_cast<int>(g.c.size());
     const std::vector<double> lambda = barycentric_weights(g.c);
-    Eigen::MatrixXd I = Eigen::MatrixXd::Zero(m, n);
-    std::vector<double> d(n);
+    Eigen::MatrixXd T(n, m);  // I^T: column q (the row of fine point q) contiguous while it is written
     for (int q = 0; q < m; ++q) {
+        double* r = T.col(q).data();  // lambda_j / (c_q - c_j), then scaled: one division per entry
         // h(c_q) = 1 - 2 theta_q/pi; c_q - c_j from the distance s of c_q to its nearer edge, to full relative
         // accuracy (ell_j varies on the node spacing ~1e-4 there: rounding c_q itself would cost ~1e-12)
         const int side = 2 * q < m ? 1 : -1;
@@ -97,17 +97,19 @@ Eigen::MatrixXd interpolation_at_chebyshev_zeros(const SineMappedGrid& g, int m)
         int exact = -1;
         double den = 0.0;
         for (int j = 0; j < n; ++j) {
-            d[j] = side > 0 ? (1.0 - g.c[j]) - s : s - (1.0 + g.c[j]);  // c_q - c_j
-            if (d[j] == 0.0) exact = j;
-            else den += lambda[j] / d[j];
+            const double d = side > 0 ? (1.0 - g.c[j]) - s : s - (1.0 + g.c[j]);  // c_q - c_j
+            if (d == 0.0) exact = j;
+            else r[j] = lambda[j] / d, den += r[j];
         }
         if (exact >= 0) {
-            I(q, exact) = 1.0;
+            T.col(q).setZero();
+            r[exact] = 1.0;
             continue;
         }
-        for (int j = 0; j < n; ++j) I(q, j) = lambda[j] / d[j] / den;
+        const double scale = 1.0 / den;
+        for (int j = 0; j < n; ++j) r[j] *= scale;
     }
-    return I;
+    return T.transpose();
 }
 }  // namespace
 
