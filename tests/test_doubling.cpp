@@ -76,3 +76,33 @@ TEST(Doubling, StopsWhereTheEstimateReachesTheSolversFloor) {
     EXPECT_EQ(run(e, 32, 1e-14).second.back(), 2048);  // without the floor: the stall rule, four doublings later
     EXPECT_EQ(run(e, 32, 1e-9, 4096, 1e-13).first.n, 64);  // a reachable tolerance: as before
 }
+
+TEST(Doubling, TakesEachSolutionsOwnFloor) {
+    // The parabolic punch's schemes have different floors (sine-mapped: up to 5e-17 (1 + kl); the orthogonal-polynomial
+    // method: 3e-13): a floor that is a function of the solution stops only where that solution's floor is reached.
+    // Scripted: n <= 64 "mapped" (floor 1e-12), above "orthogonal" (floor 1e-14); the tolerance 1e-13 lies between.
+    const std::map<int, double> e{{32, 1e-8}, {64, 1e-12}, {128, 1e-12}, {256, 5e-14}, {512, 5e-14}};
+    std::vector<int> tried;
+    FakeOptions o;
+    o.n = 32;
+    const FakeSolution s = punchkit::detail::solve_doubling_n(
+        o, 1e-13, 4096,
+        [&](const FakeOptions& opt) {
+            tried.push_back(opt.n);
+            return FakeSolution{opt.n, e.at(opt.n)};
+        },
+        [](const FakeSolution& f) { return f.error_estimate; },
+        [](const FakeSolution& f) { return f.n <= 64 ? 1e-12 : 1e-14; });
+    EXPECT_EQ(tried, (std::vector<int>{32, 64}));  // 64 is at its own floor (1e-12): out of reach for that scheme
+    EXPECT_EQ(s.n, 64);
+    tried.clear();
+    const FakeSolution t = punchkit::detail::solve_doubling_n(
+        o, 1e-13, 4096,
+        [&](const FakeOptions& opt) {
+            tried.push_back(opt.n);
+            return FakeSolution{opt.n, e.at(opt.n)};
+        },
+        [](const FakeSolution& f) { return f.error_estimate; },
+        [](const FakeSolution& f) { return f.n <= 32 ? 1e-12 : 1e-14; });
+    EXPECT_EQ(t.n, 256);  // 64 and 128 are above their floor 1e-14: the doubling goes on and meets 1e-13 at 256
+}

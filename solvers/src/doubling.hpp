@@ -7,17 +7,25 @@
 // eps = 0.01, mu = 1, kl = 1000 from n = 32: 1.2, 1.4, 6.5, 0.62, 1.3e-4), and the edge-layer scheme's
 // rounding floor gives way to Chebyshev nodes three doublings later (kl/mu = 1e4: 5e-13 from n = 128 to 512, 2e-14 at 2048). Returns the solution with the
 // smallest error(). A NumericalFailure below the last n only moves on to 2n. floor: the least error() the solver
-// reports (its rounding floor); a tolerance below it is out of reach, so the doubling stops where error() reaches it.
+// reports (its rounding floor), a number or a function of the solution (its scheme's floor); a tolerance below it is
+// out of reach, so the doubling stops where error() reaches it.
 #include <algorithm>
 #include <limits>
 #include <optional>
+#include <type_traits>
 
 #include "punchkit/errors.hpp"
 
 namespace punchkit::detail {
 
-template <class Options, class Solve, class Error>
-auto solve_doubling_n(Options o, double tolerance, int max_n, Solve solve, Error error, double floor = 0.0) {
+template <class Floor, class Solution>
+double floor_of(const Floor& floor, const Solution& s) {
+    if constexpr (std::is_invocable_v<const Floor&, const Solution&>) return floor(s);
+    else return floor;
+}
+
+template <class Options, class Solve, class Error, class Floor = double>
+auto solve_doubling_n(Options o, double tolerance, int max_n, Solve solve, Error error, Floor floor = 0.0) {
     require_positive("tol", tolerance);
     o.error_estimate = true;
     o.n = std::max(o.n, 4);
@@ -28,13 +36,13 @@ auto solve_doubling_n(Options o, double tolerance, int max_n, Solve solve, Error
         const bool last = 2 * o.n > max_n;
         try {  // an n far too small may have no solution (e.g. a non-positive force): try 2n
             auto s = solve(o);
-            const double e = error(s);
+            const double e = error(s), least = floor_of(floor, s);
             if (o.progress) o.progress(o.n, e);
             if (e <= tolerance) return s;
             if (s.error_estimate < lowest_estimate / 1.5) lowest_estimate = s.error_estimate, stalls = 0;
             else ++stalls;
             if (!best || e < best_error) best_error = e, best = std::move(s);  // NaN errors too: never empty
-            if (stalls >= 4 || e <= floor) return *best;
+            if (stalls >= 4 || e <= least) return *best;
         } catch (const NumericalFailure&) {
             if (last && !best) throw;
         }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <string_view>
 
 #include "punchkit/errors.hpp"
 #include "punchkit/supported_range.hpp"
@@ -99,7 +100,10 @@ ParabolicPunchSolution solve_parabolic_punch_to_tolerance(const KernelTable& ker
                                                           ParabolicPunchOptions o, int max_n) {
     return detail::solve_doubling_n(
         o, tolerance, max_n, [&kernel](const ParabolicPunchOptions& opt) { return solve_parabolic_punch(kernel, opt); },
-        [](const ParabolicPunchSolution& s) { return s.error_estimate; }, mapped_estimate_floor(kernel.parameters()));
+        [](const ParabolicPunchSolution& s) { return s.error_estimate; },
+        [floor = mapped_estimate_floor(kernel.parameters())](const ParabolicPunchSolution& s) {
+            return std::string_view(s.scheme) == "sine-mapped" ? floor : parabolic_rounding_floor;  // each scheme's floor
+        });
 }
 
 }  // namespace punchkit

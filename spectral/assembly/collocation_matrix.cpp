@@ -55,8 +55,7 @@ namespace {
 // fill(k, x_fine, theta_fine, c) writes the M samples of row k.
 template <class Fill>
 void add_fine_rows(int n, int m, Eigen::MatrixXd& A, const Fill& fill) {
-    std::vector<double> xf(m), thf(m);
-    for (int q = 0; q < m; ++q) thf[q] = M_PI * (q + 0.5) / m, xf[q] = std::cos(thf[q]);
+    const std::vector<double> thf = chebyshev_angles(m), xf = chebyshev_nodes(m);
     struct Workspace {  // per thread; planned here, outside the parallel region (a failed plan throws)
         std::vector<double> c, v, head, r;
         FftwPlan to_cos, to_nodes;
@@ -406,8 +405,7 @@ template <class Fill>
 Eigen::MatrixXd fine_rows_on_mapped_nodes(const EdgeMap& map, const std::vector<double>& c, const Eigen::MatrixXd& I,
                                           const Fill& fill) {
     const int m = static_cast<int>(I.rows()), rows = static_cast<int>(c.size());
-    std::vector<double> xf(m);
-    for (int q = 0; q < m; ++q) xf[q] = std::cos(M_PI * (q + 0.5) / m);
+    const std::vector<double> xf = chebyshev_nodes(m);
     Eigen::MatrixXd C(m, rows);  // column k: the samples of row k
 #pragma omp parallel for schedule(dynamic, 4) if (rows >= detail::parallel_min_row_n)
     for (int k = 0; k < rows; ++k)
