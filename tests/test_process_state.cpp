@@ -12,7 +12,10 @@
 
 #include "punchkit/flat_punch.hpp"
 #include "punchkit/threading.hpp"
+#include "spectral/detail/openblas.hpp"
 #include "spectral/kernel/closed_forms.hpp"
+
+#include <omp.h>
 
 using namespace punchkit;
 
@@ -55,4 +58,23 @@ TEST(ProcessState, FftwPlansUseTheHostsPlannerLock) {
     const int before = host_locks.load();
     (void)solve_flat_punch(k, {.n = 16});
     EXPECT_EQ(host_locks.load(), before) << "the default lock was not restored";
+}
+
+TEST(ProcessState, FineGridProductsLeaveTheThreadCountsAsFound) {
+    // The sine-mapped fine-grid product runs dgemm on one thread (the solves at N <= 256 start no OpenMP worker):
+    // the host's OpenMP count and OpenBLAS's own are as before the call, and the product is the product.
+    const int k = 4096, r = 32, c = 256;
+    const Eigen::MatrixXd a = Eigen::MatrixXd::Random(k, 64), b = Eigen::MatrixXd::Random(k, c);
+    Eigen::MatrixXd out(r, c);
+    omp_set_num_threads(2);
+    const detail::OpenBlas* blas = detail::openblas();
+    if (blas && blas->set_threads) blas->set_threads(2);
+    omp_set_num_threads(2);
+    detail::product_transposed(0.5, a, 16, r, b, out, true);
+    EXPECT_EQ(omp_get_max_threads(), 2);
+    if (blas && blas->get_threads) {
+        EXPECT_EQ(blas->get_threads(), 2);
+    }
+    const Eigen::MatrixXd expected = 0.5 * a.middleCols(16, r).transpose() * b;
+    EXPECT_LT((out - expected).cwiseAbs().maxCoeff(), 1e-11 * expected.cwiseAbs().maxCoeff());
 }

@@ -379,7 +379,8 @@ void resample_edge_rows(const KernelTable& kernel, const SineMappedGrid& g, cons
 
 int mapped_fine_grid_size(int n, const LayerParameters& p, double l, bool derivative) {
     const double ratio = p.total_kl_over_mu(), mu = p.smallest_mu();  // a spectrum: the layer of sum kl_i/mu_i
-    const double layer = std::min(mapped_fine_points_per_layer * std::sqrt(ratio * l), mapped_fine_grid_cap);
+    const double points = derivative ? mapped_fine_points_per_layer : mapped_flat_fine_points_per_layer;
+    const double layer = std::min(points * std::sqrt(ratio * l), mapped_fine_grid_cap);
     const int m = std::max(windowed_fine_size(n, mu / l), fine_grid_size(n, p.eps / l, mu / l));
     return std::max(m, derivative ? power_of_two_at_least(layer) : quarter_octave_at_least(layer));
 }

@@ -35,12 +35,15 @@ inline constexpr double fine_grid_eps_max = 0.2, fine_points_per_eps = 16.0, fin
 inline constexpr double fine_grid_mu_cap = 16384.0;
 int fine_grid_size(int n, double eps, double mu);
 bool uses_fine_grid(const LayerParameters& p, double half_length = 1.0);
-/// The fine grid of the sine-mapped flat punch's windowed split (mu < 1): fine_grid_size and windowed_fine_size, and
-/// mapped_fine_points_per_layer sqrt(kl l/mu) for the edge layer of width ~mu/(kl l) at the edges (capped; rounded up to
-/// 2^k {1, 5/4, 3/2, 7/4}, not to a power of 2: 12-25% fewer samples at mu = 0.1 ... 0.03, kl = 1e3). derivative: the
-/// parabolic punch's derivative rows, rounded up to a power of 2 (their Cauchy part needs the margin: at mu = 0.03,
-/// kl = 1e3, n = 128 6144 points gave 2.2e-12 against 4.7e-13 with 8192, measured against Chebyshev n = 2048).
-inline constexpr double mapped_fine_points_per_layer = 32.0, mapped_fine_grid_cap = 32768.0;
+/// The fine grid of the sine-mapped windowed split (mu < 1): fine_grid_size and windowed_fine_size, and for the edge
+/// layer of width ~mu/(kl l) at the edges p sqrt(kl l/mu) points (capped): the flat punch's rows p = 36 rounded up to
+/// 2^k {1, 5/4, 3/2, 7/4}; the parabolic punch's derivative rows (derivative = true) p = 32 rounded up to a power of
+/// 2, as before (their Cauchy part needs the margin: at mu = 0.03, kl = 1e3, n = 128 6144 points gave 2.2e-12 against
+/// 4.7e-13 with 8192). Flat, measured on the flat map (135 cases, kl = 1e3): N = 256 all <= 1e-12 (worst 3.1e-13) as
+/// with p = 32 and powers of 2, 12% fewer samples at mu = 0.1 and 0.03; with p = 32 here the N = 96 estimate solve
+/// erred up to 7x more at mu = 0.03.
+inline constexpr double mapped_fine_points_per_layer = 32.0, mapped_flat_fine_points_per_layer = 36.0,
+                        mapped_fine_grid_cap = 32768.0;
 int mapped_fine_grid_size(int n, const LayerParameters& p, double half_length = 1.0, bool derivative = false);
 /// N x N matrix A with A Phi = N g for the nodal values Phi_n = Phi(x_n) (eq 3.7), on a contact
 /// zone of half-length `half_length` <= 1 (in units of the base half-width a; the kernel depends on

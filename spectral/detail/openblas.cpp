@@ -19,6 +19,8 @@ const OpenBlas* openblas() {
         if (!h) return std::nullopt;
         OpenBlas f;
         f.gemm = reinterpret_cast<decltype(f.gemm)>(dlsym(h, "dgemm_"));
+        f.get_threads = reinterpret_cast<decltype(f.get_threads)>(dlsym(h, "openblas_get_num_threads"));
+        f.set_threads = reinterpret_cast<decltype(f.set_threads)>(dlsym(h, "openblas_set_num_threads"));
         f.getrf = reinterpret_cast<decltype(f.getrf)>(dlsym(h, "dgetrf_"));
         f.getrs = reinterpret_cast<decltype(f.getrs)>(dlsym(h, "dgetrs_"));
         f.gecon = reinterpret_cast<decltype(f.gecon)>(dlsym(h, "dgecon_"));
@@ -48,8 +50,14 @@ void product_transposed(double alpha, const Eigen::MatrixXd& a, Eigen::Index a_c
     const int m = static_cast<int>(r), n = static_cast<int>(b.cols()), k = static_cast<int>(a.rows());
     const int lda = k, ldb = k, ldc = static_cast<int>(out.outerStride());
     const double beta = 0.0;
-    const OneOpenMPThread one;  // inside a parallel region OpenBLAS runs serially anyway; outside, make it so
-    blas->gemm("T", "N", &m, &n, &k, &alpha, a.col(a_col).data(), &lda, b.data(), &ldb, &beta, out.data(), &ldc, 1, 1);
+    auto gemm = [&] {
+        blas->gemm("T", "N", &m, &n, &k, &alpha, a.col(a_col).data(), &lda, b.data(), &ldb, &beta, out.data(), &ldc, 1, 1);
+    };
+    if (omp_in_parallel()) return gemm();  // OpenBLAS's OpenMP build runs serially inside a parallel region
+    // Outside, on one thread too (OpenBLAS follows the caller's OpenMP count; its own count stays as it was: checked
+    // with openblas_get_num_threads after such a call, test ProcessState.FineGridProductsLeaveTheThreadCountsAsFound).
+    const OneOpenMPThread one;
+    gemm();
 }
 
 }  // namespace punchkit::detail

@@ -12,6 +12,8 @@ struct OpenBlas {
     void (*gemm)(const char* transa, const char* transb, const int* m, const int* n, const int* k, const double* alpha,
                  const double* a, const int* lda, const double* b, const int* ldb, const double* beta, double* c,
                  const int* ldc, std::size_t transa_len, std::size_t transb_len) = nullptr;
+    int (*get_threads)() = nullptr;      // openblas_get_num_threads (optional; for checks)
+    void (*set_threads)(int) = nullptr;  // openblas_set_num_threads (optional; for checks)
     void (*getrf)(const int* m, const int* n, double* a, const int* lda, int* ipiv, int* info) = nullptr;
     void (*getrs)(const char* trans, const int* n, const int* nrhs, const double* a, const int* lda, const int* ipiv,
                   double* b, const int* ldb, int* info, std::size_t trans_len) = nullptr;
