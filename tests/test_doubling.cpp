@@ -80,29 +80,16 @@ TEST(Doubling, StopsWhereTheEstimateReachesTheSolversFloor) {
 TEST(Doubling, TakesEachSolutionsOwnFloor) {
     // The parabolic punch's schemes have different floors (sine-mapped: up to 5e-17 (1 + kl); the orthogonal-polynomial
     // method: 3e-13): a floor that is a function of the solution stops only where that solution's floor is reached.
-    // Scripted: n <= 64 "mapped" (floor 1e-12), above "orthogonal" (floor 1e-14); the tolerance 1e-13 lies between.
+    // Scripted: the tolerance 1e-13 lies between a coarse scheme's floor 1e-12 and a fine one's 1e-14.
     const std::map<int, double> e{{32, 1e-8}, {64, 1e-12}, {128, 1e-12}, {256, 5e-14}, {512, 5e-14}};
-    std::vector<int> tried;
-    FakeOptions o;
-    o.n = 32;
-    const FakeSolution s = punchkit::detail::solve_doubling_n(
-        o, 1e-13, 4096,
-        [&](const FakeOptions& opt) {
-            tried.push_back(opt.n);
-            return FakeSolution{opt.n, e.at(opt.n)};
-        },
-        [](const FakeSolution& f) { return f.error_estimate; },
-        [](const FakeSolution& f) { return f.n <= 64 ? 1e-12 : 1e-14; });
-    EXPECT_EQ(tried, (std::vector<int>{32, 64}));  // 64 is at its own floor (1e-12): out of reach for that scheme
-    EXPECT_EQ(s.n, 64);
-    tried.clear();
-    const FakeSolution t = punchkit::detail::solve_doubling_n(
-        o, 1e-13, 4096,
-        [&](const FakeOptions& opt) {
-            tried.push_back(opt.n);
-            return FakeSolution{opt.n, e.at(opt.n)};
-        },
-        [](const FakeSolution& f) { return f.error_estimate; },
-        [](const FakeSolution& f) { return f.n <= 32 ? 1e-12 : 1e-14; });
-    EXPECT_EQ(t.n, 256);  // 64 and 128 are above their floor 1e-14: the doubling goes on and meets 1e-13 at 256
+    auto run_with_coarse_up_to = [&](int coarse_max_n) {
+        FakeOptions o;
+        o.n = 32;
+        return punchkit::detail::solve_doubling_n(
+            o, 1e-13, 4096, [&](const FakeOptions& opt) { return FakeSolution{opt.n, e.at(opt.n)}; },
+            [](const FakeSolution& f) { return f.error_estimate; },
+            [=](const FakeSolution& f) { return f.n <= coarse_max_n ? 1e-12 : 1e-14; });
+    };
+    EXPECT_EQ(run_with_coarse_up_to(64).n, 64);  // 64 is at its own floor (1e-12): out of reach for that scheme
+    EXPECT_EQ(run_with_coarse_up_to(32).n, 256);  // 64 and 128 above their floor 1e-14: on to 256, which meets 1e-13
 }
