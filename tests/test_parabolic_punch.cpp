@@ -5,6 +5,8 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <cstring>
+#include <utility>
+#include <vector>
 
 #include "convergence_checks.hpp"
 #include "spectral/bases/chebyshev.hpp"
@@ -392,5 +394,27 @@ TEST(ParabolicPunch, SlowMotionEstimateIsHonestWhereTheConvergenceStalls) {
         const double worst = std::max({rel(m.a, r.a), rel(m.gamma, r.gamma), rel(m.e, r.e), rel(m.g, r.g)});
         std::printf("  n = %d: error %.1e, estimate %.1e\n", n, worst, m.error_estimate);
         EXPECT_GT(m.error_estimate, worst) << n;
+    }
+}
+
+TEST(ParabolicPunch, ToleranceReusesThePreviousNAsItsEstimatesCoarseSolve) {
+    // solve_parabolic_punch_to_tolerance hands each n's solution to the next doubling as the n/2 solve of its
+    // estimate (~20% of the work in slow motion). Independent check: every n of the doubling solved afresh by
+    // solve_parabolic_punch (which solves n/2 itself) gives the very same estimate, and the last the same outputs;
+    // in slow motion (windowed, sine-mapped) and in the middle of the box (Chebyshev nodes).
+    for (const LayerParameters& p : {LayerParameters{1.8, 0.25, 0.3, 1e3}, LayerParameters{1.8, 1.0, 10.0, 100.0}}) {
+        const KernelTable k(p);
+        std::vector<std::pair<int, double>> steps;
+        ParabolicPunchOptions o{.n = 16};
+        o.progress = [&](int n, double estimate) { steps.emplace_back(n, estimate); };
+        const ParabolicPunchSolution t = solve_parabolic_punch_to_tolerance(k, 1e-12, o);
+        ASSERT_GE(steps.size(), 3u) << "the doubling went through previous n's";
+        for (const auto& [n, estimate] : steps)
+            EXPECT_EQ(estimate, solve_parabolic_punch(k, {.n = n}).error_estimate) << "mu = " << p.mu << ", n = " << n;
+        const ParabolicPunchSolution r = solve_parabolic_punch(k, {.n = t.n});
+        EXPECT_EQ(t.a, r.a);
+        EXPECT_EQ(t.gamma, r.gamma);
+        EXPECT_EQ(t.g, r.g);
+        EXPECT_STREQ(t.scheme, r.scheme);
     }
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -44,9 +45,11 @@ ParabolicPunchSolution solve_once(const KernelTable& kernel, int n, Variant vari
 // The sine-mapped estimate's floor: the rounding of the solution, and of the kl-sized kernel, 5e-17 (1 + kl) (measured:
 // up to 2.5e-13 at kl = 1e4, N = 128, 9.5e-14 at N = 192).
 double mapped_estimate_floor(const LayerParameters& p) { return std::max(5e-17 * (1.0 + p.total_kl()), parabolic_rounding_floor); }
-}  // namespace
 
-ParabolicPunchSolution solve_parabolic_punch(const KernelTable& kernel, const ParabolicPunchOptions& opt) {
+// half: a solution at n/2 with the same options, if the caller has one (the doubling's previous n); it is the coarse
+// solve of the estimate (the same numbers as solving n/2 again: solve_once is a function of its arguments).
+ParabolicPunchSolution solve_with_estimate(const KernelTable& kernel, const ParabolicPunchOptions& opt,
+                                           const ParabolicPunchSolution* half) {
     if (opt.n < 2 || opt.n > ParabolicPunchOptions::max_n)
         throw InvalidParameter("n", opt.n, "an integer in [2, " + std::to_string(ParabolicPunchOptions::max_n) + "]");
     require_solvable(kernel.parameters());
@@ -66,6 +69,7 @@ ParabolicPunchSolution solve_parabolic_punch(const KernelTable& kernel, const Pa
         };
         // A coarse solve that fails (non-positive force: n/2 far too small) means the case is unresolved.
         auto change_at = [&](int m) {
+            if (half && half->n == m) return change(*half);
             try {
                 return change(solve_once(kernel, m, opt.variant, opt.indentation, opt.nodes));
             } catch (const NumericalFailure&) {
@@ -95,11 +99,22 @@ ParabolicPunchSolution solve_parabolic_punch(const KernelTable& kernel, const Pa
     }
     return s;
 }
+}  // namespace
+
+ParabolicPunchSolution solve_parabolic_punch(const KernelTable& kernel, const ParabolicPunchOptions& opt) {
+    return solve_with_estimate(kernel, opt, nullptr);
+}
 
 ParabolicPunchSolution solve_parabolic_punch_to_tolerance(const KernelTable& kernel, double tolerance,
                                                           ParabolicPunchOptions o, int max_n) {
+    std::optional<ParabolicPunchSolution> previous;  // n/2 of the next doubling: its estimate's coarse solve
     return detail::solve_doubling_n(
-        o, tolerance, max_n, [&kernel](const ParabolicPunchOptions& opt) { return solve_parabolic_punch(kernel, opt); },
+        o, tolerance, max_n,
+        [&](const ParabolicPunchOptions& opt) {
+            ParabolicPunchSolution s = solve_with_estimate(kernel, opt, previous ? &*previous : nullptr);
+            previous = s;
+            return s;
+        },
         [](const ParabolicPunchSolution& s) { return s.error_estimate; },
         [floor = mapped_estimate_floor(kernel.parameters())](const ParabolicPunchSolution& s) {
             return std::string_view(s.scheme) == "sine-mapped" ? floor : parabolic_rounding_floor;  // each scheme's floor
