@@ -398,20 +398,32 @@ TEST(ParabolicPunch, SlowMotionEstimateIsHonestWhereTheConvergenceStalls) {
 }
 
 TEST(ParabolicPunch, ToleranceReusesThePreviousNAsItsEstimatesCoarseSolve) {
-    // solve_parabolic_punch_to_tolerance hands each n's solution to the next doubling as the n/2 solve of its
-    // estimate (~20% of the work in slow motion). Independent check: every n of the doubling solved afresh by
-    // solve_parabolic_punch (which solves n/2 itself) gives the very same estimate, and the last the same outputs;
-    // in slow motion (windowed, sine-mapped) and in the middle of the box (Chebyshev nodes).
-    for (const LayerParameters& p : {LayerParameters{1.8, 0.25, 0.3, 1e3}, LayerParameters{1.8, 1.0, 10.0, 100.0}}) {
-        const KernelTable k(p);
+    // Where an estimate's coarse solve is at n/2 (the paper variant, forced Chebyshev nodes: estimate_levels.hpp),
+    // solve_parabolic_punch_to_tolerance hands each n's solution to the next doubling as that solve. Independent
+    // check: every n of the doubling solved afresh by solve_parabolic_punch (which solves n/2 itself) gives the very
+    // same estimate, and the last the same outputs; the automatic scheme (from 7n/8, nothing to reuse) likewise.
+    struct Case {
+        LayerParameters p;
+        Variant variant;
+        Nodes nodes;
+    };
+    for (const Case& c : {Case{{1.8, 0.25, 0.3, 1e3}, Variant::spectral, Nodes::chebyshev},
+                          Case{{1.8, 1.0, 10.0, 100.0}, Variant::paper, Nodes::automatic},
+                          Case{{1.8, 0.25, 0.3, 1e3}, Variant::spectral, Nodes::automatic}}) {
+        const KernelTable k(c.p);
         std::vector<std::pair<int, double>> steps;
-        ParabolicPunchOptions o{.n = 16};
+        ParabolicPunchOptions o{.n = 16, .variant = c.variant, .nodes = c.nodes};
         o.progress = [&](int n, double estimate) { steps.emplace_back(n, estimate); };
-        const ParabolicPunchSolution t = solve_parabolic_punch_to_tolerance(k, 1e-12, o);
+        const ParabolicPunchSolution t = solve_parabolic_punch_to_tolerance(k, 1e-10, o, 256);
         ASSERT_GE(steps.size(), 3u) << "the doubling went through previous n's";
-        for (const auto& [n, estimate] : steps)
-            EXPECT_EQ(estimate, solve_parabolic_punch(k, {.n = n}).error_estimate) << "mu = " << p.mu << ", n = " << n;
-        const ParabolicPunchSolution r = solve_parabolic_punch(k, {.n = t.n});
+        ParabolicPunchOptions fresh = o;
+        fresh.progress = nullptr;
+        for (const auto& [n, estimate] : steps) {
+            fresh.n = n;
+            EXPECT_EQ(estimate, solve_parabolic_punch(k, fresh).error_estimate) << "mu = " << c.p.mu << ", n = " << n;
+        }
+        fresh.n = t.n;
+        const ParabolicPunchSolution r = solve_parabolic_punch(k, fresh);
         EXPECT_EQ(t.a, r.a);
         EXPECT_EQ(t.gamma, r.gamma);
         EXPECT_EQ(t.g, r.g);

@@ -10,6 +10,7 @@
 #include "spectral/bases/chebyshev.hpp"
 #include "solvers/src/dense_lu.hpp"
 #include "solvers/src/doubling.hpp"
+#include "solvers/src/estimate_levels.hpp"
 #include "punchkit/supported_range.hpp"
 #include "punchkit/errors.hpp"
 #include "spectral/bases/legendre.hpp"
@@ -99,42 +100,38 @@ FlatPunchSolution solve_flat_punch(const KernelTable& kernel, const FlatPunchOpt
     FlatPunchSolution s = solve_once(kernel, opt.n, opt.variant, opt.half_length, opt.nodes);
     s.error_estimate = s.error_P = s.error_e = s.error_Phi = std::nan("");
     const int min_n = uses_sine_map(opt.variant, kernel.parameters(), opt.half_length, opt.nodes, opt.n / 2) ? 3 : 2;
-    // The spectral schemes the automatic policy picks, and the sine-mapped ones, converge geometrically and fast: the
-    // change from n/2 (the error at n/2) overstates the error at n by 100-1000x on mapped nodes (measured at n = 128:
-    // 4.9e-12 for an error of 7e-15 at eps = 0.25, mu = 1, kl = 1e3) and up to 1e5x on Chebyshev nodes with the fine
-    // grid (thin layers: 5.8e-9 for 3e-14 at eps = 0.01, mu = 10). There twice the change from 3n/4 (honest while the
-    // error falls by 1.5x from 3n/4 to n; geometric convergence as slow as the n/2 rule's limit). The paper variant
-    // (algebraic) and forced Chebyshev nodes keep n/2.
     const bool mapped = s.Phi_series.basis == Series::Basis::mapped_chebyshev;
-    const bool geometric = opt.n >= 16 && opt.variant == Variant::spectral && (mapped || opt.nodes == Nodes::automatic);
-    const int coarse = geometric ? 3 * opt.n / 4 : std::max(opt.n / 2, min_n);  // the sine-mapped grid needs 3 nodes
-    const double safety = geometric ? 2.0 : 1.0;
-    if (opt.error_estimate && opt.n >= 4 && coarse < opt.n) {
-        const FlatPunchSolution h = solve_once(kernel, coarse, opt.variant, opt.half_length, opt.nodes);
-        double dphi = 0.0, phi_max = 0.0;
+    const bool geometric = opt.variant == Variant::spectral && (mapped || opt.nodes == Nodes::automatic);
+    if (!opt.error_estimate || opt.n < 4) return s;
+    double dP = 0.0, de = 0.0, dphi = 0.0, phi_max = 0.0;
+    for (const detail::CoarseLevel& level : detail::estimate_levels(opt.n, geometric, min_n)) {
+        if (level.n >= opt.n) return s;
+        const FlatPunchSolution h = solve_once(kernel, level.n, opt.variant, opt.half_length, opt.nodes);
         for (int i = 0; i <= 64; ++i) {
             const double x = std::cos(M_PI * i / 64), phi = s.Phi(x);
-            dphi = std::max(dphi, std::fabs(phi - h.Phi(x)));
+            dphi = std::max(dphi, level.safety * std::fabs(phi - h.Phi(x)));
             phi_max = std::max(phi_max, std::fabs(phi));
         }
-        // Never below the assembly's rounding: two solves agreeing to every digit do not make a result exact. P and e
-        // carry up to 1.2e-13 there (kernel tables, fine-grid sums, the solve; measured on the accuracy map at N = 128,
-        // 256, kl = 1e3, against references whose own estimates are ~1e-14), so their floor is flat_rounding_floor
-        // (relative for P, absolute for e); Phi's is one unit of double precision of max |Phi|.
-        constexpr double rounding = std::numeric_limits<double>::epsilon();
-        s.error_P = std::max(safety * std::fabs(s.P_per_g - h.P_per_g) / std::fabs(s.P_per_g), flat_rounding_floor);
-        s.error_e = std::max(safety * std::fabs(s.e_over_a - h.e_over_a), flat_rounding_floor);
-        s.error_Phi = std::max(safety * dphi, rounding * phi_max);
-        s.error_estimate = std::max({s.error_P, s.error_e, s.error_Phi});
+        dP = std::max(dP, level.safety * std::fabs(s.P_per_g - h.P_per_g) / std::fabs(s.P_per_g));
+        de = std::max(de, level.safety * std::fabs(s.e_over_a - h.e_over_a));
     }
+    // Never below the assembly's rounding: two solves agreeing to every digit do not make a result exact
+    // (flat_estimate_floor for P, relative, and e, absolute); Phi's is one unit of double precision of max |Phi|.
+    const double floor = flat_estimate_floor(kernel.parameters());
+    s.error_P = std::max(dP, floor);
+    s.error_e = std::max(de, floor);
+    s.error_Phi = std::max(dphi, std::numeric_limits<double>::epsilon() * phi_max);
+    s.error_estimate = std::max({s.error_P, s.error_e, s.error_Phi});
     return s;
 }
+
+double flat_estimate_floor(const LayerParameters& p) { return std::max(flat_rounding_floor, 5e-17 * (1.0 + p.total_kl())); }
 
 FlatPunchSolution solve_flat_punch_to_tolerance(const KernelTable& kernel, double tolerance, FlatPunchOptions o,
                                                 int max_n) {
     return detail::solve_doubling_n(
         o, tolerance, max_n, [&kernel](const FlatPunchOptions& opt) { return solve_flat_punch(kernel, opt); },
-        [](const FlatPunchSolution& s) { return std::max(s.error_P, s.error_e); }, flat_rounding_floor);
+        [](const FlatPunchSolution& s) { return std::max(s.error_P, s.error_e); }, flat_estimate_floor(kernel.parameters()));
 }
 
 }  // namespace punchkit

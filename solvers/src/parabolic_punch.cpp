@@ -9,6 +9,7 @@
 #include "punchkit/errors.hpp"
 #include "punchkit/supported_range.hpp"
 #include "solvers/src/doubling.hpp"
+#include "solvers/src/estimate_levels.hpp"
 #include "solvers/src/parabolic_schemes.hpp"
 #include "solvers/src/scheme_policy.hpp"
 #include "spectral/assembly/collocation_matrix.hpp"
@@ -42,12 +43,22 @@ ParabolicPunchSolution solve_once(const KernelTable& kernel, int n, Variant vari
     return solve_parabolic_orthogonal(kernel, n, variant, indentation);
 }
 
-// The sine-mapped estimate's floor: the rounding of the solution, and of the kl-sized kernel, 5e-17 (1 + kl) (measured:
-// up to 2.5e-13 at kl = 1e4, N = 128, 9.5e-14 at N = 192).
-double mapped_estimate_floor(const LayerParameters& p) { return std::max(5e-17 * (1.0 + p.total_kl()), parabolic_rounding_floor); }
+// The least estimate of a solution: the rounding of a, gamma, e (parabolic_rounding_floor; on sine-mapped nodes also of
+// the kl-sized kernel, 5e-17 (1 + kl): measured up to 2.5e-13 at kl = 1e4, N = 128), and g's. g0 = (P ln(2 eps) +
+// pi/4 + int int phi F_reg)/pi cancels terms of size P |ln(2 eps)| into pi rho g0 (thin layers, large P): relative to
+// g, a rounding of u |ln(2 eps)|/(pi a g), u = 1e-14 (measured: up to 3.5e-15; at eps = 0.01, kappa = 1, kl = 10,
+// g wanders by 9e-10 with rounding alone: one value from n = 224 to 504, another from 512 to 1024, where the dense
+// LU changes).
+double estimate_floor(const ParabolicPunchSolution& s) {
+    const double kl_floor = std::string_view(s.scheme) == "sine-mapped" ? 5e-17 * (1.0 + s.parameters.total_kl()) : 0.0;
+    const double g_floor =
+        std::isnan(s.g) ? 0.0 : 1e-14 * std::fabs(std::log(2.0 * s.parameters.eps)) / (M_PI * s.a * std::fabs(s.g));
+    return std::max({parabolic_rounding_floor, kl_floor, g_floor});
+}
 
 // half: a solution at n/2 with the same options, if the caller has one (the doubling's previous n); it is the coarse
-// solve of the estimate (the same numbers as solving n/2 again: solve_once is a function of its arguments).
+// solve of the estimate where that is n/2 (the same numbers as solving n/2 again: solve_once is a function of its
+// arguments).
 ParabolicPunchSolution solve_with_estimate(const KernelTable& kernel, const ParabolicPunchOptions& opt,
                                            const ParabolicPunchSolution* half) {
     if (opt.n < 2 || opt.n > ParabolicPunchOptions::max_n)
@@ -57,46 +68,29 @@ ParabolicPunchSolution solve_with_estimate(const KernelTable& kernel, const Para
     ParabolicPunchSolution s = solve_once(kernel, opt.n, opt.variant, opt.indentation, opt.nodes);
     s.error_estimate = std::nan("");
     const int min_n = parabolic_uses_sine_map(opt.variant, kernel.parameters(), opt.nodes, opt.n) ? 3 : 2;
-    const int coarse = std::max(opt.n / 2, min_n);  // the sine-mapped grid needs 3 nodes
-    if (opt.error_estimate && opt.n >= 4 && coarse < opt.n) {
-        auto change = [&s, &opt](const ParabolicPunchSolution& h) {
-            // gamma and e vanish for a symmetric contact (kl = 0): relative to max(|value|, 1e-3 a) there.
-            auto rel = [floor = 1e-3 * std::fabs(s.a)](double a, double b, bool zero_possible = false) {
-                return std::fabs(a - b) / std::max({std::fabs(a), zero_possible ? floor : 0.0, 1e-300});
-            };
-            return std::max({rel(s.a, h.a), rel(s.gamma, h.gamma, true), rel(s.e, h.e, true),
-                             opt.indentation ? rel(s.g, h.g) : 0.0});
+    const bool mapped = s.Phi_series.basis == Series::Basis::mapped_chebyshev;
+    const bool geometric = opt.variant == Variant::spectral && (mapped || opt.nodes == Nodes::automatic);
+    if (!opt.error_estimate || opt.n < 4) return s;
+    auto change = [&s, &opt](const ParabolicPunchSolution& h) {
+        // gamma and e vanish for a symmetric contact (kl = 0): relative to max(|value|, 1e-3 a) there.
+        auto rel = [floor = 1e-3 * std::fabs(s.a)](double a, double b, bool zero_possible = false) {
+            return std::fabs(a - b) / std::max({std::fabs(a), zero_possible ? floor : 0.0, 1e-300});
         };
-        // A coarse solve that fails (non-positive force: n/2 far too small) means the case is unresolved.
-        auto change_at = [&](int m) {
-            if (half && half->n == m) return change(*half);
-            try {
-                return change(solve_once(kernel, m, opt.variant, opt.indentation, opt.nodes));
-            } catch (const NumericalFailure&) {
-                return 1.0;
-            }
-        };
-        // Never below the rounding of the solution (parabolic_rounding_floor): equal digits at n and n/2 do not make
-        // it exact (errors at rounding level up to 2.9e-13 on the accuracy map, where one unit of double precision was
-        // the floor and the estimate fell below the error in 37 of 135 cases).
-        const double d_half = std::max(change_at(coarse), parabolic_rounding_floor);
-        s.error_estimate = d_half;
-        if (s.Phi_series.basis == Series::Basis::mapped_chebyshev && opt.n >= 16) {
-            // The mapped scheme converges so fast that the change from n/2 (the error at n/2) overstates the
-            // error at n by orders of magnitude. With the change from 3n/4, geometric convergence gives
-            // e(n) ~ d(3n/4)^2 / d(n/2); the rate still grows with n (kl/mu = 3e3: x2500 from 64 to 96, x600
-            // from 96 to 128), hence a factor 10, and a rounding floor 5e-17 (1 + kl) (measured: up to 2.5e-13 at
-            // kl = 1e4, N = 128, 9.5e-14 at N = 192). Used only while the changes decrease, and only with every
-            // term separable: in slow motion (windowed terms) the convergence can stall between the levels (eps =
-            // 0.25, mu = 0.1, kl = 1e3: errors 1.4e-7, 1.3e-8, 1.1e-8, 2.9e-10 at n = 48, 64, 72, 80, where the
-            // extrapolation gave 1.6e-9, 4.6e-10, 5.3e-12): there the change from 3n/4 itself.
-            const double d_tq = change_at(3 * opt.n / 4);
-            const double floor = mapped_estimate_floor(kernel.parameters());
-            const bool regular = !has_windowed_term(kernel.parameters());
-            const double extrapolated = regular ? 10.0 * d_tq * d_tq / d_half : d_tq;
-            s.error_estimate = d_tq < d_half ? std::max(extrapolated, floor) : std::max(d_tq, d_half);
+        return std::max({rel(s.a, h.a), rel(s.gamma, h.gamma, true), rel(s.e, h.e, true),
+                         opt.indentation ? rel(s.g, h.g) : 0.0});
+    };
+    double d = 0.0;  // estimate_levels.hpp: from 7n/8 (the spectral schemes) or n/2
+    for (const detail::CoarseLevel& level : detail::estimate_levels(opt.n, geometric, min_n)) {
+        if (level.n >= opt.n) return s;
+        try {
+            d = std::max(d, level.safety * change(half && half->n == level.n
+                                                      ? *half
+                                                      : solve_once(kernel, level.n, opt.variant, opt.indentation, opt.nodes)));
+        } catch (const NumericalFailure&) {  // non-positive force: the coarse n far too small, the case unresolved
+            d = std::max(d, 1.0);
         }
     }
+    s.error_estimate = std::max(d, estimate_floor(s));
     return s;
 }
 }  // namespace
@@ -116,9 +110,7 @@ ParabolicPunchSolution solve_parabolic_punch_to_tolerance(const KernelTable& ker
             return s;
         },
         [](const ParabolicPunchSolution& s) { return s.error_estimate; },
-        [floor = mapped_estimate_floor(kernel.parameters())](const ParabolicPunchSolution& s) {
-            return std::string_view(s.scheme) == "sine-mapped" ? floor : parabolic_rounding_floor;  // each scheme's floor
-        });
+        estimate_floor);
 }
 
 }  // namespace punchkit

@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 
@@ -430,23 +431,19 @@ Eigen::MatrixXd fine_rows_on_mapped_nodes(const EdgeMap& map, const std::vector<
 // -ln|v| in c and the rest on the fine Chebyshev grid in x (windowed_row_samples), where the coarse nodal Phi is
 // carried by its Lobatto interpolant ell_j in c: the fine grid resolves the scale mu, the mapped nodes the edge layer.
 // m: the fine grid, one for all terms of a spectrum (their superposition is exact for one discretization).
-// rows: the matrix's rows at these nodes (all when empty).
-Eigen::MatrixXd windowed_sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, double l, double beta, int m,
-                                                       const std::vector<int>& rows = {}) {
+// rows: the matrix's rows at these nodes.
+Eigen::MatrixXd windowed_sine_mapped_flat_punch_rows(const KernelTable& kernel, int n, double l, double beta, int m,
+                                                     const std::vector<int>& rows) {
     const std::shared_ptr<const SineMappedGrid> grid = sine_mapped_grid(n, beta);
     const SineMappedGrid& g = *grid;
     const std::shared_ptr<const Eigen::MatrixXd> L = sine_mapped_log_matrix(n, beta);
     const std::shared_ptr<const Eigen::MatrixXd> I = lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
     std::vector<double> at;
     for (int k : rows) at.push_back(g.c[k]);
-    Eigen::MatrixXd A = fine_rows_on_mapped_nodes(g.map, rows.empty() ? g.c : at, *I, [&](double theta, const std::vector<double>& xf, double* c) {
+    Eigen::MatrixXd A = fine_rows_on_mapped_nodes(g.map, at, *I, [&](double theta, const std::vector<double>& xf, double* c) {
         windowed_row_samples(kernel, l, theta, xf, c);  // a spectrum: every term in one pass
     });
-    for (int j = 0; j < n; ++j)
-        if (rows.empty())
-            A.col(j) -= 0.5 * g.dh[j] * L->col(j);
-        else
-            for (std::size_t r = 0; r < rows.size(); ++r) A(r, j) -= 0.5 * g.dh[j] * (*L)(rows[r], j);
+    for (int j = 0; j < n; ++j) A.col(j) -= 0.5 * g.dh[j] * (*L)(rows, j);
     return A;
 }
 
@@ -456,7 +453,11 @@ Eigen::MatrixXd windowed_sine_mapped_flat_punch_matrix(const KernelTable& kernel
 Eigen::MatrixXd mapped_flat_punch_matrix_of(const KernelTable& kernel, int n, double l, double beta, int m,
                                                        bool windowed) {
     const LayerParameters& p = kernel.parameters();
-    if (windowed) return windowed_sine_mapped_flat_punch_matrix(kernel, n, l, beta, m);
+    if (windowed) {
+        std::vector<int> all(n);
+        std::iota(all.begin(), all.end(), 0);
+        return windowed_sine_mapped_flat_punch_rows(kernel, n, l, beta, m, all);
+    }
     const std::vector<ViscousTerm> terms = p.terms();
     const std::shared_ptr<const SineMappedGrid> grid = sine_mapped_grid(n, beta);
     const SineMappedGrid& g = *grid;
@@ -493,7 +494,7 @@ Eigen::MatrixXd sine_mapped_flat_punch_rows(const KernelTable& kernel, int n, co
     const LayerParameters& p = kernel.parameters();
     if (!mapped_flat_uses_window(p, l)) return sine_mapped_flat_punch_matrix(kernel, n, l, beta)(rows, Eigen::all);
     require_zone(kernel, l);
-    return windowed_sine_mapped_flat_punch_matrix(kernel, n, l, beta, mapped_fine_grid_size(n, p, l), rows);
+    return windowed_sine_mapped_flat_punch_rows(kernel, n, l, beta, mapped_fine_grid_size(n, p, l), rows);
 }
 
 NodalQuadrature sine_mapped_flat_punch_quadrature(const KernelTable& kernel, int n, double l, double beta) {

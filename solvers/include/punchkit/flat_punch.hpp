@@ -20,7 +20,7 @@ namespace punchkit {
 struct FlatPunchOptions {
     int n = 64;                          ///< collocation points, 2 <= n <= max_n
     Variant variant = Variant::spectral;
-    bool error_estimate = true;          ///< also solve at 3n/4 (n >= 16, spectral variant with automatic or sine-mapped nodes) or n/2 and report the difference
+    bool error_estimate = true;          ///< also solve at 7n/8 (n < 64: and 3n/4; n >= 16, spectral variant with automatic or sine-mapped nodes) or n/2 and report the difference
     double half_length = 1.0;            ///< contact zone half-length l in (0, 1] (unilateral solver)
     Nodes nodes = Nodes::automatic;      ///< spectral variant: Chebyshev or sine-mapped collocation
     /// solve_*_to_tolerance: called after each n with that n and its error estimate (e.g. a progress line)
@@ -31,6 +31,9 @@ struct FlatPunchOptions {
 /// The least error_P and error_e a flat-punch estimate reports: P and e carry up to 1.2e-13 of rounding (measured on
 /// the accuracy map, docs/method.md section 6), which two agreeing solves cannot rule out.
 inline constexpr double flat_rounding_floor = 1e-13;
+/// The floor for a layer: flat_rounding_floor, and 5e-17 (1 + sum kl) for the kl-sized kernel (kl = 1e4: e wanders
+/// by up to 7e-13 between n = 64 and 1024 at eps = 100, mu = 100, kappa = 3; 1.2e-13 at eps = 8, mu = 3, kappa = 1.5).
+double flat_estimate_floor(const LayerParameters& p);
 
 struct FlatPunchSolution {
     LayerParameters parameters;
@@ -45,9 +48,11 @@ struct FlatPunchSolution {
     double sif_right = 0;       ///< Phi(+1) normalized likewise
     double min_Phi = 0;         ///< min over [-1, 1] of the normalized Phi (< 0: tension, lift-off)
     double error_estimate = 0;  ///< max of the three below (NaN if not computed)
-    double error_P = 0;         ///< 2 |P(n) - P(3n/4)|/P (paper variant, forced Chebyshev nodes: |P(n) - P(n/2)|/P), >= flat_rounding_floor
-    double error_e = 0;         ///< 2 |e(n) - e(3n/4)|/a (likewise), >= flat_rounding_floor
-    double error_Phi = 0;       ///< max over 65 points of |Phi_n - Phi_{n/2}| (normalized Phi; edges included; likewise)
+    /// 3 |P(n) - P(7n/8)|/P, below n = 64 also 2 |P(n) - P(3n/4)|/P (paper variant, forced Chebyshev nodes, n < 16:
+    /// |P(n) - P(n/2)|/P), at least flat_estimate_floor
+    double error_P = 0;
+    double error_e = 0;         ///< the same for |e(n) - e(m)|/a
+    double error_Phi = 0;       ///< the same for max over 65 points of |Phi_n - Phi_m| (normalized Phi; edges included)
     double condition_estimate = 0;  ///< reciprocal condition estimate of the collocation matrix (LU)
     /// The normalized Phi = p(x) sqrt(1 - x^2) as a Chebyshev series in x (Chebyshev nodes) or in the mapped
     /// variable (scheme "sine-mapped").

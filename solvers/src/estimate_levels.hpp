@@ -1,0 +1,29 @@
+#pragma once
+// The coarse solves behind an error estimate at n, shared by the punches. The spectral schemes the automatic policy
+// picks, and the sine-mapped ones, converge geometrically and fast: the change from n/2 (the error at n/2) overstated
+// the error at n = 128 by more than 100x in 60 of 132 flat-punch cases (up to 8e7x), the change from 3n/4 in 29 of
+// 133 (accuracy map, kl = 1e3: mu < 1 and eps <= 0.1). There three times the change from 7n/8: honest while the error
+// falls by 4/3 from 7n/8 to n (docs/method.md §6 has the measurements). Below n = 64, where solves cost little and
+// convergence can still be pre-asymptotic, also twice the change from 3n/4 (an elastic thin layer, eps = 0.03, crosses
+// its limit between n = 14 and 16: P changed by 5e-9 for an error of 3e-4). The paper variant (algebraic
+// convergence) and forced Chebyshev nodes: the change from n/2.
+#include <algorithm>
+#include <vector>
+
+namespace punchkit::detail {
+
+struct CoarseLevel {
+    int n;          // the coarse solve's n
+    double safety;  // the estimate is at least safety x the change from it
+};
+
+inline constexpr int single_level_min_n = 64;
+
+/// geometric: the spectral variant with automatic or sine-mapped nodes; min_n: the scheme's least n.
+inline std::vector<CoarseLevel> estimate_levels(int n, bool geometric, int min_n) {
+    if (!geometric || n < 16) return {{std::max(n / 2, min_n), 1.0}};
+    if (n < single_level_min_n) return {{7 * n / 8, 3.0}, {3 * n / 4, 2.0}};
+    return {{7 * n / 8, 3.0}};
+}
+
+}  // namespace punchkit::detail
