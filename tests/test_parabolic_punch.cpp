@@ -381,8 +381,9 @@ TEST(ParabolicPunch, GmresAgreesWithTheDenseLUOverTheBox) {
 TEST(ParabolicPunch, SlowMotionEstimateIsHonestWhereTheConvergenceStalls) {
     // eps = 0.25, mu = 0.1, kl = 1e3 on sine-mapped nodes: the error stalls between n = 64 and 72 (1.3e-8, 1.1e-8,
     // then 2.9e-10 at 80), where the geometric extrapolation 10 d(3n/4)^2/d(n/2) gave 1.6e-9, 4.6e-10, 5.3e-12 (below
-    // the error). With windowed terms the estimate is the change from 3n/4. Reference: the independent
-    // orthogonal-polynomial method at n = 2048 (Chebyshev nodes; its own estimate 4e-16 here).
+    // the error). The estimate (three times the change from 7n/8; below n = 64 also twice that from 3n/4) stays above
+    // it (1.1e-7, 4.0e-8, 1.4e-8 and 2.0e-11 at n = 128). Reference: the independent orthogonal-polynomial method at
+    // n = 2048 (Chebyshev nodes; its own estimate 4e-16 here).
     const LayerParameters p{1.8, 0.25, 0.1, 1000};
     const KernelTable k(p);
     const ParabolicPunchSolution r = solve_parabolic_punch(
@@ -395,6 +396,49 @@ TEST(ParabolicPunch, SlowMotionEstimateIsHonestWhereTheConvergenceStalls) {
         std::printf("  n = %d: error %.1e, estimate %.1e\n", n, worst, m.error_estimate);
         EXPECT_GT(m.error_estimate, worst) << n;
     }
+}
+
+TEST(ParabolicPunch, EstimateIsHonestAndTightOverTheBox) {
+    // Issue 13's target 4 on a sample of the box: at N = 128 and 256 the estimate at least the true error and at most
+    // 100 max(error, 1e-14). Reference: the orthogonal-polynomial method on Chebyshev nodes at N = 2048 (independent
+    // of the sine-mapped scheme the automatic policy takes for slow motion; its own estimate printed). Before the 7n/8
+    // rule: eps = 0.01, mu = 3.16 erred by 7e-14 at N = 128 under an estimate of 1.1e-6 (the change from n/2).
+    for (const LayerParameters& p : {LayerParameters{1.8, 0.01, 3.16, 1000}, LayerParameters{1.8, 1, 0.1, 1000},
+                                     LayerParameters{3.0, 0.25, 0.3, 1000}, LayerParameters{1.2, 100, 1e6, 1000},
+                                     LayerParameters{2.6, 3.16, 10, 10}}) {
+        const KernelTable k(p);
+        const ParabolicPunchSolution r = solve_parabolic_punch(
+            k, {.n = 2048, .variant = Variant::spectral, .error_estimate = true, .indentation = true, .nodes = Nodes::chebyshev});
+        for (int n : {128, 256}) {
+            const ParabolicPunchSolution s = solve_parabolic_punch(k, {.n = n});
+            const double t = std::max(std::fabs(r.gamma), 1e-3 * r.a), u = std::max(std::fabs(r.e), 1e-3 * r.a);
+            const double error = std::max({std::fabs(s.a / r.a - 1), std::fabs(s.g / r.g - 1), std::fabs(s.gamma - r.gamma) / t,
+                                           std::fabs(s.e - r.e) / u});
+            std::printf("  %s, N = %d (%s): error %.1e, estimate %.1e (reference's %.1e)\n", p.describe().c_str(), n,
+                        s.scheme, error, s.error_estimate, r.error_estimate);
+            EXPECT_GE(s.error_estimate, error) << p.describe() << " n = " << n;
+            EXPECT_LE(s.error_estimate, 100 * std::max(error, 1e-14)) << p.describe() << " n = " << n;
+        }
+    }
+}
+
+TEST(ParabolicPunch, IndentationEstimateCoversItsRounding) {
+    // A thin stiff layer (kappa = 1, eps = 0.01, kl = 10, mu = 100): g0 = (P ln(2 eps) + pi/4 + ...)/pi cancels terms
+    // ~5e5 x g, so g wanders with rounding alone (by 9e-10 between n = 256 and 512, where the dense LU changes) while
+    // the solves at n and 7n/8 agree to 1e-16. Independent check: the estimate at n = 256 is at least the spread of g
+    // over n = 256, 512 and 1024 (three discretizations of one converged solution: a, gamma and e agree to 3e-14).
+    const KernelTable k({1.0, 0.01, 100, 10});
+    const ParabolicPunchSolution s = solve_parabolic_punch(k, {.n = 256});
+    double lo = s.g, hi = s.g;
+    for (int n : {512, 1024}) {
+        const ParabolicPunchSolution h = solve_parabolic_punch(k, {.n = n, .error_estimate = false});
+        lo = std::min(lo, h.g), hi = std::max(hi, h.g);
+        EXPECT_NEAR(h.a, s.a, 1e-13 * s.a) << n;
+    }
+    const double spread = (hi - lo) / std::fabs(s.g);
+    std::printf("  g spread %.1e, estimate %.1e\n", spread, s.error_estimate);
+    EXPECT_GE(s.error_estimate, spread);
+    EXPECT_LE(s.error_estimate, 100 * spread);
 }
 
 TEST(ParabolicPunch, ToleranceReusesThePreviousNAsItsEstimatesCoarseSolve) {

@@ -19,6 +19,14 @@ struct CoarseLevel {
 
 inline constexpr int single_level_min_n = 64;
 
+/// The estimate from a change d between n and a level: safety x d, less the part of it that is the rounding floor
+/// (agreeing to the floor, two solves say nothing about convergence; safety x rounding would be noise counted
+/// thrice: kl = 1e4, mu = 0.1, eps = 0.25: changes of 3.4e-13 between n = 224 and 256, e wandering by 6.8e-13 from
+/// n = 512 to 1024, so --tol 1e-12 doubled on to n = 4096), never below the floor.
+inline double estimate_from_change(const CoarseLevel& level, double d, double floor) {
+    return std::max(floor, level.safety * d - (level.safety - 1.0) * floor);
+}
+
 /// geometric: the spectral variant with automatic or sine-mapped nodes; min_n: the scheme's least n.
 inline std::vector<CoarseLevel> estimate_levels(int n, bool geometric, int min_n) {
     if (!geometric || n < 16) return {{std::max(n / 2, min_n), 1.0}};

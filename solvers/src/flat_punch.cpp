@@ -102,25 +102,27 @@ FlatPunchSolution solve_flat_punch(const KernelTable& kernel, const FlatPunchOpt
     const int min_n = uses_sine_map(opt.variant, kernel.parameters(), opt.half_length, opt.nodes, opt.n / 2) ? 3 : 2;
     const bool mapped = s.Phi_series.basis == Series::Basis::mapped_chebyshev;
     const bool geometric = opt.variant == Variant::spectral && (mapped || opt.nodes == Nodes::automatic);
-    if (!opt.error_estimate || opt.n < 4) return s;
-    double dP = 0.0, de = 0.0, dphi = 0.0, phi_max = 0.0;
-    for (const detail::CoarseLevel& level : detail::estimate_levels(opt.n, geometric, min_n)) {
-        if (level.n >= opt.n) return s;
-        const FlatPunchSolution h = solve_once(kernel, level.n, opt.variant, opt.half_length, opt.nodes);
-        for (int i = 0; i <= 64; ++i) {
-            const double x = std::cos(M_PI * i / 64), phi = s.Phi(x);
-            dphi = std::max(dphi, level.safety * std::fabs(phi - h.Phi(x)));
-            phi_max = std::max(phi_max, std::fabs(phi));
-        }
-        dP = std::max(dP, level.safety * std::fabs(s.P_per_g - h.P_per_g) / std::fabs(s.P_per_g));
-        de = std::max(de, level.safety * std::fabs(s.e_over_a - h.e_over_a));
-    }
+    const std::vector<detail::CoarseLevel> levels = detail::estimate_levels(opt.n, geometric, min_n);
+    if (!opt.error_estimate || opt.n < 4 || levels.front().n >= opt.n) return s;  // the largest level first
     // Never below the assembly's rounding: two solves agreeing to every digit do not make a result exact
     // (flat_estimate_floor for P, relative, and e, absolute); Phi's is one unit of double precision of max |Phi|.
     const double floor = flat_estimate_floor(kernel.parameters());
-    s.error_P = std::max(dP, floor);
-    s.error_e = std::max(de, floor);
-    s.error_Phi = std::max(dphi, std::numeric_limits<double>::epsilon() * phi_max);
+    double phi_max = 0.0;
+    for (int i = 0; i <= 64; ++i) phi_max = std::max(phi_max, std::fabs(s.Phi(std::cos(M_PI * i / 64))));
+    const double phi_floor = std::numeric_limits<double>::epsilon() * phi_max;
+    s.error_P = s.error_e = floor, s.error_Phi = phi_floor;
+    for (const detail::CoarseLevel& level : levels) {
+        const FlatPunchSolution h = solve_once(kernel, level.n, opt.variant, opt.half_length, opt.nodes);
+        double dphi = 0.0;
+        for (int i = 0; i <= 64; ++i) {
+            const double x = std::cos(M_PI * i / 64);
+            dphi = std::max(dphi, std::fabs(s.Phi(x) - h.Phi(x)));
+        }
+        auto raise = [&level](double& e, double d, double f) { e = std::max(e, detail::estimate_from_change(level, d, f)); };
+        raise(s.error_P, std::fabs(s.P_per_g - h.P_per_g) / std::fabs(s.P_per_g), floor);
+        raise(s.error_e, std::fabs(s.e_over_a - h.e_over_a), floor);
+        raise(s.error_Phi, dphi, phi_floor);
+    }
     s.error_estimate = std::max({s.error_P, s.error_e, s.error_Phi});
     return s;
 }

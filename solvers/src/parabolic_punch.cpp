@@ -70,7 +70,8 @@ ParabolicPunchSolution solve_with_estimate(const KernelTable& kernel, const Para
     const int min_n = parabolic_uses_sine_map(opt.variant, kernel.parameters(), opt.nodes, opt.n) ? 3 : 2;
     const bool mapped = s.Phi_series.basis == Series::Basis::mapped_chebyshev;
     const bool geometric = opt.variant == Variant::spectral && (mapped || opt.nodes == Nodes::automatic);
-    if (!opt.error_estimate || opt.n < 4) return s;
+    const std::vector<detail::CoarseLevel> levels = detail::estimate_levels(opt.n, geometric, min_n);
+    if (!opt.error_estimate || opt.n < 4 || levels.front().n >= opt.n) return s;  // the largest level first
     auto change = [&s, &opt](const ParabolicPunchSolution& h) {
         // gamma and e vanish for a symmetric contact (kl = 0): relative to max(|value|, 1e-3 a) there.
         auto rel = [floor = 1e-3 * std::fabs(s.a)](double a, double b, bool zero_possible = false) {
@@ -79,18 +80,17 @@ ParabolicPunchSolution solve_with_estimate(const KernelTable& kernel, const Para
         return std::max({rel(s.a, h.a), rel(s.gamma, h.gamma, true), rel(s.e, h.e, true),
                          opt.indentation ? rel(s.g, h.g) : 0.0});
     };
-    double d = 0.0;  // estimate_levels.hpp: from 7n/8 (the spectral schemes) or n/2
-    for (const detail::CoarseLevel& level : detail::estimate_levels(opt.n, geometric, min_n)) {
-        if (level.n >= opt.n) return s;
+    const double floor = estimate_floor(s);
+    double estimate = floor;  // estimate_levels.hpp: from 7n/8 (the spectral schemes) or n/2
+    for (const detail::CoarseLevel& level : levels) {
+        double d = 1.0;  // a failed coarse solve (non-positive force: its n far too small): the case is unresolved
         try {
-            d = std::max(d, level.safety * change(half && half->n == level.n
-                                                      ? *half
-                                                      : solve_once(kernel, level.n, opt.variant, opt.indentation, opt.nodes)));
-        } catch (const NumericalFailure&) {  // non-positive force: the coarse n far too small, the case unresolved
-            d = std::max(d, 1.0);
+            d = change(half && half->n == level.n ? *half : solve_once(kernel, level.n, opt.variant, opt.indentation, opt.nodes));
+        } catch (const NumericalFailure&) {
         }
+        estimate = std::max(estimate, detail::estimate_from_change(level, d, floor));
     }
-    s.error_estimate = std::max(d, estimate_floor(s));
+    s.error_estimate = estimate;
     return s;
 }
 }  // namespace
