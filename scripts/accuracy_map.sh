@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Long run (not in CI; about 40 min on 2 cores): the true error of both punches and both variants at N = ${N:-128}
-# in the (eps, mu) plane (kappa = 1.8, kl = 1000), next to the error estimate (N against N/2). Reference per case:
+# in the (eps, mu) plane (kappa = 1.8, kl = 1000), next to the error estimate (the solvers' own: from 7N/8 for the spectral schemes). Reference per case:
 # Chebyshev nodes at N = 2048 (an independent node set) or the automatic scheme at 4N, whichever reports the smaller
 # error estimate (scripts/true_error.awk; the errors are the issue's quantities: flat max(|dP|/P, |de|), parabolic
 # a, g relative, gamma, e relative to max(|v|, 1e-3 a)). Writes OUT/accuracy_PUNCH.csv (error_1, estimate_1: spectral;

@@ -68,6 +68,10 @@ ParabolicPunchSolution solve_with_estimate(const KernelTable& kernel, const Para
     ParabolicPunchSolution s = solve_once(kernel, opt.n, opt.variant, opt.indentation, opt.nodes);
     s.error_estimate = std::nan("");
     const int min_n = parabolic_uses_sine_map(opt.variant, kernel.parameters(), opt.nodes, opt.n) ? 3 : 2;
+    // The coarse solves: estimate_levels.hpp, as for the flat punch. Here the change from n/2 overstated the error at
+    // n = 128 by more than 100x in 59 of 130 map cases (up to 4e6x), the change from 3n/4 in 45 of 133; three times
+    // the change from 7n/8 (measured over 290 cases, kappa 1 ... 3, kl 10 ... 1e4, n = 32 ... 256: below the error
+    // twice, by 1.1x, at n = 64; more than 100x above it in 2 of 133 at n = 128; docs/method.md §6).
     const bool mapped = s.Phi_series.basis == Series::Basis::mapped_chebyshev;
     const bool geometric = opt.variant == Variant::spectral && (mapped || opt.nodes == Nodes::automatic);
     const std::vector<detail::CoarseLevel> levels = detail::estimate_levels(opt.n, geometric, min_n);
