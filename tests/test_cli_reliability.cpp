@@ -208,9 +208,9 @@ TEST(CliReliability, UnmetTolExitsFourWithTheResultsMarked) {
     EXPECT_EQ(r.code, 4) << r.err;
     const json j = json::parse(r.out);
     EXPECT_EQ(j["resolved"], false);
-    // The doubling stops at --max-n, or earlier where the estimate reaches its rounding floor (above 1e-15).
-    EXPECT_LE(j["n"].get<int>(), 64);
-    EXPECT_GT(j["error_estimate"].get<double>(), 1e-15);
+    // The doubling stops at --max-n, or earlier only where the estimate has reached its rounding floor (3e-13 here).
+    const int n = j["n"].get<int>();
+    EXPECT_TRUE(n == 64 || (n < 64 && j["error_estimate"].get<double>() <= 3e-13)) << r.out;
     EXPECT_NE(r.err.find("--tol"), std::string::npos);
     const auto met = run_argv({"parabolic", "--tol", "1e-10", "--n", "16"});
     EXPECT_EQ(met.code, 0) << met.err;

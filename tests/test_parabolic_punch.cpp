@@ -422,6 +422,25 @@ TEST(ParabolicPunch, EstimateIsHonestAndTightOverTheBox) {
     }
 }
 
+TEST(ParabolicPunch, EstimateIsHonestAtEveryNAroundTheRuleChange) {
+    // eps = 0.25, mu = 1, kl = 1e3 on sine-mapped nodes: the error is not monotone in n (1.1e-8, 2.9e-9, 1.0e-8,
+    // 1.25e-8 at n = 56, 63, 64, 65), so three times the change from 7n/8 alone gave 6.8e-9 at n = 65 (found by review);
+    // below n = 128 the estimate also takes twice the change from 3n/4. Every n from 56 to 136, odd ones included,
+    // against the orthogonal-polynomial method on Chebyshev nodes at n = 2048 (independent; its estimate 3e-13).
+    const KernelTable k({1.8, 0.25, 1.0, 1000});
+    const ParabolicPunchSolution r = solve_parabolic_punch(k, {.n = 2048, .error_estimate = false, .nodes = Nodes::chebyshev});
+    double worst = 0.0;
+    for (int n = 56; n <= 136; ++n) {
+        const ParabolicPunchSolution s = solve_parabolic_punch(k, {.n = n});
+        const double t = std::max(std::fabs(r.gamma), 1e-3 * r.a), u = std::max(std::fabs(r.e), 1e-3 * r.a);
+        const double error = std::max({std::fabs(s.a / r.a - 1), std::fabs(s.g / r.g - 1), std::fabs(s.gamma - r.gamma) / t,
+                                       std::fabs(s.e - r.e) / u});
+        EXPECT_GE(s.error_estimate, error) << "n = " << n << " (" << s.scheme << ")";
+        worst = std::max(worst, error / s.error_estimate);
+    }
+    std::printf("  largest error / estimate over n = 56 ... 136: %.2f\n", worst);
+}
+
 TEST(ParabolicPunch, IndentationEstimateCoversItsRounding) {
     // A thin stiff layer (kappa = 1, eps = 0.01, kl = 10, mu = 100): g0 = (P ln(2 eps) + pi/4 + ...)/pi cancels terms
     // ~5e5 x g, so g wanders with rounding alone (by 9e-10 between n = 256 and 512, where the dense LU changes) while

@@ -3,11 +3,15 @@
 // picks, and the sine-mapped ones, converge geometrically and fast: the change from n/2 (the error at n/2) overstated
 // the error at n = 128 by more than 100x in 60 of 132 flat-punch cases (up to 8e7x), the change from 3n/4 in 29 of
 // 133 (accuracy map, kl = 1e3: mu < 1 and eps <= 0.1). There three times the change from 7n/8: honest while the error
-// falls by 4/3 from 7n/8 to n (docs/method.md §6 has the measurements). Below n = 64, where solves cost little and
+// falls by 4/3 from 7n/8 to n (docs/method.md §6 has the measurements). Below n = 128, where solves cost less and
 // convergence can still be pre-asymptotic, also twice the change from 3n/4 (an elastic thin layer, eps = 0.03, crosses
-// its limit between n = 14 and 16: P changed by 5e-9 for an error of 3e-4). The paper variant (algebraic
-// convergence) and forced Chebyshev nodes: the change from n/2.
+// its limit between n = 14 and 16: P changed by 5e-9 for an error of 3e-4; the sine-mapped parabolic punch at
+// eps = 0.25, mu = 1, kl = 1e3 errs 1.1e-8, 2.9e-9, 1.0e-8, 1.25e-8 at n = 56, 63, 64, 65, where 3 d(7n/8) was
+// 6.8e-9 at n = 65). The paper variant (algebraic convergence) and forced Chebyshev nodes: the change from n/2.
 #include <algorithm>
+#include <array>
+#include <cstddef>
+#include <limits>
 #include <vector>
 
 namespace punchkit::detail {
@@ -17,13 +21,14 @@ struct CoarseLevel {
     double safety;  // the estimate is at least safety x the change from it
 };
 
-inline constexpr int single_level_min_n = 64;
+inline constexpr int single_level_min_n = 128;
 
 /// The estimate from a change d between n and a level: safety x d, less the part of it that is the rounding floor
 /// (agreeing to the floor, two solves say nothing about convergence; safety x rounding would be noise counted
 /// thrice: kl = 1e4, mu = 0.1, eps = 0.25: changes of 3.4e-13 between n = 224 and 256, e wandering by 6.8e-13 from
 /// n = 512 to 1024, so --tol 1e-12 doubled on to n = 4096), never below the floor.
 inline double estimate_from_change(const CoarseLevel& level, double d, double floor) {
+    if (!(d >= 0.0) || !(floor >= 0.0)) return std::numeric_limits<double>::infinity();  // NaN: nothing resolved
     return std::max(floor, level.safety * d - (level.safety - 1.0) * floor);
 }
 
@@ -32,6 +37,34 @@ inline std::vector<CoarseLevel> estimate_levels(int n, bool geometric, int min_n
     if (!geometric || n < 16) return {{std::max(n / 2, min_n), 1.0}};
     if (n < single_level_min_n) return {{7 * n / 8, 3.0}, {3 * n / 4, 2.0}};
     return {{7 * n / 8, 3.0}};
+}
+
+/// At most this the estimate is within issue 13's 100 max(error, 1e-14) whatever the error: no finer levels needed.
+inline constexpr double tight_enough = 1e-12;
+
+/// The estimates of K quantities at n: first a screen, the change from n/2 (honest on both measured grids at n = 32 …
+/// 256, and cheap: under --tol it is the previous doubling's solution); where it is at its floor or at most
+/// tight_enough it is the estimate (sweeps in the middle of the box converge by n = 32: their n = 64 solves then
+/// cost 1.5 solves, not 2.6), else for the geometric schemes the lesser of it and the levels' estimate.
+/// changes_at(m): the K changes between n and a solve at m (1 for a failed solve).
+template <std::size_t K, class ChangesAt>
+std::array<double, K> screened_estimates(int n, bool geometric, int min_n, const std::array<double, K>& floors,
+                                         const ChangesAt& changes_at) {
+    const CoarseLevel screen{std::max(n / 2, min_n), 1.0};
+    std::array<double, K> e{}, d = changes_at(screen.n);
+    bool refine = false;
+    for (std::size_t q = 0; q < K; ++q) {
+        e[q] = estimate_from_change(screen, d[q], floors[q]);
+        refine = refine || e[q] > std::max(floors[q], tight_enough);
+    }
+    if (!geometric || !refine || n < 16) return e;
+    std::array<double, K> levels = floors;
+    for (const CoarseLevel& level : estimate_levels(n, true, min_n)) {
+        d = changes_at(level.n);
+        for (std::size_t q = 0; q < K; ++q) levels[q] = std::max(levels[q], estimate_from_change(level, d[q], floors[q]));
+    }
+    for (std::size_t q = 0; q < K; ++q) e[q] = std::min(e[q], levels[q]);
+    return e;
 }
 
 }  // namespace punchkit::detail

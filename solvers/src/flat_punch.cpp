@@ -1,6 +1,8 @@
 #include "punchkit/flat_punch.hpp"
 
 #include <algorithm>
+#include <array>
+#include <optional>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -93,7 +95,11 @@ FlatPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant, 
 
 }  // namespace
 
-FlatPunchSolution solve_flat_punch(const KernelTable& kernel, const FlatPunchOptions& opt) {
+namespace {
+
+// half: a solution at n/2 with the same options, if the caller has one (the doubling's previous n): the estimate's
+// screen (the same numbers as solving n/2 again: solve_once is a function of its arguments).
+FlatPunchSolution solve_with_estimate(const KernelTable& kernel, const FlatPunchOptions& opt, const FlatPunchSolution* half) {
     if (opt.n < 2 || opt.n > FlatPunchOptions::max_n)
         throw InvalidParameter("n", opt.n, "an integer in [2, " + std::to_string(FlatPunchOptions::max_n) + "]");
     require_solvable(kernel.parameters());
@@ -102,37 +108,46 @@ FlatPunchSolution solve_flat_punch(const KernelTable& kernel, const FlatPunchOpt
     const int min_n = uses_sine_map(opt.variant, kernel.parameters(), opt.half_length, opt.nodes, opt.n / 2) ? 3 : 2;
     const bool mapped = s.Phi_series.basis == Series::Basis::mapped_chebyshev;
     const bool geometric = opt.variant == Variant::spectral && (mapped || opt.nodes == Nodes::automatic);
-    const std::vector<detail::CoarseLevel> levels = detail::estimate_levels(opt.n, geometric, min_n);
-    if (!opt.error_estimate || opt.n < 4 || levels.front().n >= opt.n) return s;  // the largest level first
+    if (!opt.error_estimate || opt.n < 4 || std::max(opt.n / 2, min_n) >= opt.n) return s;
     // Never below the assembly's rounding: two solves agreeing to every digit do not make a result exact
     // (flat_estimate_floor for P, relative, and e, absolute); Phi's is one unit of double precision of max |Phi|.
     const double floor = flat_estimate_floor(kernel.parameters());
     double phi_max = 0.0;
     for (int i = 0; i <= 64; ++i) phi_max = std::max(phi_max, std::fabs(s.Phi(std::cos(M_PI * i / 64))));
-    const double phi_floor = std::numeric_limits<double>::epsilon() * phi_max;
-    s.error_P = s.error_e = floor, s.error_Phi = phi_floor;
-    for (const detail::CoarseLevel& level : levels) {
-        const FlatPunchSolution h = solve_once(kernel, level.n, opt.variant, opt.half_length, opt.nodes);
+    auto changes_at = [&](int m) {  // P, e, Phi (estimate_levels.hpp)
+        const FlatPunchSolution h = half && half->n == m ? *half : solve_once(kernel, m, opt.variant, opt.half_length, opt.nodes);
         double dphi = 0.0;
         for (int i = 0; i <= 64; ++i) {
             const double x = std::cos(M_PI * i / 64);
             dphi = std::max(dphi, std::fabs(s.Phi(x) - h.Phi(x)));
         }
-        auto raise = [&level](double& e, double d, double f) { e = std::max(e, detail::estimate_from_change(level, d, f)); };
-        raise(s.error_P, std::fabs(s.P_per_g - h.P_per_g) / std::fabs(s.P_per_g), floor);
-        raise(s.error_e, std::fabs(s.e_over_a - h.e_over_a), floor);
-        raise(s.error_Phi, dphi, phi_floor);
-    }
+        return std::array<double, 3>{std::fabs(s.P_per_g - h.P_per_g) / std::fabs(s.P_per_g), std::fabs(s.e_over_a - h.e_over_a), dphi};
+    };
+    const std::array<double, 3> e = detail::screened_estimates<3>(
+        opt.n, geometric, min_n, {floor, floor, std::numeric_limits<double>::epsilon() * phi_max}, changes_at);
+    s.error_P = e[0], s.error_e = e[1], s.error_Phi = e[2];
     s.error_estimate = std::max({s.error_P, s.error_e, s.error_Phi});
     return s;
+}
+
+}  // namespace
+
+FlatPunchSolution solve_flat_punch(const KernelTable& kernel, const FlatPunchOptions& opt) {
+    return solve_with_estimate(kernel, opt, nullptr);
 }
 
 double flat_estimate_floor(const LayerParameters& p) { return std::max(flat_rounding_floor, 5e-17 * (1.0 + p.total_kl())); }
 
 FlatPunchSolution solve_flat_punch_to_tolerance(const KernelTable& kernel, double tolerance, FlatPunchOptions o,
                                                 int max_n) {
+    std::optional<FlatPunchSolution> previous;  // the next doubling's n/2: its estimate's screen
     return detail::solve_doubling_n(
-        o, tolerance, max_n, [&kernel](const FlatPunchOptions& opt) { return solve_flat_punch(kernel, opt); },
+        o, tolerance, max_n,
+        [&](const FlatPunchOptions& opt) {
+            FlatPunchSolution s = solve_with_estimate(kernel, opt, previous ? &*previous : nullptr);
+            previous = s;
+            return s;
+        },
         [](const FlatPunchSolution& s) { return std::max(s.error_P, s.error_e); }, flat_estimate_floor(kernel.parameters()));
 }
 

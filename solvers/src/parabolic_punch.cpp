@@ -1,8 +1,11 @@
 #include "punchkit/parabolic_punch.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <optional>
+#include <utility>
 #include <string>
 #include <string_view>
 
@@ -49,11 +52,20 @@ ParabolicPunchSolution solve_once(const KernelTable& kernel, int n, Variant vari
 // g, a rounding of u |ln(2 eps)|/(pi a g), u = 1e-14 (measured: up to 3.5e-15; at eps = 0.01, kappa = 1, kl = 10,
 // g wanders by 9e-10 with rounding alone: one value from n = 224 to 504, another from 512 to 1024, where the dense
 // LU changes).
-double estimate_floor(const ParabolicPunchSolution& s) {
+struct EstimateFloors {
+    double values;  // a, gamma, e
+    double g;       // g (0 when g is not computed)
+};
+EstimateFloors estimate_floors(const ParabolicPunchSolution& s) {
     const double kl_floor = std::string_view(s.scheme) == "sine-mapped" ? 5e-17 * (1.0 + s.parameters.total_kl()) : 0.0;
-    const double g_floor =
-        std::isnan(s.g) ? 0.0 : 1e-14 * std::fabs(std::log(2.0 * s.parameters.eps)) / (M_PI * s.a * std::fabs(s.g));
-    return std::max({parabolic_rounding_floor, kl_floor, g_floor});
+    const double values = std::max(parabolic_rounding_floor, kl_floor), log_2eps = std::fabs(std::log(2.0 * s.parameters.eps));
+    if (std::isnan(s.g)) return {values, 0.0};
+    const double scale = M_PI * std::fabs(s.a * s.g);  // g = 0: no relative accuracy at all
+    return {values, std::max(values, scale > 0.0 ? 1e-14 * log_2eps / scale : std::numeric_limits<double>::infinity())};
+}
+double estimate_floor(const ParabolicPunchSolution& s) {
+    const EstimateFloors f = estimate_floors(s);
+    return std::max(f.values, f.g);
 }
 
 // half: a solution at n/2 with the same options, if the caller has one (the doubling's previous n); it is the coarse
@@ -67,34 +79,32 @@ ParabolicPunchSolution solve_with_estimate(const KernelTable& kernel, const Para
     if (kernel.w_max() < 2.0) throw InvalidParameter("w_max", kernel.w_max(), ">= 2 for contact on [-1, 1]");
     ParabolicPunchSolution s = solve_once(kernel, opt.n, opt.variant, opt.indentation, opt.nodes);
     s.error_estimate = std::nan("");
-    const int min_n = parabolic_uses_sine_map(opt.variant, kernel.parameters(), opt.nodes, opt.n) ? 3 : 2;
-    // The coarse solves: estimate_levels.hpp, as for the flat punch. Here the change from n/2 overstated the error at
-    // n = 128 by more than 100x in 59 of 130 map cases (up to 4e6x), the change from 3n/4 in 45 of 133; three times
-    // the change from 7n/8 (measured over 290 cases, kappa 1 ... 3, kl 10 ... 1e4, n = 32 ... 256: below the error
-    // twice, by 1.1x, at n = 64; more than 100x above it in 2 of 133 at n = 128; docs/method.md §6).
+    const bool mapped_coarse = parabolic_uses_sine_map(opt.variant, kernel.parameters(), opt.nodes, opt.n) ||
+                               parabolic_uses_sine_map(opt.variant, kernel.parameters(), opt.nodes, opt.n / 2);
+    const int min_n = mapped_coarse ? 3 : 2;  // the sine-mapped grid needs 3 nodes
+    // The coarse solves: estimate_levels.hpp, as for the flat punch. The change from n/2 overstated the error at
+    // n = 128 by more than 100x in 59 of 130 map cases (up to 4e6x), from 3n/4 in 45 of 133; three times the change
+    // from 7n/8 in 2 (measured over 290 cases, kappa 1 ... 3, kl 10 ... 1e4, n = 32 ... 256; docs/method.md §6).
     const bool mapped = s.Phi_series.basis == Series::Basis::mapped_chebyshev;
     const bool geometric = opt.variant == Variant::spectral && (mapped || opt.nodes == Nodes::automatic);
-    const std::vector<detail::CoarseLevel> levels = detail::estimate_levels(opt.n, geometric, min_n);
-    if (!opt.error_estimate || opt.n < 4 || levels.front().n >= opt.n) return s;  // the largest level first
-    auto change = [&s, &opt](const ParabolicPunchSolution& h) {
-        // gamma and e vanish for a symmetric contact (kl = 0): relative to max(|value|, 1e-3 a) there.
-        auto rel = [floor = 1e-3 * std::fabs(s.a)](double a, double b, bool zero_possible = false) {
-            return std::fabs(a - b) / std::max({std::fabs(a), zero_possible ? floor : 0.0, 1e-300});
-        };
-        return std::max({rel(s.a, h.a), rel(s.gamma, h.gamma, true), rel(s.e, h.e, true),
-                         opt.indentation ? rel(s.g, h.g) : 0.0});
+    if (!opt.error_estimate || opt.n < 4 || std::max(opt.n / 2, min_n) >= opt.n) return s;
+    // gamma and e vanish for a symmetric contact (kl = 0): relative to max(|value|, 1e-3 a) there.
+    auto rel = [floor = 1e-3 * std::fabs(s.a)](double a, double b, bool zero_possible = false) {
+        return std::fabs(a - b) / std::max({std::fabs(a), zero_possible ? floor : 0.0, 1e-300});
     };
-    const double floor = estimate_floor(s);
-    double estimate = floor;  // estimate_levels.hpp: from 7n/8 (the spectral schemes) or n/2
-    for (const detail::CoarseLevel& level : levels) {
-        double d = 1.0;  // a failed coarse solve (non-positive force: its n far too small): the case is unresolved
+    auto changes_at = [&](int m) {  // a, gamma, e; g: each against its own floor
         try {
-            d = change(half && half->n == level.n ? *half : solve_once(kernel, level.n, opt.variant, opt.indentation, opt.nodes));
-        } catch (const NumericalFailure&) {
+            const ParabolicPunchSolution h =
+                half && half->n == m ? *half : solve_once(kernel, m, opt.variant, opt.indentation, opt.nodes);
+            return std::array<double, 2>{std::max({rel(s.a, h.a), rel(s.gamma, h.gamma, true), rel(s.e, h.e, true)}),
+                                         opt.indentation ? rel(s.g, h.g) : 0.0};
+        } catch (const NumericalFailure&) {  // non-positive force: the coarse n far too small, the case unresolved
+            return std::array<double, 2>{1.0, 1.0};
         }
-        estimate = std::max(estimate, detail::estimate_from_change(level, d, floor));
-    }
-    s.error_estimate = estimate;
+    };
+    const EstimateFloors floor = estimate_floors(s);
+    const std::array<double, 2> estimate = detail::screened_estimates<2>(opt.n, geometric, min_n, {floor.values, floor.g}, changes_at);
+    s.error_estimate = std::max({estimate[0], estimate[1], estimate_floor(s)});
     return s;
 }
 }  // namespace
@@ -105,7 +115,7 @@ ParabolicPunchSolution solve_parabolic_punch(const KernelTable& kernel, const Pa
 
 ParabolicPunchSolution solve_parabolic_punch_to_tolerance(const KernelTable& kernel, double tolerance,
                                                           ParabolicPunchOptions o, int max_n) {
-    std::optional<ParabolicPunchSolution> previous;  // n/2 of the next doubling: its estimate's coarse solve
+    std::optional<ParabolicPunchSolution> previous;  // the next doubling's n/2: its estimate's coarse solve where that is n/2
     return detail::solve_doubling_n(
         o, tolerance, max_n,
         [&](const ParabolicPunchOptions& opt) {

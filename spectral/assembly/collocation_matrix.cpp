@@ -516,7 +516,7 @@ NodalQuadrature sine_mapped_flat_punch_quadrature(const KernelTable& kernel, int
 
 namespace {
 // Windowed split (mu < 1): D_kj = (1/2) h'_j C_kj - (1/m) sum_q c'_kq ell_j(x_q), the exact Cauchy part of -ln|v| in c
-// and the rest on the fine grid (windowed_derivative_row_samples), as windowed_sine_mapped_flat_punch_matrix.
+// and the rest on the fine grid (windowed_derivative_row_samples), as windowed_sine_mapped_flat_punch_rows.
 Eigen::MatrixXd windowed_sine_mapped_derivative_matrix(const KernelTable& kernel, int n, double beta, int m) {
     const std::shared_ptr<const SineMappedGrid> grid = sine_mapped_grid(n, beta);
     const std::shared_ptr<const SineMappedCollocationRows> rows = sine_mapped_derivative_rows(n, beta);
