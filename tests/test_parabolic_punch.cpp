@@ -461,10 +461,11 @@ TEST(ParabolicPunch, IndentationEstimateCoversItsRounding) {
 }
 
 TEST(ParabolicPunch, ToleranceReusesThePreviousNAsItsEstimatesCoarseSolve) {
-    // Where an estimate's coarse solve is at n/2 (the paper variant, forced Chebyshev nodes: estimate_levels.hpp),
-    // solve_parabolic_punch_to_tolerance hands each n's solution to the next doubling as that solve. Independent
-    // check: every n of the doubling solved afresh by solve_parabolic_punch (which solves n/2 itself) gives the very
-    // same estimate, and the last the same outputs; the automatic scheme (from 7n/8, nothing to reuse) likewise.
+    // solve_parabolic_punch_to_tolerance hands each n's solution to the next doubling as the n/2 solve of its
+    // estimate (the screen, estimate_levels.hpp). Independent check: every n of the doubling solved afresh by
+    // solve_parabolic_punch (which solves n/2 itself) gives the very same estimate where the estimate is the n/2
+    // change alone (the paper variant, forced Chebyshev nodes), and the last n the same outputs. With the automatic
+    // scheme the doubling skips the finer levels far above the tolerance, so its estimates are at least the fresh ones.
     struct Case {
         LayerParameters p;
         Variant variant;
@@ -481,9 +482,12 @@ TEST(ParabolicPunch, ToleranceReusesThePreviousNAsItsEstimatesCoarseSolve) {
         ASSERT_GE(steps.size(), 3u) << "the doubling went through previous n's";
         ParabolicPunchOptions fresh = o;
         fresh.progress = nullptr;
+        const bool screen_only = c.variant == Variant::paper || c.nodes == Nodes::chebyshev;
         for (const auto& [n, estimate] : steps) {
             fresh.n = n;
-            EXPECT_EQ(estimate, solve_parabolic_punch(k, fresh).error_estimate) << "mu = " << c.p.mu << ", n = " << n;
+            const double e = solve_parabolic_punch(k, fresh).error_estimate;
+            if (screen_only) EXPECT_EQ(estimate, e) << "mu = " << c.p.mu << ", n = " << n;
+            else EXPECT_GE(estimate, e) << "mu = " << c.p.mu << ", n = " << n;
         }
         fresh.n = t.n;
         const ParabolicPunchSolution r = solve_parabolic_punch(k, fresh);

@@ -688,8 +688,8 @@ In the paper's normalization (the table of section 5, not multiplied by 100):
   g     = g0 sqrt(Theta_f R/P)                         indentation (eq 4.7; NaN if not computed)
   P_hat = P/(Theta_f a) at rho = R/a = 1 (eq 4.5)
   friction = gamma - e: the horizontal force T/P sqrt(Theta_f R/P), T = P (gamma - e/R) (docs/physics.md)
-error_estimate: 3 x the largest relative change of a, gamma, e, g between n and 7n/8 (paper variant, chebyshev nodes:
-the change from n/2; docs/method.md section 6), at least the rounding floor; resolved: the
+error_estimate: the largest relative change of a, gamma, e, g from n/2 or, above 1e-12, the lesser of it and 3 x the
+change from 7n/8 (spectral variant; docs/method.md section 6), at least the rounding floor; resolved: the
 estimate is <= 1e-6 (and a tolerance given was met); scheme: which discretization ran
 ("separable", "windowed", "sine-mapped", "paper", "elastic").)")
         .def_property_readonly("a", [](const Parabolic& r) { return r.s.a; })
@@ -739,7 +739,7 @@ kappa, eps, mu, kl: the layer (see Kernel). n: modes phi_1..phi_n, 2 <= n <= 409
 tol: double n from n until error_estimate <= tol (n <= max_n); the solution's n says which n was used.
 variant: "spectral" (default; the w ln|w| part of the kernel exactly, geometric convergence) or "paper"
 (eq 4.14 as written). nodes: "auto", "chebyshev" or "sine-mapped" (the edge-layer scheme for large kl/mu).
-error_estimate: also solve with 7n/8 modes (n < 64: and 3n/4; paper variant, chebyshev nodes: n/2); indentation: compute g0 (eq 4.7).
+error_estimate: also solve with n/2 modes (and 7n/8, 3n/4 where that is not tight); indentation: compute g0 (eq 4.7).
 Returns a ParabolicSolution. Runs with the GIL released (several Python threads may solve at once).
 Raises ValueError (punchkit.InvalidParameter) naming an invalid argument, punchkit.NumericalFailure
 (a RuntimeError) when the system cannot be solved.)");
@@ -751,7 +751,7 @@ Raises ValueError (punchkit.InvalidParameter) naming an invalid argument, punchk
   e_over_a = eccentricity of the resultant / a
   sif_left, sif_right = Phi(-1), Phi(+1): the edge stress-intensity factors normalized by P/(Theta_f a)
   min_Phi  = min over [-1, 1] of the normalized Phi (< 0: the linear solution has tension, lift-off)
-  error_estimate = max(error_P_per_g, error_e_over_a, error_Phi): 3 x the change from 7n/8 (paper variant, chebyshev nodes: from n/2)
+  error_estimate = max(error_P_per_g, error_e_over_a, error_Phi): the change from n/2, or above 1e-12 the lesser of it and 3 x the change from 7n/8
   pressure(x) = q(x) a/P (|x| < 1, singular at the edges), Phi(x) = p(x) sqrt(1 - x^2) (eq 3.1).)")
         .def_property_readonly("P_per_g", [](const Rectangular& r) { return r.s.P_per_g; })
         .def_property_readonly("e_over_a", [](const Rectangular& r) { return r.s.e_over_a; })

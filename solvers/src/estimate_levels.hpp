@@ -41,21 +41,28 @@ inline std::vector<CoarseLevel> estimate_levels(int n, bool geometric, int min_n
 
 /// At most this the estimate is within issue 13's 100 max(error, 1e-14) whatever the error: no finer levels needed.
 inline constexpr double tight_enough = 1e-12;
+/// Under --tol the levels are solved only where the screen is within this factor of the tolerance: a doubling far
+/// from its target needs no tight estimate (flat eps = 0.25, mu = 0.1, kl = 1e3, --tol 1e-12: screen 3.6e-5 at
+/// n = 64). The screen exceeded the levels' estimate 3 d(7n/8) by more than 1e7 in 1 of 590 screened cases at
+/// n = 128 (both grids of docs/method.md §6; at most 1.2e7): there the doubling may go one n further than needed.
+inline constexpr double tolerance_refine_factor = 1e7;
 
 /// The estimates of K quantities at n: first a screen, the change from n/2 (honest on both measured grids at n = 32 …
 /// 256, and cheap: under --tol it is the previous doubling's solution); where it is at its floor or at most
 /// tight_enough it is the estimate (sweeps in the middle of the box converge by n = 32: their n = 64 solves then
 /// cost 1.5 solves, not 2.6), else for the geometric schemes the lesser of it and the levels' estimate.
-/// changes_at(m): the K changes between n and a solve at m (1 for a failed solve).
+/// changes_at(m): the K changes between n and a solve at m (1 for a failed solve). refine_below: the levels only where
+/// some quantity's screen lies between tight_enough and its bound (--tol: far above the tolerance a tighter estimate
+/// would not stop the doubling; 0 for a quantity the tolerance does not judge).
 template <std::size_t K, class ChangesAt>
 std::array<double, K> screened_estimates(int n, bool geometric, int min_n, const std::array<double, K>& floors,
-                                         const ChangesAt& changes_at) {
+                                         const ChangesAt& changes_at, const std::array<double, K>& refine_below) {
     const CoarseLevel screen{std::max(n / 2, min_n), 1.0};
     std::array<double, K> e{}, d = changes_at(screen.n);
     bool refine = false;
     for (std::size_t q = 0; q < K; ++q) {
         e[q] = estimate_from_change(screen, d[q], floors[q]);
-        refine = refine || e[q] > std::max(floors[q], tight_enough);
+        refine = refine || (e[q] > std::max(floors[q], tight_enough) && !(e[q] > refine_below[q]));  // one in between
     }
     if (!geometric || !refine || n < 16) return e;
     std::array<double, K> levels = floors;

@@ -98,8 +98,11 @@ FlatPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant, 
 namespace {
 
 // half: a solution at n/2 with the same options, if the caller has one (the doubling's previous n): the estimate's
-// screen (the same numbers as solving n/2 again: solve_once is a function of its arguments).
-FlatPunchSolution solve_with_estimate(const KernelTable& kernel, const FlatPunchOptions& opt, const FlatPunchSolution* half) {
+// screen (the same numbers as solving n/2 again: solve_once is a function of its arguments). refine_below:
+// screened_estimates.
+constexpr double unbounded = std::numeric_limits<double>::infinity();
+FlatPunchSolution solve_with_estimate(const KernelTable& kernel, const FlatPunchOptions& opt, const FlatPunchSolution* half,
+                                      const std::array<double, 3>& refine_below = {unbounded, unbounded, unbounded}) {
     if (opt.n < 2 || opt.n > FlatPunchOptions::max_n)
         throw InvalidParameter("n", opt.n, "an integer in [2, " + std::to_string(FlatPunchOptions::max_n) + "]");
     require_solvable(kernel.parameters());
@@ -124,7 +127,7 @@ FlatPunchSolution solve_with_estimate(const KernelTable& kernel, const FlatPunch
         return std::array<double, 3>{std::fabs(s.P_per_g - h.P_per_g) / std::fabs(s.P_per_g), std::fabs(s.e_over_a - h.e_over_a), dphi};
     };
     const std::array<double, 3> e = detail::screened_estimates<3>(
-        opt.n, geometric, min_n, {floor, floor, std::numeric_limits<double>::epsilon() * phi_max}, changes_at);
+        opt.n, geometric, min_n, {floor, floor, std::numeric_limits<double>::epsilon() * phi_max}, changes_at, refine_below);
     s.error_P = e[0], s.error_e = e[1], s.error_Phi = e[2];
     s.error_estimate = std::max({s.error_P, s.error_e, s.error_Phi});
     return s;
@@ -144,7 +147,9 @@ FlatPunchSolution solve_flat_punch_to_tolerance(const KernelTable& kernel, doubl
     return detail::solve_doubling_n(
         o, tolerance, max_n,
         [&](const FlatPunchOptions& opt) {
-            FlatPunchSolution s = solve_with_estimate(kernel, opt, previous ? &*previous : nullptr);
+            FlatPunchSolution s = solve_with_estimate(kernel, opt, previous ? &*previous : nullptr,
+                                                      {detail::tolerance_refine_factor * tolerance,
+                                                       detail::tolerance_refine_factor * tolerance, 0.0});  // P, e
             previous = s;
             return s;
         },

@@ -70,9 +70,11 @@ double estimate_floor(const ParabolicPunchSolution& s) {
 
 // half: a solution at n/2 with the same options, if the caller has one (the doubling's previous n); it is the coarse
 // solve of the estimate where that is n/2 (the same numbers as solving n/2 again: solve_once is a function of its
-// arguments).
+// arguments). refine_below: screened_estimates.
 ParabolicPunchSolution solve_with_estimate(const KernelTable& kernel, const ParabolicPunchOptions& opt,
-                                           const ParabolicPunchSolution* half) {
+                                           const ParabolicPunchSolution* half,
+                                           const std::array<double, 2>& refine_below = {std::numeric_limits<double>::infinity(),
+                                                                                        std::numeric_limits<double>::infinity()}) {
     if (opt.n < 2 || opt.n > ParabolicPunchOptions::max_n)
         throw InvalidParameter("n", opt.n, "an integer in [2, " + std::to_string(ParabolicPunchOptions::max_n) + "]");
     require_solvable(kernel.parameters());
@@ -103,7 +105,8 @@ ParabolicPunchSolution solve_with_estimate(const KernelTable& kernel, const Para
         }
     };
     const EstimateFloors floor = estimate_floors(s);
-    const std::array<double, 2> estimate = detail::screened_estimates<2>(opt.n, geometric, min_n, {floor.values, floor.g}, changes_at);
+    const std::array<double, 2> estimate = detail::screened_estimates<2>(opt.n, geometric, min_n, {floor.values, floor.g}, changes_at,
+                                                                           refine_below);
     s.error_estimate = std::max({estimate[0], estimate[1], estimate_floor(s)});
     return s;
 }
@@ -119,7 +122,9 @@ ParabolicPunchSolution solve_parabolic_punch_to_tolerance(const KernelTable& ker
     return detail::solve_doubling_n(
         o, tolerance, max_n,
         [&](const ParabolicPunchOptions& opt) {
-            ParabolicPunchSolution s = solve_with_estimate(kernel, opt, previous ? &*previous : nullptr);
+            ParabolicPunchSolution s = solve_with_estimate(kernel, opt, previous ? &*previous : nullptr,
+                                                           {detail::tolerance_refine_factor * tolerance,
+                                                            detail::tolerance_refine_factor * tolerance});
             previous = s;
             return s;
         },
