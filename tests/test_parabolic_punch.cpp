@@ -381,9 +381,9 @@ TEST(ParabolicPunch, GmresAgreesWithTheDenseLUOverTheBox) {
 TEST(ParabolicPunch, SlowMotionEstimateIsHonestWhereTheConvergenceStalls) {
     // eps = 0.25, mu = 0.1, kl = 1e3 on sine-mapped nodes: the error stalls between n = 64 and 72 (1.3e-8, 1.1e-8,
     // then 2.9e-10 at 80), where the geometric extrapolation 10 d(3n/4)^2/d(n/2) gave 1.6e-9, 4.6e-10, 5.3e-12 (below
-    // the error). The estimate (three times the change from 7n/8; below n = 64 also twice that from 3n/4) stays above
-    // it (1.1e-7, 4.0e-8, 1.4e-8 and 2.0e-11 at n = 128). Reference: the independent orthogonal-polynomial method at
-    // n = 2048 (Chebyshev nodes; its own estimate 4e-16 here).
+    // the error). The estimate (estimate_levels.hpp: from 64 to 127 twice the change from 3n/4, from 128 three times
+    // that from 7n/8) stays above it. Reference: the independent orthogonal-polynomial method at n = 2048 (Chebyshev
+    // nodes; its own estimate 4e-16 here).
     const LayerParameters p{1.8, 0.25, 0.1, 1000};
     const KernelTable k(p);
     const ParabolicPunchSolution r = solve_parabolic_punch(
@@ -425,7 +425,7 @@ TEST(ParabolicPunch, EstimateIsHonestAndTightOverTheBox) {
 TEST(ParabolicPunch, EstimateIsHonestAtEveryNAroundTheRuleChange) {
     // eps = 0.25, mu = 1, kl = 1e3 on sine-mapped nodes: the error is not monotone in n (1.1e-8, 2.9e-9, 1.0e-8,
     // 1.25e-8 at n = 56, 63, 64, 65), so three times the change from 7n/8 alone gave 6.8e-9 at n = 65 (found by review);
-    // below n = 128 the estimate also takes twice the change from 3n/4. Every n from 56 to 136, odd ones included,
+    // below n = 128 the estimate takes twice the change from 3n/4 instead. Every n from 56 to 136, odd ones included,
     // against the orthogonal-polynomial method on Chebyshev nodes at n = 2048 (independent; its estimate 3e-13).
     const KernelTable k({1.8, 0.25, 1.0, 1000});
     const ParabolicPunchSolution r = solve_parabolic_punch(k, {.n = 2048, .error_estimate = false, .nodes = Nodes::chebyshev});

@@ -3,11 +3,14 @@
 // picks, and the sine-mapped ones, converge geometrically and fast: the change from n/2 (the error at n/2) overstated
 // the error at n = 128 by more than 100x in 60 of 132 flat-punch cases (up to 8e7x), the change from 3n/4 in 29 of
 // 133 (accuracy map, kl = 1e3: mu < 1 and eps <= 0.1). There three times the change from 7n/8: honest while the error
-// falls by 4/3 from 7n/8 to n (docs/method.md §6 has the measurements). Below n = 128, where solves cost less and
-// convergence can still be pre-asymptotic, also twice the change from 3n/4 (an elastic thin layer, eps = 0.03, crosses
-// its limit between n = 14 and 16: P changed by 5e-9 for an error of 3e-4; the sine-mapped parabolic punch at
-// eps = 0.25, mu = 1, kl = 1e3 errs 1.1e-8, 2.9e-9, 1.0e-8, 1.25e-8 at n = 56, 63, 64, 65, where 3 d(7n/8) was
-// 6.8e-9 at n = 65). The paper variant (algebraic convergence) and forced Chebyshev nodes: the change from n/2.
+// falls by 4/3 from 7n/8 to n (docs/method.md §6 has the measurements). Below n = 128 the convergence can still be
+// pre-asymptotic or not monotone (the sine-mapped parabolic punch at eps = 0.25, mu = 1, kl = 1e3 errs 1.1e-8, 2.9e-9,
+// 1.0e-8, 1.25e-8 at n = 56, 63, 64, 65, where 3 d(7n/8) was 6.8e-9 at n = 65): there twice the change from 3n/4
+// (the previous flat rule; never below the error at n = 64 on either grid), below n = 64 with 3 d(7n/8) beside it (an
+// elastic thin layer, eps = 0.03, crosses its limit between n = 12 and 16: P(14) and P(16) agree to 5e-9 for an error
+// of 3e-4; at n = 32, eps = 0.01, mu = 3162, 2 d(3n/4) was 9.3e-7 for an error of 8.7e-6). One level from 64 on keeps
+// the estimate's cost near the old one (a parabolic sweep at n = 64 refines 60 of 400 cases). The paper variant
+// (algebraic convergence) and forced Chebyshev nodes: the change from n/2.
 #include <algorithm>
 #include <array>
 #include <cstddef>
@@ -21,7 +24,7 @@ struct CoarseLevel {
     double safety;  // the estimate is at least safety x the change from it
 };
 
-inline constexpr int single_level_min_n = 128;
+inline constexpr int two_level_max_n = 64, tight_level_min_n = 128;
 
 /// The estimate from a change d between n and a level: safety x d, less the part of it that is the rounding floor
 /// (agreeing to the floor, two solves say nothing about convergence; safety x rounding would be noise counted
@@ -35,7 +38,8 @@ inline double estimate_from_change(const CoarseLevel& level, double d, double fl
 /// geometric: the spectral variant with automatic or sine-mapped nodes; min_n: the scheme's least n.
 inline std::vector<CoarseLevel> estimate_levels(int n, bool geometric, int min_n) {
     if (!geometric || n < 16) return {{std::max(n / 2, min_n), 1.0}};
-    if (n < single_level_min_n) return {{7 * n / 8, 3.0}, {3 * n / 4, 2.0}};
+    if (n < two_level_max_n) return {{7 * n / 8, 3.0}, {3 * n / 4, 2.0}};
+    if (n < tight_level_min_n) return {{3 * n / 4, 2.0}};
     return {{7 * n / 8, 3.0}};
 }
 

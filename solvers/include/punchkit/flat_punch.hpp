@@ -20,7 +20,7 @@ namespace punchkit {
 struct FlatPunchOptions {
     int n = 64;                          ///< collocation points, 2 <= n <= max_n
     Variant variant = Variant::spectral;
-    bool error_estimate = true;          ///< also solve at n/2 and, unless that agrees to 1e-12 or the floor, at 7n/8 (n < 128: and 3n/4; spectral variant, automatic or sine-mapped nodes, n >= 16); report the difference
+    bool error_estimate = true;          ///< also solve at n/2 and, unless that agrees to 1e-12 or the floor, at 7n/8 or 3n/4 (spectral variant, automatic or sine-mapped nodes, n >= 16); report the difference
     double half_length = 1.0;            ///< contact zone half-length l in (0, 1] (unilateral solver)
     Nodes nodes = Nodes::automatic;      ///< spectral variant: Chebyshev or sine-mapped collocation
     /// solve_*_to_tolerance: called after each n with that n and its error estimate (e.g. a progress line)
@@ -49,7 +49,7 @@ struct FlatPunchSolution {
     double min_Phi = 0;         ///< min over [-1, 1] of the normalized Phi (< 0: tension, lift-off)
     double error_estimate = 0;  ///< max of the three below (NaN if not computed)
     /// |P(n) - P(n/2)|/P, or (spectral variant, automatic or sine-mapped nodes, n >= 16, when that exceeds 1e-12) the
-    /// lesser of it and 3 |P(n) - P(7n/8)|/P (n < 128: and 2 |P(n) - P(3n/4)|/P), at least flat_estimate_floor
+    /// lesser of it and 3 |P(n) - P(7n/8)|/P (n < 128: 2 |P(n) - P(3n/4)|/P, n < 64 the larger of both), at least flat_estimate_floor
     /// (solvers/src/estimate_levels.hpp)
     double error_P = 0;
     double error_e = 0;         ///< the same for |e(n) - e(m)|/a

@@ -25,7 +25,7 @@ namespace punchkit {
 struct ParabolicPunchOptions {
     int n = 64;  ///< number of sine modes phi_1..phi_n (or mapped nodes), 2 <= n <= max_n
     Variant variant = Variant::spectral;
-    bool error_estimate = true;  ///< also solve with n/2 modes and, unless that agrees to 1e-12 or the floor, 7n/8 (n < 128: and 3n/4; spectral variant, automatic or sine-mapped nodes); report the difference
+    bool error_estimate = true;  ///< also solve with n/2 modes and, unless that agrees to 1e-12 or the floor, 7n/8 or 3n/4 (spectral variant, automatic or sine-mapped nodes); report the difference
     bool indentation = true;     ///< compute g0 (eq 4.7; needs the F_0n row)
     /// chebyshev: the orthogonal-polynomial method in x. sine_mapped: collocation of the x-derivative of the
     /// equation in c (x = sin(pi h(c)/2)), which resolves the edge layer of width ~mu/kl.
@@ -57,7 +57,7 @@ struct ParabolicPunchSolution {
     double e = 0;        ///< e sqrt(Theta_f/(P R))
     double g = 0;        ///< g sqrt(Theta_f R/P)
     /// the max relative change of a, gamma, e, g from n/2 or, above 1e-12 (spectral variant, automatic or sine-mapped
-    /// nodes), the lesser of it and 3 x the change from 7n/8 (n < 128: and 2 x from 3n/4) (gamma and e relative to max(|value|, 1e-3 a):
+    /// nodes), the lesser of it and 3 x the change from 7n/8 (n < 128: 2 x from 3n/4, n < 64 the larger of both) (gamma and e relative to max(|value|, 1e-3 a):
     /// they vanish for a symmetric contact); paper variant, forced Chebyshev nodes, n < 16: the change from n/2; at
     /// least parabolic_rounding_floor and the rounding of g (thin layers: g0 cancels terms of size P |ln(2 eps)|)
     double error_estimate = 0;
