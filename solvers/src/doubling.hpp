@@ -50,4 +50,19 @@ auto solve_doubling_n(Options o, double tolerance, int max_n, Solve solve, Error
     }
 }
 
+/// solve_doubling_n where each solve(options, previous) may take the previous n's solution (nullptr at the first n):
+/// the n/2 screen of its error estimate (estimate_levels.hpp).
+template <class Options, class Solve, class Error, class Floor>
+auto solve_doubling_n_reusing_previous(Options o, double tolerance, int max_n, Solve solve, Error error, Floor floor) {
+    std::optional<decltype(solve(o, nullptr))> previous;
+    return solve_doubling_n(
+        o, tolerance, max_n,
+        [&](const Options& opt) {
+            auto s = solve(opt, previous ? &*previous : nullptr);
+            previous = s;
+            return s;
+        },
+        error, floor);
+}
+
 }  // namespace punchkit::detail

@@ -35,9 +35,8 @@ inline double estimate_from_change(const CoarseLevel& level, double d, double fl
     return std::max(floor, level.safety * d - (level.safety - 1.0) * floor);
 }
 
-/// geometric: the spectral variant with automatic or sine-mapped nodes; min_n: the scheme's least n.
-inline std::vector<CoarseLevel> estimate_levels(int n, bool geometric, int min_n) {
-    if (!geometric || n < 16) return {{std::max(n / 2, min_n), 1.0}};
+/// The finer levels of a geometric scheme (the spectral variant with automatic or sine-mapped nodes) at n >= 16.
+inline std::vector<CoarseLevel> geometric_levels(int n) {
     if (n < two_level_max_n) return {{7 * n / 8, 3.0}, {3 * n / 4, 2.0}};
     if (n < tight_level_min_n) return {{3 * n / 4, 2.0}};
     return {{7 * n / 8, 3.0}};
@@ -50,6 +49,8 @@ inline constexpr double tight_enough = 1e-12;
 /// n = 64). The screen exceeded the levels' estimate 3 d(7n/8) by more than 1e7 in 1 of 590 screened cases at
 /// n = 128 (both grids of docs/method.md §6; at most 1.2e7): there the doubling may go one n further than needed.
 inline constexpr double tolerance_refine_factor = 1e7;
+/// refine_below for a plain solve: every quantity may refine.
+inline constexpr double unbounded = std::numeric_limits<double>::infinity();
 
 /// The estimates of K quantities at n: first a screen, the change from n/2 (honest on both measured grids at n = 32 …
 /// 256, and cheap: under --tol it is the previous doubling's solution); where it is at its floor or at most
@@ -70,7 +71,7 @@ std::array<double, K> screened_estimates(int n, bool geometric, int min_n, const
     }
     if (!geometric || !refine || n < 16) return e;
     std::array<double, K> levels = floors;
-    for (const CoarseLevel& level : estimate_levels(n, true, min_n)) {
+    for (const CoarseLevel& level : geometric_levels(n)) {
         d = changes_at(level.n);
         for (std::size_t q = 0; q < K; ++q) levels[q] = std::max(levels[q], estimate_from_change(level, d[q], floors[q]));
     }

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <optional>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -93,16 +92,12 @@ FlatPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant, 
     return s;
 }
 
-}  // namespace
-
-namespace {
-
 // half: a solution at n/2 with the same options, if the caller has one (the doubling's previous n): the estimate's
 // screen (the same numbers as solving n/2 again: solve_once is a function of its arguments). refine_below:
 // screened_estimates.
-constexpr double unbounded = std::numeric_limits<double>::infinity();
 FlatPunchSolution solve_with_estimate(const KernelTable& kernel, const FlatPunchOptions& opt, const FlatPunchSolution* half,
-                                      const std::array<double, 3>& refine_below = {unbounded, unbounded, unbounded}) {
+                                      const std::array<double, 3>& refine_below = {detail::unbounded, detail::unbounded,
+                                                                                   detail::unbounded}) {
     if (opt.n < 2 || opt.n > FlatPunchOptions::max_n)
         throw InvalidParameter("n", opt.n, "an integer in [2, " + std::to_string(FlatPunchOptions::max_n) + "]");
     require_solvable(kernel.parameters());
@@ -115,15 +110,16 @@ FlatPunchSolution solve_with_estimate(const KernelTable& kernel, const FlatPunch
     // Never below the assembly's rounding: two solves agreeing to every digit do not make a result exact
     // (flat_estimate_floor for P, relative, and e, absolute); Phi's is one unit of double precision of max |Phi|.
     const double floor = flat_estimate_floor(kernel.parameters());
+    std::array<double, 65> x, phi;  // Phi at n on the points where the changes are taken
     double phi_max = 0.0;
-    for (int i = 0; i <= 64; ++i) phi_max = std::max(phi_max, std::fabs(s.Phi(std::cos(M_PI * i / 64))));
+    for (int i = 0; i <= 64; ++i) {
+        x[i] = std::cos(M_PI * i / 64), phi[i] = s.Phi(x[i]);
+        phi_max = std::max(phi_max, std::fabs(phi[i]));
+    }
     auto changes_at = [&](int m) {  // P, e, Phi (estimate_levels.hpp)
         const FlatPunchSolution h = half && half->n == m ? *half : solve_once(kernel, m, opt.variant, opt.half_length, opt.nodes);
         double dphi = 0.0;
-        for (int i = 0; i <= 64; ++i) {
-            const double x = std::cos(M_PI * i / 64);
-            dphi = std::max(dphi, std::fabs(s.Phi(x) - h.Phi(x)));
-        }
+        for (int i = 0; i <= 64; ++i) dphi = std::max(dphi, std::fabs(phi[i] - h.Phi(x[i])));
         return std::array<double, 3>{std::fabs(s.P_per_g - h.P_per_g) / std::fabs(s.P_per_g), std::fabs(s.e_over_a - h.e_over_a), dphi};
     };
     const std::array<double, 3> e = detail::screened_estimates<3>(
@@ -143,15 +139,11 @@ double flat_estimate_floor(const LayerParameters& p) { return std::max(flat_roun
 
 FlatPunchSolution solve_flat_punch_to_tolerance(const KernelTable& kernel, double tolerance, FlatPunchOptions o,
                                                 int max_n) {
-    std::optional<FlatPunchSolution> previous;  // the next doubling's n/2: its estimate's screen
-    return detail::solve_doubling_n(
+    return detail::solve_doubling_n_reusing_previous(
         o, tolerance, max_n,
-        [&](const FlatPunchOptions& opt) {
-            FlatPunchSolution s = solve_with_estimate(kernel, opt, previous ? &*previous : nullptr,
-                                                      {detail::tolerance_refine_factor * tolerance,
-                                                       detail::tolerance_refine_factor * tolerance, 0.0});  // P, e
-            previous = s;
-            return s;
+        [&](const FlatPunchOptions& opt, const FlatPunchSolution* previous) {
+            const double bound = detail::tolerance_refine_factor * tolerance;
+            return solve_with_estimate(kernel, opt, previous, {bound, bound, 0.0});  // the tolerance judges P and e
         },
         [](const FlatPunchSolution& s) { return std::max(s.error_P, s.error_e); }, flat_estimate_floor(kernel.parameters()));
 }

@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <optional>
 #include <utility>
 #include <string>
 #include <string_view>
@@ -73,8 +72,7 @@ double estimate_floor(const ParabolicPunchSolution& s) {
 // arguments). refine_below: screened_estimates.
 ParabolicPunchSolution solve_with_estimate(const KernelTable& kernel, const ParabolicPunchOptions& opt,
                                            const ParabolicPunchSolution* half,
-                                           const std::array<double, 2>& refine_below = {std::numeric_limits<double>::infinity(),
-                                                                                        std::numeric_limits<double>::infinity()}) {
+                                           const std::array<double, 2>& refine_below = {detail::unbounded, detail::unbounded}) {
     if (opt.n < 2 || opt.n > ParabolicPunchOptions::max_n)
         throw InvalidParameter("n", opt.n, "an integer in [2, " + std::to_string(ParabolicPunchOptions::max_n) + "]");
     require_solvable(kernel.parameters());
@@ -107,7 +105,7 @@ ParabolicPunchSolution solve_with_estimate(const KernelTable& kernel, const Para
     const EstimateFloors floor = estimate_floors(s);
     const std::array<double, 2> estimate = detail::screened_estimates<2>(opt.n, geometric, min_n, {floor.values, floor.g}, changes_at,
                                                                            refine_below);
-    s.error_estimate = std::max({estimate[0], estimate[1], estimate_floor(s)});
+    s.error_estimate = std::max(estimate[0], estimate[1]);  // each at least its floor: together estimate_floor(s)
     return s;
 }
 }  // namespace
@@ -118,15 +116,11 @@ ParabolicPunchSolution solve_parabolic_punch(const KernelTable& kernel, const Pa
 
 ParabolicPunchSolution solve_parabolic_punch_to_tolerance(const KernelTable& kernel, double tolerance,
                                                           ParabolicPunchOptions o, int max_n) {
-    std::optional<ParabolicPunchSolution> previous;  // the next doubling's n/2: its estimate's coarse solve where that is n/2
-    return detail::solve_doubling_n(
+    return detail::solve_doubling_n_reusing_previous(
         o, tolerance, max_n,
-        [&](const ParabolicPunchOptions& opt) {
-            ParabolicPunchSolution s = solve_with_estimate(kernel, opt, previous ? &*previous : nullptr,
-                                                           {detail::tolerance_refine_factor * tolerance,
-                                                            detail::tolerance_refine_factor * tolerance});
-            previous = s;
-            return s;
+        [&](const ParabolicPunchOptions& opt, const ParabolicPunchSolution* previous) {
+            const double bound = detail::tolerance_refine_factor * tolerance;
+            return solve_with_estimate(kernel, opt, previous, {bound, bound});
         },
         [](const ParabolicPunchSolution& s) { return s.error_estimate; },
         estimate_floor);
