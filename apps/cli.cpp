@@ -194,6 +194,11 @@ void warn_unresolved(const std::string& what, double error_estimate, int n) {
                      what.c_str(), error_estimate, n, std::max(0.0, -std::log10(error_estimate)));
 }
 
+std::string tolerance_shortfall(int n, int max_n) {
+    if (2 * n > max_n) return " (--max-n " + std::to_string(max_n) + " reached)";
+    return " (the estimate reached its rounding floor or stopped falling with n: more n does not help)";
+}
+
 void PunchArgs::check() {
     require_solvable(p);
     parse_format(format);
@@ -218,7 +223,8 @@ bool PunchArgs::report(Output& out, int n_used, double tol_error, double error_e
     n = n_used;
     const bool tol_met = !(tol > 0) || tol_error <= tol;
     if (!tol_met) {
-        std::fprintf(stderr, "punchkit: warning: --tol %g not reached (estimate %.2g at n = %d)\n", tol, tol_error, n);
+        std::fprintf(stderr, "punchkit: warning: --tol %g not reached (estimate %.2g at n = %d)%s\n", tol, tol_error, n,
+                     tolerance_shortfall(n, max_n).c_str());
         out.exit_code = 4;
     }
     warn_unresolved(p.describe(), error_estimate, n);

@@ -32,6 +32,8 @@ std::string spectrum_text(const LayerParameters& p);
 CLI::Option* add_integer(CLI::App& sub, const std::string& name, int& target, int lo, int hi, const std::string& help);
 /// Warns on stderr (naming `what`) when an error estimate is missing or above resolved_threshold.
 void warn_unresolved(const std::string& what, double error_estimate, int n);
+/// Why --tol stopped at n short of its tolerance: --max-n, or an estimate that stopped falling (more n does not help).
+std::string tolerance_shortfall(int n, int max_n);
 /// Parses "a,b,c" into finite doubles; the error names the option.
 std::vector<double> parse_number_list(const std::string& text, const char* option);
 /// A list of points: "a,b,c", a range "first:last:count" (count in [1, 1e7], evenly spaced, both ends

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <vector>
 
 #include "spectral/bases/chebyshev.hpp"
 #include "spectral/assembly/coefficient_matrices.hpp"
@@ -85,4 +87,22 @@ TEST(Chebyshev, CoefficientsAndLogOperator) {
         for (int j = 0; j < n; ++j) s += L(k, j) * std::cos(2 * th[j]);
         EXPECT_NEAR(M_PI / n * s, M_PI / 2 * std::cos(2 * th[k]), 1e-14);
     }
+}
+
+TEST(Chebyshev, UpsamplingReproducesTheInterpolant) {
+    // Exact for a polynomial of degree < from (closed form: T_13 at the new nodes), and for a smooth function the
+    // interpolant's values agree with the function to its interpolation error (e^x: below 1e-15 from 24 nodes).
+    const int from = 24, to = 80;
+    ChebyshevUpsampling up(from, to);
+    std::vector<double> v, out(to);
+    for (double t : chebyshev_angles(from)) v.push_back(std::cos(13 * t) + 0.5 * std::cos(t));  // T_13 + T_1/2
+    up.apply(v.data(), out.data());
+    const std::vector<double> tf = chebyshev_angles(to), xf = chebyshev_nodes(to);
+    // cos(13 t) carries ~13 ulps of its argument, and interpolation multiplies that by its Lebesgue constant (~3)
+    for (int q = 0; q < to; ++q) EXPECT_NEAR(out[q], std::cos(13 * tf[q]) + 0.5 * xf[q], 3e-14) << q;
+    v.clear();
+    for (double x : chebyshev_nodes(from)) v.push_back(std::exp(x));
+    up.apply(v.data(), out.data());
+    for (int q = 0; q < to; ++q) EXPECT_NEAR(out[q], std::exp(xf[q]), 2e-15) << q;
+    EXPECT_THROW(ChebyshevUpsampling(8, 4), std::invalid_argument);
 }

@@ -166,61 +166,97 @@ void log_coefficients_at_samples(const std::vector<ViscousTerm>& terms, const st
         for (std::size_t q = 0; q < w.size(); ++q) E[q] = fit(w[q]);
 }
 
+// The calling thread's upsampling from the zeros of T_from to those of T_to, and the zeros of T_m (planned or computed
+// once per thread and size).
+ChebyshevUpsampling& thread_upsampling(int from, int to) {
+    thread_local std::unique_ptr<ChebyshevUpsampling> u;
+    if (!u || u->from() != from || u->to() != to) u = std::make_unique<ChebyshevUpsampling>(from, to);
+    return *u;
+}
+const std::vector<double>& thread_chebyshev_nodes(int m) {
+    thread_local std::vector<double> x;
+    if (static_cast<int>(x.size()) != m) x = chebyshev_nodes(m);
+    return x;
+}
+
+// The smooth part of a fine-grid row, smooth(xs, s) at the points xs, at the m fine points xf into c: directly when
+// coarse >= m, else at the zeros of T_coarse and carried to xf by the interpolant (ChebyshevUpsampling). It is the
+// kernel's part (the table lookups, F4): on the scales mu and eps, resolved by the kernel's own grid
+// (kernel_fine_grid_size), while the fine grid's size is set by the edge layer of the interpolated Phi.
+template <class Smooth>
+void smooth_samples(const std::vector<double>& xf, int coarse, double* c, const Smooth& smooth) {
+    const int m = static_cast<int>(xf.size());
+    if (coarse >= m) return smooth(xf, c);
+    thread_local std::vector<double> sc;
+    sc.resize(coarse);
+    smooth(thread_chebyshev_nodes(coarse), sc.data());
+    thread_upsampling(coarse, m).apply(sc.data(), c);
+}
+
 // The m fine-grid samples c_q of the windowed split's row at x = cos(theta) (x_q = xf[q], zeros of T_m): the row's
 // part beyond the exact -ln|v| is (1/m) sum_q c_q Phi(x_q) (Gauss–Chebyshev in x), with (v = x_q - x, w = l v)
-//   c_q = ln(eps/l) + F_s(w) + E ln l - H ln|v| - (H + E) Lg^m(x, x_q),
+//   c_q = ln(eps/l) + S(v) + E ln l - (H + E) Lg^m(x, x_q),   S = F_s(w) - H ln|v|,
 // F_s = F - E ln|w| (KernelTable::F_values with the separable terms split), H, E the windowed and separable log
 // coefficients (log_coefficients_at_samples): the windowed log part H ln|v| and the separable E ln|v| integrated
-// exactly for the fine interpolant (windowed_log.hpp). A spectrum in one pass: F_s from one stencil per sample, one
-// log row for all terms (the superposition of the terms' samples).
-void windowed_row_samples(const KernelTable& kernel, double l, double theta, const std::vector<double>& xf,
+// exactly for the fine interpolant (windowed_log.hpp); S, C^8 on the scale mu, from coarse points (smooth_samples).
+// A spectrum in one pass: F_s from one stencil per sample, one log row for all terms (the superposition of the
+// terms' samples).
+void windowed_row_samples(const KernelTable& kernel, double l, double theta, const std::vector<double>& xf, int coarse,
                           double* c) {
     const LayerParameters& p = kernel.parameters();
     const int m = static_cast<int>(xf.size());
     const double log_eps = std::log(p.eps / l), log_l = std::log(l), x = std::cos(theta);
-    const std::vector<double>& w = thread_sample_points(xf, x, l);
-    kernel.F_values(w.data(), m, c, separable_mu_min);
     const std::vector<ViscousTerm> terms = p.terms();
+    thread_local std::vector<double> H, E;
+    smooth_samples(xf, coarse, c, [&](const std::vector<double>& xs, double* s) {
+        const std::vector<double>& w = thread_sample_points(xs, x, l);
+        kernel.F_values(w.data(), static_cast<int>(w.size()), s, separable_mu_min);
+        if (terms.empty()) return;
+        log_coefficients_at_samples<false>(terms, w, H, E);
+        for (std::size_t q = 0; q < xs.size(); ++q) {
+            const double v = xs[q] - x;
+            if (v != 0.0) s[q] -= H[q] * std::log(std::fabs(v));
+        }
+    });
     if (terms.empty()) {  // elastic: no log coefficient
         for (int q = 0; q < m; ++q) c[q] += log_eps;
         return;
     }
-    thread_local std::vector<double> H, E;
-    log_coefficients_at_samples<false>(terms, w, H, E);
+    log_coefficients_at_samples<false>(terms, thread_sample_points(xf, x, l), H, E);
     const std::vector<double>& lg = thread_windowed_log_row(m).log_row(theta);  // Lg^m(x, x_q)
-    for (int q = 0; q < m; ++q) {
-        const double v = xf[q] - x;
-        c[q] += log_eps + E[q] * log_l - (v == 0.0 ? 0.0 : H[q] * std::log(std::fabs(v))) - (H[q] + E[q]) * lg[q];
-    }
+    for (int q = 0; q < m; ++q) c[q] += log_eps + E[q] * log_l - (H[q] + E[q]) * lg[q];
 }
 
 // The same for the x-derivative of the row (contact zone [-1, 1], v = w): d/dx (1/pi) int phi K dxi beyond the exact
 // Cauchy part is -(1/m) sum_q c_q Phi(x_q) with c_q = K_w'(x_q - x), where K' = 1/v + dF/dw, dF/dw = -G + sum_i
 // (kl_i/mu_i) ln|v/mu_i| (KernelTable::G), the windowed log part H' ln|v| (H' = sum kl_i h_i', h' = (1/mu) d/ds[chi
 // expm1]) and the separable E' ln|v| (E' = sum (kl_i/mu_i) e^{v/mu_i}) integrated exactly:
-//   c_q = -G_s(v) - sum_i (kl_i/mu_i) ln mu_i + (sum_windowed kl_i/mu_i - H') ln|v| - (H' + E') Lg^m(x, x_q),
-// G_s = G + sum_separable (kl_i/mu_i) expm1(v/mu_i) ln|v| (KernelTable::G_values with the separable terms split).
+//   c_q = S'(v) - sum_i (kl_i/mu_i) ln mu_i - (H' + E') Lg^m(x, x_q),   S' = -G_s(v) + (sum_windowed kl_i/mu_i - H') ln|v|,
+// G_s = G + sum_separable (kl_i/mu_i) expm1(v/mu_i) ln|v| (KernelTable::G_values with the separable terms split); S'
+// at every fine point (mapped_kernel_sample_size: why not from coarser ones).
 void windowed_derivative_row_samples(const KernelTable& kernel, double theta, const std::vector<double>& xf, double* c) {
     const LayerParameters& p = kernel.parameters();
     const int m = static_cast<int>(xf.size());
     const double x = std::cos(theta);
-    const std::vector<double>& w = thread_sample_points(xf, x, 1.0);
-    kernel.G_values(w.data(), m, c, separable_mu_min);
     const std::vector<ViscousTerm> terms = p.terms();
-    if (terms.empty()) {
-        for (int q = 0; q < m; ++q) c[q] = -c[q];
-        return;
-    }
     double shift = 0.0, slope = 0.0;  // sum_i (kl_i/mu_i) ln mu_i, sum over the windowed terms of kl_i/mu_i
     for (const ViscousTerm& t : terms) shift += t.kl / t.mu * std::log(t.mu), slope += t.mu < separable_mu_min ? t.kl / t.mu : 0.0;
     thread_local std::vector<double> H, E;
-    log_coefficients_at_samples<true>(terms, w, H, E);
+    smooth_samples(xf, m, c, [&](const std::vector<double>& xs, double* s) {
+        const std::vector<double>& w = thread_sample_points(xs, x, 1.0);
+        kernel.G_values(w.data(), static_cast<int>(w.size()), s, separable_mu_min);
+        for (std::size_t q = 0; q < xs.size(); ++q) s[q] = -s[q];
+        if (terms.empty()) return;
+        log_coefficients_at_samples<true>(terms, w, H, E);
+        for (std::size_t q = 0; q < xs.size(); ++q) {
+            const double v = xs[q] - x;
+            if (v != 0.0) s[q] += (slope - H[q]) * std::log(std::fabs(v));
+        }
+    });
+    if (terms.empty()) return;
+    log_coefficients_at_samples<true>(terms, thread_sample_points(xf, x, 1.0), H, E);
     const std::vector<double>& lg = thread_windowed_log_row(m).log_row(theta);
-    for (int q = 0; q < m; ++q) {
-        const double v = xf[q] - x;
-        const double log_part = v == 0.0 ? 0.0 : (slope - H[q]) * std::log(std::fabs(v));
-        c[q] = -c[q] - shift + log_part - (H[q] + E[q]) * lg[q];
-    }
+    for (int q = 0; q < m; ++q) c[q] -= shift + (H[q] + E[q]) * lg[q];
 }
 
 // Windowed split (mu < 1): A_kj = Lg_kj + [fine-grid integral of F_w(l(x_q - x_k)) - kl h ln|x_q - x_k|]_kj,
@@ -232,7 +268,7 @@ void add_windowed_part(const KernelTable& kernel, int n, double l, Eigen::Matrix
     const std::vector<double> theta = chebyshev_angles(n);
     const int m = std::max(windowed_fine_size(n, p.mu / l), fine_grid_size(n, p.eps / l, p.mu / l));
     add_fine_rows(n, m, A, [&](int k, const std::vector<double>& xf, const std::vector<double>&, std::vector<double>& c) {
-        windowed_row_samples(kernel, l, theta[k], xf, c.data());
+        windowed_row_samples(kernel, l, theta[k], xf, m, c.data());
     });
 }
 
@@ -378,12 +414,24 @@ void resample_edge_rows(const KernelTable& kernel, const SineMappedGrid& g, cons
 
 }  // namespace
 
+int kernel_fine_grid_size(int n, const LayerParameters& p, double l) {
+    const double mu = p.smallest_mu();
+    return std::max(windowed_fine_size(n, mu / l), fine_grid_size(n, p.eps / l, mu / l));
+}
+
+int mapped_kernel_sample_size(int n, const LayerParameters& p, double l, int m) {
+    const double mu = p.smallest_mu() / l, eps = p.eps / l;
+    const double by_mu = mu < separable_mu_min ? std::min(fine_points_per_mu / mu, fine_grid_mu_cap) : 0.0;
+    const double kl = p.total_kl() / kernel_sample_kl_per_sqrt_point;
+    const double a = std::max({2.0 * n, fine_points_per_eps / eps, by_mu, windowed_fine_points_per_mu / mu, kl * kl});
+    return std::min(m, quarter_octave_at_least(a));
+}
+
 int mapped_fine_grid_size(int n, const LayerParameters& p, double l, bool derivative) {
-    const double ratio = p.total_kl_over_mu(), mu = p.smallest_mu();  // a spectrum: the layer of sum kl_i/mu_i
+    const double ratio = p.total_kl_over_mu();  // a spectrum: the layer of sum kl_i/mu_i
     const double points = derivative ? mapped_fine_points_per_layer : mapped_flat_fine_points_per_layer;
     const double layer = std::min(points * std::sqrt(ratio * l), mapped_fine_grid_cap);
-    const int m = std::max(windowed_fine_size(n, mu / l), fine_grid_size(n, p.eps / l, mu / l));
-    return std::max(m, derivative ? power_of_two_at_least(layer) : quarter_octave_at_least(layer));
+    return std::max(kernel_fine_grid_size(n, p, l), derivative ? power_of_two_at_least(layer) : quarter_octave_at_least(layer));
 }
 
 bool has_windowed_term(const LayerParameters& p) {
@@ -438,10 +486,11 @@ Eigen::MatrixXd windowed_sine_mapped_flat_punch_rows(const KernelTable& kernel, 
     const SineMappedGrid& g = *grid;
     const std::shared_ptr<const Eigen::MatrixXd> L = sine_mapped_log_matrix(n, beta);
     const std::shared_ptr<const Eigen::MatrixXd> I = lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
+    const int coarse = mapped_kernel_sample_size(n, kernel.parameters(), l, m);
     std::vector<double> at;
     for (int k : rows) at.push_back(g.c[k]);
     Eigen::MatrixXd A = fine_rows_on_mapped_nodes(g.map, at, *I, [&](double theta, const std::vector<double>& xf, double* c) {
-        windowed_row_samples(kernel, l, theta, xf, c);  // a spectrum: every term in one pass
+        windowed_row_samples(kernel, l, theta, xf, coarse, c);  // a spectrum: every term in one pass
     });
     for (int j = 0; j < n; ++j) A.col(j) -= 0.5 * g.dh[j] * (*L)(rows, j);
     return A;

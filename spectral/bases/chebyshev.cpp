@@ -2,7 +2,9 @@
 
 #include <fftw3.h>
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "spectral/detail/fftw_plan.hpp"
 #include "punchkit/errors.hpp"
@@ -29,6 +31,31 @@ std::vector<double> chebyshev_coefficients(const std::vector<double>& values) {
     FftwPlan([&] { return fftw_plan_r2r_1d(n, in.data(), out.data(), FFTW_REDFT10, FFTW_ESTIMATE); }).execute();
     for (double& v : out) v /= n;
     return out;
+}
+
+struct ChebyshevUpsampling::Plans {
+    FftwPlan to_coefficients, to_values;
+};
+
+ChebyshevUpsampling::ChebyshevUpsampling(int from, int to)
+    : from_(from), to_(to), values_(from), coefficients_(from), padded_(to, 0.0), result_(to), plans_(std::make_unique<Plans>()) {
+    if (from < 1 || to < from) throw std::invalid_argument("ChebyshevUpsampling: needs 1 <= from <= to");
+    plans_->to_coefficients = FftwPlan(
+        [&] { return fftw_plan_r2r_1d(from, values_.data(), coefficients_.data(), FFTW_REDFT10, FFTW_ESTIMATE); });
+    plans_->to_values =
+        FftwPlan([&] { return fftw_plan_r2r_1d(to, padded_.data(), result_.data(), FFTW_REDFT01, FFTW_ESTIMATE); });
+}
+
+ChebyshevUpsampling::~ChebyshevUpsampling() = default;
+
+void ChebyshevUpsampling::apply(const double* in, double* out) {
+    std::copy(in, in + from_, values_.begin());
+    plans_->to_coefficients.execute();  // Y_k = 2 sum_j v_j cos(k theta_j) = from c_k
+    // REDFT01: out_q = X_0 + 2 sum_k X_k cos(k psi_q), so X_k = c_k/2 = Y_k/(2 from) (p = c_0/2 + sum c_k T_k)
+    const double scale = 0.5 / from_;
+    for (int k = 0; k < from_; ++k) padded_[k] = scale * coefficients_[k];
+    plans_->to_values.execute();
+    std::copy(result_.begin(), result_.end(), out);
 }
 
 double chebyshev_evaluate(const std::vector<double>& c, double x) {

@@ -2,6 +2,7 @@
 /// \file chebyshev.hpp
 /// Chebyshev grids and transforms on the zeros of T_N (paper, eq 3.3), with FFTW.
 #include <Eigen/Dense>
+#include <memory>
 #include <vector>
 
 namespace punchkit {
@@ -14,6 +15,27 @@ std::vector<double> chebyshev_nodes(int n);
 /// zeros of T_N: p(x) = c_0/2 + sum_{m>=1} c_m T_m(x), c_m = (2/N) sum_n v_n cos(m theta_n)
 /// (one FFTW REDFT10, i.e. the interpolant of eq 3.2).
 std::vector<double> chebyshev_coefficients(const std::vector<double>& values);
+
+/// Values at the zeros of T_from to the degree-(from - 1) interpolant's values at the zeros of T_to (to >= from): one
+/// REDFT10 of size from (the coefficients), zero-padded, one REDFT01 of size to. Planned once; apply() uses the
+/// object's buffers, so one per thread.
+class ChebyshevUpsampling {
+public:
+    ChebyshevUpsampling(int from, int to);
+    ~ChebyshevUpsampling();
+    ChebyshevUpsampling(const ChebyshevUpsampling&) = delete;
+    ChebyshevUpsampling& operator=(const ChebyshevUpsampling&) = delete;
+    int from() const { return from_; }
+    int to() const { return to_; }
+    /// out[q] = p(cos(pi (q + 1/2)/to)), p interpolating in[j] at cos(pi (j + 1/2)/from).
+    void apply(const double* in, double* out);
+
+private:
+    int from_, to_;
+    std::vector<double> values_, coefficients_, padded_, result_;
+    struct Plans;
+    std::unique_ptr<Plans> plans_;
+};
 
 /// p(x) = c_0/2 + sum c_m T_m(x) by Clenshaw's recurrence (|x| <= 1).
 double chebyshev_evaluate(const std::vector<double>& c, double x);

@@ -22,7 +22,7 @@ double windowed_expm1_derivative(double s) {
 }
 
 int windowed_fine_size(int n, double mu) {
-    int m = std::max(2 * n, static_cast<int>(std::ceil(48.0 / mu)));
+    int m = std::max(2 * n, static_cast<int>(std::ceil(windowed_fine_points_per_mu / mu)));
     int p = 64;
     while (p < m) p *= 2;  // FFT-friendly
     return p;

@@ -49,7 +49,8 @@ private:
 };
 
 /// Suggested fine size for a coarse size n and wake length mu: resolves h (scale mu) and the
-/// product with a degree-n density.
+/// product with a degree-n density: max(2n, windowed_fine_points_per_mu/mu), rounded up to a power of 2.
+inline constexpr double windowed_fine_points_per_mu = 48.0;
 int windowed_fine_size(int n, double mu);
 
 }  // namespace punchkit
