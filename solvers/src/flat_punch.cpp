@@ -92,6 +92,15 @@ FlatPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant, 
     return s;
 }
 
+// The floor of a solution's scheme: flat_estimate_floor, and on sine-mapped nodes with the windowed split the rounding
+// of the kernel samples interpolated from a coarser grid (mapped_kernel_sample_size, collocation_matrix.hpp; measured
+// up to 1.7e-13 at kl = 1e3, N = 256, against 5e-15 ... 7e-14 from samples at every fine point).
+constexpr double interpolated_samples_floor = 3e-13;
+double scheme_floor(const KernelTable& kernel, const FlatPunchSolution& s, double l) {
+    const bool interpolated = s.Phi_series.basis == Series::Basis::mapped_chebyshev && mapped_flat_uses_window(kernel.parameters(), l);
+    return std::max(flat_estimate_floor(kernel.parameters()), interpolated ? interpolated_samples_floor : 0.0);
+}
+
 // half: a solution at n/2 with the same options, if the caller has one (the doubling's previous n): the estimate's
 // screen (the same numbers as solving n/2 again: solve_once is a function of its arguments). refine_below:
 // screened_estimates.
@@ -108,8 +117,8 @@ FlatPunchSolution solve_with_estimate(const KernelTable& kernel, const FlatPunch
     const bool geometric = opt.variant == Variant::spectral && (mapped || opt.nodes == Nodes::automatic);
     if (!opt.error_estimate || opt.n < 4 || std::max(opt.n / 2, min_n) >= opt.n) return s;
     // Never below the assembly's rounding: two solves agreeing to every digit do not make a result exact
-    // (flat_estimate_floor for P, relative, and e, absolute); Phi's is one unit of double precision of max |Phi|.
-    const double floor = flat_estimate_floor(kernel.parameters());
+    // (scheme_floor for P, relative, and e, absolute); Phi's is one unit of double precision of max |Phi|.
+    const double floor = scheme_floor(kernel, s, opt.half_length);
     std::array<double, 65> x, phi;  // Phi at n on the points where the changes are taken
     double phi_max = 0.0;
     for (int i = 0; i <= 64; ++i) {
@@ -145,7 +154,8 @@ FlatPunchSolution solve_flat_punch_to_tolerance(const KernelTable& kernel, doubl
             const double bound = detail::tolerance_refine_factor * tolerance;
             return solve_with_estimate(kernel, opt, previous, {bound, bound, 0.0});  // the tolerance judges P and e
         },
-        [](const FlatPunchSolution& s) { return std::max(s.error_P, s.error_e); }, flat_estimate_floor(kernel.parameters()));
+        [](const FlatPunchSolution& s) { return std::max(s.error_P, s.error_e); },
+        [&](const FlatPunchSolution& s) { return scheme_floor(kernel, s, o.half_length); });
 }
 
 }  // namespace punchkit

@@ -420,10 +420,8 @@ int kernel_fine_grid_size(int n, const LayerParameters& p, double l) {
 }
 
 int mapped_kernel_sample_size(int n, const LayerParameters& p, double l, int m) {
-    const double mu = p.smallest_mu() / l, eps = p.eps / l;
-    const double by_mu = mu < separable_mu_min ? std::min(fine_points_per_mu / mu, fine_grid_mu_cap) : 0.0;
-    const double kl = p.total_kl() / kernel_sample_kl_per_sqrt_point;
-    const double a = std::max({2.0 * n, fine_points_per_eps / eps, by_mu, windowed_fine_points_per_mu / mu, kl * kl});
+    const double mu = p.smallest_mu() / l, eps = p.eps / l, kl = p.total_kl() / kernel_sample_kl_per_sqrt_point;
+    const double a = std::max({2.0 * n, fine_points_per_eps / eps, windowed_fine_points_per_mu / mu, kl * kl});
     return std::min(m, quarter_octave_at_least(a));
 }
 

@@ -49,16 +49,16 @@ inline constexpr double mapped_fine_points_per_layer = 32.0, mapped_flat_fine_po
 /// kernel there and carry it to their larger grid (the edge layer's) by the Chebyshev interpolant.
 int kernel_fine_grid_size(int n, const LayerParameters& p, double half_length = 1.0);
 /// The points a at which the sine-mapped windowed flat rows (fine grid m) sample the kernel, which they carry to the
-/// m points by its Chebyshev interpolant (a coarser grid than m where the edge layer sets m: at mu = 0.1, kl = 1e3,
-/// n = 256, a = 1024 and m = 4096). The requirements of kernel_fine_grid_size (the windowed remainder, C^8 on the scale
-/// mu; the regular part on the scale eps) rounded up to 2^k {1, 5/4, 3/2, 7/4} only, and at least
-/// (kl/kernel_sample_kl_per_sqrt_point)^2, at most m: the samples are kl-sized with relative rounding, which the
-/// interpolant averages over a points instead of m, so it grows like kl/sqrt(a). Measured (flat punch, N = 256,
-/// against Chebyshev nodes at N = 2048): with the kernel's grid alone, kl = 1e3: at most 1.7e-13 (5e-15 ... 7e-14
-/// before); kl = 1e4: 4e-12 (1.2e-12 before); 55 keeps kl = 1e3 as measured and kl = 1e4 on m points.
+/// m points by its Chebyshev interpolant (a coarser grid where the edge layer sets m: at mu = 0.1, kl = 1e3, n = 256,
+/// a = 512 and m = 4096). The kernel's scales: windowed_fine_points_per_mu/mu (the remainder, C^8 on the scale mu),
+/// fine_points_per_eps/eps (the regular part), 2n; and at least (kl/kernel_sample_kl_per_sqrt_point)^2, at most m,
+/// rounded up to 2^k {1, 5/4, 3/2, 7/4}: the samples are kl-sized with relative rounding, which the interpolant
+/// averages over a points instead of m, so it grows like kl/sqrt(a). Measured (flat punch, N = 256, against the
+/// samples at every fine point): kl = 1e3: P, e moved by at most 2.2e-13 (the same with 96/mu and 64/mu points);
+/// kl = 3e3 with a = 3072: 6.2e-13, hence 30 (kl = 3e3 then keeps m points).
 /// The parabolic punch's derivative rows do not use it: their remainder is C^7 with amplitude ~kl/mu, and coarser
-/// samples moved a, gamma, e, g by 1e-12 ... 4e-11 at mu = 0.03 ... 0.1 (3x the flat requirements still 2e-13).
-inline constexpr double kernel_sample_kl_per_sqrt_point = 55.0;
+/// samples moved a, gamma, e, g by 1e-12 ... 4e-11 at mu = 0.03 ... 0.1 (with 3x the flat requirements, 2e-13).
+inline constexpr double kernel_sample_kl_per_sqrt_point = 30.0;
 int mapped_kernel_sample_size(int n, const LayerParameters& p, double half_length, int m);
 int mapped_fine_grid_size(int n, const LayerParameters& p, double half_length = 1.0, bool derivative = false);
 /// N x N matrix A with A Phi = N g for the nodal values Phi_n = Phi(x_n) (eq 3.7), on a contact
