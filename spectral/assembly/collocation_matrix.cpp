@@ -231,32 +231,29 @@ void windowed_row_samples(const KernelTable& kernel, double l, double theta, con
 // Cauchy part is -(1/m) sum_q c_q Phi(x_q) with c_q = K_w'(x_q - x), where K' = 1/v + dF/dw, dF/dw = -G + sum_i
 // (kl_i/mu_i) ln|v/mu_i| (KernelTable::G), the windowed log part H' ln|v| (H' = sum kl_i h_i', h' = (1/mu) d/ds[chi
 // expm1]) and the separable E' ln|v| (E' = sum (kl_i/mu_i) e^{v/mu_i}) integrated exactly:
-//   c_q = S'(v) - sum_i (kl_i/mu_i) ln mu_i - (H' + E') Lg^m(x, x_q),   S' = -G_s(v) + (sum_windowed kl_i/mu_i - H') ln|v|,
-// G_s = G + sum_separable (kl_i/mu_i) expm1(v/mu_i) ln|v| (KernelTable::G_values with the separable terms split); S'
-// at every fine point (mapped_kernel_sample_size: why not from coarser ones).
+//   c_q = -G_s(v) - sum_i (kl_i/mu_i) ln mu_i + (sum_windowed kl_i/mu_i - H') ln|v| - (H' + E') Lg^m(x, x_q),
+// G_s = G + sum_separable (kl_i/mu_i) expm1(v/mu_i) ln|v| (KernelTable::G_values with the separable terms split).
 void windowed_derivative_row_samples(const KernelTable& kernel, double theta, const std::vector<double>& xf, double* c) {
     const LayerParameters& p = kernel.parameters();
     const int m = static_cast<int>(xf.size());
     const double x = std::cos(theta);
+    const std::vector<double>& w = thread_sample_points(xf, x, 1.0);
+    kernel.G_values(w.data(), m, c, separable_mu_min);
     const std::vector<ViscousTerm> terms = p.terms();
+    if (terms.empty()) {
+        for (int q = 0; q < m; ++q) c[q] = -c[q];
+        return;
+    }
     double shift = 0.0, slope = 0.0;  // sum_i (kl_i/mu_i) ln mu_i, sum over the windowed terms of kl_i/mu_i
     for (const ViscousTerm& t : terms) shift += t.kl / t.mu * std::log(t.mu), slope += t.mu < separable_mu_min ? t.kl / t.mu : 0.0;
     thread_local std::vector<double> H, E;
-    smooth_samples(xf, m, c, [&](const std::vector<double>& xs, double* s) {
-        const std::vector<double>& w = thread_sample_points(xs, x, 1.0);
-        kernel.G_values(w.data(), static_cast<int>(w.size()), s, separable_mu_min);
-        for (std::size_t q = 0; q < xs.size(); ++q) s[q] = -s[q];
-        if (terms.empty()) return;
-        log_coefficients_at_samples<true>(terms, w, H, E);
-        for (std::size_t q = 0; q < xs.size(); ++q) {
-            const double v = xs[q] - x;
-            if (v != 0.0) s[q] += (slope - H[q]) * std::log(std::fabs(v));
-        }
-    });
-    if (terms.empty()) return;
-    log_coefficients_at_samples<true>(terms, thread_sample_points(xf, x, 1.0), H, E);
+    log_coefficients_at_samples<true>(terms, w, H, E);
     const std::vector<double>& lg = thread_windowed_log_row(m).log_row(theta);
-    for (int q = 0; q < m; ++q) c[q] -= shift + (H[q] + E[q]) * lg[q];
+    for (int q = 0; q < m; ++q) {
+        const double v = xf[q] - x;
+        const double log_part = v == 0.0 ? 0.0 : (slope - H[q]) * std::log(std::fabs(v));
+        c[q] = -c[q] - shift + log_part - (H[q] + E[q]) * lg[q];
+    }
 }
 
 // Windowed split (mu < 1): A_kj = Lg_kj + [fine-grid integral of F_w(l(x_q - x_k)) - kl h ln|x_q - x_k|]_kj,
