@@ -40,7 +40,7 @@ bool uses_fine_grid(const LayerParameters& p, double half_length = 1.0);
 /// 2^k {1, 5/4, 3/2, 7/4}; the parabolic punch's derivative rows (derivative = true) p = 32 rounded up to a power of
 /// 2, as before (their Cauchy part needs the margin: at mu = 0.03, kl = 1e3, n = 128 6144 points gave 2.2e-12 against
 /// 4.7e-13 with 8192). Flat, measured on the flat map (135 cases, kl = 1e3): N = 256 all <= 1e-12 (worst 3.1e-13) as
-/// with p = 32 and powers of 2, 12% fewer samples at mu = 0.1 and 0.03; with p = 32 here the N = 96 estimate solve
+/// with p = 32 and powers of 2, 12% fewer samples at mu = 0.03 (at mu = 0.1 both give 4096); with p = 32 here the N = 96 estimate solve
 /// erred up to 7x more at mu = 0.03.
 inline constexpr double mapped_fine_points_per_layer = 32.0, mapped_flat_fine_points_per_layer = 36.0,
                         mapped_fine_grid_cap = 32768.0;
