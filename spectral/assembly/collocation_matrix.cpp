@@ -182,7 +182,7 @@ const std::vector<double>& thread_chebyshev_nodes(int m) {
 // The smooth part of a fine-grid row, smooth(xs, s) at the points xs, at the m fine points xf into c: directly when
 // coarse >= m, else at the zeros of T_coarse and carried to xf by the interpolant (ChebyshevUpsampling). It is the
 // kernel's part (the table lookups, F4): on the scales mu and eps, resolved by the kernel's own grid
-// (kernel_fine_grid_size), while the fine grid's size is set by the edge layer of the interpolated Phi.
+// (mapped_kernel_sample_size), while the fine grid's size is set by the edge layer of the interpolated Phi.
 template <class Smooth>
 void smooth_samples(const std::vector<double>& xf, int coarse, double* c, const Smooth& smooth) {
     const int m = static_cast<int>(xf.size());
@@ -222,7 +222,7 @@ void windowed_row_samples(const KernelTable& kernel, double l, double theta, con
         for (int q = 0; q < m; ++q) c[q] += log_eps;
         return;
     }
-    log_coefficients_at_samples<false>(terms, thread_sample_points(xf, x, l), H, E);
+    if (coarse < m) log_coefficients_at_samples<false>(terms, thread_sample_points(xf, x, l), H, E);  // else at xf already
     const std::vector<double>& lg = thread_windowed_log_row(m).log_row(theta);  // Lg^m(x, x_q)
     for (int q = 0; q < m; ++q) c[q] += log_eps + E[q] * log_l - (H[q] + E[q]) * lg[q];
 }
