@@ -311,6 +311,24 @@ TEST(FlatPunch, WindowedSplitOnSineMappedNodesResolvesTheEdgeLayer) {
     }
 }
 
+TEST(FlatPunch, InterpolatedKernelSamplesKeepTheirRoundingAtLargeKl) {
+    // The mapped windowed rows interpolate the kernel's kl-sized samples from a coarser grid; their rounding grows like
+    // kl/sqrt(points), so from kl ~ 3e3 every fine point is sampled (mapped_kernel_sample_size). Reference: the
+    // independent Chebyshev-node scheme at N = 2048 (it resolves the layer there: N >= 8 sqrt(kl/mu) = 1789). Measured
+    // 7e-14 and 5e-13 in e; 2.9e-12 and 3.9e-12 with the kernel's own grid alone (a = 512).
+    for (const LayerParameters& p : {LayerParameters{1.8, 1.0, 0.2, 1e4}, LayerParameters{1.8, 3.16, 0.2, 1e4}}) {
+        const KernelTable k(p);
+        const FlatPunchSolution s = solve_flat_punch(k, {.n = 256, .variant = Variant::spectral, .error_estimate = false});
+        EXPECT_STREQ(s.scheme, "sine-mapped") << p.describe();
+        const FlatPunchSolution r = solve_flat_punch(
+            k, {.n = 2048, .variant = Variant::spectral, .error_estimate = false, .half_length = 1.0, .nodes = Nodes::chebyshev});
+        const double dP = std::fabs(s.P_per_g / r.P_per_g - 1), de = std::fabs(s.e_over_a - r.e_over_a);
+        std::printf("  %s: |dP|/P %.1e, |de| %.1e\n", p.describe().c_str(), dP, de);
+        EXPECT_LT(dP, 1.5e-12) << p.describe();
+        EXPECT_LT(de, 1.5e-12) << p.describe();
+    }
+}
+
 TEST(FlatPunch, SeparableSplitOnSineMappedNodesBelowMuOneHasNoKlFloor) {
     // 0.25 <= mu < 1 with a large kl: the mapped nodes keep the separable split (rounding ~1e-16 e^{2/mu}) instead of the
     // windowed one, whose solutions carried ~1e-15 kl (before, at N = 256: 1.7e-12 ... 5.9e-12 at kl = 1e3, mu = 0.3;
