@@ -194,8 +194,8 @@ void warn_unresolved(const std::string& what, double error_estimate, int n) {
                      what.c_str(), error_estimate, n, std::max(0.0, -std::log10(error_estimate)));
 }
 
-std::string tolerance_shortfall(int n, int max_n) {
-    if (2 * n > max_n) return " (--max-n " + std::to_string(max_n) + " reached)";
+std::string tolerance_shortfall(int last_n_tried, int max_n) {
+    if (2 * last_n_tried > max_n) return " (--max-n " + std::to_string(max_n) + " reached)";
     return " (the estimate reached its rounding floor or stopped falling with n: more n does not help)";
 }
 
@@ -213,9 +213,13 @@ void PunchArgs::check() {
 }
 
 std::function<void(int, double)> PunchArgs::progress() const {
-    if (!(tol > 0) || !isatty(STDERR_FILENO)) return {};
-    return [](int n_now, double estimate) {
-        std::fprintf(stderr, "punchkit: --tol: n = %d, error estimate %.2g\n", n_now, estimate);
+    if (!(tol > 0)) return {};
+    last_n_tried = 0;
+    return [this, tty = isatty(STDERR_FILENO) != 0](int n_now, double estimate) {
+        last_n_tried = std::max(last_n_tried, n_now);
+        if (!tty) return;
+        if (std::isnan(estimate)) std::fprintf(stderr, "punchkit: --tol: n = %d, no solution\n", n_now);
+        else std::fprintf(stderr, "punchkit: --tol: n = %d, error estimate %.2g\n", n_now, estimate);
     };
 }
 
@@ -224,7 +228,7 @@ bool PunchArgs::report(Output& out, int n_used, double tol_error, double error_e
     const bool tol_met = !(tol > 0) || tol_error <= tol;
     if (!tol_met) {
         std::fprintf(stderr, "punchkit: warning: --tol %g not reached (estimate %.2g at n = %d)%s\n", tol, tol_error, n,
-                     tolerance_shortfall(n, max_n).c_str());
+                     tolerance_shortfall(std::max(n, last_n_tried), max_n).c_str());
         out.exit_code = 4;
     }
     warn_unresolved(p.describe(), error_estimate, n);

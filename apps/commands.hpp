@@ -32,8 +32,9 @@ std::string spectrum_text(const LayerParameters& p);
 CLI::Option* add_integer(CLI::App& sub, const std::string& name, int& target, int lo, int hi, const std::string& help);
 /// Warns on stderr (naming `what`) when an error estimate is missing or above resolved_threshold.
 void warn_unresolved(const std::string& what, double error_estimate, int n);
-/// Why --tol stopped at n short of its tolerance: --max-n, or an estimate that stopped falling (more n does not help).
-std::string tolerance_shortfall(int n, int max_n);
+/// Why --tol stopped short of its tolerance, from the last n it tried: --max-n, or an estimate that reached its floor or
+/// stopped falling (more n does not help).
+std::string tolerance_shortfall(int last_n_tried, int max_n);
 /// Parses "a,b,c" into finite doubles; the error names the option.
 std::vector<double> parse_number_list(const std::string& text, const char* option);
 /// A list of points: "a,b,c", a range "first:last:count" (count in [1, 1e7], evenly spaced, both ends
@@ -62,8 +63,9 @@ struct PunchArgs {
     /// (tol_error: the error --tol is judged by; then out.exit_code = 4) or the estimate is above
     /// resolved_threshold.
     bool report(Output& out, int n_used, double tol_error, double error_estimate);
-    /// With --tol on a terminal: a progress line per n tried.
+    /// With --tol: records each n tried (last_n_tried, for the warning's reason) and, on a terminal, prints a line.
     std::function<void(int, double)> progress() const;
+    mutable int last_n_tried = 0;
 };
 void add_punch_options(CLI::App& sub, PunchArgs& a, const std::string& x_default);
 

@@ -205,7 +205,8 @@ Output run_solve(Args& a, bool kl_given, bool punch_given, bool n_given, bool va
         char what[96];
         std::snprintf(what, sizeof what, "solve (V = %g m/s, P = %g N/m)", cases[i].V, s.P);
         if (!s.tolerance_met) std::fprintf(stderr, "punchkit: warning: %s: --tol %g not reached (n = %d)%s\n", what, c.tol, s.n,
-                                            tolerance_shortfall(s.n, c.max_n).c_str());
+                                            // the doubling may return an earlier n than its last: only --max-n is sure
+                                            2 * s.n > c.max_n ? tolerance_shortfall(s.n, c.max_n).c_str() : "");
         tol_met = tol_met && s.tolerance_met;
         warn_unresolved(what, s.error_estimate, s.n);
     }

@@ -45,6 +45,7 @@ auto solve_doubling_n(Options o, double tolerance, int max_n, Solve solve, Error
             if (stalls >= 4 || e <= least) return *best;
         } catch (const NumericalFailure&) {
             if (last && !best) throw;
+            if (o.progress) o.progress(o.n, std::numeric_limits<double>::quiet_NaN());  // tried, no solution
         }
         if (last) return *best;
     }

@@ -97,7 +97,8 @@ FlatPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant, 
 // up to 1.7e-13 at kl = 1e3, N = 256, against 5e-15 ... 7e-14 from samples at every fine point).
 constexpr double interpolated_samples_floor = 3e-13;
 double scheme_floor(const KernelTable& kernel, const FlatPunchSolution& s, double l) {
-    const bool interpolated = s.Phi_series.basis == Series::Basis::mapped_chebyshev && mapped_flat_uses_window(kernel.parameters(), l);
+    const bool interpolated =
+        s.Phi_series.basis == Series::Basis::mapped_chebyshev && mapped_flat_interpolates_kernel(s.n, kernel.parameters(), l);
     return std::max(flat_estimate_floor(kernel.parameters()), interpolated ? interpolated_samples_floor : 0.0);
 }
 

@@ -422,6 +422,12 @@ int mapped_kernel_sample_size(int n, const LayerParameters& p, double l, int m) 
     return std::min(m, quarter_octave_at_least(a));
 }
 
+bool mapped_flat_interpolates_kernel(int n, const LayerParameters& p, double l) {
+    if (!mapped_flat_uses_window(p, l)) return false;
+    const int m = mapped_fine_grid_size(n, p, l);
+    return mapped_kernel_sample_size(n, p, l, m) < m;
+}
+
 int mapped_fine_grid_size(int n, const LayerParameters& p, double l, bool derivative) {
     const double ratio = p.total_kl_over_mu();  // a spectrum: the layer of sum kl_i/mu_i
     const double points = derivative ? mapped_fine_points_per_layer : mapped_flat_fine_points_per_layer;

@@ -57,9 +57,13 @@ int kernel_fine_grid_size(int n, const LayerParameters& p, double half_length = 
 /// samples at every fine point): kl = 1e3: P, e moved by at most 2.2e-13 (the same with 96/mu and 64/mu points);
 /// kl = 3e3 with a = 3072: 6.2e-13, hence 30 (kl = 3e3 then keeps m points).
 /// The parabolic punch's derivative rows do not use it: their remainder is C^7 with amplitude ~kl/mu, and coarser
-/// samples moved a, gamma, e, g by 1e-12 ... 4e-11 at mu = 0.03 ... 0.1 (with 3x the flat requirements, 2e-13).
+/// samples moved a, gamma, e, g by 1e-12 ... 4e-11 at mu = 0.03 ... 0.1 (with 3x the flat requirements, 2e-13). Its
+/// indentation's 32 flat rows do (within the parabolic estimates' floor of 3e-13).
 inline constexpr double kernel_sample_kl_per_sqrt_point = 30.0;
 int mapped_kernel_sample_size(int n, const LayerParameters& p, double half_length, int m);
+/// Whether the n-point sine-mapped flat matrix (or its rows) interpolates kernel samples: the windowed split
+/// (mapped_flat_uses_window) with mapped_kernel_sample_size below the fine grid.
+bool mapped_flat_interpolates_kernel(int n, const LayerParameters& p, double half_length = 1.0);
 int mapped_fine_grid_size(int n, const LayerParameters& p, double half_length = 1.0, bool derivative = false);
 /// N x N matrix A with A Phi = N g for the nodal values Phi_n = Phi(x_n) (eq 3.7), on a contact
 /// zone of half-length `half_length` <= 1 (in units of the base half-width a; the kernel depends on

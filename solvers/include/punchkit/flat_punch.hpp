@@ -23,7 +23,7 @@ struct FlatPunchOptions {
     bool error_estimate = true;          ///< also solve at n/2 and, unless that agrees to 1e-12 or the floor, at 7n/8 or 3n/4 (spectral variant, automatic or sine-mapped nodes, n >= 16); report the difference
     double half_length = 1.0;            ///< contact zone half-length l in (0, 1] (unilateral solver)
     Nodes nodes = Nodes::automatic;      ///< spectral variant: Chebyshev or sine-mapped collocation
-    /// solve_*_to_tolerance: called after each n with that n and its error estimate (e.g. a progress line)
+    /// solve_*_to_tolerance: called after each n with that n and its error estimate (NaN: no solution at that n)
     std::function<void(int n, double estimate)> progress{};
     static constexpr int max_n = punchkit::largest_n;  // 134 MB matrix, ~20 s LU on 2 cores
 };
@@ -33,8 +33,8 @@ struct FlatPunchOptions {
 inline constexpr double flat_rounding_floor = 1e-13;
 /// The floor for a layer: flat_rounding_floor, and 5e-17 (1 + sum kl) for the kl-sized kernel (kl = 1e4: e wanders
 /// by up to 7e-13 between n = 64 and 1024 at eps = 100, mu = 100, kappa = 3; 1.2e-13 at eps = 8, mu = 3, kappa = 1.5).
-/// A solution on sine-mapped nodes with the windowed split (slow motion) reports at least 3e-13: its kernel samples
-/// are interpolated from a coarser grid, with up to 1.7e-13 more rounding (docs/method.md section 6).
+/// A solution on sine-mapped nodes with the windowed split (slow motion) whose kernel samples are interpolated from a
+/// coarser grid reports at least 3e-13: up to 2.2e-13 more rounding (docs/method.md section 6).
 double flat_estimate_floor(const LayerParameters& p);
 
 struct FlatPunchSolution {

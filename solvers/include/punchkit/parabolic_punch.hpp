@@ -31,7 +31,7 @@ struct ParabolicPunchOptions {
     /// equation in c (x = sin(pi h(c)/2)), which resolves the edge layer of width ~mu/kl.
     /// automatic: sine_mapped from kl/mu >= 300 (mu >= 1, n <= 512), else chebyshev (docs/method.md §4).
     Nodes nodes = Nodes::automatic;
-    /// solve_*_to_tolerance: called after each n with that n and its error estimate (e.g. a progress line)
+    /// solve_*_to_tolerance: called after each n with that n and its error estimate (NaN: no solution at that n)
     std::function<void(int n, double estimate)> progress{};
     static constexpr int max_n = punchkit::largest_n;
 };
