@@ -411,11 +411,6 @@ void resample_edge_rows(const KernelTable& kernel, const SineMappedGrid& g, cons
 
 }  // namespace
 
-int kernel_fine_grid_size(int n, const LayerParameters& p, double l) {
-    const double mu = p.smallest_mu();
-    return std::max(windowed_fine_size(n, mu / l), fine_grid_size(n, p.eps / l, mu / l));
-}
-
 int mapped_kernel_sample_size(int n, const LayerParameters& p, double l, int m) {
     const double mu = p.smallest_mu() / l, eps = p.eps / l, kl = p.total_kl() / kernel_sample_kl_per_sqrt_point;
     const double a = std::max({2.0 * n, fine_points_per_eps / eps, windowed_fine_points_per_mu / mu, kl * kl});
@@ -429,10 +424,11 @@ bool mapped_flat_interpolates_kernel(int n, const LayerParameters& p, double l) 
 }
 
 int mapped_fine_grid_size(int n, const LayerParameters& p, double l, bool derivative) {
-    const double ratio = p.total_kl_over_mu();  // a spectrum: the layer of sum kl_i/mu_i
+    const double ratio = p.total_kl_over_mu(), mu = p.smallest_mu();  // a spectrum: the layer of sum kl_i/mu_i
     const double points = derivative ? mapped_fine_points_per_layer : mapped_flat_fine_points_per_layer;
     const double layer = std::min(points * std::sqrt(ratio * l), mapped_fine_grid_cap);
-    return std::max(kernel_fine_grid_size(n, p, l), derivative ? power_of_two_at_least(layer) : quarter_octave_at_least(layer));
+    const int m = std::max(windowed_fine_size(n, mu / l), fine_grid_size(n, p.eps / l, mu / l));
+    return std::max(m, derivative ? power_of_two_at_least(layer) : quarter_octave_at_least(layer));
 }
 
 bool has_windowed_term(const LayerParameters& p) {

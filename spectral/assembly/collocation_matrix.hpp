@@ -44,13 +44,9 @@ bool uses_fine_grid(const LayerParameters& p, double half_length = 1.0);
 /// erred up to 7x more at mu = 0.03.
 inline constexpr double mapped_fine_points_per_layer = 32.0, mapped_flat_fine_points_per_layer = 36.0,
                         mapped_fine_grid_cap = 32768.0;
-/// The kernel's own fine grid (the windowed remainder on the scale mu, the regular part on the scale eps):
-/// max(windowed_fine_size, fine_grid_size) at the smallest mu of a spectrum. The sine-mapped windowed rows sample the
-/// kernel there and carry it to their larger grid (the edge layer's) by the Chebyshev interpolant.
-int kernel_fine_grid_size(int n, const LayerParameters& p, double half_length = 1.0);
 /// The points a at which the sine-mapped windowed flat rows (fine grid m) sample the kernel, which they carry to the
 /// m points by its Chebyshev interpolant (a coarser grid where the edge layer sets m: at mu = 0.1, kl = 1e3, n = 256,
-/// a = 512 and m = 4096). The kernel's scales: windowed_fine_points_per_mu/mu (the remainder, C^8 on the scale mu),
+/// a = 1280 and m = 4096). The kernel's scales: windowed_fine_points_per_mu/mu (the remainder, C^8 on the scale mu),
 /// fine_points_per_eps/eps (the regular part), 2n; and at least (kl/kernel_sample_kl_per_sqrt_point)^2, at most m,
 /// rounded up to 2^k {1, 5/4, 3/2, 7/4}: the samples are kl-sized with relative rounding, which the interpolant
 /// averages over a points instead of m, so it grows like kl/sqrt(a). Measured (flat punch, N = 256, against the
