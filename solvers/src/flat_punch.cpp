@@ -93,8 +93,8 @@ FlatPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant, 
 }
 
 // The floor of a solution's scheme: flat_estimate_floor, and on sine-mapped nodes with the windowed split the rounding
-// of the kernel samples interpolated from a coarser grid (mapped_kernel_sample_size, collocation_matrix.hpp; measured
-// up to 2.2e-13 at kl = 1e3, N = 256, against 5e-15 ... 7e-14 from samples at every fine point).
+// of the kernel samples interpolated from a coarser grid (mapped_kernel_sample_size, collocation_matrix.hpp: at
+// kl = 1e3, N = 256 errors of 1.1e-13 ... 2.6e-13 where samples at every fine point gave 5e-15 ... 7e-14).
 constexpr double interpolated_samples_floor = 3e-13;
 double scheme_floor(const KernelTable& kernel, const FlatPunchSolution& s, double l) {
     const bool interpolated =

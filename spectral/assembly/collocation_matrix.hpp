@@ -50,7 +50,8 @@ inline constexpr double mapped_fine_points_per_layer = 32.0, mapped_flat_fine_po
 /// fine_points_per_eps/eps (the regular part), 2n; and at least (kl/kernel_sample_kl_per_sqrt_point)^2, at most m,
 /// rounded up to 2^k {1, 5/4, 3/2, 7/4}: the samples are kl-sized with relative rounding, which the interpolant
 /// averages over a points instead of m, so it grows like kl/sqrt(a). Measured (flat punch, N = 256, against the
-/// samples at every fine point): kl = 1e3: P, e moved by at most 2.2e-13 (the same with 96/mu and 64/mu points);
+/// samples at every fine point): kl = 1e3: P, e moved by at most 2.2e-13 on the flat map's mu < 1 rows (the same
+/// with 96/mu and 64/mu points), 3.2e-13 on a second grid (its largest error 2.6e-13, 2.7e-13 before);
 /// kl = 3e3 with a = 3072: 6.2e-13, hence 30 (kl = 3e3 then keeps m points).
 /// The parabolic punch's derivative rows do not use it: their remainder is C^7 with amplitude ~kl/mu, and coarser
 /// samples moved a, gamma, e, g by 1e-12 ... 4e-11 at mu = 0.03 ... 0.1 (with 3x the flat requirements, 2e-13). Its

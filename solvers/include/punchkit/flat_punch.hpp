@@ -34,7 +34,7 @@ inline constexpr double flat_rounding_floor = 1e-13;
 /// The floor for a layer: flat_rounding_floor, and 5e-17 (1 + sum kl) for the kl-sized kernel (kl = 1e4: e wanders
 /// by up to 7e-13 between n = 64 and 1024 at eps = 100, mu = 100, kappa = 3; 1.2e-13 at eps = 8, mu = 3, kappa = 1.5).
 /// A solution on sine-mapped nodes with the windowed split (slow motion) whose kernel samples are interpolated from a
-/// coarser grid reports at least 3e-13: up to 2.2e-13 more rounding (docs/method.md section 6).
+/// coarser grid reports at least 3e-13: their rounding moves P and e by up to 3.2e-13 (docs/method.md section 6).
 double flat_estimate_floor(const LayerParameters& p);
 
 struct FlatPunchSolution {
