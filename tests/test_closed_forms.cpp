@@ -91,21 +91,27 @@ TEST(ClosedForms, F4PanelsMatchGslOverTheirWholeRange) {
 }
 
 // The batched signed values (four recurrences side by side; mixed signs, panels and the series/asymptotic fallbacks
-// in one block) against GSL's scaled exponential integrals and, for |s| <= 1, the series of f4_minus_gamma.
+// in one block) against GSL's scaled exponential integrals and, for |s| <= 1, the series of f4_minus_gamma; the
+// reflected values (at -s, from the same call) against the same references at -s.
 TEST(ClosedForms, BatchedF4ValuesMatchGsl) {
     std::vector<double> s;
     for (int i = 0; i <= 3001; ++i) s.push_back((i % 3 ? 1.0 : -1.0) * std::pow(10.0, -3.0 + 7.0 * i / 3001.0));
     s.insert(s.begin() + 5, 0.0);
-    std::vector<double> v(s.size());
-    f4_minus_gamma_values(s.data(), static_cast<int>(s.size()), v.data());
+    std::vector<double> v(s.size()), r(s.size()), alone(s.size());
+    f4_minus_gamma_values(s.data(), static_cast<int>(s.size()), v.data(), r.data());
+    f4_minus_gamma_values(s.data(), static_cast<int>(s.size()), alone.data());
+    auto reference = [](double y) {
+        const double x = std::fabs(y);
+        if (x <= 1.0) return f4_minus_gamma(y);  // the single-point series (Ein)
+        return (y > 0 ? -gsl_sf_expint_E1_scaled(x) : gsl_sf_expint_Ei_scaled(x)) - std::log(x) - euler_gamma;
+    };
     double worst = 0.0;
     for (std::size_t i = 0; i < s.size(); ++i) {
-        const double x = std::fabs(s[i]);
-        double ref;
-        if (x <= 1.0) ref = f4_minus_gamma(s[i]);  // the single-point series (Ein)
-        else ref = (s[i] > 0 ? -gsl_sf_expint_E1_scaled(x) : gsl_sf_expint_Ei_scaled(x)) - std::log(x) - euler_gamma;
-        worst = std::max(worst, std::fabs(v[i] - ref) / std::max(1.0, std::fabs(ref)));
+        const double ref = reference(s[i]), ref_reflected = reference(-s[i]);
+        worst = std::max({worst, std::fabs(v[i] - ref) / std::max(1.0, std::fabs(ref)),
+                          std::fabs(r[i] - ref_reflected) / std::max(1.0, std::fabs(ref_reflected))});
+        EXPECT_EQ(v[i], alone[i]) << "s = " << s[i];  // the reflected chains leave the own values as they were
     }
     EXPECT_LT(worst, 2e-15);
-    std::printf("batched F4 - gamma against GSL: worst relative difference %.2e over |s| in [1e-3, 1e4]\n", worst);
+    std::printf("batched F4 - gamma against GSL (both signs): worst relative difference %.2e over |s| in [1e-3, 1e4]\n", worst);
 }

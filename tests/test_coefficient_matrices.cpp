@@ -106,3 +106,23 @@ TEST(Chebyshev, UpsamplingReproducesTheInterpolant) {
     for (int q = 0; q < to; ++q) EXPECT_NEAR(out[q], std::exp(xf[q]), 2e-15) << q;
     EXPECT_THROW(ChebyshevUpsampling(8, 4), std::invalid_argument);
 }
+
+TEST(Chebyshev, TransposedUpsamplingIsTheAdjoint) {
+    // <U x, y> = <x, U^T y> for pseudo-random x, y (the defining identity of the transpose), and apply() still exact
+    // after apply_transpose (which shares the padded buffer); sizes as in the assembly (quarter octaves) and odd ones.
+    for (auto [from, to] : {std::pair{24, 80}, std::pair{1280, 4096}, std::pair{1722, 6889}, std::pair{7, 7}}) {
+        ChebyshevUpsampling up(from, to);
+        std::vector<double> x(from), y(to), ux(to), uty(from);
+        for (int j = 0; j < from; ++j) x[j] = std::sin(1.3 * j + 0.2);
+        for (int q = 0; q < to; ++q) y[q] = std::cos(0.7 * q * q + 0.1);
+        up.apply_transpose(y.data(), uty.data());
+        up.apply(x.data(), ux.data());
+        double left = 0, right = 0, scale = 0;
+        for (int q = 0; q < to; ++q) left += ux[q] * y[q], scale += std::fabs(ux[q] * y[q]);
+        for (int j = 0; j < from; ++j) right += x[j] * uty[j];
+        EXPECT_NEAR(left, right, 1e-13 * scale) << from << " -> " << to;
+        std::vector<double> ones(from, 1.0), out(to);
+        up.apply(ones.data(), out.data());
+        for (int q = 0; q < to; ++q) EXPECT_NEAR(out[q], 1.0, 1e-14) << q;  // constants: the padding is zero again
+    }
+}

@@ -7,6 +7,7 @@
 #include "convergence_checks.hpp"
 #include "spectral/assembly/collocation_matrix.hpp"
 #include "spectral/bases/chebyshev.hpp"
+#include "spectral/bases/windowed_log.hpp"
 #include "solvers/src/scheme_policy.hpp"
 #include "punchkit/errors.hpp"
 #include "punchkit/flat_punch.hpp"
@@ -394,4 +395,58 @@ TEST(FlatPunch, ThinLayerWithAnEdgeLayerStaysOnChebyshevNodes) {
     const FlatPunchSolution r = solve_flat_punch(k, {.n = 2048, .variant = Variant::spectral, .error_estimate = false, .half_length = 1.0, .nodes = Nodes::chebyshev});
     EXPECT_NEAR(s.P_per_g, r.P_per_g, 1e-12 * r.P_per_g);
     EXPECT_NEAR(s.e_over_a, r.e_over_a, 1e-12);
+}
+
+TEST(FlatPunch, MirroredWindowedRowsAgreeWithRowsComputedAlone) {
+    // The windowed mapped matrix samples each row together with its mirror image (x -> -x: the other sign's kernel
+    // values from the same lookups, the reversed log row); a single requested row has no partner and is sampled on
+    // its own (sine_mapped_flat_punch_rows). Both must agree to rounding: the mirrored row is the same function on the
+    // symmetric grids (the parabolic punch's derivative rows, paired the same way, are held against the independent
+    // Chebyshev-node references by the ParabolicPunch tests).
+    for (const LayerParameters& p : {LayerParameters{1.8, 0.25, 0.1, 1000}, LayerParameters{2.6, 0.05, 0.03, 100}}) {
+        const KernelTable k(p);
+        const int n = 64;
+        const double beta = 1.0;
+        const Eigen::MatrixXd A = sine_mapped_flat_punch_matrix(k, n, 1.0, beta);
+        double worst = 0.0;
+        for (int r : {0, 5, n / 2 - 1, n - 3}) {
+            const Eigen::MatrixXd alone = sine_mapped_flat_punch_rows(k, n, {r}, 1.0, beta);
+            worst = std::max(worst, (alone.row(0) - A.row(r)).cwiseAbs().maxCoeff() / A.row(r).cwiseAbs().maxCoeff());
+        }
+        std::printf("  %s: mirrored rows against rows alone, worst relative difference %.1e\n", p.describe().c_str(), worst);
+        EXPECT_LT(worst, 1e-13) << p.describe();
+    }
+}
+
+TEST(FlatPunch, WindowedCoefficientPairsMatchTheirClosedForms) {
+    // windowed_expm1_pair, windowed_expm1_derivative_pair (both signs from one window and one expm1) against
+    // chi(s) expm1(s) and d/ds[chi expm1] = chi (e^s - (8/1.5) r^7 expm1(s)), r = s/1.5, in long double at +-s, and
+    // beside the one-sided windowed_expm1(+-s), windowed_expm1_derivative(+-s): as accurate as those. Errors relative
+    // to the size of the terms (the derivative's two cancel where it changes sign) and at least 1e-3 (chi = exp(-r^8)
+    // carries the rounding of r^8 in both paths: ~1e-13 relative where chi ~ 1e-111).
+    auto reference = [](long double s, bool derivative) -> std::pair<long double, long double> {
+        if (std::fabs(s) > 3.0L) return {0.0L, 1e-3L};
+        const long double r = s / 1.5L, chi = std::exp(-std::pow(r, 8)), slope = (8.0L / 1.5L) * std::pow(r, 7);
+        if (!derivative) return {chi * std::expm1(s), std::max(1e-3L, std::fabs(chi * std::expm1(s)))};
+        return {chi * (std::exp(s) - slope * std::expm1(s)), std::max(1e-3L, chi * (std::exp(s) + std::fabs(slope * std::expm1(s))))};
+    };
+    double worst_pair = 0.0, worst_one_sided = 0.0;
+    for (int i = -3200; i <= 3200; ++i) {
+        const double s = i / 1000.0 + 1e-7;  // both sides of |s| = 3 and near 0
+        const WindowedPair e = windowed_expm1_pair(s), d = windowed_expm1_derivative_pair(s);
+        const double pair[4] = {e.plus, e.minus, d.plus, d.minus};
+        const double one_sided[4] = {windowed_expm1(s), windowed_expm1(-s), windowed_expm1_derivative(s),
+                                     windowed_expm1_derivative(-s)};
+        const std::pair<long double, long double> want[4] = {reference(s, false), reference(-s, false), reference(s, true),
+                                                             reference(-s, true)};
+        for (int j = 0; j < 4; ++j) {
+            worst_pair = std::max(worst_pair, static_cast<double>(std::fabs(pair[j] - want[j].first) / want[j].second));
+            worst_one_sided = std::max(worst_one_sided, static_cast<double>(std::fabs(one_sided[j] - want[j].first) / want[j].second));
+        }
+        EXPECT_EQ(e.plus, windowed_expm1(s));  // the own sign as the one-sided function
+    }
+    std::printf("  windowed coefficient pairs against long double: worst %.1e (the one-sided functions: %.1e)\n", worst_pair,
+                worst_one_sided);
+    EXPECT_LT(worst_pair, 1e-14);  // measured 7.9e-15, as the one-sided functions
+    EXPECT_LT(worst_pair, worst_one_sided + 1e-15);
 }

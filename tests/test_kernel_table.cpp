@@ -134,3 +134,43 @@ TEST(KernelTable, BatchedRemainderLookupsEqualTheOnePointOnes) {
         }
     }
 }
+
+// F_values, G_values with `reflected`: the values at -w from the same lookups, bit for bit those of a call at -w
+// (which take the other sign's dot product and F4 panel), and the own values as without it; against the single-point
+// F(w), G(w) (their own stencil and F4 path) to 1e-13. One term windowed (mu < 1) and split (mu >= 1, split_mu = 1),
+// the elastic layer (kl = 0) and a spectrum (their fallback: a second call at -w).
+TEST(KernelTable, ReflectedValuesAreTheValuesAtMinusW) {
+    const std::vector<LayerParameters> cases{{1.8, 0.25, 0.1, 1e3}, {2.2, 0.05, 3.0, 10.0}, {1.0, 1.0, 1.0, 0.0},
+                                             LayerParameters::with_spectrum(1.8, 0.5, {{30, 0.04}, {2, 800.0}})};
+    std::vector<double> w;
+    for (int i = -96; i <= 96; ++i) w.push_back(i / 48.0);
+    for (double x : {0.0, 1e-9, -1e-9, 1e-3}) w.push_back(x);
+    const int count = static_cast<int>(w.size());
+    std::vector<double> minus_w(w);
+    for (double& x : minus_w) x = -x;
+    double worst = 0.0;  // against the single-point values, relative to their terms' size
+    for (const LayerParameters& p : cases) {
+        const KernelTable k(p);
+        for (double split : {HUGE_VAL, 1.0})
+            for (bool derivative : {false, true}) {
+                auto values = [&](const double* at, double* out, double* reflected) {
+                    derivative ? k.G_values(at, count, out, split, reflected) : k.F_values(at, count, out, split, reflected);
+                };
+                std::vector<double> own(count), reflected(count), alone(count), at_minus(count);
+                values(w.data(), own.data(), reflected.data());
+                values(w.data(), alone.data(), nullptr);
+                values(minus_w.data(), at_minus.data(), nullptr);
+                for (int i = 0; i < count; ++i) {
+                    EXPECT_EQ(own[i], alone[i]) << "w " << w[i];
+                    EXPECT_EQ(reflected[i], at_minus[i]) << "w " << w[i];
+                    if (split != HUGE_VAL || w[i] == 0.0) continue;
+                    // the single-point path sums the kl-sized terms in another order: rounding ~ ulp x kl (F), kl/mu (G)
+                    const double single = derivative ? k.G(-w[i]) : k.F(-w[i]);
+                    const double scale = 1.0 + std::fabs(single) + (derivative ? p.total_kl_over_mu() : p.total_kl());
+                    worst = std::max(worst, std::fabs(reflected[i] - single) / scale);
+                }
+            }
+    }
+    std::printf("reflected values against F(-w), G(-w): worst difference %.1e of 1 + |value| + kl (F) or kl/mu (G)\n", worst);
+    EXPECT_LT(worst, 4e-15);  // measured 7.9e-16 (a few ulps)
+}

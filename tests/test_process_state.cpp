@@ -70,11 +70,19 @@ TEST(ProcessState, FineGridProductsLeaveTheThreadCountsAsFound) {
     const detail::OpenBlas* blas = detail::openblas();
     if (blas && blas->set_threads) blas->set_threads(2);
     omp_set_num_threads(2);
-    detail::product_transposed(0.5, a, 16, r, b, out, true);
+    detail::product_transposed(0.5, a.middleCols(16, r), b, out, true);
     EXPECT_EQ(omp_get_max_threads(), 2);
     if (blas && blas->get_threads) {
         EXPECT_EQ(blas->get_threads(), 2);
     }
     const Eigen::MatrixXd expected = 0.5 * a.middleCols(16, r).transpose() * b;
     EXPECT_LT((out - expected).cwiseAbs().maxCoeff(), 1e-11 * expected.cwiseAbs().maxCoeff());
+    // blocks of rows (outer strides larger than the rows) accumulated into a block of out, by dgemm and by Eigen
+    for (bool use_blas : {true, false}) {
+        Eigen::MatrixXd into = Eigen::MatrixXd::Ones(r + 8, c);
+        detail::product_transposed(0.25, a.block(100, 16, 700, r), b.middleRows(100, 700), into.middleRows(4, r), use_blas, true);
+        const Eigen::MatrixXd sum = 1.0 + (0.25 * a.block(100, 16, 700, r).transpose() * b.middleRows(100, 700)).array();
+        EXPECT_LT((into.middleRows(4, r) - sum).cwiseAbs().maxCoeff(), 1e-11 * sum.cwiseAbs().maxCoeff()) << use_blas;
+        EXPECT_EQ(into.row(0), Eigen::MatrixXd::Ones(1, c)) << use_blas;  // outside the block: untouched
+    }
 }

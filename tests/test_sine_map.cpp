@@ -4,7 +4,11 @@
 
 #include <cmath>
 #include <functional>
+#include <tuple>
+#include <vector>
 
+#include "punchkit/errors.hpp"
+#include "spectral/bases/chebyshev.hpp"
 #include "spectral/bases/legendre.hpp"
 #include "spectral/detail/gsl_calls.hpp"
 #include "spectral/bases/lobatto_grid.hpp"
@@ -202,4 +206,24 @@ TEST(SineMap, DerivativeRowsReproduceClosedFormsUpToTheEdges) {
             EXPECT_LT(worst_l, 1e-14);
         }
     }
+}
+
+TEST(SineMap, UpsampledLobattoInterpolationIsTheProductOfItsFactors) {
+    // U^T I from the transposed upsampling of I's columns against the explicit product: U column by column from the
+    // forward upsampling of unit vectors, times I (Eigen).
+    for (auto [n, beta, m, coarse] : {std::tuple{16, 0.0, 256, 64}, std::tuple{33, 1.5, 487, 100}}) {
+        const Eigen::MatrixXd& I = *lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
+        ChebyshevUpsampling up(coarse, m);
+        Eigen::MatrixXd U(m, coarse);
+        std::vector<double> e(coarse, 0.0);
+        for (int j = 0; j < coarse; ++j) {
+            e[j] = 1.0;
+            up.apply(e.data(), U.col(j).data());
+            e[j] = 0.0;
+        }
+        const Eigen::MatrixXd expected = U.transpose() * I;
+        const Eigen::MatrixXd& P = *upsampled_lobatto_interpolation(n, beta, m, coarse);
+        EXPECT_LT((P - expected).cwiseAbs().maxCoeff(), 1e-13 * expected.cwiseAbs().maxCoeff()) << n << " " << m;
+    }
+    EXPECT_THROW(upsampled_lobatto_interpolation(16, 0.0, 64, 65), InvalidParameter);
 }

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <numeric>
 #include <stdexcept>
@@ -149,21 +150,32 @@ private:
 // h(w_q/mu_i) with h = chi expm1 (derivative: (1/mu_i) d/ds[chi expm1]), and the separable terms' (mu_i >= separable_mu_min,
 // split globally as on the Chebyshev nodes: no window, whose exp and expm1 per sample they would cost), E_q = sum_i kl_i
 // expm1(w_q/mu_i) (derivative: (kl_i/mu_i) e^{w_q/mu_i}; both from SeparableCoefficientFit).
+// Reflected (Hr, Er not null): the same at -w into Hr, Er (windowed_expm1_pair: one window and expm1 for both).
 template <bool derivative>
 void log_coefficients_at_samples(const std::vector<ViscousTerm>& terms, const std::vector<double>& w, std::vector<double>& H,
-                                 std::vector<double>& E) {
+                                 std::vector<double>& E, std::vector<double>* Hr = nullptr, std::vector<double>* Er = nullptr) {
     H.assign(w.size(), 0.0), E.assign(w.size(), 0.0);
+    if (Hr) Hr->assign(w.size(), 0.0), Er->assign(w.size(), 0.0);
     for (const ViscousTerm& t : terms) {
         if (t.mu >= separable_mu_min) continue;
-        const double r = 1.0 / t.mu;
-        for (std::size_t q = 0; q < w.size(); ++q)
-            H[q] += derivative ? t.kl * (windowed_expm1_derivative(w[q] * r) * r) : t.kl * windowed_expm1(w[q] * r);
+        const double r = 1.0 / t.mu, a = derivative ? t.kl * r : t.kl;
+        if (!Hr) {
+            for (std::size_t q = 0; q < w.size(); ++q)
+                H[q] += derivative ? t.kl * (windowed_expm1_derivative(w[q] * r) * r) : t.kl * windowed_expm1(w[q] * r);
+            continue;
+        }
+        for (std::size_t q = 0; q < w.size(); ++q) {
+            const WindowedPair h = derivative ? windowed_expm1_derivative_pair(w[q] * r) : windowed_expm1_pair(w[q] * r);
+            H[q] += a * h.plus, (*Hr)[q] += a * h.minus;
+        }
     }
     const SeparableCoefficientFit fit = derivative
         ? SeparableCoefficientFit(terms, [](double s) { return std::exp(s); }, [](const ViscousTerm& t) { return t.kl / t.mu; })
         : SeparableCoefficientFit(terms, [](double s) { return std::expm1(s); }, [](const ViscousTerm& t) { return t.kl; });
-    if (!fit.empty())
-        for (std::size_t q = 0; q < w.size(); ++q) E[q] = fit(w[q]);
+    if (fit.empty()) return;
+    for (std::size_t q = 0; q < w.size(); ++q) E[q] = fit(w[q]);
+    if (Er)
+        for (std::size_t q = 0; q < w.size(); ++q) (*Er)[q] = fit(-w[q]);
 }
 
 // The calling thread's upsampling from the zeros of T_from to those of T_to, and the zeros of T_m (planned or computed
@@ -179,19 +191,35 @@ const std::vector<double>& thread_chebyshev_nodes(int m) {
     return x;
 }
 
-// The smooth part of a fine-grid row, smooth(xs, s) at the points xs, at the m fine points xf into c: directly when
-// coarse >= m, else at the zeros of T_coarse and carried to xf by the interpolant (ChebyshevUpsampling). It is the
-// kernel's part (the table lookups, F4): on the scales mu and eps, resolved by the kernel's own grid
-// (mapped_kernel_sample_size), while the fine grid's size is set by the edge layer of the interpolated Phi.
+// The smooth part of a fine-grid row, smooth(xs, s, r) at the points xs, at the m fine points xf into c (and its
+// reflection, the same at -w, into r when r is not null): directly when coarse >= m, else at the zeros of T_coarse and
+// carried to xf by the interpolant (ChebyshevUpsampling). It is the kernel's part (the table lookups, F4): on the
+// scales mu and eps, resolved by the kernel's own grid (mapped_kernel_sample_size), while the fine grid's size is set
+// by the edge layer of the interpolated Phi.
 template <class Smooth>
-void smooth_samples(const std::vector<double>& xf, int coarse, double* c, const Smooth& smooth) {
+void smooth_samples(const std::vector<double>& xf, int coarse, double* c, double* r, const Smooth& smooth) {
     const int m = static_cast<int>(xf.size());
-    if (coarse >= m) return smooth(xf, c);
-    thread_local std::vector<double> sc;
-    sc.resize(coarse);
-    smooth(thread_chebyshev_nodes(coarse), sc.data());
-    thread_upsampling(coarse, m).apply(sc.data(), c);
+    if (coarse >= m) return smooth(xf, c, r);
+    thread_local std::vector<double> sc, sr;
+    sc.resize(coarse), sr.resize(r ? coarse : 0);
+    smooth(thread_chebyshev_nodes(coarse), sc.data(), r ? sr.data() : nullptr);
+    ChebyshevUpsampling& u = thread_upsampling(coarse, m);
+    u.apply(sc.data(), c);
+    if (r) u.apply(sr.data(), r);
 }
+
+// A row's samples at x = cos(theta) and, when `mirror` is not null, the mirrored row's at -x (theta' = pi - theta) in
+// the same pass: on the symmetric fine grid (x_{m-1-q} = -x_q) the mirrored row's sample m-1-q is the row's expression
+// at v -> -v (Lg^m(-x, -x_q) = Lg^m(x, x_q)), so one table stencil, one window and one log row serve both rows.
+// sample(q, plus, minus, lg_q) gets the row's own samples and the reflected ones (at -w) of each part and writes both.
+struct RowPair {
+    double* c;
+    double* mirror;  // may be null
+    void put(int m, int q, double own, double reflected) const {
+        c[q] = own;
+        if (mirror) mirror[m - 1 - q] = reflected;
+    }
+};
 
 // The m fine-grid samples c_q of the windowed split's row at x = cos(theta) (x_q = xf[q], zeros of T_m): the row's
 // part beyond the exact -ln|v| is (1/m) sum_q c_q Phi(x_q) (Gauss–Chebyshev in x), with (v = x_q - x, w = l v)
@@ -200,31 +228,47 @@ void smooth_samples(const std::vector<double>& xf, int coarse, double* c, const 
 // coefficients (log_coefficients_at_samples): the windowed log part H ln|v| and the separable E ln|v| integrated
 // exactly for the fine interpolant (windowed_log.hpp); S, C^8 on the scale mu, from coarse points (smooth_samples).
 // A spectrum in one pass: F_s from one stencil per sample, one log row for all terms (the superposition of the
-// terms' samples).
+// terms' samples). The mirrored row too when out.mirror is set (RowPair).
+// The smooth part S = F_s(w) - H ln|v| of a windowed row at x (v = xs_q - x, w = l v) at the points xs into s, and the
+// same at -w (v -> -v) into r when r is not null; H, E (and Hr, Er) are left at xs (log_coefficients_at_samples).
+void smooth_part_samples(const KernelTable& kernel, double l, double x, const std::vector<ViscousTerm>& terms,
+                         const std::vector<double>& xs, double* s, double* r, std::vector<double>& H, std::vector<double>& E,
+                         std::vector<double>& Hr, std::vector<double>& Er) {
+    const std::vector<double>& w = thread_sample_points(xs, x, l);
+    kernel.F_values(w.data(), static_cast<int>(w.size()), s, separable_mu_min, r);
+    if (terms.empty()) return;
+    log_coefficients_at_samples<false>(terms, w, H, E, r ? &Hr : nullptr, r ? &Er : nullptr);
+    for (std::size_t q = 0; q < xs.size(); ++q) {
+        const double v = xs[q] - x;
+        if (v == 0.0) continue;
+        const double log_v = std::log(std::fabs(v));
+        s[q] -= H[q] * log_v;
+        if (r) r[q] -= Hr[q] * log_v;
+    }
+}
+
 void windowed_row_samples(const KernelTable& kernel, double l, double theta, const std::vector<double>& xf, int coarse,
-                          double* c) {
+                          const RowPair& out) {
     const LayerParameters& p = kernel.parameters();
     const int m = static_cast<int>(xf.size());
+    const bool pair = out.mirror != nullptr;
     const double log_eps = std::log(p.eps / l), log_l = std::log(l), x = std::cos(theta);
     const std::vector<ViscousTerm> terms = p.terms();
-    thread_local std::vector<double> H, E;
-    smooth_samples(xf, coarse, c, [&](const std::vector<double>& xs, double* s) {
-        const std::vector<double>& w = thread_sample_points(xs, x, l);
-        kernel.F_values(w.data(), static_cast<int>(w.size()), s, separable_mu_min);
-        if (terms.empty()) return;
-        log_coefficients_at_samples<false>(terms, w, H, E);
-        for (std::size_t q = 0; q < xs.size(); ++q) {
-            const double v = xs[q] - x;
-            if (v != 0.0) s[q] -= H[q] * std::log(std::fabs(v));
-        }
+    thread_local std::vector<double> H, E, Hr, Er, reflected;
+    reflected.resize(pair ? m : 0);
+    smooth_samples(xf, coarse, out.c, pair ? reflected.data() : nullptr, [&](const std::vector<double>& xs, double* s, double* r) {
+        smooth_part_samples(kernel, l, x, terms, xs, s, r, H, E, Hr, Er);
     });
     if (terms.empty()) {  // elastic: no log coefficient
-        for (int q = 0; q < m; ++q) c[q] += log_eps;
+        for (int q = 0; q < m; ++q) out.put(m, q, out.c[q] + log_eps, pair ? reflected[q] + log_eps : 0.0);
         return;
     }
-    if (coarse < m) log_coefficients_at_samples<false>(terms, thread_sample_points(xf, x, l), H, E);  // else at xf already
+    if (coarse < m)  // else at xf already
+        log_coefficients_at_samples<false>(terms, thread_sample_points(xf, x, l), H, E, pair ? &Hr : nullptr, pair ? &Er : nullptr);
     const std::vector<double>& lg = thread_windowed_log_row(m).log_row(theta);  // Lg^m(x, x_q)
-    for (int q = 0; q < m; ++q) c[q] += log_eps + E[q] * log_l - (H[q] + E[q]) * lg[q];
+    for (int q = 0; q < m; ++q)
+        out.put(m, q, out.c[q] + log_eps + E[q] * log_l - (H[q] + E[q]) * lg[q],
+                pair ? reflected[q] + log_eps + Er[q] * log_l - (Hr[q] + Er[q]) * lg[q] : 0.0);
 }
 
 // The same for the x-derivative of the row (contact zone [-1, 1], v = w): d/dx (1/pi) int phi K dxi beyond the exact
@@ -233,26 +277,31 @@ void windowed_row_samples(const KernelTable& kernel, double l, double theta, con
 // expm1]) and the separable E' ln|v| (E' = sum (kl_i/mu_i) e^{v/mu_i}) integrated exactly:
 //   c_q = -G_s(v) - sum_i (kl_i/mu_i) ln mu_i + (sum_windowed kl_i/mu_i - H') ln|v| - (H' + E') Lg^m(x, x_q),
 // G_s = G + sum_separable (kl_i/mu_i) expm1(v/mu_i) ln|v| (KernelTable::G_values with the separable terms split).
-void windowed_derivative_row_samples(const KernelTable& kernel, double theta, const std::vector<double>& xf, double* c) {
+// The mirrored row too when out.mirror is set (RowPair).
+void windowed_derivative_row_samples(const KernelTable& kernel, double theta, const std::vector<double>& xf,
+                                     const RowPair& out) {
     const LayerParameters& p = kernel.parameters();
     const int m = static_cast<int>(xf.size());
+    const bool pair = out.mirror != nullptr;
     const double x = std::cos(theta);
     const std::vector<double>& w = thread_sample_points(xf, x, 1.0);
-    kernel.G_values(w.data(), m, c, separable_mu_min);
+    thread_local std::vector<double> H, E, Hr, Er, g, gr;
+    g.resize(m), gr.resize(pair ? m : 0);
+    kernel.G_values(w.data(), m, g.data(), separable_mu_min, pair ? gr.data() : nullptr);
     const std::vector<ViscousTerm> terms = p.terms();
     if (terms.empty()) {
-        for (int q = 0; q < m; ++q) c[q] = -c[q];
+        for (int q = 0; q < m; ++q) out.put(m, q, -g[q], pair ? -gr[q] : 0.0);
         return;
     }
     double shift = 0.0, slope = 0.0;  // sum_i (kl_i/mu_i) ln mu_i, sum over the windowed terms of kl_i/mu_i
     for (const ViscousTerm& t : terms) shift += t.kl / t.mu * std::log(t.mu), slope += t.mu < separable_mu_min ? t.kl / t.mu : 0.0;
-    thread_local std::vector<double> H, E;
-    log_coefficients_at_samples<true>(terms, w, H, E);
+    log_coefficients_at_samples<true>(terms, w, H, E, pair ? &Hr : nullptr, pair ? &Er : nullptr);
     const std::vector<double>& lg = thread_windowed_log_row(m).log_row(theta);
     for (int q = 0; q < m; ++q) {
-        const double v = xf[q] - x;
-        const double log_part = v == 0.0 ? 0.0 : (slope - H[q]) * std::log(std::fabs(v));
-        c[q] = -c[q] - shift + log_part - (H[q] + E[q]) * lg[q];
+        const double v = xf[q] - x, log_v = v == 0.0 ? 0.0 : std::log(std::fabs(v));
+        const double own = -g[q] - shift + (v == 0.0 ? 0.0 : (slope - H[q]) * log_v) - (H[q] + E[q]) * lg[q];
+        const double reflected = pair ? -gr[q] - shift + (v == 0.0 ? 0.0 : (slope - Hr[q]) * log_v) - (Hr[q] + Er[q]) * lg[q] : 0.0;
+        out.put(m, q, own, reflected);
     }
 }
 
@@ -265,7 +314,7 @@ void add_windowed_part(const KernelTable& kernel, int n, double l, Eigen::Matrix
     const std::vector<double> theta = chebyshev_angles(n);
     const int m = std::max(windowed_fine_size(n, p.mu / l), fine_grid_size(n, p.eps / l, p.mu / l));
     add_fine_rows(n, m, A, [&](int k, const std::vector<double>& xf, const std::vector<double>&, std::vector<double>& c) {
-        windowed_row_samples(kernel, l, theta[k], xf, m, c.data());
+        windowed_row_samples(kernel, l, theta[k], xf, m, RowPair{c.data(), nullptr});
     });
 }
 
@@ -446,30 +495,141 @@ bool mapped_flat_uses_window(const LayerParameters& p, double l) {
 
 namespace {
 
-// The rows (1/m) sum_q c_kq ell_j(x_q) at the points c_k of the map, from fill(theta_k, x_fine, c_k.) (x_k = cos theta_k,
-// the angle from the distance to the nearer edge); I: the m x n interpolation of the nodal values to the fine grid.
+// dgemm from blas_min_product multiply-adds on (below, loading OpenBLAS would cost more than it saves).
+constexpr double blas_min_product = 1 << 24;
+
+// The rows' points paired with their mirror images: (k, k') with c_k' = -c_k exactly, k' = -1 for a point without
+// one (or its own, c = 0); each point once.
+std::vector<std::pair<int, int>> mirrored_pairs(const std::vector<double>& c) {
+    std::map<double, int> index;
+    for (int k = 0; k < static_cast<int>(c.size()); ++k) index.emplace(c[k], k);
+    std::vector<std::pair<int, int>> pairs;
+    std::vector<char> done(c.size(), 0);
+    for (int k = 0; k < static_cast<int>(c.size()); ++k) {
+        if (done[k]) continue;
+        const auto it = c[k] == 0.0 ? index.end() : index.find(-c[k]);
+        const int partner = it == index.end() || done[it->second] ? -1 : it->second;
+        done[k] = 1;
+        if (partner >= 0) done[partner] = 1;
+        pairs.emplace_back(k, partner);
+    }
+    return pairs;
+}
+
+// visit(theta_k, k, k') for the points c_k of the map with their mirror images k' (mirrored_pairs; -1: none), in
+// parallel: x_k = cos theta_k, the angle from the distance to the nearer edge (the map is odd: c_k' = -c_k is at -x_k).
+template <class Visit>
+void for_mirrored_points(const EdgeMap& map, const std::vector<double>& c, const Visit& visit) {
+    const std::vector<std::pair<int, int>> pairs = mirrored_pairs(c);
+    const int count = static_cast<int>(pairs.size());
+#pragma omp parallel for schedule(dynamic, 2) if (static_cast<int>(c.size()) >= detail::parallel_min_row_n)
+    for (int i = 0; i < count; ++i) {
+        const auto [k, partner] = pairs[i];
+        visit(0.5 * M_PI * (c[k] >= 0 ? map.one_minus_h(c[k]) : 2.0 - map.one_plus_h(c[k])), k, partner);
+    }
+}
+
+// The rows (1/m) sum_q c_kq ell_j(x_q) at the points c_k of the map, from fill(theta_k, x_fine, RowPair) (the mirrored
+// point's row in the same call, for_mirrored_points); I: the m x n interpolation of the nodal values to the fine grid.
 template <class Fill>
 Eigen::MatrixXd fine_rows_on_mapped_nodes(const EdgeMap& map, const std::vector<double>& c, const Eigen::MatrixXd& I,
                                           const Fill& fill) {
     const int m = static_cast<int>(I.rows()), rows = static_cast<int>(c.size());
     const std::vector<double> xf = chebyshev_nodes(m);
     Eigen::MatrixXd C(m, rows);  // column k: the samples of row k
-#pragma omp parallel for schedule(dynamic, 4) if (rows >= detail::parallel_min_row_n)
-    for (int k = 0; k < rows; ++k)
-        fill(0.5 * M_PI * (c[k] >= 0 ? map.one_minus_h(c[k]) : 2.0 - map.one_plus_h(c[k])), xf, C.col(k).data());
+    for_mirrored_points(map, c, [&](double theta, int k, int partner) {
+        fill(theta, xf, RowPair{C.col(k).data(), partner >= 0 ? C.col(partner).data() : nullptr});
+    });
     // In fixed blocks of rows, each a single-threaded product: the result does not depend on the thread count
-    // (one multi-threaded product differed at rounding level between 1 and 2 threads, measured). dgemm from
-    // blas_min_product multiply-adds on (below, loading OpenBLAS would cost more than it saves).
+    // (one multi-threaded product differed at rounding level between 1 and 2 threads, measured).
     constexpr int block = 32;
-    constexpr double blas_min_product = 1 << 24;
     const bool blas = static_cast<double>(rows) * m * I.cols() >= blas_min_product;
     Eigen::MatrixXd A(rows, I.cols());
 #pragma omp parallel for schedule(dynamic, 1) if (rows >= detail::parallel_min_row_n)
     for (int k0 = 0; k0 < rows; k0 += block) {
         const int b = std::min(block, rows - k0);
-        detail::product_transposed(1.0 / m, C, k0, b, I, A.middleRows(k0, b), blas);
+        detail::product_transposed(1.0 / m, C.middleCols(k0, b), I, A.middleRows(k0, b), blas);
     }
     return A;
+}
+
+// The fine indices [first, end) of the zeros x_q = cos(pi (q + 1/2)/m) (descending) with |x_q - x| <= d, and a point
+// of margin on each side (for the rounding of acos).
+std::pair<int, int> fine_window(int m, double x, double d) {
+    const double hi = std::min(1.0, x + d), lo = std::max(-1.0, x - d);
+    const int first = static_cast<int>(std::floor(m * std::acos(hi) / M_PI - 0.5)) - 1;
+    const int end = static_cast<int>(std::ceil(m * std::acos(lo) / M_PI - 0.5)) + 2;
+    return {std::clamp(first, 0, m), std::clamp(end, 0, m)};
+}
+
+// Windowed rows without separable terms whose smooth part is sampled coarsely: their fine samples split as
+// c = U s + w, s the coarse samples of ln(eps/l) + S (U their upsampling to the fine grid) and w = -H Lg^m, nonzero only
+// where the window is (|l v| <= 3 max mu_i), so a row is (1/m)[s^T (U^T I) + w^T I] (upsampled_lobatto_interpolation):
+// a coarse product and one over the window's rows of I, instead of an upsampling and a product over every fine point.
+struct SplitRows {
+    Eigen::MatrixXd smooth;       // coarse x rows
+    Eigen::MatrixXd window;       // m x rows: column k set on [first_k, end_k) only
+    std::vector<int> first, end;
+};
+
+// Row k at x = cos(theta) and, for partner >= 0, its mirror image at -x (as RowPair: the coarse and the fine grids are
+// symmetric) into out; reach: the window's half-width in x.
+void split_windowed_row_samples(const KernelTable& kernel, double l, double theta, const std::vector<double>& xf,
+                                double reach, int k, int partner, SplitRows& out) {
+    const LayerParameters& p = kernel.parameters();
+    const int m = static_cast<int>(xf.size()), a = static_cast<int>(out.smooth.rows());
+    const double log_eps = std::log(p.eps / l), x = std::cos(theta);
+    const std::vector<ViscousTerm> terms = p.terms();
+    thread_local std::vector<double> r, H, E, Hr, Er, w;
+    r.resize(a);
+    double* s = out.smooth.col(k).data();
+    smooth_part_samples(kernel, l, x, terms, thread_chebyshev_nodes(a), s, partner >= 0 ? r.data() : nullptr, H, E, Hr, Er);
+    for (int q = 0; q < a; ++q) s[q] += log_eps;
+    if (partner >= 0)
+        for (int q = 0; q < a; ++q) out.smooth(a - 1 - q, partner) = r[q] + log_eps;
+    const auto [first, end] = fine_window(m, x, reach);
+    w.resize(end - first);
+    for (int q = first; q < end; ++q) w[q - first] = l * (xf[q] - x);
+    log_coefficients_at_samples<false>(terms, w, H, E, partner >= 0 ? &Hr : nullptr, partner >= 0 ? &Er : nullptr);
+    const std::vector<double>& lg = thread_windowed_log_row(m).log_row(theta);  // Lg^m(x, x_q)
+    out.first[k] = first, out.end[k] = end;
+    for (int q = first; q < end; ++q) out.window(q, k) = -H[q - first] * lg[q];
+    if (partner < 0) return;
+    out.first[partner] = m - end, out.end[partner] = m - first;
+    for (int q = first; q < end; ++q) out.window(m - 1 - q, partner) = -Hr[q - first] * lg[q];
+}
+
+// (1/m)[S^T P + W^T I] in blocks of rows (each single-threaded: the result does not depend on the thread count), the
+// window's product over the union of the block's windows (zeros between).
+Eigen::MatrixXd split_rows_product(SplitRows& s, const Eigen::MatrixXd& P, const Eigen::MatrixXd& I, bool blas) {
+    const int rows = static_cast<int>(s.smooth.cols()), m = static_cast<int>(I.rows());
+    constexpr int block = 16;
+    Eigen::MatrixXd A(rows, I.cols());
+#pragma omp parallel for schedule(dynamic, 1) if (rows >= detail::parallel_min_row_n)
+    for (int k0 = 0; k0 < rows; k0 += block) {
+        const int b = std::min(block, rows - k0);
+        int lo = m, hi = 0;
+        for (int k = k0; k < k0 + b; ++k) lo = std::min(lo, s.first[k]), hi = std::max(hi, s.end[k]);
+        for (int k = k0; k < k0 + b; ++k) {
+            for (int q = lo; q < s.first[k]; ++q) s.window(q, k) = 0.0;
+            for (int q = s.end[k]; q < hi; ++q) s.window(q, k) = 0.0;
+        }
+        detail::product_transposed(1.0 / m, s.smooth.middleCols(k0, b), P, A.middleRows(k0, b), blas);
+        if (hi > lo)
+            detail::product_transposed(1.0 / m, s.window.block(lo, k0, hi - lo, b), I.middleRows(lo, hi - lo),
+                                       A.middleRows(k0, b), blas, true);
+    }
+    return A;
+}
+
+// Every term windowed (mu_i < separable_mu_min): no separable log coefficient E. Then 3 max mu_i / l, else 0.
+double window_reach(const LayerParameters& p, double l) {
+    double mu = 0.0;
+    for (const ViscousTerm& t : p.terms()) {
+        if (t.mu >= separable_mu_min) return 0.0;
+        mu = std::max(mu, t.mu);
+    }
+    return 3.0 * mu / l;
 }
 
 // Windowed split on the sine-mapped nodes (mu < 1): A_kj = -(1/2) L_kj h'_j + (1/m) sum_q c_kq ell_j(x_q), the exact
@@ -486,9 +646,22 @@ Eigen::MatrixXd windowed_sine_mapped_flat_punch_rows(const KernelTable& kernel, 
     const int coarse = mapped_kernel_sample_size(n, kernel.parameters(), l, m);
     std::vector<double> at;
     for (int k : rows) at.push_back(g.c[k]);
-    Eigen::MatrixXd A = fine_rows_on_mapped_nodes(g.map, at, *I, [&](double theta, const std::vector<double>& xf, double* c) {
-        windowed_row_samples(kernel, l, theta, xf, coarse, c);  // a spectrum: every term in one pass
-    });
+    const double reach = window_reach(kernel.parameters(), l);
+    Eigen::MatrixXd A;
+    if (coarse < m && reach > 0) {  // SplitRows
+        const int count = static_cast<int>(at.size());
+        SplitRows s{Eigen::MatrixXd(coarse, count), Eigen::MatrixXd(m, count), std::vector<int>(count), std::vector<int>(count)};
+        const std::vector<double> xf = chebyshev_nodes(m);
+        for_mirrored_points(g.map, at, [&](double theta, int k, int partner) {
+            split_windowed_row_samples(kernel, l, theta, xf, reach, k, partner, s);
+        });
+        A = split_rows_product(s, *upsampled_lobatto_interpolation(n, beta, m, coarse), *I,
+                               static_cast<double>(count) * m * n >= blas_min_product);
+    } else {
+        A = fine_rows_on_mapped_nodes(g.map, at, *I, [&](double theta, const std::vector<double>& xf, const RowPair& c) {
+            windowed_row_samples(kernel, l, theta, xf, coarse, c);  // a spectrum: every term in one pass
+        });
+    }
     for (int j = 0; j < n; ++j) A.col(j) -= 0.5 * g.dh[j] * (*L)(rows, j);
     return A;
 }
@@ -567,7 +740,7 @@ Eigen::MatrixXd windowed_sine_mapped_derivative_matrix(const KernelTable& kernel
     const std::shared_ptr<const SineMappedGrid> grid = sine_mapped_grid(n, beta);
     const std::shared_ptr<const SineMappedCollocationRows> rows = sine_mapped_derivative_rows(n, beta);
     const std::shared_ptr<const Eigen::MatrixXd> I = lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
-    Eigen::MatrixXd D = -fine_rows_on_mapped_nodes(grid->map, rows->c, *I, [&](double theta, const std::vector<double>& xf, double* c) {
+    Eigen::MatrixXd D = -fine_rows_on_mapped_nodes(grid->map, rows->c, *I, [&](double theta, const std::vector<double>& xf, const RowPair& c) {
         windowed_derivative_row_samples(kernel, theta, xf, c);
     });
     for (int j = 0; j < n; ++j) D.col(j) += 0.5 * grid->dh[j] * rows->cauchy.col(j);

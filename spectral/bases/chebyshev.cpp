@@ -35,6 +35,7 @@ std::vector<double> chebyshev_coefficients(const std::vector<double>& values) {
 
 struct ChebyshevUpsampling::Plans {
     FftwPlan to_coefficients, to_values;
+    FftwPlan transpose_to_coefficients, transpose_to_values;  // planned on first use (apply_transpose)
 };
 
 ChebyshevUpsampling::ChebyshevUpsampling(int from, int to)
@@ -56,6 +57,22 @@ void ChebyshevUpsampling::apply(const double* in, double* out) {
     for (int k = 0; k < from_; ++k) padded_[k] = scale * coefficients_[k];
     plans_->to_values.execute();
     std::copy(result_.begin(), result_.end(), out);
+}
+
+void ChebyshevUpsampling::apply_transpose(const double* in, double* out) {
+    if (!plans_->transpose_to_values) {
+        plans_->transpose_to_coefficients = FftwPlan(
+            [&] { return fftw_plan_r2r_1d(to_, result_.data(), padded_.data(), FFTW_REDFT10, FFTW_ESTIMATE); });
+        plans_->transpose_to_values = FftwPlan(
+            [&] { return fftw_plan_r2r_1d(from_, coefficients_.data(), values_.data(), FFTW_REDFT01, FFTW_ESTIMATE); });
+    }
+    std::copy(in, in + to_, result_.begin());
+    plans_->transpose_to_coefficients.execute();
+    const double scale = 0.5 / from_;
+    for (int k = 0; k < from_; ++k) coefficients_[k] = scale * padded_[k];
+    plans_->transpose_to_values.execute();
+    std::copy(values_.begin(), values_.end(), out);
+    std::fill(padded_.begin() + from_, padded_.end(), 0.0);  // apply() relies on the zero padding
 }
 
 double chebyshev_evaluate(const std::vector<double>& c, double x) {

@@ -29,6 +29,10 @@ public:
     int to() const { return to_; }
     /// out[q] = p(cos(pi (q + 1/2)/to)), p interpolating in[j] at cos(pi (j + 1/2)/from).
     void apply(const double* in, double* out);
+    /// The transpose: out (from values) = U^T in (to values), U the matrix of apply. With FFTW's unnormalized
+    /// transforms U = REDFT01_to Pad (1/(2 from)) REDFT10_from, and the k = 0 weights of the transposes cancel:
+    /// U^T = REDFT01_from Truncate (1/(2 from)) REDFT10_to.
+    void apply_transpose(const double* in, double* out);
 
 private:
     int from_, to_;

@@ -123,6 +123,19 @@ std::shared_ptr<const Eigen::MatrixXd> lobatto_interpolation_at_chebyshev_zeros(
                                  detail::mapped_cache_entries);
 }
 
+std::shared_ptr<const Eigen::MatrixXd> upsampled_lobatto_interpolation(int n, double beta, int m, int coarse) {
+    if (coarse < 1 || coarse > m) throw InvalidParameter("coarse", coarse, "in [1, m]");
+    const std::shared_ptr<const Eigen::MatrixXd> I = lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
+    static std::map<std::tuple<int, double, int, int>, std::shared_ptr<const Eigen::MatrixXd>> cache;
+    static std::mutex mutex;
+    return detail::shared_cached(cache, mutex, std::make_tuple(n, beta, m, coarse), [&] {
+        auto P = std::make_shared<Eigen::MatrixXd>(coarse, n);
+        ChebyshevUpsampling u(coarse, m);
+        for (int j = 0; j < n; ++j) u.apply_transpose(I->col(j).data(), P->col(j).data());
+        return std::shared_ptr<const Eigen::MatrixXd>(std::move(P));
+    }, detail::mapped_cache_entries);
+}
+
 std::vector<double> legendre_coefficients(const SineMappedGrid& g, const Eigen::VectorXd& values) {
     const int n = static_cast<int>(g.c.size());
     std::vector<double> a(n);

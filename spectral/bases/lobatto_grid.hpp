@@ -26,6 +26,11 @@ std::shared_ptr<const SineMappedGrid> sine_mapped_grid(int n, double beta = 0.0)
 /// c_q from theta_q, exact near the edges): row q interpolates the nodal values to x_q. Barycentric; cached per
 /// (n, beta, m), at most detail::mapped_cache_entries.
 std::shared_ptr<const Eigen::MatrixXd> lobatto_interpolation_at_chebyshev_zeros(int n, double beta, int m);
+/// U^T I for I = lobatto_interpolation_at_chebyshev_zeros(n, beta, m) and U the upsampling from the zeros of T_coarse to
+/// those of T_m (ChebyshevUpsampling): the coarse x n matrix that takes samples s at the coarse zeros, carried to the
+/// fine zeros by their interpolant, to the fine rule's weights on the nodal values: (U s)^T I = s^T (U^T I). Built by
+/// the transposed upsampling of I's columns (two FFTs per column); cached per (n, beta, m, coarse) like I.
+std::shared_ptr<const Eigen::MatrixXd> upsampled_lobatto_interpolation(int n, double beta, int m, int coarse);
 /// Legendre coefficients a_m of the interpolant of values at the Gauss–Lobatto nodes (sum_m a_m P_m).
 std::vector<double> legendre_coefficients(const SineMappedGrid& grid, const Eigen::VectorXd& values);
 /// Chebyshev coefficients in c (c_0/2 + sum c_m T_m(c), as chebyshev_coefficients) of the interpolant

@@ -21,6 +21,18 @@ double windowed_expm1_derivative(double s) {
     return log_window(s) * (std::exp(s) - (8.0 / 1.5) * r4 * r2 * r * std::expm1(s));
 }
 
+WindowedPair windowed_expm1_pair(double s) {
+    if (std::fabs(s) > 3.0) return {0.0, 0.0};
+    const double chi = log_window(s), e = std::expm1(s);
+    return {chi * e, -chi * e / (1.0 + e)};
+}
+WindowedPair windowed_expm1_derivative_pair(double s) {
+    if (std::fabs(s) > 3.0) return {0.0, 0.0};
+    const double r = s / 1.5, r2 = r * r, r4 = r2 * r2, slope = (8.0 / 1.5) * r4 * r2 * r;  // chi'(+-s) = -+slope chi
+    const double chi = log_window(s), e = std::expm1(s), minus = -e / (1.0 + e);  // expm1(-s)
+    return {chi * ((1.0 + e) - slope * e), chi * (1.0 / (1.0 + e) + slope * minus)};
+}
+
 int windowed_fine_size(int n, double mu) {
     int m = std::max(2 * n, static_cast<int>(std::ceil(windowed_fine_points_per_mu / mu)));
     int p = 64;

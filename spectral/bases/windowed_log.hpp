@@ -26,6 +26,14 @@ double windowed_expm1(double s);
 double windowed_exp(double s);
 /// d/ds [chi(s) expm1(s)] (the windowed log coefficient of dF/dw, times mu).
 double windowed_expm1_derivative(double s);
+/// A windowed coefficient at s and at -s (plus, minus) from one window and one expm1 (chi is even, expm1(-s) =
+/// -expm1(s)/(1 + expm1(s)) with |s| <= 3): the two mirrored rows of a symmetric grid at once. Within a few ulps of
+/// the one-sided functions.
+struct WindowedPair {
+    double plus, minus;
+};
+WindowedPair windowed_expm1_pair(double s);
+WindowedPair windowed_expm1_derivative_pair(double s);
 
 class WindowedLogRow {
 public:

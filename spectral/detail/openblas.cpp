@@ -36,23 +36,25 @@ const OpenBlas* openblas() {
 OneOpenMPThread::OneOpenMPThread() : saved_(omp_get_max_threads()) { omp_set_num_threads(1); }
 OneOpenMPThread::~OneOpenMPThread() { omp_set_num_threads(saved_); }
 
-void product_transposed(double alpha, const Eigen::MatrixXd& a, Eigen::Index a_col, Eigen::Index r,
-                        const Eigen::MatrixXd& b, Eigen::Ref<Eigen::MatrixXd, 0, Eigen::OuterStride<>> out,
-                        bool use_blas) {
-    if (a.rows() != b.rows() || out.rows() != r || out.cols() != b.cols() || a_col + r > a.cols())
+void product_transposed(double alpha, ConstBlock a, ConstBlock b, Eigen::Ref<Eigen::MatrixXd, 0, Eigen::OuterStride<>> out,
+                        bool use_blas, bool accumulate) {
+    if (a.rows() != b.rows() || out.rows() != a.cols() || out.cols() != b.cols())
         throw std::invalid_argument("product_transposed: operand sizes do not match");
     const OpenBlas* blas = use_blas ? openblas() : nullptr;
     constexpr Eigen::Index int_max = std::numeric_limits<int>::max();
-    if (!blas || a.rows() > int_max || b.cols() > int_max || out.outerStride() > int_max) {
-        out.noalias() = alpha * a.middleCols(a_col, r).transpose().lazyProduct(b);
+    if (!blas || a.rows() > int_max || b.cols() > int_max || a.outerStride() > int_max || b.outerStride() > int_max ||
+        out.outerStride() > int_max) {
+        if (accumulate)
+            out.noalias() += alpha * a.transpose().lazyProduct(b);
+        else
+            out.noalias() = alpha * a.transpose().lazyProduct(b);
         return;
     }
-    const int m = static_cast<int>(r), n = static_cast<int>(b.cols()), k = static_cast<int>(a.rows());
-    const int lda = k, ldb = k, ldc = static_cast<int>(out.outerStride());
-    const double beta = 0.0;
-    auto gemm = [&] {
-        blas->gemm("T", "N", &m, &n, &k, &alpha, a.col(a_col).data(), &lda, b.data(), &ldb, &beta, out.data(), &ldc, 1, 1);
-    };
+    const int m = static_cast<int>(a.cols()), n = static_cast<int>(b.cols()), k = static_cast<int>(a.rows());
+    const int lda = static_cast<int>(a.outerStride()), ldb = static_cast<int>(b.outerStride()),
+              ldc = static_cast<int>(out.outerStride());
+    const double beta = accumulate ? 1.0 : 0.0;
+    auto gemm = [&] { blas->gemm("T", "N", &m, &n, &k, &alpha, a.data(), &lda, b.data(), &ldb, &beta, out.data(), &ldc, 1, 1); };
     if (omp_in_parallel()) return gemm();  // OpenBLAS's OpenMP build runs serially inside a parallel region
     // Outside, on one thread too (OpenBLAS follows the caller's OpenMP count; its own count stays as it was: checked
     // with openblas_get_num_threads after such a call, test ProcessState.FineGridProductsLeaveTheThreadCountsAsFound).

@@ -37,11 +37,12 @@ private:
     int saved_;
 };
 
-/// out = alpha A^T b for A = columns a_col .. a_col + r - 1 of the column-major a (k rows), b (k x c), into the r x c
-/// block out (any outer stride), on the calling thread: by dgemm when use_blas and OpenBLAS is loaded (4x Eigen's lazy product at r = c = 256, k = 4096
-/// without -march, measured), else Eigen. The result depends only on the operands, not on the thread count.
-void product_transposed(double alpha, const Eigen::MatrixXd& a, Eigen::Index a_col, Eigen::Index r,
-                        const Eigen::MatrixXd& b, Eigen::Ref<Eigen::MatrixXd, 0, Eigen::OuterStride<>> out,
-                        bool use_blas);
+/// out = alpha a^T b (+ out when accumulate) for the k x r block a and the k x c block b (any outer strides: blocks of
+/// column-major matrices), into the r x c block out, on the calling thread: by dgemm when use_blas and OpenBLAS is
+/// loaded (4x Eigen's lazy product at r = c = 256, k = 4096 without -march, measured), else Eigen. The result depends
+/// only on the operands, not on the thread count.
+using ConstBlock = Eigen::Ref<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>;
+void product_transposed(double alpha, ConstBlock a, ConstBlock b, Eigen::Ref<Eigen::MatrixXd, 0, Eigen::OuterStride<>> out,
+                        bool use_blas, bool accumulate = false);
 
 }  // namespace punchkit::detail

@@ -158,14 +158,17 @@ EvenOddPair f4_minus_gamma_pair(double s) {
     return {-e.e1 - l, e.ei - l};
 }
 
-void f4_minus_gamma_values(const double* s, int count, double* out) {
+namespace {
+// chains = 2: the reflected values too (their lanes use the other sign's panel).
+template <int chains>
+void f4_minus_gamma_lanes(const double* s, int count, double* out, double* reflected) {
     constexpr int B = 4;  // lanes (8 was faster alone, 1.5x, but slower in the assembly: 20 against 16 ms, measured)
     for (int i = 0; i < count; i += B) {
         const int b = std::min(B, count - i);
         // as scaled_expints: e^x E1(x) for s = x > 0 (F4 - gamma = -e^x E1(x) - ln x - gamma), e^-x Ei(x) for s = -x;
         // lanes outside the panels (|s| <= 1, |s| >= 1024, or past count) run a dummy chain and take the pair function
-        const double* c[B];
-        double t[B], t2[B], a1[B] = {}, a2[B] = {};
+        const double* c[2][B];
+        double t[B], t2[B], a1[chains][B] = {}, a2[chains][B] = {};
         bool panel[B];
         for (int j = 0; j < B; ++j) {
             const double x = j < b ? std::fabs(s[i + j]) : 0.0;
@@ -175,24 +178,38 @@ void f4_minus_gamma_values(const double* s, int count, double* out) {
             const int k = panel[j] ? static_cast<int>((bits >> 52) & 0x7ff) - 1023 : 0;
             const double scale = std::bit_cast<double>(static_cast<std::uint64_t>(1024 - k) << 52);
             t[j] = panel[j] ? x * scale - 3.0 : 0.0, t2[j] = 2.0 * t[j];
-            c[j] = panel[j] && s[i + j] < 0 ? ei_scaled_chebyshev[k] : e1_scaled_chebyshev[k];
+            const bool ei = panel[j] && s[i + j] < 0;
+            c[0][j] = ei ? ei_scaled_chebyshev[k] : e1_scaled_chebyshev[k];
+            c[1][j] = panel[j] && !ei ? ei_scaled_chebyshev[k] : e1_scaled_chebyshev[k];
         }
         for (int d = scaled_expint_degree; d >= 1; --d)
-            for (int j = 0; j < B; ++j) {
-                const double n = t2[j] * a1[j] - a2[j] + c[j][d];
-                a2[j] = a1[j], a1[j] = n;
-            }
+            for (int h = 0; h < chains; ++h)
+                for (int j = 0; j < B; ++j) {
+                    const double n = t2[j] * a1[h][j] - a2[h][j] + c[h][j][d];
+                    a2[h][j] = a1[h][j], a1[h][j] = n;
+                }
         for (int j = 0; j < b; ++j) {
             const double x = std::fabs(s[i + j]);
             if (!panel[j]) {
                 const EvenOddPair v = f4_minus_gamma_pair(x);
                 out[i + j] = s[i + j] >= 0 ? v.plus : v.minus;
+                if (chains == 2) reflected[i + j] = -s[i + j] >= 0 ? v.plus : v.minus;
                 continue;
             }
-            const double v = t[j] * a1[j] - a2[j] + c[j][0], l = std::log(x) + euler_gamma;
+            const double l = std::log(x) + euler_gamma;
+            const double v = t[j] * a1[0][j] - a2[0][j] + c[0][j][0];
             out[i + j] = s[i + j] > 0 ? -v - l : v - l;
+            if (chains == 1) continue;
+            const double r = t[j] * a1[chains - 1][j] - a2[chains - 1][j] + c[1][j][0];
+            reflected[i + j] = -s[i + j] > 0 ? -r - l : r - l;
         }
     }
+}
+}  // namespace
+
+void f4_minus_gamma_values(const double* s, int count, double* out, double* reflected) {
+    if (reflected) return f4_minus_gamma_lanes<2>(s, count, out, reflected);
+    f4_minus_gamma_lanes<1>(s, count, out, nullptr);
 }
 
 double expint_e1_scaled(double x) {

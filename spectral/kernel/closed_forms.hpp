@@ -33,7 +33,8 @@ EvenOddPair f4_regular_pair(double s);
 EvenOddPair f4_minus_gamma_pair(double s);
 /// F4(s) - gamma at count signed points (the member of f4_minus_gamma_pair(|s|) for the sign of s): four points
 /// at a time, the Chebyshev recurrences of those with 1 < |s| < 1024 side by side (one point's is a dependent chain).
-void f4_minus_gamma_values(const double* s, int count, double* out);
+/// reflected (may be null): the values at -s too, from the same panels and logarithms (both signs' chains side by side).
+void f4_minus_gamma_values(const double* s, int count, double* out, double* reflected = nullptr);
 
 /// Ein(z) = int_0^z (1 - e^{-x})/x dx = sum_{n>=1} (-1)^{n+1} z^n/(n n!), entire.
 double ein(double z);

@@ -349,13 +349,20 @@ void KernelTable::G_pairs(const double* abs_w, int count, Pair* out) const {
     });
 }
 
-// The signed values: one table lookup per point (both signs' dot products, the sign's kept) and F4 - gamma at the
-// signed s = w/mu four points at a time (f4_minus_gamma_values); one_term_value, as F_pairs, G_pairs. A spectrum: its
-// one-stencil path.
+// The signed values: one table lookup per point (both signs' dot products, the sign's kept; with `reflected`, the other
+// sign's too) and F4 - gamma at the signed s = w/mu four points at a time (f4_minus_gamma_values); one_term_value, as
+// F_pairs, G_pairs. A spectrum, or no viscous part: its own path, the reflected values by a second call at -w.
 template <bool derivative>
-void KernelTable::values(const double* w, int count, double* out, double split_mu) const {
+void KernelTable::values(const double* w, int count, double* out, double split_mu, double* reflected) const {
+    if (reflected && (spectrum_ || !viscous_)) {
+        thread_local std::vector<double> minus_w;
+        minus_w.assign(w, w + count);
+        for (double& x : minus_w) x = -x;
+        values<derivative>(w, count, out, split_mu, nullptr);
+        return values<derivative>(minus_w.data(), count, reflected, split_mu, nullptr);
+    }
     if (spectrum_) return spectrum_values<derivative>(w, count, out, split_mu);
-    thread_local std::vector<double> abs_w, s, f4;
+    thread_local std::vector<double> abs_w, s, f4, f4_reflected;
     abs_w.resize(count), s.resize(count), f4.resize(count);
     for (int i = 0; i < count; ++i) abs_w[i] = std::fabs(w[i]);
     if (!viscous_) {
@@ -366,21 +373,28 @@ void KernelTable::values(const double* w, int count, double* out, double split_m
         return;
     }
     for (int i = 0; i < count; ++i) s[i] = w[i] / p_.mu;
-    f4_minus_gamma_values(s.data(), count, f4.data());
+    f4_reflected.resize(reflected ? count : 0);
+    f4_minus_gamma_values(s.data(), count, f4.data(), reflected ? f4_reflected.data() : nullptr);  // and at -s
     const bool split = p_.mu >= split_mu;
     pairs_by_lookup<derivative>(abs_w.data(), count, viscous_->B_nodes(), [&](const Lookup& l, int i) {
-        const bool minus = w[i] < 0;
+        const double log_w = split && w[i] != 0.0 ? std::log(abs_w[i]) : 0.0;
         double x = f4[i];  // F4 - gamma, less the split log part
-        if (split && w[i] != 0.0) x -= std::expm1(w[i] / p_.mu) * std::log(abs_w[i]);
+        if (split && w[i] != 0.0) x -= std::expm1(w[i] / p_.mu) * log_w;
+        const bool minus = w[i] < 0;
         out[i] = one_term_value<derivative>(l, minus ? l.bx_minus : l.bx_plus, x, minus);
+        if (!reflected) return;
+        double y = f4_reflected[i];
+        if (split && w[i] != 0.0) y -= std::expm1(-w[i] / p_.mu) * log_w;
+        const bool reflected_minus = -w[i] < 0;
+        reflected[i] = one_term_value<derivative>(l, reflected_minus ? l.bx_minus : l.bx_plus, y, reflected_minus);
     });
 }
 
-void KernelTable::F_values(const double* w, int count, double* out, double split_mu) const {
-    values<false>(w, count, out, split_mu);
+void KernelTable::F_values(const double* w, int count, double* out, double split_mu, double* reflected) const {
+    values<false>(w, count, out, split_mu, reflected);
 }
-void KernelTable::G_values(const double* w, int count, double* out, double split_mu) const {
-    values<true>(w, count, out, split_mu);
+void KernelTable::G_values(const double* w, int count, double* out, double split_mu, double* reflected) const {
+    values<true>(w, count, out, split_mu, reflected);
 }
 
 KernelValues KernelTable::all(double w) const {

@@ -111,8 +111,10 @@ public:
     /// one grid evaluates all terms from one stencil and one F1 lookup per point (instead of a pair lookup per term).
     /// The terms with mu_i >= split_mu have their logarithmic part split off (the separable split of eq. 2.4):
     ///   F - sum kl_i expm1(w/mu_i) ln|w|,  G + sum (kl_i/mu_i) expm1(w/mu_i) ln|w|  (analytic in those terms).
-    void F_values(const double* w, int count, double* out, double split_mu = HUGE_VAL) const;
-    void G_values(const double* w, int count, double* out, double split_mu = HUGE_VAL) const;
+    /// `reflected` (may be null): also the values at -w into it, bit for bit as at -w, from the same lookups (one
+    /// stencil at |w| serves both signs).
+    void F_values(const double* w, int count, double* out, double split_mu = HUGE_VAL, double* reflected = nullptr) const;
+    void G_values(const double* w, int count, double* out, double split_mu = HUGE_VAL, double* reflected = nullptr) const;
 
 private:
     struct Spectrum;  // kernel_spectrum.cpp
@@ -126,7 +128,7 @@ private:
     template <bool derivative>
     void spectrum_values(const double* w, int count, double* out, double split_mu) const;
     template <bool derivative>
-    void values(const double* w, int count, double* out, double split_mu) const;
+    void values(const double* w, int count, double* out, double split_mu, double* reflected) const;
     struct Local;   // table values at +|w| shared by the pair functions (kernel_table.cpp)
     struct Lookup;  // the spectral remainders' table values at +|w| (bx_ present)
     template <bool derivative, int B>
