@@ -14,6 +14,7 @@
 
 #include "spectral/bases/chebyshev.hpp"
 #include "spectral/detail/fftw_plan.hpp"
+#include "spectral/detail/huge_pages.hpp"
 #include "spectral/detail/openblas.hpp"
 #include "punchkit/errors.hpp"
 #include "spectral/detail/parallel_policy.hpp"
@@ -537,6 +538,7 @@ Eigen::MatrixXd fine_rows_on_mapped_nodes(const EdgeMap& map, const std::vector<
     const int m = static_cast<int>(I.rows()), rows = static_cast<int>(c.size());
     const std::vector<double> xf = chebyshev_nodes(m);
     Eigen::MatrixXd C(m, rows);  // column k: the samples of row k
+    detail::advise_huge_pages(C.data(), C.size());
     for_mirrored_points(map, c, [&](double theta, int k, int partner) {
         fill(theta, xf, RowPair{C.col(k).data(), partner >= 0 ? C.col(partner).data() : nullptr});
     });
@@ -651,6 +653,7 @@ Eigen::MatrixXd windowed_sine_mapped_flat_punch_rows(const KernelTable& kernel, 
     if (coarse < m && reach > 0) {  // SplitRows
         const int count = static_cast<int>(at.size());
         SplitRows s{Eigen::MatrixXd(coarse, count), Eigen::MatrixXd(m, count), std::vector<int>(count), std::vector<int>(count)};
+        detail::advise_huge_pages(s.window.data(), s.window.size());
         const std::vector<double> xf = chebyshev_nodes(m);
         for_mirrored_points(g.map, at, [&](double theta, int k, int partner) {
             split_windowed_row_samples(kernel, l, theta, xf, reach, k, partner, s);

@@ -1,15 +1,20 @@
 #include "spectral/bases/lobatto_grid.hpp"
 
+#include <omp.h>
+
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <algorithm>
 #include <map>
+#include <memory>
 #include <tuple>
 #include <mutex>
 
 #include "punchkit/errors.hpp"
 #include "spectral/bases/chebyshev.hpp"
 #include "spectral/bases/legendre.hpp"
+#include "spectral/detail/huge_pages.hpp"
+#include "spectral/detail/parallel_policy.hpp"
 #include "spectral/detail/shared_cache.hpp"
 
 namespace punchkit {
@@ -84,32 +89,59 @@ std::vector<double> barycentric_weights(const std::vector<double>& c) {
     return w;
 }
 
+// Row q of the interpolation (ell_j(x_q), j < n) into r; edge[0][j] = 1 - c_j, edge[1][j] = 1 + c_j.
+void interpolation_row(const std::vector<double> (&edge)[2], const EdgeMap& map, const std::vector<double>& lambda, int m,
+                       int q, double* r) {
+    const int n = static_cast<int>(lambda.size());
+    // lambda_j / (c_q - c_j), then scaled: one division per entry. h(c_q) = 1 - 2 theta_q/pi; c_q - c_j from the
+    // distance s of c_q to its nearer edge, to full relative accuracy (ell_j varies on the node spacing ~1e-4 there:
+    // rounding c_q itself would cost ~1e-12): c_q - c_j = (1 - c_j) - s, or -((1 + c_j) - s) near -1
+    const int side = 2 * q < m ? 1 : -1;
+    const double s = map.one_minus_c(2.0 * (side > 0 ? q + 0.5 : m - q - 0.5) / m), sign = side;
+    const double* e = edge[side > 0 ? 0 : 1].data();
+    constexpr int lanes = 4;  // independent partial sums: the divisions and additions vectorize
+    double den[lanes] = {};
+    bool exact = false;
+    int j = 0;
+    for (; j + lanes <= n; j += lanes)
+        for (int i = 0; i < lanes; ++i) {
+            const double d = sign * (e[j + i] - s);
+            exact |= d == 0.0;
+            r[j + i] = lambda[j + i] / d, den[i] += r[j + i];
+        }
+    for (; j < n; ++j) {
+        const double d = sign * (e[j] - s);
+        exact |= d == 0.0;
+        r[j] = lambda[j] / d, den[0] += r[j];
+    }
+    if (exact) {  // x_q is a node
+        for (j = 0; j < n; ++j) r[j] = sign * (e[j] - s) == 0.0 ? 1.0 : 0.0;
+        return;
+    }
+    const double scale = 1.0 / ((den[0] + den[1]) + (den[2] + den[3]));
+    for (j = 0; j < n; ++j) r[j] *= scale;
+}
+
+// The rows in blocks of 128, each computed contiguously and written as 1 KiB per column: a whole-matrix transpose of
+// the row-major result (123 ms at m = 12288, n = 256, measured) and blocks of 8 rows (60 ms: a TLB miss per store)
+// cost more than the divisions.
 Eigen::MatrixXd interpolation_at_chebyshev_zeros(const SineMappedGrid& g, int m) {
     const int n = static_cast<int>(g.c.size());
     const std::vector<double> lambda = barycentric_weights(g.c);
-    Eigen::MatrixXd T(n, m);  // I^T: column q (the row of fine point q) contiguous while it is written
-    for (int q = 0; q < m; ++q) {
-        double* r = T.col(q).data();  // lambda_j / (c_q - c_j), then scaled: one division per entry
-        // h(c_q) = 1 - 2 theta_q/pi; c_q - c_j from the distance s of c_q to its nearer edge, to full relative
-        // accuracy (ell_j varies on the node spacing ~1e-4 there: rounding c_q itself would cost ~1e-12)
-        const int side = 2 * q < m ? 1 : -1;
-        const double s = g.map.one_minus_c(2.0 * (side > 0 ? q + 0.5 : m - q - 0.5) / m);
-        int exact = -1;
-        double den = 0.0;
-        for (int j = 0; j < n; ++j) {
-            const double d = side > 0 ? (1.0 - g.c[j]) - s : s - (1.0 + g.c[j]);  // c_q - c_j
-            if (d == 0.0) exact = j;
-            else r[j] = lambda[j] / d, den += r[j];
-        }
-        if (exact >= 0) {
-            T.col(q).setZero();
-            r[exact] = 1.0;
-            continue;
-        }
-        const double scale = 1.0 / den;
-        for (int j = 0; j < n; ++j) r[j] *= scale;
+    std::vector<double> edge[2] = {std::vector<double>(n), std::vector<double>(n)};
+    for (int j = 0; j < n; ++j) edge[0][j] = 1.0 - g.c[j], edge[1][j] = 1.0 + g.c[j];
+    constexpr int block = 128;
+    Eigen::MatrixXd I(m, n);
+    detail::advise_huge_pages(I.data(), I.size());
+#pragma omp parallel for schedule(static) if (n >= detail::parallel_min_build_n)
+    for (int q0 = 0; q0 < m; q0 += block) {
+        const int b = std::min(block, m - q0);
+        std::vector<double> rows(static_cast<std::size_t>(b) * n);
+        for (int i = 0; i < b; ++i) interpolation_row(edge, g.map, lambda, m, q0 + i, rows.data() + static_cast<std::size_t>(i) * n);
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < b; ++i) I(q0 + i, j) = rows[static_cast<std::size_t>(i) * n + j];
     }
-    return T.transpose();
+    return I;
 }
 }  // namespace
 
@@ -130,8 +162,16 @@ std::shared_ptr<const Eigen::MatrixXd> upsampled_lobatto_interpolation(int n, do
     static std::mutex mutex;
     return detail::shared_cached(cache, mutex, std::make_tuple(n, beta, m, coarse), [&] {
         auto P = std::make_shared<Eigen::MatrixXd>(coarse, n);
-        ChebyshevUpsampling u(coarse, m);
-        for (int j = 0; j < n; ++j) u.apply_transpose(I->col(j).data(), P->col(j).data());
+        detail::advise_huge_pages(P->data(), P->size());
+        const bool parallel = n >= detail::parallel_min_build_n;
+        std::vector<std::unique_ptr<ChebyshevUpsampling>> u(parallel ? omp_get_max_threads() : 1);
+        for (auto& x : u) {  // per thread (their buffers), planned here: a failed plan throws outside the parallel region
+            x = std::make_unique<ChebyshevUpsampling>(coarse, m);
+            double* scratch = P->col(0).data();
+            x->apply_transpose(I->col(0).data(), scratch);  // plans the transposed transforms too
+        }
+#pragma omp parallel for schedule(static) if (parallel)
+        for (int j = 0; j < n; ++j) u[omp_get_thread_num()]->apply_transpose(I->col(j).data(), P->col(j).data());
         return std::shared_ptr<const Eigen::MatrixXd>(std::move(P));
     }, detail::mapped_cache_entries);
 }
