@@ -420,33 +420,41 @@ TEST(FlatPunch, MirroredWindowedRowsAgreeWithRowsComputedAlone) {
 
 TEST(FlatPunch, WindowedCoefficientPairsMatchTheirClosedForms) {
     // windowed_expm1_pair, windowed_expm1_derivative_pair (both signs from one window and one expm1) against
-    // chi(s) expm1(s) and d/ds[chi expm1] = chi (e^s - (8/1.5) r^7 expm1(s)), r = s/1.5, in long double at +-s, and
-    // beside the one-sided windowed_expm1(+-s), windowed_expm1_derivative(+-s): as accurate as those. Errors relative
-    // to the size of the terms (the derivative's two cancel where it changes sign) and at least 1e-3 (chi = exp(-r^8)
-    // carries the rounding of r^8 in both paths: ~1e-13 relative where chi ~ 1e-111).
-    auto reference = [](long double s, bool derivative) -> std::pair<long double, long double> {
+    // chi(s) expm1(s) and d/ds[chi expm1] = chi (e^s - (p/1.5) r^(p-1) expm1(s)), chi = exp(-r^p), r = s/1.5, in long
+    // double at +-s (p = 8; the derivative also p = 12, the split derivative rows' window), and beside the one-sided
+    // windowed_expm1(+-s), windowed_expm1_derivative(+-s): as accurate as those. Errors relative to the size of the
+    // terms (the derivative's two cancel where it changes sign) and at least 1e-3 (chi carries the rounding of r^p in
+    // both paths: ~1e-13 relative where chi ~ 1e-111).
+    auto reference = [](long double s, bool derivative, int p) -> std::pair<long double, long double> {
         if (std::fabs(s) > 3.0L) return {0.0L, 1e-3L};
-        const long double r = s / 1.5L, chi = std::exp(-std::pow(r, 8)), slope = (8.0L / 1.5L) * std::pow(r, 7);
+        const long double r = s / 1.5L, chi = std::exp(-std::pow(r, p)), slope = (p / 1.5L) * std::pow(r, p - 1);
         if (!derivative) return {chi * std::expm1(s), std::max(1e-3L, std::fabs(chi * std::expm1(s)))};
         return {chi * (std::exp(s) - slope * std::expm1(s)), std::max(1e-3L, chi * (std::exp(s) + std::fabs(slope * std::expm1(s))))};
     };
-    double worst_pair = 0.0, worst_one_sided = 0.0;
+    double worst_pair = 0.0, worst_one_sided = 0.0, worst_12 = 0.0;
     for (int i = -3200; i <= 3200; ++i) {
         const double s = i / 1000.0 + 1e-7;  // both sides of |s| = 3 and near 0
         const WindowedPair e = windowed_expm1_pair(s), d = windowed_expm1_derivative_pair(s);
+        const WindowedPair d12 = windowed_expm1_derivative_pair(s, 12);
         const double pair[4] = {e.plus, e.minus, d.plus, d.minus};
         const double one_sided[4] = {windowed_expm1(s), windowed_expm1(-s), windowed_expm1_derivative(s),
                                      windowed_expm1_derivative(-s)};
-        const std::pair<long double, long double> want[4] = {reference(s, false), reference(-s, false), reference(s, true),
-                                                             reference(-s, true)};
+        const std::pair<long double, long double> want[4] = {reference(s, false, 8), reference(-s, false, 8),
+                                                             reference(s, true, 8), reference(-s, true, 8)};
         for (int j = 0; j < 4; ++j) {
             worst_pair = std::max(worst_pair, static_cast<double>(std::fabs(pair[j] - want[j].first) / want[j].second));
             worst_one_sided = std::max(worst_one_sided, static_cast<double>(std::fabs(one_sided[j] - want[j].first) / want[j].second));
         }
+        for (int sign : {1, -1}) {
+            const std::pair<long double, long double> w12 = reference(sign * s, true, 12);
+            worst_12 = std::max(worst_12, static_cast<double>(std::fabs((sign > 0 ? d12.plus : d12.minus) - w12.first) / w12.second));
+        }
         EXPECT_EQ(e.plus, windowed_expm1(s));  // the own sign as the one-sided function
     }
-    std::printf("  windowed coefficient pairs against long double: worst %.1e (the one-sided functions: %.1e)\n", worst_pair,
-                worst_one_sided);
+    std::printf("  windowed coefficient pairs against long double: worst %.1e (the one-sided functions: %.1e; power 12: %.1e)\n",
+                worst_pair, worst_one_sided, worst_12);
     EXPECT_LT(worst_pair, 1e-14);  // measured 7.9e-15, as the one-sided functions
     EXPECT_LT(worst_pair, worst_one_sided + 1e-15);
+    EXPECT_LT(worst_12, 1e-13);
+    EXPECT_THROW(windowed_expm1_derivative_pair(0.5, 10), std::invalid_argument);
 }

@@ -27,9 +27,9 @@
 namespace punchkit {
 
 namespace {
-int power_of_two_at_least(double m) {
+int power_of_two_at_least(double m) {  // at most 2^30 (callers cap their sizes far below; no int overflow)
     int p = 64;
-    while (p < m) p *= 2;
+    while (p < m && p < (1 << 30)) p *= 2;
     return p;
 }
 // The least 2^k {1, 5/4, 3/2, 7/4} (k >= 6) >= m: FFT-friendly (FFTW's codelets for 5 and 7), few distinct sizes for the
@@ -152,22 +152,25 @@ private:
 // split globally as on the Chebyshev nodes: no window, whose exp and expm1 per sample they would cost), E_q = sum_i kl_i
 // expm1(w_q/mu_i) (derivative: (kl_i/mu_i) e^{w_q/mu_i}; both from SeparableCoefficientFit).
 // Reflected (Hr, Er not null): the same at -w into Hr, Er (windowed_expm1_pair: one window and expm1 for both).
+// power: the derivative's window (windowed_expm1_derivative_pair; 12 for the split derivative rows).
 template <bool derivative>
 void log_coefficients_at_samples(const std::vector<ViscousTerm>& terms, const std::vector<double>& w, std::vector<double>& H,
-                                 std::vector<double>& E, std::vector<double>* Hr = nullptr, std::vector<double>* Er = nullptr) {
+                                 std::vector<double>& E, std::vector<double>* Hr = nullptr, std::vector<double>* Er = nullptr,
+                                 int power = 8) {
     H.assign(w.size(), 0.0), E.assign(w.size(), 0.0);
     if (Hr) Hr->assign(w.size(), 0.0), Er->assign(w.size(), 0.0);
     for (const ViscousTerm& t : terms) {
         if (t.mu >= separable_mu_min) continue;
         const double r = 1.0 / t.mu, a = derivative ? t.kl * r : t.kl;
-        if (!Hr) {
+        if (!Hr && power == 8) {
             for (std::size_t q = 0; q < w.size(); ++q)
                 H[q] += derivative ? t.kl * (windowed_expm1_derivative(w[q] * r) * r) : t.kl * windowed_expm1(w[q] * r);
             continue;
         }
         for (std::size_t q = 0; q < w.size(); ++q) {
-            const WindowedPair h = derivative ? windowed_expm1_derivative_pair(w[q] * r) : windowed_expm1_pair(w[q] * r);
-            H[q] += a * h.plus, (*Hr)[q] += a * h.minus;
+            const WindowedPair h = derivative ? windowed_expm1_derivative_pair(w[q] * r, power) : windowed_expm1_pair(w[q] * r);
+            H[q] += a * h.plus;
+            if (Hr) (*Hr)[q] += a * h.minus;
         }
     }
     const SeparableCoefficientFit fit = derivative
@@ -279,31 +282,45 @@ void windowed_row_samples(const KernelTable& kernel, double l, double theta, con
 //   c_q = -G_s(v) - sum_i (kl_i/mu_i) ln mu_i + (sum_windowed kl_i/mu_i - H') ln|v| - (H' + E') Lg^m(x, x_q),
 // G_s = G + sum_separable (kl_i/mu_i) expm1(v/mu_i) ln|v| (KernelTable::G_values with the separable terms split).
 // The mirrored row too when out.mirror is set (RowPair).
-void windowed_derivative_row_samples(const KernelTable& kernel, double theta, const std::vector<double>& xf,
-                                     const RowPair& out) {
-    const LayerParameters& p = kernel.parameters();
-    const int m = static_cast<int>(xf.size());
-    const bool pair = out.mirror != nullptr;
-    const double x = std::cos(theta);
-    const std::vector<double>& w = thread_sample_points(xf, x, 1.0);
-    thread_local std::vector<double> H, E, Hr, Er, g, gr;
-    g.resize(m), gr.resize(pair ? m : 0);
-    kernel.G_values(w.data(), m, g.data(), separable_mu_min, pair ? gr.data() : nullptr);
-    const std::vector<ViscousTerm> terms = p.terms();
+// The derivative rows' smooth part (window power: windowed_expm1_derivative_pair) -G_s(v) - sum_i (kl_i/mu_i) ln mu_i + (sum_windowed kl_i/mu_i - H') ln|v| at the
+// points xs (v = xs_q - x) into s, and at -v into r when r is not null; H', E' (Hr, Er) left at xs.
+void derivative_smooth_part_samples(const KernelTable& kernel, double x, const std::vector<ViscousTerm>& terms,
+                                    const std::vector<double>& xs, double* s, double* r, std::vector<double>& H,
+                                    std::vector<double>& E, std::vector<double>& Hr, std::vector<double>& Er, int power) {
+    const int count = static_cast<int>(xs.size());
+    const std::vector<double>& w = thread_sample_points(xs, x, 1.0);
+    kernel.G_values(w.data(), count, s, separable_mu_min, r);
     if (terms.empty()) {
-        for (int q = 0; q < m; ++q) out.put(m, q, -g[q], pair ? -gr[q] : 0.0);
+        for (int q = 0; q < count; ++q) s[q] = -s[q];
+        if (r)
+            for (int q = 0; q < count; ++q) r[q] = -r[q];
         return;
     }
     double shift = 0.0, slope = 0.0;  // sum_i (kl_i/mu_i) ln mu_i, sum over the windowed terms of kl_i/mu_i
     for (const ViscousTerm& t : terms) shift += t.kl / t.mu * std::log(t.mu), slope += t.mu < separable_mu_min ? t.kl / t.mu : 0.0;
-    log_coefficients_at_samples<true>(terms, w, H, E, pair ? &Hr : nullptr, pair ? &Er : nullptr);
-    const std::vector<double>& lg = thread_windowed_log_row(m).log_row(theta);
-    for (int q = 0; q < m; ++q) {
-        const double v = xf[q] - x, log_v = v == 0.0 ? 0.0 : std::log(std::fabs(v));
-        const double own = -g[q] - shift + (v == 0.0 ? 0.0 : (slope - H[q]) * log_v) - (H[q] + E[q]) * lg[q];
-        const double reflected = pair ? -gr[q] - shift + (v == 0.0 ? 0.0 : (slope - Hr[q]) * log_v) - (Hr[q] + Er[q]) * lg[q] : 0.0;
-        out.put(m, q, own, reflected);
+    log_coefficients_at_samples<true>(terms, w, H, E, r ? &Hr : nullptr, r ? &Er : nullptr, power);
+    for (int q = 0; q < count; ++q) {
+        const double v = xs[q] - x, log_v = v == 0.0 ? 0.0 : std::log(std::fabs(v));
+        s[q] = -s[q] - shift + (v == 0.0 ? 0.0 : (slope - H[q]) * log_v);
+        if (r) r[q] = -r[q] - shift + (v == 0.0 ? 0.0 : (slope - Hr[q]) * log_v);
     }
+}
+
+void windowed_derivative_row_samples(const KernelTable& kernel, double theta, const std::vector<double>& xf,
+                                     const RowPair& out) {
+    const int m = static_cast<int>(xf.size());
+    const bool pair = out.mirror != nullptr;
+    const std::vector<ViscousTerm> terms = kernel.parameters().terms();
+    thread_local std::vector<double> H, E, Hr, Er, g, gr;
+    g.resize(m), gr.resize(pair ? m : 0);
+    derivative_smooth_part_samples(kernel, std::cos(theta), terms, xf, g.data(), pair ? gr.data() : nullptr, H, E, Hr, Er, 8);
+    if (terms.empty()) {
+        for (int q = 0; q < m; ++q) out.put(m, q, g[q], pair ? gr[q] : 0.0);
+        return;
+    }
+    const std::vector<double>& lg = thread_windowed_log_row(m).log_row(theta);
+    for (int q = 0; q < m; ++q)
+        out.put(m, q, g[q] - (H[q] + E[q]) * lg[q], pair ? gr[q] - (Hr[q] + Er[q]) * lg[q] : 0.0);
 }
 
 // Windowed split (mu < 1): A_kj = Lg_kj + [fine-grid integral of F_w(l(x_q - x_k)) - kl h ln|x_q - x_k|]_kj,
@@ -467,6 +484,12 @@ int mapped_kernel_sample_size(int n, const LayerParameters& p, double l, int m) 
     return std::min(m, quarter_octave_at_least(a));
 }
 
+int mapped_derivative_sample_size(int n, const LayerParameters& p, int m) {
+    const double kl = p.total_kl() / kernel_sample_kl_per_sqrt_point;
+    const double a = std::max({2.0 * n, fine_points_per_eps / p.eps, mapped_derivative_points_per_mu / p.smallest_mu(), kl * kl});
+    return std::min(m, quarter_octave_at_least(a));
+}
+
 bool mapped_flat_interpolates_kernel(int n, const LayerParameters& p, double l) {
     if (!mapped_flat_uses_window(p, l)) return false;
     const int m = mapped_fine_grid_size(n, p, l);
@@ -568,6 +591,10 @@ std::pair<int, int> fine_window(int m, double x, double d) {
 // c = U s + w, s the coarse samples of ln(eps/l) + S (U their upsampling to the fine grid) and w = -H Lg^m, nonzero only
 // where the window is (|l v| <= 3 max mu_i), so a row is (1/m)[s^T (U^T I) + w^T I] (upsampled_lobatto_interpolation):
 // a coarse product and one over the window's rows of I, instead of an upsampling and a product over every fine point.
+// The split derivative rows' window (windowed_expm1_derivative_pair): with chi (power 8) the remainder is C^7 and did
+// not interpolate (1e-12 ... 4e-11); power 16 left a window edge too steep for the fine grid at kl = 10 (2e-8).
+constexpr int split_derivative_window_power = 12;
+
 struct SplitRows {
     Eigen::MatrixXd smooth;       // coarse x rows
     Eigen::MatrixXd window;       // m x rows: column k set on [first_k, end_k) only
@@ -575,30 +602,57 @@ struct SplitRows {
 };
 
 // Row k at x = cos(theta) and, for partner >= 0, its mirror image at -x (as RowPair: the coarse and the fine grids are
-// symmetric) into out; reach: the window's half-width in x.
+// symmetric) into out; reach: the window's half-width in x. derivative: the derivative rows' samples (l = 1; with the
+// flatter window of power split_derivative_window_power their smooth part is C^11), else the flat rows' (ln(eps/l) in
+// the smooth part).
+template <bool derivative>
 void split_windowed_row_samples(const KernelTable& kernel, double l, double theta, const std::vector<double>& xf,
                                 double reach, int k, int partner, SplitRows& out) {
     const LayerParameters& p = kernel.parameters();
     const int m = static_cast<int>(xf.size()), a = static_cast<int>(out.smooth.rows());
-    const double log_eps = std::log(p.eps / l), x = std::cos(theta);
+    const double x = std::cos(theta), constant = derivative ? 0.0 : std::log(p.eps / l);
     const std::vector<ViscousTerm> terms = p.terms();
     thread_local std::vector<double> r, H, E, Hr, Er, w;
     r.resize(a);
     double* s = out.smooth.col(k).data();
-    smooth_part_samples(kernel, l, x, terms, thread_chebyshev_nodes(a), s, partner >= 0 ? r.data() : nullptr, H, E, Hr, Er);
-    for (int q = 0; q < a; ++q) s[q] += log_eps;
+    double* reflected = partner >= 0 ? r.data() : nullptr;
+    const std::vector<double>& xs = thread_chebyshev_nodes(a);
+    if (derivative)
+        derivative_smooth_part_samples(kernel, x, terms, xs, s, reflected, H, E, Hr, Er, split_derivative_window_power);
+    else
+        smooth_part_samples(kernel, l, x, terms, xs, s, reflected, H, E, Hr, Er);
+    for (int q = 0; q < a; ++q) s[q] += constant;
     if (partner >= 0)
-        for (int q = 0; q < a; ++q) out.smooth(a - 1 - q, partner) = r[q] + log_eps;
+        for (int q = 0; q < a; ++q) out.smooth(a - 1 - q, partner) = r[q] + constant;
     const auto [first, end] = fine_window(m, x, reach);
     w.resize(end - first);
     for (int q = first; q < end; ++q) w[q - first] = l * (xf[q] - x);
-    log_coefficients_at_samples<false>(terms, w, H, E, partner >= 0 ? &Hr : nullptr, partner >= 0 ? &Er : nullptr);
+    log_coefficients_at_samples<derivative>(terms, w, H, E, partner >= 0 ? &Hr : nullptr, partner >= 0 ? &Er : nullptr,
+                                            derivative ? split_derivative_window_power : 8);
     const std::vector<double>& lg = thread_windowed_log_row(m).log_row(theta);  // Lg^m(x, x_q)
     out.first[k] = first, out.end[k] = end;
     for (int q = first; q < end; ++q) out.window(q, k) = -H[q - first] * lg[q];
     if (partner < 0) return;
     out.first[partner] = m - end, out.end[partner] = m - first;
     for (int q = first; q < end; ++q) out.window(m - 1 - q, partner) = -Hr[q - first] * lg[q];
+}
+
+Eigen::MatrixXd split_rows_product(SplitRows& s, const Eigen::MatrixXd& P, const Eigen::MatrixXd& I, bool blas);
+
+// The split rows at the points c of the map (SplitRows): coarse samples, windows and the two products.
+template <bool derivative>
+Eigen::MatrixXd split_rows_on_mapped_nodes(const KernelTable& kernel, double l, int n, double beta, int m, int coarse,
+                                           double reach, const std::vector<double>& c) {
+    const int count = static_cast<int>(c.size());
+    SplitRows s{Eigen::MatrixXd(coarse, count), Eigen::MatrixXd(m, count), std::vector<int>(count), std::vector<int>(count)};
+    detail::advise_huge_pages(s.window.data(), s.window.size());
+    const std::vector<double> xf = chebyshev_nodes(m);
+    for_mirrored_points(sine_mapped_grid(n, beta)->map, c, [&](double theta, int k, int partner) {
+        split_windowed_row_samples<derivative>(kernel, l, theta, xf, reach, k, partner, s);
+    });
+    return split_rows_product(s, *upsampled_lobatto_interpolation(n, beta, m, coarse),
+                              *lobatto_interpolation_at_chebyshev_zeros(n, beta, m),
+                              static_cast<double>(count) * m * n >= blas_min_product);
 }
 
 // (1/m)[S^T P + W^T I] in blocks of rows (each single-threaded: the result does not depend on the thread count), the
@@ -651,15 +705,7 @@ Eigen::MatrixXd windowed_sine_mapped_flat_punch_rows(const KernelTable& kernel, 
     const double reach = window_reach(kernel.parameters(), l);
     Eigen::MatrixXd A;
     if (coarse < m && reach > 0) {  // SplitRows
-        const int count = static_cast<int>(at.size());
-        SplitRows s{Eigen::MatrixXd(coarse, count), Eigen::MatrixXd(m, count), std::vector<int>(count), std::vector<int>(count)};
-        detail::advise_huge_pages(s.window.data(), s.window.size());
-        const std::vector<double> xf = chebyshev_nodes(m);
-        for_mirrored_points(g.map, at, [&](double theta, int k, int partner) {
-            split_windowed_row_samples(kernel, l, theta, xf, reach, k, partner, s);
-        });
-        A = split_rows_product(s, *upsampled_lobatto_interpolation(n, beta, m, coarse), *I,
-                               static_cast<double>(count) * m * n >= blas_min_product);
+        A = split_rows_on_mapped_nodes<false>(kernel, l, n, beta, m, coarse, reach, at);
     } else {
         A = fine_rows_on_mapped_nodes(g.map, at, *I, [&](double theta, const std::vector<double>& xf, const RowPair& c) {
             windowed_row_samples(kernel, l, theta, xf, coarse, c);  // a spectrum: every term in one pass
@@ -743,9 +789,15 @@ Eigen::MatrixXd windowed_sine_mapped_derivative_matrix(const KernelTable& kernel
     const std::shared_ptr<const SineMappedGrid> grid = sine_mapped_grid(n, beta);
     const std::shared_ptr<const SineMappedCollocationRows> rows = sine_mapped_derivative_rows(n, beta);
     const std::shared_ptr<const Eigen::MatrixXd> I = lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
-    Eigen::MatrixXd D = -fine_rows_on_mapped_nodes(grid->map, rows->c, *I, [&](double theta, const std::vector<double>& xf, const RowPair& c) {
-        windowed_derivative_row_samples(kernel, theta, xf, c);
-    });
+    const int coarse = mapped_derivative_sample_size(n, kernel.parameters(), m);
+    const double reach = window_reach(kernel.parameters(), 1.0);
+    Eigen::MatrixXd D;
+    if (coarse < m && reach > 0)  // SplitRows
+        D = -split_rows_on_mapped_nodes<true>(kernel, 1.0, n, beta, m, coarse, reach, rows->c);
+    else
+        D = -fine_rows_on_mapped_nodes(grid->map, rows->c, *I, [&](double theta, const std::vector<double>& xf, const RowPair& c) {
+            windowed_derivative_row_samples(kernel, theta, xf, c);
+        });
     for (int j = 0; j < n; ++j) D.col(j) += 0.5 * grid->dh[j] * rows->cauchy.col(j);
     return D;
 }

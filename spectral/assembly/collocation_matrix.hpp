@@ -53,11 +53,20 @@ inline constexpr double mapped_fine_points_per_layer = 32.0, mapped_flat_fine_po
 /// samples at every fine point): kl = 1e3: P, e moved by at most 2.2e-13 on the flat map's mu < 1 rows (the same
 /// with 96/mu and 64/mu points), 3.2e-13 on a second grid (its largest error 2.6e-13, 2.7e-13 before);
 /// kl = 3e3 with a = 3072: 6.2e-13, hence 30 (kl = 3e3 then keeps m points).
-/// The parabolic punch's derivative rows do not use it: their remainder is C^7 with amplitude ~kl/mu, and coarser
-/// samples moved a, gamma, e, g by 1e-12 ... 4e-11 at mu = 0.03 ... 0.1 (with 3x the flat requirements, 2e-13). Its
-/// indentation's 32 flat rows do (within the parabolic estimates' floor of 3e-13).
+/// The parabolic punch's derivative rows use mapped_derivative_sample_size: with the flat rows' window their remainder
+/// is C^7 with amplitude ~kl/mu, and coarser samples moved a, gamma, e, g by 1e-12 ... 4e-11 at mu = 0.03 ... 0.1
+/// (with 3x the flat requirements, 2e-13). Its indentation's 32 flat rows use this one (within the parabolic
+/// estimates' floor of 3e-13).
 inline constexpr double kernel_sample_kl_per_sqrt_point = 30.0;
 int mapped_kernel_sample_size(int n, const LayerParameters& p, double half_length, int m);
+/// The same for the derivative rows (contact zone [-1, 1]) when every term is windowed: they split with the flatter
+/// window chi_12 (windowed_expm1_derivative_pair, power 12: a C^11 remainder), whose edge at |s| ~ 1.5 is on a scale
+/// ~mu/8, hence mapped_derivative_points_per_mu/mu in place of the flat rows' 48/mu. Measured (parabolic, N = 256,
+/// kappa 1.8 and 3, eps 0.01 ... 10, mu 0.03 ... 0.9, kl 10 and 1e3; against every fine point with chi): at most
+/// 4.5e-13 apart but for eps = 0.01, mu = 0.03 (3.3e-12, where gamma and e carry ~1e-11 of rounding); 96/mu moved those
+/// by 2e-11 (and power 16: 2e-8 at kl = 10, its edge too steep for the fine grid).
+inline constexpr double mapped_derivative_points_per_mu = 144.0;
+int mapped_derivative_sample_size(int n, const LayerParameters& p, int m);
 /// Whether the n-point sine-mapped flat matrix (or its rows) interpolates kernel samples: the windowed split
 /// (mapped_flat_uses_window) with mapped_kernel_sample_size below the fine grid.
 bool mapped_flat_interpolates_kernel(int n, const LayerParameters& p, double half_length = 1.0);

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <stdexcept>
 
 #include "spectral/detail/fftw_plan.hpp"
 
@@ -26,17 +27,20 @@ WindowedPair windowed_expm1_pair(double s) {
     const double chi = log_window(s), e = std::expm1(s);
     return {chi * e, -chi * e / (1.0 + e)};
 }
-WindowedPair windowed_expm1_derivative_pair(double s) {
+WindowedPair windowed_expm1_derivative_pair(double s, int power) {
+    if (power != 8 && power != 12) throw std::invalid_argument("windowed_expm1_derivative_pair: power must be 8 or 12");
     if (std::fabs(s) > 3.0) return {0.0, 0.0};
-    const double r = s / 1.5, r2 = r * r, r4 = r2 * r2, slope = (8.0 / 1.5) * r4 * r2 * r;  // chi'(+-s) = -+slope chi
-    const double chi = log_window(s), e = std::expm1(s), minus = -e / (1.0 + e);  // expm1(-s)
+    const double r = s / 1.5, r2 = r * r, r4 = r2 * r2, r8 = r4 * r4;
+    const double chi = power == 8 ? log_window(s) : std::exp(-r8 * r4);
+    const double slope = (power / 1.5) * (power == 8 ? r4 * r2 * r : r8 * r2 * r);  // chi'(+-s) = -+slope chi
+    const double e = std::expm1(s), minus = -e / (1.0 + e);  // expm1(-s)
     return {chi * ((1.0 + e) - slope * e), chi * (1.0 / (1.0 + e) + slope * minus)};
 }
 
 int windowed_fine_size(int n, double mu) {
-    int m = std::max(2 * n, static_cast<int>(std::ceil(windowed_fine_points_per_mu / mu)));
+    const double m = std::max(2.0 * n, std::ceil(windowed_fine_points_per_mu / mu));  // double: no int overflow
     int p = 64;
-    while (p < m) p *= 2;  // FFT-friendly
+    while (p < m && p < (1 << 30)) p *= 2;  // FFT-friendly; at most 2^30 (the callers cap far below)
     return p;
 }
 

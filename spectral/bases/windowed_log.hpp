@@ -33,7 +33,10 @@ struct WindowedPair {
     double plus, minus;
 };
 WindowedPair windowed_expm1_pair(double s);
-WindowedPair windowed_expm1_derivative_pair(double s);
+/// power 8: the derivative of windowed_expm1 at +-s; power 12: of chi_12(s) expm1(s) with the flatter window
+/// chi_12(s) = exp(-(s/1.5)^12), whose split leaves a C^11 remainder (1 - chi_12) e^s - chi_12' expm1(s) times ln|w|
+/// (C^7 with chi): smooth enough to be sampled on the kernel's own coarse grid (the derivative rows' split).
+WindowedPair windowed_expm1_derivative_pair(double s, int power = 8);
 
 class WindowedLogRow {
 public:
