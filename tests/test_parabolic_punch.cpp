@@ -497,3 +497,22 @@ TEST(ParabolicPunch, ToleranceReusesThePreviousNAsItsEstimatesCoarseSolve) {
         EXPECT_STREQ(t.scheme, r.scheme);
     }
 }
+
+TEST(ParabolicPunch, ThinSlowCornerEstimateCoversTheScatterOverN) {
+    // eps = mu = 0.01, kl = 1e3 (kl/mu = 1e5, the box's corner): the sine-mapped solutions stop converging at the
+    // rounding of gamma and e (no reference resolves them further: Chebyshev nodes still move by 1e-10 from n = 2048
+    // to 4096). The estimate at n = 512 must cover the scatter of the solutions around it (measured 2.2e-12 over
+    // n = 448 ... 1024; 3.1e-12 over 448 ... 544), not only its own change from n/2 (8.7e-13 there, before the floor
+    // 5e-16/(eps mu) of estimate_floors).
+    const KernelTable k({1.8, 0.01, 0.01, 1000});
+    const ParabolicPunchSolution s = solve_parabolic_punch(k, {.n = 512});
+    ASSERT_STREQ(s.scheme, "sine-mapped");
+    auto rel = [&](double x, double y) { return std::fabs(x - y) / std::max(std::fabs(y), 1e-3 * s.a); };
+    double scatter = 0.0;
+    for (int n : {448, 480, 544}) {
+        const ParabolicPunchSolution o = solve_parabolic_punch(k, {.n = n, .error_estimate = false});
+        scatter = std::max({scatter, std::fabs(o.a / s.a - 1), rel(o.gamma, s.gamma), rel(o.e, s.e)});
+    }
+    std::printf("  eps = mu = 0.01, kl = 1e3, n = 512: estimate %.1e, scatter over n = 448 ... 544 %.1e\n", s.error_estimate, scatter);
+    EXPECT_GE(s.error_estimate, scatter);
+}

@@ -55,8 +55,14 @@ struct EstimateFloors {
     double values;  // a, gamma, e
     double g;       // g (0 when g is not computed)
 };
+// Thin layers in slow motion on sine-mapped nodes (a term with mu < 1) add 5e-16/(eps mu), empirical: at kl = 1e3
+// the solutions at n = 448 ... 1024 scatter in gamma and e by up to 3.1e-12 from n = 512 at eps = mu = 0.01 (where the
+// change from n/2 at n = 512 was 8.7e-13), 8.4e-13 at eps = 0.0316, mu = 0.01, and 5e-15 at eps = 0.25, mu = 0.1,
+// kl = 1e4 (measured; a floor in kl/mu alone would have put 2.5e-12 on the last).
 EstimateFloors estimate_floors(const ParabolicPunchSolution& s) {
-    const double kl_floor = std::string_view(s.scheme) == "sine-mapped" ? 5e-17 * (1.0 + s.parameters.total_kl()) : 0.0;
+    const bool mapped = std::string_view(s.scheme) == "sine-mapped";
+    const double mu = s.parameters.smallest_mu(), slow = mapped && mu < 1.0 ? 5e-16 / (s.parameters.eps * mu) : 0.0;
+    const double kl_floor = mapped ? std::max(5e-17 * (1.0 + s.parameters.total_kl()), slow) : 0.0;
     const double values = std::max(parabolic_rounding_floor, kl_floor), log_2eps = std::fabs(std::log(2.0 * s.parameters.eps));
     if (std::isnan(s.g)) return {values, 0.0};
     const double scale = M_PI * std::fabs(s.a * s.g);  // g = 0: no relative accuracy at all
