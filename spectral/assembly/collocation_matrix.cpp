@@ -215,7 +215,7 @@ void smooth_samples(const std::vector<double>& xf, int coarse, double* c, double
 // A row's samples at x = cos(theta) and, when `mirror` is not null, the mirrored row's at -x (theta' = pi - theta) in
 // the same pass: on the symmetric fine grid (x_{m-1-q} = -x_q) the mirrored row's sample m-1-q is the row's expression
 // at v -> -v (Lg^m(-x, -x_q) = Lg^m(x, x_q)), so one table stencil, one window and one log row serve both rows.
-// sample(q, plus, minus, lg_q) gets the row's own samples and the reflected ones (at -w) of each part and writes both.
+// put(m, q, own, reflected): the row's sample q and the reflected one (at -w), which is the mirrored row's m-1-q.
 struct RowPair {
     double* c;
     double* mirror;  // may be null
@@ -225,14 +225,6 @@ struct RowPair {
     }
 };
 
-// The m fine-grid samples c_q of the windowed split's row at x = cos(theta) (x_q = xf[q], zeros of T_m): the row's
-// part beyond the exact -ln|v| is (1/m) sum_q c_q Phi(x_q) (Gauss–Chebyshev in x), with (v = x_q - x, w = l v)
-//   c_q = ln(eps/l) + S(v) + E ln l - (H + E) Lg^m(x, x_q),   S = F_s(w) - H ln|v|,
-// F_s = F - E ln|w| (KernelTable::F_values with the separable terms split), H, E the windowed and separable log
-// coefficients (log_coefficients_at_samples): the windowed log part H ln|v| and the separable E ln|v| integrated
-// exactly for the fine interpolant (windowed_log.hpp); S, C^8 on the scale mu, from coarse points (smooth_samples).
-// A spectrum in one pass: F_s from one stencil per sample, one log row for all terms (the superposition of the
-// terms' samples). The mirrored row too when out.mirror is set (RowPair).
 // The smooth part S = F_s(w) - H ln|v| of a windowed row at x (v = xs_q - x, w = l v) at the points xs into s, and the
 // same at -w (v -> -v) into r when r is not null; H, E (and Hr, Er) are left at xs (log_coefficients_at_samples).
 void smooth_part_samples(const KernelTable& kernel, double l, double x, const std::vector<ViscousTerm>& terms,
@@ -251,6 +243,14 @@ void smooth_part_samples(const KernelTable& kernel, double l, double x, const st
     }
 }
 
+// The m fine-grid samples c_q of the windowed split's row at x = cos(theta) (x_q = xf[q], zeros of T_m): the row's
+// part beyond the exact -ln|v| is (1/m) sum_q c_q Phi(x_q) (Gauss–Chebyshev in x), with (v = x_q - x, w = l v)
+//   c_q = ln(eps/l) + S(v) + E ln l - (H + E) Lg^m(x, x_q),   S = F_s(w) - H ln|v|,
+// F_s = F - E ln|w| (KernelTable::F_values with the separable terms split), H, E the windowed and separable log
+// coefficients (log_coefficients_at_samples): the windowed log part H ln|v| and the separable E ln|v| integrated
+// exactly for the fine interpolant (windowed_log.hpp); S, C^8 on the scale mu, from coarse points (smooth_samples).
+// A spectrum in one pass: F_s from one stencil per sample, one log row for all terms (the superposition of the
+// terms' samples). The mirrored row too when out.mirror is set (RowPair).
 void windowed_row_samples(const KernelTable& kernel, double l, double theta, const std::vector<double>& xf, int coarse,
                           const RowPair& out) {
     const LayerParameters& p = kernel.parameters();
@@ -275,15 +275,9 @@ void windowed_row_samples(const KernelTable& kernel, double l, double theta, con
                 pair ? reflected[q] + log_eps + Er[q] * log_l - (Hr[q] + Er[q]) * lg[q] : 0.0);
 }
 
-// The same for the x-derivative of the row (contact zone [-1, 1], v = w): d/dx (1/pi) int phi K dxi beyond the exact
-// Cauchy part is -(1/m) sum_q c_q Phi(x_q) with c_q = K_w'(x_q - x), where K' = 1/v + dF/dw, dF/dw = -G + sum_i
-// (kl_i/mu_i) ln|v/mu_i| (KernelTable::G), the windowed log part H' ln|v| (H' = sum kl_i h_i', h' = (1/mu) d/ds[chi
-// expm1]) and the separable E' ln|v| (E' = sum (kl_i/mu_i) e^{v/mu_i}) integrated exactly:
-//   c_q = -G_s(v) - sum_i (kl_i/mu_i) ln mu_i + (sum_windowed kl_i/mu_i - H') ln|v| - (H' + E') Lg^m(x, x_q),
-// G_s = G + sum_separable (kl_i/mu_i) expm1(v/mu_i) ln|v| (KernelTable::G_values with the separable terms split).
-// The mirrored row too when out.mirror is set (RowPair).
-// The derivative rows' smooth part (window power: windowed_expm1_derivative_pair) -G_s(v) - sum_i (kl_i/mu_i) ln mu_i + (sum_windowed kl_i/mu_i - H') ln|v| at the
-// points xs (v = xs_q - x) into s, and at -v into r when r is not null; H', E' (Hr, Er) left at xs.
+// The derivative rows' smooth part -G_s(v) - sum_i (kl_i/mu_i) ln mu_i + (sum_windowed kl_i/mu_i - H') ln|v| at the
+// points xs (v = xs_q - x) into s, and at -v into r when r is not null; H', E' (Hr, Er) left at xs. power: the
+// window of H' (windowed_expm1_derivative_pair).
 void derivative_smooth_part_samples(const KernelTable& kernel, double x, const std::vector<ViscousTerm>& terms,
                                     const std::vector<double>& xs, double* s, double* r, std::vector<double>& H,
                                     std::vector<double>& E, std::vector<double>& Hr, std::vector<double>& Er, int power) {
@@ -306,6 +300,13 @@ void derivative_smooth_part_samples(const KernelTable& kernel, double x, const s
     }
 }
 
+// The same for the x-derivative of the row (contact zone [-1, 1], v = w): d/dx (1/pi) int phi K dxi beyond the exact
+// Cauchy part is -(1/m) sum_q c_q Phi(x_q) with c_q = K_w'(x_q - x), where K' = 1/v + dF/dw, dF/dw = -G + sum_i
+// (kl_i/mu_i) ln|v/mu_i| (KernelTable::G), the windowed log part H' ln|v| (H' = sum kl_i h_i', h' = (1/mu) d/ds[chi
+// expm1]) and the separable E' ln|v| (E' = sum (kl_i/mu_i) e^{v/mu_i}) integrated exactly:
+//   c_q = -G_s(v) - sum_i (kl_i/mu_i) ln mu_i + (sum_windowed kl_i/mu_i - H') ln|v| - (H' + E') Lg^m(x, x_q),
+// G_s = G + sum_separable (kl_i/mu_i) expm1(v/mu_i) ln|v| (KernelTable::G_values with the separable terms split).
+// The mirrored row too when out.mirror is set (RowPair).
 void windowed_derivative_row_samples(const KernelTable& kernel, double theta, const std::vector<double>& xf,
                                      const RowPair& out) {
     const int m = static_cast<int>(xf.size());
@@ -478,16 +479,21 @@ void resample_edge_rows(const KernelTable& kernel, const SineMappedGrid& g, cons
 
 }  // namespace
 
-int mapped_kernel_sample_size(int n, const LayerParameters& p, double l, int m) {
+namespace {
+// max(2n, 16/eps, points_per_mu/mu, (kl/30)^2) on the zone of half-length l, at most m, to a quarter octave.
+int kernel_sample_size(int n, const LayerParameters& p, double l, int m, double points_per_mu) {
     const double mu = p.smallest_mu() / l, eps = p.eps / l, kl = p.total_kl() / kernel_sample_kl_per_sqrt_point;
-    const double a = std::max({2.0 * n, fine_points_per_eps / eps, windowed_fine_points_per_mu / mu, kl * kl});
+    const double a = std::max({2.0 * n, fine_points_per_eps / eps, points_per_mu / mu, kl * kl});
     return std::min(m, quarter_octave_at_least(a));
+}
+}  // namespace
+
+int mapped_kernel_sample_size(int n, const LayerParameters& p, double l, int m) {
+    return kernel_sample_size(n, p, l, m, windowed_fine_points_per_mu);
 }
 
 int mapped_derivative_sample_size(int n, const LayerParameters& p, int m) {
-    const double kl = p.total_kl() / kernel_sample_kl_per_sqrt_point;
-    const double a = std::max({2.0 * n, fine_points_per_eps / p.eps, mapped_derivative_points_per_mu / p.smallest_mu(), kl * kl});
-    return std::min(m, quarter_octave_at_least(a));
+    return kernel_sample_size(n, p, 1.0, m, mapped_derivative_points_per_mu);
 }
 
 bool mapped_flat_interpolates_kernel(int n, const LayerParameters& p, double l) {
@@ -587,14 +593,14 @@ std::pair<int, int> fine_window(int m, double x, double d) {
     return {std::clamp(first, 0, m), std::clamp(end, 0, m)};
 }
 
-// Windowed rows without separable terms whose smooth part is sampled coarsely: their fine samples split as
-// c = U s + w, s the coarse samples of ln(eps/l) + S (U their upsampling to the fine grid) and w = -H Lg^m, nonzero only
-// where the window is (|l v| <= 3 max mu_i), so a row is (1/m)[s^T (U^T I) + w^T I] (upsampled_lobatto_interpolation):
-// a coarse product and one over the window's rows of I, instead of an upsampling and a product over every fine point.
 // The split derivative rows' window (windowed_expm1_derivative_pair): with chi (power 8) the remainder is C^7 and did
 // not interpolate (1e-12 ... 4e-11); power 16 left a window edge too steep for the fine grid at kl = 10 (2e-8).
 constexpr int split_derivative_window_power = 12;
 
+// Windowed rows without separable terms whose smooth part is sampled coarsely: their fine samples split as
+// c = U s + w, s the coarse samples of ln(eps/l) + S (U their upsampling to the fine grid) and w = -H Lg^m, nonzero only
+// where the window is (|l v| <= 3 max mu_i), so a row is (1/m)[s^T (U^T I) + w^T I] (upsampled_lobatto_interpolation):
+// a coarse product and one over the window's rows of I, instead of an upsampling and a product over every fine point.
 struct SplitRows {
     Eigen::MatrixXd smooth;       // coarse x rows
     Eigen::MatrixXd window;       // m x rows: column k set on [first_k, end_k) only
@@ -637,24 +643,6 @@ void split_windowed_row_samples(const KernelTable& kernel, double l, double thet
     for (int q = first; q < end; ++q) out.window(m - 1 - q, partner) = -Hr[q - first] * lg[q];
 }
 
-Eigen::MatrixXd split_rows_product(SplitRows& s, const Eigen::MatrixXd& P, const Eigen::MatrixXd& I, bool blas);
-
-// The split rows at the points c of the map (SplitRows): coarse samples, windows and the two products.
-template <bool derivative>
-Eigen::MatrixXd split_rows_on_mapped_nodes(const KernelTable& kernel, double l, int n, double beta, int m, int coarse,
-                                           double reach, const std::vector<double>& c) {
-    const int count = static_cast<int>(c.size());
-    SplitRows s{Eigen::MatrixXd(coarse, count), Eigen::MatrixXd(m, count), std::vector<int>(count), std::vector<int>(count)};
-    detail::advise_huge_pages(s.window.data(), s.window.size());
-    const std::vector<double> xf = chebyshev_nodes(m);
-    for_mirrored_points(sine_mapped_grid(n, beta)->map, c, [&](double theta, int k, int partner) {
-        split_windowed_row_samples<derivative>(kernel, l, theta, xf, reach, k, partner, s);
-    });
-    return split_rows_product(s, *upsampled_lobatto_interpolation(n, beta, m, coarse),
-                              *lobatto_interpolation_at_chebyshev_zeros(n, beta, m),
-                              static_cast<double>(count) * m * n >= blas_min_product);
-}
-
 // (1/m)[S^T P + W^T I] in blocks of rows (each single-threaded: the result does not depend on the thread count), the
 // window's product over the union of the block's windows (zeros between).
 Eigen::MatrixXd split_rows_product(SplitRows& s, const Eigen::MatrixXd& P, const Eigen::MatrixXd& I, bool blas) {
@@ -676,6 +664,22 @@ Eigen::MatrixXd split_rows_product(SplitRows& s, const Eigen::MatrixXd& P, const
                                        A.middleRows(k0, b), blas, true);
     }
     return A;
+}
+
+// The split rows at the points c of the map (SplitRows): coarse samples, windows and the two products. I: the m x n
+// interpolation of the nodal values to the fine grid (of the grid (n, beta) whose map is `map`).
+template <bool derivative>
+Eigen::MatrixXd split_rows_on_mapped_nodes(const KernelTable& kernel, double l, const EdgeMap& map, const Eigen::MatrixXd& I,
+                                           int coarse, double reach, const std::vector<double>& c) {
+    const int count = static_cast<int>(c.size()), m = static_cast<int>(I.rows()), n = static_cast<int>(I.cols());
+    SplitRows s{Eigen::MatrixXd(coarse, count), Eigen::MatrixXd(m, count), std::vector<int>(count), std::vector<int>(count)};
+    detail::advise_huge_pages(s.window.data(), s.window.size());
+    const std::vector<double> xf = chebyshev_nodes(m);
+    for_mirrored_points(map, c, [&](double theta, int k, int partner) {
+        split_windowed_row_samples<derivative>(kernel, l, theta, xf, reach, k, partner, s);
+    });
+    return split_rows_product(s, *upsampled_lobatto_interpolation(n, map.beta, m, coarse), I,
+                              static_cast<double>(count) * m * n >= blas_min_product);
 }
 
 // Every term windowed (mu_i < separable_mu_min): no separable log coefficient E. Then 3 max mu_i / l, else 0.
@@ -705,7 +709,7 @@ Eigen::MatrixXd windowed_sine_mapped_flat_punch_rows(const KernelTable& kernel, 
     const double reach = window_reach(kernel.parameters(), l);
     Eigen::MatrixXd A;
     if (coarse < m && reach > 0) {  // SplitRows
-        A = split_rows_on_mapped_nodes<false>(kernel, l, n, beta, m, coarse, reach, at);
+        A = split_rows_on_mapped_nodes<false>(kernel, l, g.map, *I, coarse, reach, at);
     } else {
         A = fine_rows_on_mapped_nodes(g.map, at, *I, [&](double theta, const std::vector<double>& xf, const RowPair& c) {
             windowed_row_samples(kernel, l, theta, xf, coarse, c);  // a spectrum: every term in one pass
@@ -793,7 +797,7 @@ Eigen::MatrixXd windowed_sine_mapped_derivative_matrix(const KernelTable& kernel
     const double reach = window_reach(kernel.parameters(), 1.0);
     Eigen::MatrixXd D;
     if (coarse < m && reach > 0)  // SplitRows
-        D = -split_rows_on_mapped_nodes<true>(kernel, 1.0, n, beta, m, coarse, reach, rows->c);
+        D = -split_rows_on_mapped_nodes<true>(kernel, 1.0, grid->map, *I, coarse, reach, rows->c);
     else
         D = -fine_rows_on_mapped_nodes(grid->map, rows->c, *I, [&](double theta, const std::vector<double>& xf, const RowPair& c) {
             windowed_derivative_row_samples(kernel, theta, xf, c);

@@ -167,7 +167,7 @@ void f4_minus_gamma_lanes(const double* s, int count, double* out, double* refle
         const int b = std::min(B, count - i);
         // as scaled_expints: e^x E1(x) for s = x > 0 (F4 - gamma = -e^x E1(x) - ln x - gamma), e^-x Ei(x) for s = -x;
         // lanes outside the panels (|s| <= 1, |s| >= 1024, or past count) run a dummy chain and take the pair function
-        const double* c[2][B];
+        const double* c[chains][B];
         double t[B], t2[B], a1[chains][B] = {}, a2[chains][B] = {};
         bool panel[B];
         for (int j = 0; j < B; ++j) {
@@ -180,7 +180,7 @@ void f4_minus_gamma_lanes(const double* s, int count, double* out, double* refle
             t[j] = panel[j] ? x * scale - 3.0 : 0.0, t2[j] = 2.0 * t[j];
             const bool ei = panel[j] && s[i + j] < 0;
             c[0][j] = ei ? ei_scaled_chebyshev[k] : e1_scaled_chebyshev[k];
-            c[1][j] = panel[j] && !ei ? ei_scaled_chebyshev[k] : e1_scaled_chebyshev[k];
+            if (chains == 2) c[chains - 1][j] = panel[j] && !ei ? ei_scaled_chebyshev[k] : e1_scaled_chebyshev[k];
         }
         for (int d = scaled_expint_degree; d >= 1; --d)
             for (int h = 0; h < chains; ++h)
@@ -200,7 +200,7 @@ void f4_minus_gamma_lanes(const double* s, int count, double* out, double* refle
             const double v = t[j] * a1[0][j] - a2[0][j] + c[0][j][0];
             out[i + j] = s[i + j] > 0 ? -v - l : v - l;
             if (chains == 1) continue;
-            const double r = t[j] * a1[chains - 1][j] - a2[chains - 1][j] + c[1][j][0];
+            const double r = t[j] * a1[chains - 1][j] - a2[chains - 1][j] + c[chains - 1][j][0];
             reflected[i + j] = -s[i + j] > 0 ? -r - l : r - l;
         }
     }
