@@ -8,6 +8,7 @@
 #include "spectral/bases/chebyshev.hpp"
 #include "spectral/assembly/coefficient_matrices.hpp"
 #include "spectral/bases/gauss_rules.hpp"
+#include "spectral/bases/windowed_log.hpp"
 
 using namespace punchkit;
 
@@ -124,5 +125,24 @@ TEST(Chebyshev, TransposedUpsamplingIsTheAdjoint) {
         std::vector<double> ones(from, 1.0), out(to);
         up.apply(ones.data(), out.data());
         for (int q = 0; q < to; ++q) EXPECT_NEAR(out[q], 1.0, 1e-14) << q;  // constants: the padding is zero again
+    }
+}
+
+// A windowed log row with its support given (h evaluated only where the window can be non-zero) is the full row bit
+// for bit: outside, h = chi(w/mu) e^{w/mu} vanishes exactly (|w/mu| > 3).
+TEST(WindowedLog, RowWithSupportIsTheFullRow) {
+    for (double mu : {0.5, 0.1, 0.013}) {
+        WindowedLogRow full(1024), windowed(1024);
+        auto h = [mu](double w) { return windowed_exp(w / mu); };
+        for (double theta : {0.001, 0.4, M_PI / 2, 2.9, M_PI - 1e-4}) {
+            const std::vector<double> a = full.row(theta, h);
+            const std::vector<double>& b = windowed.row(theta, h, log_window_support * mu);
+            int nonzero = 0;
+            for (int q = 0; q < 1024; ++q) {
+                ASSERT_EQ(a[q], b[q]) << "mu " << mu << " theta " << theta << " q " << q;
+                nonzero += a[q] != 0.0;
+            }
+            EXPECT_GT(nonzero, 0);
+        }
     }
 }

@@ -174,3 +174,31 @@ TEST(KernelTable, ReflectedValuesAreTheValuesAtMinusW) {
     std::printf("reflected values against F(-w), G(-w): worst difference %.1e of 1 + |value| + kl (F) or kl/mu (G)\n", worst);
     EXPECT_LT(worst, 4e-15);  // measured 7.9e-16 (a few ulps)
 }
+
+// F_pairs, G_pairs (F4 - gamma in chunks of 64 by the side-by-side recurrences, then the lookups) against the signed
+// values at +w and -w (their own F4 call and lookups): bit for bit, over 1002 points (not a multiple of the chunk);
+// and the one-point F_pair, G_pair (one lane of the same recurrence) the same.
+TEST(KernelTable, BatchedPairsEqualTheSignedValues) {
+    const LayerParameters cases[] = {{1.8, 0.05, 0.1, 100}, {2.2, 0.25, 0.03, 1e3}, {1.8, 2.0, 5.0, 10.0}};
+    std::vector<double> w;
+    for (int i = 0; i <= 1001; ++i) w.push_back(2.0 * i / 1001);
+    const int count = static_cast<int>(w.size());
+    std::vector<double> minus_w(w);
+    for (double& x : minus_w) x = -x;
+    for (const LayerParameters& p : cases) {
+        const KernelTable k(p);
+        for (bool derivative : {false, true}) {
+            std::vector<KernelTable::Pair> pairs(count);
+            std::vector<double> plus(count), minus(count);
+            derivative ? k.G_pairs(w.data(), count, pairs.data()) : k.F_pairs(w.data(), count, pairs.data());
+            derivative ? k.G_values(w.data(), count, plus.data()) : k.F_values(w.data(), count, plus.data());
+            derivative ? k.G_values(minus_w.data(), count, minus.data()) : k.F_values(minus_w.data(), count, minus.data());
+            for (int i = 0; i < count; ++i) {
+                const KernelTable::Pair one = derivative ? k.G_pair(w[i]) : k.F_pair(w[i]);
+                ASSERT_EQ(pairs[i].plus, plus[i]) << p.describe() << " w=" << w[i];
+                ASSERT_EQ(pairs[i].minus, minus[i]) << p.describe() << " w=" << -w[i];
+                ASSERT_EQ(std::memcmp(&one, &pairs[i], sizeof one), 0) << p.describe() << " w=" << w[i];
+            }
+        }
+    }
+}

@@ -49,25 +49,27 @@ Eigen::MatrixXd windowed_system_matrix(const KernelTable& kernel, int n) {
     const LayerParameters& p = kernel.parameters();
     const int Q = grid_size(p, n, false);
     const double k = p.kl / p.mu, log_mu = std::log(p.mu);
-    auto hw = [&kernel, k, log_mu, mu = p.mu](double d) {
-        const KernelTable::Pair g = kernel.G_pair(d);
-        if (d == 0.0) return KernelTable::Pair{g.plus + k * log_mu, g.minus + k * log_mu};
-        const double l = std::log(d);
-        return KernelTable::Pair{g.plus + k * ((windowed_exp(d / mu) - 1) * l + log_mu),
-                                 g.minus + k * ((windowed_exp(-d / mu) - 1) * l + log_mu)};
+    const PairKernelRow hw = [&kernel, k, log_mu, mu = p.mu](int, const double* abs_w, int count, KernelTable::Pair* out) {
+        kernel.G_pairs(abs_w, count, out);  // a row at a time: the lookups and F4 recurrences interleaved
+        for (int t = 0; t < count; ++t) {
+            const double d = abs_w[t], l = d == 0.0 ? 0.0 : std::log(d);
+            out[t].plus += d == 0.0 ? k * log_mu : k * ((windowed_exp(d / mu) - 1) * l + log_mu);
+            out[t].minus += d == 0.0 ? k * log_mu : k * ((windowed_exp(-d / mu) - 1) * l + log_mu);
+        }
     };
     Eigen::MatrixXd M = kernel_coefficient_matrix(hw, n + 1, n, Q) / M_PI;
     WindowedLogRow fine(windowed_log_size(p, n));
     const int m = fine.size();
     const std::vector<double>& th = fine.angles();
-    std::vector<double> y(m), Y(m), col(Q), colc(Q);
+    std::vector<double> y(m), Y(m), col(Q), colc(Q), sin_th(m);
+    for (int q = 0; q < m; ++q) sin_th[q] = std::sin(th[q]);
     const FftwPlan to_sin([&] { return fftw_plan_r2r_1d(m, y.data(), Y.data(), FFTW_RODFT10, FFTW_ESTIMATE); });
     const FftwPlan to_cos([&] { return fftw_plan_r2r_1d(Q, col.data(), colc.data(), FFTW_REDFT10, FFTW_ESTIMATE); });
     Eigen::MatrixXd T(Q, n);  // S(xi_i) = sum_n T_in phi_n
     auto h1 = [mu = p.mu](double w) { return windowed_exp(w / mu); };
     for (int i = 0; i < Q; ++i) {
-        const std::vector<double>& c = fine.row(M_PI * (i + 0.5) / Q, h1);
-        for (int q = 0; q < m; ++q) y[q] = c[q] * std::sin(th[q]);
+        const std::vector<double>& c = fine.row(M_PI * (i + 0.5) / Q, h1, log_window_support * p.mu);
+        for (int q = 0; q < m; ++q) y[q] = c[q] * sin_th[q];
         to_sin.execute();  // Y_{n-1} = 2 sum_q y_q sin(n th_q)
         for (int j = 1; j <= n; ++j) T(i, j - 1) = (k / m) * std::sqrt(2.0 / M_PI) * 0.5 * Y[j - 1];
     }
@@ -206,7 +208,17 @@ double density_moment(const Eigen::VectorXd& phi, const std::vector<double>& th,
     return sum / M_PI;
 }
 
-// (1/pi) int phi(tau) Psi(tau) dtau with Psi(tau) = int_0^pi F(tau - cos psi) dpsi, for eq (4.7).
+// Psi(tau_j) gets plus = (pi/q) F(x_j - x_i) and Psi(tau_i) minus = (pi/q) F(x_i - x_j) (i >= j, x_j >= x_i), and the
+// mirror pair (q-1-i, q-1-j) the same (x_{q-1-k} = -x_k: the same difference to rounding, one lookup for both).
+void add_mirrored(std::vector<double>& psi, int j, int i, double plus, double minus) {
+    const int q = static_cast<int>(psi.size());
+    psi[j] += plus;
+    if (i != j) psi[i] += minus;
+    if (i + j != q - 1) {
+        psi[q - 1 - i] += plus;
+        if (i != j) psi[q - 1 - j] += minus;
+    }
+}
 }  // namespace
 
 double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::VectorXd& phi, Variant variant,
@@ -229,19 +241,22 @@ double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::Vec
         // h2 = chi(s) expm1(s) and F_w = F - kl h2 ln|w| (C^8): windowed_log.hpp.
         const int q = std::max(2 * n + 32, thin_layer_size(p));
         const std::vector<double> th = chebyshev_angles(q), x = chebyshev_nodes(q);
-        auto h2 = [mu = p.mu](double w) { return windowed_expm1(w / mu); };
-        std::vector<double> psi(q, 0.0);
-        for (int j = 0; j < q; ++j)
-            for (int i = j; i < q; ++i) {
-                const double d = x[j] - x[i];  // tau_j - x_i >= 0
-                const KernelTable::Pair f = kernel.F_pair(d);
-                const double l = d > 0 ? p.kl * std::log(d) : 0.0;
-                psi[j] += (M_PI / q) * (f.plus - (d > 0 ? h2(d) * l : 0.0));
-                if (i != j) psi[i] += (M_PI / q) * (f.minus - h2(-d) * l);
+        std::vector<double> psi(q, 0.0), abs_w(q);
+        std::vector<KernelTable::Pair> f(q);
+        for (int j = 0; 2 * j < q; ++j) {  // a row's band i in [j, q-1-j] at once; its mirror as in the spectral case
+            const int count = q - 2 * j;
+            for (int t = 0; t < count; ++t) abs_w[t] = x[j] - x[j + t];  // tau_j - x_i >= 0
+            kernel.F_pairs(abs_w.data(), count, f.data());
+            for (int t = 0; t < count; ++t) {
+                const double d = abs_w[t], l = d > 0 ? p.kl * std::log(d) : 0.0;
+                const WindowedPair h2 = d > 0 ? windowed_expm1_pair(d / p.mu) : WindowedPair{0.0, 0.0};
+                add_mirrored(psi, j, j + t, (M_PI / q) * (f[t].plus - h2.plus * l), (M_PI / q) * (f[t].minus - h2.minus * l));
             }
+        }
         WindowedLogRow fine(windowed_log_size(p, n));
+        auto h2 = [mu = p.mu](double w) { return windowed_expm1(w / mu); };
         for (int j = 0; j < q; ++j) {
-            const std::vector<double>& c = fine.row(th[j], [&](double w) { return h2(-w); });
+            const std::vector<double>& c = fine.row(th[j], [&](double w) { return h2(-w); }, log_window_support * p.mu);
             double sum = 0.0;
             for (double v : c) sum += v;
             psi[j] -= p.kl * (M_PI / fine.size()) * sum;
@@ -263,13 +278,7 @@ double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::Vec
     for (int j = 0; j < q; ++j)
         for (int i = j; i + j <= q - 1; ++i) {
             const KernelTable::Pair r = sampled ? force->at(j, i) : kernel.regular_pair(x[j] - x[i]);  // x_j >= x_i
-            const double plus = h * (r.plus - log_eps), minus = h * (r.minus - log_eps);
-            psi[j] += plus;
-            if (i != j) psi[i] += minus;
-            if (i + j != q - 1) {
-                psi[q - 1 - i] += plus;
-                if (i != j) psi[q - 1 - j] += minus;
-            }
+            add_mirrored(psi, j, i, h * (r.plus - log_eps), h * (r.minus - log_eps));
         }
     for (const ViscousTerm& t : p.terms()) {
         const double z = 1.0 / t.mu;

@@ -1,5 +1,6 @@
 #include "spectral/bases/windowed_log.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <stdexcept>
@@ -72,10 +73,16 @@ const std::vector<double>& WindowedLogRow::log_row(double theta) {
     return out_;
 }
 
-const std::vector<double>& WindowedLogRow::row(double theta, const std::function<double(double)>& h) {
+const std::vector<double>& WindowedLogRow::row(double theta, const std::function<double(double)>& h, double support) {
     log_row(theta);
-    const double x = std::cos(theta);
-    for (int q = 0; q < m_; ++q) out_[q] *= h(x_[q] - x);
+    const double x = std::cos(theta), reach = support * (1.0 + 1e-12);  // margin: h's own cut-off rounds
+    // x_q decreases with q: h only on [x - reach, x + reach], zero elsewhere (where the caller's h vanishes)
+    const auto first = std::partition_point(x_.begin(), x_.end(), [&](double v) { return v - x > reach; });
+    const auto last = std::partition_point(first, x_.end(), [&](double v) { return v - x >= -reach; });
+    const auto a = first - x_.begin(), b = last - x_.begin();
+    std::fill(out_.begin(), out_.begin() + a, 0.0);
+    for (auto q = a; q < b; ++q) out_[q] *= h(x_[q] - x);
+    std::fill(out_.begin() + b, out_.end(), 0.0);
     return out_;
 }
 

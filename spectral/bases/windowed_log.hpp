@@ -11,6 +11,7 @@
 ///   -int_0^pi f(psi) h(cos psi - x) ln|cos psi - x| dpsi ~ (pi/M) sum_q Lg^M(x, x_q) h(x_q - x) f(psi_q),
 /// Lg^M(x, x_q) = ln 2 + 2 sum_{m<M} cos(m psi_q) cos(m arccos x)/m (relation 3.5), one FFTW REDFT01 per x.
 
+#include <cmath>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -20,6 +21,7 @@ namespace punchkit {
 class FftwPlan;  // spectral/detail/fftw_plan.hpp
 
 /// The window chi(s) = exp(-(s/1.5)^8) (chi(0) = 1, chi < 1e-17 for |s| > 2.4; exactly 0 for |s| > 3).
+inline constexpr double log_window_support = 3.0;  ///< chi(s) = 0 for |s| > this (the windowed functions too)
 double log_window(double s);
 /// chi(s) expm1(s) and chi(s) exp(s), 0 where chi vanishes (no 0 * inf for large s).
 double windowed_expm1(double s);
@@ -48,8 +50,9 @@ public:
     int size() const noexcept { return m_; }
     const std::vector<double>& nodes() const noexcept { return x_; }    ///< x_q = cos psi_q (zeros of T_M)
     const std::vector<double>& angles() const noexcept { return psi_; }
-    /// c_q = Lg^M(cos theta, x_q) h(x_q - cos theta), q = 0..M-1.
-    const std::vector<double>& row(double theta, const std::function<double(double)>& h);
+    /// c_q = Lg^M(cos theta, x_q) h(x_q - cos theta), q = 0..M-1, for an h that vanishes where |w| > support: it is
+    /// called only inside (a window of width ~mu covers a fraction of the nodes).
+    const std::vector<double>& row(double theta, const std::function<double(double)>& h, double support = HUGE_VAL);
     /// Lg^M(cos theta, x_q), q = 0..M-1 (the caller multiplies by its samples of h).
     const std::vector<double>& log_row(double theta);
 

@@ -327,15 +327,29 @@ void KernelTable::pairs_by_lookup(const double* abs_w, int count, const std::vec
     }
 }
 
+// F_pairs, G_pairs of one viscous term: F4 - gamma at +-s = |w|/mu for a chunk of points at a time
+// (f4_minus_gamma_values: its recurrences side by side, the same values as f4_minus_gamma_pair), then the lookups.
+template <bool derivative>
+void KernelTable::one_term_pairs(const double* abs_w, int count, Pair* out) const {
+    constexpr int chunk = 64;  // a multiple of the lookups' 4
+    double s[chunk], plus[chunk], minus[chunk];
+    for (int i0 = 0; i0 < count; i0 += chunk) {
+        const int c = std::min(chunk, count - i0);
+        for (int i = 0; i < c; ++i) s[i] = abs_w[i0 + i] / p_.mu;
+        f4_minus_gamma_values(s, c, plus, minus);
+        pairs_by_lookup<derivative>(abs_w + i0, c, viscous_->B_nodes(), [&](const Lookup& l, int i) {
+            out[i0 + i] = Pair{one_term_value<derivative>(l, l.bx_plus, plus[i], false),
+                               one_term_value<derivative>(l, l.bx_minus, minus[i], true)};
+        });
+    }
+}
+
 void KernelTable::F_pairs(const double* abs_w, int count, Pair* out) const {
     if (spectrum_ || !viscous_) {
         for (int i = 0; i < count; ++i) out[i] = F_pair(abs_w[i]);
         return;
     }
-    pairs_by_lookup<false>(abs_w, count, viscous_->B_nodes(), [&](const Lookup& l, int i) {
-        const EvenOddPair f4 = f4_minus_gamma_pair(abs_w[i] / p_.mu);
-        out[i] = Pair{one_term_value<false>(l, l.bx_plus, f4.plus, false), one_term_value<false>(l, l.bx_minus, f4.minus, true)};
-    });
+    one_term_pairs<false>(abs_w, count, out);
 }
 
 void KernelTable::G_pairs(const double* abs_w, int count, Pair* out) const {
@@ -343,10 +357,7 @@ void KernelTable::G_pairs(const double* abs_w, int count, Pair* out) const {
         for (int i = 0; i < count; ++i) out[i] = G_pair(abs_w[i]);
         return;
     }
-    pairs_by_lookup<true>(abs_w, count, viscous_->B_nodes(), [&](const Lookup& l, int i) {
-        const EvenOddPair f4 = f4_minus_gamma_pair(abs_w[i] / p_.mu);
-        out[i] = Pair{one_term_value<true>(l, l.bx_plus, f4.plus, false), one_term_value<true>(l, l.bx_minus, f4.minus, true)};
-    });
+    one_term_pairs<true>(abs_w, count, out);
 }
 
 // The signed values: one table lookup per point (both signs' dot products, the sign's kept; with `reflected`, the other

@@ -129,6 +129,8 @@ private:
     void spectrum_values(const double* w, int count, double* out, double split_mu) const;
     template <bool derivative>
     void values(const double* w, int count, double* out, double split_mu, double* reflected) const;
+    template <bool derivative>
+    void one_term_pairs(const double* abs_w, int count, Pair* out) const;
     struct Local;   // table values at +|w| shared by the pair functions (kernel_table.cpp)
     struct Lookup;  // the spectral remainders' table values at +|w| (bx_ present)
     template <bool derivative, int B>
