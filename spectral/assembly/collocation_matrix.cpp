@@ -643,12 +643,18 @@ void split_windowed_row_samples(const KernelTable& kernel, double l, double thet
     for (int q = first; q < end; ++q) out.window(m - 1 - q, partner) = -Hr[q - first] * lg[q];
 }
 
-// (1/m)[S^T P + W^T I] in blocks of rows (each single-threaded: the result does not depend on the thread count), the
-// window's product over the union of the block's windows (zeros between).
+// (1/m)[S^T P + W^T I] in blocks of rows (each single-threaded: the result does not depend on the thread count). The
+// smooth part in blocks of 128 rows (a dgemm packs all of P, coarse x n, per call: with 16 rows the packing cost 1/3
+// of the product), the window's in blocks of 16 over the union of the block's windows (zeros between).
 Eigen::MatrixXd split_rows_product(SplitRows& s, const Eigen::MatrixXd& P, const Eigen::MatrixXd& I, bool blas) {
     const int rows = static_cast<int>(s.smooth.cols()), m = static_cast<int>(I.rows());
-    constexpr int block = 16;
+    constexpr int smooth_block = 128, block = 16;
     Eigen::MatrixXd A(rows, I.cols());
+#pragma omp parallel for schedule(dynamic, 1) if (rows >= detail::parallel_min_row_n)
+    for (int k0 = 0; k0 < rows; k0 += smooth_block) {
+        const int b = std::min(smooth_block, rows - k0);
+        detail::product_transposed(1.0 / m, s.smooth.middleCols(k0, b), P, A.middleRows(k0, b), blas);
+    }
 #pragma omp parallel for schedule(dynamic, 1) if (rows >= detail::parallel_min_row_n)
     for (int k0 = 0; k0 < rows; k0 += block) {
         const int b = std::min(block, rows - k0);
@@ -658,7 +664,6 @@ Eigen::MatrixXd split_rows_product(SplitRows& s, const Eigen::MatrixXd& P, const
             for (int q = lo; q < s.first[k]; ++q) s.window(q, k) = 0.0;
             for (int q = s.end[k]; q < hi; ++q) s.window(q, k) = 0.0;
         }
-        detail::product_transposed(1.0 / m, s.smooth.middleCols(k0, b), P, A.middleRows(k0, b), blas);
         if (hi > lo)
             detail::product_transposed(1.0 / m, s.window.block(lo, k0, hi - lo, b), I.middleRows(lo, hi - lo),
                                        A.middleRows(k0, b), blas, true);
