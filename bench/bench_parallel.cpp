@@ -2,7 +2,8 @@
 //  - BM_*Loop/N/T: each kind of parallel loop alone, T threads (0: the default, omp_get_max_threads at
 //    start; 1: one thread), to measure the size from which 2 threads beat 1 (spectral/detail/parallel_policy.hpp);
 //  - BM_SolveFlatThreads/N/T, BM_SolveParabolicThreads/N/T: whole solves (paper's case, spectral variant,
-//    no error estimate), target: at N <= 256 T = 0 never slower than T = 1, also with a competing busy process.
+//    no error estimate), target: at N <= 256 T = 0 never slower than T = 1, also with a competing busy process;
+//  - BM_SolveHardThreads/C/T: hard-region solves at N = 256 (C: the case), whose work-sized regions use two threads.
 // Run (min of interleaved repetitions):
 //   ./build/bench/bench_parallel --benchmark_repetitions=7 --benchmark_enable_random_interleaving=true
 //       --benchmark_report_aggregates_only=true   (one command line; see README "Performance")
@@ -106,6 +107,20 @@ void BM_SolveParabolicThreads(benchmark::State& state) {
     label(state);
 }
 
+// The work-sized regions (parallel_min_samples, parallel_min_multiply_adds): hard-region solves at N = 256 whose rows
+// sample the kernel at thousands of fine points each. Case 0: parabolic eps = 1, mu = 0.03, kl = 1e3 (split rows,
+// 383 x 4800 samples); 1: parabolic eps = 0.25, mu = 0.1, kl = 1e4 (kl/mu = 1e5: 383 x 16384); 2: flat, the same layer.
+void BM_SolveHardThreads(benchmark::State& state) {
+    static const KernelTable slow({1.8, 1.0, 0.03, 1e3}), steep({1.8, 0.25, 0.1, 1e4});
+    Threads t(state);
+    const int c = static_cast<int>(state.range(0));
+    for (auto _ : state) {
+        if (c == 2) benchmark::DoNotOptimize(solve_flat_punch(steep, {256, Variant::spectral, false}));
+        else benchmark::DoNotOptimize(solve_parabolic_punch(c == 0 ? slow : steep, {256, Variant::spectral, false, true}));
+    }
+    label(state);
+}
+
 #define PUNCHKIT_THREADS_BENCH(fn, sizes)                                                              \
     BENCHMARK(fn)->ArgsProduct({sizes, {0, 1}})->Unit(benchmark::kMicrosecond)->UseRealTime() \
         ->ComputeStatistics("min", min_of)
@@ -119,6 +134,7 @@ PUNCHKIT_THREADS_BENCH(BM_SineMappedLoop, benchmark::CreateRange(16, 1024, 2));
 // count (0.3.21) stays at 1 for the whole process once a call came with one OpenMP thread.
 PUNCHKIT_THREADS_BENCH(BM_SolveFlatThreads, benchmark::CreateRange(16, 256, 2));
 PUNCHKIT_THREADS_BENCH(BM_SolveParabolicThreads, benchmark::CreateRange(16, 256, 2));
+PUNCHKIT_THREADS_BENCH(BM_SolveHardThreads, benchmark::CreateDenseRange(0, 2, 1));
 
 }  // namespace
 

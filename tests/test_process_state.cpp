@@ -6,11 +6,13 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstring>
 #include <mutex>
 #include <thread>
 #include <vector>
 
 #include "punchkit/flat_punch.hpp"
+#include "punchkit/parabolic_punch.hpp"
 #include "punchkit/threading.hpp"
 #include "spectral/detail/openblas.hpp"
 #include "spectral/kernel/closed_forms.hpp"
@@ -84,5 +86,24 @@ TEST(ProcessState, FineGridProductsLeaveTheThreadCountsAsFound) {
         const Eigen::MatrixXd sum = 1.0 + (0.25 * a.block(100, 16, 700, r).transpose() * b.middleRows(100, 700)).array();
         EXPECT_LT((into.middleRows(4, r) - sum).cwiseAbs().maxCoeff(), 1e-11 * sum.cwiseAbs().maxCoeff()) << use_blas;
         EXPECT_EQ(into.row(0), Eigen::MatrixXd::Ones(1, c)) << use_blas;  // outside the block: untouched
+    }
+}
+
+TEST(ProcessState, WorkSizedParallelRegionsGiveTheSameBitsOnOneAndTwoThreads) {
+    // kl/mu = 1e5 at N = 128: the sine-mapped windowed rows sample the kernel at 12288 (flat) and 16384 (derivative
+    // rows) fine points each, above parallel_min_samples: with two threads those loops and their products run in
+    // parallel (fixed blocks of rows), with one not. The solutions must agree bit for bit.
+    const KernelTable k({1.8, 0.25, 0.1, 1e4});
+    auto solve = [&](int threads) {
+        omp_set_num_threads(threads);
+        const FlatPunchSolution f = solve_flat_punch(k, {.n = 128, .error_estimate = false});
+        const ParabolicPunchSolution p = solve_parabolic_punch(k, {.n = 128, .error_estimate = false});
+        return std::vector<double>{f.P_per_g, f.e_over_a, p.a, p.gamma, p.e, p.g};
+    };
+    const std::vector<double> one = solve(1), two = solve(2);
+    omp_set_num_threads(2);
+    for (std::size_t i = 0; i < one.size(); ++i) {
+        EXPECT_TRUE(std::isfinite(one[i])) << i;
+        EXPECT_EQ(std::memcmp(&one[i], &two[i], sizeof(double)), 0) << i << ": " << one[i] << " vs " << two[i];
     }
 }

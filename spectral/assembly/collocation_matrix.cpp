@@ -546,13 +546,22 @@ std::vector<std::pair<int, int>> mirrored_pairs(const std::vector<double>& c) {
     return pairs;
 }
 
+// A row-blocked product of rows x inner x cols multiply-adds on two threads (parallel_policy.hpp).
+bool parallel_product(Eigen::Index rows, Eigen::Index inner, Eigen::Index cols) {
+    return rows >= detail::parallel_min_row_n ||
+           static_cast<double>(rows) * static_cast<double>(inner) * static_cast<double>(cols) >= detail::parallel_min_multiply_adds;
+}
+
 // visit(theta_k, k, k') for the points c_k of the map with their mirror images k' (mirrored_pairs; -1: none), in
-// parallel: x_k = cos theta_k, the angle from the distance to the nearer edge (the map is odd: c_k' = -c_k is at -x_k).
+// parallel (from parallel_min_samples kernel samples, `samples` per row): x_k = cos theta_k, the angle from the
+// distance to the nearer edge (the map is odd: c_k' = -c_k is at -x_k).
 template <class Visit>
-void for_mirrored_points(const EdgeMap& map, const std::vector<double>& c, const Visit& visit) {
+void for_mirrored_points(const EdgeMap& map, const std::vector<double>& c, int samples, const Visit& visit) {
     const std::vector<std::pair<int, int>> pairs = mirrored_pairs(c);
     const int count = static_cast<int>(pairs.size());
-#pragma omp parallel for schedule(dynamic, 2) if (static_cast<int>(c.size()) >= detail::parallel_min_row_n)
+    const bool parallel = static_cast<int>(c.size()) >= detail::parallel_min_row_n ||
+                          static_cast<double>(c.size()) * samples >= detail::parallel_min_samples;
+#pragma omp parallel for schedule(dynamic, 2) if (parallel)
     for (int i = 0; i < count; ++i) {
         const auto [k, partner] = pairs[i];
         visit(0.5 * M_PI * (c[k] >= 0 ? map.one_minus_h(c[k]) : 2.0 - map.one_plus_h(c[k])), k, partner);
@@ -568,15 +577,16 @@ Eigen::MatrixXd fine_rows_on_mapped_nodes(const EdgeMap& map, const std::vector<
     const std::vector<double> xf = chebyshev_nodes(m);
     Eigen::MatrixXd C(m, rows);  // column k: the samples of row k
     detail::advise_huge_pages(C.data(), C.size());
-    for_mirrored_points(map, c, [&](double theta, int k, int partner) {
+    for_mirrored_points(map, c, m, [&](double theta, int k, int partner) {
         fill(theta, xf, RowPair{C.col(k).data(), partner >= 0 ? C.col(partner).data() : nullptr});
     });
     // In fixed blocks of rows, each a single-threaded product: the result does not depend on the thread count
-    // (one multi-threaded product differed at rounding level between 1 and 2 threads, measured).
-    constexpr int block = 32;
+    // (one multi-threaded product differed at rounding level between 1 and 2 threads, measured). 128 rows: each call
+    // packs all of I (m x n, 32 MB at m = 16384, n = 256).
+    constexpr int block = 128;
     const bool blas = static_cast<double>(rows) * m * I.cols() >= blas_min_product;
     Eigen::MatrixXd A(rows, I.cols());
-#pragma omp parallel for schedule(dynamic, 1) if (rows >= detail::parallel_min_row_n)
+#pragma omp parallel for schedule(dynamic, 1) if (parallel_product(rows, m, I.cols()))
     for (int k0 = 0; k0 < rows; k0 += block) {
         const int b = std::min(block, rows - k0);
         detail::product_transposed(1.0 / m, C.middleCols(k0, b), I, A.middleRows(k0, b), blas);
@@ -650,7 +660,7 @@ Eigen::MatrixXd split_rows_product(SplitRows& s, const Eigen::MatrixXd& P, const
     const int rows = static_cast<int>(s.smooth.cols()), m = static_cast<int>(I.rows());
     constexpr int smooth_block = 128, block = 16;
     Eigen::MatrixXd A(rows, I.cols());
-#pragma omp parallel for schedule(dynamic, 1) if (rows >= detail::parallel_min_row_n)
+#pragma omp parallel for schedule(dynamic, 1) if (parallel_product(rows, P.rows(), I.cols()))
     for (int k0 = 0; k0 < rows; k0 += smooth_block) {
         const int b = std::min(smooth_block, rows - k0);
         detail::product_transposed(1.0 / m, s.smooth.middleCols(k0, b), P, A.middleRows(k0, b), blas);
@@ -680,7 +690,7 @@ Eigen::MatrixXd split_rows_on_mapped_nodes(const KernelTable& kernel, double l, 
     SplitRows s{Eigen::MatrixXd(coarse, count), Eigen::MatrixXd(m, count), std::vector<int>(count), std::vector<int>(count)};
     detail::advise_huge_pages(s.window.data(), s.window.size());
     const std::vector<double> xf = chebyshev_nodes(m);
-    for_mirrored_points(map, c, [&](double theta, int k, int partner) {
+    for_mirrored_points(map, c, coarse, [&](double theta, int k, int partner) {
         split_windowed_row_samples<derivative>(kernel, l, theta, xf, reach, k, partner, s);
     });
     return split_rows_product(s, *upsampled_lobatto_interpolation(n, map.beta, m, coarse), I,

@@ -23,6 +23,14 @@ inline constexpr int parallel_min_lookup_n = 512;
 inline constexpr int parallel_min_element_n = 1024;
 // Fine-grid rows (M lookups and two FFTs per row) and the G_mn FFT batches (q).
 inline constexpr int parallel_min_row_n = 512;
+// Loops sized by their work rather than n: rows that each sample the kernel at hundreds to thousands of fine points
+// (the sine-mapped windowed rows: 383 rows x 4800 samples at N = 256, mu = 0.03; x 16384 at kl/mu = 1e5) and their
+// products. From parallel_min_samples samples (~30 ms of one thread) or parallel_min_multiply_adds in a region, two
+// threads: a region that long outweighs a wake-up and a descheduled worker's wait at the barrier (a time slice, a few
+// ms, under load). Measured (bench_parallel BM_SolveHardThreads/C/T, min of 5 interleaved, ms, T = 1 / default): idle
+// 109 / 75, 318 / 188, 138 / 89; beside one busy process 109 / 89, 318 / 255, 137 / 107; beside two 157 / 119, 514 / 340,
+// 201 / 147.
+inline constexpr double parallel_min_samples = 1048576.0, parallel_min_multiply_adds = 1e9;
 // Parameter-free sine-map builds (Legendre moments, extended-precision corrections; O(n^2)-O(n^3),
 // built once per (n, beta) and cached): 30 ms at n = 128 already, far above a wake-up.
 inline constexpr int parallel_min_build_n = 128;
