@@ -10,6 +10,12 @@
 #include "spectral/bases/gauss_rules.hpp"
 #include "spectral/bases/windowed_log.hpp"
 
+#include <gsl/gsl_integration.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <utility>
+
 using namespace punchkit;
 
 namespace {
@@ -145,4 +151,40 @@ TEST(WindowedLog, RowWithSupportIsTheFullRow) {
             EXPECT_GT(nonzero, 0);
         }
     }
+}
+
+// Gauss–Legendre (Newton in long double) against GSL's precomputed tables (gsl_integration_glfixed: n = 2 ... 20, 32, 64,
+// 96, 100, 128, 256, 512, 1024; its other orders are computed less accurately: weights off by 1e-9 ... 5e-7 at n = 191
+// ... 1000, against mpmath), to an ulp in the nodes and 2e-14 in the weights; and exactness at n = 383 (the parabolic
+// punch's collocation points at N = 256): the rule integrates P_j P_k exactly for j + k <= 2n - 1.
+TEST(GaussRules, LegendreMatchesGslsTables) {
+    double worst_node = 0.0, worst_weight = 0.0;
+    for (int n : {2, 3, 8, 20, 32, 64, 96, 100, 128, 256, 512, 1024}) {
+        const QuadratureRule& r = gauss_legendre(n);
+        ASSERT_EQ(static_cast<int>(r.node.size()), n);
+        gsl_integration_glfixed_table* t = gsl_integration_glfixed_table_alloc(n);
+        std::vector<std::pair<double, double>> ref(n);
+        for (int i = 0; i < n; ++i) gsl_integration_glfixed_point(-1.0, 1.0, i, &ref[i].first, &ref[i].second, t);
+        gsl_integration_glfixed_table_free(t);
+        std::sort(ref.begin(), ref.end());
+        for (int i = 0; i < n; ++i) {
+            EXPECT_LT(r.node[i], i + 1 < n ? r.node[i + 1] : 2.0) << n;  // ascending
+            worst_node = std::max(worst_node, std::fabs(r.node[i] - ref[i].first));
+            worst_weight = std::max(worst_weight, std::fabs(r.weight[i] / ref[i].second - 1.0));
+        }
+    }
+    std::printf("Gauss-Legendre against GSL: nodes %.1e, weights %.1e (relative)\n", worst_node, worst_weight);
+    EXPECT_LT(worst_node, 1e-15);
+    EXPECT_LT(worst_weight, 2e-14);  // measured 8.0e-15: n = 1024's edge weight (its node's theta to ~1e-14 relative)
+    const int n = 383;
+    const QuadratureRule& r = gauss_legendre(n);
+    double worst = 0.0;
+    for (int j : {0, 1, 50, 200, 382})
+        for (int k : {0, 3, 100, 383}) {
+            if (j + k > 2 * n - 1) continue;
+            double s = 0.0;
+            for (int i = 0; i < n; ++i) s += r.weight[i] * std::legendre(j, r.node[i]) * std::legendre(k, r.node[i]);
+            worst = std::max(worst, std::fabs(s - (j == k ? 2.0 / (2 * j + 1) : 0.0)));
+        }
+    EXPECT_LT(worst, 1e-13) << "orthogonality of P_j, P_k";
 }

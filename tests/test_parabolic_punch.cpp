@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <cstring>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -502,8 +503,8 @@ TEST(ParabolicPunch, ThinSlowCornerEstimateCoversTheScatterOverN) {
     // eps = mu = 0.01, kl = 1e3 (kl/mu = 1e5, the box's corner): the sine-mapped solutions stop converging at the
     // rounding of gamma and e (no reference resolves them further: Chebyshev nodes still move by 1e-10 from n = 2048
     // to 4096). The estimate at n = 512 must cover the scatter of the solutions around it (measured 2.2e-12 over
-    // n = 448 ... 1024; 3.1e-12 over 448 ... 544), not only its own change from n/2 (8.7e-13 there, before the floor
-    // 5e-16/(eps mu) of estimate_floors).
+    // n = 448 ... 1024; 3.1e-12 over 448 ... 544), not only its own change from n/2 (8.7e-13 there, before the slow-motion
+    // floor of estimate_floors; that floor is now set by the noise of last-bit input changes, 2e-9 here, test below).
     const KernelTable k({1.8, 0.01, 0.01, 1000});
     const ParabolicPunchSolution s = solve_parabolic_punch(k, {.n = 512});
     ASSERT_STREQ(s.scheme, "sine-mapped");
@@ -515,4 +516,38 @@ TEST(ParabolicPunch, ThinSlowCornerEstimateCoversTheScatterOverN) {
     }
     std::printf("  eps = mu = 0.01, kl = 1e3, n = 512: estimate %.1e, scatter over n = 448 ... 544 %.1e\n", s.error_estimate, scatter);
     EXPECT_GE(s.error_estimate, scatter);
+}
+
+namespace {
+// The largest change of a, gamma, e (the estimate's measures) at n = 256 when kl moves by one or two ulps, and the
+// solution at kl itself (with its estimate).
+std::pair<ParabolicPunchSolution, double> last_bit_spread(double eps, double mu, double kl) {
+    ParabolicPunchSolution s = solve_parabolic_punch(KernelTable({1.8, eps, mu, kl}), {.n = 256});
+    auto rel = [&](double x, double y) { return std::fabs(x - y) / std::max(std::fabs(y), 1e-3 * s.a); };
+    double spread = 0.0;
+    for (double k : {std::nextafter(kl, 2 * kl), std::nextafter(kl, 0.0), std::nextafter(std::nextafter(kl, 2 * kl), 2 * kl),
+                     std::nextafter(std::nextafter(kl, 0.0), 0.0)}) {
+        const ParabolicPunchSolution o = solve_parabolic_punch(KernelTable({1.8, eps, mu, k}), {.n = 256, .error_estimate = false});
+        spread = std::max({spread, std::fabs(o.a / s.a - 1), rel(o.gamma, s.gamma), rel(o.e, s.e)});
+    }
+    std::printf("  eps = %g, mu = %g, kl = %g +- 2 ulps, n = 256 (%s): estimate %.1e, spread %.1e\n", eps, mu, kl, s.scheme,
+                s.error_estimate, spread);
+    return {std::move(s), spread};
+}
+}  // namespace
+
+// In slow motion the solutions carry rounding noise that is nearly the same at every n, so the changes over n do not
+// see it: kl moved by an ulp or two must not move a, gamma, e by more than the estimate (and the estimate not be far
+// above it: issue 13, target 4). Sine-mapped, eps = 0.1, mu = 0.03, kl = 1e3: spread ~1e-12 ... 4e-12, the estimate
+// 4.8e-13 before the floor 1.5e-15/(min(eps, 1) mu^2) of estimate_floors (1.7e-11 with it). Chebyshev nodes (the
+// windowed split), eps = 0.01, mu = 0.2, kl = 10: spread ~9e-13, the estimate 4.1e-13 before the floor 6e-15/(min(eps, 1)
+// mu) (3e-12 with it; against Chebyshev nodes at N = 2048 it erred 2.5e-12, the reference's own noise included).
+TEST(ParabolicPunch, EstimateCoversTheNoiseOfLastBitChangesInSlowMotion) {
+    for (auto [eps, mu, kl, scheme] : {std::tuple{0.1, 0.03, 1e3, "sine-mapped"}, std::tuple{0.01, 0.2, 10.0, "windowed"}}) {
+        const auto [s, spread] = last_bit_spread(eps, mu, kl);
+        EXPECT_STREQ(s.scheme, scheme);
+        EXPECT_GT(spread, 0.0);
+        EXPECT_GE(s.error_estimate, spread) << "eps " << eps << " mu " << mu;
+        EXPECT_LE(s.error_estimate, 100.0 * std::max(spread, 1e-14)) << "eps " << eps << " mu " << mu;
+    }
 }

@@ -55,14 +55,28 @@ struct EstimateFloors {
     double values;  // a, gamma, e
     double g;       // g (0 when g is not computed)
 };
-// Thin layers in slow motion on sine-mapped nodes (a term with mu < 1) add 5e-16/(eps mu), empirical: at kl = 1e3
-// the solutions at n = 448 ... 1024 scatter in gamma and e by up to 3.1e-12 from n = 512 at eps = mu = 0.01 (where the
-// change from n/2 at n = 512 was 8.7e-13), 8.4e-13 at eps = 0.0316, mu = 0.01, and 5e-15 at eps = 0.25, mu = 0.1,
-// kl = 1e4 (measured; a floor in kl/mu alone would have put 2.5e-12 on the last).
+// Slow motion on sine-mapped nodes (a term with mu < 1) adds slow_motion_noise/(min(eps, 1) mu^2): the rounding noise
+// of the derivative rows, which the changes over n do not see (it is a function of the input's bits, nearly the same at
+// every n). Measured at N = 256, kappa = 1.8, kl = 1e3 (and 10), as the spread of a, gamma, e, g (the estimate's
+// measures) over kl moved by 1 ... 6 ulps (5 to 13 solves): 4.3e-10 at eps = mu = 0.01 (its estimate was 5e-12),
+// 4.0e-11 at eps = 0.01, mu = 0.03, 3.3e-12 at mu = 0.1, 2.1e-13 at 0.316; 2.4e-11, 1.8e-12, 1.8e-13 at eps = 0.25 and
+// mu = 0.01, 0.03, 0.1; 8.4e-12, 6.1e-13, 5.8e-14 at eps = 1; 4.0e-13 at eps = 3.16, mu = 0.03: (3 ... 8.4)e-16 times
+// 1/(min(eps, 1) mu^2), so 1.5e-15 covers each with a margin of 1.8 or more (test
+// ParabolicPunch.EstimateCoversTheNoiseOfLastBitChangesInSlowMotion). The flat punch's rows scatter by 1e-14 there.
+// The windowed split on Chebyshev nodes (the automatic choice at N = 256 for kl/mu up to ~100) has its own, smaller
+// noise, 6e-15/(min(eps, 1) mu): spreads (7 solves, kl = 10 and 100 moved by 1 ... 3 ulps) 2.1e-12, 8.8e-13, 8.1e-13,
+// 4.8e-13 at eps = 0.01, mu = 0.1, 0.2, 0.316, 0.5 (kl = 10; its estimates 3.9e-13 ... 4.9e-13), 3.4e-12 at mu = 0.1,
+// kl = 100, 5.4e-13 at eps = 0.0316, mu = 0.1, 1.5e-13 at eps = 0.1: (1.3 ... 3.4)e-15 times 1/(min(eps, 1) mu).
+constexpr double slow_motion_noise = 1.5e-15, windowed_chebyshev_noise = 6e-15;
 EstimateFloors estimate_floors(const ParabolicPunchSolution& s) {
-    const bool mapped = std::string_view(s.scheme) == "sine-mapped";
-    const double mu = s.parameters.smallest_mu(), slow = mapped && mu < 1.0 ? 5e-16 / (s.parameters.eps * mu) : 0.0;
-    const double kl_floor = mapped ? std::max(5e-17 * (1.0 + s.parameters.total_kl()), slow) : 0.0;
+    const std::string_view scheme = s.scheme;
+    const bool mapped = scheme == "sine-mapped", windowed = scheme.find("windowed") != std::string_view::npos;
+    const double mu = s.parameters.smallest_mu(), eps = std::min(s.parameters.eps, 1.0);
+    const double slow = mu >= 1.0 ? 0.0
+                        : mapped  ? slow_motion_noise / (eps * mu * mu)
+                        : windowed ? windowed_chebyshev_noise / (eps * mu)
+                                   : 0.0;
+    const double kl_floor = std::max(mapped ? 5e-17 * (1.0 + s.parameters.total_kl()) : 0.0, slow);
     const double values = std::max(parabolic_rounding_floor, kl_floor), log_2eps = std::fabs(std::log(2.0 * s.parameters.eps));
     if (std::isnan(s.g)) return {values, 0.0};
     const double scale = M_PI * std::fabs(s.a * s.g);  // g = 0: no relative accuracy at all

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <mutex>
+#include <utility>
 
 namespace punchkit {
 namespace {
@@ -33,21 +34,45 @@ const QuadratureRule& cached(std::map<int, QuadratureRule>& cache, int n, Make m
     return it->second;
 }
 
+// P_n(x) and P_{n-1}(x) by the three-term recurrence, in long double.
+std::pair<long double, long double> legendre_pair(int n, long double x) {
+    long double p = 1.0L, q = 0.0L;  // P_j, P_{j-1}
+    for (int j = 1; j <= n; ++j) {
+        const long double next = ((2.0L * j - 1.0L) * x * p - (j - 1.0L) * q) / j;
+        q = p, p = next;
+    }
+    return {p, q};
+}
+
 }  // namespace
 
+// Newton's method on P_n(cos theta) in theta, in long double, from theta_k = pi (k + 3/4)/(n + 1/2) (Tricomi): with
+// theta, 1 - x^2 = sin^2 theta carries no cancellation at the edges, and w = 2/((1 - x^2) P_n'^2) with
+// P_n' = n (P_{n-1} - x P_n)/sin^2 theta (the x P_n term keeps the weight insensitive to the node's last bits).
+// O(n^2): Golub–Welsch with Eigen's dense eigensolver was O(n^3) (44 ms at n = 383, set up once per N by the parabolic
+// punch's sine-mapped rows) and less accurate (weights off by 2e-11 at n = 256, 1e-10 at 512; nodes by 3e-15). Against
+// GSL's precomputed tables: nodes to 1.1e-16, weights to 8e-15 (test GaussRules.LegendreMatchesGslsTables).
 const QuadratureRule& gauss_legendre(int n) {
     static std::map<int, QuadratureRule> cache;
     return cached(cache, n, [](int m) {
-        Eigen::VectorXd d = Eigen::VectorXd::Zero(m), o(m > 1 ? m - 1 : 0);
-        for (int i = 1; i < m; ++i) o(i - 1) = i / std::sqrt(4.0 * i * i - 1.0);
-        QuadratureRule r = golub_welsch(d, o, 2.0);
-        for (int i = 0; i < m / 2; ++i) {  // enforce exact symmetry
-            const double x = 0.5 * (r.node[m - 1 - i] - r.node[i]);
-            const double w = 0.5 * (r.weight[i] + r.weight[m - 1 - i]);
-            r.node[i] = -x, r.node[m - 1 - i] = x;
-            r.weight[i] = r.weight[m - 1 - i] = w;
+        QuadratureRule r{std::vector<double>(m), std::vector<double>(m)};
+        const long double pi = 3.141592653589793238462643383279502884L;
+        for (int k = 0; k < (m + 1) / 2; ++k) {
+            long double theta = pi * (k + 0.75L) / (m + 0.5L);
+            for (int it = 0; it < 100; ++it) {
+                const long double x = std::cos(theta), s = std::sin(theta);
+                const auto [p, q] = legendre_pair(m, x);
+                const long double step = p * s / (m * (q - x * p));  // P_n / (sin theta P_n'(x))
+                theta += step;
+                if (std::fabs(step) <= 1e-18L * theta) break;
+            }
+            const long double c = std::cos(theta), s = std::sin(theta);
+            const auto [p, q] = legendre_pair(m, c);
+            const long double d = m * (q - c * p);  // sin^2 theta P_n'(x)
+            const double x = 2 * k + 1 == m ? 0.0 : static_cast<double>(c);
+            r.node[k] = -x, r.node[m - 1 - k] = x;
+            r.weight[k] = r.weight[m - 1 - k] = static_cast<double>(2.0L * s * s / (d * d));
         }
-        if (m % 2) r.node[m / 2] = 0.0;
         return r;
     });
 }

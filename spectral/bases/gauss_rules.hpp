@@ -1,6 +1,6 @@
 #pragma once
 /// \file gauss_rules.hpp
-/// Gauss quadrature rules by the Golub–Welsch eigenvalue method (Eigen).
+/// Gauss quadrature rules: Legendre by Newton's method in long double, Laguerre by the Golub–Welsch eigenvalue method (Eigen).
 #include <vector>
 
 namespace punchkit {
