@@ -134,8 +134,9 @@ TEST(Chebyshev, TransposedUpsamplingIsTheAdjoint) {
     }
 }
 
-// A windowed log row with its support given (h evaluated only where the window can be non-zero) is the full row bit
-// for bit: outside, h = chi(w/mu) e^{w/mu} vanishes exactly (|w/mu| > 3).
+// A windowed log row with its support given (h evaluated only where the window can be non-zero) equals the full row
+// value for value (outside the support +0 where the full row has -0 for negative log weights): there h = chi(w/mu) e^{w/mu}
+// vanishes exactly (|w/mu| > 3).
 TEST(WindowedLog, RowWithSupportIsTheFullRow) {
     for (double mu : {0.5, 0.1, 0.013}) {
         WindowedLogRow full(1024), windowed(1024);
@@ -155,7 +156,7 @@ TEST(WindowedLog, RowWithSupportIsTheFullRow) {
 
 // Gauss–Legendre (Newton in long double) against GSL's precomputed tables (gsl_integration_glfixed: n = 2 ... 20, 32, 64,
 // 96, 100, 128, 256, 512, 1024; its other orders are computed less accurately: weights off by 1e-9 ... 5e-7 at n = 191
-// ... 1000, against mpmath), to an ulp in the nodes and 2e-14 in the weights; and exactness at n = 383 (the parabolic
+// ... 1000, against mpmath), to an ulp in the nodes and 1e-14 in the weights; and exactness at n = 383 (the parabolic
 // punch's collocation points at N = 256): the rule integrates P_j P_k exactly for j + k <= 2n - 1.
 TEST(GaussRules, LegendreMatchesGslsTables) {
     double worst_node = 0.0, worst_weight = 0.0;
@@ -175,7 +176,7 @@ TEST(GaussRules, LegendreMatchesGslsTables) {
     }
     std::printf("Gauss-Legendre against GSL: nodes %.1e, weights %.1e (relative)\n", worst_node, worst_weight);
     EXPECT_LT(worst_node, 1e-15);
-    EXPECT_LT(worst_weight, 2e-14);  // measured 8.0e-15: n = 1024's edge weight (its node's theta to ~1e-14 relative)
+    EXPECT_LT(worst_weight, 1e-14);  // measured 2.7e-15 (the edge weights: theta known to ~eps/sin theta there)
     const int n = 383;
     const QuadratureRule& r = gauss_legendre(n);
     double worst = 0.0;

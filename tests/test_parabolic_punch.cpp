@@ -504,7 +504,7 @@ TEST(ParabolicPunch, ThinSlowCornerEstimateCoversTheScatterOverN) {
     // rounding of gamma and e (no reference resolves them further: Chebyshev nodes still move by 1e-10 from n = 2048
     // to 4096). The estimate at n = 512 must cover the scatter of the solutions around it (measured 2.2e-12 over
     // n = 448 ... 1024; 3.1e-12 over 448 ... 544), not only its own change from n/2 (8.7e-13 there, before the slow-motion
-    // floor of estimate_floors; that floor is now set by the noise of last-bit input changes, 2e-9 here, test below).
+    // floor of estimate_floors; that floor is now set by the noise of last-bit input changes, 1.5e-9 here, test below).
     const KernelTable k({1.8, 0.01, 0.01, 1000});
     const ParabolicPunchSolution s = solve_parabolic_punch(k, {.n = 512});
     ASSERT_STREQ(s.scheme, "sine-mapped");

@@ -63,7 +63,7 @@ TEST(ProcessState, FftwPlansUseTheHostsPlannerLock) {
 }
 
 TEST(ProcessState, FineGridProductsLeaveTheThreadCountsAsFound) {
-    // The sine-mapped fine-grid product runs dgemm on one thread (the solves at N <= 256 start no OpenMP worker):
+    // The sine-mapped fine-grid product runs dgemm on one thread per block of rows (blocks fixed, whatever the threads):
     // the host's OpenMP count and OpenBLAS's own are as before the call, and the product is the product.
     const int k = 4096, r = 32, c = 256;
     const Eigen::MatrixXd a = Eigen::MatrixXd::Random(k, 64), b = Eigen::MatrixXd::Random(k, c);
@@ -90,18 +90,20 @@ TEST(ProcessState, FineGridProductsLeaveTheThreadCountsAsFound) {
 }
 
 TEST(ProcessState, WorkSizedParallelRegionsGiveTheSameBitsOnOneAndTwoThreads) {
-    // kl/mu = 1e5 at N = 128: the sine-mapped windowed rows sample the kernel at 12288 (flat) and 16384 (derivative
-    // rows) fine points each, above parallel_min_samples: with two threads those loops and their products run in
-    // parallel (fixed blocks of rows), with one not. The solutions must agree bit for bit.
+    // kl/mu = 1e5: the sine-mapped windowed rows sample the kernel at 12288 (flat, N = 128) and 16384 (derivative rows,
+    // N = 256) fine points each, above parallel_min_samples, and the parabolic rows' product (383 x 16384 x 256) is above
+    // parallel_min_multiply_adds: with two threads those loops run in parallel (fixed blocks of rows), with one not. Two
+    // threads first (the shared set-ups are built there). The solutions must agree bit for bit.
     const KernelTable k({1.8, 0.25, 0.1, 1e4});
+    const int host_threads = omp_get_max_threads();
     auto solve = [&](int threads) {
         omp_set_num_threads(threads);
         const FlatPunchSolution f = solve_flat_punch(k, {.n = 128, .error_estimate = false});
-        const ParabolicPunchSolution p = solve_parabolic_punch(k, {.n = 128, .error_estimate = false});
+        const ParabolicPunchSolution p = solve_parabolic_punch(k, {.n = 256, .error_estimate = false});
         return std::vector<double>{f.P_per_g, f.e_over_a, p.a, p.gamma, p.e, p.g};
     };
-    const std::vector<double> one = solve(1), two = solve(2);
-    omp_set_num_threads(2);
+    const std::vector<double> two = solve(2), one = solve(1);
+    omp_set_num_threads(host_threads);
     for (std::size_t i = 0; i < one.size(); ++i) {
         EXPECT_TRUE(std::isfinite(one[i])) << i;
         EXPECT_EQ(std::memcmp(&one[i], &two[i], sizeof(double)), 0) << i << ": " << one[i] << " vs " << two[i];

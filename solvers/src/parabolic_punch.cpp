@@ -63,6 +63,8 @@ struct EstimateFloors {
 // mu = 0.01, 0.03, 0.1; 8.4e-12, 6.1e-13, 5.8e-14 at eps = 1; 4.0e-13 at eps = 3.16, mu = 0.03: (3 ... 8.4)e-16 times
 // 1/(min(eps, 1) mu^2), so 1.5e-15 covers each with a margin of 1.8 or more (test
 // ParabolicPunch.EstimateCoversTheNoiseOfLastBitChangesInSlowMotion). The flat punch's rows scatter by 1e-14 there.
+// Not measured: kl below 10, retardation spectra (they take their smallest mu: conservative for a weak fast term),
+// forced Chebyshev nodes below mu = 1/32, the paper variant (no floor: its estimates are algebraic, far above).
 // The windowed split on Chebyshev nodes (the automatic choice at N = 256 for kl/mu up to ~100) has its own, smaller
 // noise, 6e-15/(min(eps, 1) mu): spreads (7 solves, kl = 10 and 100 moved by 1 ... 3 ulps) 2.1e-12, 8.8e-13, 8.1e-13,
 // 4.8e-13 at eps = 0.01, mu = 0.1, 0.2, 0.316, 0.5 (kl = 10; its estimates 3.9e-13 ... 4.9e-13), 3.4e-12 at mu = 0.1,

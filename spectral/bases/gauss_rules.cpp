@@ -1,6 +1,8 @@
 #include "spectral/bases/gauss_rules.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -51,7 +53,7 @@ std::pair<long double, long double> legendre_pair(int n, long double x) {
 // P_n' = n (P_{n-1} - x P_n)/sin^2 theta (the x P_n term keeps the weight insensitive to the node's last bits).
 // O(n^2): Golub–Welsch with Eigen's dense eigensolver was O(n^3) (44 ms at n = 383, set up once per N by the parabolic
 // punch's sine-mapped rows) and less accurate (weights off by 2e-11 at n = 256, 1e-10 at 512; nodes by 3e-15). Against
-// GSL's precomputed tables: nodes to 1.1e-16, weights to 8e-15 (test GaussRules.LegendreMatchesGslsTables).
+// GSL's precomputed tables: nodes to 1.1e-16, weights to 2.7e-15 (test GaussRules.LegendreMatchesGslsTables).
 const QuadratureRule& gauss_legendre(int n) {
     static std::map<int, QuadratureRule> cache;
     return cached(cache, n, [](int m) {
@@ -59,12 +61,12 @@ const QuadratureRule& gauss_legendre(int n) {
         const long double pi = 3.141592653589793238462643383279502884L;
         for (int k = 0; k < (m + 1) / 2; ++k) {
             long double theta = pi * (k + 0.75L) / (m + 0.5L);
-            for (int it = 0; it < 100; ++it) {
+            for (int it = 0; it < 20; ++it) {  // quadratic: 4-6 steps; near the edges theta is known to ~eps/sin theta only
                 const long double x = std::cos(theta), s = std::sin(theta);
                 const auto [p, q] = legendre_pair(m, x);
                 const long double step = p * s / (m * (q - x * p));  // P_n / (sin theta P_n'(x))
                 theta += step;
-                if (std::fabs(step) <= 1e-18L * theta) break;
+                if (std::fabs(step) <= 4.0L * LDBL_EPSILON * std::max(theta, 1.0L / s)) break;
             }
             const long double c = std::cos(theta), s = std::sin(theta);
             const auto [p, q] = legendre_pair(m, c);

@@ -12,9 +12,10 @@
 //   sine-mapped assembly (kl/mu = 1e4)    N = 128: 18616/1651, 256: 8804/4347, 1024: 79473/60762
 // Under that load two threads lost at every size: a parallel region waits at its barrier for a worker
 // the scheduler has not run yet. On a machine with a free core they win once a region holds a few ms
-// of work (README "Performance"); the thresholds keep every loop of a solve at N <= 256 on one thread
-// (the target: at N <= 256 the default never slower than one thread, with and without load) and
-// parallelize the large systems, where a region's work (>= 10 ms) dwarfs a wake-up.
+// of work (README "Performance"); the thresholds keep the loops of a solve at N <= 256 on one thread
+// (the target: at N <= 256 the default never slower than one thread, with and without load) but for the
+// work-sized regions below (tens of ms each, round 9), and parallelize the large systems, where a region's work
+// (>= 10 ms) dwarfs a wake-up.
 namespace punchkit::detail {
 
 // n^2 (or n x rows) kernel-table lookups: collocation matrices, sine-mapped matrices, G_mn samples (q).
