@@ -23,15 +23,12 @@
 #include "spectral/bases/mapped_derivative_rows.hpp"
 #include "spectral/bases/mapped_log_matrix.hpp"
 #include "spectral/bases/windowed_log.hpp"
+#include "spectral/detail/fft_sizes.hpp"
 
 namespace punchkit {
 
 namespace {
-int power_of_two_at_least(double m) {  // at most 2^30 (callers cap their sizes far below; no int overflow)
-    int p = 64;
-    while (p < m && p < (1 << 30)) p *= 2;
-    return p;
-}
+using detail::power_of_two_at_least;
 // The least 2^k {1, 5/4, 3/2, 7/4} (k >= 6) >= m: FFT-friendly (FFTW's codelets for 5 and 7), few distinct sizes for the
 // caches keyed by it, at most 25% above m (a power of two: up to 100%, and the fine grid's cost is linear in it).
 int quarter_octave_at_least(double m) {
@@ -552,6 +549,21 @@ bool parallel_product(Eigen::Index rows, Eigen::Index inner, Eigen::Index cols) 
            static_cast<double>(rows) * static_cast<double>(inner) * static_cast<double>(cols) >= detail::parallel_min_multiply_adds;
 }
 
+// A = alpha X^T Y (column k of X: row k's samples) in fixed blocks of 128 rows, each a single-threaded product: the
+// result does not depend on the thread count (one multi-threaded product differed at rounding level between 1 and 2
+// threads, measured). 128 rows: each call packs all of Y (32 MB at 16384 x 256).
+Eigen::MatrixXd blocked_product_transposed(double alpha, const Eigen::MatrixXd& X, const Eigen::MatrixXd& Y, bool blas) {
+    constexpr int block = 128;
+    const int rows = static_cast<int>(X.cols());
+    Eigen::MatrixXd A(rows, Y.cols());
+#pragma omp parallel for schedule(dynamic, 1) if (parallel_product(rows, Y.rows(), Y.cols()))
+    for (int k0 = 0; k0 < rows; k0 += block) {
+        const int b = std::min(block, rows - k0);
+        detail::product_transposed(alpha, X.middleCols(k0, b), Y, A.middleRows(k0, b), blas);
+    }
+    return A;
+}
+
 // visit(theta_k, k, k') for the points c_k of the map with their mirror images k' (mirrored_pairs; -1: none), in
 // parallel (from parallel_min_samples kernel samples, `samples` per row): x_k = cos theta_k, the angle from the
 // distance to the nearer edge (the map is odd: c_k' = -c_k is at -x_k).
@@ -580,18 +592,7 @@ Eigen::MatrixXd fine_rows_on_mapped_nodes(const EdgeMap& map, const std::vector<
     for_mirrored_points(map, c, m, [&](double theta, int k, int partner) {
         fill(theta, xf, RowPair{C.col(k).data(), partner >= 0 ? C.col(partner).data() : nullptr});
     });
-    // In fixed blocks of rows, each a single-threaded product: the result does not depend on the thread count
-    // (one multi-threaded product differed at rounding level between 1 and 2 threads, measured). 128 rows: each call
-    // packs all of I (m x n, 32 MB at m = 16384, n = 256).
-    constexpr int block = 128;
-    const bool blas = static_cast<double>(rows) * m * I.cols() >= blas_min_product;
-    Eigen::MatrixXd A(rows, I.cols());
-#pragma omp parallel for schedule(dynamic, 1) if (parallel_product(rows, m, I.cols()))
-    for (int k0 = 0; k0 < rows; k0 += block) {
-        const int b = std::min(block, rows - k0);
-        detail::product_transposed(1.0 / m, C.middleCols(k0, b), I, A.middleRows(k0, b), blas);
-    }
-    return A;
+    return blocked_product_transposed(1.0 / m, C, I, static_cast<double>(rows) * m * I.cols() >= blas_min_product);
 }
 
 // The fine indices [first, end) of the zeros x_q = cos(pi (q + 1/2)/m) (descending) with |x_q - x| <= d, and a point
@@ -654,17 +655,12 @@ void split_windowed_row_samples(const KernelTable& kernel, double l, double thet
 }
 
 // (1/m)[S^T P + W^T I] in blocks of rows (each single-threaded: the result does not depend on the thread count). The
-// smooth part in blocks of 128 rows (a dgemm packs all of P, coarse x n, per call: with 16 rows the packing cost 1/3
-// of the product), the window's in blocks of 16 over the union of the block's windows (zeros between).
+// smooth part as blocked_product_transposed (with 16 rows a call, the packing of P had cost 1/3 of the product), the
+// window's in blocks of 16 over the union of the block's windows (zeros between).
 Eigen::MatrixXd split_rows_product(SplitRows& s, const Eigen::MatrixXd& P, const Eigen::MatrixXd& I, bool blas) {
     const int rows = static_cast<int>(s.smooth.cols()), m = static_cast<int>(I.rows());
-    constexpr int smooth_block = 128, block = 16;
-    Eigen::MatrixXd A(rows, I.cols());
-#pragma omp parallel for schedule(dynamic, 1) if (parallel_product(rows, P.rows(), I.cols()))
-    for (int k0 = 0; k0 < rows; k0 += smooth_block) {
-        const int b = std::min(smooth_block, rows - k0);
-        detail::product_transposed(1.0 / m, s.smooth.middleCols(k0, b), P, A.middleRows(k0, b), blas);
-    }
+    constexpr int block = 16;
+    Eigen::MatrixXd A = blocked_product_transposed(1.0 / m, s.smooth, P, blas);
 #pragma omp parallel for schedule(dynamic, 1) if (rows >= detail::parallel_min_row_n)
     for (int k0 = 0; k0 < rows; k0 += block) {
         const int b = std::min(block, rows - k0);

@@ -52,9 +52,9 @@ Eigen::MatrixXd windowed_system_matrix(const KernelTable& kernel, int n) {
     const PairKernelRow hw = [&kernel, k, log_mu, mu = p.mu](int, const double* abs_w, int count, KernelTable::Pair* out) {
         kernel.G_pairs(abs_w, count, out);  // a row at a time: the lookups and F4 recurrences interleaved
         for (int t = 0; t < count; ++t) {
-            const double d = abs_w[t], l = d == 0.0 ? 0.0 : std::log(d);
-            out[t].plus += d == 0.0 ? k * log_mu : k * ((windowed_exp(d / mu) - 1) * l + log_mu);
-            out[t].minus += d == 0.0 ? k * log_mu : k * ((windowed_exp(-d / mu) - 1) * l + log_mu);
+            const double d = abs_w[t], l = d == 0.0 ? 0.0 : std::log(d);  // at d = 0: (e - 1) l = 0
+            out[t].plus += k * (d == 0.0 ? log_mu : (windowed_exp(d / mu) - 1) * l + log_mu);
+            out[t].minus += k * (d == 0.0 ? log_mu : (windowed_exp(-d / mu) - 1) * l + log_mu);
         }
     };
     Eigen::MatrixXd M = kernel_coefficient_matrix(hw, n + 1, n, Q) / M_PI;
@@ -254,9 +254,9 @@ double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::Vec
             }
         }
         WindowedLogRow fine(windowed_log_size(p, n));
-        auto h2 = [mu = p.mu](double w) { return windowed_expm1(w / mu); };
+        auto h2_reflected = [mu = p.mu](double w) { return windowed_expm1(-w / mu); };
         for (int j = 0; j < q; ++j) {
-            const std::vector<double>& c = fine.row(th[j], [&](double w) { return h2(-w); }, log_window_support * p.mu);
+            const std::vector<double>& c = fine.row(th[j], h2_reflected, log_window_support * p.mu);
             double sum = 0.0;
             for (double v : c) sum += v;
             psi[j] -= p.kl * (M_PI / fine.size()) * sum;

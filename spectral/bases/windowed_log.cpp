@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "spectral/detail/fft_sizes.hpp"
 #include "spectral/detail/fftw_plan.hpp"
 
 namespace punchkit {
@@ -39,10 +40,7 @@ WindowedPair windowed_expm1_derivative_pair(double s, int power) {
 }
 
 int windowed_fine_size(int n, double mu) {
-    const double m = std::max(2.0 * n, std::ceil(windowed_fine_points_per_mu / mu));  // double: no int overflow
-    int p = 64;
-    while (p < m && p < (1 << 30)) p *= 2;  // FFT-friendly; at most 2^30 (the callers cap far below)
-    return p;
+    return detail::power_of_two_at_least(std::max(2.0 * n, std::ceil(windowed_fine_points_per_mu / mu)));
 }
 
 WindowedLogRow::WindowedLogRow(int m) : m_(m), x_(m), psi_(m), inverse_(m), in_(m), out_(m) {
