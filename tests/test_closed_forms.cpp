@@ -115,3 +115,31 @@ TEST(ClosedForms, BatchedF4ValuesMatchGsl) {
     EXPECT_LT(worst, 2e-15);
     std::printf("batched F4 - gamma against GSL (both signs): worst relative difference %.2e over |s| in [1e-3, 1e4]\n", worst);
 }
+
+// W(s) = e^s Ei(-s) = F4(s) + ln|s| (the wake part of dF/dw, KernelTable::dFdw_pairs) against GSL's scaled exponential
+// integrals: relative accuracy also where |W| ~ 1/|s| is far below ln|s| (F4 + ln|s| would lose ln|s| |s| there: 1e-12
+// relative at |s| = 1e4).
+TEST(ClosedForms, WakeLogDerivativeMatchesGslsScaledExpints) {
+    std::vector<double> s;
+    for (int i = 0; i <= 3001; ++i) s.push_back((i % 3 ? 1.0 : -1.0) * std::pow(10.0, -3.0 + 7.0 * i / 3001.0));
+    std::vector<double> v(s.size()), r(s.size()), alone(s.size());
+    wake_log_derivative_values(s.data(), static_cast<int>(s.size()), v.data(), r.data());
+    wake_log_derivative_values(s.data(), static_cast<int>(s.size()), alone.data());
+    auto reference = [](double y) { return y > 0 ? -gsl_sf_expint_E1_scaled(y) : gsl_sf_expint_Ei_scaled(-y); };
+    double worst = 0.0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        // below |s| = 1 relative to max(|W|, 1): e^-x Ei(x) has a zero at x = 0.37 (the series' absolute accuracy)
+        auto scale = [](double y, double w) { return std::fabs(y) <= 1.0 ? std::max(1.0, std::fabs(w)) : std::fabs(w); };
+        const double ref = reference(s[i]), ref_reflected = reference(-s[i]);
+        worst = std::max({worst, std::fabs(v[i] - ref) / scale(s[i], ref), std::fabs(r[i] - ref_reflected) / scale(s[i], ref_reflected)});
+        EXPECT_EQ(v[i], alone[i]) << "s = " << s[i];
+    }
+    EXPECT_LT(worst, 2e-15);
+    double zero = 1.0;
+    wake_log_derivative_values(&zero, 0, &zero);  // count 0: nothing written
+    EXPECT_EQ(zero, 1.0);
+    const double s0 = 0.0;
+    wake_log_derivative_values(&s0, 1, &zero);
+    EXPECT_EQ(zero, -HUGE_VAL);  // the logarithmic singularity
+    std::printf("W(s) = e^s Ei(-s) against GSL (both signs): worst relative difference %.2e over |s| in [1e-3, 1e4]\n", worst);
+}

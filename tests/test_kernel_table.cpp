@@ -2,6 +2,10 @@
 // parameter box, at the kernel issue's tolerances.
 #include <gtest/gtest.h>
 
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_integration.h>
+#include <gsl/gsl_sf_expint.h>
+
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -201,4 +205,70 @@ TEST(KernelTable, BatchedPairsEqualTheSignedValues) {
             }
         }
     }
+}
+
+namespace {
+// D(t) = (1/c) int_t^inf e^{-(tau - t)/c} F1'(tau) dtau by GSL's 61-point QAG on panels of length 1 up to T = |t| + 60,
+// beyond which F1' = 1/tau to 1e-19 (tail e^{-(T - t)/c} e^{T/c} E1(T/c)/c): an independent quadrature of the wake
+// average that KernelTable::dFdw_pairs takes from its own table (F1' from a kl = 0 table, eps = 1).
+double wake_average_of_dF1(const KernelTable& elastic, double t, double c) {
+    struct Args {
+        const KernelTable* k;
+        double t, c;
+    } args{&elastic, t, c};
+    gsl_function f{[](double tau, void* v) {
+                       const Args* a = static_cast<const Args*>(v);
+                       return std::exp(-(tau - a->t) / a->c) * a->k->all(tau).dFdw / a->c;
+                   },
+                   &args};
+    gsl_integration_workspace* w = gsl_integration_workspace_alloc(200);
+    gsl_error_handler_t* old = gsl_set_error_handler_off();
+    const double T = std::fabs(t) + 60.0;
+    double sum = 0.0;
+    for (double a = t; a < T; a += 1.0) {
+        double r = 0.0, err = 0.0;
+        const int status = gsl_integration_qag(&f, a, std::min(a + 1.0, T), 1e-18, 1e-15, 200, GSL_INTEG_GAUSS61, w, &r, &err);
+        // EROUND: the 61-point rule's error estimate is at rounding (pessimistic: the agreement below is 2e-15)
+        EXPECT_TRUE(status == GSL_SUCCESS || status == GSL_EROUND) << status << " " << err;
+        sum += r;
+    }
+    gsl_set_error_handler(old);
+    gsl_integration_workspace_free(w);
+    return sum + std::exp(-(T - t) / c) * gsl_sf_expint_E1_scaled(T / c) / c;
+}
+}  // namespace
+
+// dF/dw by its terms, F1'/eps + (kl/eps) D(t) + (kl/mu) e^s Ei(-s), against the same sum with D by quadrature of its
+// definition and W by GSL's scaled exponential integrals, relative to the terms' magnitudes: each term to its own
+// accuracy, over c = mu/eps on both of D's table rules (Laguerre below 0.05, the recursion up to 1) and (A - F1)/c above
+// (at c = 90 the recursion had been 3e-15 off, 6e-14 relative, nearly constant in t). Through -G + (kl/mu) ln|w/mu|
+// (KernelValues::dFdw) the same values carry (kl/mu) ln|w/mu| times the rounding: measured printed beside.
+TEST(KernelTable, DerivativeByItsTermsMatchesQuadratureOfItsDefinition) {
+    double worst = 0.0, worst_old = 0.0;
+    for (double kappa : {1.0, 1.8, 3.0})
+        for (auto [eps, mu] : {std::pair{1.0, 0.02}, std::pair{0.25, 0.01}, std::pair{0.1, 0.03}, std::pair{0.01, 0.01},
+                               std::pair{0.01, 0.03}, std::pair{0.01, 0.9}}) {
+            const double kl = 1000.0, c = mu / eps;
+            const KernelTable k({kappa, eps, mu, kl}), elastic({kappa, 1.0, 1.0, 0.0}, KernelTableOptions{.w_max = 400.0});
+            const std::vector<double> abs_w = {1e-4, 0.003, 0.02, 0.1, 0.4, 1.0, 1.9};
+            std::vector<KernelTable::Pair> fast(abs_w.size());
+            k.dFdw_pairs(abs_w.data(), static_cast<int>(abs_w.size()), fast.data());
+            for (std::size_t i = 0; i < abs_w.size(); ++i)
+                for (double w : {abs_w[i], -abs_w[i]}) {
+                    const double t = w / eps, s = w / mu;
+                    const double f1 = elastic.all(t).dFdw / eps, d = kl / eps * wake_average_of_dF1(elastic, t, c);
+                    const double W = kl / mu * (s > 0 ? -gsl_sf_expint_E1_scaled(s) : gsl_sf_expint_Ei_scaled(-s));
+                    const double scale = std::fabs(f1) + std::fabs(d) + std::fabs(W), ref = f1 + d + W;
+                    const double value = w > 0 ? fast[i].plus : fast[i].minus;
+                    worst = std::max(worst, std::fabs(value - ref) / scale);
+                    worst_old = std::max(worst_old, std::fabs(k.dFdw(w) - ref) / scale);
+                    EXPECT_LT(std::fabs(value - ref), 1e-14 * scale) << "kappa " << kappa << " eps " << eps << " mu " << mu << " w " << w;
+                    double signed_value = 0.0, reflected = 0.0;
+                    k.dFdw_values(&w, 1, &signed_value, &reflected);
+                    EXPECT_EQ(signed_value, value);
+                    EXPECT_EQ(reflected, w > 0 ? fast[i].minus : fast[i].plus);
+                }
+        }
+    std::printf("dF/dw by its terms against quadrature: worst %.2e of the terms' magnitude (through G: %.2e)\n", worst,
+                worst_old);
 }

@@ -503,8 +503,8 @@ TEST(ParabolicPunch, ThinSlowCornerEstimateCoversTheScatterOverN) {
     // eps = mu = 0.01, kl = 1e3 (kl/mu = 1e5, the box's corner): the sine-mapped solutions stop converging at the
     // rounding of gamma and e (no reference resolves them further: Chebyshev nodes still move by 1e-10 from n = 2048
     // to 4096). The estimate at n = 512 must cover the scatter of the solutions around it (measured 2.2e-12 over
-    // n = 448 ... 1024; 3.1e-12 over 448 ... 544), not only its own change from n/2 (8.7e-13 there, before the slow-motion
-    // floor of estimate_floors; that floor is now set by the noise of last-bit input changes, 1.5e-9 here, test below).
+    // n = 448 ... 1024; 3.1e-12 over 448 ... 544; 1.2e-12 since the derivative rows take dF/dw by its terms), not only
+    // its own change from n/2 (8.7e-13 there, before the slow-motion floor of estimate_floors, now 4e-12 here).
     const KernelTable k({1.8, 0.01, 0.01, 1000});
     const ParabolicPunchSolution s = solve_parabolic_punch(k, {.n = 512});
     ASSERT_STREQ(s.scheme, "sine-mapped");
@@ -538,16 +538,30 @@ std::pair<ParabolicPunchSolution, double> last_bit_spread(double eps, double mu,
 
 // In slow motion the solutions carry rounding noise that is nearly the same at every n, so the changes over n do not
 // see it: kl moved by an ulp or two must not move a, gamma, e by more than the estimate (and the estimate not be far
-// above it: issue 13, target 4). Sine-mapped, eps = 0.1, mu = 0.03, kl = 1e3: spread ~1e-12 ... 4e-12, the estimate
-// 4.8e-13 before the floor 1.5e-15/(min(eps, 1) mu^2) of estimate_floors (1.7e-11 with it). Chebyshev nodes (the
-// windowed split), eps = 0.01, mu = 0.2, kl = 10: spread ~9e-13, the estimate 4.1e-13 before the floor 6e-15/(min(eps, 1)
-// mu) (3e-12 with it; against Chebyshev nodes at N = 2048 it erred 2.5e-12, the reference's own noise included).
+// above it: issue 13, target 4). Sine-mapped, eps = 0.01, mu = 0.03, kl = 1e3: spread ~5e-13, the floor 4e-14/min(eps, 1)
+// of estimate_floors 4e-12 (until the derivative rows took dF/dw by its terms: spread 4e-11 against a floor of 1.7e-10).
+// Chebyshev nodes (the windowed split), eps = 0.01, mu = 0.2, kl = 10: spread ~9e-13, the estimate 4.1e-13 before the
+// floor 6e-15/(min(eps, 1) mu) (3e-12 with it; against Chebyshev nodes at N = 2048 it erred 2.5e-12, the reference's own
+// noise included).
 TEST(ParabolicPunch, EstimateCoversTheNoiseOfLastBitChangesInSlowMotion) {
-    for (auto [eps, mu, kl, scheme] : {std::tuple{0.1, 0.03, 1e3, "sine-mapped"}, std::tuple{0.01, 0.2, 10.0, "windowed"}}) {
+    for (auto [eps, mu, kl, scheme] : {std::tuple{0.01, 0.03, 1e3, "sine-mapped"}, std::tuple{0.01, 0.2, 10.0, "windowed"}}) {
         const auto [s, spread] = last_bit_spread(eps, mu, kl);
         EXPECT_STREQ(s.scheme, scheme);
         EXPECT_GT(spread, 0.0);
         EXPECT_GE(s.error_estimate, spread) << "eps " << eps << " mu " << mu;
         EXPECT_LE(s.error_estimate, 100.0 * std::max(spread, 1e-14)) << "eps " << eps << " mu " << mu;
+    }
+}
+
+// The derivative rows' rounding on sine-mapped nodes (issue 13, the parabolic punch in slow motion): kl moved by one or
+// two ulps moved a, gamma, e at the corner eps = mu = 0.01, kl = 1e3 by 4.3e-10 (2.4e-11 at eps = 0.25, mu = 0.01, 1.8e-12
+// at mu = 0.03) while the rows took dF/dw as -G + (kl/mu) ln|v/mu| (the rounding of (kl/mu) ln|v/mu| where dF/dw ~ 1/v)
+// and the window's kl (1/mu) differed from the kernel's kl/mu in the last bit (a log singularity left in the smooth part,
+// nearly constant in the row, which gamma absorbs); now 4.8e-13 and 4.4e-14 (KernelTable::dFdw_pairs).
+TEST(ParabolicPunch, SlowMotionRoundingOnSineMappedNodesIsSmall) {
+    for (auto [eps, mu, bound] : {std::tuple{0.01, 0.01, 2e-12}, std::tuple{0.25, 0.03, 2e-13}}) {
+        const auto [s, spread] = last_bit_spread(eps, mu, 1e3);
+        EXPECT_STREQ(s.scheme, "sine-mapped");
+        EXPECT_LT(spread, bound) << "eps " << eps << " mu " << mu;
     }
 }

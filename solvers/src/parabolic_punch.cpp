@@ -55,27 +55,31 @@ struct EstimateFloors {
     double values;  // a, gamma, e
     double g;       // g (0 when g is not computed)
 };
-// Slow motion on sine-mapped nodes (a term with mu < 1) adds slow_motion_noise/(min(eps, 1) mu^2): the rounding noise
-// of the derivative rows, which the changes over n do not see (it is a function of the input's bits, nearly the same at
-// every n). Measured at N = 256, kappa = 1.8, kl = 1e3 (and 10), as the spread of a, gamma, e, g (the estimate's
-// measures) over kl moved by 1 ... 6 ulps (5 to 13 solves): 4.3e-10 at eps = mu = 0.01 (its estimate was 5e-12),
-// 4.0e-11 at eps = 0.01, mu = 0.03, 3.3e-12 at mu = 0.1, 2.1e-13 at 0.316; 2.4e-11, 1.8e-12, 1.8e-13 at eps = 0.25 and
-// mu = 0.01, 0.03, 0.1; 8.4e-12, 6.1e-13, 5.8e-14 at eps = 1; 4.0e-13 at eps = 3.16, mu = 0.03: (3 ... 8.4)e-16 times
-// 1/(min(eps, 1) mu^2), so 1.5e-15 covers each with a margin of 1.8 or more (test
-// ParabolicPunch.EstimateCoversTheNoiseOfLastBitChangesInSlowMotion). The flat punch's rows scatter by 1e-14 there.
+// Slow motion on sine-mapped nodes (a term with mu < 1) adds slow_motion_noise/min(eps, 1) (times (0.1/mu)^2 above
+// mu = 0.1): the rounding noise of the derivative rows, which the changes over n do not see (a function of the input's
+// bits, nearly the same at every n). Measured as the spread of a, gamma, e (the estimate's measures) over kl moved by
+// 1 ... 3 ulps (7 solves), kappa = 1.8: at N = 256, kl = 1e3, eps = 0.01: 4.0e-13, 4.8e-13, 1.3e-13, 7.0e-14, 1.9e-14,
+// 1.7e-14 at mu = 0.01, 0.03, 0.1, 0.2, 0.316, 0.5; eps = 0.0316: 2.2e-13, 3.7e-13, 4.6e-13 (mu = 0.01, 0.03, 0.0316),
+// 1.6e-14 (0.2); eps = 0.25: 2.7e-14, 4.4e-14, 7.6e-15 (mu = 0.01, 0.03, 0.1); eps = 1: 1.3e-14, 1.4e-14, 4.5e-15;
+// eps = 3.16, mu = 0.01: 2.2e-14; at N = 128: 1.2e-12 (eps = 0.01, mu = 0.0316), 5.2e-13 (eps = mu = 0.0316); kl = 10,
+// 1e4 no more. So 4e-14 covers each with a margin of 2.4 or more (test
+// ParabolicPunch.EstimateCoversTheNoiseOfLastBitChangesInSlowMotion). Until the rows took dF/dw by its terms
+// (KernelTable::dFdw_pairs) and one rounding of kl/mu, the noise was (3 ... 8.4)e-16/(min(eps, 1) mu^2), up to 4.3e-10.
 // Not measured: kl below 10, retardation spectra (they take their smallest mu: conservative for a weak fast term),
 // forced Chebyshev nodes below mu = 1/32, the paper variant (no floor: its estimates are algebraic, far above).
-// The windowed split on Chebyshev nodes (the automatic choice at N = 256 for kl/mu up to ~100) has its own, smaller
-// noise, 6e-15/(min(eps, 1) mu): spreads (7 solves, kl = 10 and 100 moved by 1 ... 3 ulps) 2.1e-12, 8.8e-13, 8.1e-13,
+// The windowed split on Chebyshev nodes (the automatic choice at N = 256 for kl/mu up to ~100) has its own noise,
+// 6e-15/(min(eps, 1) mu): spreads (7 solves, kl = 10 and 100 moved by 1 ... 3 ulps) 2.1e-12, 8.8e-13, 8.1e-13,
 // 4.8e-13 at eps = 0.01, mu = 0.1, 0.2, 0.316, 0.5 (kl = 10; its estimates 3.9e-13 ... 4.9e-13), 3.4e-12 at mu = 0.1,
-// kl = 100, 5.4e-13 at eps = 0.0316, mu = 0.1, 1.5e-13 at eps = 0.1: (1.3 ... 3.4)e-15 times 1/(min(eps, 1) mu).
-constexpr double slow_motion_noise = 1.5e-15, windowed_chebyshev_noise = 6e-15;
+// kl = 100, 5.4e-13 at eps = 0.0316, mu = 0.1, 1.5e-13 at eps = 0.1: (1.3 ... 3.4)e-15 times 1/(min(eps, 1) mu); the
+// same after the rows' change (2.5e-12 at eps = 0.01, mu = 0.1): the cancellation between the window's exact log part and
+// its remainder, both of size (kl/mu) mu |ln mu|.
+constexpr double slow_motion_noise = 4e-14, windowed_chebyshev_noise = 6e-15;
 EstimateFloors estimate_floors(const ParabolicPunchSolution& s) {
     const std::string_view scheme = s.scheme;
     const bool mapped = scheme == "sine-mapped", windowed = scheme.find("windowed") != std::string_view::npos;
     const double mu = s.parameters.smallest_mu(), eps = std::min(s.parameters.eps, 1.0);
     const double slow = mu >= 1.0 ? 0.0
-                        : mapped  ? slow_motion_noise / (eps * mu * mu)
+                        : mapped  ? slow_motion_noise / eps * std::min(1.0, 0.01 / (mu * mu))
                         : windowed ? windowed_chebyshev_noise / (eps * mu)
                                    : 0.0;
     const double kl_floor = std::max(mapped ? 5e-17 * (1.0 + s.parameters.total_kl()) : 0.0, slow);

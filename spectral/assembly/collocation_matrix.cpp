@@ -158,14 +158,16 @@ void log_coefficients_at_samples(const std::vector<ViscousTerm>& terms, const st
     if (Hr) Hr->assign(w.size(), 0.0), Er->assign(w.size(), 0.0);
     for (const ViscousTerm& t : terms) {
         if (t.mu >= separable_mu_min) continue;
-        const double r = 1.0 / t.mu, a = derivative ? t.kl * r : t.kl;
+        // kl/mu and w/mu rounded as the kernel rounds them (KernelTable): H' ln|v| cancels the kernel's (kl/mu) ln|v|
+        // at v = 0, and kl (1/mu) differs from kl/mu in the last bit
+        const double mu = t.mu, a = derivative ? t.kl / mu : t.kl;
         if (!Hr && power == 8) {
             for (std::size_t q = 0; q < w.size(); ++q)
-                H[q] += derivative ? t.kl * (windowed_expm1_derivative(w[q] * r) * r) : t.kl * windowed_expm1(w[q] * r);
+                H[q] += derivative ? a * windowed_expm1_derivative(w[q] / mu) : t.kl * windowed_expm1(w[q] / mu);
             continue;
         }
         for (std::size_t q = 0; q < w.size(); ++q) {
-            const WindowedPair h = derivative ? windowed_expm1_derivative_pair(w[q] * r, power) : windowed_expm1_pair(w[q] * r);
+            const WindowedPair h = derivative ? windowed_expm1_derivative_pair(w[q] / mu, power) : windowed_expm1_pair(w[q] / mu);
             H[q] += a * h.plus;
             if (Hr) (*Hr)[q] += a * h.minus;
         }
@@ -280,6 +282,24 @@ void derivative_smooth_part_samples(const KernelTable& kernel, double x, const s
                                     std::vector<double>& E, std::vector<double>& Hr, std::vector<double>& Er, int power) {
     const int count = static_cast<int>(xs.size());
     const std::vector<double>& w = thread_sample_points(xs, x, 1.0);
+    const bool all_windowed = !terms.empty() && std::all_of(terms.begin(), terms.end(), [](const ViscousTerm& t) {
+        return t.mu < separable_mu_min;
+    });
+    if (all_windowed) {
+        // dF/dw - H' ln|v| with dF/dw by its terms (KernelTable::dFdw_values). As -G - (kl/mu) ln mu + (kl/mu) ln|v| it
+        // carried the rounding of (kl/mu) ln|v/mu| where it is ~1/v (|v| >> mu): the parabolic punch's slow-motion noise
+        // (docs/method.md section 6). At v = 0 the limit, -G(0) - sum_i (kl_i/mu_i) ln mu_i.
+        kernel.dFdw_values(w.data(), count, s, r);
+        log_coefficients_at_samples<true>(terms, w, H, E, r ? &Hr : nullptr, r ? &Er : nullptr, power);
+        double at_zero = -kernel.G(0.0);
+        for (const ViscousTerm& t : terms) at_zero -= t.kl / t.mu * std::log(t.mu);
+        for (int q = 0; q < count; ++q) {
+            const double v = xs[q] - x, log_v = v == 0.0 ? 0.0 : std::log(std::fabs(v));
+            s[q] = v == 0.0 ? at_zero : s[q] - H[q] * log_v;
+            if (r) r[q] = v == 0.0 ? at_zero : r[q] - Hr[q] * log_v;
+        }
+        return;
+    }
     kernel.G_values(w.data(), count, s, separable_mu_min, r);
     if (terms.empty()) {
         for (int q = 0; q < count; ++q) s[q] = -s[q];

@@ -42,19 +42,20 @@ int grid_size(const LayerParameters& p, int n, bool analytic) {
     return std::max(coefficient_grid_size(n, analytic), m > 0 ? coefficient_grid_size(m, true) : 0);
 }
 
-// Windowed split (mu < 1): dF/dxi = -(kl/mu) chi(s) e^s ln|w| + H_w(w), H_w = G + (kl/mu)[(chi e^s - 1) ln|w| + ln mu]
-// (w = tau - xi, s = w/mu). The first part enters as S(xi) = (kl/(mu M)) sum_q c_q phi(cos th_q) sin th_q with
+// Windowed split (mu < 1): dF/dxi = -(kl/mu) chi(s) e^s ln|w| + H_w(w), H_w = -dF/dw + (kl/mu) chi e^s ln|w|
+// (w = tau - xi, s = w/mu; = G + (kl/mu)[(chi e^s - 1) ln|w| + ln mu], which rounded (kl/mu) ln|w/mu| where H_w ~ 1/w:
+// KernelTable::dFdw_pairs). The first part enters as S(xi) = (kl/(mu M)) sum_q c_q phi(cos th_q) sin th_q with
 // c = WindowedLogRow::row(psi, chi e^s), projected on v_m by the midpoint rule over Q angles psi_i.
 Eigen::MatrixXd windowed_system_matrix(const KernelTable& kernel, int n) {
     const LayerParameters& p = kernel.parameters();
     const int Q = grid_size(p, n, false);
-    const double k = p.kl / p.mu, log_mu = std::log(p.mu);
-    const PairKernelRow hw = [&kernel, k, log_mu, mu = p.mu](int, const double* abs_w, int count, KernelTable::Pair* out) {
-        kernel.G_pairs(abs_w, count, out);  // a row at a time: the lookups and F4 recurrences interleaved
+    const double k = p.kl / p.mu, at_zero = kernel.G(0.0) + k * std::log(p.mu);
+    const PairKernelRow hw = [&kernel, k, at_zero, mu = p.mu](int, const double* abs_w, int count, KernelTable::Pair* out) {
+        kernel.dFdw_pairs(abs_w, count, out);  // a row at a time: the lookups and the recurrences interleaved
         for (int t = 0; t < count; ++t) {
-            const double d = abs_w[t], l = d == 0.0 ? 0.0 : std::log(d);  // at d = 0: (e - 1) l = 0
-            out[t].plus += k * (d == 0.0 ? log_mu : (windowed_exp(d / mu) - 1) * l + log_mu);
-            out[t].minus += k * (d == 0.0 ? log_mu : (windowed_exp(-d / mu) - 1) * l + log_mu);
+            const double d = abs_w[t], l = d == 0.0 ? 0.0 : std::log(d);
+            out[t].plus = d == 0.0 ? at_zero : k * windowed_exp(d / mu) * l - out[t].plus;
+            out[t].minus = d == 0.0 ? at_zero : k * windowed_exp(-d / mu) * l - out[t].minus;
         }
     };
     Eigen::MatrixXd M = kernel_coefficient_matrix(hw, n + 1, n, Q) / M_PI;

@@ -159,8 +159,22 @@ EvenOddPair f4_minus_gamma_pair(double s) {
 }
 
 namespace {
-// chains = 2: the reflected values too (their lanes use the other sign's panel).
-template <int chains>
+// e^s Ei(-s) (= F4(s) + ln|s|) and e^-s Ei(s) for s = x >= 0 off the panels (x <= 1 or x >= 1024): below 1 from F4's
+// series (no cancellation: ln x dominates), beyond 1024 the asymptotic series.
+EvenOddPair wake_log_derivative_pair(double x) {
+    if (x == 0.0) return {-HUGE_VAL, -HUGE_VAL};
+    if (x >= 1024.0) {
+        const ScaledExpints e = scaled_expints(x);
+        return {-e.e1, e.ei};
+    }
+    const EvenOddPair v = f4_minus_gamma_pair(x);
+    const double l = std::log(x) + euler_gamma;
+    return {v.plus + l, v.minus + l};
+}
+
+// chains = 2: the reflected values too (their lanes use the other sign's panel). with_log: F4 - gamma (subtracts
+// ln|s| + gamma from the panels' scaled integrals), else e^s Ei(-s).
+template <int chains, bool with_log = true>
 void f4_minus_gamma_lanes(const double* s, int count, double* out, double* reflected) {
     constexpr int B = 4;  // lanes (8 was faster alone, 1.5x, but slower in the assembly: 20 against 16 ms, measured)
     for (int i = 0; i < count; i += B) {
@@ -191,12 +205,12 @@ void f4_minus_gamma_lanes(const double* s, int count, double* out, double* refle
         for (int j = 0; j < b; ++j) {
             const double x = std::fabs(s[i + j]);
             if (!panel[j]) {
-                const EvenOddPair v = f4_minus_gamma_pair(x);
+                const EvenOddPair v = with_log ? f4_minus_gamma_pair(x) : wake_log_derivative_pair(x);
                 out[i + j] = s[i + j] >= 0 ? v.plus : v.minus;
                 if (chains == 2) reflected[i + j] = -s[i + j] >= 0 ? v.plus : v.minus;
                 continue;
             }
-            const double l = std::log(x) + euler_gamma;
+            const double l = with_log ? std::log(x) + euler_gamma : 0.0;
             const double v = t[j] * a1[0][j] - a2[0][j] + c[0][j][0];
             out[i + j] = s[i + j] > 0 ? -v - l : v - l;
             if (chains == 1) continue;
@@ -210,6 +224,11 @@ void f4_minus_gamma_lanes(const double* s, int count, double* out, double* refle
 void f4_minus_gamma_values(const double* s, int count, double* out, double* reflected) {
     if (reflected) return f4_minus_gamma_lanes<2>(s, count, out, reflected);
     f4_minus_gamma_lanes<1>(s, count, out, nullptr);
+}
+
+void wake_log_derivative_values(const double* s, int count, double* out, double* reflected) {
+    if (reflected) return f4_minus_gamma_lanes<2, false>(s, count, out, reflected);
+    f4_minus_gamma_lanes<1, false>(s, count, out, nullptr);
 }
 
 double expint_e1_scaled(double x) {

@@ -36,6 +36,11 @@ EvenOddPair f4_minus_gamma_pair(double s);
 /// reflected (may be null): the values at -s too, from the same panels and logarithms (both signs' chains side by side).
 void f4_minus_gamma_values(const double* s, int count, double* out, double* reflected = nullptr);
 
+/// W(s) = e^s Ei(-s) = F4(s) + ln|s| = F4'(s) at count signed points, computed directly (for |s| > 1 the
+/// panels' scaled integrals without the logarithm, so |W| ~ 1/|s| keeps its relative accuracy where F4 + ln|s| would
+/// cancel); -inf at s = 0. reflected (may be null): at -s too.
+void wake_log_derivative_values(const double* s, int count, double* out, double* reflected = nullptr);
+
 /// Ein(z) = int_0^z (1 - e^{-x})/x dx = sum_{n>=1} (-1)^{n+1} z^n/(n n!), entire.
 double ein(double z);
 

@@ -360,6 +360,52 @@ void KernelTable::G_pairs(const double* abs_w, int count, Pair* out) const {
     one_term_pairs<true>(abs_w, count, out);
 }
 
+void KernelTable::dFdw_pairs(const double* abs_w, int count, Pair* out) const {
+    if (spectrum_) {  // F1'/eps once, then each term's viscous part
+        elastic_kernel().dFdw_pairs(abs_w, count, out);
+        thread_local std::vector<Pair> term, elastic;
+        term.resize(count), elastic.assign(out, out + count);
+        for (int i = 0; i < term_count(); ++i) {
+            term_kernel(i).dFdw_pairs(abs_w, count, term.data());
+            for (int q = 0; q < count; ++q)
+                out[q].plus += term[q].plus - elastic[q].plus, out[q].minus += term[q].minus - elastic[q].minus;
+        }
+        return;
+    }
+    if (!viscous_) {
+        for (int i = 0; i < count; ++i) {
+            const double d = local(abs_w[i]).df1 / p_.eps;
+            out[i] = {d, -d};
+        }
+        return;
+    }
+    const std::vector<double>& D = viscous_->D_nodes(*elastic_);
+    const double ke = p_.kl / p_.eps, km = p_.kl / p_.mu;
+    constexpr int chunk = 64;  // a multiple of the lookups' 4
+    double s[chunk], plus[chunk], minus[chunk];
+    for (int i0 = 0; i0 < count; i0 += chunk) {
+        const int c = std::min(chunk, count - i0);
+        for (int i = 0; i < c; ++i) s[i] = abs_w[i0 + i] / p_.mu;
+        wake_log_derivative_values(s, c, plus, minus);
+        pairs_by_lookup<true>(abs_w + i0, c, D, [&](const Lookup& l, int i) {
+            const double d = l.df1 / p_.eps;
+            out[i0 + i] = Pair{d + ke * l.bx_plus + km * plus[i], -d + ke * l.bx_minus + km * minus[i]};
+        });
+    }
+}
+
+void KernelTable::dFdw_values(const double* w, int count, double* out, double* reflected) const {
+    thread_local std::vector<double> abs_w;
+    thread_local std::vector<Pair> pairs;
+    abs_w.resize(count), pairs.resize(count);
+    for (int i = 0; i < count; ++i) abs_w[i] = std::fabs(w[i]);
+    dFdw_pairs(abs_w.data(), count, pairs.data());
+    for (int i = 0; i < count; ++i) {
+        out[i] = w[i] >= 0 ? pairs[i].plus : pairs[i].minus;
+        if (reflected) reflected[i] = w[i] >= 0 ? pairs[i].minus : pairs[i].plus;
+    }
+}
+
 // The signed values: one table lookup per point (both signs' dot products, the sign's kept; with `reflected`, the other
 // sign's too) and F4 - gamma at the signed s = w/mu four points at a time (f4_minus_gamma_values); one_term_value, as
 // F_pairs, G_pairs. A spectrum, or no viscous part: its own path, the reflected values by a second call at -w.

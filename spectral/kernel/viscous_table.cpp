@@ -56,6 +56,21 @@ std::shared_ptr<const WakeLogs> wake_logs(double step, const std::vector<double>
     return shared = std::make_shared<const WakeLogs>(step, gx, first, last);
 }
 
+// The 8-point Gauss–Legendre rule of a cell [t_k, t_k + step] with the wake's weight (1/c) e^{-(tau - t_k)/c}: the
+// offsets x from the cell's left node and the weights w.
+struct CellRule {
+    std::vector<double> x, w;
+};
+CellRule wake_cell_rule(double step, double c) {
+    const QuadratureRule& gl = gauss_legendre(8);
+    CellRule r{std::vector<double>(gl.node.size()), std::vector<double>(gl.node.size())};
+    for (std::size_t i = 0; i < gl.node.size(); ++i) {
+        r.x[i] = 0.5 * step * (1.0 + gl.node[i]);
+        r.w[i] = 0.5 * step * gl.weight[i] * std::exp(-r.x[i] / c) / c;
+    }
+    return r;
+}
+
 // Distance beyond which K1(t) = -ln|t| + F1(t) is below 1e-19: K1 decays like exp(-u0 |t|).
 double decay_length(double kappa) { return 44.0 / layer_symbol_strip(kappa) + 5.0; }
 
@@ -104,7 +119,6 @@ void ViscousTable::build_by_laguerre(const ElasticTable& e) {
 // integral of -ln|tau| (via Ein). Then B = K2 - (F4(t/c) - gamma).
 void ViscousTable::build_by_recursion(const ElasticTable& e) {
     const double step = grid_.step(), c = c_;
-    const QuadratureRule& gl = gauss_legendre(8);
     const double rho = std::exp(-step / c);
     const double s_step = step / c;
     const double log_step = std::log(step);
@@ -112,12 +126,8 @@ void ViscousTable::build_by_recursion(const ElasticTable& e) {
     const double log_cell_right = std::expm1(-s_step) * log_step + ein(s_step);
     const double log_cell_left = std::expm1(-s_step) * log_step - rho * ein(-s_step);
 
-    std::vector<double> gx(gl.node.size()), gw(gl.node.size());
-    for (std::size_t i = 0; i < gl.node.size(); ++i) {
-        const double x = 0.5 * step * (1.0 + gl.node[i]);  // offset from the cell's left node
-        gx[i] = x;
-        gw[i] = 0.5 * step * gl.weight[i] * std::exp(-x / c) / c;
-    }
+    const CellRule rule = wake_cell_rule(step, c);
+    const std::vector<double>&gx = rule.x, &gw = rule.w;
     // The Gauss points sit at the same offsets in every cell and the viscous grid is the elastic one,
     // so sum_i gw_i F1(t_k + gx_i) is one fixed 10-weight stencil on the F1 nodes (mirrored for t < 0):
     // one dot product per cell instead of 8 interpolations.
@@ -184,6 +194,54 @@ void ViscousTable::build_by_recursion(const ElasticTable& e) {
         b_[k - grid_.first()] = k2 - f4_minus_gamma(grid_.node(k) / c);
     }
     if (top == grid_.last()) b_.back() = -f4_minus_gamma(grid_.node(top) / c);
+}
+
+}  // namespace punchkit
+
+namespace punchkit {
+
+const std::vector<double>& ViscousTable::D_nodes(const ElasticTable& e) const {
+    std::call_once(d_built_, [&] { build_wake_derivative(e); });
+    return d_;
+}
+
+// D(t_k) = (1/c) int_{t_k}^{t_{k+1}} e^{-(tau - t_k)/c} F1'(tau) dtau + e^{-step/c} D(t_{k+1}) (the cells by the 8-point
+// rule: F1' is analytic), swept down from a node beyond which F1' = 1/tau to 1e-19, where D = e^{T/c} E1(T/c)/c; for
+// c <= 0.05 the 20-point Gauss–Laguerre rule, as B. Against GSL's QAG of the definition (c = 0.1 ... 90, |t| <= 150):
+// 2e-16 absolute; (A - F1)/c from B, the route of -G + (kl/mu) ln|w/mu|, cancels: 6e-14 at c = 0.1, 1e-13 at 0.03.
+void ViscousTable::build_wake_derivative(const ElasticTable& e) const {
+    d_.assign(grid_.size(), 0.0);
+    const double c = c_;
+    if (c <= laguerre_limit) {
+        const QuadratureRule& rule = gauss_laguerre(20);
+        for (long k = grid_.first(); k <= grid_.last(); ++k) {
+            double d = 0.0;
+            for (std::size_t i = 0; i < rule.node.size(); ++i) d += rule.weight[i] * e.dF1dt(grid_.node(k) + c * rule.node[i]);
+            d_[k - grid_.first()] = d;
+        }
+        return;
+    }
+    const double step = grid_.step();
+    // D is an average over ~c/step cells of F1' ~ 1/t, which does not decay: the recursion runs in double-double (d +
+    // low, e^{-step/c} as rho + rho_low), else the roundings of its additions accumulate (c = 90: 3e-15, nearly constant
+    // in t, which the parabolic punch's gamma absorbs: 6e-11 at eps = 0.01, mu = 0.9)
+    const long double rho_exact = std::exp(-static_cast<long double>(step) / c);
+    const double rho = static_cast<double>(rho_exact), rho_low = static_cast<double>(rho_exact - rho);
+    const CellRule rule = wake_cell_rule(step, c);
+    const long top = std::max(grid_.last(), static_cast<long>(std::ceil(decay_length(e.kappa()) / step)));
+    double d = expint_e1_scaled(grid_.node(top) / c) / c, low = 0.0;
+    if (top == grid_.last()) d_.back() = d;
+    for (long k = top - 1; k >= grid_.first(); --k) {
+        const double t = grid_.node(k);
+        double cell = 0.0;
+        for (std::size_t i = 0; i < rule.x.size(); ++i) cell += rule.w[i] * e.dF1dt(t + rule.x[i]);
+        const double p = rho * d, p_error = std::fma(rho, d, -p);  // rho d = p + p_error exactly
+        const double sum = cell + p, back = sum - cell;           // cell + p = sum + sum_error exactly
+        const double sum_error = (cell - (sum - back)) + (p - back);
+        low = rho * low + rho_low * d + p_error + sum_error;
+        d = sum;
+        if (k <= grid_.last()) d_[k - grid_.first()] = d + low;
+    }
 }
 
 }  // namespace punchkit

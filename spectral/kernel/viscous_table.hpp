@@ -2,6 +2,7 @@
 /// \file viscous_table.hpp
 /// The viscous part of the kernel on the elastic grid: B = K2 - F4 + gamma (eq 2.3 as an exponential moving
 /// average of K1 along the wake; derivation: punchkit/kernel.hpp).
+#include <mutex>
 #include <vector>
 
 #include "spectral/kernel/elastic_table.hpp"
@@ -28,12 +29,17 @@ public:
     const std::vector<double>& B_nodes() const noexcept { return b_; }
     const std::vector<double>& e4_nodes() const noexcept { return e4_; }
     const std::vector<double>& expm1_nodes() const noexcept { return em1_; }
+    /// D(t) = int_0^inf e^{-y} F1'(t + c y) dy = (F2 + F3)(t)/c, the wake average of F1' (node values as B_nodes), built
+    /// on first use from e (this table's elastic table). dK2/dw = D(t)/eps + F4'(w/mu)/mu, without the cancellation of
+    /// (K2 - K1)/mu (K2 and K1 agree to O(mu/|w|) where |w| >> mu).
+    const std::vector<double>& D_nodes(const ElasticTable& e) const;
     static long builds() noexcept;  ///< tables built so far (process-wide)
     bool covers(double t) const noexcept { return grid_.covers(t) && grid_.covers(-t); }
 
 private:
     void build_by_laguerre(const ElasticTable& e);
     void build_by_recursion(const ElasticTable& e);
+    void build_wake_derivative(const ElasticTable& e) const;
     double mirrored(const std::vector<double>& v, const UniformGrid::Stencil& s) const {
         const double* p = v.data() + (-s.first - grid_.first());
         double acc = 0.0;
@@ -43,6 +49,8 @@ private:
     double c_;
     UniformGrid grid_;
     std::vector<double> b_, e4_, em1_;
+    mutable std::vector<double> d_;
+    mutable std::once_flag d_built_;
 };
 
 }  // namespace punchkit

@@ -17,6 +17,8 @@
 ///    B + ln(mu/eps) - gamma - F1. F4 (eq 2.5) is a closed form.
 ///  - F(w) = F1(t) + kl K2(w) (eq 2.4); dF/dw = F1'(t)/eps + (kl/mu)(F2 + F3 + F4 + ln|w/mu|);
 ///    G(w) = -F1'(t)/eps - (kl/mu)(F2 + F3 + F4(w/mu))   (section 4, using dK2/dw = (K2 - K1)/mu).
+///    The derivative rows take dF/dw by its terms instead (dFdw_pairs): F2 + F3 = c D with D the wake average of F1',
+///    tabulated like B, and F4 + ln|s| = e^s Ei(-s) from the closed forms.
 ///
 /// Accuracy (measured against the GSL reference path over the parameter box, see tests):
 /// ~1e-15 absolute for F1, F2, F3, K2. With kl = 0 no viscous table is built.
@@ -115,6 +117,16 @@ public:
     /// stencil at |w| serves both signs).
     void F_values(const double* w, int count, double* out, double split_mu = HUGE_VAL, double* reflected = nullptr) const;
     void G_values(const double* w, int count, double* out, double split_mu = HUGE_VAL, double* reflected = nullptr) const;
+
+    /// dF/dw at count points, without the cancellation of -G + (kl/mu) ln|w/mu| (which loses (kl/mu) ln|w/mu| against
+    /// dF/dw ~ 1/w where |w| >> mu, eps: the noise of the parabolic punch in slow motion, docs/method.md section 6):
+    ///   dF/dw = F1'(t)/eps + (kl/eps) D(t) + (kl/mu) W(w/mu),   D = (F2 + F3)/c = int_0^inf e^{-y} F1'(t + c y) dy,
+    /// W(s) = e^s Ei(-s) = F4'(s), each term to its own relative accuracy (D from a table of the wake average of F1'
+    /// built on first use, W from the closed forms without their logarithm). -inf at w = 0 when kl > 0. A spectrum:
+    /// the sum over its terms. dFdw_pairs at +|w| and -|w|; dFdw_values at signed w, and at -w into `reflected` (may
+    /// be null).
+    void dFdw_pairs(const double* abs_w, int count, Pair* out) const;
+    void dFdw_values(const double* w, int count, double* out, double* reflected = nullptr) const;
 
 private:
     struct Spectrum;  // kernel_spectrum.cpp
