@@ -227,7 +227,10 @@ TEST(FlatPunch, SchemeSelection) {
     EXPECT_STREQ(singular_scheme(Variant::spectral, {1.8, 0.25, 600, 0}, 1.0, Nodes::sine_mapped), "sine-mapped");
     EXPECT_STREQ(singular_scheme(Variant::spectral, {1.8, 0.25, 0.5, 1000}, 1.0, Nodes::sine_mapped), "sine-mapped");
     EXPECT_TRUE(parabolic_uses_sine_map(Variant::spectral, {1.8, 0.25, 0.5, 1000}, Nodes::automatic, 256));
-    EXPECT_FALSE(parabolic_uses_sine_map(Variant::spectral, {1.8, 0.25, 0.5, 1000}, Nodes::automatic, 512));
+    // the parabolic punch with mu < 1: the mapped nodes at every n up to parabolic_sine_map_max_n (scheme_policy.hpp)
+    EXPECT_TRUE(parabolic_uses_sine_map(Variant::spectral, {1.8, 0.25, 0.5, 1000}, Nodes::automatic, 512));
+    EXPECT_TRUE(parabolic_uses_sine_map(Variant::spectral, {1.8, 0.25, 0.5, 10}, Nodes::automatic, 256));
+    EXPECT_FALSE(parabolic_uses_sine_map(Variant::spectral, {1.8, 0.25, 0.5, 1000}, Nodes::automatic, 513));
     EXPECT_THROW(parse_nodes("gauss"), InvalidParameter);
 }
 

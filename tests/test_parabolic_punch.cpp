@@ -521,13 +521,14 @@ TEST(ParabolicPunch, ThinSlowCornerEstimateCoversTheScatterOverN) {
 namespace {
 // The largest change of a, gamma, e (the estimate's measures) at n = 256 when kl moves by one or two ulps, and the
 // solution at kl itself (with its estimate).
-std::pair<ParabolicPunchSolution, double> last_bit_spread(double eps, double mu, double kl) {
-    ParabolicPunchSolution s = solve_parabolic_punch(KernelTable({1.8, eps, mu, kl}), {.n = 256});
+std::pair<ParabolicPunchSolution, double> last_bit_spread(double eps, double mu, double kl, Nodes nodes = Nodes::automatic) {
+    ParabolicPunchSolution s = solve_parabolic_punch(KernelTable({1.8, eps, mu, kl}), {.n = 256, .nodes = nodes});
     auto rel = [&](double x, double y) { return std::fabs(x - y) / std::max(std::fabs(y), 1e-3 * s.a); };
     double spread = 0.0;
     for (double k : {std::nextafter(kl, 2 * kl), std::nextafter(kl, 0.0), std::nextafter(std::nextafter(kl, 2 * kl), 2 * kl),
                      std::nextafter(std::nextafter(kl, 0.0), 0.0)}) {
-        const ParabolicPunchSolution o = solve_parabolic_punch(KernelTable({1.8, eps, mu, k}), {.n = 256, .error_estimate = false});
+        const ParabolicPunchSolution o =
+            solve_parabolic_punch(KernelTable({1.8, eps, mu, k}), {.n = 256, .error_estimate = false, .nodes = nodes});
         spread = std::max({spread, std::fabs(o.a / s.a - 1), rel(o.gamma, s.gamma), rel(o.e, s.e)});
     }
     std::printf("  eps = %g, mu = %g, kl = %g +- 2 ulps, n = 256 (%s): estimate %.1e, spread %.1e\n", eps, mu, kl, s.scheme,
@@ -540,12 +541,13 @@ std::pair<ParabolicPunchSolution, double> last_bit_spread(double eps, double mu,
 // see it: kl moved by an ulp or two must not move a, gamma, e by more than the estimate (and the estimate not be far
 // above it: issue 13, target 4). Sine-mapped, eps = 0.01, mu = 0.03, kl = 1e3: spread ~5e-13, the floor 4e-14/min(eps, 1)
 // of estimate_floors 4e-12 (until the derivative rows took dF/dw by its terms: spread 4e-11 against a floor of 1.7e-10).
-// Chebyshev nodes (the windowed split), eps = 0.01, mu = 0.2, kl = 10: spread ~9e-13, the estimate 4.1e-13 before the
-// floor 6e-15/(min(eps, 1) mu) (3e-12 with it; against Chebyshev nodes at N = 2048 it erred 2.5e-12, the reference's own
-// noise included).
+// Chebyshev nodes (the windowed split; automatic only above n = 512 with mu < 1), eps = 0.01, mu = 0.2, kl = 10: spread
+// ~9e-13 ... 1.5e-12, the estimate 4.1e-13 before the floor 6e-15/(min(eps, 1) mu) (3e-12 with it; against Chebyshev
+// nodes at N = 2048 it erred 2.5e-12, the reference's own noise included).
 TEST(ParabolicPunch, EstimateCoversTheNoiseOfLastBitChangesInSlowMotion) {
-    for (auto [eps, mu, kl, scheme] : {std::tuple{0.01, 0.03, 1e3, "sine-mapped"}, std::tuple{0.01, 0.2, 10.0, "windowed"}}) {
-        const auto [s, spread] = last_bit_spread(eps, mu, kl);
+    for (auto [eps, mu, kl, nodes, scheme] : {std::tuple{0.01, 0.03, 1e3, Nodes::automatic, "sine-mapped"},
+                                              std::tuple{0.01, 0.2, 10.0, Nodes::chebyshev, "windowed"}}) {
+        const auto [s, spread] = last_bit_spread(eps, mu, kl, nodes);
         EXPECT_STREQ(s.scheme, scheme);
         EXPECT_GT(spread, 0.0);
         EXPECT_GE(s.error_estimate, spread) << "eps " << eps << " mu " << mu;

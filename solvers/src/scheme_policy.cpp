@@ -73,11 +73,11 @@ bool parabolic_uses_sine_map(Variant v, const LayerParameters& p, Nodes nodes, i
     }
     const LayerParameters d = policy_term(p);
     if (v != Variant::spectral || !p.viscous()) return false;
-    if (has_windowed_term(p)) {  // mu < 1: as the flat punch, and always below the Chebyshev grids' resolution
+    if (has_windowed_term(p)) {  // mu < 1: the mapped nodes up to parabolic_sine_map_max_n (scheme_policy.hpp)
         const double mu = p.smallest_mu();
         // there no n of Chebyshev nodes resolves the scale mu: the mapped nodes as far as they go (--tol doubling)
         if (mu < parabolic_windowed_chebyshev_mu_min) return n <= 2 * parabolic_sine_map_max_n;
-        return n <= parabolic_sine_map_max_n && uses_sine_map(v, p, 1.0, nodes, n);
+        return n <= parabolic_sine_map_max_n;
     }
     return n <= parabolic_sine_map_max_n && d.kl >= parabolic_sine_map_min_kl_over_mu * d.mu &&
            !thin_layer_on_chebyshev_nodes(p);

@@ -18,6 +18,12 @@ inline constexpr double sine_map_min_kl_over_mu = 150.0;
 /// 1e-15 at kl/mu = 1e3, 1.6e-11 at 3e3, 4.3e-10 at 3.3e3), the mapped nodes reach ~1e-15 kl (docs/method.md §6):
 /// below that n the mapped nodes are used; without n from kl l/mu = windowed_sine_map_min_kl_over_mu.
 inline constexpr double windowed_chebyshev_n_per_sqrt_ratio = 8.0, windowed_sine_map_min_kl_over_mu = 2000.0;
+/// The parabolic punch with mu < 1 takes the mapped nodes at every n up to parabolic_sine_map_max_n, not only below
+/// n = 8 sqrt(kl/mu) as the flat punch: there the Chebyshev-node windowed split carries rounding noise of
+/// ~3e-15/(min(eps, 1) mu) (its exact log part and its remainder cancel terms of size (kl/mu) mu |ln mu|) and costs more
+/// (measured, N = 256, one thread, warm, kl/mu <= 1e3: eps = 0.05, mu = 0.1, kl = 100 39 -> 23 ms; eps = 0.01, mu = 0.1,
+/// kl = 10 316 -> 42 ms; 18 cases eps = 0.01 ... 0.1, mu = 0.1 ... 0.5, kl = 10, 100: worst error 1.9e-12 -> 1.4e-13
+/// against mapped N = 512; docs/method.md section 6, round 10).
 /// The parabolic punch's Chebyshev-node windowed split samples the scale mu on at most 2048 points per direction
 /// (64/mu, parabolic_system.cpp): below mu = 1/32 it does not resolve it (measured at N = 256, mu = 0.01, kl = 10:
 /// 3.7e-3 ... 0.7 against a reference, with honest estimates), while the mapped scheme's fine grid does (N = 128, 192,
