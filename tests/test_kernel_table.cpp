@@ -238,11 +238,12 @@ double wake_average_of_dF1(const KernelTable& elastic, double t, double c) {
 }
 }  // namespace
 
-// dF/dw by its terms, F1'/eps + (kl/eps) D(t) + (kl/mu) e^s Ei(-s), against the same sum with D by quadrature of its
-// definition and W by GSL's scaled exponential integrals, relative to the terms' magnitudes: each term to its own
-// accuracy, over c = mu/eps on both of D's table rules (Laguerre below 0.05, the recursion up to 1) and (A - F1)/c above
-// (at c = 90 the recursion had been 3e-15 off, 6e-14 relative, nearly constant in t). Through -G + (kl/mu) ln|w/mu|
-// (KernelValues::dFdw) the same values carry (kl/mu) ln|w/mu| times the rounding: measured printed beside.
+// dF/dw by its terms, F1'/eps + (kl/eps) D(t) + (kl/mu) e^s Ei(-s), against the same sum with F1' by the reference
+// path (GSL), D by quadrature of its definition and W by GSL's scaled exponential integrals, relative to the terms'
+// magnitudes: each term to its own accuracy, over c = mu/eps on both of D's table rules (Laguerre up to 0.05, the
+// double-double recursion above; in plain double it had been 3e-15 off at c = 90, 6e-14 relative, nearly constant in
+// t). Through -G + (kl/mu) ln|w/mu| (KernelValues::dFdw) the same values carry (kl/mu) ln|w/mu| times the rounding:
+// measured, printed beside.
 TEST(KernelTable, DerivativeByItsTermsMatchesQuadratureOfItsDefinition) {
     double worst = 0.0, worst_old = 0.0;
     for (double kappa : {1.0, 1.8, 3.0})
@@ -256,7 +257,7 @@ TEST(KernelTable, DerivativeByItsTermsMatchesQuadratureOfItsDefinition) {
             for (std::size_t i = 0; i < abs_w.size(); ++i)
                 for (double w : {abs_w[i], -abs_w[i]}) {
                     const double t = w / eps, s = w / mu;
-                    const double f1 = elastic.all(t).dFdw / eps, d = kl / eps * wake_average_of_dF1(elastic, t, c);
+                    const double f1 = reference_dF1dt(t, kappa).value / eps, d = kl / eps * wake_average_of_dF1(elastic, t, c);
                     const double W = kl / mu * (s > 0 ? -gsl_sf_expint_E1_scaled(s) : gsl_sf_expint_Ei_scaled(-s));
                     const double scale = std::fabs(f1) + std::fabs(d) + std::fabs(W), ref = f1 + d + W;
                     const double value = w > 0 ? fast[i].plus : fast[i].minus;
@@ -271,4 +272,35 @@ TEST(KernelTable, DerivativeByItsTermsMatchesQuadratureOfItsDefinition) {
         }
     std::printf("dF/dw by its terms against quadrature: worst %.2e of the terms' magnitude (through G: %.2e)\n", worst,
                 worst_old);
+}
+
+// A spectrum's dF/dw is F1'/eps plus each term's viscous part: against the one-term kernels' quadrature-checked values
+// (test above) summed independently, and against the route through G where that cancels little (|w| ~ mu_i).
+TEST(KernelTable, SpectrumDerivativeIsTheSumOfItsTerms) {
+    LayerParameters p{1.8, 0.1, 0.05, 0.0};
+    p.spectrum = {{300.0, 0.05}, {200.0, 0.3}, {50.0, 3.0}};
+    const KernelTable k(p);
+    ASSERT_EQ(k.term_count(), 3);
+    const std::vector<double> abs_w = {1e-3, 0.04, 0.3, 1.2};
+    std::vector<KernelTable::Pair> sum(abs_w.size()), term(abs_w.size()), elastic(abs_w.size());
+    KernelTable({1.8, 0.1, 1.0, 0.0}).dFdw_pairs(abs_w.data(), 4, elastic.data());
+    for (std::size_t i = 0; i < abs_w.size(); ++i) sum[i] = elastic[i];
+    double scale = 0.0;
+    for (const ViscousTerm& t : p.spectrum) {
+        KernelTable({1.8, 0.1, t.mu, t.kl}).dFdw_pairs(abs_w.data(), 4, term.data());
+        for (std::size_t i = 0; i < abs_w.size(); ++i) {
+            sum[i].plus += term[i].plus - elastic[i].plus, sum[i].minus += term[i].minus - elastic[i].minus;
+            scale = std::max({scale, std::fabs(term[i].plus), std::fabs(term[i].minus)});
+        }
+    }
+    std::vector<KernelTable::Pair> fast(abs_w.size());
+    k.dFdw_pairs(abs_w.data(), 4, fast.data());
+    for (std::size_t i = 0; i < abs_w.size(); ++i) {
+        EXPECT_NEAR(fast[i].plus, sum[i].plus, 1e-14 * scale) << "w = " << abs_w[i];
+        EXPECT_NEAR(fast[i].minus, sum[i].minus, 1e-14 * scale) << "w = " << -abs_w[i];
+        for (double w : {abs_w[i], -abs_w[i]}) {  // the G route loses (kl_i/mu_i) ln|w/mu_i| times the rounding
+            const double v = w > 0 ? fast[i].plus : fast[i].minus;
+            EXPECT_NEAR(v, k.dFdw(w), 1e-12 * scale) << "w = " << w;
+        }
+    }
 }

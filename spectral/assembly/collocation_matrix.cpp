@@ -274,9 +274,10 @@ void windowed_row_samples(const KernelTable& kernel, double l, double theta, con
                 pair ? reflected[q] + log_eps + Er[q] * log_l - (Hr[q] + Er[q]) * lg[q] : 0.0);
 }
 
-// The derivative rows' smooth part -G_s(v) - sum_i (kl_i/mu_i) ln mu_i + (sum_windowed kl_i/mu_i - H') ln|v| at the
-// points xs (v = xs_q - x) into s, and at -v into r when r is not null; H', E' (Hr, Er) left at xs. power: the
-// window of H' (windowed_expm1_derivative_pair).
+// The derivative rows' smooth part -G_s(v) - sum_i (kl_i/mu_i) ln mu_i + (sum_windowed kl_i/mu_i - H') ln|v| (with
+// every term windowed: dF/dw - H' ln|v|, the same function by KernelTable::dFdw_values) at the points xs (v = xs_q - x)
+// into s, and at -v into r when r is not null; H', E' (Hr, Er) left at xs. power: the window of H'
+// (windowed_expm1_derivative_pair).
 void derivative_smooth_part_samples(const KernelTable& kernel, double x, const std::vector<ViscousTerm>& terms,
                                     const std::vector<double>& xs, double* s, double* r, std::vector<double>& H,
                                     std::vector<double>& E, std::vector<double>& Hr, std::vector<double>& Er, int power) {
@@ -322,8 +323,9 @@ void derivative_smooth_part_samples(const KernelTable& kernel, double x, const s
 // (kl_i/mu_i) ln|v/mu_i| (KernelTable::G), the windowed log part H' ln|v| (H' = sum kl_i h_i', h' = (1/mu) d/ds[chi
 // expm1]) and the separable E' ln|v| (E' = sum (kl_i/mu_i) e^{v/mu_i}) integrated exactly:
 //   c_q = -G_s(v) - sum_i (kl_i/mu_i) ln mu_i + (sum_windowed kl_i/mu_i - H') ln|v| - (H' + E') Lg^m(x, x_q),
-// G_s = G + sum_separable (kl_i/mu_i) expm1(v/mu_i) ln|v| (KernelTable::G_values with the separable terms split).
-// The mirrored row too when out.mirror is set (RowPair).
+// G_s = G + sum_separable (kl_i/mu_i) expm1(v/mu_i) ln|v| (KernelTable::G_values with the separable terms split); with
+// every term windowed c_q = dF/dw - H' ln|v| - H' Lg^m (derivative_smooth_part_samples). The mirrored row too when
+// out.mirror is set (RowPair).
 void windowed_derivative_row_samples(const KernelTable& kernel, double theta, const std::vector<double>& xf,
                                      const RowPair& out) {
     const int m = static_cast<int>(xf.size());

@@ -160,7 +160,8 @@ EvenOddPair f4_minus_gamma_pair(double s) {
 
 namespace {
 // e^s Ei(-s) (= F4(s) + ln|s|) and e^-s Ei(s) for s = x >= 0 off the panels (x <= 1 or x >= 1024): below 1 from F4's
-// series (no cancellation: ln x dominates), beyond 1024 the asymptotic series.
+// series plus ln x + gamma (absolute accuracy ~1e-16 (1 + |ln x|); e^-x Ei(x) has a zero at x = 0.372), beyond 1024 the
+// asymptotic series.
 EvenOddPair wake_log_derivative_pair(double x) {
     if (x == 0.0) return {-HUGE_VAL, -HUGE_VAL};
     if (x >= 1024.0) {

@@ -83,6 +83,9 @@ KernelTable::KernelTable(const LayerParameters& p, const KernelTableOptions& opt
     log_c_ = std::log(p_.mu / p_.eps);
     if (!p_.viscous()) return;
     viscous_ = viscous_for(*elastic_, p_.mu / p_.eps, t_max, opt.use_cache);
+    // The derivative rows of the windowed splits (mu < 1) take dF/dw by its terms (dFdw_pairs) from inside parallel
+    // regions: its D table is built here, where an exception reaches the caller, not on first use there.
+    if (p_.mu < 1.0) viscous_->D_nodes(*elastic_);
     if (viscous_->has_exponential_tables()) {  // same grid indexing for all three node arrays
         const std::vector<double>&b = viscous_->B_nodes(), &e4 = viscous_->e4_nodes(), &em1 = viscous_->expm1_nodes();
         bx_.resize(b.size());

@@ -225,8 +225,9 @@ void ViscousTable::build_wake_derivative(const ElasticTable& e) const {
     // D is an average over ~c/step cells of F1' ~ 1/t, which does not decay: the recursion runs in double-double (d +
     // low, e^{-step/c} as rho + rho_low), else the roundings of its additions accumulate (c = 90: 3e-15, nearly constant
     // in t, which the parabolic punch's gamma absorbs: 6e-11 at eps = 0.01, mu = 0.9)
-    const long double rho_exact = std::exp(-static_cast<long double>(step) / c);
-    const double rho = static_cast<double>(rho_exact), rho_low = static_cast<double>(rho_exact - rho);
+    // rho_low = e^{-x} - rho = rho (e^{-x - ln rho} - 1) ~ rho (-x - ln rho): ln rho is accurate to ~1e-16 |ln rho|, so
+    // rho + rho_low is e^{-x} to ~1e-16 x (no long double, which is double on some platforms)
+    const double x = step / c, rho = std::exp(-x), rho_low = rho * (-x - std::log(rho));
     const CellRule rule = wake_cell_rule(step, c);
     const long top = std::max(grid_.last(), static_cast<long>(std::ceil(decay_length(e.kappa()) / step)));
     double d = expint_e1_scaled(grid_.node(top) / c) / c, low = 0.0;

@@ -30,8 +30,8 @@ public:
     const std::vector<double>& e4_nodes() const noexcept { return e4_; }
     const std::vector<double>& expm1_nodes() const noexcept { return em1_; }
     /// D(t) = int_0^inf e^{-y} F1'(t + c y) dy = (F2 + F3)(t)/c, the wake average of F1' (node values as B_nodes), built
-    /// on first use from e (this table's elastic table). dK2/dw = D(t)/eps + F4'(w/mu)/mu, without the cancellation of
-    /// (K2 - K1)/mu (K2 and K1 agree to O(mu/|w|) where |w| >> mu).
+    /// on first use from e (this table's elastic table; thread-safe). dK2/dw = D(t)/eps + F4'(w/mu)/mu, without the
+    /// cancellation of (K2 - K1)/mu (K2 and K1 agree to O(mu/|w|) where |w| >> mu).
     const std::vector<double>& D_nodes(const ElasticTable& e) const;
     static long builds() noexcept;  ///< tables built so far (process-wide)
     bool covers(double t) const noexcept { return grid_.covers(t) && grid_.covers(-t); }

@@ -20,6 +20,8 @@
 ///    The derivative rows take dF/dw by its terms instead (dFdw_pairs): F2 + F3 = c D with D the wake average of F1',
 ///    tabulated like B, and F4 + ln|s| = e^s Ei(-s) from the closed forms.
 ///
+/// dFdw_pairs/dFdw_values on a kernel with mu >= 1 build a further table (D) on their first call (thread-safe).
+///
 /// Accuracy (measured against the GSL reference path over the parameter box, see tests):
 /// ~1e-15 absolute for F1, F2, F3, K2. With kl = 0 no viscous table is built.
 ///
@@ -119,10 +121,11 @@ public:
     void G_values(const double* w, int count, double* out, double split_mu = HUGE_VAL, double* reflected = nullptr) const;
 
     /// dF/dw at count points, without the cancellation of -G + (kl/mu) ln|w/mu| (which loses (kl/mu) ln|w/mu| against
-    /// dF/dw ~ 1/w where |w| >> mu, eps: the noise of the parabolic punch in slow motion, docs/method.md section 6):
+    /// dF/dw ~ 1/w where |w| >> mu, eps: the noise of the parabolic punch in slow motion, docs/method.md section 6; what
+    /// is left is (kl/eps) D against (kl/mu) W, both ~kl/|w| there):
     ///   dF/dw = F1'(t)/eps + (kl/eps) D(t) + (kl/mu) W(w/mu),   D = (F2 + F3)/c = int_0^inf e^{-y} F1'(t + c y) dy,
-    /// W(s) = e^s Ei(-s) = F4'(s), each term to its own relative accuracy (D from a table of the wake average of F1'
-    /// built on first use, W from the closed forms without their logarithm). -inf at w = 0 when kl > 0. A spectrum:
+    /// W(s) = e^s Ei(-s) = F4'(s), each term to its own relative accuracy (D from a table of the wake average of F1',
+    /// built with the kernel when mu < 1 and otherwise on first use; W from the closed forms without their logarithm). -inf at w = 0 when kl > 0. A spectrum:
     /// the sum over its terms. dFdw_pairs at +|w| and -|w|; dFdw_values at signed w, and at -w into `reflected` (may
     /// be null).
     void dFdw_pairs(const double* abs_w, int count, Pair* out) const;
