@@ -504,7 +504,7 @@ TEST(ParabolicPunch, ThinSlowCornerEstimateCoversTheScatterOverN) {
     // rounding of gamma and e (no reference resolves them further: Chebyshev nodes still move by 1e-10 from n = 2048
     // to 4096). The estimate at n = 512 must cover the scatter of the solutions around it (measured 2.2e-12 over
     // n = 448 ... 1024; 3.1e-12 over 448 ... 544; 1.2e-12 since the derivative rows take dF/dw by its terms), not only
-    // its own change from n/2 (8.7e-13 there, before the slow-motion floor of estimate_floors, now 4e-12 here).
+    // its own change from n/2 (8.7e-13 there, before the slow-motion floor of estimate_floors, now 1.5e-11 here).
     const KernelTable k({1.8, 0.01, 0.01, 1000});
     const ParabolicPunchSolution s = solve_parabolic_punch(k, {.n = 512});
     ASSERT_STREQ(s.scheme, "sine-mapped");
@@ -539,8 +539,8 @@ std::pair<ParabolicPunchSolution, double> last_bit_spread(double eps, double mu,
 
 // In slow motion the solutions carry rounding noise that is nearly the same at every n, so the changes over n do not
 // see it: kl moved by an ulp or two must not move a, gamma, e by more than the estimate (and the estimate not be far
-// above it: issue 13, target 4). Sine-mapped, eps = 0.01, mu = 0.03, kl = 1e3: spread ~5e-13, the floor 4e-14/min(eps, 1)
-// of estimate_floors 4e-12 (until the derivative rows took dF/dw by its terms: spread 4e-11 against a floor of 1.7e-10).
+// above it: issue 13, target 4). Sine-mapped, eps = 0.01, mu = 0.03, kl = 1e3: spread ~5e-13, the floor 1.5e-13/min(eps, 1)
+// of estimate_floors 1.5e-11 (until the derivative rows took dF/dw by its terms: spread 4e-11 against a floor of 1.7e-10).
 // Chebyshev nodes (the windowed split; automatic only above n = 512 with mu < 1), eps = 0.01, mu = 0.2, kl = 10: spread
 // ~9e-13 ... 1.5e-12, the estimate 4.1e-13 before the floor 6e-15/(min(eps, 1) mu) (3e-12 with it; against Chebyshev
 // nodes at N = 2048 it erred 2.5e-12, the reference's own noise included).

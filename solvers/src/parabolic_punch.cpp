@@ -56,27 +56,28 @@ struct EstimateFloors {
     double values;  // a, gamma, e
     double g;       // g (0 when g is not computed)
 };
-// Slow motion on sine-mapped nodes (a term with mu < 1) adds slow_motion_noise/min(eps, 1) (times (0.1/mu)^2 above
-// mu = 0.1): the rounding noise of the derivative rows, which the changes over n do not see (a function of the input's
-// bits, nearly the same at every n). Measured as the spread of a, gamma, e (the estimate's measures) over kl moved by
-// 1 ... 3 ulps (7 solves), kappa = 1.8: at N = 256, kl = 1e3, eps = 0.01: 4.0e-13, 4.8e-13, 1.3e-13, 7.0e-14, 1.9e-14,
-// 1.7e-14 at mu = 0.01, 0.03, 0.1, 0.2, 0.316, 0.5; eps = 0.0316: 2.2e-13, 3.7e-13, 4.6e-13 (mu = 0.01, 0.03, 0.0316),
-// 1.6e-14 (0.2); eps = 0.25: 2.7e-14, 4.4e-14, 7.6e-15 (mu = 0.01, 0.03, 0.1); eps = 1: 1.3e-14, 1.4e-14, 4.5e-15;
-// eps = 3.16, mu = 0.01: 2.2e-14; at N = 128: 1.2e-12 (eps = 0.01, mu = 0.0316), 5.2e-13 (eps = mu = 0.0316); kl = 10,
-// 1e4 no more. So 4e-14 (with parabolic_rounding_floor) covers each with a margin of 2.4 or more (test
-// ParabolicPunch.EstimateCoversTheNoiseOfLastBitChangesInSlowMotion). Until the rows took dF/dw by its terms
-// (KernelTable::dFdw_pairs) and one rounding of kl/mu, the noise was (3 ... 8.4)e-16/(min(eps, 1) mu^2), up to 4.3e-10:
+// Slow motion on sine-mapped nodes (a term with mu < 1) adds slow_motion_noise/min(eps, 1) (times (0.03/mu)^2 above
+// mu = 0.03): the rounding noise of the derivative rows, which the changes over n do not see (a function of the input's
+// bits and of n, not falling with n). Measured, kappa = 1.8, as the largest deviation of a, gamma, e (the estimate's
+// measures) from their median over n = 256, 320, 384, 448, 512: kl = 1e3, eps = 0.01: 2.1e-12, 4.5e-12, 3.2e-13 at
+// mu = 0.01, 0.0316, 0.1; eps = 0.0316: 6.6e-13, 1.95e-12, 7.6e-14; eps = 0.1: 2.4e-13, 3.7e-13, 4.6e-14; kl = 10 (mu =
+// 0.0316) and 1e4 (mu = 0.1, 0.316) at most 4.6e-13; and as the spread over kl moved by 1 ... 3 ulps (7 solves, n =
+// 256): at most 5.1e-13 (eps = 0.01), 4.4e-14 (eps = 0.25), 1.4e-14 (eps = 1), 1.2e-12 at n = 128 (eps = 0.01,
+// mu = 0.0316). So 1.5e-13 covers each with a margin of 2.2 or more (with parabolic_rounding_floor; tests
+// ParabolicPunch.EstimateCoversTheNoiseOfLastBitChangesInSlowMotion, ThinSlowCornerEstimateCoversTheScatterOverN).
+// Until the rows took dF/dw by its terms (KernelTable::dFdw_pairs) and one rounding of kl/mu, the noise was (3 ...
+// 8.4)e-16/(min(eps, 1) mu^2), up to 4.3e-10:
 // a spectrum with a separable term (mu_i >= 1) beside its windowed ones still takes that route, and that floor,
 // mixed_slow_motion_noise/(min(eps, 1) mu^2).
 // Not measured: kl below 10, retardation spectra (they take their smallest mu: conservative for a weak fast term),
 // forced Chebyshev nodes below mu = 1/32, the paper variant (no floor: its estimates are algebraic, far above).
-// The windowed split on Chebyshev nodes (the automatic choice at N = 256 for kl/mu up to ~100) has its own noise,
+// The windowed split on Chebyshev nodes (automatic only above n = 512 with mu < 1, or forced) has its own noise,
 // 6e-15/(min(eps, 1) mu): spreads (7 solves, kl = 10 and 100 moved by 1 ... 3 ulps) 2.1e-12, 8.8e-13, 8.1e-13,
 // 4.8e-13 at eps = 0.01, mu = 0.1, 0.2, 0.316, 0.5 (kl = 10; its estimates 3.9e-13 ... 4.9e-13), 3.4e-12 at mu = 0.1,
 // kl = 100, 5.4e-13 at eps = 0.0316, mu = 0.1, 1.5e-13 at eps = 0.1: (1.3 ... 3.4)e-15 times 1/(min(eps, 1) mu); the
 // same after the rows' change (2.5e-12 at eps = 0.01, mu = 0.1): the cancellation between the window's exact log part and
 // its remainder, both of size (kl/mu) mu |ln mu|.
-constexpr double slow_motion_noise = 4e-14, mixed_slow_motion_noise = 1.5e-15, windowed_chebyshev_noise = 6e-15;
+constexpr double slow_motion_noise = 1.5e-13, mixed_slow_motion_noise = 1.5e-15, windowed_chebyshev_noise = 6e-15;
 bool every_term_windowed(const LayerParameters& p) {
     const std::vector<ViscousTerm> terms = p.terms();
     return std::all_of(terms.begin(), terms.end(), [](const ViscousTerm& t) { return t.mu < separable_mu_min; });
@@ -86,7 +87,7 @@ EstimateFloors estimate_floors(const ParabolicPunchSolution& s) {
     const bool mapped = scheme == "sine-mapped", windowed = scheme.find("windowed") != std::string_view::npos;
     const double mu = s.parameters.smallest_mu(), eps = std::min(s.parameters.eps, 1.0);
     const double slow = mu >= 1.0 ? 0.0
-                        : mapped  ? (every_term_windowed(s.parameters) ? slow_motion_noise / eps * std::min(1.0, 0.01 / (mu * mu))
+                        : mapped  ? (every_term_windowed(s.parameters) ? slow_motion_noise / eps * std::min(1.0, 9e-4 / (mu * mu))
                                                                        : mixed_slow_motion_noise / (eps * mu * mu))
                         : windowed ? windowed_chebyshev_noise / (eps * mu)
                                    : 0.0;
