@@ -330,21 +330,30 @@ void KernelTable::pairs_by_lookup(const double* abs_w, int count, const std::vec
     }
 }
 
-// F_pairs, G_pairs of one viscous term: F4 - gamma at +-s = |w|/mu for a chunk of points at a time
-// (f4_minus_gamma_values: its recurrences side by side, the same values as f4_minus_gamma_pair), then the lookups.
-template <bool derivative>
-void KernelTable::one_term_pairs(const double* abs_w, int count, Pair* out) const {
+// count points in chunks of 64: a closed form of s at +-s = |w|/mu for the chunk (closed_form(s, c, plus, minus): the
+// recurrences side by side), then the lookups on `nodes`; visit(lookup, i, closed form at +s, at -s) for each point i.
+template <bool derivative, class ClosedForm, class Visit>
+void KernelTable::pairs_with_closed_form(const double* abs_w, int count, const std::vector<double>& nodes,
+                                         ClosedForm closed_form, const Visit& visit) const {
     constexpr int chunk = 64;  // a multiple of the lookups' 4
     double s[chunk], plus[chunk], minus[chunk];
     for (int i0 = 0; i0 < count; i0 += chunk) {
         const int c = std::min(chunk, count - i0);
         for (int i = 0; i < c; ++i) s[i] = abs_w[i0 + i] / p_.mu;
-        f4_minus_gamma_values(s, c, plus, minus);
-        pairs_by_lookup<derivative>(abs_w + i0, c, viscous_->B_nodes(), [&](const Lookup& l, int i) {
-            out[i0 + i] = Pair{one_term_value<derivative>(l, l.bx_plus, plus[i], false),
-                               one_term_value<derivative>(l, l.bx_minus, minus[i], true)};
-        });
+        closed_form(s, c, plus, minus);
+        pairs_by_lookup<derivative>(abs_w + i0, c, nodes, [&](const Lookup& l, int i) { visit(l, i0 + i, plus[i], minus[i]); });
     }
+}
+
+// F_pairs, G_pairs of one viscous term: F4 - gamma at +-s (f4_minus_gamma_values, the same values as
+// f4_minus_gamma_pair), then the lookups.
+template <bool derivative>
+void KernelTable::one_term_pairs(const double* abs_w, int count, Pair* out) const {
+    pairs_with_closed_form<derivative>(abs_w, count, viscous_->B_nodes(), f4_minus_gamma_values,
+                                       [&](const Lookup& l, int i, double plus, double minus) {
+                                           out[i] = Pair{one_term_value<derivative>(l, l.bx_plus, plus, false),
+                                                         one_term_value<derivative>(l, l.bx_minus, minus, true)};
+                                       });
 }
 
 void KernelTable::F_pairs(const double* abs_w, int count, Pair* out) const {
@@ -382,19 +391,12 @@ void KernelTable::dFdw_pairs(const double* abs_w, int count, Pair* out) const {
         }
         return;
     }
-    const std::vector<double>& D = viscous_->D_nodes(*elastic_);
     const double ke = p_.kl / p_.eps, km = p_.kl / p_.mu;
-    constexpr int chunk = 64;  // a multiple of the lookups' 4
-    double s[chunk], plus[chunk], minus[chunk];
-    for (int i0 = 0; i0 < count; i0 += chunk) {
-        const int c = std::min(chunk, count - i0);
-        for (int i = 0; i < c; ++i) s[i] = abs_w[i0 + i] / p_.mu;
-        wake_log_derivative_values(s, c, plus, minus);
-        pairs_by_lookup<true>(abs_w + i0, c, D, [&](const Lookup& l, int i) {
-            const double d = l.df1 / p_.eps;
-            out[i0 + i] = Pair{d + ke * l.bx_plus + km * plus[i], -d + ke * l.bx_minus + km * minus[i]};
-        });
-    }
+    pairs_with_closed_form<true>(abs_w, count, viscous_->D_nodes(*elastic_), wake_log_derivative_values,
+                                 [&](const Lookup& l, int i, double plus, double minus) {
+                                     const double d = l.df1 / p_.eps;
+                                     out[i] = Pair{d + ke * l.bx_plus + km * plus, -d + ke * l.bx_minus + km * minus};
+                                 });
 }
 
 void KernelTable::dFdw_values(const double* w, int count, double* out, double* reflected) const {

@@ -152,6 +152,9 @@ private:
     void lookups(const double* abs_w, Lookup* out, const std::vector<double>& nodes) const;
     template <bool derivative, class Visit>
     void pairs_by_lookup(const double* abs_w, int count, const std::vector<double>& nodes, const Visit& visit) const;
+    template <bool derivative, class ClosedForm, class Visit>
+    void pairs_with_closed_form(const double* abs_w, int count, const std::vector<double>& nodes, ClosedForm closed_form,
+                                const Visit& visit) const;
     template <bool derivative>
     double one_term_value(const Lookup& l, double b, double f4, bool minus) const;
     Pair derivative_regular_of(const Lookup& l) const;
