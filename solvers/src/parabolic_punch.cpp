@@ -5,7 +5,6 @@
 #include <cmath>
 #include <limits>
 #include <utility>
-#include <vector>
 #include <string>
 #include <string_view>
 
@@ -78,10 +77,6 @@ struct EstimateFloors {
 // same after the rows' change (2.5e-12 at eps = 0.01, mu = 0.1): the cancellation between the window's exact log part and
 // its remainder, both of size (kl/mu) mu |ln mu|.
 constexpr double slow_motion_noise = 1.5e-13, mixed_slow_motion_noise = 1.5e-15, windowed_chebyshev_noise = 6e-15;
-bool every_term_windowed(const LayerParameters& p) {
-    const std::vector<ViscousTerm> terms = p.terms();
-    return std::all_of(terms.begin(), terms.end(), [](const ViscousTerm& t) { return t.mu < separable_mu_min; });
-}
 EstimateFloors estimate_floors(const ParabolicPunchSolution& s) {
     const std::string_view scheme = s.scheme;
     const bool mapped = scheme == "sine-mapped", windowed = scheme.find("windowed") != std::string_view::npos;

@@ -283,10 +283,7 @@ void derivative_smooth_part_samples(const KernelTable& kernel, double x, const s
                                     std::vector<double>& E, std::vector<double>& Hr, std::vector<double>& Er, int power) {
     const int count = static_cast<int>(xs.size());
     const std::vector<double>& w = thread_sample_points(xs, x, 1.0);
-    const bool all_windowed = !terms.empty() && std::all_of(terms.begin(), terms.end(), [](const ViscousTerm& t) {
-        return t.mu < separable_mu_min;
-    });
-    if (all_windowed) {
+    if (every_term_windowed(kernel.parameters())) {
         // dF/dw - H' ln|v| with dF/dw by its terms (KernelTable::dFdw_values). As -G - (kl/mu) ln mu + (kl/mu) ln|v| it
         // carried the rounding of (kl/mu) ln|v/mu| where it is ~1/v (|v| >> mu): the parabolic punch's slow-motion noise
         // (docs/method.md section 6). At v = 0 the limit, -G(0) - sum_i (kl_i/mu_i) ln mu_i.
@@ -533,6 +530,11 @@ bool has_windowed_term(const LayerParameters& p) {
     for (const ViscousTerm& t : p.terms())
         if (t.mu < separable_mu_min) return true;
     return false;
+}
+
+bool every_term_windowed(const LayerParameters& p) {
+    const std::vector<ViscousTerm> terms = p.terms();
+    return !terms.empty() && std::all_of(terms.begin(), terms.end(), [](const ViscousTerm& t) { return t.mu < separable_mu_min; });
 }
 
 bool mapped_flat_uses_window(const LayerParameters& p, double l) {

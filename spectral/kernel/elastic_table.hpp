@@ -20,7 +20,6 @@ public:
     double F1(const UniformGrid::Stencil& s) const { return grid_.apply(f1_, s); }
     double dF1dt(const UniformGrid::Stencil& s) const { return grid_.apply(df1_, s); }
     const std::vector<double>& F1_nodes() const noexcept { return f1_; }  ///< index k - grid().first()
-    const std::vector<double>& dF1_nodes() const noexcept { return df1_; }
     static constexpr double asymptotic_limit = 90.0;
     static long builds() noexcept;  ///< tables built so far (process-wide)
 

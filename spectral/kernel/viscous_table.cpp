@@ -71,6 +71,18 @@ CellRule wake_cell_rule(double step, double c) {
     return r;
 }
 
+// int_0^inf e^{-y} f(t_k + c y) dy at the nodes t_k of grid, less shift, into out (index k - grid.first()) by the
+// 20-point Gauss–Laguerre rule (for an f analytic in |Im t| < 2: error ~(20!)^2 (c/2)^40 < 1e-27 for c <= 0.05).
+template <class F>
+void wake_average_by_laguerre(const UniformGrid& grid, double c, const F& f, double shift, std::vector<double>& out) {
+    const QuadratureRule& rule = gauss_laguerre(20);
+    for (long k = grid.first(); k <= grid.last(); ++k) {
+        double a = 0.0;
+        for (std::size_t i = 0; i < rule.node.size(); ++i) a += rule.weight[i] * f(grid.node(k) + c * rule.node[i]);
+        out[k - grid.first()] = a - shift;
+    }
+}
+
 // Distance beyond which K1(t) = -ln|t| + F1(t) is below 1e-19: K1 decays like exp(-u0 |t|).
 double decay_length(double kappa) { return 44.0 / layer_symbol_strip(kappa) + 5.0; }
 
@@ -103,14 +115,7 @@ ViscousTable::ViscousTable(const ElasticTable& e, double c, double t_max) : c_(c
 // A(t) = F1 + F2 + F3 = int_0^inf e^{-y} F1(t + c y) dy, B = A - ln c + gamma; F1 is analytic in
 // |Im t| < 2, so the 20-point rule errs by about (20!)^2 (c/2)^40 < 1e-27 for c <= 0.05.
 void ViscousTable::build_by_laguerre(const ElasticTable& e) {
-    const QuadratureRule& rule = gauss_laguerre(20);
-    const double shift = std::log(c_) - euler_gamma;
-    for (long k = grid_.first(); k <= grid_.last(); ++k) {
-        const double t = grid_.node(k);
-        double a = 0.0;
-        for (std::size_t i = 0; i < rule.node.size(); ++i) a += rule.weight[i] * e.F1(t + c_ * rule.node[i]);
-        b_[k - grid_.first()] = a - shift;
-    }
+    wake_average_by_laguerre(grid_, c_, [&e](double t) { return e.F1(t); }, std::log(c_) - euler_gamma, b_);
 }
 
 // K2(t_k) = (1/c) int_{t_k}^{t_{k+1}} e^{-(tau - t_k)/c} K1(tau) dtau + e^{-step/c} K2(t_{k+1}),
@@ -196,10 +201,6 @@ void ViscousTable::build_by_recursion(const ElasticTable& e) {
     if (top == grid_.last()) b_.back() = -f4_minus_gamma(grid_.node(top) / c);
 }
 
-}  // namespace punchkit
-
-namespace punchkit {
-
 const std::vector<double>& ViscousTable::D_nodes(const ElasticTable& e) const {
     std::call_once(d_built_, [&] { build_wake_derivative(e); });
     return d_;
@@ -212,15 +213,7 @@ const std::vector<double>& ViscousTable::D_nodes(const ElasticTable& e) const {
 void ViscousTable::build_wake_derivative(const ElasticTable& e) const {
     d_.assign(grid_.size(), 0.0);
     const double c = c_;
-    if (c <= laguerre_limit) {
-        const QuadratureRule& rule = gauss_laguerre(20);
-        for (long k = grid_.first(); k <= grid_.last(); ++k) {
-            double d = 0.0;
-            for (std::size_t i = 0; i < rule.node.size(); ++i) d += rule.weight[i] * e.dF1dt(grid_.node(k) + c * rule.node[i]);
-            d_[k - grid_.first()] = d;
-        }
-        return;
-    }
+    if (c <= laguerre_limit) return wake_average_by_laguerre(grid_, c, [&e](double t) { return e.dF1dt(t); }, 0.0, d_);
     const double step = grid_.step();
     // D is an average over ~c/step cells of F1' ~ 1/t, which does not decay: the recursion runs in double-double (d +
     // low, e^{-step/c} as rho + rho_low), else the roundings of its additions accumulate (c = 90: 3e-15, nearly constant

@@ -125,8 +125,8 @@ public:
     /// is left is (kl/eps) D against (kl/mu) W, both ~kl/|w| there):
     ///   dF/dw = F1'(t)/eps + (kl/eps) D(t) + (kl/mu) W(w/mu),   D = (F2 + F3)/c = int_0^inf e^{-y} F1'(t + c y) dy,
     /// W(s) = e^s Ei(-s) = F4'(s), each term to its own relative accuracy (D from a table of the wake average of F1',
-    /// built with the kernel when mu < 1 and otherwise on first use; W from the closed forms without their logarithm). -inf at w = 0 when kl > 0. A spectrum:
-    /// the sum over its terms. dFdw_pairs at +|w| and -|w|; dFdw_values at signed w, and at -w into `reflected` (may
+    /// built with the kernel when mu < 1 and otherwise on first use; W from the closed forms without their logarithm).
+    /// -inf at w = 0 when kl > 0. A spectrum: the sum over its terms. dFdw_pairs at +|w| and -|w|; dFdw_values at signed w, and at -w into `reflected` (may
     /// be null).
     void dFdw_pairs(const double* abs_w, int count, Pair* out) const;
     void dFdw_values(const double* w, int count, double* out, double* reflected = nullptr) const;
