@@ -174,8 +174,9 @@ void add_punch_options(CLI::App& sub, PunchArgs& a, const std::string& x_default
     add_integer(sub, "--max-n", a.max_n, 4, largest_n, "the largest N that --tol may use");
     sub.add_option("--variant", a.variant, "spectral (singular part exact) or paper (as written)")->capture_default_str();
     sub.add_option("--nodes", a.nodes,
-                   "spectral variant: auto, chebyshev or sine-mapped (x = sin(pi c/2), edge-clustered; auto uses it for "
-                   "the flat punch from kl/mu >= 150)")
+                   "spectral variant: auto, chebyshev or sine-mapped (x = sin(pi c/2), edge-clustered); auto chooses per "
+                   "case (sine-mapped for the edge layer of large kl/mu and, for the parabolic punch, for mu < 1); the "
+                   "output's scheme field names the choice")
         ->capture_default_str();
     sub.add_option("--x", a.x, "comma-separated x in [-1, 1] for the pressure profile")->capture_default_str();
     sub.add_option("--format", a.format, "json, csv or table")->capture_default_str();
