@@ -188,6 +188,14 @@ void warn_unresolved(const std::string& what, double error_estimate, int n) {
                      what.c_str(), n);
         return;
     }
+    if (std::isinf(error_estimate)) {  // the scheme itself cannot vouch for any digit (e.g. forced nodes)
+        std::fprintf(stderr,
+                     "punchkit: warning: %s: no error bound at n = %d: the scheme does not resolve this case (e.g. "
+                     "forced Chebyshev nodes with mu < 1/32 below n ~ 64/mu); the result is unverified (try --nodes auto "
+                     "or a larger --n)\n",
+                     what.c_str(), n);
+        return;
+    }
     if (!(error_estimate <= resolved_threshold))
         std::fprintf(stderr,
                      "punchkit: warning: %s: error estimate %.2g at n = %d (about %.0f correct digits): the case is not "

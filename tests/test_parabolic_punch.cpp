@@ -567,3 +567,35 @@ TEST(ParabolicPunch, SlowMotionRoundingOnSineMappedNodesIsSmall) {
         EXPECT_LT(spread, bound) << "eps " << eps << " mu " << mu;
     }
 }
+
+// The windowed split on Chebyshev nodes (mu < 1: automatic above n = 512, or forced) cancels its exact log part against
+// its remainder (row 0 at eps = 0.01, mu = 0.05, kl = 100: parts of 1.2e5 for rho gamma = 0.024), with a rounding of
+// (3.5 ... 7.7)e-16 of the parts that has one sign and repeats at n = 1024, 2048, 4096: a bias the changes over n do not
+// see (here gamma 6.4e-12 off, relative, under a previous estimate of 3.4e-12). Reference: the sine-mapped scheme at
+// n = 512, an independent discretization (its n = 256, 512 and doubled fine grids agree to 5e-16 here; the
+// undifferentiated equation fitted to either density gives its gamma to 1e-12, the Chebyshev one's to 1e-10:
+// docs/method.md section 6, round 11). Below mu = 1/32 the Chebyshev kernel grid is capped under the scale mu until
+// n ~ 64/mu: no bound there (gamma 6e-11 off at n = 256 ... 1024 while those solutions agree to 1e-16).
+TEST(ParabolicPunch, ChebyshevWindowedEstimateCoversItsCancellation) {
+    const LayerParameters p{1.0, 0.1, 0.05, 100};
+    const KernelTable k(p);
+    const ParabolicPunchSolution r = solve_parabolic_punch(k, {.n = 512, .error_estimate = false, .indentation = false, .nodes = Nodes::sine_mapped});
+    const ParabolicPunchSolution s = solve_parabolic_punch(k, {.n = 1024, .indentation = false, .nodes = Nodes::chebyshev});
+    EXPECT_STREQ(s.scheme, "windowed");
+    const double v = 1e-3 * r.a;
+    const double error = std::max({std::fabs(s.a / r.a - 1), std::fabs(s.gamma - r.gamma) / std::max(std::fabs(r.gamma), v),
+                                   std::fabs(s.e - r.e) / std::max(std::fabs(r.e), v)});
+    std::printf("  %s, Chebyshev n = 1024: error %.1e, estimate %.1e (its split's rounding %.1e)\n", p.describe().c_str(),
+                error, s.error_estimate, s.error_floor);
+    EXPECT_GT(error, 1e-12);  // the bias is there to be covered
+    EXPECT_GE(s.error_estimate, error);
+    EXPECT_LE(s.error_estimate, 100.0 * error);
+    const LayerParameters q{2.835, 0.06545, 0.01357, 16.92};
+    const KernelTable kq(q);
+    const ParabolicPunchSolution c = solve_parabolic_punch(kq, {.n = 256, .indentation = false, .nodes = Nodes::chebyshev});
+    EXPECT_TRUE(std::isinf(c.error_estimate)) << c.error_estimate;
+    EXPECT_FALSE(c.resolved());
+    const ParabolicPunchSolution m = solve_parabolic_punch(kq, {.n = 256, .indentation = false});
+    EXPECT_STREQ(m.scheme, "sine-mapped");
+    EXPECT_LT(m.error_estimate, 1e-11);
+}

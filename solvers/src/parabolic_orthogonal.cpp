@@ -1,4 +1,7 @@
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -48,16 +51,39 @@ Eigen::VectorXd solve_system(Eigen::MatrixXd A, const Eigen::VectorXd& rhs, cons
     return detail::DenseLU(std::move(A)).solve(rhs);
 }
 
+// The windowed split's remainder cancels its exact log part L to (3.5 ... 7.7)e-16 of the parts' size in row 0, and
+// systematically (always the same sign, and the same at n = 1024, 2048, 4096, whose grids are powers of two apart: the
+// changes over n do not see it; measured against the sine-mapped scheme and an independent fit of the undifferentiated
+// equation, docs/method.md section 6, round 11). So each row r of M phi carries about split_rounding |(L phi)_r|, which
+// reaches phi through the system: delta phi = A^{-1} (split_rounding |L phi|), rows 1..n.
+constexpr double split_rounding = 2e-15;
+
+// The relative rounding of a, gamma, e (each as the estimate measures it: a relative, gamma and e relative to
+// max(|v|, 1e-3 a)) from the windowed split's cancellation, given the solve's LU.
+double windowed_split_rounding(const Eigen::MatrixXd& M, const Eigen::MatrixXd& L, const detail::DenseLU& lu,
+                               const Eigen::VectorXd& phi, const ParabolicPunchSolution& s) {
+    const int n = static_cast<int>(phi.size());
+    const Eigen::VectorXd v = split_rounding * (L * phi).cwiseAbs();
+    const Eigen::VectorXd d = lu.solve(v.tail(n)).cwiseAbs();
+    const double dP = std::fabs(d(0) / phi(0));  // relative, of P_hat
+    const double d_gamma = (v(0) + std::fabs(M.row(0).dot(d))) / std::sqrt(M_PI) + 0.5 * dP * std::fabs(s.rho_gamma);
+    const double d_e = (n >= 2 ? d(1) : 0.0) * std::sqrt(2.0 * M_PI) / 4.0 / s.P_hat + dP * std::fabs(s.e_over_a);
+    return std::max({0.5 * dP, d_gamma / std::max(std::fabs(s.rho_gamma), 1e-3), d_e / std::max(std::fabs(s.e_over_a), 1e-3)});
+}
+
 }  // namespace
 
 ParabolicPunchSolution solve_parabolic_orthogonal(const KernelTable& kernel, int n, Variant variant, bool indentation) {
     const LayerParameters& p = kernel.parameters();
     ForceKernelSamples force;  // kernel samples for g, kept from the assembly
-    const Eigen::MatrixXd M = parabolic_system_matrix(kernel, n, variant, indentation ? &force : nullptr);
+    Eigen::MatrixXd L;         // the windowed split's exact log part (mu < 1), else empty
+    const Eigen::MatrixXd M = parabolic_system_matrix(kernel, n, variant, indentation ? &force : nullptr, &L);
     Eigen::MatrixXd A = Eigen::MatrixXd::Identity(n, n) - M.bottomRows(n);
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
     rhs(0) = std::sqrt(M_PI / 2.0);  // -g_1 with g'(x) = gamma - x (rho = 1)
-    const Eigen::VectorXd phi = solve_system(std::move(A), rhs, kernel, variant);
+    std::optional<detail::DenseLU> lu;  // kept for the split's rounding (the windowed split never takes GMRES)
+    if (L.size()) lu.emplace(std::move(A));
+    const Eigen::VectorXd phi = lu ? lu->solve(rhs) : solve_system(std::move(A), rhs, kernel, variant);
     if (!phi.allFinite()) throw NumericalFailure("parabolic punch: the system (4.14) is singular");
     ParabolicPunchSolution s;
     s.parameters = p;
@@ -73,6 +99,9 @@ ParabolicPunchSolution solve_parabolic_orthogonal(const KernelTable& kernel, int
                    : std::nan("");
     s.Phi_series = chebyshev_Phi(phi, s.P_hat);
     set_paper_normalization(s);
+    if (lu)  // mu < 1/32 and n < ~64/mu: the kernel grid is capped below the scale mu, the changes over n cannot see it
+        s.error_floor = windowed_system_resolves_wake(p, n) ? windowed_split_rounding(M, L, *lu, phi, s)
+                                                            : std::numeric_limits<double>::infinity();
     return s;
 }
 

@@ -87,7 +87,7 @@ EstimateFloors estimate_floors(const ParabolicPunchSolution& s) {
                         : windowed ? windowed_chebyshev_noise / (eps * mu)
                                    : 0.0;
     const double kl_floor = std::max(mapped ? 5e-17 * (1.0 + s.parameters.total_kl()) : 0.0, slow);
-    const double values = std::max(parabolic_rounding_floor, kl_floor), log_2eps = std::fabs(std::log(2.0 * s.parameters.eps));
+    const double values = std::max({parabolic_rounding_floor, kl_floor, s.error_floor}), log_2eps = std::fabs(std::log(2.0 * s.parameters.eps));
     if (std::isnan(s.g)) return {values, 0.0};
     const double scale = M_PI * std::fabs(s.a * s.g);  // g = 0: no relative accuracy at all
     return {values, std::max(values, scale > 0.0 ? 1e-14 * log_2eps / scale : std::numeric_limits<double>::infinity())};

@@ -46,7 +46,8 @@ int grid_size(const LayerParameters& p, int n, bool analytic) {
 // (w = tau - xi, s = w/mu; = G + (kl/mu)[(chi e^s - 1) ln|w| + ln mu], which rounded (kl/mu) ln|w/mu| where H_w ~ 1/w:
 // KernelTable::dFdw_pairs). The first part enters as S(xi) = (kl/(mu M)) sum_q c_q phi(cos th_q) sin th_q with
 // c = WindowedLogRow::row(psi, chi e^s), projected on v_m by the midpoint rule over Q angles psi_i.
-Eigen::MatrixXd windowed_system_matrix(const KernelTable& kernel, int n) {
+// log_part (may be null): receives the exact log part alone, (n+1) x n (M = remainder/pi + log part).
+Eigen::MatrixXd windowed_system_matrix(const KernelTable& kernel, int n, Eigen::MatrixXd* log_part) {
     const LayerParameters& p = kernel.parameters();
     const int Q = grid_size(p, n, false);
     const double k = p.kl / p.mu, at_zero = kernel.G(0.0) + k * std::log(p.mu);
@@ -74,12 +75,14 @@ Eigen::MatrixXd windowed_system_matrix(const KernelTable& kernel, int n) {
         to_sin.execute();  // Y_{n-1} = 2 sum_q y_q sin(n th_q)
         for (int j = 1; j <= n; ++j) T(i, j - 1) = (k / m) * std::sqrt(2.0 / M_PI) * 0.5 * Y[j - 1];
     }
+    Eigen::MatrixXd L(n + 1, n);
     for (int j = 0; j < n; ++j) {  // project S on v_m: (pi/Q) sum_i v_m(psi_i) T_ij
         for (int i = 0; i < Q; ++i) col[i] = T(i, j);
         to_cos.execute();  // colc_m = 2 sum_i col_i cos(m psi_i)
-        for (int r = 0; r <= n; ++r)
-            M(r, j) += (M_PI / Q) * (r == 0 ? 1.0 / std::sqrt(M_PI) : std::sqrt(2.0 / M_PI)) * 0.5 * colc[r];
+        for (int r = 0; r <= n; ++r) L(r, j) = (M_PI / Q) * (r == 0 ? 1.0 / std::sqrt(M_PI) : std::sqrt(2.0 / M_PI)) * 0.5 * colc[r];
     }
+    M += L;
+    if (log_part) *log_part = std::move(L);
     return M;
 }
 
@@ -109,6 +112,11 @@ std::shared_ptr<const Eigen::SparseMatrix<double>> shared_separable_log_product(
 
 }  // namespace
 
+bool windowed_system_resolves_wake(const LayerParameters& p, int n) {
+    if (!p.viscous() || p.term_count() != 1 || p.mu >= separable_mu_min) return true;
+    return grid_size(p, n, false) >= std::ceil(parabolic_points_per_mu / p.mu);
+}
+
 std::shared_ptr<const Eigen::SparseMatrix<double>> separable_log_part(const LayerParameters& p, int n, Variant variant) {
     if (variant != Variant::spectral || p.term_count() != 1 || p.mu < separable_mu_min) return nullptr;
     return shared_separable_log_product(n, p.mu);
@@ -126,7 +134,8 @@ void add_separable_log_part(Eigen::MatrixXd& M, int n, double k, double mu) {
 constexpr int force_samples_max_q = 2048;
 
 // Rows m = 0..n of M (row 0 gives gamma), columns n = 1..n.
-Eigen::MatrixXd system_matrix_of(const KernelTable& kernel, int n, Variant variant, ForceKernelSamples* force) {
+Eigen::MatrixXd system_matrix_of(const KernelTable& kernel, int n, Variant variant, ForceKernelSamples* force,
+                                 Eigen::MatrixXd* log_part) {
     const LayerParameters& p = kernel.parameters();
     const bool analytic = variant == Variant::spectral && (!p.viscous() || p.mu >= separable_mu_min);
     const int q = variant == Variant::paper ? coefficient_grid_size(n, analytic) : grid_size(p, n, analytic);
@@ -138,7 +147,7 @@ Eigen::MatrixXd system_matrix_of(const KernelTable& kernel, int n, Variant varia
         if (p.viscous()) M += k * log_coefficient_matrix(n + 1, n, p.mu);
         return M;
     }
-    if (p.viscous() && p.mu < separable_mu_min) return windowed_system_matrix(kernel, n);
+    if (p.viscous() && p.mu < separable_mu_min) return windowed_system_matrix(kernel, n, log_part);
     if (force && q <= force_samples_max_q) force->reset(q);
     else force = nullptr;
     // Row i's first q - 2i points are those of the moment's row i (its mirror half): R from the same lookups.
@@ -303,14 +312,16 @@ double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::Vec
 }
 
 
-Eigen::MatrixXd parabolic_system_matrix(const KernelTable& kernel, int n, Variant variant, ForceKernelSamples* force) {
+Eigen::MatrixXd parabolic_system_matrix(const KernelTable& kernel, int n, Variant variant, ForceKernelSamples* force,
+                                        Eigen::MatrixXd* windowed_log_part) {
+    if (windowed_log_part) windowed_log_part->resize(0, 0);
     if (kernel.term_count() > 1) {  // one transform for all terms when they all split separably, else one pass per term
         bool separable = true;
         for (const ViscousTerm& t : kernel.parameters().terms()) separable = separable && t.mu >= separable_mu_min;
         if (separable || variant == Variant::paper) return fused_spectrum_system_matrix(kernel, n, variant);
-        return superpose_spectrum(kernel, [&](const KernelTable& k) { return system_matrix_of(k, n, variant, nullptr); });
+        return superpose_spectrum(kernel, [&](const KernelTable& k) { return system_matrix_of(k, n, variant, nullptr, nullptr); });
     }
-    return system_matrix_of(kernel, n, variant, force);
+    return system_matrix_of(kernel, n, variant, force, windowed_log_part);
 }
 
 }  // namespace punchkit

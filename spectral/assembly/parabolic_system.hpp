@@ -15,8 +15,16 @@ namespace punchkit {
 /// + G/pi (paper), (kl/mu) E' a' E + H/pi (spectral, mu >= 1), or the windowed split (spectral, mu < 1), with
 /// the coefficient matrices of coefficient_matrices.hpp on grids sized for thin layers and short wakes.
 /// `force`, if given, receives the samples the kernel moment below needs when the assembly has them at hand.
+/// `windowed_log_part`, if given, receives the windowed split's exact log part of M ((n+1) x n; one term with mu < 1,
+/// spectral variant; else empty): M is its sum with the remainder, which nearly cancels it (row 0 at eps = 0.01,
+/// mu = 0.05, kl = 100: parts of 1.2e5 for rho gamma = 0.024), so it sets the rounding of M phi.
 class ForceKernelSamples;
-Eigen::MatrixXd parabolic_system_matrix(const KernelTable& kernel, int n, Variant variant, ForceKernelSamples* force = nullptr);
+/// Whether the windowed split's kernel grid at n has its parabolic_points_per_mu/mu points per direction: not where
+/// their cap (2048) binds below mu = 1/32 until n reaches ~64/mu (mu = 0.0136: 2.6e3 points at n <= 1024, 4.4e3 at
+/// 2048, 8.7e3 at 4096; gamma 6e-11, 1.1e-10, 7e-12 from the sine-mapped value). True for other systems.
+bool windowed_system_resolves_wake(const LayerParameters& p, int n);
+Eigen::MatrixXd parabolic_system_matrix(const KernelTable& kernel, int n, Variant variant, ForceKernelSamples* force = nullptr,
+                                        Eigen::MatrixXd* windowed_log_part = nullptr);
 
 /// The separable split's exact log part of M (spectral, one term with mu >= 1): M = k L + H/pi with k = kl/mu and
 /// L = E' a' E, (n+1) x n and banded (shared per (n, mu) up to n = 256). Null when the system has no such part

@@ -61,6 +61,10 @@ struct ParabolicPunchSolution {
     /// they vanish for a symmetric contact); paper variant, forced Chebyshev nodes, n < 16: the change from n/2; at
     /// least parabolic_rounding_floor and the rounding of g (thin layers: g0 cancels terms of size P |ln(2 eps)|)
     double error_estimate = 0;
+    /// The least error of a, gamma, e the solver can vouch for from its own structure (relative, measured as
+    /// error_estimate; 0 where it knows none); error_estimate is at least this. Set by the windowed split on Chebyshev
+    /// nodes (mu < 1): the rounding of its cancellation, and infinity where its grid does not resolve the scale mu.
+    double error_floor = 0;
     /// Phi(x) = p(x) sqrt(1 - x^2) with p = q a/P (zero at both edges), as a Chebyshev series in x
     /// (orthogonal-polynomial method: phi = sum phi_n u_n gives Phi = sum phi_n (T_{n-1} - T_{n+1})/sqrt(2 pi))
     /// or in the mapped variable (scheme "sine-mapped").
