@@ -461,3 +461,27 @@ TEST(FlatPunch, WindowedCoefficientPairsMatchTheirClosedForms) {
     EXPECT_LT(worst_12, 1e-13);
     EXPECT_THROW(windowed_expm1_derivative_pair(0.5, 10), std::invalid_argument);
 }
+
+// A thin incompressible layer (kappa = 1) cancels the kernel's parts, -ln|v| + ln eps + F, of size ~|ln eps| into a
+// kernel of size ~1/P (P = 1e6 at eps = 0.0101): their last bits move P by ~u |ln eps| P, nearly the same at every n,
+// so the changes over n do not see it, but last-bit changes of eps do (P moved by 5e-11 per ulp of eps, with
+// resets where ln eps rounds to its next double). The estimate must cover that spread (it was 5.5e-12 for a spread of
+// 2.3e-10) and stay within 100x of it (issue 13, target 4). Reference: the solutions at eps +- 1 ... 3 ulps (the true
+// change, 3 du ~ 2e-15, is far below).
+TEST(FlatPunch, ThinIncompressibleLayerEstimateCoversItsKernelsRounding) {
+    const double eps = 0.0101;
+    const FlatPunchSolution s = solve_flat_punch(KernelTable({1.0, eps, 1.0, 0.0}), {.n = 256});
+    double spread = 0.0, up = eps, down = eps;
+    for (int i = 0; i < 3; ++i) {
+        up = std::nextafter(up, 1.0), down = std::nextafter(down, 0.0);
+        for (double e : {up, down}) {
+            const FlatPunchSolution o = solve_flat_punch(KernelTable({1.0, e, 1.0, 0.0}), {.n = 256, .error_estimate = false});
+            spread = std::max({spread, std::fabs(o.P_per_g / s.P_per_g - 1), std::fabs(o.e_over_a - s.e_over_a)});
+        }
+    }
+    std::printf("  kappa = 1, eps = %g +- 3 ulps, n = 256 (%s, P = %.3g): estimate %.1e, spread %.1e\n", eps, s.scheme,
+                s.P_per_g, std::max(s.error_P, s.error_e), spread);
+    EXPECT_GT(spread, 1e-11);  // the noise is there to be covered
+    EXPECT_GE(std::min(s.error_P, s.error_e), spread);
+    EXPECT_LE(std::max(s.error_P, s.error_e), 100.0 * spread);
+}

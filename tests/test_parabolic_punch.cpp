@@ -599,3 +599,26 @@ TEST(ParabolicPunch, ChebyshevWindowedEstimateCoversItsCancellation) {
     EXPECT_STREQ(m.scheme, "sine-mapped");
     EXPECT_LT(m.error_estimate, 1e-11);
 }
+
+// The parabolic punch on a thin incompressible layer (as FlatPunch.ThinIncompressibleLayerEstimateCoversItsKernelsRounding):
+// without g (whose own floor is larger there), the estimate of a, gamma, e was 3e-13 for a spread of 1.4e-10 under
+// last-bit changes of eps (in gamma, which vanishes here, relative to 1e-3 a as the estimate measures it).
+TEST(ParabolicPunch, ThinIncompressibleLayerEstimateCoversItsKernelsRounding) {
+    const double eps = 0.0101;
+    const ParabolicPunchSolution s = solve_parabolic_punch(KernelTable({1.0, eps, 1.0, 0.0}), {.n = 256, .indentation = false});
+    auto rel = [&](double x, double y) { return std::fabs(x - y) / std::max(std::fabs(y), 1e-3 * s.a); };
+    double spread = 0.0, up = eps, down = eps;
+    for (int i = 0; i < 3; ++i) {
+        up = std::nextafter(up, 1.0), down = std::nextafter(down, 0.0);
+        for (double e : {up, down}) {
+            const ParabolicPunchSolution o =
+                solve_parabolic_punch(KernelTable({1.0, e, 1.0, 0.0}), {.n = 256, .error_estimate = false, .indentation = false});
+            spread = std::max({spread, std::fabs(o.a / s.a - 1), rel(o.gamma, s.gamma), rel(o.e, s.e)});
+        }
+    }
+    std::printf("  kappa = 1, eps = %g +- 3 ulps, n = 256 (%s): estimate %.1e, spread %.1e\n", eps, s.scheme, s.error_estimate,
+                spread);
+    EXPECT_GT(spread, 1e-11);
+    EXPECT_GE(s.error_estimate, spread);
+    EXPECT_LE(s.error_estimate, 100.0 * spread);
+}

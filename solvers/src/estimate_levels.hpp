@@ -13,11 +13,27 @@
 // (algebraic convergence) and forced Chebyshev nodes: the change from n/2.
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <vector>
 
+#include "punchkit/parameters.hpp"
+
 namespace punchkit::detail {
+
+/// The rounding scale of a solution from its kernel's cancellation: on a thin layer -ln|v| + ln(eps/l) + F cancels
+/// parts of size ~1 + |ln(eps/l)| into a kernel of size ~1/P_el (P_el: the force per indentation on the elastic
+/// layer, which for an incompressible one grows like eps^-3: the flat punch's 1e6 at kappa = 1, eps = 0.0101), so
+/// their rounding moves the solution by ~u (1 + |ln(eps/l)|) P_el, relative (a near-constant shift of the kernel, which
+/// the changes over n do not see). P_el from the solution's P: P (1 + sum kl_i/(1 + mu_i)) (slow motion relaxes the
+/// layer by 1 + kl: kappa = 1, eps = 0.0101, mu = 0.05, kl = 100 has P = 1.1e4 for P_el ~ 1e6). Each punch scales it
+/// by its measured safety (flat_punch.cpp, parabolic_punch.cpp).
+inline double kernel_cancellation_rounding(const LayerParameters& p, double half_length, double P) {
+    double relaxation = 1.0;
+    for (const ViscousTerm& t : p.terms()) relaxation += t.kl / (1.0 + t.mu);
+    return std::numeric_limits<double>::epsilon() * (1.0 + std::fabs(std::log(p.eps / half_length))) * std::fabs(P) * relaxation;
+}
 
 struct CoarseLevel {
     int n;          // the coarse solve's n

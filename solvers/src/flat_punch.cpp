@@ -92,6 +92,13 @@ FlatPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant, 
     return s;
 }
 
+// Thin layers (kernel_cancellation_rounding, estimate_levels.hpp): measured (N = 256, the largest change of P and e under
+// last-bit changes of eps, kl or kappa, and the scatter over N = 192 ... 384) at kappa = 1, eps = 0.0101: elastic
+// 2.3e-10, mu = 10, kl = 100 7.6e-10, mu = 0.05, kl = 100 1.8e-10, mu = kl = 1000 1.2e-10; eps = 0.0311 4e-12; kappa =
+// 1.2 and 1.8, eps = 0.0101: 2.7e-13, 1.1e-13 (estimates before: 5.5e-12, 2.3e-11, 5e-12, 2.3e-11, 3.8e-13, 1e-13,
+// 1e-13): at most 0.24 times the scale.
+constexpr double thin_layer_rounding_safety = 0.5;
+
 // The floor of a solution's scheme: flat_estimate_floor, and on sine-mapped nodes with the windowed split the rounding
 // of the kernel samples interpolated from a coarser grid (mapped_kernel_sample_size, collocation_matrix.hpp: at
 // kl = 1e3, N = 256 errors of 1.1e-13 ... 2.6e-13 where samples at every fine point gave 5e-15 ... 7e-14).
@@ -99,7 +106,8 @@ constexpr double interpolated_samples_floor = 3e-13;
 double scheme_floor(const KernelTable& kernel, const FlatPunchSolution& s, double l) {
     const bool interpolated =
         s.Phi_series.basis == Series::Basis::mapped_chebyshev && mapped_flat_interpolates_kernel(s.n, kernel.parameters(), l);
-    return std::max(flat_estimate_floor(kernel.parameters()), interpolated ? interpolated_samples_floor : 0.0);
+    return std::max({flat_estimate_floor(kernel.parameters()), interpolated ? interpolated_samples_floor : 0.0,
+                     thin_layer_rounding_safety * detail::kernel_cancellation_rounding(kernel.parameters(), l, s.P_per_g)});
 }
 
 // half: a solution at n/2 with the same options, if the caller has one (the doubling's previous n): the estimate's

@@ -77,6 +77,12 @@ struct EstimateFloors {
 // same after the rows' change (2.5e-12 at eps = 0.01, mu = 0.1): the cancellation between the window's exact log part and
 // its remainder, both of size (kl/mu) mu |ln mu|.
 constexpr double slow_motion_noise = 1.5e-13, mixed_slow_motion_noise = 1.5e-15, windowed_chebyshev_noise = 6e-15;
+// Thin layers (detail::kernel_cancellation_rounding with P = P_hat = 1/a^2): measured as the flat punch's floor, the
+// largest change of a, gamma, e (gamma and e relative to max(|v|, 1e-3 a)) under last-bit changes of eps, N = 256:
+// kappa = 1, eps = 0.0101: elastic 1.4e-10 (gamma, which vanishes there: 5e-16 absolute), mu = 10, kl = 100 2.5e-10,
+// mu = 0.05, kl = 100 6e-11; eps = 0.0311 1.5e-11; kappa = 1.8, eps = 0.0101 2.9e-13 (estimates without g before:
+// 3e-13 but for mu = 0.05, 1.4e-10): at most 5.5 times the scale.
+constexpr double thin_layer_rounding_safety = 12.0;
 EstimateFloors estimate_floors(const ParabolicPunchSolution& s) {
     const std::string_view scheme = s.scheme;
     const bool mapped = scheme == "sine-mapped", windowed = scheme.find("windowed") != std::string_view::npos;
@@ -87,7 +93,8 @@ EstimateFloors estimate_floors(const ParabolicPunchSolution& s) {
                         : windowed ? windowed_chebyshev_noise / (eps * mu)
                                    : 0.0;
     const double kl_floor = std::max(mapped ? 5e-17 * (1.0 + s.parameters.total_kl()) : 0.0, slow);
-    const double values = std::max({parabolic_rounding_floor, kl_floor, s.error_floor}), log_2eps = std::fabs(std::log(2.0 * s.parameters.eps));
+    const double thin = thin_layer_rounding_safety * detail::kernel_cancellation_rounding(s.parameters, 1.0, s.P_hat);
+    const double values = std::max({parabolic_rounding_floor, kl_floor, s.error_floor, thin}), log_2eps = std::fabs(std::log(2.0 * s.parameters.eps));
     if (std::isnan(s.g)) return {values, 0.0};
     const double scale = M_PI * std::fabs(s.a * s.g);  // g = 0: no relative accuracy at all
     return {values, std::max(values, scale > 0.0 ? 1e-14 * log_2eps / scale : std::numeric_limits<double>::infinity())};
