@@ -26,12 +26,13 @@ namespace punchkit::detail {
 /// parts of size ~1 + |ln(eps/l)| into a kernel of size ~1/P_el (P_el: the force per indentation on the elastic
 /// layer, which for an incompressible one grows like eps^-3: the flat punch's 1e6 at kappa = 1, eps = 0.0101), so
 /// their rounding moves the solution by ~u (1 + |ln(eps/l)|) P_el, relative (a near-constant shift of the kernel, which
-/// the changes over n do not see). P_el from the solution's P: P (1 + sum kl_i/(1 + mu_i)) (slow motion relaxes the
-/// layer by 1 + kl: kappa = 1, eps = 0.0101, mu = 0.05, kl = 100 has P = 1.1e4 for P_el ~ 1e6). Each punch scales it
-/// by its measured safety (flat_punch.cpp, parabolic_punch.cpp).
+/// the changes over n do not see). P_el from the solution's P: P (1 + sum kl_i/(1 + 3 mu_i)) (slow motion relaxes the
+/// layer by 1 + kl; measured P_el/P: kappa = 1.8, eps = 0.01, kl = 1e3: 865, 35, 11 at mu = 0.1, 10, 31.6, where this
+/// gives 770, 33, 11.4; kappa = 1, eps = 0.0101, mu = 10, kl = 100: 4, here 4.2). Each punch scales it by its measured
+/// safety (flat_punch.cpp, parabolic_punch.cpp).
 inline double kernel_cancellation_rounding(const LayerParameters& p, double half_length, double P) {
     double relaxation = 1.0;
-    for (const ViscousTerm& t : p.terms()) relaxation += t.kl / (1.0 + t.mu);
+    for (const ViscousTerm& t : p.terms()) relaxation += t.kl / (1.0 + 3.0 * t.mu);
     return std::numeric_limits<double>::epsilon() * (1.0 + std::fabs(std::log(p.eps / half_length))) * std::fabs(P) * relaxation;
 }
 

@@ -96,8 +96,8 @@ FlatPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant, 
 // last-bit changes of eps, kl or kappa, and the scatter over N = 192 ... 384) at kappa = 1, eps = 0.0101: elastic
 // 2.3e-10, mu = 10, kl = 100 7.6e-10, mu = 0.05, kl = 100 1.8e-10, mu = kl = 1000 1.2e-10; eps = 0.0311 4e-12; kappa =
 // 1.2 and 1.8, eps = 0.0101: 2.7e-13, 1.1e-13 (estimates before: 5.5e-12, 2.3e-11, 5e-12, 2.3e-11, 3.8e-13, 1e-13,
-// 1e-13): at most 0.24 times the scale.
-constexpr double thin_layer_rounding_safety = 0.5;
+// 1e-13): at most 0.57 times the scale (the case mu = 10, kl = 100).
+constexpr double thin_layer_rounding_safety = 1.2;
 
 // The floor of a solution's scheme: flat_estimate_floor, and on sine-mapped nodes with the windowed split the rounding
 // of the kernel samples interpolated from a coarser grid (mapped_kernel_sample_size, collocation_matrix.hpp: at

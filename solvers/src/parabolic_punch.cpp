@@ -81,7 +81,7 @@ constexpr double slow_motion_noise = 1.5e-13, mixed_slow_motion_noise = 1.5e-15,
 // largest change of a, gamma, e (gamma and e relative to max(|v|, 1e-3 a)) under last-bit changes of eps, N = 256:
 // kappa = 1, eps = 0.0101: elastic 1.4e-10 (gamma, which vanishes there: 5e-16 absolute), mu = 10, kl = 100 2.5e-10,
 // mu = 0.05, kl = 100 6e-11; eps = 0.0311 1.5e-11; kappa = 1.8, eps = 0.0101 2.9e-13 (estimates without g before:
-// 3e-13 but for mu = 0.05, 1.4e-10): at most 5.5 times the scale.
+// 3e-13 but for mu = 0.05, 1.4e-10): at most 5.5 times the scale (gamma at eps = 0.0311), 1.8 where kl > 0.
 constexpr double thin_layer_rounding_safety = 12.0;
 EstimateFloors estimate_floors(const ParabolicPunchSolution& s) {
     const std::string_view scheme = s.scheme;
