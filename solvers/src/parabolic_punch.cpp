@@ -140,6 +140,10 @@ ParabolicPunchSolution solve_with_estimate(const KernelTable& kernel, const Para
         }
     };
     const EstimateFloors floor = estimate_floors(s);
+    if (std::isinf(floor.values)) {  // no bound (the solver's error_floor): no coarse solve can give one
+        s.error_estimate = floor.values;
+        return s;
+    }
     const std::array<double, 2> estimate = detail::screened_estimates<2>(opt.n, geometric, min_n, {floor.values, floor.g}, changes_at,
                                                                            refine_below);
     s.error_estimate = std::max(estimate[0], estimate[1]);  // each at least its floor: together estimate_floor(s)

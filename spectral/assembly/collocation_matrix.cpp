@@ -289,8 +289,7 @@ void derivative_smooth_part_samples(const KernelTable& kernel, double x, const s
         // (docs/method.md section 6). At v = 0 the limit, -G(0) - sum_i (kl_i/mu_i) ln mu_i.
         kernel.dFdw_values(w.data(), count, s, r);
         log_coefficients_at_samples<true>(terms, w, H, E, r ? &Hr : nullptr, r ? &Er : nullptr, power);
-        double at_zero = -kernel.G(0.0);
-        for (const ViscousTerm& t : terms) at_zero -= t.kl / t.mu * std::log(t.mu);
+        const double at_zero = windowed_derivative_limit_at_zero(kernel);
         for (int q = 0; q < count; ++q) {
             const double v = xs[q] - x, log_v = v == 0.0 ? 0.0 : std::log(std::fabs(v));
             s[q] = v == 0.0 ? at_zero : s[q] - H[q] * log_v;
@@ -535,6 +534,12 @@ bool has_windowed_term(const LayerParameters& p) {
 bool every_term_windowed(const LayerParameters& p) {
     const std::vector<ViscousTerm> terms = p.terms();
     return !terms.empty() && std::all_of(terms.begin(), terms.end(), [](const ViscousTerm& t) { return t.mu < separable_mu_min; });
+}
+
+double windowed_derivative_limit_at_zero(const KernelTable& kernel) {
+    double at_zero = -kernel.G(0.0);
+    for (const ViscousTerm& t : kernel.parameters().terms()) at_zero -= t.kl / t.mu * std::log(t.mu);
+    return at_zero;
 }
 
 bool mapped_flat_uses_window(const LayerParameters& p, double l) {

@@ -16,6 +16,9 @@ inline constexpr double separable_mu_min = 1.0;
 bool has_windowed_term(const LayerParameters& p);
 /// Whether the layer has viscous terms and every one needs the windowed split.
 bool every_term_windowed(const LayerParameters& p);
+/// The windowed derivative rows' smooth part at v = 0: the limit of dF/dw - (sum_i kl_i/mu_i) ln|v|,
+/// -G(0) - sum_i (kl_i/mu_i) ln mu_i (every term windowed).
+double windowed_derivative_limit_at_zero(const KernelTable& kernel);
 /// The sine-mapped flat punch keeps the separable split below mu = 1 where it is the more accurate of the two: its
 /// rounding grows like 1e-16 e^{2 l/mu} (the log coefficient kl e^{w/mu} and the cancelling regular part; measured
 /// at eps = 1, kl = 1e3, n = 128 ... 384: 1e-15 at mu = 0.5, 3e-14 at 0.3, 5e-13 at 0.25, 1e-11 at 0.2), while the

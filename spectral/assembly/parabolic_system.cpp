@@ -50,7 +50,7 @@ int grid_size(const LayerParameters& p, int n, bool analytic) {
 Eigen::MatrixXd windowed_system_matrix(const KernelTable& kernel, int n, Eigen::MatrixXd* log_part) {
     const LayerParameters& p = kernel.parameters();
     const int Q = grid_size(p, n, false);
-    const double k = p.kl / p.mu, at_zero = kernel.G(0.0) + k * std::log(p.mu);
+    const double k = p.kl / p.mu, at_zero = -windowed_derivative_limit_at_zero(kernel);
     const PairKernelRow hw = [&kernel, k, at_zero, mu = p.mu](int, const double* abs_w, int count, KernelTable::Pair* out) {
         kernel.dFdw_pairs(abs_w, count, out);  // a row at a time: the lookups and the recurrences interleaved
         for (int t = 0; t < count; ++t) {

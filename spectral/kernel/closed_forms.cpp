@@ -222,14 +222,20 @@ void f4_minus_gamma_lanes(const double* s, int count, double* out, double* refle
 }
 }  // namespace
 
+namespace {
+template <bool with_log>
+void lanes_with_reflection(const double* s, int count, double* out, double* reflected) {
+    if (reflected) return f4_minus_gamma_lanes<2, with_log>(s, count, out, reflected);
+    f4_minus_gamma_lanes<1, with_log>(s, count, out, nullptr);
+}
+}  // namespace
+
 void f4_minus_gamma_values(const double* s, int count, double* out, double* reflected) {
-    if (reflected) return f4_minus_gamma_lanes<2>(s, count, out, reflected);
-    f4_minus_gamma_lanes<1>(s, count, out, nullptr);
+    lanes_with_reflection<true>(s, count, out, reflected);
 }
 
 void wake_log_derivative_values(const double* s, int count, double* out, double* reflected) {
-    if (reflected) return f4_minus_gamma_lanes<2, false>(s, count, out, reflected);
-    f4_minus_gamma_lanes<1, false>(s, count, out, nullptr);
+    lanes_with_reflection<false>(s, count, out, reflected);
 }
 
 double expint_e1_scaled(double x) {
