@@ -485,3 +485,19 @@ TEST(FlatPunch, ThinIncompressibleLayerEstimateCoversItsKernelsRounding) {
     EXPECT_GE(std::min(s.error_P, s.error_e), spread);
     EXPECT_LE(std::max(s.error_P, s.error_e), 100.0 * spread);
 }
+
+// Thin layer, mu >= 1, kl/mu > 3000: the automatic nodes are sine-mapped (the edge layer), whose separable split had
+// integrated the regular part (scale eps) on the n nodes (P erred 1.4e-4 at N = 256 here, its estimate 2.6e-4); with
+// the fine grid (mapped_separable_uses_fine_grid) 12 digits. Reference: Chebyshev nodes at N = 2048 (an independent
+// discretization; the thin-layer fine grid on those nodes, docs/method.md section 6).
+TEST(FlatPunch, ThinLayerAboveMuOneOnSineMappedNodesUsesTheFineGrid) {
+    const KernelTable k({1.181, 0.01117, 1.088, 3641.0});
+    const FlatPunchSolution s = solve_flat_punch(k, {.n = 256});
+    const FlatPunchSolution r = solve_flat_punch(k, {.n = 2048, .error_estimate = false, .nodes = Nodes::chebyshev});
+    const double err = std::max(std::fabs(s.P_per_g / r.P_per_g - 1), std::fabs(s.e_over_a - r.e_over_a));
+    std::printf("  %s n = 256: error %.1e, estimate %.1e\n", s.scheme, err, std::max(s.error_P, s.error_e));
+    EXPECT_STREQ(s.scheme, "sine-mapped");
+    EXPECT_LT(err, 1e-11);
+    EXPECT_GE(std::max(s.error_P, s.error_e), err);
+    EXPECT_LE(std::max(s.error_P, s.error_e), 1e-10);
+}

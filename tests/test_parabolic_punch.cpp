@@ -622,3 +622,21 @@ TEST(ParabolicPunch, ThinIncompressibleLayerEstimateCoversItsKernelsRounding) {
     EXPECT_GE(s.error_estimate, spread);
     EXPECT_LE(s.error_estimate, 100.0 * spread);
 }
+
+// The same region for the parabolic punch (mu >= 1, kl/mu > 300 on a thin layer beyond kl/mu = 3000: sine-mapped):
+// the derivative rows' separable split on the n nodes had erred 10.7 (relative, its estimate 2.2) at N = 256 here;
+// with the fine grid 12 digits. Reference: Chebyshev nodes at N = 2048 (the orthogonal-polynomial method).
+TEST(ParabolicPunch, ThinLayerAboveMuOneOnSineMappedNodesUsesTheFineGrid) {
+    const KernelTable k({1.181, 0.01117, 1.088, 3641.0});
+    const ParabolicPunchSolution s = solve_parabolic_punch(k, {.n = 256});
+    const ParabolicPunchSolution r = solve_parabolic_punch(k, {.n = 2048, .error_estimate = false, .nodes = Nodes::chebyshev});
+    const double v = 1e-3 * r.a;
+    const double err = std::max({std::fabs(s.a / r.a - 1), std::fabs(s.g / r.g - 1),
+                                 std::fabs(s.gamma - r.gamma) / std::max(std::fabs(r.gamma), v),
+                                 std::fabs(s.e - r.e) / std::max(std::fabs(r.e), v)});
+    std::printf("  %s n = 256: error %.1e, estimate %.1e\n", s.scheme, err, s.error_estimate);
+    EXPECT_STREQ(s.scheme, "sine-mapped");
+    EXPECT_LT(err, 1e-11);
+    EXPECT_GE(s.error_estimate, err);
+    EXPECT_LE(s.error_estimate, 1e-10);
+}

@@ -525,6 +525,8 @@ int mapped_fine_grid_size(int n, const LayerParameters& p, double l, bool deriva
     return std::max(m, derivative ? power_of_two_at_least(layer) : quarter_octave_at_least(layer));
 }
 
+bool mapped_separable_uses_fine_grid(const LayerParameters& p, double l) { return p.eps / l < mapped_separable_fine_grid_eps_max; }
+
 bool has_windowed_term(const LayerParameters& p) {
     for (const ViscousTerm& t : p.terms())
         if (t.mu < separable_mu_min) return true;
@@ -543,7 +545,7 @@ double windowed_derivative_limit_at_zero(const KernelTable& kernel) {
 }
 
 bool mapped_flat_uses_window(const LayerParameters& p, double l) {
-    if (!has_windowed_term(p)) return false;
+    if (!has_windowed_term(p)) return mapped_separable_uses_fine_grid(p, l);
     const double mu = p.smallest_mu() / l;
     return mu < mapped_separable_mu_min || p.eps / l < fine_grid_eps_max ||
            std::exp(2.0 / mu) > mapped_separable_noise_ratio * p.total_kl();
@@ -879,7 +881,7 @@ Eigen::MatrixXd sine_mapped_derivative_matrix(const KernelTable& kernel, int n, 
     if (kernel.w_max() < 2.0) throw InvalidParameter("w_max", kernel.w_max(), ">= 2 for contact on [-1, 1]");
     const LayerParameters& p = kernel.parameters();
     const int m = mapped_fine_grid_size(n, p, 1.0, true);
-    const bool windowed = has_windowed_term(p);
+    const bool windowed = has_windowed_term(p) || mapped_separable_uses_fine_grid(p);
     return mapped_derivative_matrix_of(kernel, n, beta, m, windowed);  // a spectrum in one pass, as above
 }
 

@@ -27,7 +27,16 @@ double windowed_derivative_limit_at_zero(const KernelTable& kernel);
 /// while e^{2 l/mu} <= mapped_separable_noise_ratio * sum kl, mu/l >= mapped_separable_mu_min (the regular part's
 /// series stays accurate for |w/mu| <= 8) and eps/l >= fine_grid_eps_max (thinner layers need the windowed scheme's
 /// fine grid); below, the windowed split (docs/method.md, section 6).
+/// With every mu_i >= 1 (no window) the separable split integrates the regular part on the n mapped nodes, which on
+/// a thin layer (scale eps) erred 8.5e-5 (flat) at N = 256, eps = 0.01, mu = 1, kl = 1e4; below eps/l =
+/// mapped_separable_fine_grid_eps_max it takes the windowed scheme's fine grid instead (its separable terms split
+/// globally there, as on the Chebyshev nodes): 3e-13 ... 6e-12 (flat), 1e-13 ... 9e-13 (parabolic) at N = 192 ... 320
+/// against Chebyshev nodes at N = 2048 (kl/mu = 3500 ... 1e4, eps = 0.01 ... 0.04, docs/method.md section 6).
+inline constexpr double mapped_separable_fine_grid_eps_max = 0.05;
+bool mapped_separable_uses_fine_grid(const LayerParameters& p, double half_length = 1.0);
 inline constexpr double mapped_separable_mu_min = 0.25, mapped_separable_noise_ratio = 10.0;
+/// Whether the sine-mapped flat rows take the fine-grid (windowed) scheme: for mu < 1 as above, for every mu_i >= 1 on
+/// thin layers (mapped_separable_uses_fine_grid).
 bool mapped_flat_uses_window(const LayerParameters& p, double half_length = 1.0);
 /// Thin layers (eps/l < fine_grid_eps_max, Chebyshev nodes): the regular part R of the kernel is analytic only
 /// in |Im w| < ~2 eps, so its Gauss–Chebyshev rule on the n nodes errs like exp(-4 n eps) (9e-4 at eps = 0.01,
