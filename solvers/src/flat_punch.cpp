@@ -103,17 +103,17 @@ constexpr double thin_layer_rounding_safety = 1.2;
 // of the kernel samples interpolated from a coarser grid (mapped_kernel_sample_size, collocation_matrix.hpp: at
 // kl = 1e3, N = 256 errors of 1.1e-13 ... 2.6e-13 where samples at every fine point gave 5e-15 ... 7e-14).
 constexpr double interpolated_samples_floor = 3e-13;
-// A thin layer with every mu_i >= 1 on sine-mapped nodes: the separable split on the fine grid, whose log coefficient
-// kl e^{w/mu} - 1 - kl and the regular part cancel terms of size ~kl e^{2 l/mu} (collocation_matrix.hpp). Measured
-// (N = 192, 256, 320 against Chebyshev nodes at N = 2048): kl = 1e4, eps = 0.01: mu = 1 up to 6.4e-12, mu = 2 2.6e-12,
-// kappa = 3, mu = 1.5 5.7e-12; eps = 0.03, mu = 1 5.9e-12; kl = 5000, eps = 0.04 1.5e-12; kl = 3500 1.2e-12: at most
-// 1.5e-16 kl e^{2 l/mu}, hence twice that.
+// A thin layer with every mu_i >= 1 on sine-mapped nodes (mapped_separable_uses_fine_grid): the separable split on the
+// fine grid, whose log coefficient kl e^{w/mu} - 1 - kl and the regular part cancel terms of size ~kl e^{2 l/mu}
+// (collocation_matrix.hpp). Measured (kappa 1, 1.8, 3; eps 0.01 ... 0.19; kl 1e3 ... 1e4, mu 1 ... 10; N = 128 ... 320,
+// against Chebyshev nodes at N = 2048): up to 6.9e-12 at mu = 1, kl = 1e4; 2.4e-13 at mu = 3, kl = 1e3; 2.2e-12 at
+// mu = 3, kl = 1e4; 1.5e-12 at mu = 10, kl = 1e4: at most 1.2e-16 kl e^{2 l/mu}, hence 2.5 times that.
 constexpr double separable_fine_grid_noise = 3e-16;
 double scheme_floor(const KernelTable& kernel, const FlatPunchSolution& s, double l) {
     const LayerParameters& p = kernel.parameters();
     const bool mapped = s.Phi_series.basis == Series::Basis::mapped_chebyshev;
     const bool interpolated = mapped && mapped_flat_interpolates_kernel(s.n, p, l);
-    const bool separable_fine = mapped && p.viscous() && !has_windowed_term(p) && mapped_separable_uses_fine_grid(p, l);
+    const bool separable_fine = mapped && p.viscous() && !has_windowed_term(p) && mapped_separable_uses_fine_grid(p, l, s.n);
     return std::max({flat_estimate_floor(p), interpolated ? interpolated_samples_floor : 0.0,
                      separable_fine ? separable_fine_grid_noise * p.total_kl() * std::exp(2.0 * l / p.smallest_mu()) : 0.0,
                      thin_layer_rounding_safety * detail::kernel_cancellation_rounding(p, l, s.P_per_g)});

@@ -52,7 +52,7 @@ ParabolicPunchSolution solve_parabolic_mapped(const KernelTable& kernel, int n, 
         // With the windowed split every row costs m kernel samples: every stride-th node (32 rows) is enough, g0 is
         // superconvergent (against Chebyshev n = 2048 at n = 128, 256, mu = 0.03 ... 0.3: g to 1e-15 … 6e-15
         // with 32 rows as with all n, BM_HardRegionParabolicSolve; the solve at mu = 0.1, n = 256 210 -> 140 ms).
-        const int stride = mapped_flat_uses_window(kernel.parameters()) ? std::max(1, n / 32) : 1;
+        const int stride = mapped_flat_uses_window(kernel.parameters(), 1.0, n) ? std::max(1, n / 32) : 1;
         std::vector<int> at;
         for (int j = stride / 2; j < n; j += stride) at.push_back(j);
         const Eigen::VectorXd lhs = sine_mapped_flat_punch_rows(kernel, n, at, 1.0, beta) * phi;

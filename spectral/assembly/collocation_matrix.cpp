@@ -512,7 +512,7 @@ int mapped_derivative_sample_size(int n, const LayerParameters& p, int m) {
 }
 
 bool mapped_flat_interpolates_kernel(int n, const LayerParameters& p, double l) {
-    if (!mapped_flat_uses_window(p, l)) return false;
+    if (!mapped_flat_uses_window(p, l, n)) return false;
     const int m = mapped_fine_grid_size(n, p, l);
     return mapped_kernel_sample_size(n, p, l, m) < m;
 }
@@ -525,7 +525,10 @@ int mapped_fine_grid_size(int n, const LayerParameters& p, double l, bool deriva
     return std::max(m, derivative ? power_of_two_at_least(layer) : quarter_octave_at_least(layer));
 }
 
-bool mapped_separable_uses_fine_grid(const LayerParameters& p, double l) { return p.eps / l < mapped_separable_fine_grid_eps_max; }
+bool mapped_separable_uses_fine_grid(const LayerParameters& p, double l, int n) {
+    const double eps = p.eps / l;
+    return eps < mapped_separable_fine_grid_eps_max && (n <= 0 || n * eps < mapped_separable_fine_grid_n_eps);
+}
 
 bool has_windowed_term(const LayerParameters& p) {
     for (const ViscousTerm& t : p.terms())
@@ -544,8 +547,8 @@ double windowed_derivative_limit_at_zero(const KernelTable& kernel) {
     return at_zero;
 }
 
-bool mapped_flat_uses_window(const LayerParameters& p, double l) {
-    if (!has_windowed_term(p)) return mapped_separable_uses_fine_grid(p, l);
+bool mapped_flat_uses_window(const LayerParameters& p, double l, int n) {
+    if (!has_windowed_term(p)) return mapped_separable_uses_fine_grid(p, l, n);
     const double mu = p.smallest_mu() / l;
     return mu < mapped_separable_mu_min || p.eps / l < fine_grid_eps_max ||
            std::exp(2.0 / mu) > mapped_separable_noise_ratio * p.total_kl();
@@ -796,7 +799,7 @@ Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, 
     require_zone(kernel, l);
     const LayerParameters& p = kernel.parameters();
     const int m = mapped_fine_grid_size(n, p, l);
-    const bool windowed = mapped_flat_uses_window(p, l);
+    const bool windowed = mapped_flat_uses_window(p, l, n);
     // A spectrum in one pass: summed log coefficients (separable) or summed fine-grid samples (windowed).
     return mapped_flat_punch_matrix_of(kernel, n, l, beta, m, windowed);
 }
@@ -806,7 +809,7 @@ Eigen::MatrixXd sine_mapped_flat_punch_rows(const KernelTable& kernel, int n, co
     for (int k : rows)
         if (k < 0 || k >= n) throw std::invalid_argument("sine_mapped_flat_punch_rows: row index out of range");
     const LayerParameters& p = kernel.parameters();
-    if (!mapped_flat_uses_window(p, l)) return sine_mapped_flat_punch_matrix(kernel, n, l, beta)(rows, Eigen::all);
+    if (!mapped_flat_uses_window(p, l, n)) return sine_mapped_flat_punch_matrix(kernel, n, l, beta)(rows, Eigen::all);
     require_zone(kernel, l);
     return windowed_sine_mapped_flat_punch_rows(kernel, n, l, beta, mapped_fine_grid_size(n, p, l), rows);
 }
@@ -814,7 +817,7 @@ Eigen::MatrixXd sine_mapped_flat_punch_rows(const KernelTable& kernel, int n, co
 NodalQuadrature sine_mapped_flat_punch_quadrature(const KernelTable& kernel, int n, double l, double beta) {
     const std::shared_ptr<const SineMappedGrid> grid = sine_mapped_grid(n, beta);
     NodalQuadrature r;
-    if (!mapped_flat_uses_window(kernel.parameters(), l)) {
+    if (!mapped_flat_uses_window(kernel.parameters(), l, n)) {
         for (int j = 0; j < n; ++j) r.weight.push_back(grid->density_weight(j)), r.moment.push_back(grid->density_weight(j) * grid->x[j]);
         return r;
     }
@@ -881,7 +884,7 @@ Eigen::MatrixXd sine_mapped_derivative_matrix(const KernelTable& kernel, int n, 
     if (kernel.w_max() < 2.0) throw InvalidParameter("w_max", kernel.w_max(), ">= 2 for contact on [-1, 1]");
     const LayerParameters& p = kernel.parameters();
     const int m = mapped_fine_grid_size(n, p, 1.0, true);
-    const bool windowed = has_windowed_term(p) || mapped_separable_uses_fine_grid(p);
+    const bool windowed = has_windowed_term(p) || mapped_separable_uses_fine_grid(p, 1.0, n);
     return mapped_derivative_matrix_of(kernel, n, beta, m, windowed);  // a spectrum in one pass, as above
 }
 

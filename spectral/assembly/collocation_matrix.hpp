@@ -27,17 +27,20 @@ double windowed_derivative_limit_at_zero(const KernelTable& kernel);
 /// while e^{2 l/mu} <= mapped_separable_noise_ratio * sum kl, mu/l >= mapped_separable_mu_min (the regular part's
 /// series stays accurate for |w/mu| <= 8) and eps/l >= fine_grid_eps_max (thinner layers need the windowed scheme's
 /// fine grid); below, the windowed split (docs/method.md, section 6).
-/// With every mu_i >= 1 (no window) the separable split integrates the regular part on the n mapped nodes, which on
-/// a thin layer (scale eps) erred 8.5e-5 (flat) at N = 256, eps = 0.01, mu = 1, kl = 1e4; below eps/l =
-/// mapped_separable_fine_grid_eps_max it takes the windowed scheme's fine grid instead (its separable terms split
-/// globally there, as on the Chebyshev nodes): 3e-13 ... 6e-12 (flat), 1e-13 ... 9e-13 (parabolic) at N = 192 ... 320
-/// against Chebyshev nodes at N = 2048 (kl/mu = 3500 ... 1e4, eps = 0.01 ... 0.04, docs/method.md section 6).
-inline constexpr double mapped_separable_fine_grid_eps_max = 0.05;
-bool mapped_separable_uses_fine_grid(const LayerParameters& p, double half_length = 1.0);
+/// With every mu_i >= 1 (no window) the separable split integrates the regular part on the n mapped nodes, which
+/// resolve the scale eps only from n eps/l ~ 32 (their middle is sparser than Chebyshev nodes': errors ~e^{-1.6 n eps},
+/// measured against Chebyshev nodes at N = 2048, kl = 1e4: parabolic 0.1, 4.9e-4, 2.8e-10, 3.9e-12, 2e-13 at N = 128,
+/// eps = 0.055, 0.08, 0.15, 0.19, 0.25; flat 3.5e-6 at eps = 0.055, 8.5e-5 at N = 256, eps = 0.01). Below eps/l =
+/// mapped_separable_fine_grid_eps_max and n eps/l = mapped_separable_fine_grid_n_eps (n = 0: the first test alone) it
+/// takes the windowed scheme's fine grid instead (its separable terms split globally there, as in mixed spectra):
+/// 3e-13 ... 6e-12 (flat, kl/mu = 3500 ... 1e4), 1e-13 ... 9e-13 (parabolic) at N = 192 ... 320 (docs/method.md
+/// section 6, round 12). Above, the n nodes are the more accurate (their rounding is smaller).
+inline constexpr double mapped_separable_fine_grid_eps_max = 0.2, mapped_separable_fine_grid_n_eps = 32.0;
+bool mapped_separable_uses_fine_grid(const LayerParameters& p, double half_length = 1.0, int n = 0);
 inline constexpr double mapped_separable_mu_min = 0.25, mapped_separable_noise_ratio = 10.0;
 /// Whether the sine-mapped flat rows take the fine-grid (windowed) scheme: for mu < 1 as above, for every mu_i >= 1 on
-/// thin layers (mapped_separable_uses_fine_grid).
-bool mapped_flat_uses_window(const LayerParameters& p, double half_length = 1.0);
+/// thin layers (mapped_separable_uses_fine_grid; n as there).
+bool mapped_flat_uses_window(const LayerParameters& p, double half_length = 1.0, int n = 0);
 /// Thin layers (eps/l < fine_grid_eps_max, Chebyshev nodes): the regular part R of the kernel is analytic only
 /// in |Im w| < ~2 eps, so its Gauss–Chebyshev rule on the n nodes errs like exp(-4 n eps) (9e-4 at eps = 0.01,
 /// n = 256, measured). It is then integrated against the degree-(n-1) interpolant of Phi on a fine grid of
