@@ -640,3 +640,20 @@ TEST(ParabolicPunch, ThinLayerAboveMuOneOnSineMappedNodesUsesTheFineGrid) {
     EXPECT_GE(s.error_estimate, err);
     EXPECT_LE(s.error_estimate, 1e-10);
 }
+
+// Below n eps = 32 the mapped nodes do not resolve the scale eps in the contact's middle (sparser there than Chebyshev
+// nodes): at eps = 0.08, mu = 1, kl = 1e4, N = 128 the n-node separable split erred 4.9e-4 (estimate 1.4e-2); with the
+// fine grid 12 digits (mapped_separable_uses_fine_grid). Reference: Chebyshev nodes at N = 2048.
+TEST(ParabolicPunch, MappedNodesTakeTheFineGridBelowThirtyTwoNodesPerUnitEps) {
+    const KernelTable k({1.4, 0.08, 1.0, 1e4});
+    const ParabolicPunchSolution s = solve_parabolic_punch(k, {.n = 128});
+    const ParabolicPunchSolution r = solve_parabolic_punch(k, {.n = 2048, .error_estimate = false, .nodes = Nodes::chebyshev});
+    const double v = 1e-3 * r.a;
+    const double err = std::max({std::fabs(s.a / r.a - 1), std::fabs(s.g / r.g - 1),
+                                 std::fabs(s.gamma - r.gamma) / std::max(std::fabs(r.gamma), v),
+                                 std::fabs(s.e - r.e) / std::max(std::fabs(r.e), v)});
+    std::printf("  %s n = 128: error %.1e, estimate %.1e\n", s.scheme, err, s.error_estimate);
+    EXPECT_STREQ(s.scheme, "sine-mapped");
+    EXPECT_LT(err, 1e-11);
+    EXPECT_GE(s.error_estimate, err);
+}
