@@ -109,12 +109,20 @@ constexpr double interpolated_samples_floor = 3e-13;
 // against Chebyshev nodes at N = 2048): up to 6.9e-12 at mu = 1, kl = 1e4; 2.4e-13 at mu = 3, kl = 1e3; 2.2e-12 at
 // mu = 3, kl = 1e4; 1.5e-12 at mu = 10, kl = 1e4: at most 1.2e-16 kl e^{2 l/mu}, hence 2.5 times that.
 constexpr double separable_fine_grid_noise = 3e-16;
+// The windowed split on the fine grid (mu < 1 on sine-mapped nodes; mapped_flat_uses_window): P and e scatter over
+// N = 192 ... 384 by up to 2.2e-16 kl against Chebyshev nodes at N = 4096 (kappa 1.8, eps 0.02, 0.25, 1, mu 0.2 ... 0.9,
+// kl 5e3, 1e4: 2.2e-12 at eps = 0.02, mu = 0.5, kl = 1e4; 1e-16 kl at eps = 0.25 and 1, mu = 0.2), where the floor
+// 5e-17 kl was below the error at 1 ... 4 of the 6 N in 10 of 24 cases (by up to 2.9x); the kl-sized log part and
+// the regular part cancel there. Hence 5e-16 kl.
+constexpr double windowed_fine_grid_noise = 5e-16;
 double scheme_floor(const KernelTable& kernel, const FlatPunchSolution& s, double l) {
     const LayerParameters& p = kernel.parameters();
     const bool mapped = s.Phi_series.basis == Series::Basis::mapped_chebyshev;
     const bool interpolated = mapped && mapped_flat_interpolates_kernel(s.n, p, l);
     const bool separable_fine = mapped && p.viscous() && !has_windowed_term(p) && mapped_separable_uses_fine_grid(p, l, s.n);
+    const bool windowed_fine = mapped && has_windowed_term(p) && mapped_flat_uses_window(p, l, s.n);
     return std::max({flat_estimate_floor(p), interpolated ? interpolated_samples_floor : 0.0,
+                     windowed_fine ? windowed_fine_grid_noise * p.total_kl() : 0.0,
                      separable_fine ? separable_fine_grid_noise * p.total_kl() * std::exp(2.0 * l / p.smallest_mu()) : 0.0,
                      thin_layer_rounding_safety * detail::kernel_cancellation_rounding(p, l, s.P_per_g)});
 }
