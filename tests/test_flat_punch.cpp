@@ -501,3 +501,24 @@ TEST(FlatPunch, ThinLayerAboveMuOneOnSineMappedNodesUsesTheFineGrid) {
     EXPECT_GE(std::max(s.error_P, s.error_e), err);
     EXPECT_LE(std::max(s.error_P, s.error_e), 1e-10);
 }
+
+// The windowed split on sine-mapped nodes carries rounding of ~2e-16 kl that the changes over N do not resolve: its
+// solutions scatter over N (kappa 1.8, eps 0.02, mu 0.5, kl 1e4: 9.7e-13 at N = 256, 1e-12 at 320, 2.2e-12 at 384
+// against Chebyshev nodes at N = 4096, while the floor 5e-17 kl gave estimates of 5e-13). Reference: Chebyshev nodes
+// at N = 4096 (an independent discretization; their edge layer resolved from N ~ 16 sqrt(kl/mu) = 2263).
+TEST(FlatPunch, WindowedSplitOnSineMappedNodesEstimateCoversItsScatterOverN) {
+    const KernelTable k({1.8, 0.02, 0.5, 1e4});
+    const FlatPunchSolution r = solve_flat_punch(k, {.n = 4096, .error_estimate = false, .nodes = Nodes::chebyshev});
+    double worst = 0.0;
+    for (int n : {256, 320, 384}) {
+        const FlatPunchSolution s = solve_flat_punch(k, {.n = n});
+        const double err = std::max(std::fabs(s.P_per_g / r.P_per_g - 1), std::fabs(s.e_over_a - r.e_over_a));
+        const double estimate = std::max(s.error_P, s.error_e);
+        std::printf("  %s n = %d: error %.1e, estimate %.1e\n", s.scheme, n, err, estimate);
+        EXPECT_STREQ(s.scheme, "sine-mapped");
+        EXPECT_GE(estimate, err) << "n = " << n;
+        EXPECT_LE(estimate, 1e-11) << "n = " << n;
+        worst = std::max(worst, err);
+    }
+    EXPECT_GT(worst, 5e-13);  // the scatter is there to be covered
+}
