@@ -623,37 +623,42 @@ TEST(ParabolicPunch, ThinIncompressibleLayerEstimateCoversItsKernelsRounding) {
     EXPECT_LE(s.error_estimate, 100.0 * spread);
 }
 
+// Issue 13's measure of a parabolic solution's error against a reference: a, g relative, gamma and e relative to
+// max(|v|, 1e-3 a).
+namespace {
+double issue13_error(const ParabolicPunchSolution& s, const ParabolicPunchSolution& r) {
+    const double v = 1e-3 * r.a;
+    return std::max({std::fabs(s.a / r.a - 1), std::fabs(s.g / r.g - 1), std::fabs(s.gamma - r.gamma) / std::max(std::fabs(r.gamma), v),
+                     std::fabs(s.e - r.e) / std::max(std::fabs(r.e), v)});
+}
+// The automatic solve at n, which must be sine-mapped with an estimate at least its error, against Chebyshev nodes at
+// N = 2048 (the orthogonal-polynomial method): the error (issue13_error), the estimate into *estimate.
+double mapped_error_against_chebyshev(const LayerParameters& p, int n, double* estimate) {
+    const KernelTable k(p);
+    const ParabolicPunchSolution s = solve_parabolic_punch(k, {.n = n});
+    const ParabolicPunchSolution r = solve_parabolic_punch(k, {.n = 2048, .error_estimate = false, .nodes = Nodes::chebyshev});
+    const double err = issue13_error(s, r);
+    std::printf("  %s n = %d: error %.1e, estimate %.1e\n", s.scheme, n, err, s.error_estimate);
+    EXPECT_STREQ(s.scheme, "sine-mapped");
+    EXPECT_GE(s.error_estimate, err);
+    *estimate = s.error_estimate;
+    return err;
+}
+}  // namespace
+
 // The same region for the parabolic punch (mu >= 1, kl/mu > 300 on a thin layer beyond kl/mu = 3000: sine-mapped):
 // the derivative rows' separable split on the n nodes had erred 10.7 (relative, its estimate 2.2) at N = 256 here;
 // with the fine grid 12 digits. Reference: Chebyshev nodes at N = 2048 (the orthogonal-polynomial method).
 TEST(ParabolicPunch, ThinLayerAboveMuOneOnSineMappedNodesUsesTheFineGrid) {
-    const KernelTable k({1.181, 0.01117, 1.088, 3641.0});
-    const ParabolicPunchSolution s = solve_parabolic_punch(k, {.n = 256});
-    const ParabolicPunchSolution r = solve_parabolic_punch(k, {.n = 2048, .error_estimate = false, .nodes = Nodes::chebyshev});
-    const double v = 1e-3 * r.a;
-    const double err = std::max({std::fabs(s.a / r.a - 1), std::fabs(s.g / r.g - 1),
-                                 std::fabs(s.gamma - r.gamma) / std::max(std::fabs(r.gamma), v),
-                                 std::fabs(s.e - r.e) / std::max(std::fabs(r.e), v)});
-    std::printf("  %s n = 256: error %.1e, estimate %.1e\n", s.scheme, err, s.error_estimate);
-    EXPECT_STREQ(s.scheme, "sine-mapped");
-    EXPECT_LT(err, 1e-11);
-    EXPECT_GE(s.error_estimate, err);
-    EXPECT_LE(s.error_estimate, 1e-10);
+    double estimate = 0.0;
+    EXPECT_LT(mapped_error_against_chebyshev({1.181, 0.01117, 1.088, 3641.0}, 256, &estimate), 1e-11);
+    EXPECT_LE(estimate, 1e-10);
 }
 
 // Below n eps = 32 the mapped nodes do not resolve the scale eps in the contact's middle (sparser there than Chebyshev
 // nodes): at eps = 0.08, mu = 1, kl = 1e4, N = 128 the n-node separable split erred 4.9e-4 (estimate 1.4e-2); with the
 // fine grid 12 digits (mapped_separable_uses_fine_grid). Reference: Chebyshev nodes at N = 2048.
 TEST(ParabolicPunch, MappedNodesTakeTheFineGridBelowThirtyTwoNodesPerUnitEps) {
-    const KernelTable k({1.4, 0.08, 1.0, 1e4});
-    const ParabolicPunchSolution s = solve_parabolic_punch(k, {.n = 128});
-    const ParabolicPunchSolution r = solve_parabolic_punch(k, {.n = 2048, .error_estimate = false, .nodes = Nodes::chebyshev});
-    const double v = 1e-3 * r.a;
-    const double err = std::max({std::fabs(s.a / r.a - 1), std::fabs(s.g / r.g - 1),
-                                 std::fabs(s.gamma - r.gamma) / std::max(std::fabs(r.gamma), v),
-                                 std::fabs(s.e - r.e) / std::max(std::fabs(r.e), v)});
-    std::printf("  %s n = 128: error %.1e, estimate %.1e\n", s.scheme, err, s.error_estimate);
-    EXPECT_STREQ(s.scheme, "sine-mapped");
-    EXPECT_LT(err, 1e-11);
-    EXPECT_GE(s.error_estimate, err);
+    double estimate = 0.0;
+    EXPECT_LT(mapped_error_against_chebyshev({1.4, 0.08, 1.0, 1e4}, 128, &estimate), 1e-11);
 }
