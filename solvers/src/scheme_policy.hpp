@@ -36,8 +36,8 @@ inline constexpr double sine_map_stretch_from = 100.0, sine_map_beta_per_decade 
 /// Automatic nodes on a thin layer: the sine-mapped scheme integrated the regular part (scale eps) on its n nodes
 /// (measured at N = 256, eps = 0.01, mu = 1, kl = 1e3: flat 7.4e-5, parabolic 8.5e-2), the Chebyshev-node scheme on
 /// the fine grid (2e-14, 1e-14; at kl/mu = 3e3 6.5e-14, 2e-14). So below eps/l = 0.05 and up to kl l/mu = 3000
-/// Chebyshev nodes are used. (Beyond kl l/mu = 3000 the mapped scheme now takes the fine grid too:
-/// mapped_separable_uses_fine_grid, collocation_matrix.hpp.)
+/// Chebyshev nodes are used. (Where the mapped scheme is used on thin layers it now takes the fine grid too, below
+/// n eps/l = 32: mapped_separable_uses_fine_grid, collocation_matrix.hpp.)
 inline constexpr double thin_layer_chebyshev_eps_max = 0.05, thin_layer_chebyshev_max_kl_over_mu = 3000.0;
 bool thin_layer_on_chebyshev_nodes(const LayerParameters& p, double half_length = 1.0);
 /// Whether the spectral variant uses the sine-mapped scheme on a zone of half-length l.
