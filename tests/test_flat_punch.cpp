@@ -15,6 +15,13 @@
 using namespace punchkit;
 
 namespace {
+// Issue 13's measure of a flat-punch solution's error against a reference: P relative, e absolute.
+double issue13_error(const FlatPunchSolution& s, const FlatPunchSolution& r) {
+    return std::max(std::fabs(s.P_per_g / r.P_per_g - 1), std::fabs(s.e_over_a - r.e_over_a));
+}
+}  // namespace
+
+namespace {
 
 FlatPunchSolution solve(const LayerParameters& p, int n, Variant v = Variant::spectral) {
     return solve_flat_punch(KernelTable(p), {n, v, true});
@@ -376,7 +383,7 @@ TEST(FlatPunch, EstimateIsHonestAndTightOverTheBox) {
             k, {.n = 2048, .variant = Variant::spectral, .error_estimate = true, .half_length = 1.0, .nodes = Nodes::chebyshev});
         for (int n : {128, 256}) {
             const FlatPunchSolution s = solve_flat_punch(k, {.n = n, .variant = Variant::spectral, .error_estimate = true});
-            const double error = std::max(std::fabs(s.P_per_g / r.P_per_g - 1), std::fabs(s.e_over_a - r.e_over_a));
+            const double error = issue13_error(s, r);
             const double estimate = std::max(s.error_P, s.error_e), reference = std::max(r.error_P, r.error_e);
             std::printf("  %s, N = %d (%s): error %.1e, estimate %.1e (reference's %.1e)\n", p.describe().c_str(), n,
                         s.scheme, error, estimate, reference);
@@ -494,7 +501,7 @@ TEST(FlatPunch, ThinLayerAboveMuOneOnSineMappedNodesUsesTheFineGrid) {
     const KernelTable k({1.181, 0.01117, 1.088, 3641.0});
     const FlatPunchSolution s = solve_flat_punch(k, {.n = 256});
     const FlatPunchSolution r = solve_flat_punch(k, {.n = 2048, .error_estimate = false, .nodes = Nodes::chebyshev});
-    const double err = std::max(std::fabs(s.P_per_g / r.P_per_g - 1), std::fabs(s.e_over_a - r.e_over_a));
+    const double err = issue13_error(s, r);
     std::printf("  %s n = 256: error %.1e, estimate %.1e\n", s.scheme, err, std::max(s.error_P, s.error_e));
     EXPECT_STREQ(s.scheme, "sine-mapped");
     EXPECT_LT(err, 1e-11);
@@ -512,7 +519,7 @@ TEST(FlatPunch, WindowedSplitOnSineMappedNodesEstimateCoversItsScatterOverN) {
     double worst = 0.0;
     for (int n : {256, 320, 384}) {
         const FlatPunchSolution s = solve_flat_punch(k, {.n = n});
-        const double err = std::max(std::fabs(s.P_per_g / r.P_per_g - 1), std::fabs(s.e_over_a - r.e_over_a));
+        const double err = issue13_error(s, r);
         const double estimate = std::max(s.error_P, s.error_e);
         std::printf("  %s n = %d: error %.1e, estimate %.1e\n", s.scheme, n, err, estimate);
         EXPECT_STREQ(s.scheme, "sine-mapped");

@@ -119,11 +119,11 @@ double scheme_floor(const KernelTable& kernel, const FlatPunchSolution& s, doubl
     const LayerParameters& p = kernel.parameters();
     const bool mapped = s.Phi_series.basis == Series::Basis::mapped_chebyshev;
     const bool interpolated = mapped && mapped_flat_interpolates_kernel(s.n, p, l);
-    const bool separable_fine = mapped && p.viscous() && !has_windowed_term(p) && mapped_separable_uses_fine_grid(p, l, s.n);
-    const bool windowed_fine = mapped && has_windowed_term(p) && mapped_flat_uses_window(p, l, s.n);
-    return std::max({flat_estimate_floor(p), interpolated ? interpolated_samples_floor : 0.0,
-                     windowed_fine ? windowed_fine_grid_noise * p.total_kl() : 0.0,
-                     separable_fine ? separable_fine_grid_noise * p.total_kl() * std::exp(2.0 * l / p.smallest_mu()) : 0.0,
+    double fine_grid = 0.0;  // the fine grid's split (windowed, or separable with every mu_i >= 1)
+    if (mapped && p.viscous() && mapped_flat_uses_window(p, l, s.n))
+        fine_grid = has_windowed_term(p) ? windowed_fine_grid_noise * p.total_kl()
+                                         : separable_fine_grid_noise * p.total_kl() * std::exp(2.0 * l / p.smallest_mu());
+    return std::max({flat_estimate_floor(p), interpolated ? interpolated_samples_floor : 0.0, fine_grid,
                      thin_layer_rounding_safety * detail::kernel_cancellation_rounding(p, l, s.P_per_g)});
 }
 
