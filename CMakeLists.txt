@@ -50,6 +50,7 @@ add_library(punchkit
   spectral/detail/threading.cpp
   spectral/detail/gsl_calls.cpp
   spectral/detail/openblas.cpp
+  spectral/detail/fast_dct.cpp
   spectral/kernel/layer_symbol.cpp
   spectral/kernel/closed_forms.cpp
   spectral/kernel/elastic_table.cpp

@@ -23,6 +23,7 @@
 #include "spectral/bases/lobatto_grid.hpp"
 #include "spectral/bases/mapped_derivative_rows.hpp"
 #include "spectral/bases/mapped_log_matrix.hpp"
+#include "spectral/detail/fast_dct.hpp"
 
 using namespace punchkit;
 using namespace punchkit::bench;
@@ -216,6 +217,24 @@ void BM_HardRegionParabolicSolve(benchmark::State& state) {
 }
 BENCHMARK(BM_HardRegionParabolicSolve)->ArgsProduct({{0, 1, 2, 3}, {128, 256}})->Unit(benchmark::kMillisecond)
     ->ComputeStatistics("min", min_of);
+
+// One DCT-II of a fine grid's length (the windowed rows take one REDFT01 per row, the upsampled interpolation two
+// transforms per column): detail::Dct (one real FFT and Makhoul's permutation) against FFTW's own REDFT10 r2r plan,
+// both FFTW_ESTIMATE. Arg 1: detail::Dct.
+void BM_Redft10(benchmark::State& state) {
+    const int n = static_cast<int>(state.range(0));
+    std::vector<double> x(n), y(n);
+    for (int j = 0; j < n; ++j) x[j] = std::sin(0.37 * j);
+    if (state.range(1)) {
+        const detail::Dct t(n, FFTW_REDFT10, x.data(), y.data());
+        for (auto _ : state) t.execute(), benchmark::DoNotOptimize(y.data());
+    } else {
+        const FftwPlan t([&] { return fftw_plan_r2r_1d(n, x.data(), y.data(), FFTW_REDFT10, FFTW_ESTIMATE); });
+        for (auto _ : state) t.execute(), benchmark::DoNotOptimize(y.data());
+    }
+    state.SetLabel(state.range(1) ? "detail::Dct" : "FFTW r2r");
+}
+BENCHMARK(BM_Redft10)->ArgsProduct({{4096, 8192, 16384, 32768}, {0, 1}})->Unit(benchmark::kMicrosecond);
 
 // Filling a fresh 1024 x 1024 matrix with glibc's default large-block policy (128 KiB threshold:
 // mmap per block, fresh pages each time) against reuse_large_allocations() (memory.hpp).

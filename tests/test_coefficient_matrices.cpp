@@ -9,6 +9,7 @@
 #include "spectral/assembly/coefficient_matrices.hpp"
 #include "spectral/bases/gauss_rules.hpp"
 #include "spectral/bases/windowed_log.hpp"
+#include "spectral/detail/fast_dct.hpp"
 
 #include <gsl/gsl_integration.h>
 
@@ -94,6 +95,44 @@ TEST(Chebyshev, CoefficientsAndLogOperator) {
         for (int j = 0; j < n; ++j) s += L(k, j) * std::cos(2 * th[j]);
         EXPECT_NEAR(M_PI / n * s, M_PI / 2 * std::cos(2 * th[k]), 1e-14);
     }
+}
+
+TEST(Chebyshev, DctByRealFftMatchesTheDefiningSums) {
+    // detail::Dct (Makhoul's permutation and one real FFT; FFTW's r2r for odd n) against the defining sums of FFTW's
+    // REDFT10 / REDFT01 in long double (an independent O(n^2) evaluation), for even and odd n; its error must be
+    // rounding-sized (relative to the largest output) and no larger than FFTW's own r2r transform's plus 1e-16.
+    const long double pi = 3.14159265358979323846264338327950288L;
+    for (int n : {1, 2, 3, 8, 63, 64, 250, 256, 1280, 2048}) {
+        for (fftw_r2r_kind kind : {FFTW_REDFT10, FFTW_REDFT01}) {
+            std::vector<double> x(n), fast(n), fftw(n);
+            for (int j = 0; j < n; ++j) x[j] = std::sin(1.7 * j * j + 0.3) + 0.1 * std::cos(0.2 * j);
+            const std::vector<double> kept = x;
+            detail::Dct(n, kind, x.data(), fast.data()).execute();
+            fftw_plan plan = fftw_plan_r2r_1d(n, x.data(), fftw.data(), kind, FFTW_ESTIMATE);
+            fftw_execute(plan);
+            fftw_destroy_plan(plan);
+            EXPECT_EQ(x, kept) << "the input is left unchanged";
+            double fast_error = 0, fftw_error = 0, scale = 0;
+            for (int k = 0; k < n; ++k) {
+                long double sum = 0;
+                for (int j = 0; j < n; ++j) {  // the angle pi i (2 l + 1)/(2n) reduced modulo 2 pi exactly
+                    const long long i = kind == FFTW_REDFT10 ? k : j, l = kind == FFTW_REDFT10 ? j : k;
+                    const long double c = std::cos(pi * static_cast<long double>(i * (2 * l + 1) % (4LL * n)) / (2.0L * n));
+                    sum += (kind == FFTW_REDFT10 ? 2.0L : (j == 0 ? 1.0L : 2.0L)) * x[j] * c;
+                }
+                fast_error = std::max(fast_error, static_cast<double>(std::fabs(fast[k] - sum)));
+                fftw_error = std::max(fftw_error, static_cast<double>(std::fabs(fftw[k] - sum)));
+                scale = std::max(scale, static_cast<double>(std::fabs(sum)));
+            }
+            if (n == 2048)
+                std::printf("  n = 2048, %s: error %.1e (FFTW's r2r %.1e) of the largest output\n",
+                            kind == FFTW_REDFT10 ? "REDFT10" : "REDFT01", fast_error / scale, fftw_error / scale);
+            EXPECT_LE(fast_error, 2e-15 * scale) << n;
+            EXPECT_LE(fast_error, 2.0 * fftw_error + 1e-16 * scale) << n;
+        }
+    }
+    EXPECT_THROW(detail::Dct(0, FFTW_REDFT10, nullptr, nullptr), std::invalid_argument);
+    EXPECT_THROW(detail::Dct(4, FFTW_RODFT10, nullptr, nullptr), std::invalid_argument);
 }
 
 TEST(Chebyshev, UpsamplingReproducesTheInterpolant) {

@@ -13,7 +13,7 @@
 #include <string>
 
 #include "spectral/bases/chebyshev.hpp"
-#include "spectral/detail/fftw_plan.hpp"
+#include "spectral/detail/fast_dct.hpp"
 #include "spectral/detail/huge_pages.hpp"
 #include "spectral/detail/openblas.hpp"
 #include "punchkit/errors.hpp"
@@ -58,13 +58,13 @@ void add_fine_rows(int n, int m, Eigen::MatrixXd& A, const Fill& fill) {
     const std::vector<double> thf = chebyshev_angles(m), xf = chebyshev_nodes(m);
     struct Workspace {  // per thread; planned here, outside the parallel region (a failed plan throws)
         std::vector<double> c, v, head, r;
-        FftwPlan to_cos, to_nodes;
+        detail::Dct to_cos, to_nodes;
     };
     std::vector<Workspace> ws(omp_get_max_threads());
     for (Workspace& w : ws) {
         w.c.resize(m), w.v.resize(m), w.head.resize(n), w.r.resize(n);
-        w.to_cos = FftwPlan([&] { return fftw_plan_r2r_1d(m, w.c.data(), w.v.data(), FFTW_REDFT10, FFTW_ESTIMATE); });
-        w.to_nodes = FftwPlan([&] { return fftw_plan_r2r_1d(n, w.head.data(), w.r.data(), FFTW_REDFT01, FFTW_ESTIMATE); });
+        w.to_cos = detail::Dct(m, FFTW_REDFT10, w.c.data(), w.v.data());
+        w.to_nodes = detail::Dct(n, FFTW_REDFT01, w.head.data(), w.r.data());
     }
 #pragma omp parallel if (n >= detail::parallel_min_row_n)
     {
@@ -495,11 +495,22 @@ void resample_edge_rows(const KernelTable& kernel, const SineMappedGrid& g, cons
 }  // namespace
 
 namespace {
-// max(2n, 16/eps, points_per_mu/mu, (kl/30)^2) on the zone of half-length l, at most m, to a quarter octave.
-int kernel_sample_size(int n, const LayerParameters& p, double l, int m, double points_per_mu) {
+// max(2n, 16/eps, points_per_mu/mu f, (kl/30)^2) on the zone of half-length l, at most m, to a quarter octave; f = 1
+// (the zone's middle) unless a row's point x is given (split_row_sample_size).
+int kernel_sample_size(int n, const LayerParameters& p, double l, int m, double points_per_mu, double f = 1.0) {
     const double mu = p.smallest_mu() / l, eps = p.eps / l, kl = p.total_kl() / kernel_sample_kl_per_sqrt_point;
-    const double a = std::max({2.0 * n, fine_points_per_eps / eps, points_per_mu / mu, kl * kl});
+    const double a = std::max({2.0 * n, fine_points_per_eps / eps, points_per_mu / mu * f, kl * kl});
     return std::min(m, quarter_octave_at_least(a));
+}
+
+// The split rows' samples at the point x of the zone: points_per_mu/mu zeros of T_a are the density the scale-mu part
+// of the smooth part (the window's edge, |v| <= 1.5 mu (8 or 12)^(1/p)... within split_row_margin_per_mu mu of v = 0)
+// needs in the zone's middle; the zeros are denser by 1/sqrt(1 - x^2) towards the edges, so a row whose window lies
+// there needs a fraction f = sqrt(1 - y^2) of them, y = max(0, |x| - margin). The other requirements are global.
+int split_row_sample_size(int n, const LayerParameters& p, double l, int m, double points_per_mu, double x) {
+    const double y = std::max(0.0, std::fabs(x) - split_row_margin_per_mu * p.smallest_mu() / l);
+    const int full = kernel_sample_size(n, p, l, m, points_per_mu);
+    return kernel_sample_size(n, p, l, m, points_per_mu, std::sqrt(std::max(0.0, 1.0 - y * y))) <= full / 2 ? full / 2 : full;
 }
 }  // namespace
 
@@ -711,20 +722,31 @@ Eigen::MatrixXd split_rows_product(SplitRows& s, const Eigen::MatrixXd& P, const
     return A;
 }
 
-// The split rows at the points c of the map (SplitRows): coarse samples, windows and the two products. I: the m x n
-// interpolation of the nodal values to the fine grid (of the grid (n, beta) whose map is `map`).
-template <bool derivative>
+// The split rows at the points c of the map (SplitRows), in groups of one coarse sample count coarse_at(x)
+// (split_row_sample_size), each group's coarse samples, windows and two products. I: the m x n interpolation of the
+// nodal values to the fine grid (of the grid (n, beta) whose map is `map`).
+template <bool derivative, class CoarseAt>
 Eigen::MatrixXd split_rows_on_mapped_nodes(const KernelTable& kernel, double l, const EdgeMap& map, const Eigen::MatrixXd& I,
-                                           int coarse, double reach, const std::vector<double>& c) {
-    const int count = static_cast<int>(c.size()), m = static_cast<int>(I.rows()), n = static_cast<int>(I.cols());
-    SplitRows s{Eigen::MatrixXd(coarse, count), Eigen::MatrixXd(m, count), std::vector<int>(count), std::vector<int>(count)};
-    detail::advise_huge_pages(s.window.data(), s.window.size());
+                                           const CoarseAt& coarse_at, double reach, const std::vector<double>& c) {
+    const int m = static_cast<int>(I.rows()), n = static_cast<int>(I.cols());
+    std::map<int, std::vector<int>> groups;  // coarse sample count -> the points (indices into c)
+    for (int k = 0; k < static_cast<int>(c.size()); ++k) groups[coarse_at(map.x(c[k]))].push_back(k);
     const std::vector<double> xf = chebyshev_nodes(m);
-    for_mirrored_points(map, c, coarse, [&](double theta, int k, int partner) {
-        split_windowed_row_samples<derivative>(kernel, l, theta, xf, reach, k, partner, s);
-    });
-    return split_rows_product(s, *upsampled_lobatto_interpolation(n, map.beta, m, coarse), I,
-                              static_cast<double>(count) * m * n >= blas_min_product);
+    Eigen::MatrixXd A(c.size(), n);
+    for (const auto& [coarse, index] : groups) {
+        const int count = static_cast<int>(index.size());
+        std::vector<double> at(count);
+        for (int r = 0; r < count; ++r) at[r] = c[index[r]];
+        SplitRows s{Eigen::MatrixXd(coarse, count), Eigen::MatrixXd(m, count), std::vector<int>(count), std::vector<int>(count)};
+        detail::advise_huge_pages(s.window.data(), s.window.size());
+        for_mirrored_points(map, at, coarse, [&](double theta, int k, int partner) {
+            split_windowed_row_samples<derivative>(kernel, l, theta, xf, reach, k, partner, s);
+        });
+        const Eigen::MatrixXd rows = split_rows_product(s, *upsampled_lobatto_interpolation(n, map.beta, m, coarse), I,
+                                                        static_cast<double>(count) * m * n >= blas_min_product);
+        for (int r = 0; r < count; ++r) A.row(index[r]) = rows.row(r);
+    }
+    return A;
 }
 
 // Every term windowed (mu_i < separable_mu_min): no separable log coefficient E. Then 3 max mu_i / l, else 0.
@@ -754,7 +776,10 @@ Eigen::MatrixXd windowed_sine_mapped_flat_punch_rows(const KernelTable& kernel, 
     const double reach = window_reach(kernel.parameters(), l);
     Eigen::MatrixXd A;
     if (coarse < m && reach > 0) {  // SplitRows
-        A = split_rows_on_mapped_nodes<false>(kernel, l, g.map, *I, coarse, reach, at);
+        const auto coarse_at = [&](double x) {
+            return split_row_sample_size(n, kernel.parameters(), l, m, windowed_fine_points_per_mu, x);
+        };
+        A = split_rows_on_mapped_nodes<false>(kernel, l, g.map, *I, coarse_at, reach, at);
     } else {
         A = fine_rows_on_mapped_nodes(g.map, at, *I, [&](double theta, const std::vector<double>& xf, const RowPair& c) {
             windowed_row_samples(kernel, l, theta, xf, coarse, c);  // a spectrum: every term in one pass
@@ -841,12 +866,16 @@ Eigen::MatrixXd windowed_sine_mapped_derivative_matrix(const KernelTable& kernel
     const int coarse = mapped_derivative_sample_size(n, kernel.parameters(), m);
     const double reach = window_reach(kernel.parameters(), 1.0);
     Eigen::MatrixXd D;
-    if (coarse < m && reach > 0)  // SplitRows
-        D = -split_rows_on_mapped_nodes<true>(kernel, 1.0, grid->map, *I, coarse, reach, rows->c);
-    else
+    if (coarse < m && reach > 0) {  // SplitRows
+        const auto coarse_at = [&](double x) {
+            return split_row_sample_size(n, kernel.parameters(), 1.0, m, mapped_derivative_points_per_mu, x);
+        };
+        D = -split_rows_on_mapped_nodes<true>(kernel, 1.0, grid->map, *I, coarse_at, reach, rows->c);
+    } else {
         D = -fine_rows_on_mapped_nodes(grid->map, rows->c, *I, [&](double theta, const std::vector<double>& xf, const RowPair& c) {
             windowed_derivative_row_samples(kernel, theta, xf, c);
         });
+    }
     for (int j = 0; j < n; ++j) D.col(j) += 0.5 * grid->dh[j] * rows->cauchy.col(j);
     return D;
 }

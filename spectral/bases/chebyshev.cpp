@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "spectral/detail/fast_dct.hpp"
 #include "spectral/detail/fftw_plan.hpp"
 #include "punchkit/errors.hpp"
 #include "spectral/detail/parallel_policy.hpp"
@@ -28,23 +29,21 @@ std::vector<double> chebyshev_coefficients(const std::vector<double>& values) {
     const int n = static_cast<int>(values.size());
     std::vector<double> in(values), out(n);
     // REDFT10: Y_m = 2 sum_n v_n cos(pi m (n + 1/2)/N) = 2 sum_n v_n cos(m theta_n)
-    FftwPlan([&] { return fftw_plan_r2r_1d(n, in.data(), out.data(), FFTW_REDFT10, FFTW_ESTIMATE); }).execute();
+    detail::Dct(n, FFTW_REDFT10, in.data(), out.data()).execute();
     for (double& v : out) v /= n;
     return out;
 }
 
 struct ChebyshevUpsampling::Plans {
-    FftwPlan to_coefficients, to_values;
-    FftwPlan transpose_to_coefficients, transpose_to_values;  // planned on first use (apply_transpose)
+    detail::Dct to_coefficients, to_values;
+    detail::Dct transpose_to_coefficients, transpose_to_values;  // planned on first use (apply_transpose)
 };
 
 ChebyshevUpsampling::ChebyshevUpsampling(int from, int to)
     : from_(from), to_(to), values_(from), coefficients_(from), padded_(to, 0.0), result_(to), plans_(std::make_unique<Plans>()) {
     if (from < 1 || to < from) throw std::invalid_argument("ChebyshevUpsampling: needs 1 <= from <= to");
-    plans_->to_coefficients = FftwPlan(
-        [&] { return fftw_plan_r2r_1d(from, values_.data(), coefficients_.data(), FFTW_REDFT10, FFTW_ESTIMATE); });
-    plans_->to_values =
-        FftwPlan([&] { return fftw_plan_r2r_1d(to, padded_.data(), result_.data(), FFTW_REDFT01, FFTW_ESTIMATE); });
+    plans_->to_coefficients = detail::Dct(from, FFTW_REDFT10, values_.data(), coefficients_.data());
+    plans_->to_values = detail::Dct(to, FFTW_REDFT01, padded_.data(), result_.data());
 }
 
 ChebyshevUpsampling::~ChebyshevUpsampling() = default;
@@ -61,10 +60,8 @@ void ChebyshevUpsampling::apply(const double* in, double* out) {
 
 void ChebyshevUpsampling::apply_transpose(const double* in, double* out) {
     if (!plans_->transpose_to_values) {
-        plans_->transpose_to_coefficients = FftwPlan(
-            [&] { return fftw_plan_r2r_1d(to_, result_.data(), padded_.data(), FFTW_REDFT10, FFTW_ESTIMATE); });
-        plans_->transpose_to_values = FftwPlan(
-            [&] { return fftw_plan_r2r_1d(from_, coefficients_.data(), values_.data(), FFTW_REDFT01, FFTW_ESTIMATE); });
+        plans_->transpose_to_coefficients = detail::Dct(to_, FFTW_REDFT10, result_.data(), padded_.data());
+        plans_->transpose_to_values = detail::Dct(from_, FFTW_REDFT01, coefficients_.data(), values_.data());
     }
     std::copy(in, in + to_, result_.begin());
     plans_->transpose_to_coefficients.execute();

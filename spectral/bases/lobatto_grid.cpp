@@ -155,6 +155,12 @@ std::shared_ptr<const Eigen::MatrixXd> lobatto_interpolation_at_chebyshev_zeros(
                                  detail::mapped_cache_entries);
 }
 
+namespace {
+// The split rows take one coarse size per group of rows (up to ~10 quarter octaves per (n, beta, m)), and the estimate
+// and --tol solve several n: 8 entries had cleared the cache every solve (32: up to 1 GB at n = 256, m = 16384).
+constexpr std::size_t upsampled_cache_entries = 32;
+}  // namespace
+
 std::shared_ptr<const Eigen::MatrixXd> upsampled_lobatto_interpolation(int n, double beta, int m, int coarse) {
     if (coarse < 1 || coarse > m) throw InvalidParameter("coarse", coarse, "in [1, m]");
     const std::shared_ptr<const Eigen::MatrixXd> I = lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
@@ -173,7 +179,7 @@ std::shared_ptr<const Eigen::MatrixXd> upsampled_lobatto_interpolation(int n, do
 #pragma omp parallel for schedule(static) if (parallel)
         for (int j = 0; j < n; ++j) u[omp_get_thread_num()]->apply_transpose(I->col(j).data(), P->col(j).data());
         return std::shared_ptr<const Eigen::MatrixXd>(std::move(P));
-    }, detail::mapped_cache_entries);
+    }, upsampled_cache_entries);
 }
 
 std::vector<double> legendre_coefficients(const SineMappedGrid& g, const Eigen::VectorXd& values) {

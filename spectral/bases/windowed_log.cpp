@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "spectral/detail/fft_sizes.hpp"
-#include "spectral/detail/fftw_plan.hpp"
+#include "spectral/detail/fast_dct.hpp"
 
 namespace punchkit {
 
@@ -49,8 +49,7 @@ WindowedLogRow::WindowedLogRow(int m) : m_(m), x_(m), psi_(m), inverse_(m), in_(
         psi_[q] = M_PI * (q + 0.5) / m;
         x_[q] = std::cos(psi_[q]);
     }
-    plan_ = std::make_unique<FftwPlan>(
-        [&] { return fftw_plan_r2r_1d(m, in_.data(), out_.data(), FFTW_REDFT01, FFTW_ESTIMATE); });
+    plan_ = std::make_unique<detail::Dct>(m, FFTW_REDFT01, in_.data(), out_.data());
 }
 
 WindowedLogRow::~WindowedLogRow() = default;

@@ -9,7 +9,7 @@
 /// plain Gauss–Chebyshev rule on it errs like (h_node/mu)^10. The windowed log part is integrated
 /// exactly for the degree-(M-1) Chebyshev interpolant of (density x h) on M >= N fine nodes:
 ///   -int_0^pi f(psi) h(cos psi - x) ln|cos psi - x| dpsi ~ (pi/M) sum_q Lg^M(x, x_q) h(x_q - x) f(psi_q),
-/// Lg^M(x, x_q) = ln 2 + 2 sum_{m<M} cos(m psi_q) cos(m arccos x)/m (relation 3.5), one FFTW REDFT01 per x.
+/// Lg^M(x, x_q) = ln 2 + 2 sum_{m<M} cos(m psi_q) cos(m arccos x)/m (relation 3.5), one REDFT01 per x (detail::Dct).
 
 #include <cmath>
 #include <functional>
@@ -18,7 +18,9 @@
 
 namespace punchkit {
 
-class FftwPlan;  // spectral/detail/fftw_plan.hpp
+namespace detail {
+class Dct;  // spectral/detail/fast_dct.hpp
+}
 
 /// The window chi(s) = exp(-(s/1.5)^8) (chi(0) = 1, chi < 1e-17 for |s| > 2.4; exactly 0 for |s| > 3).
 inline constexpr double log_window_support = 3.0;  ///< chi(s) = 0 for |s| > this (the windowed functions too)
@@ -59,7 +61,7 @@ public:
 private:
     int m_;
     std::vector<double> x_, psi_, inverse_, in_, out_;  // inverse_[k] = 1/k
-    std::unique_ptr<FftwPlan> plan_;
+    std::unique_ptr<detail::Dct> plan_;
 };
 
 /// Suggested fine size for a coarse size n and wake length mu: resolves h (scale mu) and the
