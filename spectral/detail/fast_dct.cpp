@@ -7,7 +7,7 @@ namespace punchkit::detail {
 
 Dct::Dct(int n, fftw_r2r_kind kind, const double* in, double* out) : n_(n), kind_(kind), in_(in), out_(out) {
     if (n < 1 || (kind != FFTW_REDFT10 && kind != FFTW_REDFT01)) throw std::invalid_argument("Dct: n >= 1, REDFT10 or REDFT01");
-    if (n % 2 != 0) {
+    if (n % 2 != 0 || n < fft_min_n) {
         double* x = const_cast<double*>(in);  // FFTW's out-of-place r2r plans preserve their input
         plan_ = FftwPlan([&] { return fftw_plan_r2r_1d(n, x, out, kind, FFTW_ESTIMATE); });
         return;
@@ -30,7 +30,7 @@ Dct::Dct(int n, fftw_r2r_kind kind, const double* in, double* out) : n_(n), kind
 
 void Dct::execute() const {
     const int n = n_, h = n / 2;
-    if (n % 2 != 0) return plan_.execute();
+    if (!real_) return plan_.execute();
     double* v = real_.get();
     fftw_complex* V = half_.get();
     const double *c = cos_.get(), *s = sin_.get();
