@@ -655,7 +655,7 @@ constexpr int split_derivative_window_power = 12;
 
 // Windowed rows without separable terms whose smooth part is sampled coarsely: their fine samples split as
 // c = U s + w, s the coarse samples of ln(eps/l) + S (U their upsampling to the fine grid) and w = -H Lg^m, nonzero only
-// where the window is (|l v| <= 3 max mu_i), so a row is (1/m)[s^T (U^T I) + w^T I] (upsampled_lobatto_interpolation):
+// where the window is (|l v| <= window_reach), so a row is (1/m)[s^T (U^T I) + w^T I] (upsampled_lobatto_interpolation):
 // a coarse product and one over the window's rows of I, instead of an upsampling and a product over every fine point.
 struct SplitRows {
     Eigen::MatrixXd smooth;       // coarse x rows
@@ -749,14 +749,16 @@ Eigen::MatrixXd split_rows_on_mapped_nodes(const KernelTable& kernel, double l, 
     return A;
 }
 
-// Every term windowed (mu_i < separable_mu_min): no separable log coefficient E. Then 3 max mu_i / l, else 0.
-double window_reach(const LayerParameters& p, double l) {
+// Every term windowed (mu_i < separable_mu_min): no separable log coefficient E. Then per_mu max mu_i / l, else 0:
+// 3 for the flat rows' window (chi_8(3) = e^-256; windowed_log.hpp cuts it there), 2.5 for the derivative rows'
+// chi_12 (e^-459 at 2.5: nothing a double sum of O(1) terms can hold).
+double window_reach(const LayerParameters& p, double l, double per_mu) {
     double mu = 0.0;
     for (const ViscousTerm& t : p.terms()) {
         if (t.mu >= separable_mu_min) return 0.0;
         mu = std::max(mu, t.mu);
     }
-    return 3.0 * mu / l;
+    return per_mu * mu / l;
 }
 
 // Windowed split on the sine-mapped nodes (mu < 1): A_kj = -(1/2) L_kj h'_j + (1/m) sum_q c_kq ell_j(x_q), the exact
@@ -773,7 +775,7 @@ Eigen::MatrixXd windowed_sine_mapped_flat_punch_rows(const KernelTable& kernel, 
     const int coarse = mapped_kernel_sample_size(n, kernel.parameters(), l, m);
     std::vector<double> at;
     for (int k : rows) at.push_back(g.c[k]);
-    const double reach = window_reach(kernel.parameters(), l);
+    const double reach = window_reach(kernel.parameters(), l, 3.0);
     Eigen::MatrixXd A;
     if (coarse < m && reach > 0) {  // SplitRows
         const auto coarse_at = [&](double x) {
@@ -864,7 +866,7 @@ Eigen::MatrixXd windowed_sine_mapped_derivative_matrix(const KernelTable& kernel
     const std::shared_ptr<const SineMappedCollocationRows> rows = sine_mapped_derivative_rows(n, beta);
     const std::shared_ptr<const Eigen::MatrixXd> I = lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
     const int coarse = mapped_derivative_sample_size(n, kernel.parameters(), m);
-    const double reach = window_reach(kernel.parameters(), 1.0);
+    const double reach = window_reach(kernel.parameters(), 1.0, 2.5);
     Eigen::MatrixXd D;
     if (coarse < m && reach > 0) {  // SplitRows
         const auto coarse_at = [&](double x) {
