@@ -98,11 +98,15 @@ TEST(Chebyshev, CoefficientsAndLogOperator) {
 }
 
 TEST(Chebyshev, DctByRealFftMatchesTheDefiningSums) {
-    // detail::Dct (Makhoul's permutation and one real FFT; FFTW's r2r for odd n) against the defining sums of FFTW's
-    // REDFT10 / REDFT01 in long double (an independent O(n^2) evaluation), for even and odd n; its error must be
-    // rounding-sized (relative to the largest output) and no larger than FFTW's own r2r transform's plus 1e-16.
+    // detail::Dct (from fft_min_n on: Makhoul's permutation and one real FFT; below and for odd n: FFTW's r2r) against
+    // the defining sums of FFTW's REDFT10 / REDFT01 in long double (an independent O(n^2) evaluation, the angles
+    // pi r/(2n) reduced exactly and tabulated), for both paths, powers of two and not (5120 = 5 x 1024, 4098 = 2 x 2049);
+    // the error must be rounding-sized (relative to the largest output) and no larger than FFTW's own r2r's plus 1e-16.
     const long double pi = 3.14159265358979323846264338327950288L;
-    for (int n : {1, 2, 3, 8, 63, 64, 250, 256, 1280, 2048}) {
+    ASSERT_EQ(detail::Dct::fft_min_n, 4096);
+    for (int n : {1, 2, 3, 63, 64, 256, 4095, 4096, 4098, 5120, 8192}) {
+        std::vector<long double> cosine(4 * static_cast<std::size_t>(n));  // cos(pi r/(2n)), r < 4n
+        for (std::size_t r = 0; r < cosine.size(); ++r) cosine[r] = std::cos(pi * static_cast<long double>(r) / (2.0L * n));
         for (fftw_r2r_kind kind : {FFTW_REDFT10, FFTW_REDFT01}) {
             std::vector<double> x(n), fast(n), fftw(n);
             for (int j = 0; j < n; ++j) x[j] = std::sin(1.7 * j * j + 0.3) + 0.1 * std::cos(0.2 * j);
@@ -115,22 +119,28 @@ TEST(Chebyshev, DctByRealFftMatchesTheDefiningSums) {
             double fast_error = 0, fftw_error = 0, scale = 0;
             for (int k = 0; k < n; ++k) {
                 long double sum = 0;
-                for (int j = 0; j < n; ++j) {  // the angle pi i (2 l + 1)/(2n) reduced modulo 2 pi exactly
+                for (int j = 0; j < n; ++j) {  // the angle pi i (2 l + 1)/(2n), i (2 l + 1) reduced modulo 4n
                     const long long i = kind == FFTW_REDFT10 ? k : j, l = kind == FFTW_REDFT10 ? j : k;
-                    const long double c = std::cos(pi * static_cast<long double>(i * (2 * l + 1) % (4LL * n)) / (2.0L * n));
-                    sum += (kind == FFTW_REDFT10 ? 2.0L : (j == 0 ? 1.0L : 2.0L)) * x[j] * c;
+                    const long double weight = kind == FFTW_REDFT10 || j > 0 ? 2.0L : 1.0L;
+                    sum += weight * x[j] * cosine[static_cast<std::size_t>(i * (2 * l + 1) % (4LL * n))];
                 }
                 fast_error = std::max(fast_error, static_cast<double>(std::fabs(fast[k] - sum)));
                 fftw_error = std::max(fftw_error, static_cast<double>(std::fabs(fftw[k] - sum)));
                 scale = std::max(scale, static_cast<double>(std::fabs(sum)));
             }
-            if (n == 2048)
-                std::printf("  n = 2048, %s: error %.1e (FFTW's r2r %.1e) of the largest output\n",
+            if (n >= 4096 && n % 1024 == 0)
+                std::printf("  n = %d, %s: error %.1e (FFTW's r2r %.1e) of the largest output\n", n,
                             kind == FFTW_REDFT10 ? "REDFT10" : "REDFT01", fast_error / scale, fftw_error / scale);
             EXPECT_LE(fast_error, 2e-15 * scale) << n;
             EXPECT_LE(fast_error, 2.0 * fftw_error + 1e-16 * scale) << n;
         }
     }
+    // in place (in == out): the fast path reads all of in before it writes out
+    std::vector<double> y(8192), z(8192);
+    for (int j = 0; j < 8192; ++j) y[j] = std::cos(0.01 * j * j);
+    detail::Dct(8192, FFTW_REDFT10, y.data(), z.data()).execute();
+    detail::Dct(8192, FFTW_REDFT10, y.data(), y.data()).execute();
+    EXPECT_EQ(y, z);
     EXPECT_THROW(detail::Dct(0, FFTW_REDFT10, nullptr, nullptr), std::invalid_argument);
     EXPECT_THROW(detail::Dct(4, FFTW_RODFT10, nullptr, nullptr), std::invalid_argument);
 }

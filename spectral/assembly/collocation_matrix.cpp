@@ -777,11 +777,9 @@ Eigen::MatrixXd windowed_sine_mapped_flat_punch_rows(const KernelTable& kernel, 
     for (int k : rows) at.push_back(g.c[k]);
     const double reach = window_reach(kernel.parameters(), l, 3.0);
     Eigen::MatrixXd A;
-    if (coarse < m && reach > 0) {  // SplitRows
-        const auto coarse_at = [&](double x) {
-            return split_row_sample_size(n, kernel.parameters(), l, m, windowed_fine_points_per_mu, x);
-        };
-        A = split_rows_on_mapped_nodes<false>(kernel, l, g.map, *I, coarse_at, reach, at);
+    if (coarse < m && reach > 0) {  // SplitRows, every row at `coarse` (the local density is the derivative rows' only:
+        // their measured 144/mu; the flat rows' 48/mu was measured for the middle and is kept for every row)
+        A = split_rows_on_mapped_nodes<false>(kernel, l, g.map, *I, [coarse](double) { return coarse; }, reach, at);
     } else {
         A = fine_rows_on_mapped_nodes(g.map, at, *I, [&](double theta, const std::vector<double>& xf, const RowPair& c) {
             windowed_row_samples(kernel, l, theta, xf, coarse, c);  // a spectrum: every term in one pass

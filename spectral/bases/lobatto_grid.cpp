@@ -156,8 +156,9 @@ std::shared_ptr<const Eigen::MatrixXd> lobatto_interpolation_at_chebyshev_zeros(
 }
 
 namespace {
-// The split rows take one coarse size per group of rows (up to ~10 quarter octaves per (n, beta, m)), and the estimate
-// and --tol solve several n: 8 entries had cleared the cache every solve (32: up to 1 GB at n = 256, m = 16384).
+// Per (n, beta): the derivative rows' two coarse sizes on their fine grid and the indentation rows' one on theirs; the
+// estimate and --tol solve several n (six in a --tol run to 256): 8 entries had cleared the cache every solve. Each
+// entry is coarse x n doubles (5 MB at coarse = 2560, n = 256).
 constexpr std::size_t upsampled_cache_entries = 32;
 }  // namespace
 

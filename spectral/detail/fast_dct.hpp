@@ -5,14 +5,14 @@
 // round 13). The windowed rows take one transform of the fine grid's length per row.
 #include <fftw3.h>
 
-#include <complex>
 #include <memory>
 
 #include "spectral/detail/fftw_plan.hpp"
 
 namespace punchkit::detail {
 
-/// out = the transform of in (arrays of length n fixed at construction, as a plan's; in is left unchanged), FFTW's
+/// out = the transform of in (arrays of length n fixed at construction, as a plan's; in is left unchanged unless it is
+/// out; execute() writes the object's scratch, so one object per thread), FFTW's
 /// normalization: REDFT10 Y_k = 2 sum_j x_j cos(pi k (j + 1/2)/n); REDFT01 y_j = X_0 + 2 sum_{k>0} X_k cos(pi k (j + 1/2)/n).
 /// Even n: Makhoul's permutation v = (x_0, x_2, ..., x_3, x_1) and Y_k = 2 Re(e^{-i pi k/(2n)} V_k), V the DFT of v
 /// (REDFT01: its transpose, V_k = e^{i pi k/(2n)} (X_k - i X_{n-k}), y_2j = v_j, y_2j+1 = v_{n-1-j}). Odd n and
