@@ -495,22 +495,23 @@ void resample_edge_rows(const KernelTable& kernel, const SineMappedGrid& g, cons
 }  // namespace
 
 namespace {
-// max(2n, 16/eps, points_per_mu/mu f, (kl/30)^2) on the zone of half-length l, at most m, to a quarter octave; f = 1
-// (the zone's middle) unless a row's point x is given (split_row_sample_size).
+// max(2n, 16/eps, points_per_mu/mu f, (kl/30)^2) on the zone of half-length l, at most m, to a quarter octave; f = 1:
+// the zone's middle (split_derivative_row_sample_size).
 int kernel_sample_size(int n, const LayerParameters& p, double l, int m, double points_per_mu, double f = 1.0) {
     const double mu = p.smallest_mu() / l, eps = p.eps / l, kl = p.total_kl() / kernel_sample_kl_per_sqrt_point;
     const double a = std::max({2.0 * n, fine_points_per_eps / eps, points_per_mu / mu * f, kl * kl});
     return std::min(m, quarter_octave_at_least(a));
 }
 
-// The split rows' samples at the point x of the zone: points_per_mu/mu zeros of T_a are the density the scale-mu part
-// of the smooth part (the window's edge, |v| <= 1.5 mu (8 or 12)^(1/p)... within split_row_margin_per_mu mu of v = 0)
-// needs in the zone's middle; the zeros are denser by 1/sqrt(1 - x^2) towards the edges, so a row whose window lies
-// there needs a fraction f = sqrt(1 - y^2) of them, y = max(0, |x| - margin). The other requirements are global.
-int split_row_sample_size(int n, const LayerParameters& p, double l, int m, double points_per_mu, double x) {
-    const double y = std::max(0.0, std::fabs(x) - split_row_margin_per_mu * p.smallest_mu() / l);
-    const int full = kernel_sample_size(n, p, l, m, points_per_mu);
-    return kernel_sample_size(n, p, l, m, points_per_mu, std::sqrt(std::max(0.0, 1.0 - y * y))) <= full / 2 ? full / 2 : full;
+// The split derivative rows' samples at the point x (full: mapped_derivative_sample_size, the zone's middle): the
+// window's edge (|v| ~ 1.5 ... 2.2 mu) needs the density of mapped_derivative_points_per_mu/mu zeros of T_a in the
+// middle; towards the edges the zeros are denser by 1/sqrt(1 - x^2), so a row whose window (|v| <=
+// split_row_margin_per_mu mu) lies where that fraction f = sqrt(1 - y^2), y = max(0, |x| - margin), needs at most
+// half of them takes full/2. The other requirements are global (kernel_sample_size with f).
+int split_derivative_row_sample_size(int n, const LayerParameters& p, int m, int full, double x) {
+    const double y = std::max(0.0, std::fabs(x) - split_row_margin_per_mu * p.smallest_mu());
+    const double f = std::sqrt(std::max(0.0, 1.0 - y * y));
+    return kernel_sample_size(n, p, 1.0, m, mapped_derivative_points_per_mu, f) <= full / 2 ? full / 2 : full;
 }
 }  // namespace
 
@@ -723,7 +724,7 @@ Eigen::MatrixXd split_rows_product(SplitRows& s, const Eigen::MatrixXd& P, const
 }
 
 // The split rows at the points c of the map (SplitRows), in groups of one coarse sample count coarse_at(x)
-// (split_row_sample_size), each group's coarse samples, windows and two products. I: the m x n interpolation of the
+// (split_derivative_row_sample_size, or one count for all), each group's coarse samples, windows and two products. I: the m x n interpolation of the
 // nodal values to the fine grid (of the grid (n, beta) whose map is `map`).
 template <bool derivative, class CoarseAt>
 Eigen::MatrixXd split_rows_on_mapped_nodes(const KernelTable& kernel, double l, const EdgeMap& map, const Eigen::MatrixXd& I,
@@ -867,9 +868,7 @@ Eigen::MatrixXd windowed_sine_mapped_derivative_matrix(const KernelTable& kernel
     const double reach = window_reach(kernel.parameters(), 1.0, 2.5);
     Eigen::MatrixXd D;
     if (coarse < m && reach > 0) {  // SplitRows
-        const auto coarse_at = [&](double x) {
-            return split_row_sample_size(n, kernel.parameters(), 1.0, m, mapped_derivative_points_per_mu, x);
-        };
+        const auto coarse_at = [&](double x) { return split_derivative_row_sample_size(n, kernel.parameters(), m, coarse, x); };
         D = -split_rows_on_mapped_nodes<true>(kernel, 1.0, grid->map, *I, coarse_at, reach, rows->c);
     } else {
         D = -fine_rows_on_mapped_nodes(grid->map, rows->c, *I, [&](double theta, const std::vector<double>& xf, const RowPair& c) {

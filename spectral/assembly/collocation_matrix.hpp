@@ -85,7 +85,7 @@ int mapped_kernel_sample_size(int n, const LayerParameters& p, double half_lengt
 inline constexpr double mapped_derivative_points_per_mu = 144.0;
 /// The split derivative rows (every term windowed, the kernel sampled coarsely) take their scale-mu samples by the
 /// density the Chebyshev zeros have within split_row_margin_per_mu mu of the row's point (the window's edge is at
-/// |v| ~ 1.5 mu ... 2.2 mu): a row near the zone's edges samples half (split_row_sample_size in collocation_matrix.cpp).
+/// |v| ~ 1.5 mu ... 2.2 mu): a row near the zone's edges samples half (split_derivative_row_sample_size in collocation_matrix.cpp).
 inline constexpr double split_row_margin_per_mu = 3.0;
 int mapped_derivative_sample_size(int n, const LayerParameters& p, int m);
 /// Whether the n-point sine-mapped flat matrix (or its rows) interpolates kernel samples: the windowed split

@@ -1,8 +1,9 @@
 #pragma once
 // FFTW's REDFT10 (DCT-II) and REDFT01 (DCT-III) by one real FFT of the same length. FFTW's r2r transforms run its
-// scalar r2hc codelets; its r2c / c2r ones are SIMD: at FFTW_ESTIMATE on this machine a REDFT10 of length 8192 took
-// 38 us against 10 us for the r2c, 475 against 27 us at 16384, 1100 against 50 us at 32768 (docs/method.md §6,
-// round 13). The windowed rows take one transform of the fine grid's length per row.
+// scalar r2hc codelets; its r2c / c2r ones are SIMD: a REDFT10 (FFTW_ESTIMATE) took 38.0 us by FFTW's r2r against
+// 14.0 us here at length 8192, 129 against 34.6 us at 16384, 275 against 66.0 us at 32768 (`bench_assembly
+// --benchmark_filter=Redft10`; README, Performance, round 13). The windowed rows take one of the fine grid's length
+// per row.
 #include <fftw3.h>
 
 #include <memory>
