@@ -4,7 +4,7 @@ discretization).
 
 Usage: python3 scripts/audit_against_chebyshev.py PUNCHKIT CASES N[,N...] [REFERENCE_N]
   PUNCHKIT  the binary (e.g. build/punchkit; the reference is solved by the same binary, --nodes chebyshev --n 2048)
-  CASES     a file of lines "(kappa, eps, mu, kl)"; or "random:SEED:COUNT" for the round-12 thin-layer sample
+  CASES     a file of lines "(kappa, eps, mu, kl)" (# starts a comment line); or "random:SEED:COUNT" for the round-12 thin-layer sample
             (kappa 1 ... 3, eps 0.01 ... 0.049, kl 3500 ... 1e4, mu 1 ... kl/3000, log-uniform)
   REFERENCE_N  the reference's N (default 2048; 4096 for the flat scatter over N at kl/mu up to 5e4)
 One line per (punch, case, N): the scheme, the error (flat: P relative, e absolute; parabolic: a, g relative, gamma
@@ -52,7 +52,7 @@ def cases_of(spec):
             out.append((round(rng.uniform(1, 3), 3), float('%.4g' % eps), float('%.4g' % mu), float('%.4g' % kl)))
         return out
     with open(spec, encoding='utf-8') as f:
-        return [ast.literal_eval(line) for line in f if line.strip()]
+        return [ast.literal_eval(line) for line in f if line.strip() and not line.lstrip().startswith('#')]
 
 
 def main():
