@@ -6,11 +6,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <map>
 #include <memory>
 #include <numeric>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 
 #include "spectral/bases/chebyshev.hpp"
 #include "spectral/detail/fast_dct.hpp"
@@ -613,6 +615,10 @@ Eigen::MatrixXd blocked_product_transposed(double alpha, const Eigen::MatrixXd& 
 // visit(theta_k, k, k') for the points c_k of the map with their mirror images k' (mirrored_pairs; -1: none), in
 // parallel (from parallel_min_samples kernel samples, `samples` per row): x_k = cos theta_k, the angle from the
 // distance to the nearer edge (the map is odd: c_k' = -c_k is at -x_k).
+double mapped_point_angle(const EdgeMap& map, double c) {
+    return 0.5 * M_PI * (c >= 0 ? map.one_minus_h(c) : 2.0 - map.one_plus_h(c));
+}
+
 template <class Visit>
 void for_mirrored_points(const EdgeMap& map, const std::vector<double>& c, int samples, const Visit& visit) {
     const std::vector<std::pair<int, int>> pairs = mirrored_pairs(c);
@@ -622,7 +628,7 @@ void for_mirrored_points(const EdgeMap& map, const std::vector<double>& c, int s
 #pragma omp parallel for schedule(dynamic, 2) if (parallel)
     for (int i = 0; i < count; ++i) {
         const auto [k, partner] = pairs[i];
-        visit(0.5 * M_PI * (c[k] >= 0 ? map.one_minus_h(c[k]) : 2.0 - map.one_plus_h(c[k])), k, partner);
+        visit(mapped_point_angle(map, c[k]), k, partner);
     }
 }
 
@@ -658,10 +664,27 @@ constexpr int split_derivative_window_power = 12;
 // c = U s + w, s the coarse samples of ln(eps/l) + S (U their upsampling to the fine grid) and w = -H Lg^m, nonzero only
 // where the window is (|l v| <= window_reach), so a row is (1/m)[s^T (U^T I) + w^T I] (upsampled_lobatto_interpolation):
 // a coarse product and one over the window's rows of I, instead of an upsampling and a product over every fine point.
+// The windows are packed (row k's fine points [first_k, end_k) from offset_k): an m x rows matrix, nonzero on a few
+// percent, was the largest fresh memory of a cold solve (25 MB at n = 256, m = 8192), and a first touch costs ~2 ms
+// per MB on this machine (memory.hpp).
 struct SplitRows {
-    Eigen::MatrixXd smooth;       // coarse x rows
-    Eigen::MatrixXd window;       // m x rows: column k set on [first_k, end_k) only
+    Eigen::MatrixXd smooth;  // coarse x rows
     std::vector<int> first, end;
+    std::vector<std::size_t> offset;
+    std::vector<double> window;  // row k's values at q = first_k ... end_k - 1 from window[offset_k]
+
+    // The windows of the rows at the points c of the map as split_windowed_row_samples finds them (for_mirrored_points'
+    // pairs and angles; a mirrored row's window mirrored), reach as there.
+    SplitRows(int coarse, const EdgeMap& map, const std::vector<double>& c, int m, double reach)
+        : smooth(coarse, static_cast<Eigen::Index>(c.size())), first(c.size()), end(c.size()), offset(c.size() + 1, 0) {
+        for (const auto& [k, partner] : mirrored_pairs(c)) {
+            std::tie(first[k], end[k]) = fine_window(m, std::cos(mapped_point_angle(map, c[k])), reach);
+            if (partner >= 0) first[partner] = m - end[k], end[partner] = m - first[k];
+        }
+        for (std::size_t k = 0; k < c.size(); ++k) offset[k + 1] = offset[k] + static_cast<std::size_t>(end[k] - first[k]);
+        window.resize(offset.back());
+    }
+    double* window_of(int k) { return window.data() + offset[k]; }
 };
 
 // Row k at x = cos(theta) and, for partner >= 0, its mirror image at -x (as RowPair: the coarse and the fine grids are
@@ -688,16 +711,24 @@ void split_windowed_row_samples(const KernelTable& kernel, double l, double thet
     if (partner >= 0)
         for (int q = 0; q < a; ++q) out.smooth(a - 1 - q, partner) = r[q] + constant;
     const auto [first, end] = fine_window(m, x, reach);
+    if (first != out.first[k] || end != out.end[k] || (partner >= 0 && (m - end != out.first[partner] || m - first != out.end[partner])))
+        throw std::logic_error("split_windowed_row_samples: a window is not the one SplitRows packed");
     w.resize(end - first);
     for (int q = first; q < end; ++q) w[q - first] = l * (xf[q] - x);
     log_coefficients_at_samples<derivative>(terms, w, H, E, partner >= 0 ? &Hr : nullptr, partner >= 0 ? &Er : nullptr,
                                             derivative ? split_derivative_window_power : 8);
     const std::vector<double>& lg = thread_windowed_log_row(m).log_row(theta);  // Lg^m(x, x_q)
-    out.first[k] = first, out.end[k] = end;
-    for (int q = first; q < end; ++q) out.window(q, k) = -H[q - first] * lg[q];
+    double* own = out.window_of(k);
+    for (int q = first; q < end; ++q) own[q - first] = -H[q - first] * lg[q];
     if (partner < 0) return;
-    out.first[partner] = m - end, out.end[partner] = m - first;
-    for (int q = first; q < end; ++q) out.window(m - 1 - q, partner) = -Hr[q - first] * lg[q];
+    double* mirrored = out.window_of(partner);  // fine point m - 1 - q, stored from m - end
+    for (int q = first; q < end; ++q) mirrored[end - 1 - q] = -Hr[q - first] * lg[q];
+}
+
+// At least `size` doubles of v, growing it by at least half when it grows.
+double* grown(std::vector<double>& v, std::size_t size) {
+    if (v.size() < size) v.resize(std::max(size, v.size() + v.size() / 2));
+    return v.data();
 }
 
 // (1/m)[S^T P + W^T I] in blocks of rows (each single-threaded: the result does not depend on the thread count). The
@@ -707,18 +738,31 @@ Eigen::MatrixXd split_rows_product(SplitRows& s, const Eigen::MatrixXd& P, const
     const int rows = static_cast<int>(s.smooth.cols()), m = static_cast<int>(I.rows());
     constexpr int block = 16;
     Eigen::MatrixXd A = blocked_product_transposed(1.0 / m, s.smooth, P, blas);
-#pragma omp parallel for schedule(dynamic, 1) if (rows >= detail::parallel_min_row_n)
-    for (int k0 = 0; k0 < rows; k0 += block) {
-        const int b = std::min(block, rows - k0);
-        int lo = m, hi = 0;
-        for (int k = k0; k < k0 + b; ++k) lo = std::min(lo, s.first[k]), hi = std::max(hi, s.end[k]);
-        for (int k = k0; k < k0 + b; ++k) {
-            for (int q = lo; q < s.first[k]; ++q) s.window(q, k) = 0.0;
-            for (int q = s.end[k]; q < hi; ++q) s.window(q, k) = 0.0;
+    // Blocks of up to 16 consecutive rows whose windows overlap: a group's rows near both edges (split_rows_on_mapped_nodes)
+    // would otherwise share one block whose union is every fine point.
+    std::vector<std::array<int, 4>> blocks;  // first row, rows, [lo, hi)
+    for (int k = 0; k < rows; ++k) {
+        if (blocks.empty() || blocks.back()[1] == block || s.first[k] >= blocks.back()[3] || s.end[k] <= blocks.back()[2]) {
+            blocks.push_back({k, 1, s.first[k], s.end[k]});
+            continue;
         }
-        if (hi > lo)
-            detail::product_transposed(1.0 / m, s.window.block(lo, k0, hi - lo, b), I.middleRows(lo, hi - lo),
-                                       A.middleRows(k0, b), blas, true);
+        std::array<int, 4>& b = blocks.back();
+        ++b[1], b[2] = std::min(b[2], s.first[k]), b[3] = std::max(b[3], s.end[k]);
+    }
+#pragma omp parallel for schedule(dynamic, 1) if (rows >= detail::parallel_min_row_n)
+    for (std::size_t i = 0; i < blocks.size(); ++i) {
+        const auto [k0, b, lo, hi] = blocks[i];
+        if (hi <= lo) continue;
+        const int h = hi - lo;
+        // the block's windows on [lo, hi), zeros between, in a buffer that only grows (a resize would zero it, and
+        // each growth by a little takes fresh pages)
+        thread_local std::vector<double> w;
+        double* wb = grown(w, static_cast<std::size_t>(h) * b);
+        std::fill_n(wb, static_cast<std::size_t>(h) * b, 0.0);
+        for (int k = k0; k < k0 + b; ++k)
+            std::copy_n(s.window_of(k), s.end[k] - s.first[k], wb + static_cast<std::size_t>(k - k0) * h + (s.first[k] - lo));
+        detail::product_transposed(1.0 / m, Eigen::Map<const Eigen::MatrixXd>(wb, h, b), I.middleRows(lo, h), A.middleRows(k0, b),
+                                   blas, true);
     }
     return A;
 }
@@ -738,8 +782,7 @@ Eigen::MatrixXd split_rows_on_mapped_nodes(const KernelTable& kernel, double l, 
         const int count = static_cast<int>(index.size());
         std::vector<double> at(count);
         for (int r = 0; r < count; ++r) at[r] = c[index[r]];
-        SplitRows s{Eigen::MatrixXd(coarse, count), Eigen::MatrixXd(m, count), std::vector<int>(count), std::vector<int>(count)};
-        detail::advise_huge_pages(s.window.data(), s.window.size());
+        SplitRows s(coarse, map, at, m, reach);
         for_mirrored_points(map, at, coarse, [&](double theta, int k, int partner) {
             split_windowed_row_samples<derivative>(kernel, l, theta, xf, reach, k, partner, s);
         });
@@ -772,7 +815,6 @@ Eigen::MatrixXd windowed_sine_mapped_flat_punch_rows(const KernelTable& kernel, 
     const std::shared_ptr<const SineMappedGrid> grid = sine_mapped_grid(n, beta);
     const SineMappedGrid& g = *grid;
     const std::shared_ptr<const Eigen::MatrixXd> L = sine_mapped_log_matrix(n, beta);
-    const std::shared_ptr<const Eigen::MatrixXd> I = lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
     const int coarse = mapped_kernel_sample_size(n, kernel.parameters(), l, m);
     std::vector<double> at;
     for (int k : rows) at.push_back(g.c[k]);
@@ -780,9 +822,10 @@ Eigen::MatrixXd windowed_sine_mapped_flat_punch_rows(const KernelTable& kernel, 
     Eigen::MatrixXd A;
     if (coarse < m && reach > 0) {  // SplitRows, every row at `coarse` (the local density is the derivative rows' only:
         // their measured 144/mu; the flat rows' 48/mu was measured for the middle and is kept for every row)
-        A = split_rows_on_mapped_nodes<false>(kernel, l, g.map, *I, [coarse](double) { return coarse; }, reach, at);
+        A = split_rows_on_mapped_nodes<false>(kernel, l, g.map, *lobatto_interpolation_at_chebyshev_zeros(n, beta, m), [coarse](double) { return coarse; },
+                                              reach, at);
     } else {
-        A = fine_rows_on_mapped_nodes(g.map, at, *I, [&](double theta, const std::vector<double>& xf, const RowPair& c) {
+        A = fine_rows_on_mapped_nodes(g.map, at, *lobatto_interpolation_at_chebyshev_zeros(n, beta, m), [&](double theta, const std::vector<double>& xf, const RowPair& c) {
             windowed_row_samples(kernel, l, theta, xf, coarse, c);  // a spectrum: every term in one pass
         });
     }
@@ -863,15 +906,14 @@ namespace {
 Eigen::MatrixXd windowed_sine_mapped_derivative_matrix(const KernelTable& kernel, int n, double beta, int m) {
     const std::shared_ptr<const SineMappedGrid> grid = sine_mapped_grid(n, beta);
     const std::shared_ptr<const SineMappedCollocationRows> rows = sine_mapped_derivative_rows(n, beta);
-    const std::shared_ptr<const Eigen::MatrixXd> I = lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
     const int coarse = mapped_derivative_sample_size(n, kernel.parameters(), m);
     const double reach = window_reach(kernel.parameters(), 1.0, 2.5);
     Eigen::MatrixXd D;
     if (coarse < m && reach > 0) {  // SplitRows
         const auto coarse_at = [&](double x) { return split_derivative_row_sample_size(n, kernel.parameters(), m, coarse, x); };
-        D = -split_rows_on_mapped_nodes<true>(kernel, 1.0, grid->map, *I, coarse_at, reach, rows->c);
+        D = -split_rows_on_mapped_nodes<true>(kernel, 1.0, grid->map, *lobatto_interpolation_at_chebyshev_zeros(n, beta, m), coarse_at, reach, rows->c);
     } else {
-        D = -fine_rows_on_mapped_nodes(grid->map, rows->c, *I, [&](double theta, const std::vector<double>& xf, const RowPair& c) {
+        D = -fine_rows_on_mapped_nodes(grid->map, rows->c, *lobatto_interpolation_at_chebyshev_zeros(n, beta, m), [&](double theta, const std::vector<double>& xf, const RowPair& c) {
             windowed_derivative_row_samples(kernel, theta, xf, c);
         });
     }
