@@ -498,9 +498,10 @@ void resample_edge_rows(const KernelTable& kernel, const SineMappedGrid& g, cons
 
 namespace {
 // max(2n, 16/eps, points_per_mu/mu f, (kl/30)^2) on the zone of half-length l, at most m, to a quarter octave; f = 1:
-// the zone's middle (split_derivative_row_sample_size).
-int kernel_sample_size(int n, const LayerParameters& p, double l, int m, double points_per_mu, double f = 1.0) {
-    const double mu = p.smallest_mu() / l, eps = p.eps / l, kl = p.total_kl() / kernel_sample_kl_per_sqrt_point;
+// the zone's middle (split_derivative_row_sample_size). kl_noise = false: without the kl term (the derivative rows
+// from eps = derivative_rows_kl_noise_eps_max).
+int kernel_sample_size(int n, const LayerParameters& p, double l, int m, double points_per_mu, bool kl_noise, double f = 1.0) {
+    const double mu = p.smallest_mu() / l, eps = p.eps / l, kl = kl_noise ? p.total_kl() / kernel_sample_kl_per_sqrt_point : 0.0;
     const double a = std::max({2.0 * n, fine_points_per_eps / eps, points_per_mu / mu * f, kl * kl});
     return std::min(m, quarter_octave_at_least(a));
 }
@@ -513,16 +514,17 @@ int kernel_sample_size(int n, const LayerParameters& p, double l, int m, double 
 int split_derivative_row_sample_size(int n, const LayerParameters& p, int m, int full, double x) {
     const double y = std::max(0.0, std::fabs(x) - split_row_margin_per_mu * p.smallest_mu());
     const double f = std::sqrt(std::max(0.0, 1.0 - y * y));
-    return kernel_sample_size(n, p, 1.0, m, mapped_derivative_points_per_mu, f) <= full / 2 ? full / 2 : full;
+    const bool kl_noise = p.eps < derivative_rows_kl_noise_eps_max;
+    return kernel_sample_size(n, p, 1.0, m, mapped_derivative_points_per_mu, kl_noise, f) <= full / 2 ? full / 2 : full;
 }
 }  // namespace
 
 int mapped_kernel_sample_size(int n, const LayerParameters& p, double l, int m) {
-    return kernel_sample_size(n, p, l, m, windowed_fine_points_per_mu);
+    return kernel_sample_size(n, p, l, m, windowed_fine_points_per_mu, true);
 }
 
 int mapped_derivative_sample_size(int n, const LayerParameters& p, int m) {
-    return kernel_sample_size(n, p, 1.0, m, mapped_derivative_points_per_mu);
+    return kernel_sample_size(n, p, 1.0, m, mapped_derivative_points_per_mu, p.eps < derivative_rows_kl_noise_eps_max);
 }
 
 bool mapped_flat_interpolates_kernel(int n, const LayerParameters& p, double l) {
@@ -671,7 +673,7 @@ struct SplitRows {
     Eigen::MatrixXd smooth;  // coarse x rows
     std::vector<int> first, end;
     std::vector<std::size_t> offset;
-    std::vector<double> window;  // row k's values at q = first_k ... end_k - 1 from window[offset_k]
+    std::unique_ptr<double[]> window;  // row k's values at q = first_k ... end_k - 1 from window[offset_k], each written once
 
     // The windows of the rows at the points c of the map as split_windowed_row_samples finds them (for_mirrored_points'
     // pairs and angles; a mirrored row's window mirrored), reach as there.
@@ -682,9 +684,11 @@ struct SplitRows {
             if (partner >= 0) first[partner] = m - end[k], end[partner] = m - first[k];
         }
         for (std::size_t k = 0; k < c.size(); ++k) offset[k + 1] = offset[k] + static_cast<std::size_t>(end[k] - first[k]);
-        window.resize(offset.back());
+        window.reset(new double[offset.back()]);  // not zeroed: every value is written (split_windowed_row_samples)
+        detail::advise_huge_pages(smooth.data(), smooth.size());  // fresh memory, written in parallel (huge_pages.hpp)
+        detail::advise_huge_pages(window.get(), offset.back());
     }
-    double* window_of(int k) { return window.data() + offset[k]; }
+    double* window_of(int k) { return window.get() + offset[k]; }
 };
 
 // Row k at x = cos(theta) and, for partner >= 0, its mirror image at -x (as RowPair: the coarse and the fine grids are
@@ -874,13 +878,28 @@ Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, 
 }
 
 Eigen::MatrixXd sine_mapped_flat_punch_rows(const KernelTable& kernel, int n, const std::vector<int>& rows,
-                                            double l, double beta) {
+                                            double l, double beta, int fine_grid) {
     for (int k : rows)
         if (k < 0 || k >= n) throw std::invalid_argument("sine_mapped_flat_punch_rows: row index out of range");
     const LayerParameters& p = kernel.parameters();
     if (!mapped_flat_uses_window(p, l, n)) return sine_mapped_flat_punch_matrix(kernel, n, l, beta)(rows, Eigen::all);
     require_zone(kernel, l);
-    return windowed_sine_mapped_flat_punch_rows(kernel, n, l, beta, mapped_fine_grid_size(n, p, l), rows);
+    const int own = mapped_fine_grid_size(n, p, l);
+    if (fine_grid != 0 && fine_grid < own) throw InvalidParameter("fine_grid", fine_grid, "0 or >= " + std::to_string(own));
+    return windowed_sine_mapped_flat_punch_rows(kernel, n, l, beta, std::max(own, fine_grid), rows);
+}
+
+namespace {
+// Whether sine_mapped_derivative_matrix takes the fine grid (and its interpolation matrix).
+bool derivative_rows_use_fine_grid(const LayerParameters& p, int n) {
+    return has_windowed_term(p) || mapped_separable_uses_fine_grid(p, 1.0, n);
+}
+}  // namespace
+
+int mapped_indentation_fine_grid_size(int n, const LayerParameters& p) {
+    if (!mapped_flat_uses_window(p, 1.0, n) || !derivative_rows_use_fine_grid(p, n)) return 0;
+    const int derivative = mapped_fine_grid_size(n, p, 1.0, true);
+    return derivative >= mapped_fine_grid_size(n, p, 1.0) ? derivative : 0;
 }
 
 NodalQuadrature sine_mapped_flat_punch_quadrature(const KernelTable& kernel, int n, double l, double beta) {
@@ -954,8 +973,7 @@ Eigen::MatrixXd sine_mapped_derivative_matrix(const KernelTable& kernel, int n, 
     if (kernel.w_max() < 2.0) throw InvalidParameter("w_max", kernel.w_max(), ">= 2 for contact on [-1, 1]");
     const LayerParameters& p = kernel.parameters();
     const int m = mapped_fine_grid_size(n, p, 1.0, true);
-    const bool windowed = has_windowed_term(p) || mapped_separable_uses_fine_grid(p, 1.0, n);
-    return mapped_derivative_matrix_of(kernel, n, beta, m, windowed);  // a spectrum in one pass, as above
+    return mapped_derivative_matrix_of(kernel, n, beta, m, derivative_rows_use_fine_grid(p, n));  // a spectrum in one pass, as above
 }
 
 }  // namespace punchkit

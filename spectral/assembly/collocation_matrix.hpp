@@ -81,8 +81,19 @@ int mapped_kernel_sample_size(int n, const LayerParameters& p, double half_lengt
 /// ~mu/8, hence mapped_derivative_points_per_mu/mu in place of the flat rows' 48/mu. Measured (parabolic, N = 256,
 /// kappa 1.8 and 3, eps 0.01 ... 10, mu 0.03 ... 0.9, kl 10 and 1e3; against every fine point with chi): at most
 /// 4.5e-13 apart but for eps = 0.01, mu = 0.03 (3.3e-12, where gamma and e carry ~1e-11 of rounding); 96/mu moved those
-/// by 2e-11 (and power 16: 2e-8 at kl = 10, its edge too steep for the fine grid).
+/// by 2e-11 (and power 16: 2e-8 at kl = 10, its edge too steep for the fine grid). From eps = 0.25 (l = 1) without the
+/// flat rows' (kl/30)^2 (derivative_rows_kl_noise_eps_max).
 inline constexpr double mapped_derivative_points_per_mu = 144.0;
+/// Below this eps the derivative rows keep the flat rows' (kl/30)^2 samples. At kl = 1e4 that term had them sample every
+/// fine point (16384 at mu = 0.1). Dropping it, measured as the scatter of a, gamma, e, g over N = 192, 256, 320, 384
+/// against the old samples' (kl 3e3 ... 1e4, mu 0.1 ... 0.5): from eps = 0.25 at most 9.6e-14 (2.5e-14 before; kappa =
+/// 1, eps = 0.25, mu = 0.1; estimates >= 3e-13; 8 cases, kappa 1 ... 3), and over 21 more cases at N = 128, 256, 384
+/// (kappa 1 ... 3, eps 0.25 ... 5, mu 0.027 ... 0.53, kl 1045 ... 1e4) the values moved by at most 1.3e-13 (N = 128;
+/// 7.1e-14 at N = 256, both kappa = 1, eps = 0.25, mu = 0.1, kl = 1e4). Below it the rounding is amplified by the
+/// thin layer's stiffness (round 10): at kappa = 1 the scatter rose past the estimate (eps = 0.1, mu = 0.1, kl = 1e4:
+/// 1.4e-12 against 2.2e-13 and an estimate of 1.1e-12; eps = 0.03: 4.4e-11 against 7e-12). The warm solve at kappa =
+/// 1.8, eps = 0.25, mu = 0.1, kl = 1e4, N = 256: 325 -> 130 ms.
+inline constexpr double derivative_rows_kl_noise_eps_max = 0.25;
 /// The split derivative rows (every term windowed, the kernel sampled coarsely) take their scale-mu samples by the
 /// density the Chebyshev zeros have within split_row_margin_per_mu mu of the row's point (the window's edge is at
 /// |v| ~ 1.5 mu ... 2.2 mu): a row near the zone's edges samples half (split_derivative_row_sample_size in collocation_matrix.cpp).
@@ -108,9 +119,15 @@ Eigen::MatrixXd flat_punch_matrix(const KernelTable& kernel, int n, Variant vari
 Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, double half_length = 1.0,
                                               double beta = 0.0);
 /// The rows of sine_mapped_flat_punch_matrix at the nodes `rows` (indices 0..n-1): with the windowed split only
-/// those rows' fine-grid samples are computed (the parabolic punch's g0 needs a few rows, not the matrix).
+/// those rows' fine-grid samples are computed (the parabolic punch's g0 needs a few rows, not the matrix). fine_grid:
+/// their fine grid with the windowed split, at least mapped_fine_grid_size (0: that one, the matrix's).
 Eigen::MatrixXd sine_mapped_flat_punch_rows(const KernelTable& kernel, int n, const std::vector<int>& rows,
-                                            double half_length = 1.0, double beta = 0.0);
+                                            double half_length = 1.0, double beta = 0.0, int fine_grid = 0);
+/// The fine grid of the parabolic punch's indentation rows (sine_mapped_flat_punch_rows on [-1, 1]): the derivative
+/// rows' where those take one (sine_mapped_derivative_matrix) of at least the flat rows' own size, so that both use one
+/// interpolation matrix (a cold solve builds one m x n matrix, not two: 25 MB fewer at eps = 0.25, mu = 0.1, kl = 1e4,
+/// N = 256, m = 16384 against 12288), else 0.
+int mapped_indentation_fine_grid_size(int n, const LayerParameters& p);
 /// The quadrature of int phi dxi and int phi xi dxi (xi in the zone's variable) over the nodal Phi that is consistent
 /// with sine_mapped_flat_punch_matrix: with the separable split its Lobatto rule (the matrix's Nystrom weights), with
 /// the windowed split the fine grid's exact integral of the interpolant the matrix integrates, (pi/m) sum_q
