@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
     std::signal(SIGTERM, on_signal);
     std::signal(SIGPIPE, SIG_IGN);  // a closed pipe becomes a write error (EPIPE), reported with exit 1
     punchkit::reuse_large_allocations();  // N^2 matrices: reuse pages (memory.hpp)
+    punchkit::advise_huge_page_heap();    // and fault them in 2 MiB at a time
     std::string err;
     const int code = punchkit::app::run_cli(argc, argv, write_stdout, err);
     std::fputs(err.c_str(), stderr);

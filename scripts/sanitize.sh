@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the test suite with AddressSanitizer + UndefinedBehaviorSanitizer in build-asan (warnings as errors:
 # -Wall -Wextra -Wshadow, the CI build of the strict-warning rule) and runs it;
-# any report fails (halt_on_error). The largest-N stress case is left to the optimized run.
+# any report fails (halt_on_error). The largest-N stress case is left to the optimized run, and the huge-page heap
+# test to glibc's allocator (ASan serves malloc itself).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -10,4 +11,4 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPUNCHKIT_BUILD_BENC
 cmake --build build-asan -j"$(nproc)"
 cd build-asan
 ASAN_OPTIONS=detect_leaks=1:halt_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --output-on-failure -j"$(nproc)" -E 'Stress.LargestN|InstalledPackageExample'
+  ctest --output-on-failure -j"$(nproc)" -E 'Stress.LargestN|InstalledPackageExample|ProcessState.HugePageHeap'

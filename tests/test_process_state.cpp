@@ -6,12 +6,18 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <string>
 #include <mutex>
 #include <thread>
 #include <vector>
 
 #include "punchkit/flat_punch.hpp"
+#include "punchkit/memory.hpp"
 #include "punchkit/parabolic_punch.hpp"
 #include "punchkit/threading.hpp"
 #include "spectral/detail/openblas.hpp"
@@ -107,5 +113,49 @@ TEST(ProcessState, WorkSizedParallelRegionsGiveTheSameBitsOnOneAndTwoThreads) {
     for (std::size_t i = 0; i < one.size(); ++i) {
         EXPECT_TRUE(std::isfinite(one[i])) << i;
         EXPECT_EQ(std::memcmp(&one[i], &two[i], sizeof(double)), 0) << i << ": " << one[i] << " vs " << two[i];
+    }
+}
+
+namespace {
+// The kernel's transparent-huge-page mode (the bracketed word of /sys/kernel/mm/transparent_hugepage/enabled), "" if
+// the kernel has none.
+std::string thp_mode() {
+    std::ifstream f("/sys/kernel/mm/transparent_hugepage/enabled");
+    std::string line;
+    if (!std::getline(f, line)) return "";
+    const std::size_t open = line.find('['), close = line.find(']');
+    return open == std::string::npos || close == std::string::npos ? "" : line.substr(open + 1, close - open - 1);
+}
+
+// The THPeligible field of the mapping (/proc/self/smaps) that holds address a: -1 if not found.
+int thp_eligible_at(const void* a) {
+    std::ifstream f("/proc/self/smaps");
+    const auto x = reinterpret_cast<std::uintptr_t>(a);
+    bool inside = false;
+    for (std::string line; std::getline(f, line);) {
+        unsigned long lo = 0, hi = 0;
+        if (std::sscanf(line.c_str(), "%lx-%lx ", &lo, &hi) == 2 && line.find(':') > line.find(' '))  // a mapping's header
+            inside = x >= lo && x < hi;
+        if (inside && line.rfind("THPeligible:", 0) == 0) return std::atoi(line.c_str() + 12);
+    }
+    return -1;
+}
+}  // namespace
+
+// advise_huge_page_heap marks the heap's top for huge pages, so a later large block (served from there by
+// reuse_large_allocations) lies in a THP-eligible mapping where the kernel's mode is `madvise`; with mode `always`
+// every anonymous mapping is eligible, with `never` none. Independent check: the kernel's own smaps.
+TEST(ProcessState, HugePageHeapAdviceMakesLaterLargeBlocksHugePageEligible) {
+    const std::string mode = thp_mode();
+    ASSERT_TRUE(reuse_large_allocations());
+    const bool advised = advise_huge_page_heap(std::size_t(64) << 20);
+    std::vector<char> block(std::size_t(32) << 20);
+    const void* probe = block.data() + (std::size_t(8) << 20);  // past the first 2 MiB boundary of the advised range
+    const int eligible = thp_eligible_at(probe);
+    if (mode.empty()) {
+        EXPECT_FALSE(advised) << "no THP in this kernel, yet madvise(MADV_HUGEPAGE) succeeded";
+    } else {
+        EXPECT_TRUE(advised);
+        EXPECT_EQ(eligible, mode == "never" ? 0 : 1) << "THP mode " << mode;
     }
 }

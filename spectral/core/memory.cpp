@@ -1,8 +1,11 @@
 #include "punchkit/memory.hpp"
 
 #include <climits>
+#include <cstdint>
+#include <cstdlib>
 #if defined(__GLIBC__)
 #include <malloc.h>
+#include <sys/mman.h>
 #endif
 
 namespace punchkit {
@@ -11,6 +14,24 @@ bool reuse_large_allocations(std::size_t bytes) {
 #if defined(__GLIBC__)
     const int b = bytes > static_cast<std::size_t>(INT_MAX) ? INT_MAX : static_cast<int>(bytes);
     return mallopt(M_MMAP_THRESHOLD, b) == 1 && mallopt(M_TRIM_THRESHOLD, b) == 1;
+#else
+    (void)bytes;
+    return false;
+#endif
+}
+
+bool advise_huge_page_heap(std::size_t bytes) {
+#if defined(__GLIBC__) && defined(__linux__) && defined(MADV_HUGEPAGE)
+    // The block comes from the heap's top (reuse_large_allocations keeps it there when freed): advising it before it is
+    // touched marks that address range, so the matrices later carved from it fault in 2 MiB at a time.
+    void* block = std::malloc(bytes);
+    if (!block) return false;
+    constexpr std::uintptr_t huge = std::uintptr_t(2) << 20;
+    const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(block) + huge - 1) & ~(huge - 1);
+    const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(block) + bytes) & ~(huge - 1);
+    const bool advised = end > begin && madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE) == 0;
+    std::free(block);
+    return advised;
 #else
     (void)bytes;
     return false;

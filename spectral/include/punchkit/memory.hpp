@@ -15,4 +15,11 @@ namespace punchkit {
 /// punchkit program and the benchmarks call it). Returns false where unsupported (non-glibc).
 bool reuse_large_allocations(std::size_t bytes = std::size_t(1) << 30);
 
+/// Marks `bytes` of address space at the heap's top for transparent huge pages before anything touches it (a block
+/// malloc'd, advised MADV_HUGEPAGE and freed: it stays mapped after reuse_large_allocations, which must come first).
+/// Where the kernel's THP mode is `madvise` the matrices later carved from it fault in 2 MiB at a time instead of
+/// 4 KiB: a cold `punchkit parabolic ... --tol 1e-12` took ~12000 page faults without it (see README, Performance).
+/// Reserves address space only (pages are backed when first written). Returns false where unsupported.
+bool advise_huge_page_heap(std::size_t bytes = std::size_t(512) << 20);
+
 }  // namespace punchkit
