@@ -174,8 +174,9 @@ BENCHMARK(BM_ParabolicEdgeLayerSolve)
 // e absolute; parabolic: a, g relative, gamma, e relative to max(|v|, 1e-3 a)) against the Chebyshev-node solution
 // at n = 2048 (an independent discretization; docs/method.md section 6).
 // Run: OMP_NUM_THREADS=1 ./build/bench/bench_assembly --benchmark_filter=HardRegion --benchmark_repetitions=5
+// Case 4 is the box's edge kl/mu = 1e5 (its Chebyshev n = 2048 agrees with n = 4096 to 1.2e-13 in gamma, 7e-14 relative).
 const std::vector<LayerParameters> hard_cases{
-    {1.8, 0.25, 0.1, 1e3}, {1.8, 1.0, 0.03, 1e3}, {1.8, 0.25, 0.3, 1e3}, {1.8, 0.05, 0.1, 1e2}};
+    {1.8, 0.25, 0.1, 1e3}, {1.8, 1.0, 0.03, 1e3}, {1.8, 0.25, 0.3, 1e3}, {1.8, 0.05, 0.1, 1e2}, {1.8, 0.25, 0.1, 1e4}};
 const KernelTable& hard_kernel(int i) {
     static std::map<int, KernelTable> cache;
     auto it = cache.find(i);
@@ -198,7 +199,7 @@ void BM_HardRegionFlatSolve(benchmark::State& state) {
     state.counters["error"] = std::max(std::fabs(s.P_per_g / r.P_per_g - 1), std::fabs(s.e_over_a - r.e_over_a));
     state.SetLabel(hard_label(i));
 }
-BENCHMARK(BM_HardRegionFlatSolve)->ArgsProduct({{0, 1, 2, 3}, {256}})->Unit(benchmark::kMillisecond)
+BENCHMARK(BM_HardRegionFlatSolve)->ArgsProduct({{0, 1, 2, 3, 4}, {256}})->Unit(benchmark::kMillisecond)
     ->ComputeStatistics("min", min_of);
 void BM_HardRegionParabolicSolve(benchmark::State& state) {
     const int i = static_cast<int>(state.range(0)), n = static_cast<int>(state.range(1));
@@ -215,7 +216,7 @@ void BM_HardRegionParabolicSolve(benchmark::State& state) {
     state.counters["error_g"] = std::fabs(s.g / r.g - 1);
     state.SetLabel(hard_label(i));
 }
-BENCHMARK(BM_HardRegionParabolicSolve)->ArgsProduct({{0, 1, 2, 3}, {128, 256}})->Unit(benchmark::kMillisecond)
+BENCHMARK(BM_HardRegionParabolicSolve)->ArgsProduct({{0, 1, 2, 3, 4}, {128, 256}})->Unit(benchmark::kMillisecond)
     ->ComputeStatistics("min", min_of);
 
 // One DCT-II of a fine grid's length (the windowed rows take one REDFT01 per row, the upsampled interpolation two

@@ -25,6 +25,7 @@ inline double min_of(const std::vector<double>& v) { return *std::min_element(v.
 #define PUNCHKIT_BENCHMARK_MAIN()                                            \
     int main(int argc, char** argv) {                                        \
         punchkit::reuse_large_allocations();                                 \
+        punchkit::advise_huge_page_heap();                                   \
         benchmark::Initialize(&argc, argv);                                  \
         if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;    \
         benchmark::RunSpecifiedBenchmarks();                                 \

@@ -55,8 +55,7 @@ ParabolicPunchSolution solve_parabolic_mapped(const KernelTable& kernel, int n, 
         const int stride = mapped_flat_uses_window(kernel.parameters(), 1.0, n) ? std::max(1, n / 32) : 1;
         std::vector<int> at;
         for (int j = stride / 2; j < n; j += stride) at.push_back(j);
-        const int fine_grid = mapped_indentation_fine_grid_size(n, kernel.parameters());  // the derivative rows' I
-        const Eigen::VectorXd lhs = sine_mapped_flat_punch_rows(kernel, n, at, 1.0, beta, fine_grid) * phi;
+        const Eigen::VectorXd lhs = sine_mapped_indentation_rows(kernel, n, at, beta) * phi;
         double sum = 0.0, weight = 0.0;
         for (std::size_t r = 0; r < at.size(); ++r) {
             const int j = at[r];

@@ -813,13 +813,13 @@ double window_reach(const LayerParameters& p, double l, double per_mu) {
 // -ln|v| in c and the rest on the fine Chebyshev grid in x (windowed_row_samples), where the coarse nodal Phi is
 // carried by its Lobatto interpolant ell_j in c: the fine grid resolves the scale mu, the mapped nodes the edge layer.
 // m: the fine grid, one for all terms of a spectrum (their superposition is exact for one discretization).
-// rows: the matrix's rows at these nodes.
+// rows: the matrix's rows at these nodes; coarse: the kernel samples per row (0: mapped_kernel_sample_size).
 Eigen::MatrixXd windowed_sine_mapped_flat_punch_rows(const KernelTable& kernel, int n, double l, double beta, int m,
-                                                     const std::vector<int>& rows) {
+                                                     const std::vector<int>& rows, int coarse = 0) {
     const std::shared_ptr<const SineMappedGrid> grid = sine_mapped_grid(n, beta);
     const SineMappedGrid& g = *grid;
     const std::shared_ptr<const Eigen::MatrixXd> L = sine_mapped_log_matrix(n, beta);
-    const int coarse = mapped_kernel_sample_size(n, kernel.parameters(), l, m);
+    if (coarse == 0) coarse = mapped_kernel_sample_size(n, kernel.parameters(), l, m);
     std::vector<double> at;
     for (int k : rows) at.push_back(g.c[k]);
     const double reach = window_reach(kernel.parameters(), l, 3.0);
@@ -878,15 +878,13 @@ Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, 
 }
 
 Eigen::MatrixXd sine_mapped_flat_punch_rows(const KernelTable& kernel, int n, const std::vector<int>& rows,
-                                            double l, double beta, int fine_grid) {
+                                            double l, double beta) {
     for (int k : rows)
         if (k < 0 || k >= n) throw std::invalid_argument("sine_mapped_flat_punch_rows: row index out of range");
     const LayerParameters& p = kernel.parameters();
     if (!mapped_flat_uses_window(p, l, n)) return sine_mapped_flat_punch_matrix(kernel, n, l, beta)(rows, Eigen::all);
     require_zone(kernel, l);
-    const int own = mapped_fine_grid_size(n, p, l);
-    if (fine_grid != 0 && fine_grid < own) throw InvalidParameter("fine_grid", fine_grid, "0 or >= " + std::to_string(own));
-    return windowed_sine_mapped_flat_punch_rows(kernel, n, l, beta, std::max(own, fine_grid), rows);
+    return windowed_sine_mapped_flat_punch_rows(kernel, n, l, beta, mapped_fine_grid_size(n, p, l), rows);
 }
 
 namespace {
@@ -896,10 +894,17 @@ bool derivative_rows_use_fine_grid(const LayerParameters& p, int n) {
 }
 }  // namespace
 
-int mapped_indentation_fine_grid_size(int n, const LayerParameters& p) {
-    if (!mapped_flat_uses_window(p, 1.0, n) || !derivative_rows_use_fine_grid(p, n)) return 0;
-    const int derivative = mapped_fine_grid_size(n, p, 1.0, true);
-    return derivative >= mapped_fine_grid_size(n, p, 1.0) ? derivative : 0;
+Eigen::MatrixXd sine_mapped_indentation_rows(const KernelTable& kernel, int n, const std::vector<int>& rows, double beta) {
+    const LayerParameters& p = kernel.parameters();
+    if (!mapped_flat_uses_window(p, 1.0, n)) return sine_mapped_flat_punch_rows(kernel, n, rows, 1.0, beta);
+    for (int k : rows)
+        if (k < 0 || k >= n) throw std::invalid_argument("sine_mapped_indentation_rows: row index out of range");
+    require_zone(kernel, 1.0);
+    const int own = mapped_fine_grid_size(n, p, 1.0), derivative = mapped_fine_grid_size(n, p, 1.0, true);
+    const int m = derivative_rows_use_fine_grid(p, n) && derivative >= own ? derivative : own;
+    const bool kl_noise = p.eps < derivative_rows_kl_noise_eps_max;
+    return windowed_sine_mapped_flat_punch_rows(kernel, n, 1.0, beta, m, rows,
+                                                kernel_sample_size(n, p, 1.0, m, windowed_fine_points_per_mu, kl_noise));
 }
 
 NodalQuadrature sine_mapped_flat_punch_quadrature(const KernelTable& kernel, int n, double l, double beta) {

@@ -119,15 +119,17 @@ Eigen::MatrixXd flat_punch_matrix(const KernelTable& kernel, int n, Variant vari
 Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, double half_length = 1.0,
                                               double beta = 0.0);
 /// The rows of sine_mapped_flat_punch_matrix at the nodes `rows` (indices 0..n-1): with the windowed split only
-/// those rows' fine-grid samples are computed (the parabolic punch's g0 needs a few rows, not the matrix). fine_grid:
-/// their fine grid with the windowed split, at least mapped_fine_grid_size (0: that one, the matrix's).
+/// those rows' fine-grid samples are computed.
 Eigen::MatrixXd sine_mapped_flat_punch_rows(const KernelTable& kernel, int n, const std::vector<int>& rows,
-                                            double half_length = 1.0, double beta = 0.0, int fine_grid = 0);
-/// The fine grid of the parabolic punch's indentation rows (sine_mapped_flat_punch_rows on [-1, 1]): the derivative
-/// rows' where those take one (sine_mapped_derivative_matrix) of at least the flat rows' own size, so that both use one
-/// interpolation matrix (a cold solve builds one m x n matrix, not two: 25 MB fewer at eps = 0.25, mu = 0.1, kl = 1e4,
-/// N = 256, m = 16384 against 12288), else 0.
-int mapped_indentation_fine_grid_size(int n, const LayerParameters& p);
+                                            double half_length = 1.0, double beta = 0.0);
+/// The parabolic punch's indentation rows (its g0 needs a few rows of the flat matrix on [-1, 1], not the matrix): with
+/// the windowed split on the derivative rows' fine grid where those take one (sine_mapped_derivative_matrix) of at least
+/// the flat rows' own size, so that both use one interpolation matrix (a cold solve builds one m x n matrix, not two:
+/// 25 MB fewer at eps = 0.25, mu = 0.1, kl = 1e4, N = 256, m = 16384 against 12288), and from eps =
+/// derivative_rows_kl_noise_eps_max without the flat rows' (kl/30)^2 samples: g is an average over the rows and kept
+/// its digits (scatter over N = 192 ... 384 at most 9.3e-15, 1.8e-15 before, on the 8 cases of the derivative rows'
+/// measurement; estimates >= 3e-13). Otherwise sine_mapped_flat_punch_rows.
+Eigen::MatrixXd sine_mapped_indentation_rows(const KernelTable& kernel, int n, const std::vector<int>& rows, double beta);
 /// The quadrature of int phi dxi and int phi xi dxi (xi in the zone's variable) over the nodal Phi that is consistent
 /// with sine_mapped_flat_punch_matrix: with the separable split its Lobatto rule (the matrix's Nystrom weights), with
 /// the windowed split the fine grid's exact integral of the interpolant the matrix integrates, (pi/m) sum_q

@@ -19,7 +19,9 @@ bool reuse_large_allocations(std::size_t bytes = std::size_t(1) << 30);
 /// malloc'd, advised MADV_HUGEPAGE and freed: it stays mapped after reuse_large_allocations, which must come first).
 /// Where the kernel's THP mode is `madvise` the matrices later carved from it fault in 2 MiB at a time instead of
 /// 4 KiB: a cold `punchkit parabolic ... --tol 1e-12` took ~12000 page faults without it (see README, Performance).
-/// Reserves address space only (pages are backed when first written). Returns false where unsupported.
+/// Reserves address space only (pages are backed when first written). Process-wide, opt-in like
+/// reuse_large_allocations (the punchkit program and the benchmarks call both; warm solves are unchanged, within 1%).
+/// Returns false where unsupported.
 bool advise_huge_page_heap(std::size_t bytes = std::size_t(512) << 20);
 
 }  // namespace punchkit
