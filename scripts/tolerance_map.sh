@@ -6,6 +6,7 @@
 set -euo pipefail
 bin=${1:-build/punchkit}
 reps=${2:-2}
+[[ "$reps" =~ ^[1-9][0-9]*$ ]] || { echo "tolerance_map.sh: REPS must be a positive integer, got '$reps'" >&2; exit 2; }
 out=$(mktemp)
 trap 'rm -f "$out"' EXIT
 for punch in rectangular parabolic; do
@@ -21,7 +22,7 @@ for punch in rectangular parabolic; do
           t=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.3f", b - a }')
           best=$(awk -v a="$t" -v b="${best:-1e9}" 'BEGIN { print (a < b ? a : b) }')
         done
-        n=$(grep -o '"n":[0-9]*' "$out" | head -1 | cut -d: -f2)
+        n=$(grep -o '"n":[0-9]*' "$out" | head -1 | cut -d: -f2 || true)  # no output (a failed run): N=?
         printf '%s eps=%s mu=%s kl=%s %s s N=%s exit=%s\n' "$punch" "$eps" "$mu" "$kl" "$best" "${n:-?}" "$code"
       done
     done

@@ -143,19 +143,20 @@ int thp_eligible_at(const void* a) {
 }  // namespace
 
 // advise_huge_page_heap marks the heap's top for huge pages, so a later large block (served from there by
-// reuse_large_allocations) lies in a THP-eligible mapping where the kernel's mode is `madvise`; with mode `always`
-// every anonymous mapping is eligible, with `never` none. Independent check: the kernel's own smaps.
+// reuse_large_allocations) lies in a THP-eligible mapping where the kernel's THP mode is `madvise`, and did not before
+// the advice (the negative control). Independent check: the kernel's own smaps. Elsewhere nothing observable changes:
+// mode `always` makes every mapping eligible, `never` or per-process THP disabling none, kernels before 5.0 have no
+// THPeligible field; the test then skips, saying why.
 TEST(ProcessState, HugePageHeapAdviceMakesLaterLargeBlocksHugePageEligible) {
-    const std::string mode = thp_mode();
     ASSERT_TRUE(reuse_large_allocations());
-    const bool advised = advise_huge_page_heap(std::size_t(64) << 20);
-    std::vector<char> block(std::size_t(32) << 20);
-    const void* probe = block.data() + (std::size_t(8) << 20);  // past the first 2 MiB boundary of the advised range
-    const int eligible = thp_eligible_at(probe);
-    if (mode.empty()) {
-        EXPECT_FALSE(advised) << "no THP in this kernel, yet madvise(MADV_HUGEPAGE) succeeded";
-    } else {
-        EXPECT_TRUE(advised);
-        EXPECT_EQ(eligible, mode == "never" ? 0 : 1) << "THP mode " << mode;
-    }
+    const std::string mode = thp_mode();
+    constexpr std::size_t mib = std::size_t(1) << 20;
+    const std::vector<char> control(32 * mib);  // from the heap before the advice, and kept: no hole for the next block
+    const int before = thp_eligible_at(control.data() + 8 * mib);
+    if (mode != "madvise" || before != 0)
+        GTEST_SKIP() << "THP mode '" << mode << "', THPeligible before the advice " << before << ": nothing to observe";
+    ASSERT_TRUE(advise_huge_page_heap(64 * mib));
+    const std::vector<char> block(32 * mib);  // from the advised top
+    EXPECT_EQ(thp_eligible_at(block.data() + 8 * mib), 1);  // past the advised range's first 2 MiB boundary
+    EXPECT_EQ(thp_eligible_at(control.data() + 8 * mib), 0);  // the advice is the range's only
 }

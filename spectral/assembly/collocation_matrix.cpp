@@ -511,11 +511,14 @@ int kernel_sample_size(int n, const LayerParameters& p, double l, int m, double 
 // middle; towards the edges the zeros are denser by 1/sqrt(1 - x^2), so a row whose window (|v| <=
 // split_row_margin_per_mu mu) lies where that fraction f = sqrt(1 - y^2), y = max(0, |x| - margin), needs at most
 // half of them takes full/2. The other requirements are global (kernel_sample_size with f).
+// Whether the parabolic punch's rows keep the flat rows' (kl/30)^2 samples (derivative_rows_kl_noise_eps_max).
+bool parabolic_rows_kl_noise(const LayerParameters& p) { return p.eps < derivative_rows_kl_noise_eps_max; }
+
 int split_derivative_row_sample_size(int n, const LayerParameters& p, int m, int full, double x) {
     const double y = std::max(0.0, std::fabs(x) - split_row_margin_per_mu * p.smallest_mu());
     const double f = std::sqrt(std::max(0.0, 1.0 - y * y));
-    const bool kl_noise = p.eps < derivative_rows_kl_noise_eps_max;
-    return kernel_sample_size(n, p, 1.0, m, mapped_derivative_points_per_mu, kl_noise, f) <= full / 2 ? full / 2 : full;
+    const int local = kernel_sample_size(n, p, 1.0, m, mapped_derivative_points_per_mu, parabolic_rows_kl_noise(p), f);
+    return local <= full / 2 ? full / 2 : full;
 }
 }  // namespace
 
@@ -524,7 +527,7 @@ int mapped_kernel_sample_size(int n, const LayerParameters& p, double l, int m) 
 }
 
 int mapped_derivative_sample_size(int n, const LayerParameters& p, int m) {
-    return kernel_sample_size(n, p, 1.0, m, mapped_derivative_points_per_mu, p.eps < derivative_rows_kl_noise_eps_max);
+    return kernel_sample_size(n, p, 1.0, m, mapped_derivative_points_per_mu, parabolic_rows_kl_noise(p));
 }
 
 bool mapped_flat_interpolates_kernel(int n, const LayerParameters& p, double l) {
@@ -614,12 +617,13 @@ Eigen::MatrixXd blocked_product_transposed(double alpha, const Eigen::MatrixXd& 
     return A;
 }
 
-// visit(theta_k, k, k') for the points c_k of the map with their mirror images k' (mirrored_pairs; -1: none), in
-// parallel (from parallel_min_samples kernel samples, `samples` per row): x_k = cos theta_k, the angle from the
-// distance to the nearer edge (the map is odd: c_k' = -c_k is at -x_k).
+// theta with x(c) = cos theta, from the distance to the nearer edge (the map is odd: -c is at -x).
 double mapped_point_angle(const EdgeMap& map, double c) {
     return 0.5 * M_PI * (c >= 0 ? map.one_minus_h(c) : 2.0 - map.one_plus_h(c));
 }
+
+// visit(theta_k, k, k') for the points c_k of the map with their mirror images k' (mirrored_pairs; -1: none), in
+// parallel (from parallel_min_samples kernel samples, `samples` per row): x_k = cos theta_k (mapped_point_angle).
 
 template <class Visit>
 void for_mirrored_points(const EdgeMap& map, const std::vector<double>& c, int samples, const Visit& visit) {
@@ -692,12 +696,12 @@ struct SplitRows {
 };
 
 // Row k at x = cos(theta) and, for partner >= 0, its mirror image at -x (as RowPair: the coarse and the fine grids are
-// symmetric) into out; reach: the window's half-width in x. derivative: the derivative rows' samples (l = 1; with the
+// symmetric) into out, on the windows out holds (SplitRows). derivative: the derivative rows' samples (l = 1; with the
 // flatter window of power split_derivative_window_power their smooth part is C^11), else the flat rows' (ln(eps/l) in
 // the smooth part).
 template <bool derivative>
 void split_windowed_row_samples(const KernelTable& kernel, double l, double theta, const std::vector<double>& xf,
-                                double reach, int k, int partner, SplitRows& out) {
+                                int k, int partner, SplitRows& out) {
     const LayerParameters& p = kernel.parameters();
     const int m = static_cast<int>(xf.size()), a = static_cast<int>(out.smooth.rows());
     const double x = std::cos(theta), constant = derivative ? 0.0 : std::log(p.eps / l);
@@ -714,9 +718,7 @@ void split_windowed_row_samples(const KernelTable& kernel, double l, double thet
     for (int q = 0; q < a; ++q) s[q] += constant;
     if (partner >= 0)
         for (int q = 0; q < a; ++q) out.smooth(a - 1 - q, partner) = r[q] + constant;
-    const auto [first, end] = fine_window(m, x, reach);
-    if (first != out.first[k] || end != out.end[k] || (partner >= 0 && (m - end != out.first[partner] || m - first != out.end[partner])))
-        throw std::logic_error("split_windowed_row_samples: a window is not the one SplitRows packed");
+    const int first = out.first[k], end = out.end[k];  // fine_window at x (SplitRows); the mirror's is [m - end, m - first)
     w.resize(end - first);
     for (int q = first; q < end; ++q) w[q - first] = l * (xf[q] - x);
     log_coefficients_at_samples<derivative>(terms, w, H, E, partner >= 0 ? &Hr : nullptr, partner >= 0 ? &Er : nullptr,
@@ -758,8 +760,8 @@ Eigen::MatrixXd split_rows_product(SplitRows& s, const Eigen::MatrixXd& P, const
         const auto [k0, b, lo, hi] = blocks[i];
         if (hi <= lo) continue;
         const int h = hi - lo;
-        // the block's windows on [lo, hi), zeros between, in a buffer that only grows (a resize would zero it, and
-        // each growth by a little takes fresh pages)
+        // the block's windows on [lo, hi), zeros between, in a buffer that only grows (`grown`: an exact resize per
+        // block would take fresh pages each time it grew by a little)
         thread_local std::vector<double> w;
         double* wb = grown(w, static_cast<std::size_t>(h) * b);
         std::fill_n(wb, static_cast<std::size_t>(h) * b, 0.0);
@@ -788,7 +790,7 @@ Eigen::MatrixXd split_rows_on_mapped_nodes(const KernelTable& kernel, double l, 
         for (int r = 0; r < count; ++r) at[r] = c[index[r]];
         SplitRows s(coarse, map, at, m, reach);
         for_mirrored_points(map, at, coarse, [&](double theta, int k, int partner) {
-            split_windowed_row_samples<derivative>(kernel, l, theta, xf, reach, k, partner, s);
+            split_windowed_row_samples<derivative>(kernel, l, theta, xf, k, partner, s);
         });
         const Eigen::MatrixXd rows = split_rows_product(s, *upsampled_lobatto_interpolation(n, map.beta, m, coarse), I,
                                                         static_cast<double>(count) * m * n >= blas_min_product);
@@ -819,6 +821,7 @@ Eigen::MatrixXd windowed_sine_mapped_flat_punch_rows(const KernelTable& kernel, 
     const std::shared_ptr<const SineMappedGrid> grid = sine_mapped_grid(n, beta);
     const SineMappedGrid& g = *grid;
     const std::shared_ptr<const Eigen::MatrixXd> L = sine_mapped_log_matrix(n, beta);
+    const std::shared_ptr<const Eigen::MatrixXd> I = lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
     if (coarse == 0) coarse = mapped_kernel_sample_size(n, kernel.parameters(), l, m);
     std::vector<double> at;
     for (int k : rows) at.push_back(g.c[k]);
@@ -826,10 +829,9 @@ Eigen::MatrixXd windowed_sine_mapped_flat_punch_rows(const KernelTable& kernel, 
     Eigen::MatrixXd A;
     if (coarse < m && reach > 0) {  // SplitRows, every row at `coarse` (the local density is the derivative rows' only:
         // their measured 144/mu; the flat rows' 48/mu was measured for the middle and is kept for every row)
-        A = split_rows_on_mapped_nodes<false>(kernel, l, g.map, *lobatto_interpolation_at_chebyshev_zeros(n, beta, m), [coarse](double) { return coarse; },
-                                              reach, at);
+        A = split_rows_on_mapped_nodes<false>(kernel, l, g.map, *I, [coarse](double) { return coarse; }, reach, at);
     } else {
-        A = fine_rows_on_mapped_nodes(g.map, at, *lobatto_interpolation_at_chebyshev_zeros(n, beta, m), [&](double theta, const std::vector<double>& xf, const RowPair& c) {
+        A = fine_rows_on_mapped_nodes(g.map, at, *I, [&](double theta, const std::vector<double>& xf, const RowPair& c) {
             windowed_row_samples(kernel, l, theta, xf, coarse, c);  // a spectrum: every term in one pass
         });
     }
@@ -895,16 +897,15 @@ bool derivative_rows_use_fine_grid(const LayerParameters& p, int n) {
 }  // namespace
 
 Eigen::MatrixXd sine_mapped_indentation_rows(const KernelTable& kernel, int n, const std::vector<int>& rows, double beta) {
-    const LayerParameters& p = kernel.parameters();
-    if (!mapped_flat_uses_window(p, 1.0, n)) return sine_mapped_flat_punch_rows(kernel, n, rows, 1.0, beta);
     for (int k : rows)
         if (k < 0 || k >= n) throw std::invalid_argument("sine_mapped_indentation_rows: row index out of range");
+    const LayerParameters& p = kernel.parameters();
+    if (!mapped_flat_uses_window(p, 1.0, n)) return sine_mapped_flat_punch_rows(kernel, n, rows, 1.0, beta);
     require_zone(kernel, 1.0);
     const int own = mapped_fine_grid_size(n, p, 1.0), derivative = mapped_fine_grid_size(n, p, 1.0, true);
     const int m = derivative_rows_use_fine_grid(p, n) && derivative >= own ? derivative : own;
-    const bool kl_noise = p.eps < derivative_rows_kl_noise_eps_max;
     return windowed_sine_mapped_flat_punch_rows(kernel, n, 1.0, beta, m, rows,
-                                                kernel_sample_size(n, p, 1.0, m, windowed_fine_points_per_mu, kl_noise));
+                                                kernel_sample_size(n, p, 1.0, m, windowed_fine_points_per_mu, parabolic_rows_kl_noise(p)));
 }
 
 NodalQuadrature sine_mapped_flat_punch_quadrature(const KernelTable& kernel, int n, double l, double beta) {
@@ -930,14 +931,15 @@ namespace {
 Eigen::MatrixXd windowed_sine_mapped_derivative_matrix(const KernelTable& kernel, int n, double beta, int m) {
     const std::shared_ptr<const SineMappedGrid> grid = sine_mapped_grid(n, beta);
     const std::shared_ptr<const SineMappedCollocationRows> rows = sine_mapped_derivative_rows(n, beta);
+    const std::shared_ptr<const Eigen::MatrixXd> I = lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
     const int coarse = mapped_derivative_sample_size(n, kernel.parameters(), m);
     const double reach = window_reach(kernel.parameters(), 1.0, 2.5);
     Eigen::MatrixXd D;
     if (coarse < m && reach > 0) {  // SplitRows
         const auto coarse_at = [&](double x) { return split_derivative_row_sample_size(n, kernel.parameters(), m, coarse, x); };
-        D = -split_rows_on_mapped_nodes<true>(kernel, 1.0, grid->map, *lobatto_interpolation_at_chebyshev_zeros(n, beta, m), coarse_at, reach, rows->c);
+        D = -split_rows_on_mapped_nodes<true>(kernel, 1.0, grid->map, *I, coarse_at, reach, rows->c);
     } else {
-        D = -fine_rows_on_mapped_nodes(grid->map, rows->c, *lobatto_interpolation_at_chebyshev_zeros(n, beta, m), [&](double theta, const std::vector<double>& xf, const RowPair& c) {
+        D = -fine_rows_on_mapped_nodes(grid->map, rows->c, *I, [&](double theta, const std::vector<double>& xf, const RowPair& c) {
             windowed_derivative_row_samples(kernel, theta, xf, c);
         });
     }

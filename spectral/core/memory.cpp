@@ -6,6 +6,7 @@
 #if defined(__GLIBC__)
 #include <malloc.h>
 #include <sys/mman.h>
+#include <unistd.h>
 #endif
 
 namespace punchkit {
@@ -29,7 +30,9 @@ bool advise_huge_page_heap(std::size_t bytes) {
     constexpr std::uintptr_t huge = std::uintptr_t(2) << 20;
     const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(block) + huge - 1) & ~(huge - 1);
     const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(block) + bytes) & ~(huge - 1);
-    const bool advised = end > begin && madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE) == 0;
+    // Below the break: the heap's block, which free keeps mapped (an mmap'd one would be unmapped, the advice lost).
+    const bool in_heap = reinterpret_cast<std::uintptr_t>(block) + bytes <= reinterpret_cast<std::uintptr_t>(sbrk(0));
+    const bool advised = in_heap && end > begin && madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE) == 0;
     std::free(block);
     return advised;
 #else

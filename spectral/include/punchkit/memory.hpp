@@ -18,10 +18,11 @@ bool reuse_large_allocations(std::size_t bytes = std::size_t(1) << 30);
 /// Marks `bytes` of address space at the heap's top for transparent huge pages before anything touches it (a block
 /// malloc'd, advised MADV_HUGEPAGE and freed: it stays mapped after reuse_large_allocations, which must come first).
 /// Where the kernel's THP mode is `madvise` the matrices later carved from it fault in 2 MiB at a time instead of
-/// 4 KiB: a cold `punchkit parabolic ... --tol 1e-12` took ~12000 page faults without it (see README, Performance).
-/// Reserves address space only (pages are backed when first written). Process-wide, opt-in like
+/// 4 KiB: a cold `punchkit parabolic ... --tol 1e-12` took 15000-16000 page faults without it, ~1200 with it (README,
+/// Performance, round 14). Reserves address space (pages are backed when first written; under strict overcommit the
+/// block counts as committed). Returns false if the block did not come from the heap (reuse_large_allocations not in
+/// effect) or the advice failed. Process-wide, opt-in like
 /// reuse_large_allocations (the punchkit program and the benchmarks call both; warm solves are unchanged, within 1%).
-/// Returns false where unsupported.
 bool advise_huge_page_heap(std::size_t bytes = std::size_t(512) << 20);
 
 }  // namespace punchkit
