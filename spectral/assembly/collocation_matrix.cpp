@@ -506,14 +506,14 @@ int kernel_sample_size(int n, const LayerParameters& p, double l, int m, double 
     return std::min(m, quarter_octave_at_least(a));
 }
 
+// Whether the parabolic punch's rows keep the flat rows' (kl/30)^2 samples (derivative_rows_kl_noise_eps_max).
+bool parabolic_rows_kl_noise(const LayerParameters& p) { return p.eps < derivative_rows_kl_noise_eps_max; }
+
 // The split derivative rows' samples at the point x (full: mapped_derivative_sample_size, the zone's middle): the
 // window's edge (|v| ~ 1.5 ... 2.2 mu) needs the density of mapped_derivative_points_per_mu/mu zeros of T_a in the
 // middle; towards the edges the zeros are denser by 1/sqrt(1 - x^2), so a row whose window (|v| <=
 // split_row_margin_per_mu mu) lies where that fraction f = sqrt(1 - y^2), y = max(0, |x| - margin), needs at most
 // half of them takes full/2. The other requirements are global (kernel_sample_size with f).
-// Whether the parabolic punch's rows keep the flat rows' (kl/30)^2 samples (derivative_rows_kl_noise_eps_max).
-bool parabolic_rows_kl_noise(const LayerParameters& p) { return p.eps < derivative_rows_kl_noise_eps_max; }
-
 int split_derivative_row_sample_size(int n, const LayerParameters& p, int m, int full, double x) {
     const double y = std::max(0.0, std::fabs(x) - split_row_margin_per_mu * p.smallest_mu());
     const double f = std::sqrt(std::max(0.0, 1.0 - y * y));
@@ -624,7 +624,6 @@ double mapped_point_angle(const EdgeMap& map, double c) {
 
 // visit(theta_k, k, k') for the points c_k of the map with their mirror images k' (mirrored_pairs; -1: none), in
 // parallel (from parallel_min_samples kernel samples, `samples` per row): x_k = cos theta_k (mapped_point_angle).
-
 template <class Visit>
 void for_mirrored_points(const EdgeMap& map, const std::vector<double>& c, int samples, const Visit& visit) {
     const std::vector<std::pair<int, int>> pairs = mirrored_pairs(c);
@@ -879,33 +878,35 @@ Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, 
     return mapped_flat_punch_matrix_of(kernel, n, l, beta, m, windowed);
 }
 
-Eigen::MatrixXd sine_mapped_flat_punch_rows(const KernelTable& kernel, int n, const std::vector<int>& rows,
-                                            double l, double beta) {
+namespace {
+// The rows of sine_mapped_flat_punch_matrix at the nodes `rows` (checked); with the windowed split on the fine grid m
+// with `coarse` kernel samples per row (0: mapped_kernel_sample_size), else the matrix's own.
+Eigen::MatrixXd mapped_flat_rows(const KernelTable& kernel, int n, const std::vector<int>& rows, double l, double beta,
+                                 int m, int coarse) {
     for (int k : rows)
         if (k < 0 || k >= n) throw std::invalid_argument("sine_mapped_flat_punch_rows: row index out of range");
-    const LayerParameters& p = kernel.parameters();
-    if (!mapped_flat_uses_window(p, l, n)) return sine_mapped_flat_punch_matrix(kernel, n, l, beta)(rows, Eigen::all);
+    if (!mapped_flat_uses_window(kernel.parameters(), l, n)) return sine_mapped_flat_punch_matrix(kernel, n, l, beta)(rows, Eigen::all);
     require_zone(kernel, l);
-    return windowed_sine_mapped_flat_punch_rows(kernel, n, l, beta, mapped_fine_grid_size(n, p, l), rows);
+    return windowed_sine_mapped_flat_punch_rows(kernel, n, l, beta, m, rows, coarse);
 }
 
-namespace {
 // Whether sine_mapped_derivative_matrix takes the fine grid (and its interpolation matrix).
 bool derivative_rows_use_fine_grid(const LayerParameters& p, int n) {
     return has_windowed_term(p) || mapped_separable_uses_fine_grid(p, 1.0, n);
 }
 }  // namespace
 
+Eigen::MatrixXd sine_mapped_flat_punch_rows(const KernelTable& kernel, int n, const std::vector<int>& rows,
+                                            double l, double beta) {
+    return mapped_flat_rows(kernel, n, rows, l, beta, mapped_fine_grid_size(n, kernel.parameters(), l), 0);
+}
+
 Eigen::MatrixXd sine_mapped_indentation_rows(const KernelTable& kernel, int n, const std::vector<int>& rows, double beta) {
-    for (int k : rows)
-        if (k < 0 || k >= n) throw std::invalid_argument("sine_mapped_indentation_rows: row index out of range");
     const LayerParameters& p = kernel.parameters();
-    if (!mapped_flat_uses_window(p, 1.0, n)) return sine_mapped_flat_punch_rows(kernel, n, rows, 1.0, beta);
-    require_zone(kernel, 1.0);
     const int own = mapped_fine_grid_size(n, p, 1.0), derivative = mapped_fine_grid_size(n, p, 1.0, true);
     const int m = derivative_rows_use_fine_grid(p, n) && derivative >= own ? derivative : own;
-    return windowed_sine_mapped_flat_punch_rows(kernel, n, 1.0, beta, m, rows,
-                                                kernel_sample_size(n, p, 1.0, m, windowed_fine_points_per_mu, parabolic_rows_kl_noise(p)));
+    return mapped_flat_rows(kernel, n, rows, 1.0, beta, m,
+                            kernel_sample_size(n, p, 1.0, m, windowed_fine_points_per_mu, parabolic_rows_kl_noise(p)));
 }
 
 NodalQuadrature sine_mapped_flat_punch_quadrature(const KernelTable& kernel, int n, double l, double beta) {

@@ -5,9 +5,10 @@
 #include <cstdlib>
 #if defined(__GLIBC__)
 #include <malloc.h>
-#include <sys/mman.h>
 #include <unistd.h>
 #endif
+
+#include "spectral/detail/huge_pages.hpp"
 
 namespace punchkit {
 
@@ -27,12 +28,9 @@ bool advise_huge_page_heap(std::size_t bytes) {
     // touched marks that address range, so the matrices later carved from it fault in 2 MiB at a time.
     void* block = std::malloc(bytes);
     if (!block) return false;
-    constexpr std::uintptr_t huge = std::uintptr_t(2) << 20;
-    const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(block) + huge - 1) & ~(huge - 1);
-    const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(block) + bytes) & ~(huge - 1);
     // Below the break: the heap's block, which free keeps mapped (an mmap'd one would be unmapped, the advice lost).
     const bool in_heap = reinterpret_cast<std::uintptr_t>(block) + bytes <= reinterpret_cast<std::uintptr_t>(sbrk(0));
-    const bool advised = in_heap && end > begin && madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE) == 0;
+    const bool advised = in_heap && detail::advise_huge_page_range(block, bytes);
     std::free(block);
     return advised;
 #else

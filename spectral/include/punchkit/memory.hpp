@@ -21,7 +21,7 @@ bool reuse_large_allocations(std::size_t bytes = std::size_t(1) << 30);
 /// 4 KiB: a cold `punchkit parabolic ... --tol 1e-12` took 15000-16000 page faults without it, ~1200 with it (README,
 /// Performance, round 14). Reserves address space (pages are backed when first written; under strict overcommit the
 /// block counts as committed). Returns false if the block did not come from the heap (reuse_large_allocations not in
-/// effect) or the advice failed. Process-wide, opt-in like
+/// effect), is below 4 MiB, or the advice failed. Process-wide, opt-in like
 /// reuse_large_allocations (the punchkit program and the benchmarks call both; warm solves are unchanged, within 1%).
 bool advise_huge_page_heap(std::size_t bytes = std::size_t(512) << 20);
 
