@@ -192,7 +192,9 @@ SineMappedCollocationRows derivative_rows(int n, double beta) {
 
 }  // namespace
 
-int sine_mapped_collocation_points(int n) { return static_cast<int>(std::ceil(1.5 * (n - 1))); }
+int sine_mapped_collocation_points(int n) {
+    return static_cast<int>(std::ceil((n <= oversampling_drop_n ? 1.5 : 1.25) * (n - 1)));
+}
 
 std::shared_ptr<const SineMappedCollocationRows> sine_mapped_derivative_rows(int n, double beta) {
     static std::map<std::pair<int, double>, std::shared_ptr<const SineMappedCollocationRows>> cache;
