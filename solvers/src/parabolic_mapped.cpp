@@ -49,10 +49,13 @@ ParabolicPunchSolution solve_parabolic_mapped(const KernelTable& kernel, int n, 
     s.e_over_a = moment / P;
     s.rho_g0 = std::nan("");
     if (indentation) {
-        // With the windowed split every row costs m kernel samples: every stride-th node (32 rows) is enough, g0 is
+        // With the windowed split every row costs m kernel samples: every stride-th node (16 rows) is enough, g0 is
         // superconvergent (against Chebyshev n = 2048 at n = 128, 256, mu = 0.03 ... 0.3: g to 1e-15 … 6e-15
-        // with 32 rows as with all n, BM_HardRegionParabolicSolve; the solve at mu = 0.1, n = 256 210 -> 140 ms).
-        const int stride = mapped_flat_uses_window(kernel.parameters(), 1.0, n) ? std::max(1, n / 32) : 1;
+        // with 32 rows as with all n, BM_HardRegionParabolicSolve; the solve at mu = 0.1, n = 256 210 -> 140 ms). 16
+        // rows: on the 35 cases of docs/audit-cases/round13-mapped.txt and round14-kl.txt g's error at n = 256 at most
+        // 2.1e-14 where 32 rows had 3e-15 (elsewhere within 1.3e-14 of it; the thin kappa = 1, eps = 0.01 case 9.5e-12
+        // against 1.1e-11, that reference's own), at n = 128 within 2.4e-14; 8 rows: 3.5e-11 there.
+        const int stride = mapped_flat_uses_window(kernel.parameters(), 1.0, n) ? std::max(1, n / 16) : 1;
         std::vector<int> at;
         for (int j = stride / 2; j < n; j += stride) at.push_back(j);
         const Eigen::VectorXd lhs = sine_mapped_indentation_rows(kernel, n, at, beta) * phi;
