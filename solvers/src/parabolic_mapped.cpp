@@ -13,8 +13,8 @@
 namespace punchkit {
 
 // Sine-mapped scheme: the x-derivative of (1/pi) int phi K dxi = g0 + gamma x - x^2/2 at the m ~ 1.5 n (1.25 n above
-// n = 128; sine_mapped_collocation_points) Gauss–Legendre points in c (sine_mapped_derivative_matrix), solved in the least-squares sense (pivoted Householder
-// QR) for the unknowns Phi(x_j) at the interior Gauss–Lobatto nodes (Phi(+-1) = 0, eq 4.9) and gamma; g0 from
+// n = 224; sine_mapped_collocation_points) Gauss–Legendre points in c (sine_mapped_derivative_matrix), solved in the
+// least-squares sense (pivoted Householder QR) for the unknowns Phi(x_j) at the interior Gauss–Lobatto nodes (Phi(+-1) = 0, eq 4.9) and gamma; g0 from
 // the undifferentiated equation, averaged over (every stride-th of) the nodes with the weight of int phi (no edge
 // values involved).
 // Square collocation (m = n - 1) stalls at 1.6e-10 at n = 128, kl/mu = 1e4; the oversampled system reaches
