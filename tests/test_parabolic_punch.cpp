@@ -13,6 +13,7 @@
 #include "spectral/bases/chebyshev.hpp"
 #include "spectral/assembly/coefficient_matrices.hpp"
 #include "spectral/assembly/parabolic_system.hpp"
+#include "spectral/bases/mapped_derivative_rows.hpp"
 #include "solvers/src/dense_lu.hpp"
 #include "solvers/src/gmres.hpp"
 #include "solvers/src/scheme_policy.hpp"
@@ -288,6 +289,27 @@ TEST(ParabolicPunch, WindowedSplitOnSineMappedNodesResolvesTheEdgeLayer) {
         EXPECT_LT(worst, 1e-12) << p.describe();  // measured 8.9e-14 (estimate 7.6e-13), 4.2e-14 (4.8e-14)
         EXPECT_GT(m.error_estimate, std::min(worst, 1e-13)) << p.describe();  // honest above the reference's own ~1e-13
         EXPECT_LT(m.error_estimate, 1e-10) << p.describe();
+    }
+}
+
+TEST(ParabolicPunch, LighterOversamplingAboveN224KeepsTwelveDigits) {
+    // Above n = 224 the least-squares rows oversample by 1.25 instead of 1.5 (mapped_derivative_rows.hpp). The hard
+    // region at n = 256 must keep 12 digits with an honest estimate. Reference: the orthogonal-polynomial method at
+    // n = 2048 (Chebyshev nodes, independent; at kl = 1e4 it agrees with n = 4096 to 7e-14). Measured 2.5e-13 and
+    // 1.2e-13 (1.6e-13 and 8.4e-14 with 1.5 rows).
+    EXPECT_EQ(sine_mapped_collocation_points(224), 335);  // ceil(1.5 x 223)
+    EXPECT_EQ(sine_mapped_collocation_points(256), 319);  // ceil(1.25 x 255)
+    for (const LayerParameters& p : {LayerParameters{1.8, 1.0, 0.03, 1000}, LayerParameters{1.8, 0.25, 0.1, 1e4}}) {
+        const KernelTable k(p);
+        const ParabolicPunchSolution r = solve_parabolic_punch(k, {.n = 2048, .error_estimate = false, .nodes = Nodes::chebyshev});
+        const ParabolicPunchSolution m = solve_parabolic_punch(k, {.n = 256});
+        ASSERT_STREQ(m.scheme, "sine-mapped") << p.describe();
+        auto rel = [&](double x, double y) { return std::fabs(x - y) / std::max(std::fabs(y), 1e-3 * r.a); };
+        const double worst = std::max({rel(m.a, r.a), rel(m.gamma, r.gamma), rel(m.e, r.e), rel(m.g, r.g)});
+        std::printf("  %s: n = 256: %.1e from the n = 2048 reference, estimate %.1e\n", p.describe().c_str(), worst, m.error_estimate);
+        EXPECT_LT(worst, 1e-12) << p.describe();
+        EXPECT_GE(m.error_estimate, worst) << p.describe();
+        EXPECT_LE(m.error_estimate, 100.0 * std::max(worst, 1e-14)) << p.describe();
     }
 }
 
