@@ -12,11 +12,11 @@
 
 namespace punchkit {
 
-// Sine-mapped scheme: the x-derivative of (1/pi) int phi K dxi = g0 + gamma x - x^2/2 at the m ~ 1.5 n (1.25 n above
-// n = 224; sine_mapped_collocation_points) Gauss–Legendre points in c (sine_mapped_derivative_matrix), solved in the
-// least-squares sense (pivoted Householder QR) for the unknowns Phi(x_j) at the interior Gauss–Lobatto nodes (Phi(+-1) = 0, eq 4.9) and gamma; g0 from
-// the undifferentiated equation, averaged over (every stride-th of) the nodes with the weight of int phi (no edge
-// values involved).
+// Sine-mapped scheme: the x-derivative of (1/pi) int phi K dxi = g0 + gamma x - x^2/2 at m = ceil(1.5 (n - 1))
+// (1.25 above n = 224: sine_mapped_collocation_points) Gauss–Legendre points in c (sine_mapped_derivative_matrix),
+// solved in the least-squares sense (pivoted Householder QR) for the unknowns Phi(x_j) at the interior Gauss–Lobatto
+// nodes (Phi(+-1) = 0, eq 4.9) and gamma; g0 from the undifferentiated equation, averaged over (every stride-th of)
+// the nodes with the weight of int phi (no edge values involved).
 // Square collocation (m = n - 1) stalls at 1.6e-10 at n = 128, kl/mu = 1e4; the oversampled system reaches
 // 1.6e-13 there (measured against the orthogonal-polynomial method at n = 2048).
 ParabolicPunchSolution solve_parabolic_mapped(const KernelTable& kernel, int n, bool indentation) {
@@ -49,13 +49,12 @@ ParabolicPunchSolution solve_parabolic_mapped(const KernelTable& kernel, int n, 
     s.e_over_a = moment / P;
     s.rho_g0 = std::nan("");
     if (indentation) {
-        // With the windowed split every row costs m kernel samples: every stride-th node (16 rows) is enough, g0 is
+        // With the windowed split every row costs m kernel samples: every stride-th node is enough, g0 is
         // superconvergent (against Chebyshev n = 2048 at n = 128, 256, mu = 0.03 ... 0.3: g to 1e-15 … 6e-15
-        // with 32 rows as with all n, BM_HardRegionParabolicSolve; the solve at mu = 0.1, n = 256 210 -> 140 ms). 16
-        // rows: on the 35 cases of docs/audit-cases/round13-mapped.txt and round14-kl.txt g's error at n = 256 at most
-        // 2.1e-14 where 32 rows had 3e-15 (elsewhere within 1.3e-14 of it; the thin kappa = 1, eps = 0.01 case 9.5e-12
-        // against 1.1e-11, that reference's own), at n = 128 within 2.4e-14; 8 rows: 3.5e-11 there.
-        const int stride = mapped_flat_uses_window(kernel.parameters(), 1.0, n) ? std::max(1, n / 16) : 1;
+        // with 32 rows as with all n, BM_HardRegionParabolicSolve). 16 rows from n = 128 (g within 2.4e-14 of 32 rows
+        // on 35 audit cases, docs/method.md §6 round 15); below, 32: there 16 rows erred up to 70x more (n = 40).
+        const int rows = n >= 128 ? 16 : 32;
+        const int stride = mapped_flat_uses_window(kernel.parameters(), 1.0, n) ? std::max(1, n / rows) : 1;
         std::vector<int> at;
         for (int j = stride / 2; j < n; j += stride) at.push_back(j);
         const Eigen::VectorXd lhs = sine_mapped_indentation_rows(kernel, n, at, beta) * phi;

@@ -24,15 +24,9 @@ struct SineMappedCollocationRows {
     std::vector<double> c, x;      ///< collocation points c_k and x(c_k), k = 0..m-1
     Eigen::MatrixXd log, cauchy;   ///< m x n
 };
-/// Above this n the rows oversample by 1.25, not 1.5. Against Chebyshev nodes at n = 2048 (the 25 cases of
-/// docs/audit-cases/round14-kl.txt) 1.25 erred as 1.5 at n = 160, 192, 256 (median ratios 0.99, 0.97, 0.99; worst
-/// 9.2e-13, 4.3e-13, 4.8e-13 against 4.5e-13, 7.2e-13, 6.0e-13: the noise of a, gamma, e there) but 1.32x more at
-/// n = 128 (4 of 25 above 1e-12 against 1). Up to n = 224 the rows keep 1.5: n = 256's estimate takes its change from
-/// n = 224, which with 1.25 rows moved more (kappa = 1.8, eps = 0.01, mu = 0.1, kl = 1e3: estimate 6.5e-12 against its
-/// floor 2.2e-12 for the same error, and --tol 1e-12 went on to n = 512). At n = 256, 55 audit cases (round13-split,
-/// round13-mapped, round14-kl): estimates below the error 9 -> 8 (the same 8 as before, all at mu <= 0.06 or
-/// eps <= 0.05, errors within 1.4x of before), more than 100x above 0 -> 0. A warm solve at n = 256 13-19% faster (BM_HardRegionParabolicSolve, with 16
-/// indentation rows: eps = 1, mu = 0.03, kl = 1e3 69.7 -> 56.9 ms).
+/// Above this n the rows oversample by 1.25, not 1.5: the same errors at n = 160 ... 256 against Chebyshev n = 2048,
+/// 1.32x larger at n = 128. Up to 224 they keep 1.5, so n = 256's estimate (its change from 224) is unchanged; a warm
+/// n = 256 solve is 13-19% faster (docs/method.md §6, round 15).
 inline constexpr int oversampling_drop_n = 224;
 int sine_mapped_collocation_points(int n);  ///< m = ceil(1.5 (n - 1)), above oversampling_drop_n ceil(1.25 (n - 1))
 std::shared_ptr<const SineMappedCollocationRows> sine_mapped_derivative_rows(int n, double beta = 0.0);
