@@ -53,8 +53,8 @@ ParabolicPunchSolution solve_parabolic_mapped(const KernelTable& kernel, int n, 
         // superconvergent (against Chebyshev n = 2048 at n = 128, 256, mu = 0.03 ... 0.3: g to 1e-15 … 6e-15
         // with 32 rows as with all n, BM_HardRegionParabolicSolve). 16 rows from n = 128 (g within 2.4e-14 of 32 rows
         // on 35 audit cases, docs/method.md §6 round 15); below, 32: there 16 rows erred up to 70x more (n = 40).
-        const int rows = n >= 128 ? 16 : 32;
-        const int stride = mapped_flat_uses_window(kernel.parameters(), 1.0, n) ? std::max(1, n / rows) : 1;
+        const int flat_rows = n >= 128 ? 16 : 32;
+        const int stride = mapped_flat_uses_window(kernel.parameters(), 1.0, n) ? std::max(1, n / flat_rows) : 1;
         std::vector<int> at;
         for (int j = stride / 2; j < n; j += stride) at.push_back(j);
         const Eigen::VectorXd lhs = sine_mapped_indentation_rows(kernel, n, at, beta) * phi;
