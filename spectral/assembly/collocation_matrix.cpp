@@ -884,7 +884,8 @@ namespace {
 Eigen::MatrixXd mapped_flat_rows(const KernelTable& kernel, int n, const std::vector<int>& rows, double l, double beta,
                                  int m, int coarse) {
     for (int k : rows)
-        if (k < 0 || k >= n) throw std::invalid_argument("sine_mapped_flat_punch_rows: row index out of range");
+        if (k < 0 || k >= n)
+            throw std::invalid_argument("sine_mapped_flat_punch_rows / sine_mapped_indentation_rows: row index out of range");
     if (!mapped_flat_uses_window(kernel.parameters(), l, n)) return sine_mapped_flat_punch_matrix(kernel, n, l, beta)(rows, Eigen::all);
     require_zone(kernel, l);
     return windowed_sine_mapped_flat_punch_rows(kernel, n, l, beta, m, rows, coarse);
