@@ -64,6 +64,7 @@ add_library(punchkit
   spectral/bases/lobatto_grid.cpp
   spectral/bases/mapped_log_matrix.cpp
   spectral/bases/mapped_derivative_rows.cpp
+  spectral/bases/mapped_window_rows.cpp
   spectral/bases/series.cpp
   spectral/bases/windowed_log.cpp
   spectral/assembly/collocation_matrix.cpp

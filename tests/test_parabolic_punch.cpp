@@ -12,6 +12,7 @@
 #include "convergence_checks.hpp"
 #include "spectral/bases/chebyshev.hpp"
 #include "spectral/assembly/coefficient_matrices.hpp"
+#include "spectral/assembly/collocation_matrix.hpp"
 #include "spectral/assembly/parabolic_system.hpp"
 #include "spectral/bases/mapped_derivative_rows.hpp"
 #include "solvers/src/dense_lu.hpp"
@@ -313,6 +314,30 @@ TEST(ParabolicPunch, LighterOversamplingAboveN224KeepsTwelveDigits) {
         EXPECT_GE(m.error_estimate, worst) << p.describe();
         EXPECT_LE(m.error_estimate, 100.0 * std::max(worst, 1e-14)) << p.describe();
     }
+}
+
+TEST(ParabolicPunch, ExactEdgeWindowsGiveTwelveDigitsAtN128) {
+    // From kl/mu = 5e4 the derivative rows whose window meets an edge take its log part exact in c
+    // (derivative_rows_exact_edges); on the fine grid in x it converged only algebraically there. Reference: the
+    // orthogonal-polynomial method at n = 2048 (Chebyshev nodes, independent; it agrees with the sine-mapped n = 256 to
+    // 1.2e-13, 8e-14 and 3e-15 here, though its own estimates are ~1e-9). At n = 128 the fine grid's rows erred 1.2e-12
+    // (under their estimate of 5e-13: issue 13's target 4), 1.7e-12 and 9.7e-13; these 3.5e-13, 2.4e-13, 1.9e-13.
+    for (const LayerParameters& p : {LayerParameters{1.0, 0.25, 0.2, 1e4}, LayerParameters{2.5, 0.5, 0.15, 8000},
+                                     LayerParameters{1.8, 1.0, 0.2, 1e4}}) {
+        EXPECT_TRUE(derivative_rows_exact_edges(p)) << p.describe();
+        const KernelTable k(p);
+        const ParabolicPunchSolution r =
+            solve_parabolic_punch(k, {.n = 2048, .error_estimate = false, .nodes = Nodes::chebyshev});
+        const ParabolicPunchSolution m = solve_parabolic_punch(k, {.n = 128});
+        ASSERT_STREQ(m.scheme, "sine-mapped") << p.describe();
+        auto rel = [&](double x, double y) { return std::fabs(x - y) / std::max(std::fabs(y), 1e-3 * r.a); };
+        const double worst = std::max({rel(m.a, r.a), rel(m.gamma, r.gamma), rel(m.e, r.e), rel(m.g, r.g)});
+        std::printf("  %s: n = 128: %.1e from the n = 2048 reference, estimate %.1e\n", p.describe().c_str(), worst,
+                    m.error_estimate);
+        EXPECT_LT(worst, 5e-13) << p.describe();
+        EXPECT_GE(m.error_estimate, worst) << p.describe();
+    }
+    EXPECT_FALSE(derivative_rows_exact_edges({1.8, 1.0, 0.1, 1000}));  // kl/mu = 1e4: the fine grid's rows
 }
 
 TEST(ParabolicPunch, SlowMotionBelowTheChebyshevGridsTakesTheMappedNodes) {

@@ -14,6 +14,8 @@
 #include "spectral/bases/lobatto_grid.hpp"
 #include "spectral/bases/mapped_derivative_rows.hpp"
 #include "spectral/bases/mapped_log_matrix.hpp"
+#include "spectral/bases/mapped_window_rows.hpp"
+#include "spectral/bases/windowed_log.hpp"
 
 using namespace punchkit;
 
@@ -36,8 +38,9 @@ double qags(const Fn& f, double a, double b) {
     return r;
 }
 
-// int_{-1}^{1} f(t) ln|z - t| dt with the logarithm as an exact QAWS weight when |z| < 1.
-double log_integral(const Fn& f, double z) {
+// int_{-1}^{1} f(t) ln|z - t| dt with the logarithm as an exact QAWS weight when |z| < 1; a round-off status is
+// accepted when GSL's error estimate is below `accept`.
+double log_integral(const Fn& f, double z, double accept = 2e-14) {
     const detail::QuietGsl quiet;  // statuses are checked here
     if (std::fabs(z) == 1) {  // ln(1 + t) or ln(1 - t): one QAWS endpoint weight
         gsl_integration_workspace* w = gsl_integration_workspace_alloc(4000);
@@ -58,7 +61,7 @@ double log_integral(const Fn& f, double z) {
     double r1 = 0, r2 = 0, e1 = 0, e2 = 0;
     const int s1 = gsl_integration_qaws(&g, -1, z, left, 0, 1e-13, 4000, w, &r1, &e1);
     const int s2 = gsl_integration_qaws(&g, z, 1, right, 0, 1e-13, 4000, w, &r2, &e2);
-    EXPECT_TRUE((s1 == 0 && s2 == 0) || e1 + e2 < 2e-14) << "QAWS status " << s1 << "," << s2 << " error " << e1 + e2;
+    EXPECT_TRUE((s1 == 0 && s2 == 0) || e1 + e2 < accept) << "QAWS status " << s1 << "," << s2 << " error " << e1 + e2;
     gsl_integration_qaws_table_free(left);
     gsl_integration_qaws_table_free(right);
     gsl_integration_workspace_free(w);
@@ -226,4 +229,49 @@ TEST(SineMap, UpsampledLobattoInterpolationIsTheProductOfItsFactors) {
         EXPECT_LT((P - expected).cwiseAbs().maxCoeff(), 1e-13 * expected.cwiseAbs().maxCoeff()) << n << " " << m;
     }
     EXPECT_THROW(upsampled_lobatto_interpolation(16, 0.0, 64, 65), InvalidParameter);
+}
+
+TEST(SineMap, ExactWindowRowsIntegrateTheWindowedLogInC) {
+    // R Phi = (1/2) int H(x(t) - x_k) ln|x(t) - x_k| Phi(t) h'(t) dt (mapped_window_rows.hpp) for Phi = e^t and the
+    // derivative rows' window H(v) = d/ds[chi_12(s) expm1(s)], s = v/mu, against GSL: ln|t - c_k| as a QAWS weight and
+    // the rest, ln|x(t) - x_k| - ln|t - c_k| = ln|2 cos(pi (h(t) + h(c))/4)| + ln|sin(pi (h(t) - h(c))/4)/(t - c)|, by
+    // QAGS (its near-singularity at the edge, ln of 1 - h(t) + 1 - h(c), written with 1 - h to full accuracy). Rows
+    // whose window meets an edge, down to 1 - c = 1e-6.
+    for (double beta : {0.0, 2.5}) {
+        for (double mu : {0.2, 0.03}) {
+            const int n = 128;
+            const std::shared_ptr<const SineMappedGrid> grid = sine_mapped_grid(n, beta);
+            const SineMappedGrid& g = *grid;
+            const EdgeMap& map = g.map;
+            const auto H = [mu](double v) { return windowed_expm1_derivative_pair(v / mu, 12).plus; };
+            const WindowCoefficient h = [&](const std::vector<double>& v, std::vector<double>& out, std::vector<double>* r) {
+                out.resize(v.size());
+                for (std::size_t q = 0; q < v.size(); ++q) out[q] = H(v[q]);
+                if (r) r->clear();
+            };
+            const auto one_minus_h = [&](double t) {
+                return beta == 0 ? 1.0 - t : std::sinh(beta * (1.0 - t)) / (std::sinh(beta) * std::cosh(beta * t));
+            };
+            double worst = 0.0;
+            for (double c : {0.5, 0.9, 0.999, 1.0 - 1e-6, -0.95}) {
+                const double x = map.x(c), reach = 2.5 * mu;
+                if (!window_meets_edge(x, reach)) continue;
+                std::vector<double> row(n);
+                exact_window_log_row(g, c, reach, mu, exact_window_points(n), h, row.data());
+                double value = 0.0;
+                for (int j = 0; j < n; ++j) value += row[j] * std::exp(g.c[j]);
+                const Fn G = [&](double t) { return 0.5 * H(map.x(t) - x) * std::exp(t) * map.dh(t); };
+                const Fn rest = [&](double t) {
+                    const double sum_gap = c > 0 ? one_minus_h(t) + one_minus_h(c) : 4.0 - one_minus_h(t) - one_minus_h(c);
+                    const double d = map.h(t) - map.h(c);
+                    const double ratio = t == c ? 0.25 * M_PI * map.dh(c) : std::sin(0.25 * M_PI * d) / (t - c);
+                    return G(t) * (std::log(std::fabs(2.0 * std::sin(0.25 * M_PI * sum_gap))) + std::log(std::fabs(ratio)));
+                };
+                const double expected = log_integral(G, c, 1e-13) + qags(rest, -1.0, c) + qags(rest, c, 1.0);
+                worst = std::max(worst, std::fabs(value - expected) / std::max(1.0, std::fabs(expected)));
+            }
+            std::printf("  beta = %.1f, mu = %.2f: exact window rows against GSL %.1e\n", beta, mu, worst);
+            EXPECT_LT(worst, 1e-13);
+        }
+    }
 }

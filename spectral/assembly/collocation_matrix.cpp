@@ -24,6 +24,7 @@
 #include "spectral/bases/lobatto_grid.hpp"
 #include "spectral/bases/mapped_derivative_rows.hpp"
 #include "spectral/bases/mapped_log_matrix.hpp"
+#include "spectral/bases/mapped_window_rows.hpp"
 #include "spectral/bases/windowed_log.hpp"
 #include "spectral/detail/fft_sizes.hpp"
 
@@ -325,7 +326,7 @@ void derivative_smooth_part_samples(const KernelTable& kernel, double x, const s
 // every term windowed c_q = dF/dw - H' ln|v| - H' Lg^m (derivative_smooth_part_samples). The mirrored row too when
 // out.mirror is set (RowPair).
 void windowed_derivative_row_samples(const KernelTable& kernel, double theta, const std::vector<double>& xf,
-                                     const RowPair& out) {
+                                     const RowPair& out, double exact_reach = 0.0) {
     const int m = static_cast<int>(xf.size());
     const bool pair = out.mirror != nullptr;
     const std::vector<ViscousTerm> terms = kernel.parameters().terms();
@@ -335,6 +336,10 @@ void windowed_derivative_row_samples(const KernelTable& kernel, double theta, co
     if (terms.empty()) {
         for (int q = 0; q < m; ++q) out.put(m, q, g[q], pair ? gr[q] : 0.0);
         return;
+    }
+    if (exact_reach > 0.0 && window_meets_edge(std::cos(theta), exact_reach)) {  // H's part exact in c (add_exact_edge_windows)
+        std::fill(H.begin(), H.end(), 0.0);
+        if (pair) std::fill(Hr.begin(), Hr.end(), 0.0);
     }
     const std::vector<double>& lg = thread_windowed_log_row(m).log_row(theta);
     for (int q = 0; q < m; ++q)
@@ -530,6 +535,10 @@ int mapped_derivative_sample_size(int n, const LayerParameters& p, int m) {
     return kernel_sample_size(n, p, 1.0, m, mapped_derivative_points_per_mu, parabolic_rows_kl_noise(p));
 }
 
+bool derivative_rows_exact_edges(const LayerParameters& p) {
+    return has_windowed_term(p) && p.total_kl_over_mu() >= exact_edge_min_kl_over_mu;
+}
+
 bool mapped_flat_interpolates_kernel(int n, const LayerParameters& p, double l) {
     if (!mapped_flat_uses_window(p, l, n)) return false;
     const int m = mapped_fine_grid_size(n, p, l);
@@ -680,10 +689,14 @@ struct SplitRows {
 
     // The windows of the rows at the points c of the map as split_windowed_row_samples finds them (for_mirrored_points'
     // pairs and angles; a mirrored row's window mirrored), reach as there.
-    SplitRows(int coarse, const EdgeMap& map, const std::vector<double>& c, int m, double reach)
+    // exact_reach > 0: the rows whose window (that far) meets an edge get none (add_exact_edge_windows integrates theirs
+    // in c).
+    SplitRows(int coarse, const EdgeMap& map, const std::vector<double>& c, int m, double reach, double exact_reach)
         : smooth(coarse, static_cast<Eigen::Index>(c.size())), first(c.size()), end(c.size()), offset(c.size() + 1, 0) {
         for (const auto& [k, partner] : mirrored_pairs(c)) {
-            std::tie(first[k], end[k]) = fine_window(m, std::cos(mapped_point_angle(map, c[k])), reach);
+            const double x = std::cos(mapped_point_angle(map, c[k]));
+            const bool exact = exact_reach > 0 && window_meets_edge(x, exact_reach);
+            std::tie(first[k], end[k]) = exact ? std::pair{0, 0} : fine_window(m, x, reach);
             if (partner >= 0) first[partner] = m - end[k], end[partner] = m - first[k];
         }
         for (std::size_t k = 0; k < c.size(); ++k) offset[k + 1] = offset[k] + static_cast<std::size_t>(end[k] - first[k]);
@@ -718,6 +731,7 @@ void split_windowed_row_samples(const KernelTable& kernel, double l, double thet
     if (partner >= 0)
         for (int q = 0; q < a; ++q) out.smooth(a - 1 - q, partner) = r[q] + constant;
     const int first = out.first[k], end = out.end[k];  // fine_window at x (SplitRows); the mirror's is [m - end, m - first)
+    if (end <= first) return;  // an edge row whose window is exact in c (add_exact_edge_windows)
     w.resize(end - first);
     for (int q = first; q < end; ++q) w[q - first] = l * (xf[q] - x);
     log_coefficients_at_samples<derivative>(terms, w, H, E, partner >= 0 ? &Hr : nullptr, partner >= 0 ? &Er : nullptr,
@@ -772,12 +786,63 @@ Eigen::MatrixXd split_rows_product(SplitRows& s, const Eigen::MatrixXd& P, const
     return A;
 }
 
+// per_mu max mu_i / l over the windowed terms (mu_i < separable_mu_min), 0 without one: where their windows reach.
+double windowed_reach(const LayerParameters& p, double l, double per_mu) {
+    double mu = 0.0;
+    for (const ViscousTerm& t : p.terms())
+        if (t.mu < separable_mu_min) mu = std::max(mu, t.mu);
+    return per_mu * mu / l;
+}
+
+// Where the windows of the derivative rows' chi_12 (power 12) and the others' chi_8 are below 1e-21 of their peak
+// (chi_12(2.1) = 2e-25, chi_8(2.5) = 1e-26, times the derivative's slope and e^s): the support the rows' exact window
+// parts take (add_exact_edge_windows), and which rows do (window_meets_edge).
+double exact_window_reach(const LayerParameters& p, double l, int power) {
+    return windowed_reach(p, l, power == 12 ? 2.1 : 2.5);
+}
+
+// The windowed log part of the rows at the points c of the grid g whose window (exact_window_reach) meets an edge, exact
+// in c (mapped_window_rows.hpp), added to A: on the fine grid in x it converged only algebraically in the grid's size
+// for them. H as log_coefficients_at_samples (power: the window), at w = l v; a row and its mirror image in one pass.
+template <bool derivative>
+void add_exact_edge_windows(const KernelTable& kernel, double l, const SineMappedGrid& g, const std::vector<double>& c,
+                            int power, Eigen::MatrixXd& A) {
+    const std::vector<ViscousTerm> terms = kernel.parameters().terms();
+    const double reach = exact_window_reach(kernel.parameters(), l, power);
+    double scale = HUGE_VAL;  // the finest window's scale in x
+    for (const ViscousTerm& t : terms)
+        if (t.mu < separable_mu_min) scale = std::min(scale, t.mu / l);
+    std::vector<std::pair<int, int>> edge;
+    for (const auto& [k, partner] : mirrored_pairs(c))
+        if (window_meets_edge(std::cos(mapped_point_angle(g.map, c[k])), reach)) edge.emplace_back(k, partner);
+    const int n = static_cast<int>(g.c.size()), count = static_cast<int>(edge.size());
+    const WindowCoefficient H = [&](const std::vector<double>& v, std::vector<double>& h, std::vector<double>* reflected) {
+        thread_local std::vector<double> w, E, Er;
+        w.resize(v.size());
+        for (std::size_t q = 0; q < v.size(); ++q) w[q] = l * v[q];
+        log_coefficients_at_samples<derivative>(terms, w, h, E, reflected, reflected ? &Er : nullptr, power);
+    };
+    Eigen::MatrixXd B(n, 2 * count);  // columns 2i, 2i + 1: edge row i and its mirror image in the Legendre basis
+#pragma omp parallel for schedule(dynamic, 1) if (count >= 8)  // a pair: some hundred points x n
+    for (int i = 0; i < count; ++i)
+        exact_window_log_moments(g, c[edge[i].first], reach, scale, exact_window_points(n), H, B.col(2 * i).data(),
+                                 edge[i].second >= 0 ? B.col(2 * i + 1).data() : nullptr);
+    const Eigen::MatrixXd R = B.transpose() * *lobatto_transform(g);
+    for (int i = 0; i < count; ++i) {
+        A.row(edge[i].first) += R.row(2 * i);
+        if (edge[i].second >= 0) A.row(edge[i].second) += R.row(2 * i + 1);
+    }
+}
+
 // The split rows at the points c of the map (SplitRows), in groups of one coarse sample count coarse_at(x)
 // (split_derivative_row_sample_size, or one count for all), each group's coarse samples, windows and two products. I: the m x n interpolation of the
 // nodal values to the fine grid (of the grid (n, beta) whose map is `map`).
 template <bool derivative, class CoarseAt>
-Eigen::MatrixXd split_rows_on_mapped_nodes(const KernelTable& kernel, double l, const EdgeMap& map, const Eigen::MatrixXd& I,
-                                           const CoarseAt& coarse_at, double reach, const std::vector<double>& c) {
+Eigen::MatrixXd split_rows_on_mapped_nodes(const KernelTable& kernel, double l, const SineMappedGrid& g, const Eigen::MatrixXd& I,
+                                           const CoarseAt& coarse_at, double reach, const std::vector<double>& c,
+                                           bool exact_edges) {
+    const EdgeMap& map = g.map;
+    const int power = derivative ? split_derivative_window_power : 8;
     const int m = static_cast<int>(I.rows()), n = static_cast<int>(I.cols());
     std::map<int, std::vector<int>> groups;  // coarse sample count -> the points (indices into c)
     for (int k = 0; k < static_cast<int>(c.size()); ++k) groups[coarse_at(map.x(c[k]))].push_back(k);
@@ -787,7 +852,7 @@ Eigen::MatrixXd split_rows_on_mapped_nodes(const KernelTable& kernel, double l, 
         const int count = static_cast<int>(index.size());
         std::vector<double> at(count);
         for (int r = 0; r < count; ++r) at[r] = c[index[r]];
-        SplitRows s(coarse, map, at, m, reach);
+        SplitRows s(coarse, map, at, m, reach, exact_edges ? exact_window_reach(kernel.parameters(), l, power) : 0.0);
         for_mirrored_points(map, at, coarse, [&](double theta, int k, int partner) {
             split_windowed_row_samples<derivative>(kernel, l, theta, xf, k, partner, s);
         });
@@ -795,6 +860,7 @@ Eigen::MatrixXd split_rows_on_mapped_nodes(const KernelTable& kernel, double l, 
                                                         static_cast<double>(count) * m * n >= blas_min_product);
         for (int r = 0; r < count; ++r) A.row(index[r]) = rows.row(r);
     }
+    if (exact_edges) add_exact_edge_windows<derivative>(kernel, l, g, c, power, A);
     return A;
 }
 
@@ -802,12 +868,7 @@ Eigen::MatrixXd split_rows_on_mapped_nodes(const KernelTable& kernel, double l, 
 // 3 for the flat rows' window (chi_8(3) = e^-256; windowed_log.hpp cuts it there), 2.5 for the derivative rows'
 // chi_12 (e^-459 at 2.5: nothing a double sum of O(1) terms can hold).
 double window_reach(const LayerParameters& p, double l, double per_mu) {
-    double mu = 0.0;
-    for (const ViscousTerm& t : p.terms()) {
-        if (t.mu >= separable_mu_min) return 0.0;
-        mu = std::max(mu, t.mu);
-    }
-    return per_mu * mu / l;
+    return every_term_windowed(p) ? windowed_reach(p, l, per_mu) : 0.0;
 }
 
 // Windowed split on the sine-mapped nodes (mu < 1): A_kj = -(1/2) L_kj h'_j + (1/m) sum_q c_kq ell_j(x_q), the exact
@@ -828,7 +889,7 @@ Eigen::MatrixXd windowed_sine_mapped_flat_punch_rows(const KernelTable& kernel, 
     Eigen::MatrixXd A;
     if (coarse < m && reach > 0) {  // SplitRows, every row at `coarse` (the local density is the derivative rows' only:
         // their measured 144/mu; the flat rows' 48/mu was measured for the middle and is kept for every row)
-        A = split_rows_on_mapped_nodes<false>(kernel, l, g.map, *I, [coarse](double) { return coarse; }, reach, at);
+        A = split_rows_on_mapped_nodes<false>(kernel, l, g, *I, [coarse](double) { return coarse; }, reach, at, false);
     } else {
         A = fine_rows_on_mapped_nodes(g.map, at, *I, [&](double theta, const std::vector<double>& xf, const RowPair& c) {
             windowed_row_samples(kernel, l, theta, xf, coarse, c);  // a spectrum: every term in one pass
@@ -939,11 +1000,15 @@ Eigen::MatrixXd windowed_sine_mapped_derivative_matrix(const KernelTable& kernel
     Eigen::MatrixXd D;
     if (coarse < m && reach > 0) {  // SplitRows
         const auto coarse_at = [&](double x) { return split_derivative_row_sample_size(n, kernel.parameters(), m, coarse, x); };
-        D = -split_rows_on_mapped_nodes<true>(kernel, 1.0, grid->map, *I, coarse_at, reach, rows->c);
+        D = -split_rows_on_mapped_nodes<true>(kernel, 1.0, *grid, *I, coarse_at, reach, rows->c,
+                                              derivative_rows_exact_edges(kernel.parameters()));
     } else {
-        D = -fine_rows_on_mapped_nodes(grid->map, rows->c, *I, [&](double theta, const std::vector<double>& xf, const RowPair& c) {
-            windowed_derivative_row_samples(kernel, theta, xf, c);
+        const double edge_reach = derivative_rows_exact_edges(kernel.parameters()) ? exact_window_reach(kernel.parameters(), 1.0, 8) : 0.0;
+        D = fine_rows_on_mapped_nodes(grid->map, rows->c, *I, [&](double theta, const std::vector<double>& xf, const RowPair& c) {
+            windowed_derivative_row_samples(kernel, theta, xf, c, edge_reach);
         });
+        if (edge_reach > 0) add_exact_edge_windows<true>(kernel, 1.0, *grid, rows->c, 8, D);
+        D = -D;
     }
     for (int j = 0; j < n; ++j) D.col(j) += 0.5 * grid->dh[j] * rows->cauchy.col(j);
     return D;

@@ -21,6 +21,20 @@ namespace punchkit {
 
 namespace {
 
+// Barycentric weights 1/prod_{i != j} (c_j - c_i), scaled by their largest magnitude (through logarithms: the
+// products over- and underflow for n in the hundreds).
+std::vector<double> barycentric_weights(const std::vector<double>& c) {
+    const int n = static_cast<int>(c.size());
+    std::vector<double> log_w(n);
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i)
+            if (i != j) log_w[j] -= std::log(std::fabs(c[j] - c[i]));
+    const double top = *std::max_element(log_w.begin(), log_w.end());
+    std::vector<double> w(n);
+    for (int j = 0; j < n; ++j) w[j] = ((n - 1 - j) % 2 ? -1.0 : 1.0) * std::exp(log_w[j] - top);
+    return w;
+}
+
 // Newton steps on P'_{m}(c) = 0 in extended precision: the eigenvalues are good to ~1e-15 absolute, which
 // near the edges (spacing ~5/m^2) is up to 3e-11 of the spacing at m = 1024 and spoils the discrete
 // orthogonality the product-integration weights rely on; after this the nodes are correctly rounded.
@@ -44,7 +58,7 @@ double refine_lobatto_node(double c0, int m) {
 // weights 2/(n (n-1) P_{n-1}(c)^2).
 SineMappedGrid lobatto_grid(int n, double beta) {
     SineMappedGrid g{std::vector<double>(n), std::vector<double>(n), std::vector<double>(n), Eigen::MatrixXd(n, n),
-                     EdgeMap{beta}, std::vector<double>(n)};
+                     EdgeMap{beta}, std::vector<double>(n), {}};
     Eigen::MatrixXd J = Eigen::MatrixXd::Zero(n - 2, n - 2);
     for (int k = 1; k < n - 2; ++k) J(k - 1, k) = J(k, k - 1) = std::sqrt(k * (k + 2.0) / ((2.0 * k + 1.0) * (2.0 * k + 3.0)));
     const Eigen::VectorXd inner = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(J, Eigen::EigenvaluesOnly).eigenvalues();
@@ -59,6 +73,7 @@ SineMappedGrid lobatto_grid(int n, double beta) {
         for (int k = 0; k < n; ++k) g.legendre(k, j) = static_cast<double>(p[k]);
         g.weight[j] = static_cast<double>(2.0L / (n * (n - 1.0L) * p[n - 1] * p[n - 1]));
     }
+    g.lambda = barycentric_weights(g.c);
     return g;
 }
 
@@ -75,20 +90,6 @@ std::shared_ptr<const SineMappedGrid> sine_mapped_grid(int n, double beta) {
 }
 
 namespace {
-// Barycentric weights 1/prod_{i != j} (c_j - c_i), scaled by their largest magnitude (through logarithms: the
-// products over- and underflow for n in the hundreds).
-std::vector<double> barycentric_weights(const std::vector<double>& c) {
-    const int n = static_cast<int>(c.size());
-    std::vector<double> log_w(n);
-    for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i)
-            if (i != j) log_w[j] -= std::log(std::fabs(c[j] - c[i]));
-    const double top = *std::max_element(log_w.begin(), log_w.end());
-    std::vector<double> w(n);
-    for (int j = 0; j < n; ++j) w[j] = ((n - 1 - j) % 2 ? -1.0 : 1.0) * std::exp(log_w[j] - top);
-    return w;
-}
-
 // Row q of the interpolation (ell_j(x_q), j < n) into r; edge[0][j] = 1 - c_j, edge[1][j] = 1 + c_j.
 void interpolation_row(const std::vector<double> (&edge)[2], const EdgeMap& map, const std::vector<double>& lambda, int m,
                        int q, double* r) {
@@ -127,7 +128,7 @@ void interpolation_row(const std::vector<double> (&edge)[2], const EdgeMap& map,
 // cost more than the divisions.
 Eigen::MatrixXd interpolation_at_chebyshev_zeros(const SineMappedGrid& g, int m) {
     const int n = static_cast<int>(g.c.size());
-    const std::vector<double> lambda = barycentric_weights(g.c);
+    const std::vector<double>& lambda = g.lambda;
     std::vector<double> edge[2] = {std::vector<double>(n), std::vector<double>(n)};
     for (int j = 0; j < n; ++j) edge[0][j] = 1.0 - g.c[j], edge[1][j] = 1.0 + g.c[j];
     constexpr int block = 128;
@@ -145,6 +146,22 @@ Eigen::MatrixXd interpolation_at_chebyshev_zeros(const SineMappedGrid& g, int m)
 }
 }  // namespace
 
+void lobatto_basis_at(const SineMappedGrid& g, double one_minus_t, double one_plus_t, double* r) {
+    const int n = static_cast<int>(g.c.size());
+    const bool upper = one_minus_t < one_plus_t;  // t - c_j from the nearer edge: (1 - c_j) - (1 - t), or (1 + t) - (1 + c_j)
+    double den = 0.0;
+    for (int j = 0; j < n; ++j) {
+        const double d = upper ? (1.0 - g.c[j]) - one_minus_t : one_plus_t - (1.0 + g.c[j]);
+        if (d == 0.0) {  // t is the node c_j
+            std::fill_n(r, n, 0.0);
+            r[j] = 1.0;
+            return;
+        }
+        r[j] = g.lambda[j] / d, den += r[j];
+    }
+    for (int j = 0; j < n; ++j) r[j] /= den;
+}
+
 std::shared_ptr<const Eigen::MatrixXd> lobatto_interpolation_at_chebyshev_zeros(int n, double beta, int m) {
     if (m < 1) throw InvalidParameter("m", m, ">= 1");
     const std::shared_ptr<const SineMappedGrid> g = sine_mapped_grid(n, beta);
@@ -154,6 +171,47 @@ std::shared_ptr<const Eigen::MatrixXd> lobatto_interpolation_at_chebyshev_zeros(
                                  [&] { return std::make_shared<const Eigen::MatrixXd>(interpolation_at_chebyshev_zeros(*g, m)); },
                                  detail::mapped_cache_entries);
 }
+
+namespace {
+// The Lobatto transform corrected for the rounded nodes: T (a_m = s_m sum_j w_j P_m(c_j) f_j) inverts the
+// interpolation V (f_j = sum_m a_m P_m(c_j)) only to the nodes' rounding, which near the edges (spacing
+// ~5/n^2) costs up to 1e-11 of the Cauchy weights. T' = (2I - T V) T is exact to rounding: T V = diag(s) G
+// with the discrete Gram matrix G = sum_j w_j P_m(c_j) P_m'(c_j) in extended precision (symmetric nodes:
+// G = 0 for m + m' odd; n^3/8 operations), the correction (I - T V) T, tiny, in double. Depends on n only.
+Eigen::MatrixXd corrected_transform_of(const SineMappedGrid& g) {
+    const int n = static_cast<int>(g.c.size());
+    auto scale = [n](int m) { return m + 1 < n ? m + 0.5 : 0.5 * (n - 1.0); };
+    const int half = (n + 1) / 2;  // nodes c_0 .. c_{half-1} <= 0; the middle one (n odd) counted once
+    std::vector<std::vector<long double>> p(half);
+    for (int j = 0; j < half; ++j) p[j] = legendre_values(g.c[j], n);
+    Eigen::MatrixXd E = Eigen::MatrixXd::Identity(n, n);  // I - T V
+#pragma omp parallel for schedule(dynamic, 8) if (n >= detail::parallel_min_build_n)
+    for (int m = 0; m < n; ++m)
+        for (int q = m; q < n; q += 2) {
+            long double sum = 0.0L;
+            for (int j = 0; j < half; ++j) sum += (2 * j + 1 == n ? 1.0L : 2.0L) * g.weight[j] * p[j][m] * p[j][q];
+            E(m, q) -= static_cast<double>(scale(m) * sum);
+            if (q != m) E(q, m) -= static_cast<double>(scale(q) * sum);
+        }
+    Eigen::MatrixXd T(n, n);
+    for (int m = 0; m < n; ++m)
+        for (int j = 0; j < n; ++j) T(m, j) = scale(m) * g.legendre(m, j) * g.weight[j];
+    return T + E * T;
+}
+
+}  // namespace
+
+std::shared_ptr<const Eigen::MatrixXd> lobatto_transform(const SineMappedGrid& g) {
+    static std::map<int, std::shared_ptr<const Eigen::MatrixXd>> cache;  // depends on n only
+    static std::mutex m;
+    return detail::shared_cached(cache, m, static_cast<int>(g.c.size()),
+                                 [&] { return std::make_shared<const Eigen::MatrixXd>(corrected_transform_of(g)); },
+                                 detail::mapped_cache_entries);
+}
+
+namespace {
+
+}  // namespace
 
 namespace {
 // Per (n, beta): the derivative rows' two coarse sizes on their fine grid and the indentation rows' one on theirs; the

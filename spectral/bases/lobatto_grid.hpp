@@ -16,9 +16,13 @@ struct SineMappedGrid {
     Eigen::MatrixXd legendre;  ///< P_m(c_j), m, j = 0..n-1
     EdgeMap map;
     std::vector<double> dh;    ///< h'(c_j)
+    std::vector<double> lambda;  ///< barycentric weights 1/prod_{i != j} (c_j - c_i), scaled by their largest magnitude
     /// (pi/2) w_j h'(c_j): int phi dxi = sum_j density_weight(j) Phi(x_j) (dxi/sqrt(1 - xi^2) = (pi/2) h' dc)
     double density_weight(int j) const { return 0.5 * M_PI * weight[j] * dh[j]; }
 };
+/// ell_j(t), j < n, the grid's Lagrange basis at t (barycentric), into r; one_minus_t = 1 - t and one_plus_t = 1 + t
+/// given to full relative accuracy (ell_j varies on the node spacing ~5/n^2 near the edges).
+void lobatto_basis_at(const SineMappedGrid& g, double one_minus_t, double one_plus_t, double* r);
 /// n >= 3, beta in [0, 5]; cached (at most detail::mapped_cache_entries grids), thread-safe.
 std::shared_ptr<const SineMappedGrid> sine_mapped_grid(int n, double beta = 0.0);
 
@@ -31,6 +35,9 @@ std::shared_ptr<const Eigen::MatrixXd> lobatto_interpolation_at_chebyshev_zeros(
 /// fine zeros by their interpolant, to the fine rule's weights on the nodal values: (U s)^T I = s^T (U^T I). Built by
 /// the transposed upsampling of I's columns (two FFTs per column); cached per (n, beta, m, coarse) like I.
 std::shared_ptr<const Eigen::MatrixXd> upsampled_lobatto_interpolation(int n, double beta, int m, int coarse);
+/// The Lobatto transform T' (a_m = sum_j T'_mj f_j, the Legendre coefficients of the interpolant of nodal values f), corrected
+/// for the rounded nodes to be the interpolation's inverse to rounding; depends on n only, cached, thread-safe.
+std::shared_ptr<const Eigen::MatrixXd> lobatto_transform(const SineMappedGrid& g);
 /// Legendre coefficients a_m of the interpolant of values at the Gauss–Lobatto nodes (sum_m a_m P_m).
 std::vector<double> legendre_coefficients(const SineMappedGrid& grid, const Eigen::VectorXd& values);
 /// Chebyshev coefficients in c (c_0/2 + sum c_m T_m(c), as chebyshev_coefficients) of the interpolant

@@ -16,40 +16,6 @@ namespace punchkit {
 
 namespace {
 
-// The Lobatto transform corrected for the rounded nodes: T (a_m = s_m sum_j w_j P_m(c_j) f_j) inverts the
-// interpolation V (f_j = sum_m a_m P_m(c_j)) only to the nodes' rounding, which near the edges (spacing
-// ~5/n^2) costs up to 1e-11 of the Cauchy weights. T' = (2I - T V) T is exact to rounding: T V = diag(s) G
-// with the discrete Gram matrix G = sum_j w_j P_m(c_j) P_m'(c_j) in extended precision (symmetric nodes:
-// G = 0 for m + m' odd; n^3/8 operations), the correction (I - T V) T, tiny, in double. Depends on n only.
-Eigen::MatrixXd corrected_transform_of(const SineMappedGrid& g) {
-    const int n = static_cast<int>(g.c.size());
-    auto scale = [n](int m) { return m + 1 < n ? m + 0.5 : 0.5 * (n - 1.0); };
-    const int half = (n + 1) / 2;  // nodes c_0 .. c_{half-1} <= 0; the middle one (n odd) counted once
-    std::vector<std::vector<long double>> p(half);
-    for (int j = 0; j < half; ++j) p[j] = legendre_values(g.c[j], n);
-    Eigen::MatrixXd E = Eigen::MatrixXd::Identity(n, n);  // I - T V
-#pragma omp parallel for schedule(dynamic, 8) if (n >= detail::parallel_min_build_n)
-    for (int m = 0; m < n; ++m)
-        for (int q = m; q < n; q += 2) {
-            long double sum = 0.0L;
-            for (int j = 0; j < half; ++j) sum += (2 * j + 1 == n ? 1.0L : 2.0L) * g.weight[j] * p[j][m] * p[j][q];
-            E(m, q) -= static_cast<double>(scale(m) * sum);
-            if (q != m) E(q, m) -= static_cast<double>(scale(q) * sum);
-        }
-    Eigen::MatrixXd T(n, n);
-    for (int m = 0; m < n; ++m)
-        for (int j = 0; j < n; ++j) T(m, j) = scale(m) * g.legendre(m, j) * g.weight[j];
-    return T + E * T;
-}
-
-std::shared_ptr<const Eigen::MatrixXd> corrected_transform(const SineMappedGrid& g) {
-    static std::map<int, std::shared_ptr<const Eigen::MatrixXd>> cache;  // depends on n only
-    static std::mutex m;
-    return detail::shared_cached(cache, m, static_cast<int>(g.c.size()),
-                                 [&] { return std::make_shared<const Eigen::MatrixXd>(corrected_transform_of(g)); },
-                                 detail::mapped_cache_entries);
-}
-
 // Rows of product-integration weights: sum_j W_kj f(c_j) = sum_m moments_km a_m(f), U = M T'. Where the
 // moments are large and cancel (Cauchy rows with a pole near an edge: |moments| ~ 1e3 at n = 192), the
 // rounding of that product is ~1e-11 of the result; those rows (`refine`) get one more correction with the
@@ -60,7 +26,7 @@ Eigen::MatrixXd exact_weights(const SineMappedGrid& g, const std::vector<std::ve
     Eigen::MatrixXd M(rows, n);
     for (int k = 0; k < rows; ++k)
         for (int m = 0; m < n; ++m) M(k, m) = static_cast<double>(moments[k][m]);
-    const std::shared_ptr<const Eigen::MatrixXd> T = corrected_transform(g);
+    const std::shared_ptr<const Eigen::MatrixXd> T = lobatto_transform(g);
     Eigen::MatrixXd W = M * *T;
     std::vector<int> which;
     for (int k = 0; k < rows; ++k)
