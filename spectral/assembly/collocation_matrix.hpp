@@ -101,13 +101,11 @@ inline constexpr double split_row_margin_per_mu = 3.0;
 int mapped_derivative_sample_size(int n, const LayerParameters& p, int m);
 /// The sine-mapped derivative rows whose window meets an edge of the contact take its log part exact in c
 /// (mapped_window_rows.hpp) instead of on the fine grid in x, where that converged only algebraically in the grid's size
-/// (the interpolated Phi is smooth in c, like sqrt(1 - x) in x), from kl/mu = exact_edge_min_kl_over_mu (every n, so
-/// that the estimate's levels share one discretization). Measured at N = 128 against Chebyshev N = 2048 (70 audit
-/// cases): for kl/mu in [3e3, 6e4] errors 3 ... 80x smaller (kappa 1, eps 0.25, mu 0.2, kl 1e4: 1.2e-12 under an
-/// estimate of 5e-13 before, 3.5e-13 under 1.5e-12 after), but the estimates, three times the change from 7n/8, fell
-/// less: below 5e4 eleven more were over 100x the error, and a warm solve there cost 10 ... 60% more; from 5e4 none
-/// and 15 ... 35% less where the fine grid's windows are long (mu >= 0.2), 15 ... 20% more at mu = 0.02 ... 0.05
-/// (docs/method.md section 6, round 16). At N = 256 the errors are unchanged.
+/// (the interpolated Phi is smooth in c, like sqrt(1 - x) in x), from kl/mu = exact_edge_min_kl_over_mu, at every n (the
+/// estimate's levels share one discretization). On 70 audit cases at N = 128 against Chebyshev N = 2048: from 3e3 the
+/// errors fell up to 80x, but the estimates (3 d(7n/8)) less (5 more over 100x the error) and warm solves cost 10 ... 65%
+/// more; from 5e4 one estimate below its error fixed (kappa 1, eps 0.25, mu 0.2, kl 1e4: 1.2e-12 under 5e-13 -> 3.5e-13
+/// under 1.5e-12), none more loose, 15% faster at kl/mu = 1e5 (docs/method.md section 6, round 16). N = 256: unchanged.
 inline constexpr double exact_edge_min_kl_over_mu = 5e4;
 bool derivative_rows_exact_edges(const LayerParameters& p);
 /// Whether the n-point sine-mapped flat matrix (or its rows) interpolates kernel samples: the windowed split
