@@ -293,23 +293,32 @@ TEST(ParabolicPunch, WindowedSplitOnSineMappedNodesResolvesTheEdgeLayer) {
     }
 }
 
+namespace {
+// The automatic scheme's solution at n (sine-mapped, checked) and its largest error in a, gamma, e, g against the
+// orthogonal-polynomial method at n = 2048 on Chebyshev nodes (issue 13's measures), printed.
+std::pair<ParabolicPunchSolution, double> sine_mapped_against_chebyshev_2048(const LayerParameters& p, int n) {
+    const KernelTable k(p);
+    const ParabolicPunchSolution r = solve_parabolic_punch(k, {.n = 2048, .error_estimate = false, .nodes = Nodes::chebyshev});
+    const ParabolicPunchSolution m = solve_parabolic_punch(k, {.n = n});
+    EXPECT_STREQ(m.scheme, "sine-mapped") << p.describe();
+    auto rel = [&](double x, double y) { return std::fabs(x - y) / std::max(std::fabs(y), 1e-3 * r.a); };
+    const double worst = std::max({rel(m.a, r.a), rel(m.gamma, r.gamma), rel(m.e, r.e), rel(m.g, r.g)});
+    std::printf("  %s: n = %d: %.1e from the n = 2048 reference, estimate %.1e\n", p.describe().c_str(), n, worst,
+                m.error_estimate);
+    return {m, worst};
+}
+}  // namespace
+
 TEST(ParabolicPunch, LighterOversamplingAboveN224KeepsTwelveDigits) {
     // Above n = 224 the least-squares rows oversample by 1.25 instead of 1.5 (mapped_derivative_rows.hpp). The hard
     // region at n = 256 must keep 12 digits with an honest estimate. Reference: the orthogonal-polynomial method at
     // n = 2048 (Chebyshev nodes, independent; it agrees with n = 4096 to 5e-14 and 7e-14). Measured 2.5e-13 and
-    // 1.2e-13 (1.6e-13 and 8.4e-14 with 1.5 rows): a guard against a regression, not a test of 1.25 against 1.5.
+    // 1.2e-13 (1.6e-13 and 8.4e-14 with 1.5 rows; the second 1.1e-13 with round 16's exact edge windows): a guard
+    // against a regression, not a test of 1.25 against 1.5.
     EXPECT_EQ(sine_mapped_collocation_points(224), 335);  // ceil(1.5 x 223)
     EXPECT_EQ(sine_mapped_collocation_points(256), 319);  // ceil(1.25 x 255)
     for (const LayerParameters& p : {LayerParameters{1.8, 1.0, 0.03, 1000}, LayerParameters{1.8, 0.25, 0.1, 1e4}}) {
-        const KernelTable k(p);
-        const ParabolicPunchSolution r =
-            solve_parabolic_punch(k, {.n = 2048, .error_estimate = false, .nodes = Nodes::chebyshev});
-        const ParabolicPunchSolution m = solve_parabolic_punch(k, {.n = 256});
-        ASSERT_STREQ(m.scheme, "sine-mapped") << p.describe();
-        auto rel = [&](double x, double y) { return std::fabs(x - y) / std::max(std::fabs(y), 1e-3 * r.a); };
-        const double worst = std::max({rel(m.a, r.a), rel(m.gamma, r.gamma), rel(m.e, r.e), rel(m.g, r.g)});
-        std::printf("  %s: n = 256: %.1e from the n = 2048 reference, estimate %.1e\n", p.describe().c_str(), worst,
-                    m.error_estimate);
+        const auto [m, worst] = sine_mapped_against_chebyshev_2048(p, 256);
         EXPECT_LT(worst, 1e-12) << p.describe();
         EXPECT_GE(m.error_estimate, worst) << p.describe();
         EXPECT_LE(m.error_estimate, 100.0 * std::max(worst, 1e-14)) << p.describe();
@@ -325,15 +334,7 @@ TEST(ParabolicPunch, ExactEdgeWindowsGiveTwelveDigitsAtN128) {
     for (const LayerParameters& p : {LayerParameters{1.0, 0.25, 0.2, 1e4}, LayerParameters{2.5, 0.5, 0.15, 8000},
                                      LayerParameters{1.8, 1.0, 0.2, 1e4}}) {
         EXPECT_TRUE(derivative_rows_exact_edges(p)) << p.describe();
-        const KernelTable k(p);
-        const ParabolicPunchSolution r =
-            solve_parabolic_punch(k, {.n = 2048, .error_estimate = false, .nodes = Nodes::chebyshev});
-        const ParabolicPunchSolution m = solve_parabolic_punch(k, {.n = 128});
-        ASSERT_STREQ(m.scheme, "sine-mapped") << p.describe();
-        auto rel = [&](double x, double y) { return std::fabs(x - y) / std::max(std::fabs(y), 1e-3 * r.a); };
-        const double worst = std::max({rel(m.a, r.a), rel(m.gamma, r.gamma), rel(m.e, r.e), rel(m.g, r.g)});
-        std::printf("  %s: n = 128: %.1e from the n = 2048 reference, estimate %.1e\n", p.describe().c_str(), worst,
-                    m.error_estimate);
+        const auto [m, worst] = sine_mapped_against_chebyshev_2048(p, 128);
         EXPECT_LT(worst, 5e-13) << p.describe();
         EXPECT_GE(m.error_estimate, worst) << p.describe();
     }
