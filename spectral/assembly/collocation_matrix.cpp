@@ -822,7 +822,7 @@ void add_exact_edge_windows(const KernelTable& kernel, double l, const SineMappe
         for (std::size_t q = 0; q < v.size(); ++q) w[q] = l * v[q];
         log_coefficients_at_samples<derivative>(terms, w, h, E, reflected, reflected ? &Er : nullptr, power);
     };
-    Eigen::MatrixXd B(n, 2 * count);  // columns 2i, 2i + 1: edge row i and its mirror image in the Legendre basis
+    Eigen::MatrixXd B = Eigen::MatrixXd::Zero(n, 2 * count);  // columns 2i, 2i + 1: edge row i and its mirror image (Legendre basis)
 #pragma omp parallel for schedule(dynamic, 1) if (count >= 8)  // a pair: some hundred points x n
     for (int i = 0; i < count; ++i)
         exact_window_log_moments(g, c[edge[i].first], reach, scale, exact_window_points(n), H, B.col(2 * i).data(),
