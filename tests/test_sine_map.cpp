@@ -272,6 +272,20 @@ TEST(SineMap, ExactWindowRowsIntegrateTheWindowedLogInC) {
             }
             std::printf("  beta = %.1f, mu = %.2f: exact window rows against GSL %.1e\n", beta, mu, worst);
             EXPECT_LT(worst, 1e-13);
+            // The mirror image from the same points (H(-v) and P_m(-t) = (-1)^m P_m(t)) against the row at -c itself.
+            const WindowCoefficient uneven = [&](const std::vector<double>& v, std::vector<double>& out, std::vector<double>* r) {
+                out.resize(v.size());
+                for (std::size_t q = 0; q < v.size(); ++q) out[q] = H(v[q]) * (1.0 + v[q]);
+                if (!r) return;
+                r->resize(v.size());
+                for (std::size_t q = 0; q < v.size(); ++q) (*r)[q] = H(-v[q]) * (1.0 - v[q]);
+            };
+            std::vector<double> own(n), mirrored(n), direct(n);
+            exact_window_log_moments(g, 0.9, 2.5 * mu, mu, exact_window_points(n), uneven, own.data(), mirrored.data());
+            exact_window_log_moments(g, -0.9, 2.5 * mu, mu, exact_window_points(n), uneven, direct.data());
+            double mirror_error = 0.0, size = 0.0;
+            for (int m = 0; m < n; ++m) mirror_error = std::max(mirror_error, std::fabs(mirrored[m] - direct[m])), size = std::max(size, std::fabs(direct[m]));
+            EXPECT_LT(mirror_error, 1e-14 * size) << "beta " << beta << " mu " << mu;
         }
     }
 }

@@ -317,6 +317,9 @@ void derivative_smooth_part_samples(const KernelTable& kernel, double x, const s
     }
 }
 
+// The fine-grid derivative rows' window (windowed_derivative_row_samples): chi_8.
+constexpr int fine_derivative_window_power = 8;
+
 // The same for the x-derivative of the row (contact zone [-1, 1], v = w): d/dx (1/pi) int phi K dxi beyond the exact
 // Cauchy part is -(1/m) sum_q c_q Phi(x_q) with c_q = K_w'(x_q - x), where K' = 1/v + dF/dw, dF/dw = -G + sum_i
 // (kl_i/mu_i) ln|v/mu_i| (KernelTable::G), the windowed log part H' ln|v| (H' = sum kl_i h_i', h' = (1/mu) d/ds[chi
@@ -332,7 +335,8 @@ void windowed_derivative_row_samples(const KernelTable& kernel, double theta, co
     const std::vector<ViscousTerm> terms = kernel.parameters().terms();
     thread_local std::vector<double> H, E, Hr, Er, g, gr;
     g.resize(m), gr.resize(pair ? m : 0);
-    derivative_smooth_part_samples(kernel, std::cos(theta), terms, xf, g.data(), pair ? gr.data() : nullptr, H, E, Hr, Er, 8);
+    derivative_smooth_part_samples(kernel, std::cos(theta), terms, xf, g.data(), pair ? gr.data() : nullptr, H, E, Hr, Er,
+                                   fine_derivative_window_power);
     if (terms.empty()) {
         for (int q = 0; q < m; ++q) out.put(m, q, g[q], pair ? gr[q] : 0.0);
         return;
@@ -809,7 +813,7 @@ void add_exact_edge_windows(const KernelTable& kernel, double l, const SineMappe
                             int power, Eigen::MatrixXd& A) {
     const std::vector<ViscousTerm> terms = kernel.parameters().terms();
     const double reach = exact_window_reach(kernel.parameters(), l, power);
-    double scale = HUGE_VAL;  // the finest window's scale in x
+    double scale = HUGE_VAL;  // the finest window's scale in x (a spread spectrum: panels on it over the widest reach)
     for (const ViscousTerm& t : terms)
         if (t.mu < separable_mu_min) scale = std::min(scale, t.mu / l);
     std::vector<std::pair<int, int>> edge;
@@ -1003,11 +1007,13 @@ Eigen::MatrixXd windowed_sine_mapped_derivative_matrix(const KernelTable& kernel
         D = -split_rows_on_mapped_nodes<true>(kernel, 1.0, *grid, *I, coarse_at, reach, rows->c,
                                               derivative_rows_exact_edges(kernel.parameters()));
     } else {
-        const double edge_reach = derivative_rows_exact_edges(kernel.parameters()) ? exact_window_reach(kernel.parameters(), 1.0, 8) : 0.0;
+        const double edge_reach = derivative_rows_exact_edges(kernel.parameters())
+                                      ? exact_window_reach(kernel.parameters(), 1.0, fine_derivative_window_power)
+                                      : 0.0;
         D = fine_rows_on_mapped_nodes(grid->map, rows->c, *I, [&](double theta, const std::vector<double>& xf, const RowPair& c) {
             windowed_derivative_row_samples(kernel, theta, xf, c, edge_reach);
         });
-        if (edge_reach > 0) add_exact_edge_windows<true>(kernel, 1.0, *grid, rows->c, 8, D);
+        if (edge_reach > 0) add_exact_edge_windows<true>(kernel, 1.0, *grid, rows->c, fine_derivative_window_power, D);
         D = -D;
     }
     for (int j = 0; j < n; ++j) D.col(j) += 0.5 * grid->dh[j] * rows->cauchy.col(j);

@@ -146,22 +146,6 @@ Eigen::MatrixXd interpolation_at_chebyshev_zeros(const SineMappedGrid& g, int m)
 }
 }  // namespace
 
-void lobatto_basis_at(const SineMappedGrid& g, double one_minus_t, double one_plus_t, double* r) {
-    const int n = static_cast<int>(g.c.size());
-    const bool upper = one_minus_t < one_plus_t;  // t - c_j from the nearer edge: (1 - c_j) - (1 - t), or (1 + t) - (1 + c_j)
-    double den = 0.0;
-    for (int j = 0; j < n; ++j) {
-        const double d = upper ? (1.0 - g.c[j]) - one_minus_t : one_plus_t - (1.0 + g.c[j]);
-        if (d == 0.0) {  // t is the node c_j
-            std::fill_n(r, n, 0.0);
-            r[j] = 1.0;
-            return;
-        }
-        r[j] = g.lambda[j] / d, den += r[j];
-    }
-    for (int j = 0; j < n; ++j) r[j] /= den;
-}
-
 std::shared_ptr<const Eigen::MatrixXd> lobatto_interpolation_at_chebyshev_zeros(int n, double beta, int m) {
     if (m < 1) throw InvalidParameter("m", m, ">= 1");
     const std::shared_ptr<const SineMappedGrid> g = sine_mapped_grid(n, beta);
@@ -208,10 +192,6 @@ std::shared_ptr<const Eigen::MatrixXd> lobatto_transform(const SineMappedGrid& g
                                  [&] { return std::make_shared<const Eigen::MatrixXd>(corrected_transform_of(g)); },
                                  detail::mapped_cache_entries);
 }
-
-namespace {
-
-}  // namespace
 
 namespace {
 // Per (n, beta): the derivative rows' two coarse sizes on their fine grid and the indentation rows' one on theirs; the

@@ -20,9 +20,6 @@ struct SineMappedGrid {
     /// (pi/2) w_j h'(c_j): int phi dxi = sum_j density_weight(j) Phi(x_j) (dxi/sqrt(1 - xi^2) = (pi/2) h' dc)
     double density_weight(int j) const { return 0.5 * M_PI * weight[j] * dh[j]; }
 };
-/// ell_j(t), j < n, the grid's Lagrange basis at t (barycentric), into r; one_minus_t = 1 - t and one_plus_t = 1 + t
-/// given to full relative accuracy (ell_j varies on the node spacing ~5/n^2 near the edges).
-void lobatto_basis_at(const SineMappedGrid& g, double one_minus_t, double one_plus_t, double* r);
 /// n >= 3, beta in [0, 5]; cached (at most detail::mapped_cache_entries grids), thread-safe.
 std::shared_ptr<const SineMappedGrid> sine_mapped_grid(int n, double beta = 0.0);
 

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <tuple>
 
 #include <Eigen/Dense>
 
@@ -18,14 +17,20 @@ namespace {
 // within 3.4e-13 (most within 1e-13, below the kl-sized rounding floor); 0.75 mu moved them by up to 6e-13, 0.5 mu with
 // 32-point panels needed twice the points.
 constexpr int panel_points = 64;           // Gauss–Legendre points per panel: its log weights are exact to degree 63
-constexpr double panel_scales = 0.5;       // a panel's length in x at most, in units of the window's scale mu
+constexpr double panel_scales = 0.5;       // an acos panel is cut into ceil(x-length / (this mu)) equal parts in t
 constexpr double points_per_node = 1.0;    // points per pi in acos(t), per node of the grid
+
+// The panels' Gauss–Legendre rule (gauss_legendre takes a lock; fetched once).
+const QuadratureRule& panel_rule() {
+    static const QuadratureRule& rule = gauss_legendre(panel_points);
+    return rule;
+}
 
 // (i + 1/2) P_i(tau_p) w_p for the panel rule's points p and i < panel_points (cached): the weights of ln|tau - zeta| on
 // [-1, 1] from its moments mu_i = int P_i(tau) ln|tau - zeta| dtau are this matrix times mu (exact for degree < P).
 const Eigen::MatrixXd& log_weight_transform() {
     static const Eigen::MatrixXd T = [] {
-        const QuadratureRule& rule = gauss_legendre(panel_points);
+        const QuadratureRule& rule = panel_rule();
         Eigen::MatrixXd m(panel_points, panel_points);
         for (int p = 0; p < panel_points; ++p) {
             const double tau = rule.node[p];
@@ -47,15 +52,6 @@ const Eigen::MatrixXd& log_weight_transform() {
 void add_log_weights(const QuadratureRule& rule, const std::vector<double>& moment, double log_half, double* omega) {
     const Eigen::VectorXd w = log_weight_transform() * Eigen::Map<const Eigen::VectorXd>(moment.data(), panel_points);
     for (int p = 0; p < panel_points; ++p) omega[p] += w[p] + rule.weight[p] * log_half;
-}
-
-// The moments of ln|tau - zeta| with zeta = +-1 exactly: int P_i(tau) ln|1 -+ tau| dtau = 2 ln 2 - 2 (i = 0),
-// (+-1)^i (-2/(i (i + 1))).
-std::vector<double> endpoint_log_moments(int side, int points) {
-    std::vector<double> m(points);
-    m[0] = 2.0 * std::log(2.0) - 2.0;
-    for (int i = 1; i < points; ++i) m[i] = (side < 0 && i % 2 ? -1.0 : 1.0) * -2.0 / (i * (i + 1.0));
-    return m;
 }
 
 // The distance of x(t) to the edge on `side` (1 - x or 1 + x), to full relative accuracy: 2 sin^2(pi u/4), u = 1 -+ h.
@@ -85,7 +81,8 @@ struct WindowRule {
     // the rest with the Gauss weights: A and the far logarithms where one is near, else ln|x(t) - x(c)| from the edge
     // gaps (no cancellation away from c).
     void add_panel(double lo, double hi) {
-        const QuadratureRule& rule = gauss_legendre(panel_points);
+        if (!(hi > lo)) return;  // nothing to integrate (and ln(half) would be -inf)
+        const QuadratureRule& rule = panel_rule();
         const double half = 0.5 * (hi - lo), mid = 0.5 * (hi + lo), length = hi - lo;
         std::vector<double> w(panel_points, 0.0);
         std::array<char, 3> near{};
@@ -115,14 +112,17 @@ struct WindowRule {
         }
     }
 
-    // [from_t, to_t] (from_t > to_t) in panels uniform in acos(t) at `points` per pi, each cut to at most `dx` in x.
+    // [from_t, to_t] (from_t > to_t) in panels uniform in acos(t) at `points` per pi, each cut into ceil(its x-length /
+    // dx) equal parts in t (the parts' x-lengths differ: near an edge x is flat in t).
     void add_side(double from_t, double to_t, int points, double dx) {
         const double from = std::acos(from_t), to = std::acos(to_t);
         const int panels = static_cast<int>(std::ceil((to - from) / M_PI * points / panel_points));
         double upper = from_t;
         for (int k = 1; k <= panels; ++k) {
             const double lower = k == panels ? to_t : std::cos(from + k * (to - from) / panels);
-            const int parts = static_cast<int>(std::ceil((map.x(upper) - map.x(lower)) / dx));
+            // the x-length from the edge gaps (x(upper) - x(lower) can round to 0 next to an edge)
+            const double length = std::fabs(edge_gap(map, lower, side) - edge_gap(map, upper, side));
+            const int parts = std::max(1, static_cast<int>(std::ceil(length / dx)));
             for (int i = 1; i <= parts; ++i) {
                 const double end = i == parts ? lower : upper - (upper - lower) / (parts - i + 1);
                 add_panel(end, upper);
@@ -163,8 +163,8 @@ void exact_window_log_moments(const SineMappedGrid& g, double c, double reach, d
     const double x = map.x(c);
     const double a = std::max(-1.0, map.c_of_x(std::max(-1.0, x - reach))), b = std::min(1.0, map.c_of_x(std::min(1.0, x + reach)));
     // [a, c] and [c, b] (c a panel end, where ln|t - c| has closed-form moments) in panels uniform in acos(t) (the
-    // Lobatto basis has the density of Chebyshev points) and at most panel_scales * scale long in x (the window's
-    // structure)
+    // Lobatto basis has the density of Chebyshev points), cut by their x-length in units of panel_scales * scale (the
+    // window's structure)
     WindowRule rule(map, c);
     if (b > c) rule.add_side(b, c, points, panel_scales * scale);
     if (c > a) rule.add_side(c, a, points, panel_scales * scale);

@@ -28,7 +28,8 @@ using WindowCoefficient = std::function<void(const std::vector<double>& v, std::
 int exact_window_points(int n);
 /// R (above) for the row at c in the Legendre basis, b_m (m < n) with R_j = sum_m b_m T'_mj (lobatto_transform): [a, b]
 /// in panels of panel_points Gauss–Legendre points, uniform in acos(t) at `points` per pi (the Lobatto basis has the
-/// density of Chebyshev points) and at most panel_scales * scale long in x (scale: the window's, mu); c a panel end.
+/// density of Chebyshev points), each cut into ceil(x-length / (panel_scales scale)) equal parts in t (scale: the
+/// window's, mu); c a panel end.
 /// mirror not null: the mirrored row's (at -c, with H(-v)) too, from the same points.
 void exact_window_log_moments(const SineMappedGrid& g, double c, double reach, double scale, int points,
                                const WindowCoefficient& H, double* moments, double* mirror = nullptr);
