@@ -92,9 +92,9 @@ struct WindowRule {
             near[i] = z > lo - length && z < hi + length;
             if (!near[i]) continue;
             any = true;
-            const std::vector<double> m = z == hi || z == lo ? endpoint_log_moments(z == hi ? 1 : -1, panel_points)
-                                                             : legendre_log_moments((z - mid) / half, panel_points);
-            add_log_weights(rule, m, std::log(half), w.data());
+            // at a panel end (c, or the image of an edge node c = +-1, which is c) zeta is +-1 exactly: closed form there
+            const double zeta = z == hi ? 1.0 : z == lo ? -1.0 : (z - mid) / half;
+            add_log_weights(rule, legendre_log_moments(zeta, panel_points), std::log(half), w.data());
         }
         for (int p = 0; p < panel_points; ++p) {
             const double tp = mid + half * rule.node[p], gap = edge_gap(map, tp, side);
