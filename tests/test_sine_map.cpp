@@ -256,8 +256,9 @@ TEST(SineMap, ExactWindowRowsIntegrateTheWindowedLogInC) {
             for (double c : {0.5, 0.9, 0.999, 1.0 - 1e-6, -0.95}) {
                 const double x = map.x(c), reach = 2.5 * mu;
                 if (!window_meets_edge(x, reach)) continue;
-                std::vector<double> row(n);
-                exact_window_log_row(g, c, reach, mu, exact_window_points(n), h, row.data());
+                std::vector<double> moments(n);
+                exact_window_log_moments(g, c, reach, mu, h, moments.data());
+                const Eigen::RowVectorXd row = Eigen::Map<const Eigen::RowVectorXd>(moments.data(), n) * *lobatto_transform(g);
                 double value = 0.0;
                 for (int j = 0; j < n; ++j) value += row[j] * std::exp(g.c[j]);
                 const Fn G = [&](double t) { return 0.5 * H(map.x(t) - x) * std::exp(t) * map.dh(t); };
@@ -281,8 +282,8 @@ TEST(SineMap, ExactWindowRowsIntegrateTheWindowedLogInC) {
                 for (std::size_t q = 0; q < v.size(); ++q) (*r)[q] = H(-v[q]) * (1.0 - v[q]);
             };
             std::vector<double> own(n), mirrored(n), direct(n);
-            exact_window_log_moments(g, 0.9, 2.5 * mu, mu, exact_window_points(n), uneven, own.data(), mirrored.data());
-            exact_window_log_moments(g, -0.9, 2.5 * mu, mu, exact_window_points(n), uneven, direct.data());
+            exact_window_log_moments(g, 0.9, 2.5 * mu, mu, uneven, own.data(), mirrored.data());
+            exact_window_log_moments(g, -0.9, 2.5 * mu, mu, uneven, direct.data());
             double mirror_error = 0.0, size = 0.0;
             for (int m = 0; m < n; ++m) mirror_error = std::max(mirror_error, std::fabs(mirrored[m] - direct[m])), size = std::max(size, std::fabs(direct[m]));
             EXPECT_LT(mirror_error, 1e-14 * size) << "beta " << beta << " mu " << mu;

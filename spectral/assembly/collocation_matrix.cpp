@@ -342,6 +342,10 @@ void windowed_derivative_row_samples(const KernelTable& kernel, double theta, co
         return;
     }
     if (exact_reach > 0.0 && window_meets_edge(std::cos(theta), exact_reach)) {  // H's part exact in c (add_exact_edge_windows)
+        if (every_term_windowed(kernel.parameters())) {  // no separable E either: no log row to weigh
+            for (int q = 0; q < m; ++q) out.put(m, q, g[q], pair ? gr[q] : 0.0);
+            return;
+        }
         std::fill(H.begin(), H.end(), 0.0);
         if (pair) std::fill(Hr.begin(), Hr.end(), 0.0);
     }
@@ -829,7 +833,7 @@ void add_exact_edge_windows(const KernelTable& kernel, double l, const SineMappe
     Eigen::MatrixXd B = Eigen::MatrixXd::Zero(n, 2 * count);  // columns 2i, 2i + 1: edge row i and its mirror image (Legendre basis)
 #pragma omp parallel for schedule(dynamic, 1) if (count >= 8)  // a pair: some hundred points x n
     for (int i = 0; i < count; ++i)
-        exact_window_log_moments(g, c[edge[i].first], reach, scale, exact_window_points(n), H, B.col(2 * i).data(),
+        exact_window_log_moments(g, c[edge[i].first], reach, scale, H, B.col(2 * i).data(),
                                  edge[i].second >= 0 ? B.col(2 * i + 1).data() : nullptr);
     const Eigen::MatrixXd R = B.transpose() * *lobatto_transform(g);
     for (int i = 0; i < count; ++i) {

@@ -21,20 +21,6 @@ namespace punchkit {
 
 namespace {
 
-// Barycentric weights 1/prod_{i != j} (c_j - c_i), scaled by their largest magnitude (through logarithms: the
-// products over- and underflow for n in the hundreds).
-std::vector<double> barycentric_weights(const std::vector<double>& c) {
-    const int n = static_cast<int>(c.size());
-    std::vector<double> log_w(n);
-    for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i)
-            if (i != j) log_w[j] -= std::log(std::fabs(c[j] - c[i]));
-    const double top = *std::max_element(log_w.begin(), log_w.end());
-    std::vector<double> w(n);
-    for (int j = 0; j < n; ++j) w[j] = ((n - 1 - j) % 2 ? -1.0 : 1.0) * std::exp(log_w[j] - top);
-    return w;
-}
-
 // Newton steps on P'_{m}(c) = 0 in extended precision: the eigenvalues are good to ~1e-15 absolute, which
 // near the edges (spacing ~5/m^2) is up to 3e-11 of the spacing at m = 1024 and spoils the discrete
 // orthogonality the product-integration weights rely on; after this the nodes are correctly rounded.
@@ -58,7 +44,7 @@ double refine_lobatto_node(double c0, int m) {
 // weights 2/(n (n-1) P_{n-1}(c)^2).
 SineMappedGrid lobatto_grid(int n, double beta) {
     SineMappedGrid g{std::vector<double>(n), std::vector<double>(n), std::vector<double>(n), Eigen::MatrixXd(n, n),
-                     EdgeMap{beta}, std::vector<double>(n), {}};
+                     EdgeMap{beta}, std::vector<double>(n)};
     Eigen::MatrixXd J = Eigen::MatrixXd::Zero(n - 2, n - 2);
     for (int k = 1; k < n - 2; ++k) J(k - 1, k) = J(k, k - 1) = std::sqrt(k * (k + 2.0) / ((2.0 * k + 1.0) * (2.0 * k + 3.0)));
     const Eigen::VectorXd inner = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(J, Eigen::EigenvaluesOnly).eigenvalues();
@@ -73,7 +59,6 @@ SineMappedGrid lobatto_grid(int n, double beta) {
         for (int k = 0; k < n; ++k) g.legendre(k, j) = static_cast<double>(p[k]);
         g.weight[j] = static_cast<double>(2.0L / (n * (n - 1.0L) * p[n - 1] * p[n - 1]));
     }
-    g.lambda = barycentric_weights(g.c);
     return g;
 }
 
@@ -90,6 +75,20 @@ std::shared_ptr<const SineMappedGrid> sine_mapped_grid(int n, double beta) {
 }
 
 namespace {
+// Barycentric weights 1/prod_{i != j} (c_j - c_i), scaled by their largest magnitude (through logarithms: the
+// products over- and underflow for n in the hundreds).
+std::vector<double> barycentric_weights(const std::vector<double>& c) {
+    const int n = static_cast<int>(c.size());
+    std::vector<double> log_w(n);
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i)
+            if (i != j) log_w[j] -= std::log(std::fabs(c[j] - c[i]));
+    const double top = *std::max_element(log_w.begin(), log_w.end());
+    std::vector<double> w(n);
+    for (int j = 0; j < n; ++j) w[j] = ((n - 1 - j) % 2 ? -1.0 : 1.0) * std::exp(log_w[j] - top);
+    return w;
+}
+
 // Row q of the interpolation (ell_j(x_q), j < n) into r; edge[0][j] = 1 - c_j, edge[1][j] = 1 + c_j.
 void interpolation_row(const std::vector<double> (&edge)[2], const EdgeMap& map, const std::vector<double>& lambda, int m,
                        int q, double* r) {
@@ -128,7 +127,7 @@ void interpolation_row(const std::vector<double> (&edge)[2], const EdgeMap& map,
 // cost more than the divisions.
 Eigen::MatrixXd interpolation_at_chebyshev_zeros(const SineMappedGrid& g, int m) {
     const int n = static_cast<int>(g.c.size());
-    const std::vector<double>& lambda = g.lambda;
+    const std::vector<double> lambda = barycentric_weights(g.c);
     std::vector<double> edge[2] = {std::vector<double>(n), std::vector<double>(n)};
     for (int j = 0; j < n; ++j) edge[0][j] = 1.0 - g.c[j], edge[1][j] = 1.0 + g.c[j];
     constexpr int block = 128;

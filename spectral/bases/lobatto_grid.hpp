@@ -16,7 +16,6 @@ struct SineMappedGrid {
     Eigen::MatrixXd legendre;  ///< P_m(c_j), m, j = 0..n-1
     EdgeMap map;
     std::vector<double> dh;    ///< h'(c_j)
-    std::vector<double> lambda;  ///< barycentric weights 1/prod_{i != j} (c_j - c_i), scaled by their largest magnitude
     /// (pi/2) w_j h'(c_j): int phi dxi = sum_j density_weight(j) Phi(x_j) (dxi/sqrt(1 - xi^2) = (pi/2) h' dc)
     double density_weight(int j) const { return 0.5 * M_PI * weight[j] * dh[j]; }
 };

@@ -154,12 +154,10 @@ void legendre_sums(const std::vector<double>& t, const std::vector<double>& f, c
 }
 }  // namespace
 
-int exact_window_points(int n) { return static_cast<int>(points_per_node * n); }
-
-void exact_window_log_moments(const SineMappedGrid& g, double c, double reach, double scale, int points,
-                               const WindowCoefficient& H, double* moments, double* mirror) {
+void exact_window_log_moments(const SineMappedGrid& g, double c, double reach, double scale, const WindowCoefficient& H,
+                               double* moments, double* mirror) {
     const EdgeMap& map = g.map;
-    const int n = static_cast<int>(g.c.size());
+    const int n = static_cast<int>(g.c.size()), points = static_cast<int>(points_per_node * n);
     const double x = map.x(c);
     const double a = std::max(-1.0, map.c_of_x(std::max(-1.0, x - reach))), b = std::min(1.0, map.c_of_x(std::min(1.0, x + reach)));
     // [a, c] and [c, b] (c a panel end, where ln|t - c| has closed-form moments) in panels uniform in acos(t) (the
@@ -178,15 +176,6 @@ void exact_window_log_moments(const SineMappedGrid& g, double c, double reach, d
         if (mirror) fr[q] = weight * hr[q];
     }
     legendre_sums(rule.t, f, mirror ? &fr : nullptr, n, moments, mirror);
-}
-
-void exact_window_log_row(const SineMappedGrid& g, double c, double reach, double scale, int points, const WindowCoefficient& H,
-                          double* row) {
-    const int n = static_cast<int>(g.c.size());
-    std::vector<double> b(n);
-    exact_window_log_moments(g, c, reach, scale, points, H, b.data(), nullptr);
-    const Eigen::RowVectorXd r = Eigen::Map<const Eigen::RowVectorXd>(b.data(), n) * *lobatto_transform(g);
-    std::copy_n(r.data(), n, row);
 }
 
 }  // namespace punchkit

@@ -24,17 +24,12 @@ namespace punchkit {
 inline bool window_meets_edge(double x, double reach) { return x + reach >= 1.0 || x - reach <= -1.0; }
 /// H(v) at the points v into h, and H(-v) into *reflected when it is not null (sized as v on return).
 using WindowCoefficient = std::function<void(const std::vector<double>& v, std::vector<double>& h, std::vector<double>* reflected)>;
-/// The rule's points per pi in acos(t) for a grid of n nodes.
-int exact_window_points(int n);
 /// R (above) for the row at c in the Legendre basis, b_m (m < n) with R_j = sum_m b_m T'_mj (lobatto_transform): [a, b]
-/// in panels of panel_points Gauss–Legendre points, uniform in acos(t) at `points` per pi (the Lobatto basis has the
-/// density of Chebyshev points), each cut into ceil(x-length / (panel_scales scale)) equal parts in t (scale: the
-/// window's, mu); c a panel end.
+/// in panels of panel_points Gauss–Legendre points, uniform in acos(t) at points_per_node n per pi (the Lobatto basis
+/// has the density of Chebyshev points), each cut into ceil(x-length / (panel_scales scale)) equal parts in t (scale:
+/// the window's, mu); c a panel end.
 /// mirror not null: the mirrored row's (at -c, with H(-v)) too, from the same points.
-void exact_window_log_moments(const SineMappedGrid& g, double c, double reach, double scale, int points,
-                               const WindowCoefficient& H, double* moments, double* mirror = nullptr);
-/// R_j (above) for the row at c into row[0 .. n-1].
-void exact_window_log_row(const SineMappedGrid& g, double c, double reach, double scale, int points, const WindowCoefficient& H,
-                          double* row);
+void exact_window_log_moments(const SineMappedGrid& g, double c, double reach, double scale, const WindowCoefficient& H,
+                               double* moments, double* mirror = nullptr);
 
 }  // namespace punchkit
