@@ -58,6 +58,7 @@ add_library(punchkit
   spectral/kernel/kernel_table.cpp
   spectral/kernel/kernel_spectrum.cpp
   spectral/bases/gauss_rules.cpp
+  spectral/bases/centrosymmetric_matrix.cpp
   spectral/bases/chebyshev.cpp
   spectral/bases/edge_map.cpp
   spectral/bases/legendre.cpp

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "punchkit/errors.hpp"
+#include "spectral/bases/centrosymmetric_matrix.hpp"
 #include "spectral/bases/chebyshev.hpp"
 #include "spectral/bases/legendre.hpp"
 #include "spectral/detail/gsl_calls.hpp"
@@ -225,10 +226,39 @@ TEST(SineMap, UpsampledLobattoInterpolationIsTheProductOfItsFactors) {
             e[j] = 0.0;
         }
         const Eigen::MatrixXd expected = U.transpose() * I;
-        const Eigen::MatrixXd& P = *upsampled_lobatto_interpolation(n, beta, m, coarse);
+        const Eigen::MatrixXd P = upsampled_lobatto_interpolation(n, beta, m, coarse)->unfolded();
         EXPECT_LT((P - expected).cwiseAbs().maxCoeff(), 1e-13 * expected.cwiseAbs().maxCoeff()) << n << " " << m;
     }
     EXPECT_THROW(upsampled_lobatto_interpolation(16, 0.0, 64, 65), InvalidParameter);
+}
+
+TEST(CentrosymmetricMatrix, FoldedProductIsThePlainProduct) {
+    // X^T P by the even-odd halves against Eigen's plain product of the unfolded matrix, for even and odd sizes (middle
+    // rows and columns), a = 1 (no odd part), by dgemm and by Eigen; the upsampled Lobatto interpolation's left half
+    // against its unfolded right half (the symmetry the folding assumes, checked on the explicit product above).
+    for (auto [a, n] : {std::pair{8, 6}, std::pair{7, 6}, std::pair{8, 5}, std::pair{7, 5}, std::pair{1, 3}, std::pair{300, 255}}) {
+        const Eigen::MatrixXd R = Eigen::MatrixXd::Random(a, n);
+        const Eigen::MatrixXd P = 0.5 * (R + R.colwise().reverse().rowwise().reverse());  // P(a-1-q, n-1-j) = P(q, j)
+        const CentrosymmetricMatrix F(P.leftCols((n + 1) / 2), n);
+        EXPECT_LT((F.unfolded() - P).cwiseAbs().maxCoeff(), 1e-15) << a << " " << n;
+        const Eigen::MatrixXd X = Eigen::MatrixXd::Random(a, 21);
+        const Eigen::MatrixXd expected = 0.75 * X.transpose() * P;
+        for (bool blas : {false, true}) {
+            Eigen::MatrixXd out(23, n);
+            out.setConstant(7.0);
+            product_transposed(0.75, X, F, out.middleRows(1, 21), blas);
+            EXPECT_LT((out.middleRows(1, 21) - expected).cwiseAbs().maxCoeff(), 1e-13 * expected.cwiseAbs().maxCoeff())
+                << a << " " << n << " " << blas;
+            EXPECT_EQ(out(0, 0), 7.0);  // outside the block: untouched
+            EXPECT_EQ(out(22, n - 1), 7.0);
+        }
+    }
+    const Eigen::MatrixXd U = upsampled_lobatto_interpolation(64, 1.5, 1024, 400)->unfolded();
+    ChebyshevUpsampling up(400, 1024);
+    const Eigen::MatrixXd I = *lobatto_interpolation_at_chebyshev_zeros(64, 1.5, 1024);
+    Eigen::VectorXd column(400);
+    up.apply_transpose(I.col(50).data(), column.data());  // column 50 of U^T I: in the right half, from the left's
+    EXPECT_LT((U.col(50) - column).cwiseAbs().maxCoeff(), 1e-14 * column.cwiseAbs().maxCoeff());
 }
 
 TEST(SineMap, ExactWindowRowsIntegrateTheWindowedLogInC) {

@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <string>
 #include <tuple>
+#include <type_traits>
 
 #include "spectral/bases/chebyshev.hpp"
 #include "spectral/detail/fast_dct.hpp"
@@ -619,17 +620,23 @@ bool parallel_product(Eigen::Index rows, Eigen::Index inner, Eigen::Index cols) 
            static_cast<double>(rows) * static_cast<double>(inner) * static_cast<double>(cols) >= detail::parallel_min_multiply_adds;
 }
 
-// A = alpha X^T Y (column k of X: row k's samples) in fixed blocks of 128 rows, each a single-threaded product: the
-// result does not depend on the thread count (one multi-threaded product differed at rounding level between 1 and 2
-// threads, measured). 128 rows: each call packs all of Y (32 MB at 16384 x 256).
-Eigen::MatrixXd blocked_product_transposed(double alpha, const Eigen::MatrixXd& X, const Eigen::MatrixXd& Y, bool blas) {
+// A = alpha X^T Y (column k of X: row k's samples; Y a matrix or a CentrosymmetricMatrix) in fixed blocks of 128 rows,
+// each a single-threaded product: the result does not depend on the thread count (one multi-threaded product differed
+// at rounding level between 1 and 2 threads, measured). 128 rows: each call packs all of Y (32 MB at 16384 x 256).
+template <class Y>
+Eigen::MatrixXd blocked_product_transposed(double alpha, const Eigen::MatrixXd& X, const Y& y, bool blas) {
     constexpr int block = 128;
+    constexpr bool folded = std::is_same_v<Y, CentrosymmetricMatrix>;
     const int rows = static_cast<int>(X.cols());
-    Eigen::MatrixXd A(rows, Y.cols());
-#pragma omp parallel for schedule(dynamic, 1) if (parallel_product(rows, Y.rows(), Y.cols()))
+    const Eigen::Index inner = X.rows(), cols = y.cols();
+    Eigen::MatrixXd A(rows, cols);
+#pragma omp parallel for schedule(dynamic, 1) if (parallel_product(rows, inner, folded ? cols / 2 : cols))
     for (int k0 = 0; k0 < rows; k0 += block) {
         const int b = std::min(block, rows - k0);
-        detail::product_transposed(alpha, X.middleCols(k0, b), Y, A.middleRows(k0, b), blas);
+        if constexpr (folded)
+            product_transposed(alpha, X.middleCols(k0, b), y, A.middleRows(k0, b), blas);
+        else
+            detail::product_transposed(alpha, X.middleCols(k0, b), y, A.middleRows(k0, b), blas);
     }
     return A;
 }
@@ -761,7 +768,7 @@ double* grown(std::vector<double>& v, std::size_t size) {
 // (1/m)[S^T P + W^T I] in blocks of rows (each single-threaded: the result does not depend on the thread count). The
 // smooth part as blocked_product_transposed (with 16 rows a call, the packing of P had cost 1/3 of the product), the
 // window's in blocks of 16 over the union of the block's windows (zeros between).
-Eigen::MatrixXd split_rows_product(SplitRows& s, const Eigen::MatrixXd& P, const Eigen::MatrixXd& I, bool blas) {
+Eigen::MatrixXd split_rows_product(SplitRows& s, const CentrosymmetricMatrix& P, const Eigen::MatrixXd& I, bool blas) {
     const int rows = static_cast<int>(s.smooth.cols()), m = static_cast<int>(I.rows());
     constexpr int block = 16;
     Eigen::MatrixXd A = blocked_product_transposed(1.0 / m, s.smooth, P, blas);

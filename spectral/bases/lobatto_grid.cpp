@@ -195,28 +195,29 @@ std::shared_ptr<const Eigen::MatrixXd> lobatto_transform(const SineMappedGrid& g
 namespace {
 // Per (n, beta): the derivative rows' two coarse sizes on their fine grid and the indentation rows' one on theirs; the
 // estimate and --tol solve several n (six in a --tol run to 256): 8 entries had cleared the cache every solve. Each
-// entry is coarse x n doubles (5 MB at coarse = 2560, n = 256).
+// entry is coarse x n / 2 doubles (2.6 MB at coarse = 2560, n = 256).
 constexpr std::size_t upsampled_cache_entries = 32;
 }  // namespace
 
-std::shared_ptr<const Eigen::MatrixXd> upsampled_lobatto_interpolation(int n, double beta, int m, int coarse) {
+std::shared_ptr<const CentrosymmetricMatrix> upsampled_lobatto_interpolation(int n, double beta, int m, int coarse) {
     if (coarse < 1 || coarse > m) throw InvalidParameter("coarse", coarse, "in [1, m]");
     const std::shared_ptr<const Eigen::MatrixXd> I = lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
-    static std::map<std::tuple<int, double, int, int>, std::shared_ptr<const Eigen::MatrixXd>> cache;
+    static std::map<std::tuple<int, double, int, int>, std::shared_ptr<const CentrosymmetricMatrix>> cache;
     static std::mutex mutex;
     return detail::shared_cached(cache, mutex, std::make_tuple(n, beta, m, coarse), [&] {
-        auto P = std::make_shared<Eigen::MatrixXd>(coarse, n);
-        detail::advise_huge_pages(P->data(), P->size());
+        const int half = (n + 1) / 2;  // the left half's columns (CentrosymmetricMatrix)
+        Eigen::MatrixXd P(coarse, half);
+        detail::advise_huge_pages(P.data(), P.size());
         const bool parallel = n >= detail::parallel_min_build_n;
         std::vector<std::unique_ptr<ChebyshevUpsampling>> u(parallel ? omp_get_max_threads() : 1);
         for (auto& x : u) {  // per thread (their buffers), planned here: a failed plan throws outside the parallel region
             x = std::make_unique<ChebyshevUpsampling>(coarse, m);
-            double* scratch = P->col(0).data();
+            double* scratch = P.col(0).data();
             x->apply_transpose(I->col(0).data(), scratch);  // plans the transposed transforms too
         }
 #pragma omp parallel for schedule(static) if (parallel)
-        for (int j = 0; j < n; ++j) u[omp_get_thread_num()]->apply_transpose(I->col(j).data(), P->col(j).data());
-        return std::shared_ptr<const Eigen::MatrixXd>(std::move(P));
+        for (int j = 0; j < half; ++j) u[omp_get_thread_num()]->apply_transpose(I->col(j).data(), P.col(j).data());
+        return std::make_shared<const CentrosymmetricMatrix>(P, n);
     }, upsampled_cache_entries);
 }
 

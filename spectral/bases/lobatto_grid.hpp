@@ -5,6 +5,7 @@
 #include <memory>
 #include <vector>
 
+#include "spectral/bases/centrosymmetric_matrix.hpp"
 #include "spectral/bases/edge_map.hpp"
 
 namespace punchkit {
@@ -29,8 +30,10 @@ std::shared_ptr<const Eigen::MatrixXd> lobatto_interpolation_at_chebyshev_zeros(
 /// U^T I for I = lobatto_interpolation_at_chebyshev_zeros(n, beta, m) and U the upsampling from the zeros of T_coarse to
 /// those of T_m (ChebyshevUpsampling): the coarse x n matrix that takes samples s at the coarse zeros, carried to the
 /// fine zeros by their interpolant, to the fine rule's weights on the nodal values: (U s)^T I = s^T (U^T I). Built by
-/// the transposed upsampling of I's columns (two FFTs per column); cached per (n, beta, m, coarse) like I.
-std::shared_ptr<const Eigen::MatrixXd> upsampled_lobatto_interpolation(int n, double beta, int m, int coarse);
+/// the transposed upsampling of I's columns (two FFTs per column). Both grids are symmetric about 0, so it is
+/// centrosymmetric: built from its left half and kept folded (half the memory, and half the multiply-adds in
+/// product_transposed). Cached per (n, beta, m, coarse) like I.
+std::shared_ptr<const CentrosymmetricMatrix> upsampled_lobatto_interpolation(int n, double beta, int m, int coarse);
 /// The Lobatto transform T' (a_m = sum_j T'_mj f_j, the Legendre coefficients of the interpolant of nodal values f), corrected
 /// for the rounded nodes to be the interpolation's inverse to rounding; depends on n only, cached, thread-safe.
 std::shared_ptr<const Eigen::MatrixXd> lobatto_transform(const SineMappedGrid& g);

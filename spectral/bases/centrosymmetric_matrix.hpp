@@ -1,0 +1,36 @@
+#pragma once
+/// \file centrosymmetric_matrix.hpp
+/// Products with a centrosymmetric matrix at half the multiply-adds (the even-odd decomposition).
+#include <Eigen/Core>
+
+#include "spectral/detail/openblas.hpp"
+
+namespace punchkit {
+
+/// An a x n matrix P with P(a-1-q, n-1-j) = P(q, j), as an interpolation between two grids symmetric about 0 is.
+/// It is stored folded. For q < a/2 and j < n/2 (rounded up where a middle row or column belongs):
+///   even(q, j) = (P(q, j) + P(a-1-q, j))/2 (the middle row, a odd: P(q, j)),
+///   odd(q, j) = (P(q, j) - P(a-1-q, j))/2.
+/// Then s^T P = e + o at column j and e - o at column n-1-j, with e = s_+^T even, o = s_-^T odd,
+/// s_+(q) = s_q + s_{a-1-q} (the middle sample once) and s_-(q) = s_q - s_{a-1-q}.
+/// The two products take (a/2)(n/2) multiply-adds each, half of s^T P.
+struct CentrosymmetricMatrix {
+    Eigen::MatrixXd even, odd;  // ceil(a/2) x ceil(n/2), floor(a/2) x floor(n/2)
+
+    /// P from its left half (the a x ceil(n/2) columns j < n/2, rounded up; more columns are ignored) and its n.
+    CentrosymmetricMatrix(const Eigen::MatrixXd& left, Eigen::Index n);
+    Eigen::Index rows() const { return rows_; }
+    Eigen::Index cols() const { return cols_; }
+    /// The a x n matrix it stands for.
+    Eigen::MatrixXd unfolded() const;
+
+private:
+    Eigen::Index rows_, cols_;
+};
+
+/// out = alpha X^T P for the a x r block X, into the r x n block out, on the calling thread (dgemm when use_blas, as
+/// detail::product_transposed). It agrees with the unfolded product to rounding.
+void product_transposed(double alpha, detail::ConstBlock X, const CentrosymmetricMatrix& P,
+                        Eigen::Ref<Eigen::MatrixXd, 0, Eigen::OuterStride<>> out, bool use_blas);
+
+}  // namespace punchkit
