@@ -523,16 +523,16 @@ int kernel_sample_size(int n, const LayerParameters& p, double l, int m, double 
 // Whether the parabolic punch's rows keep the flat rows' (kl/30)^2 samples (derivative_rows_kl_noise_eps_max).
 bool parabolic_rows_kl_noise(const LayerParameters& p) { return p.eps < derivative_rows_kl_noise_eps_max; }
 
-// The split derivative rows' samples at the point x (full: mapped_derivative_sample_size, the zone's middle): the
-// window's edge (|v| ~ 1.5 ... 2.2 mu) needs the density of mapped_derivative_points_per_mu/mu zeros of T_a in the
-// middle; towards the edges the zeros are denser by 1/sqrt(1 - x^2), so a row whose window (|v| <=
-// split_row_margin_per_mu mu) lies where that fraction f = sqrt(1 - y^2), y = max(0, |x| - margin), needs at most
-// half of them takes full/2. The other requirements are global (kernel_sample_size with f).
-int split_derivative_row_sample_size(int n, const LayerParameters& p, int m, int full, double x) {
+// The split derivative rows' samples at the point x: the window's edge (|v| ~ 1.5 ... 2.2 mu) needs the density of
+// mapped_derivative_points_per_mu/mu zeros of T_a in the middle (mapped_derivative_sample_size); towards the edges the
+// zeros are denser by 1/sqrt(1 - x^2), so a row whose window (|v| <= split_row_margin_per_mu mu) lies where that
+// fraction is f = sqrt(1 - y^2), y = max(0, |x| - margin), needs f times as many, rounded up to a quarter octave (the
+// other requirements are global: kernel_sample_size with f). Quarter octaves, not only full and full/2: 5 ms less at
+// mu = 0.03, N = 256 (53 -> 48 ms, the audit's errors and flags unchanged), for ~30 ms more set-up in a --tol run.
+int split_derivative_row_sample_size(int n, const LayerParameters& p, int m, double x) {
     const double y = std::max(0.0, std::fabs(x) - split_row_margin_per_mu * p.smallest_mu());
     const double f = std::sqrt(std::max(0.0, 1.0 - y * y));
-    const int local = kernel_sample_size(n, p, 1.0, m, mapped_derivative_points_per_mu, parabolic_rows_kl_noise(p), f);
-    return local <= full / 2 ? full / 2 : full;
+    return kernel_sample_size(n, p, 1.0, m, mapped_derivative_points_per_mu, parabolic_rows_kl_noise(p), f);
 }
 }  // namespace
 
@@ -842,7 +842,8 @@ void add_exact_edge_windows(const KernelTable& kernel, double l, const SineMappe
     for (int i = 0; i < count; ++i)
         exact_window_log_moments(g, c[edge[i].first], reach, scale, H, B.col(2 * i).data(),
                                  edge[i].second >= 0 ? B.col(2 * i + 1).data() : nullptr);
-    const Eigen::MatrixXd R = B.transpose() * *lobatto_transform(g);
+    Eigen::MatrixXd R(2 * count, n);
+    detail::product_transposed(1.0, B, *lobatto_transform(g), R, 2.0 * count * n * n >= blas_min_product);
     for (int i = 0; i < count; ++i) {
         A.row(edge[i].first) += R.row(2 * i);
         if (edge[i].second >= 0) A.row(edge[i].second) += R.row(2 * i + 1);
@@ -1014,7 +1015,7 @@ Eigen::MatrixXd windowed_sine_mapped_derivative_matrix(const KernelTable& kernel
     const double reach = window_reach(kernel.parameters(), 1.0, 2.5);
     Eigen::MatrixXd D;
     if (coarse < m && reach > 0) {  // SplitRows
-        const auto coarse_at = [&](double x) { return split_derivative_row_sample_size(n, kernel.parameters(), m, coarse, x); };
+        const auto coarse_at = [&](double x) { return split_derivative_row_sample_size(n, kernel.parameters(), m, x); };
         D = -split_rows_on_mapped_nodes<true>(kernel, 1.0, *grid, *I, coarse_at, reach, rows->c,
                                               derivative_rows_exact_edges(kernel.parameters()));
     } else {

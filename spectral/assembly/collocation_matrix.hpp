@@ -96,7 +96,8 @@ inline constexpr double mapped_derivative_points_per_mu = 144.0;
 inline constexpr double derivative_rows_kl_noise_eps_max = 0.25;
 /// The split derivative rows (every term windowed, the kernel sampled coarsely) take their scale-mu samples by the
 /// density the Chebyshev zeros have within split_row_margin_per_mu mu of the row's point (the window's edge is at
-/// |v| ~ 1.5 mu ... 2.2 mu): a row near the zone's edges samples half (split_derivative_row_sample_size in collocation_matrix.cpp).
+/// |v| ~ 1.5 mu ... 2.2 mu): a row nearer the zone's edges samples fewer, by that density in quarter octaves
+/// (split_derivative_row_sample_size in collocation_matrix.cpp).
 inline constexpr double split_row_margin_per_mu = 3.0;
 int mapped_derivative_sample_size(int n, const LayerParameters& p, int m);
 /// The sine-mapped derivative rows whose window meets an edge of the contact take its log part exact in c

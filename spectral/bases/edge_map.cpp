@@ -12,28 +12,28 @@ double sinc(double u) { return u == 0.0 ? 1.0 : std::sin(u) / u; }
 
 }  // namespace
 
-double EdgeMap::h(double c) const { return beta == 0.0 ? c : std::tanh(beta * c) / std::tanh(beta); }
+double EdgeMap::h(double c) const { return beta == 0.0 ? c : std::tanh(beta * c) / tanh_beta_; }
 
 double EdgeMap::dh(double c) const {
     if (beta == 0.0) return 1.0;
     const double ch = std::cosh(beta * c);
-    return beta / (std::tanh(beta) * ch * ch);
+    return beta / (tanh_beta_ * ch * ch);
 }
 
 double EdgeMap::one_minus_h(double c) const {  // (tanh b - tanh bc)/tanh b = sinh(b(1-c))/(sinh b cosh bc)
-    return beta == 0.0 ? 1.0 - c : std::sinh(beta * (1.0 - c)) / (std::sinh(beta) * std::cosh(beta * c));
+    return beta == 0.0 ? 1.0 - c : std::sinh(beta * (1.0 - c)) / (sinh_beta_ * std::cosh(beta * c));
 }
 
 double EdgeMap::one_plus_h(double c) const { return one_minus_h(-c); }  // h is odd
 
 double EdgeMap::c_of_h(double y) const {
     y = std::clamp(y, -1.0, 1.0);
-    return beta == 0.0 ? y : std::clamp(std::atanh(y * std::tanh(beta)) / beta, -1.0, 1.0);
+    return beta == 0.0 ? y : std::clamp(std::atanh(y * tanh_beta_) / beta, -1.0, 1.0);
 }
 double EdgeMap::one_minus_c(double u) const {
     if (beta == 0.0) return u;
     // atanh(T) - atanh((1 - u) T) = atanh(u T/(1 - (1 - u) T^2)), 1 - (1 - u) T^2 = sech^2 beta + u T^2
-    const double T = std::tanh(beta), sech = 1.0 / std::cosh(beta);
+    const double T = tanh_beta_, sech = 1.0 / cosh_beta_;
     return std::atanh(u * T / (sech * sech + u * T * T)) / beta;
 }
 double EdgeMap::c_of_x(double x) const { return c_of_h(std::asin(x) * M_2_PI); }
@@ -43,14 +43,14 @@ double EdgeMap::image(double c, int side) const {
     const double beyond = 1.0 + (side > 0 ? one_minus_h(c) : one_plus_h(c));
     if (beta == 0.0) return side * beyond;
     if (beyond == 1.0) return side;  // the edge node is its own image (exactly: atanh(tanh b)/b may miss 1 by an ulp)
-    const double y = beyond * std::tanh(beta);
+    const double y = beyond * tanh_beta_;
     if (!(y < std::tanh(3.0 * beta))) return std::nan("");
     return side * std::max(1.0, std::atanh(y) / beta);
 }
 
 double EdgeMap::log_divided_difference(double a, double b) const {
     if (beta == 0.0) return 0.0;  // (tanh ba - tanh bb) = sinh(b(a - b))/(cosh ba cosh bb)
-    return std::log(beta * sinhc(beta * (b - a)) / (std::tanh(beta) * std::cosh(beta * a) * std::cosh(beta * b)));
+    return std::log(beta * sinhc(beta * (b - a)) / (tanh_beta_ * std::cosh(beta * a) * std::cosh(beta * b)));
 }
 
 double sine_map_log_remainder(const EdgeMap& map, double c, double cp, const std::array<double, 2>& images) {

@@ -23,6 +23,9 @@ namespace punchkit {
 /// -2 - c). When c+* is complex or beyond 3 (beta > 0, c away from the edge) that image is at least
 /// pi/(2 beta) off the real axis or 2 off the interval, and stays in the analytic A.
 struct EdgeMap {
+    EdgeMap() = default;
+    /// beta >= 0; tanh(beta), sinh(beta) and cosh(beta) are kept (every map function takes some of them).
+    explicit EdgeMap(double b) : beta(b), tanh_beta_(std::tanh(b)), sinh_beta_(std::sinh(b)), cosh_beta_(std::cosh(b)) {}
     double beta = 0;
     double h(double c) const;
     double dh(double c) const;           ///< h'(c)
@@ -36,6 +39,9 @@ struct EdgeMap {
     double image(double c, int side) const;
     /// ln|(h(b) - h(a))/(b - a)| (ln h'(a) at b = a): analytic, the divided difference never vanishes.
     double log_divided_difference(double a, double b) const;
+
+private:
+    double tanh_beta_ = 0, sinh_beta_ = 0, cosh_beta_ = 1;
 };
 
 /// A(c, c') of the split above (the analytic part of ln|x(c') - x(c)|).
