@@ -83,6 +83,7 @@ add_library(punchkit
   solvers/src/root_finding.cpp
   solvers/src/unilateral_flat_punch.cpp
   solvers/src/dense_lu.cpp
+  solvers/src/least_squares.cpp
   solvers/src/gmres.cpp
 )
 add_library(punchkit::punchkit ALIAS punchkit)

@@ -20,6 +20,7 @@
 #include "punchkit/memory.hpp"
 #include "punchkit/parabolic_punch.hpp"
 #include "punchkit/threading.hpp"
+#include "solvers/src/least_squares.hpp"
 #include "spectral/detail/openblas.hpp"
 #include "spectral/kernel/closed_forms.hpp"
 
@@ -93,6 +94,30 @@ TEST(ProcessState, FineGridProductsLeaveTheThreadCountsAsFound) {
         EXPECT_LT((into.middleRows(4, r) - sum).cwiseAbs().maxCoeff(), 1e-11 * sum.cwiseAbs().maxCoeff()) << use_blas;
         EXPECT_EQ(into.row(0), Eigen::MatrixXd::Ones(1, c)) << use_blas;  // outside the block: untouched
     }
+}
+
+TEST(ProcessState, LeastSquaresSolveIsTheMinimizerAndLeavesTheThreadCount) {
+    // x minimizes ||A x - b|| iff the residual is orthogonal to A's columns: A^T (A x - b) = 0 (checked relative to
+    // ||A||^2 ||x||, the rounding of the products), by dgels (rows >= least_squares_lapack_min_rows) and by Eigen (fewer
+    // rows); the host's OpenMP count as before. A zero column: dgels cannot solve it and says so (NaN).
+    omp_set_num_threads(2);
+    for (int rows : {383, 100}) {
+        const int cols = rows * 4 / 5;
+        const Eigen::MatrixXd A = Eigen::MatrixXd::Random(rows, cols);
+        const Eigen::VectorXd b = Eigen::VectorXd::Random(rows);
+        const Eigen::VectorXd x = detail::least_squares_solve(A, b);
+        ASSERT_EQ(x.size(), cols);
+        const double scale = A.squaredNorm() * x.norm();
+        EXPECT_LT((A.transpose() * (A * x - b)).norm(), 1e-13 * scale) << rows;
+        EXPECT_GT((A * x - b).norm(), 0.1 * b.norm()) << rows;  // overdetermined: not an interpolation
+        EXPECT_EQ(omp_get_max_threads(), 2);
+    }
+    if (detail::openblas() && detail::openblas()->gels) {
+        Eigen::MatrixXd A = Eigen::MatrixXd::Random(200, 150);
+        A.col(7).setZero();
+        EXPECT_FALSE(detail::least_squares_solve(A, Eigen::VectorXd::Random(200)).allFinite());
+    }
+    EXPECT_THROW(detail::least_squares_solve(Eigen::MatrixXd::Random(10, 20), Eigen::VectorXd::Random(10)), std::invalid_argument);
 }
 
 TEST(ProcessState, WorkSizedParallelRegionsGiveTheSameBitsOnOneAndTwoThreads) {

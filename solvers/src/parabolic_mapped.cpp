@@ -1,9 +1,10 @@
-#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "punchkit/errors.hpp"
+#include "solvers/src/least_squares.hpp"
 #include "solvers/src/parabolic_schemes.hpp"
 #include "solvers/src/scheme_policy.hpp"
 #include "spectral/assembly/collocation_matrix.hpp"
@@ -14,7 +15,7 @@ namespace punchkit {
 
 // Sine-mapped scheme: the x-derivative of (1/pi) int phi K dxi = g0 + gamma x - x^2/2 at m = ceil(1.5 (n - 1))
 // (1.25 above n = 224: sine_mapped_collocation_points) Gauss–Legendre points in c (sine_mapped_derivative_matrix),
-// solved in the least-squares sense (pivoted Householder QR) for the unknowns Phi(x_j) at the interior Gauss–Lobatto
+// solved in the least-squares sense (Householder QR: least_squares_solve) for the unknowns Phi(x_j) at the interior Gauss–Lobatto
 // nodes (Phi(+-1) = 0, eq 4.9) and gamma; g0 from the undifferentiated equation, averaged over (every stride-th of)
 // the nodes with the weight of int phi (no edge values involved).
 // Square collocation (m = n - 1) stalls at 1.6e-10 at n = 128, kl/mu = 1e4; the oversampled system reaches
@@ -32,7 +33,7 @@ ParabolicPunchSolution solve_parabolic_mapped(const KernelTable& kernel, int n, 
     A.col(n - 2).setConstant(-1.0);  // gamma
     Eigen::VectorXd rhs(m);
     for (int k = 0; k < m; ++k) rhs(k) = -rows->x[k];
-    const Eigen::VectorXd u = Eigen::ColPivHouseholderQR<Eigen::MatrixXd>(A).solve(rhs);
+    const Eigen::VectorXd u = detail::least_squares_solve(std::move(A), rhs);
     if (!u.allFinite()) throw NumericalFailure("parabolic punch: the collocation system is singular");
     Eigen::VectorXd phi = Eigen::VectorXd::Zero(n);
     phi.segment(1, n - 2) = u.head(n - 2);

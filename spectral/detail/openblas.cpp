@@ -24,6 +24,7 @@ const OpenBlas* openblas() {
         f.getrf = reinterpret_cast<decltype(f.getrf)>(dlsym(h, "dgetrf_"));
         f.getrs = reinterpret_cast<decltype(f.getrs)>(dlsym(h, "dgetrs_"));
         f.gecon = reinterpret_cast<decltype(f.gecon)>(dlsym(h, "dgecon_"));
+        f.gels = reinterpret_cast<decltype(f.gels)>(dlsym(h, "dgels_"));
         if (!f.gemm || !f.getrf || !f.getrs || !f.gecon) return std::nullopt;  // the handle stays open: harmless
         return f;
     }();

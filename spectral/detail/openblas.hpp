@@ -1,5 +1,5 @@
 #pragma once
-// Private: OpenBLAS (BLAS dgemm, LAPACK dgetrf/dgetrs/dgecon), loaded at run time on first use (dlopen: loading it
+// Private: OpenBLAS (BLAS dgemm, LAPACK dgetrf/dgetrs/dgecon/dgels), loaded at run time on first use (dlopen: loading it
 // costs ~7 ms of CPU, which a process that only solves small systems, or runs `punchkit kernel`, should not pay).
 // Configured by cmake/dense_lu.cmake; without it (or when it cannot be loaded) openblas() is nullptr and the callers
 // use Eigen. Fortran symbols: character arguments carry their hidden lengths (gfortran convention).
@@ -19,6 +19,8 @@ struct OpenBlas {
                   double* b, const int* ldb, int* info, std::size_t trans_len) = nullptr;
     void (*gecon)(const char* norm, const int* n, const double* a, const int* lda, const double* anorm, double* rcond,
                   double* work, int* iwork, int* info, std::size_t norm_len) = nullptr;
+    void (*gels)(const char* trans, const int* m, const int* n, const int* nrhs, double* a, const int* lda, double* b,
+                 const int* ldb, double* work, const int* lwork, int* info, std::size_t trans_len) = nullptr;  // optional
 };
 
 /// Loaded once (thread-safe); nullptr when not configured or not loadable.
