@@ -14,14 +14,12 @@ double sinc(double u) { return u == 0.0 ? 1.0 : std::sin(u) / u; }
 
 double EdgeMap::h(double c) const { return beta == 0.0 ? c : std::tanh(beta * c) / tanh_beta_; }
 
-double EdgeMap::dh(double c) const {
-    if (beta == 0.0) return 1.0;
-    const double ch = std::cosh(beta * c);
-    return beta / (tanh_beta_ * ch * ch);
-}
+double EdgeMap::dh(double c) const { return beta == 0.0 ? 1.0 : dh_of(std::cosh(beta * c)); }
+double EdgeMap::dh_of(double ch) const { return beta / (tanh_beta_ * ch * ch); }
 
-double EdgeMap::one_minus_h(double c) const {  // (tanh b - tanh bc)/tanh b = sinh(b(1-c))/(sinh b cosh bc)
-    return beta == 0.0 ? 1.0 - c : std::sinh(beta * (1.0 - c)) / (sinh_beta_ * std::cosh(beta * c));
+double EdgeMap::one_minus_h(double c) const { return beta == 0.0 ? 1.0 - c : one_minus_h_of(c, std::cosh(beta * c)); }
+double EdgeMap::one_minus_h_of(double c, double ch) const {  // (tanh b - tanh bc)/tanh b = sinh(b(1-c))/(sinh b cosh bc)
+    return std::sinh(beta * (1.0 - c)) / (sinh_beta_ * ch);
 }
 
 double EdgeMap::one_plus_h(double c) const { return one_minus_h(-c); }  // h is odd
@@ -49,22 +47,26 @@ double EdgeMap::image(double c, int side) const {
 }
 
 double EdgeMap::log_divided_difference(double a, double b) const {
-    if (beta == 0.0) return 0.0;  // (tanh ba - tanh bb) = sinh(b(a - b))/(cosh ba cosh bb)
-    return std::log(beta * sinhc(beta * (b - a)) / (tanh_beta_ * std::cosh(beta * a) * std::cosh(beta * b)));
+    return beta == 0.0 ? 0.0 : log_divided_difference_of(a, b, std::cosh(beta * a), std::cosh(beta * b));
+}
+double EdgeMap::log_divided_difference_of(double a, double b, double ca, double cb) const {
+    // (tanh ba - tanh bb) = sinh(b(a - b))/(cosh ba cosh bb)
+    return std::log(beta * sinhc(beta * (b - a)) / (tanh_beta_ * ca * cb));
 }
 
-double sine_map_log_remainder(const EdgeMap& map, double c, double cp, const std::array<double, 2>& images) {
+double sine_map_log_remainder(const EdgeMap& map, const MappedPoint& c, const MappedPoint& cp,
+                              const std::array<MappedPoint, 2>& images) {
     // ln|x' - x| = ln 2 + ln|cos(pi s/4)| + ln|sin(pi d/4)|, s = h + h', d = h' - h, with
     //   ln|sin(pi d/4)| = ln(pi/4) + ln sinc(pi d/4) + ln|c' - c| + ln|D(c, c')|,
     //   ln|cos(pi s/4)| = ln(pi/4) + ln sinc(pi (2 - |s|)/4) - ln(2 + |s|) + ln(u + u') + ln(v + v'),
     // u = 1 - h, v = 1 + h, and u + u' = h(c+*) - h(c') = (c+* - c') D(c', c+*) when the image exists.
-    const double h = map.h(c), hp = map.h(cp), d = hp - h, s = h + hp;
+    const double h = c.h, hp = cp.h, d = hp - h, s = h + hp;
     double r = std::log(2.0 * (0.25 * M_PI) * (0.25 * M_PI) * sinc(0.25 * M_PI * d) *
                         sinc(0.25 * M_PI * (2.0 - std::fabs(s))) / (2.0 + std::fabs(s)));
     r += map.log_divided_difference(c, cp);
     for (int side : {1, -1}) {
-        const double star = images[side > 0 ? 0 : 1];
-        if (std::isnan(star))
+        const MappedPoint& star = images[side > 0 ? 0 : 1];
+        if (std::isnan(star.c))
             r += std::log(side > 0 ? map.one_minus_h(c) + map.one_minus_h(cp) : map.one_plus_h(c) + map.one_plus_h(cp));
         else
             r += map.log_divided_difference(cp, star);
@@ -72,6 +74,9 @@ double sine_map_log_remainder(const EdgeMap& map, double c, double cp, const std
     return r;
 }
 
+double sine_map_log_remainder(const EdgeMap& map, double c, double cp, const std::array<double, 2>& images) {
+    return sine_map_log_remainder(map, map.point(c), map.point(cp), {map.point(images[0]), map.point(images[1])});
+}
 
 double sine_map_log_remainder(const EdgeMap& map, double c, double cp) {
     return sine_map_log_remainder(map, c, cp, {map.image(c, 1), map.image(c, -1)});

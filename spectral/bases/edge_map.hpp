@@ -22,6 +22,11 @@ namespace punchkit {
 /// where c+* > 1 solves h(c+*) = 2 - h(c) and c-* < -1 solves h(c-*) = -2 - h(c) (beta = 0: 2 - c and
 /// -2 - c). When c+* is complex or beyond 3 (beta > 0, c away from the edge) that image is at least
 /// pi/(2 beta) off the real axis or 2 off the interval, and stays in the analytic A.
+/// A point c of an EdgeMap with what the map's functions there share: h(c) and cosh(beta c) (EdgeMap::point).
+struct MappedPoint {
+    double c = 0, h = 0, cosh_bc = 1;
+};
+
 struct EdgeMap {
     EdgeMap() = default;
     /// beta >= 0; tanh(beta), sinh(beta) and cosh(beta) are kept (every map function takes some of them).
@@ -39,8 +44,21 @@ struct EdgeMap {
     double image(double c, int side) const;
     /// ln|(h(b) - h(a))/(b - a)| (ln h'(a) at b = a): analytic, the divided difference never vanishes.
     double log_divided_difference(double a, double b) const;
+    /// The point c (NaN: a NaN point, as an absent image), and the functions above from it: the same values, with
+    /// one tanh and one cosh for all of them (the exact edge rows evaluate several at each of their points).
+    MappedPoint point(double c) const { return {c, h(c), beta == 0.0 ? 1.0 : std::cosh(beta * c)}; }
+    double dh(const MappedPoint& p) const { return beta == 0.0 ? 1.0 : dh_of(p.cosh_bc); }
+    double one_minus_h(const MappedPoint& p) const { return beta == 0.0 ? 1.0 - p.c : one_minus_h_of(p.c, p.cosh_bc); }
+    double one_plus_h(const MappedPoint& p) const { return beta == 0.0 ? 1.0 + p.c : one_minus_h_of(-p.c, p.cosh_bc); }
+    double log_divided_difference(const MappedPoint& a, const MappedPoint& b) const {
+        return beta == 0.0 ? 0.0 : log_divided_difference_of(a.c, b.c, a.cosh_bc, b.cosh_bc);
+    }
 
 private:
+    // beta > 0, from cosh(beta c) (ch) and cosh(beta a), cosh(beta b) (ca, cb)
+    double dh_of(double ch) const;
+    double one_minus_h_of(double c, double ch) const;
+    double log_divided_difference_of(double a, double b, double ca, double cb) const;
     double tanh_beta_ = 0, sinh_beta_ = 0, cosh_beta_ = 1;
 };
 
@@ -49,5 +67,8 @@ double sine_map_log_remainder(const EdgeMap& map, double c, double cp);
 /// The same with the row's real images {image(c, 1), image(c, -1)} given (they depend on c only).
 double sine_map_log_remainder(const EdgeMap& map, double c, double cp, const std::array<double, 2>& images);
 inline double sine_map_log_remainder(double c, double cp) { return sine_map_log_remainder(EdgeMap{}, c, cp); }
+/// The same from the points (EdgeMap::point; an image NaN where it is absent): the same value.
+double sine_map_log_remainder(const EdgeMap& map, const MappedPoint& c, const MappedPoint& cp,
+                              const std::array<MappedPoint, 2>& images);
 
 }  // namespace punchkit

@@ -146,13 +146,18 @@ SineMappedCollocationRows derivative_rows(int n, double beta) {
         refine[rows + k] = !poles.empty() && std::fabs(poles[0].z) < 1.25L;  // an image within 0.25 of an edge
     }
     const Eigen::MatrixXd w = exact_weights(g, moments, refine);
+    std::vector<MappedPoint> nodes(n);  // the map's shared pieces, once per node and row (sine_map_log_remainder)
+    for (int j = 0; j < n; ++j) nodes[j] = g.map.point(g.c[j]);
 #pragma omp parallel for schedule(static) if (n >= detail::parallel_min_build_n)
-    for (int k = 0; k < rows; ++k)
+    for (int k = 0; k < rows; ++k) {
+        const MappedPoint at = g.map.point(r.c[k]);
+        const std::array<MappedPoint, 2> star{g.map.point(images[k][0]), g.map.point(images[k][1])};
         for (int j = 0; j < n; ++j) {
-            const double a = sine_map_log_remainder(g.map, r.c[k], g.c[j], images[k]);
+            const double a = sine_map_log_remainder(g.map, at, nodes[j], star);
             r.log(k, j) = w(k, j) + g.weight[j] * a;
             r.cauchy(k, j) = w(rows + k, j) / cauchy_factor(a, images[k]);
         }
+    }
     return r;
 }
 

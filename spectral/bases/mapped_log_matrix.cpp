@@ -31,9 +31,12 @@ Eigen::MatrixXd log_matrix(int n, double beta) {
         for (int j = 0; j < n; ++j) moments(k, j) = sum[j] * (j + 1 < n ? j + 0.5 : 0.5 * (n - 1.0));
     }
     Eigen::MatrixXd L = moments * g.legendre;
+    std::vector<MappedPoint> nodes(n);  // the map's shared pieces, once per node and image (sine_map_log_remainder)
+    std::vector<std::array<MappedPoint, 2>> stars(n);
+    for (int k = 0; k < n; ++k) nodes[k] = g.map.point(g.c[k]), stars[k] = {g.map.point(images[k][0]), g.map.point(images[k][1])};
 #pragma omp parallel for schedule(static) if (n >= detail::parallel_min_build_n)
     for (int j = 0; j < n; ++j)
-        for (int k = 0; k < n; ++k) L(k, j) = g.weight[j] * (L(k, j) + sine_map_log_remainder(g.map, g.c[k], g.c[j], images[k]));
+        for (int k = 0; k < n; ++k) L(k, j) = g.weight[j] * (L(k, j) + sine_map_log_remainder(g.map, nodes[k], nodes[j], stars[k]));
     return L;
 }
 

@@ -55,26 +55,29 @@ void add_log_weights(const QuadratureRule& rule, const std::vector<double>& mome
 }
 
 // The distance of x(t) to the edge on `side` (1 - x or 1 + x), to full relative accuracy: 2 sin^2(pi u/4), u = 1 -+ h.
-double edge_gap(const EdgeMap& map, double t, int side) {
+double edge_gap(const EdgeMap& map, const MappedPoint& t, int side) {
     const double s = std::sin(0.25 * M_PI * (side > 0 ? map.one_minus_h(t) : map.one_plus_h(t)));
     return 2.0 * s * s;
 }
+double edge_gap(const EdgeMap& map, double t, int side) { return edge_gap(map, map.point(t), side); }
 
-// The row at c: the points t and weights omega of int g(t) ln|x(t) - x(c)| dt over the panels added (add_panel), and
-// v = x(t) - x(c).
+// The row at c: the points t and weights omega of int g(t) ln|x(t) - x(c)| dt over the panels added (add_panel),
+// v = x(t) - x(c) and h'(t).
 struct WindowRule {
     const EdgeMap& map;
     double c;
+    MappedPoint at_c;
     int side;  // the edge the window meets (the nearer one)
     double gap_c;
-    std::array<double, 2> images;
+    std::array<MappedPoint, 2> images;
     std::vector<double> split;  // the logarithms split off A (edge_map.hpp): c and its real images
-    std::vector<double> t, v, omega;
+    std::vector<double> t, v, omega, dh;
 
     WindowRule(const EdgeMap& m, double at)
-        : map(m), c(at), side(at >= 0 ? 1 : -1), gap_c(edge_gap(m, at, side)), images{m.image(at, 1), m.image(at, -1)}, split{at} {
-        for (double star : images)
-            if (!std::isnan(star)) split.push_back(star);
+        : map(m), c(at), at_c(m.point(at)), side(at >= 0 ? 1 : -1), gap_c(edge_gap(m, at_c, side)),
+          images{m.point(m.image(at, 1)), m.point(m.image(at, -1))}, split{at} {
+        for (const MappedPoint& star : images)
+            if (!std::isnan(star.c)) split.push_back(star.c);
     }
 
     // The panel [lo, hi]: the logarithms within a panel length of it by product weights (closed form at a panel end),
@@ -97,18 +100,19 @@ struct WindowRule {
             add_log_weights(rule, legendre_log_moments(zeta, panel_points), std::log(half), w.data());
         }
         for (int p = 0; p < panel_points; ++p) {
-            const double tp = mid + half * rule.node[p], gap = edge_gap(map, tp, side);
-            const double vp = side > 0 ? gap_c - gap : gap - gap_c;
+            const double tp = mid + half * rule.node[p];
+            const MappedPoint at_t = map.point(tp);
+            const double gap = edge_gap(map, at_t, side), vp = side > 0 ? gap_c - gap : gap - gap_c;
             double smooth = 0.0;
             if (any) {
-                smooth = sine_map_log_remainder(map, c, tp, images);
+                smooth = sine_map_log_remainder(map, at_c, at_t, images);
                 for (std::size_t i = 0; i < split.size(); ++i)
                     if (!near[i]) smooth += std::log(std::fabs(tp - split[i]));
             } else {
                 smooth = std::log(std::fabs(vp));
             }
             omega.push_back(half * (w[p] + rule.weight[p] * smooth));
-            t.push_back(tp), v.push_back(vp);
+            t.push_back(tp), v.push_back(vp), dh.push_back(map.dh(at_t));
         }
     }
 
@@ -171,7 +175,7 @@ void exact_window_log_moments(const SineMappedGrid& g, double c, double reach, d
     const int count = static_cast<int>(rule.t.size());
     std::vector<double> f(count), fr(mirror ? count : 0);
     for (int q = 0; q < count; ++q) {
-        const double weight = 0.5 * rule.omega[q] * map.dh(rule.t[q]);
+        const double weight = 0.5 * rule.omega[q] * rule.dh[q];
         f[q] = weight * h[q];
         if (mirror) fr[q] = weight * hr[q];
     }
