@@ -133,14 +133,28 @@ public:
         }
     }
     bool empty() const { return !any_; }
-    double operator()(double w) const {  // Clenshaw at x = w/2
-        const double x = 0.5 * w, x2 = 2.0 * x;
-        double b1 = 0.0, b2 = 0.0;
-        for (int k = size - 1; k >= 1; --k) {
-            const double b = x2 * b1 - b2 + c_[k];
-            b2 = b1, b1 = b;
+    // The fit at w_q into out and, when reflected is not null, at -w_q into reflected: Clenshaw at x = w/2, four points
+    // at a time, their recurrences side by side (one alone is bound by its latency).
+    void values(const double* w, int count, double* out, double* reflected) const {
+        constexpr int lanes = 4;
+        const int chains = reflected ? 2 * lanes : lanes;
+        for (int i = 0; i < count; i += lanes) {
+            const int b = std::min(lanes, count - i);
+            double x[2 * lanes], b1[2 * lanes] = {}, b2[2 * lanes] = {};
+            for (int l = 0; l < lanes; ++l) {
+                x[l] = l < b ? 0.5 * w[i + l] : 0.0;
+                x[lanes + l] = 0.5 * -(l < b ? w[i + l] : 0.0);
+            }
+            for (int k = size - 1; k >= 1; --k)
+                for (int l = 0; l < chains; ++l) {
+                    const double next = 2.0 * x[l] * b1[l] - b2[l] + c_[k];
+                    b2[l] = b1[l], b1[l] = next;
+                }
+            for (int l = 0; l < b; ++l) {
+                out[i + l] = x[l] * b1[l] - b2[l] + c_[0];
+                if (reflected) reflected[i + l] = x[lanes + l] * b1[lanes + l] - b2[lanes + l] + c_[0];
+            }
         }
-        return x * b1 - b2 + c_[0];
     }
 
 private:
@@ -180,9 +194,7 @@ void log_coefficients_at_samples(const std::vector<ViscousTerm>& terms, const st
         ? SeparableCoefficientFit(terms, [](double s) { return std::exp(s); }, [](const ViscousTerm& t) { return t.kl / t.mu; })
         : SeparableCoefficientFit(terms, [](double s) { return std::expm1(s); }, [](const ViscousTerm& t) { return t.kl; });
     if (fit.empty()) return;
-    for (std::size_t q = 0; q < w.size(); ++q) E[q] = fit(w[q]);
-    if (Er)
-        for (std::size_t q = 0; q < w.size(); ++q) (*Er)[q] = fit(-w[q]);
+    fit.values(w.data(), static_cast<int>(w.size()), E.data(), Er ? Er->data() : nullptr);
 }
 
 // The calling thread's upsampling from the zeros of T_from to those of T_to, and the zeros of T_m (planned or computed
