@@ -232,6 +232,35 @@ TEST(SineMap, UpsampledLobattoInterpolationIsTheProductOfItsFactors) {
     EXPECT_THROW(upsampled_lobatto_interpolation(16, 0.0, 64, 65), InvalidParameter);
 }
 
+TEST(SineMap, InterpolationAtChebyshevZerosIsTheLagrangeBasisToRounding) {
+    // Rows of lobatto_interpolation_at_chebyshev_zeros against the Lagrange basis prod_{i != j} (c - c_i)/(c_j - c_i) in
+    // extended precision at the same points (c_q - c_j from the distance s of c_q to its nearer edge, as the rows take
+    // it), and the rows at mirrored points against each other (the folded products assume it): with the barycentric
+    // weights' logarithms summed in double they differed by up to 2.5e-13 (n = 256).
+    const int n = 256, m = 8192;
+    const double beta = 2.6875;
+    const Eigen::MatrixXd& I = *lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
+    const std::shared_ptr<const SineMappedGrid> g = sine_mapped_grid(n, beta);
+    double worst = 0.0, mirror = 0.0;
+    for (int q : {0, 1, 37, 1210, 2665, 4095, 4096, 6000, 8191}) {
+        const int side = 2 * q < m ? 1 : -1;
+        const long double s = g->map.one_minus_c(2.0 * (side > 0 ? q + 0.5 : m - q - 0.5) / m);
+        for (int j = 0; j < n; j += 7) {
+            long double ell = 1.0L;
+            for (int i = 0; i < n; ++i) {
+                if (i == j) continue;
+                const long double ci = side > 0 ? 1.0L - g->c[i] : 1.0L + g->c[i], cj = side > 0 ? 1.0L - g->c[j] : 1.0L + g->c[j];
+                ell *= (ci - s) / (ci - cj);  // (c_q - c_i)/(c_j - c_i), both from the edge's side
+            }
+            worst = std::max(worst, static_cast<double>(std::fabs(I(q, j) - ell)));
+            mirror = std::max(mirror, std::fabs(I(q, j) - I(m - 1 - q, n - 1 - j)));
+        }
+    }
+    std::printf("  n = %d, m = %d: largest deviation from the Lagrange basis %.1e, between mirrored rows %.1e\n", n, m, worst, mirror);
+    EXPECT_LT(worst, 1e-14);
+    EXPECT_LT(mirror, 1e-14);
+}
+
 TEST(CentrosymmetricMatrix, FoldedProductIsThePlainProduct) {
     // X^T P by the even-odd halves against Eigen's plain product of the unfolded matrix, for even and odd sizes (middle
     // rows and columns), a = 1 (no odd part), by dgemm and by Eigen; the upsampled Lobatto interpolation's left half

@@ -674,9 +674,10 @@ void for_mirrored_points(const EdgeMap& map, const std::vector<double>& c, int s
 }
 
 // The rows (1/m) sum_q c_kq ell_j(x_q) at the points c_k of the map, from fill(theta_k, x_fine, RowPair) (the mirrored
-// point's row in the same call, for_mirrored_points); I: the m x n interpolation of the nodal values to the fine grid.
+// point's row in the same call, for_mirrored_points); I: the m x n interpolation of the nodal values to the fine grid,
+// folded (folded_lobatto_interpolation_at_chebyshev_zeros).
 template <class Fill>
-Eigen::MatrixXd fine_rows_on_mapped_nodes(const EdgeMap& map, const std::vector<double>& c, const Eigen::MatrixXd& I,
+Eigen::MatrixXd fine_rows_on_mapped_nodes(const EdgeMap& map, const std::vector<double>& c, const CentrosymmetricMatrix& I,
                                           const Fill& fill) {
     const int m = static_cast<int>(I.rows()), rows = static_cast<int>(c.size());
     const std::vector<double> xf = chebyshev_nodes(m);
@@ -919,7 +920,8 @@ Eigen::MatrixXd windowed_sine_mapped_flat_punch_rows(const KernelTable& kernel, 
         // their measured 144/mu; the flat rows' 48/mu was measured for the middle and is kept for every row)
         A = split_rows_on_mapped_nodes<false>(kernel, l, g, *I, [coarse](double) { return coarse; }, reach, at, false);
     } else {
-        A = fine_rows_on_mapped_nodes(g.map, at, *I, [&](double theta, const std::vector<double>& xf, const RowPair& c) {
+        A = fine_rows_on_mapped_nodes(g.map, at, *folded_lobatto_interpolation_at_chebyshev_zeros(n, beta, m),
+                                      [&](double theta, const std::vector<double>& xf, const RowPair& c) {
             windowed_row_samples(kernel, l, theta, xf, coarse, c);  // a spectrum: every term in one pass
         });
     }
@@ -1034,7 +1036,8 @@ Eigen::MatrixXd windowed_sine_mapped_derivative_matrix(const KernelTable& kernel
         const double edge_reach = derivative_rows_exact_edges(kernel.parameters())
                                       ? exact_window_reach(kernel.parameters(), 1.0, fine_derivative_window_power)
                                       : 0.0;
-        D = fine_rows_on_mapped_nodes(grid->map, rows->c, *I, [&](double theta, const std::vector<double>& xf, const RowPair& c) {
+        D = fine_rows_on_mapped_nodes(grid->map, rows->c, *folded_lobatto_interpolation_at_chebyshev_zeros(n, beta, m),
+                                      [&](double theta, const std::vector<double>& xf, const RowPair& c) {
             windowed_derivative_row_samples(kernel, theta, xf, c, edge_reach);
         });
         if (edge_reach > 0) add_exact_edge_windows<true>(kernel, 1.0, *grid, rows->c, fine_derivative_window_power, D);

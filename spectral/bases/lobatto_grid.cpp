@@ -75,17 +75,20 @@ std::shared_ptr<const SineMappedGrid> sine_mapped_grid(int n, double beta) {
 }
 
 namespace {
-// Barycentric weights 1/prod_{i != j} (c_j - c_i), scaled by their largest magnitude (through logarithms: the
-// products over- and underflow for n in the hundreds).
+// Barycentric weights 1/prod_{i != j} (c_j - c_i) of the (rounded) nodes, scaled by their largest magnitude (through
+// logarithms: the products over- and underflow for n in the hundreds), summed in extended precision: in double the
+// sums of n logarithms carried ~1e-13 of relative error at n = 256, and the interpolation matrix's rows at mirrored
+// points differed by up to 2.5e-13 (now 2e-15). The closed form 1/P_{n-1}(c_j) of the exact nodes is no substitute:
+// next to an edge the rounding of the nodes (1e-16 on a spacing of 5/n^2) moves the weights by ~1e-12.
 std::vector<double> barycentric_weights(const std::vector<double>& c) {
     const int n = static_cast<int>(c.size());
-    std::vector<double> log_w(n);
+    std::vector<long double> log_w(n, 0.0L);
     for (int j = 0; j < n; ++j)
         for (int i = 0; i < n; ++i)
-            if (i != j) log_w[j] -= std::log(std::fabs(c[j] - c[i]));
-    const double top = *std::max_element(log_w.begin(), log_w.end());
+            if (i != j) log_w[j] -= std::log(std::fabs(static_cast<long double>(c[j]) - c[i]));
+    const long double top = *std::max_element(log_w.begin(), log_w.end());
     std::vector<double> w(n);
-    for (int j = 0; j < n; ++j) w[j] = ((n - 1 - j) % 2 ? -1.0 : 1.0) * std::exp(log_w[j] - top);
+    for (int j = 0; j < n; ++j) w[j] = ((n - 1 - j) % 2 ? -1.0 : 1.0) * static_cast<double>(std::exp(log_w[j] - top));
     return w;
 }
 
@@ -152,6 +155,15 @@ std::shared_ptr<const Eigen::MatrixXd> lobatto_interpolation_at_chebyshev_zeros(
     static std::mutex mutex;
     return detail::shared_cached(cache, mutex, std::make_tuple(n, beta, m),
                                  [&] { return std::make_shared<const Eigen::MatrixXd>(interpolation_at_chebyshev_zeros(*g, m)); },
+                                 detail::mapped_cache_entries);
+}
+
+std::shared_ptr<const CentrosymmetricMatrix> folded_lobatto_interpolation_at_chebyshev_zeros(int n, double beta, int m) {
+    const std::shared_ptr<const Eigen::MatrixXd> I = lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
+    static std::map<std::tuple<int, double, int>, std::shared_ptr<const CentrosymmetricMatrix>> cache;
+    static std::mutex mutex;
+    return detail::shared_cached(cache, mutex, std::make_tuple(n, beta, m),
+                                 [&] { return std::make_shared<const CentrosymmetricMatrix>(*I, n); },
                                  detail::mapped_cache_entries);
 }
 

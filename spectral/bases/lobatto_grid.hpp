@@ -27,6 +27,9 @@ std::shared_ptr<const SineMappedGrid> sine_mapped_grid(int n, double beta = 0.0)
 /// c_q from theta_q, exact near the edges): row q interpolates the nodal values to x_q. Barycentric; cached per
 /// (n, beta, m), at most detail::mapped_cache_entries.
 std::shared_ptr<const Eigen::MatrixXd> lobatto_interpolation_at_chebyshev_zeros(int n, double beta, int m);
+/// The same matrix folded (it is centrosymmetric: both grids are symmetric about 0), for products with all of it at half
+/// the multiply-adds (product_transposed); cached like it.
+std::shared_ptr<const CentrosymmetricMatrix> folded_lobatto_interpolation_at_chebyshev_zeros(int n, double beta, int m);
 /// U^T I for I = lobatto_interpolation_at_chebyshev_zeros(n, beta, m) and U the upsampling from the zeros of T_coarse to
 /// those of T_m (ChebyshevUpsampling): the coarse x n matrix that takes samples s at the coarse zeros, carried to the
 /// fine zeros by their interpolant, to the fine rule's weights on the nodal values: (U s)^T I = s^T (U^T I). Built by
