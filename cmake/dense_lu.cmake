@@ -1,5 +1,5 @@
 # OpenBLAS (spectral/detail/openblas.cpp): the solvers' dense LU of large systems by LAPACK, the sine-mapped fine-grid
-# products by dgemm, when found,
+# products by dgemm and the sine-mapped parabolic least squares by dgels (optional symbol), when found,
 # loaded at run time on first use (dlopen; loading OpenBLAS costs ~7 ms of CPU, which small solves and
 # `punchkit kernel` should not pay), else Eigen::PartialPivLU. Debian's OpenMP build of OpenBLAS
 # (libopenblas-openmp-dev) comes first: it runs on the program's OpenMP runtime, so omp_set_num_threads

@@ -174,6 +174,25 @@ TEST(SineMap, EdgeMapIsConsistent) {
     }
 }
 
+TEST(SineMap, MappedPointFunctionsAreTheSameValues) {
+    // EdgeMap::point keeps h(c) and cosh(beta c) for the functions at a point; they promise the same bits as the
+    // double-argument functions, which compute cosh(beta c) themselves (the exact edge rows and the set-ups use the
+    // points). sine_map_log_remainder's double form is built on the points' (its values: RemainderIsTheAnalyticPart...).
+    for (double beta : {0.0, 0.7, 2.6875, 5.0}) {
+        const EdgeMap m{beta};
+        const std::vector<double> cs{-1.0, -0.9999999, -0.62, -0.0, 0.0, 0.3, 0.999, 1.0};
+        for (double c : cs) {
+            const MappedPoint p = m.point(c);
+            EXPECT_EQ(p.h, m.h(c));
+            EXPECT_EQ(m.dh(p), m.dh(c)) << beta << " " << c;
+            EXPECT_EQ(m.one_minus_h(p), m.one_minus_h(c)) << beta << " " << c;
+            EXPECT_EQ(m.one_plus_h(p), m.one_plus_h(c)) << beta << " " << c;
+            for (double cp : cs)
+                EXPECT_EQ(m.log_divided_difference(p, m.point(cp)), m.log_divided_difference(c, cp)) << beta << " " << c << " " << cp;
+        }
+    }
+}
+
 TEST(SineMap, DerivativeRowsReproduceClosedFormsUpToTheEdges) {
     // phi = sqrt(1 - xi^2) U_{K-1}(xi): PV int phi/(xi - x) dxi = -pi T_K(x) and
     // int phi ln|xi - x| dxi = (pi/2)(T_{K+1}/(K+1) - T_{K-1}/(K-1)) (K >= 2), (pi/2)(T_2/2 - ln 2) (K = 1)
@@ -275,7 +294,8 @@ TEST(CentrosymmetricMatrix, FoldedProductIsThePlainProduct) {
         for (bool blas : {false, true}) {
             Eigen::MatrixXd out(23, n);
             out.setConstant(7.0);
-            product_transposed(0.75, X, F, out.middleRows(1, 21), blas);
+            Eigen::MatrixXd folded = X;  // overwritten by the fold
+            product_transposed(0.75, folded, F, out.middleRows(1, 21), blas);
             EXPECT_LT((out.middleRows(1, 21) - expected).cwiseAbs().maxCoeff(), 1e-13 * expected.cwiseAbs().maxCoeff())
                 << a << " " << n << " " << blas;
             EXPECT_EQ(out(0, 0), 7.0);  // outside the block: untouched

@@ -13,7 +13,6 @@
 #include <stdexcept>
 #include <string>
 #include <tuple>
-#include <type_traits>
 
 #include "spectral/bases/chebyshev.hpp"
 #include "spectral/detail/fast_dct.hpp"
@@ -173,7 +172,8 @@ void log_coefficients_at_samples(const std::vector<ViscousTerm>& terms, const st
                                  std::vector<double>& E, std::vector<double>* Hr = nullptr, std::vector<double>* Er = nullptr,
                                  int power = 8) {
     H.assign(w.size(), 0.0), E.assign(w.size(), 0.0);
-    if (Hr) Hr->assign(w.size(), 0.0), Er->assign(w.size(), 0.0);
+    if (Hr) Hr->assign(w.size(), 0.0);
+    if (Er) Er->assign(w.size(), 0.0);
     for (const ViscousTerm& t : terms) {
         if (t.mu >= separable_mu_min) continue;
         // kl/mu and w/mu rounded as the kernel rounds them (KernelTable): H' ln|v| cancels the kernel's (kl/mu) ln|v|
@@ -632,23 +632,18 @@ bool parallel_product(Eigen::Index rows, Eigen::Index inner, Eigen::Index cols) 
            static_cast<double>(rows) * static_cast<double>(inner) * static_cast<double>(cols) >= detail::parallel_min_multiply_adds;
 }
 
-// A = alpha X^T Y (column k of X: row k's samples; Y a matrix or a CentrosymmetricMatrix) in fixed blocks of 128 rows,
-// each a single-threaded product: the result does not depend on the thread count (one multi-threaded product differed
-// at rounding level between 1 and 2 threads, measured). 128 rows: each call packs all of Y (32 MB at 16384 x 256).
-template <class Y>
-Eigen::MatrixXd blocked_product_transposed(double alpha, const Eigen::MatrixXd& X, const Y& y, bool blas) {
+// A = alpha X^T P (column k of X: row k's samples; X overwritten by the fold, product_transposed) in fixed blocks of
+// 128 rows, each a single-threaded product: the result does not depend on the thread count (one multi-threaded product
+// differed at rounding level between 1 and 2 threads, measured). 128 rows: each call packs all of P's halves (16 MB at
+// 16384 x 256).
+Eigen::MatrixXd blocked_product_transposed(double alpha, Eigen::MatrixXd& X, const CentrosymmetricMatrix& P, bool blas) {
     constexpr int block = 128;
-    constexpr bool folded = std::is_same_v<Y, CentrosymmetricMatrix>;
     const int rows = static_cast<int>(X.cols());
-    const Eigen::Index inner = X.rows(), cols = y.cols();
-    Eigen::MatrixXd A(rows, cols);
-#pragma omp parallel for schedule(dynamic, 1) if (parallel_product(rows, inner, folded ? cols / 2 : cols))
+    Eigen::MatrixXd A(rows, P.cols());
+#pragma omp parallel for schedule(dynamic, 1) if (parallel_product(rows, X.rows(), P.cols() / 2))
     for (int k0 = 0; k0 < rows; k0 += block) {
         const int b = std::min(block, rows - k0);
-        if constexpr (folded)
-            product_transposed(alpha, X.middleCols(k0, b), y, A.middleRows(k0, b), blas);
-        else
-            detail::product_transposed(alpha, X.middleCols(k0, b), y, A.middleRows(k0, b), blas);
+        product_transposed(alpha, X.middleCols(k0, b), P, A.middleRows(k0, b), blas);
     }
     return A;
 }

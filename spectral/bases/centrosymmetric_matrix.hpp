@@ -3,14 +3,12 @@
 /// Products with a centrosymmetric matrix at half the multiply-adds (the even-odd decomposition).
 #include <Eigen/Core>
 
-#include "spectral/detail/openblas.hpp"
-
 namespace punchkit {
 
 /// An a x n matrix P with P(a-1-q, n-1-j) = P(q, j), as an interpolation between two grids symmetric about 0 is.
 /// It is stored folded. For q < a/2 and j < n/2 (rounded up where a middle row or column belongs):
 ///   even(q, j) = (P(q, j) + P(a-1-q, j))/2 (the middle row, a odd: P(q, j)),
-///   odd(q, j) = (P(q, j) - P(a-1-q, j))/2.
+///   odd(a/2 - 1 - q, j) = (P(q, j) - P(a-1-q, j))/2 (rows reversed: see product_transposed).
 /// Then s^T P = e + o at column j and e - o at column n-1-j, with e = s_+^T even, o = s_-^T odd,
 /// s_+(q) = s_q + s_{a-1-q} (the middle sample once) and s_-(q) = s_q - s_{a-1-q}.
 /// The two products take (a/2)(n/2) multiply-adds each, half of s^T P.
@@ -29,8 +27,9 @@ private:
 };
 
 /// out = alpha X^T P for the a x r block X, into the r x n block out, on the calling thread (dgemm when use_blas, as
-/// detail::product_transposed). It agrees with the unfolded product to rounding.
-void product_transposed(double alpha, detail::ConstBlock X, const CentrosymmetricMatrix& P,
+/// detail::product_transposed). X is overwritten by s_+ (its first ceil(a/2) rows) and s_- (its last a/2, reversed)
+/// of each column: the fold needs no copy of X. It agrees with the unfolded product to rounding.
+void product_transposed(double alpha, Eigen::Ref<Eigen::MatrixXd, 0, Eigen::OuterStride<>> X, const CentrosymmetricMatrix& P,
                         Eigen::Ref<Eigen::MatrixXd, 0, Eigen::OuterStride<>> out, bool use_blas);
 
 }  // namespace punchkit

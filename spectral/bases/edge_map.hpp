@@ -15,6 +15,11 @@
 
 namespace punchkit {
 
+/// A point c of an EdgeMap with what the map's functions there share: h(c) and cosh(beta c) (EdgeMap::point).
+struct MappedPoint {
+    double c = 0, h = 0, cosh_bc = 1;
+};
+
 /// The stretching h(c) = tanh(beta c)/tanh(beta) (the identity at beta = 0) before the sine map,
 /// x = sin(pi h(c)/2): beta > 0 clusters the nodes further toward both edges (h'(+-1) = 2 beta/sinh 2 beta)
 /// for edge layers thinner than the sine map alone resolves. With h, the log kernel splits as
@@ -22,16 +27,11 @@ namespace punchkit {
 /// where c+* > 1 solves h(c+*) = 2 - h(c) and c-* < -1 solves h(c-*) = -2 - h(c) (beta = 0: 2 - c and
 /// -2 - c). When c+* is complex or beyond 3 (beta > 0, c away from the edge) that image is at least
 /// pi/(2 beta) off the real axis or 2 off the interval, and stays in the analytic A.
-/// A point c of an EdgeMap with what the map's functions there share: h(c) and cosh(beta c) (EdgeMap::point).
-struct MappedPoint {
-    double c = 0, h = 0, cosh_bc = 1;
-};
-
 struct EdgeMap {
     EdgeMap() = default;
     /// beta >= 0; tanh(beta), sinh(beta) and cosh(beta) are kept (every map function takes some of them).
     explicit EdgeMap(double b) : beta(b), tanh_beta_(std::tanh(b)), sinh_beta_(std::sinh(b)), cosh_beta_(std::cosh(b)) {}
-    double beta = 0;
+    double beta = 0;  ///< set by the constructors only: the kept tanh, sinh, cosh of beta follow it
     double h(double c) const;
     double dh(double c) const;           ///< h'(c)
     double one_minus_h(double c) const;  ///< 1 - h(c), to full relative accuracy near c = 1

@@ -40,11 +40,45 @@ double refine_lobatto_node(double c0, int m) {
     return static_cast<double>(c);
 }
 
+// Barycentric weights 1/prod_{i != j} (c_j - c_i) of the (rounded, exactly symmetric) nodes, scaled by their largest
+// magnitude: products in extended precision renormalized by frexp every 16 factors (they over- and underflow for n in
+// the hundreds), the half j < n/2 (w_{n-1-j} = (-1)^{n-1} w_j). In double, as sums of logarithms, they had carried
+// ~1e-13 of relative rounding at n = 256, and rows of the interpolation at mirrored points differed by up to 2.5e-13
+// (now 4e-16). The closed form 1/P_{n-1}(c_j) of the exact nodes is no substitute: next to an edge the rounding of the
+// nodes (1e-16 on a spacing of 5/n^2) moves the weights by ~1e-12.
+std::vector<double> barycentric_weights(const std::vector<double>& c) {
+    const int n = static_cast<int>(c.size()), half = (n + 1) / 2;
+    std::vector<long double> mantissa(half);
+    std::vector<int> exponent(half);
+    for (int j = 0; j < half; ++j) {
+        long double p = 1.0L;
+        int e = 0;
+        for (int i = 0, factors = 0; i < n; ++i) {
+            if (i == j) continue;
+            p *= static_cast<long double>(c[j]) - c[i];
+            if (++factors % 16 == 0) {
+                int k = 0;
+                p = std::frexp(p, &k), e += k;
+            }
+        }
+        int k = 0;
+        p = std::frexp(p, &k), e += k;  // prod = p 2^e, |p| in [1/2, 1)
+        mantissa[j] = 1.0L / p, exponent[j] = -e;
+    }
+    const int top = *std::max_element(exponent.begin(), exponent.end());
+    std::vector<double> w(n);
+    for (int j = 0; j < half; ++j) {
+        w[j] = static_cast<double>(std::ldexp(mantissa[j], exponent[j] - top));
+        w[n - 1 - j] = (n - 1) % 2 ? -w[j] : w[j];
+    }
+    return w;
+}
+
 // Gauss–Lobatto–Legendre: +-1 and the zeros of P'_{n-1} (eigenvalues of the Jacobi(1,1) matrix, refined);
 // weights 2/(n (n-1) P_{n-1}(c)^2).
 SineMappedGrid lobatto_grid(int n, double beta) {
     SineMappedGrid g{std::vector<double>(n), std::vector<double>(n), std::vector<double>(n), Eigen::MatrixXd(n, n),
-                     EdgeMap{beta}, std::vector<double>(n)};
+                     EdgeMap{beta}, std::vector<double>(n), {}};
     Eigen::MatrixXd J = Eigen::MatrixXd::Zero(n - 2, n - 2);
     for (int k = 1; k < n - 2; ++k) J(k - 1, k) = J(k, k - 1) = std::sqrt(k * (k + 2.0) / ((2.0 * k + 1.0) * (2.0 * k + 3.0)));
     const Eigen::VectorXd inner = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(J, Eigen::EigenvaluesOnly).eigenvalues();
@@ -59,6 +93,7 @@ SineMappedGrid lobatto_grid(int n, double beta) {
         for (int k = 0; k < n; ++k) g.legendre(k, j) = static_cast<double>(p[k]);
         g.weight[j] = static_cast<double>(2.0L / (n * (n - 1.0L) * p[n - 1] * p[n - 1]));
     }
+    g.barycentric = barycentric_weights(g.c);
     return g;
 }
 
@@ -75,23 +110,6 @@ std::shared_ptr<const SineMappedGrid> sine_mapped_grid(int n, double beta) {
 }
 
 namespace {
-// Barycentric weights 1/prod_{i != j} (c_j - c_i) of the (rounded) nodes, scaled by their largest magnitude (through
-// logarithms: the products over- and underflow for n in the hundreds), summed in extended precision: in double the
-// sums of n logarithms carried ~1e-13 of relative error at n = 256, and the interpolation matrix's rows at mirrored
-// points differed by up to 2.5e-13 (now 2e-15). The closed form 1/P_{n-1}(c_j) of the exact nodes is no substitute:
-// next to an edge the rounding of the nodes (1e-16 on a spacing of 5/n^2) moves the weights by ~1e-12.
-std::vector<double> barycentric_weights(const std::vector<double>& c) {
-    const int n = static_cast<int>(c.size());
-    std::vector<long double> log_w(n, 0.0L);
-    for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i)
-            if (i != j) log_w[j] -= std::log(std::fabs(static_cast<long double>(c[j]) - c[i]));
-    const long double top = *std::max_element(log_w.begin(), log_w.end());
-    std::vector<double> w(n);
-    for (int j = 0; j < n; ++j) w[j] = ((n - 1 - j) % 2 ? -1.0 : 1.0) * static_cast<double>(std::exp(log_w[j] - top));
-    return w;
-}
-
 // Row q of the interpolation (ell_j(x_q), j < n) into r; edge[0][j] = 1 - c_j, edge[1][j] = 1 + c_j.
 void interpolation_row(const std::vector<double> (&edge)[2], const EdgeMap& map, const std::vector<double>& lambda, int m,
                        int q, double* r) {
@@ -130,7 +148,7 @@ void interpolation_row(const std::vector<double> (&edge)[2], const EdgeMap& map,
 // cost more than the divisions.
 Eigen::MatrixXd interpolation_at_chebyshev_zeros(const SineMappedGrid& g, int m) {
     const int n = static_cast<int>(g.c.size());
-    const std::vector<double> lambda = barycentric_weights(g.c);
+    const std::vector<double>& lambda = g.barycentric;
     std::vector<double> edge[2] = {std::vector<double>(n), std::vector<double>(n)};
     for (int j = 0; j < n; ++j) edge[0][j] = 1.0 - g.c[j], edge[1][j] = 1.0 + g.c[j];
     constexpr int block = 128;
@@ -205,10 +223,11 @@ std::shared_ptr<const Eigen::MatrixXd> lobatto_transform(const SineMappedGrid& g
 }
 
 namespace {
-// Per (n, beta): the derivative rows' two coarse sizes on their fine grid and the indentation rows' one on theirs; the
-// estimate and --tol solve several n (six in a --tol run to 256): 8 entries had cleared the cache every solve. Each
-// entry is coarse x n / 2 doubles (2.6 MB at coarse = 2560, n = 256).
-constexpr std::size_t upsampled_cache_entries = 32;
+// Per (n, beta): the derivative rows' coarse sizes on their fine grid (up to six quarter octaves,
+// split_derivative_row_sample_size) and the indentation rows' one on theirs; the estimate and --tol solve several n
+// (six in a --tol run to 256: ~42 entries; 8 had cleared the cache every solve). Each entry is coarse x n / 2 doubles
+// (5.2 MB at coarse = 5120, n = 256).
+constexpr std::size_t upsampled_cache_entries = 48;
 }  // namespace
 
 std::shared_ptr<const CentrosymmetricMatrix> upsampled_lobatto_interpolation(int n, double beta, int m, int coarse) {

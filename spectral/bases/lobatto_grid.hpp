@@ -17,6 +17,7 @@ struct SineMappedGrid {
     Eigen::MatrixXd legendre;  ///< P_m(c_j), m, j = 0..n-1
     EdgeMap map;
     std::vector<double> dh;    ///< h'(c_j)
+    std::vector<double> barycentric;  ///< 1/prod_{i != j} (c_j - c_i), scaled by the largest (correctly rounded)
     /// (pi/2) w_j h'(c_j): int phi dxi = sum_j density_weight(j) Phi(x_j) (dxi/sqrt(1 - xi^2) = (pi/2) h' dc)
     double density_weight(int j) const { return 0.5 * M_PI * weight[j] * dh[j]; }
 };
@@ -28,7 +29,7 @@ std::shared_ptr<const SineMappedGrid> sine_mapped_grid(int n, double beta = 0.0)
 /// (n, beta, m), at most detail::mapped_cache_entries.
 std::shared_ptr<const Eigen::MatrixXd> lobatto_interpolation_at_chebyshev_zeros(int n, double beta, int m);
 /// The same matrix folded (it is centrosymmetric: both grids are symmetric about 0), for products with all of it at half
-/// the multiply-adds (product_transposed); cached like it.
+/// the multiply-adds (product_transposed); cached like it, beside it (built from it: 1.5 times its memory for both).
 std::shared_ptr<const CentrosymmetricMatrix> folded_lobatto_interpolation_at_chebyshev_zeros(int n, double beta, int m);
 /// U^T I for I = lobatto_interpolation_at_chebyshev_zeros(n, beta, m) and U the upsampling from the zeros of T_coarse to
 /// those of T_m (ChebyshevUpsampling): the coarse x n matrix that takes samples s at the coarse zeros, carried to the
