@@ -145,9 +145,11 @@ void interpolation_row(const std::vector<double> (&edge)[2], const EdgeMap& map,
 
 // The rows in blocks of 128, each computed contiguously and written as 1 KiB per column: a whole-matrix transpose of
 // the row-major result (123 ms at m = 12288, n = 256, measured) and blocks of 8 rows (60 ms: a TLB miss per store)
-// cost more than the divisions.
+// cost more than the divisions. The rows q < m/2 only (the middle one too, m odd): the row at the mirrored point m-1-q
+// is row q reversed (the nodes, the zeros and the weights are exactly symmetric; computed, the two had agreed to
+// 4e-16), so the matrix is exactly centrosymmetric, as the folded products take it.
 Eigen::MatrixXd interpolation_at_chebyshev_zeros(const SineMappedGrid& g, int m) {
-    const int n = static_cast<int>(g.c.size());
+    const int n = static_cast<int>(g.c.size()), half = (m + 1) / 2;
     const std::vector<double>& lambda = g.barycentric;
     std::vector<double> edge[2] = {std::vector<double>(n), std::vector<double>(n)};
     for (int j = 0; j < n; ++j) edge[0][j] = 1.0 - g.c[j], edge[1][j] = 1.0 + g.c[j];
@@ -155,12 +157,15 @@ Eigen::MatrixXd interpolation_at_chebyshev_zeros(const SineMappedGrid& g, int m)
     Eigen::MatrixXd I(m, n);
     detail::advise_huge_pages(I.data(), I.size());
 #pragma omp parallel for schedule(static) if (n >= detail::parallel_min_build_n)
-    for (int q0 = 0; q0 < m; q0 += block) {
-        const int b = std::min(block, m - q0);
+    for (int q0 = 0; q0 < half; q0 += block) {
+        const int b = std::min(block, half - q0);
         std::vector<double> rows(static_cast<std::size_t>(b) * n);
         for (int i = 0; i < b; ++i) interpolation_row(edge, g.map, lambda, m, q0 + i, rows.data() + static_cast<std::size_t>(i) * n);
         for (int j = 0; j < n; ++j)
-            for (int i = 0; i < b; ++i) I(q0 + i, j) = rows[static_cast<std::size_t>(i) * n + j];
+            for (int i = 0; i < b; ++i) {
+                const double v = rows[static_cast<std::size_t>(i) * n + j];
+                I(q0 + i, j) = v, I(m - 1 - q0 - i, n - 1 - j) = v;
+            }
     }
     return I;
 }
