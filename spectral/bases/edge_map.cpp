@@ -74,12 +74,8 @@ double sine_map_log_remainder(const EdgeMap& map, const MappedPoint& c, const Ma
     return r;
 }
 
-double sine_map_log_remainder(const EdgeMap& map, double c, double cp, const std::array<double, 2>& images) {
-    return sine_map_log_remainder(map, map.point(c), map.point(cp), {map.point(images[0]), map.point(images[1])});
-}
-
 double sine_map_log_remainder(const EdgeMap& map, double c, double cp) {
-    return sine_map_log_remainder(map, c, cp, {map.image(c, 1), map.image(c, -1)});
+    return sine_map_log_remainder(map, map.point(c), map.point(cp), {map.point(map.image(c, 1)), map.point(map.image(c, -1))});
 }
 
 }  // namespace punchkit

@@ -64,10 +64,9 @@ private:
 
 /// A(c, c') of the split above (the analytic part of ln|x(c') - x(c)|).
 double sine_map_log_remainder(const EdgeMap& map, double c, double cp);
-/// The same with the row's real images {image(c, 1), image(c, -1)} given (they depend on c only).
-double sine_map_log_remainder(const EdgeMap& map, double c, double cp, const std::array<double, 2>& images);
 inline double sine_map_log_remainder(double c, double cp) { return sine_map_log_remainder(EdgeMap{}, c, cp); }
-/// The same from the points (EdgeMap::point; an image NaN where it is absent): the same value.
+/// The same from the points (EdgeMap::point) with the row's real images {point(image(c, 1)), point(image(c, -1))}
+/// given (they depend on c only; NaN where absent): the same value.
 double sine_map_log_remainder(const EdgeMap& map, const MappedPoint& c, const MappedPoint& cp,
                               const std::array<MappedPoint, 2>& images);
 

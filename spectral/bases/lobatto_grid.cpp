@@ -44,7 +44,7 @@ double refine_lobatto_node(double c0, int m) {
 // magnitude: products in extended precision renormalized by frexp every 16 factors (they over- and underflow for n in
 // the hundreds), the half j < n/2 (w_{n-1-j} = (-1)^{n-1} w_j). In double, as sums of logarithms, they had carried
 // ~1e-13 of relative rounding at n = 256, and rows of the interpolation at mirrored points differed by up to 2.5e-13
-// (now 4e-16). The closed form 1/P_{n-1}(c_j) of the exact nodes is no substitute: next to an edge the rounding of the
+// (computed from these, 4e-16). The closed form 1/P_{n-1}(c_j) of the exact nodes is no substitute: next to an edge the rounding of the
 // nodes (1e-16 on a spacing of 5/n^2) moves the weights by ~1e-12.
 std::vector<double> barycentric_weights(const std::vector<double>& c) {
     const int n = static_cast<int>(c.size()), half = (n + 1) / 2;
@@ -110,33 +110,33 @@ std::shared_ptr<const SineMappedGrid> sine_mapped_grid(int n, double beta) {
 }
 
 namespace {
-// Row q of the interpolation (ell_j(x_q), j < n) into r; edge[0][j] = 1 - c_j, edge[1][j] = 1 + c_j.
-void interpolation_row(const std::vector<double> (&edge)[2], const EdgeMap& map, const std::vector<double>& lambda, int m,
+// Row q <= (m - 1)/2 of the interpolation (ell_j(x_q), j < n) into r; one_minus[j] = 1 - c_j (the rows beyond are
+// these reversed: interpolation_at_chebyshev_zeros).
+void interpolation_row(const std::vector<double>& one_minus, const EdgeMap& map, const std::vector<double>& lambda, int m,
                        int q, double* r) {
     const int n = static_cast<int>(lambda.size());
     // lambda_j / (c_q - c_j), then scaled: one division per entry. h(c_q) = 1 - 2 theta_q/pi; c_q - c_j from the
-    // distance s of c_q to its nearer edge, to full relative accuracy (ell_j varies on the node spacing ~1e-4 there:
-    // rounding c_q itself would cost ~1e-12): c_q - c_j = (1 - c_j) - s, or -((1 + c_j) - s) near -1
-    const int side = 2 * q < m ? 1 : -1;
-    const double s = map.one_minus_c(2.0 * (side > 0 ? q + 0.5 : m - q - 0.5) / m), sign = side;
-    const double* e = edge[side > 0 ? 0 : 1].data();
+    // distance s of c_q to the edge +1, the nearer one, to full relative accuracy (ell_j varies on the node spacing
+    // ~1e-4 there: rounding c_q itself would cost ~1e-12): c_q - c_j = (1 - c_j) - s
+    const double s = map.one_minus_c(2.0 * (q + 0.5) / m);
+    const double* e = one_minus.data();
     constexpr int lanes = 4;  // independent partial sums: the divisions and additions vectorize
     double den[lanes] = {};
     bool exact = false;
     int j = 0;
     for (; j + lanes <= n; j += lanes)
         for (int i = 0; i < lanes; ++i) {
-            const double d = sign * (e[j + i] - s);
+            const double d = e[j + i] - s;
             exact |= d == 0.0;
             r[j + i] = lambda[j + i] / d, den[i] += r[j + i];
         }
     for (; j < n; ++j) {
-        const double d = sign * (e[j] - s);
+        const double d = e[j] - s;
         exact |= d == 0.0;
         r[j] = lambda[j] / d, den[0] += r[j];
     }
     if (exact) {  // x_q is a node
-        for (j = 0; j < n; ++j) r[j] = sign * (e[j] - s) == 0.0 ? 1.0 : 0.0;
+        for (j = 0; j < n; ++j) r[j] = e[j] - s == 0.0 ? 1.0 : 0.0;
         return;
     }
     const double scale = 1.0 / ((den[0] + den[1]) + (den[2] + den[3]));
@@ -151,8 +151,8 @@ void interpolation_row(const std::vector<double> (&edge)[2], const EdgeMap& map,
 Eigen::MatrixXd interpolation_at_chebyshev_zeros(const SineMappedGrid& g, int m) {
     const int n = static_cast<int>(g.c.size()), half = (m + 1) / 2;
     const std::vector<double>& lambda = g.barycentric;
-    std::vector<double> edge[2] = {std::vector<double>(n), std::vector<double>(n)};
-    for (int j = 0; j < n; ++j) edge[0][j] = 1.0 - g.c[j], edge[1][j] = 1.0 + g.c[j];
+    std::vector<double> one_minus(n);
+    for (int j = 0; j < n; ++j) one_minus[j] = 1.0 - g.c[j];
     constexpr int block = 128;
     Eigen::MatrixXd I(m, n);
     detail::advise_huge_pages(I.data(), I.size());
@@ -160,7 +160,7 @@ Eigen::MatrixXd interpolation_at_chebyshev_zeros(const SineMappedGrid& g, int m)
     for (int q0 = 0; q0 < half; q0 += block) {
         const int b = std::min(block, half - q0);
         std::vector<double> rows(static_cast<std::size_t>(b) * n);
-        for (int i = 0; i < b; ++i) interpolation_row(edge, g.map, lambda, m, q0 + i, rows.data() + static_cast<std::size_t>(i) * n);
+        for (int i = 0; i < b; ++i) interpolation_row(one_minus, g.map, lambda, m, q0 + i, rows.data() + static_cast<std::size_t>(i) * n);
         for (int j = 0; j < n; ++j)
             for (int i = 0; i < b; ++i) {
                 const double v = rows[static_cast<std::size_t>(i) * n + j];
