@@ -235,7 +235,7 @@ TEST(SineMap, UpsampledLobattoInterpolationIsTheProductOfItsFactors) {
     // U^T I from the transposed upsampling of I's columns against the explicit product: U column by column from the
     // forward upsampling of unit vectors, times I (Eigen).
     for (auto [n, beta, m, coarse] : {std::tuple{16, 0.0, 256, 64}, std::tuple{33, 1.5, 487, 100}}) {
-        const Eigen::MatrixXd& I = *lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
+        const Eigen::MatrixXd I = lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
         ChebyshevUpsampling up(coarse, m);
         Eigen::MatrixXd U(m, coarse);
         std::vector<double> e(coarse, 0.0);
@@ -258,7 +258,7 @@ TEST(SineMap, InterpolationAtChebyshevZerosIsTheLagrangeBasisToRounding) {
     // weights' logarithms summed in double they differed by up to 2.5e-13 (n = 256).
     const int n = 256, m = 8192;
     const double beta = 2.6875;
-    const Eigen::MatrixXd& I = *lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
+    const Eigen::MatrixXd I = lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
     const std::shared_ptr<const SineMappedGrid> g = sine_mapped_grid(n, beta);
     double worst = 0.0, mirror = 0.0;
     for (int q : {0, 1, 37, 1210, 2665, 4095, 4096, 6000, 8191}) {
@@ -282,7 +282,7 @@ TEST(SineMap, InterpolationAtChebyshevZerosIsTheLagrangeBasisToRounding) {
 
 TEST(CentrosymmetricMatrix, FoldedProductIsThePlainProduct) {
     // X^T P by the even-odd halves against Eigen's plain product of the unfolded matrix, for even and odd sizes (middle
-    // rows and columns), a = 1 (no odd part), by dgemm and by Eigen; the upsampled Lobatto interpolation's left half
+    // rows and columns), a = 1 (no odd part), by dgemm and by Eigen; the products over a few rows, and the columns; the upsampled Lobatto interpolation's left half
     // against its unfolded right half (the symmetry the folding assumes, checked on the explicit product above).
     for (auto [a, n] : {std::pair{8, 6}, std::pair{7, 6}, std::pair{8, 5}, std::pair{7, 5}, std::pair{1, 3}, std::pair{300, 255}}) {
         const Eigen::MatrixXd R = Eigen::MatrixXd::Random(a, n);
@@ -300,11 +300,30 @@ TEST(CentrosymmetricMatrix, FoldedProductIsThePlainProduct) {
                 << a << " " << n << " " << blas;
             EXPECT_EQ(out(0, 0), 7.0);  // outside the block: untouched
             EXPECT_EQ(out(22, n - 1), 7.0);
+            // a few rows [lo, lo + h): above the middle, across it, below it, all of them
+            for (auto [lo, h] : {std::pair{0, 1}, std::pair{0, a}, std::pair{a / 3, a - a / 3}, std::pair{a / 2, (a + 1) / 2},
+                                 std::pair{(a - 1) / 2, 1}, std::pair{a - 1, 1}, std::pair{a / 4, a / 2}}) {
+                if (h < 1) continue;
+                const Eigen::MatrixXd W = X.topRows(h);
+                const Eigen::MatrixXd rows = 0.75 * W.transpose() * P.middleRows(lo, h);
+                out.setConstant(7.0);
+                add_rows_product_transposed(0.75, W, lo, F, out.middleRows(1, 21), blas);
+                EXPECT_LT((out.middleRows(1, 21).array() - 7.0 - rows.array()).abs().maxCoeff(), 1e-13 * (1.0 + rows.cwiseAbs().maxCoeff()))
+                    << a << " " << n << " rows " << lo << " + " << h << " " << blas;
+                EXPECT_EQ(out(0, 0), 7.0);
+            }
         }
+        Eigen::VectorXd column(a);
+        for (int j = 0; j < n; ++j) {
+            F.column(j, column.data());
+            EXPECT_LT((column - P.col(j)).cwiseAbs().maxCoeff(), 1e-15) << a << " " << n << " column " << j;
+        }
+        Eigen::MatrixXd sink(21, n);
+        EXPECT_THROW(add_rows_product_transposed(1.0, X.topRows(1), a, F, sink, false), std::invalid_argument);  // past the end
     }
     const Eigen::MatrixXd U = upsampled_lobatto_interpolation(64, 1.5, 1024, 400)->unfolded();
     ChebyshevUpsampling up(400, 1024);
-    const Eigen::MatrixXd I = *lobatto_interpolation_at_chebyshev_zeros(64, 1.5, 1024);
+    const Eigen::MatrixXd I = lobatto_interpolation_at_chebyshev_zeros(64, 1.5, 1024);
     Eigen::VectorXd column(400);
     up.apply_transpose(I.col(50).data(), column.data());  // column 50 of U^T I: in the right half, from the left's
     EXPECT_LT((U.col(50) - column).cwiseAbs().maxCoeff(), 1e-14 * column.cwiseAbs().maxCoeff());

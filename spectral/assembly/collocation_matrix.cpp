@@ -776,7 +776,7 @@ double* grown(std::vector<double>& v, std::size_t size) {
 // (1/m)[S^T P + W^T I] in blocks of rows (each single-threaded: the result does not depend on the thread count). The
 // smooth part as blocked_product_transposed (with 16 rows a call, the packing of P had cost 1/3 of the product), the
 // window's in blocks of 16 over the union of the block's windows (zeros between).
-Eigen::MatrixXd split_rows_product(SplitRows& s, const CentrosymmetricMatrix& P, const Eigen::MatrixXd& I, bool blas) {
+Eigen::MatrixXd split_rows_product(SplitRows& s, const CentrosymmetricMatrix& P, const CentrosymmetricMatrix& I, bool blas) {
     const int rows = static_cast<int>(s.smooth.cols()), m = static_cast<int>(I.rows());
     constexpr int block = 16;
     Eigen::MatrixXd A = blocked_product_transposed(1.0 / m, s.smooth, P, blas);
@@ -803,8 +803,7 @@ Eigen::MatrixXd split_rows_product(SplitRows& s, const CentrosymmetricMatrix& P,
         std::fill_n(wb, static_cast<std::size_t>(h) * b, 0.0);
         for (int k = k0; k < k0 + b; ++k)
             std::copy_n(s.window_of(k), s.end[k] - s.first[k], wb + static_cast<std::size_t>(k - k0) * h + (s.first[k] - lo));
-        detail::product_transposed(1.0 / m, Eigen::Map<const Eigen::MatrixXd>(wb, h, b), I.middleRows(lo, h), A.middleRows(k0, b),
-                                   blas, true);
+        add_rows_product_transposed(1.0 / m, Eigen::Map<const Eigen::MatrixXd>(wb, h, b), lo, I, A.middleRows(k0, b), blas);
     }
     return A;
 }
@@ -860,9 +859,9 @@ void add_exact_edge_windows(const KernelTable& kernel, double l, const SineMappe
 
 // The split rows at the points c of the map (SplitRows), in groups of one coarse sample count coarse_at(x)
 // (split_derivative_row_sample_size, or one count for all), each group's coarse samples, windows and two products. I: the m x n interpolation of the
-// nodal values to the fine grid (of the grid (n, beta) whose map is `map`).
+// nodal values to the fine grid (of the grid (n, beta) whose map is `map`), folded.
 template <bool derivative, class CoarseAt>
-Eigen::MatrixXd split_rows_on_mapped_nodes(const KernelTable& kernel, double l, const SineMappedGrid& g, const Eigen::MatrixXd& I,
+Eigen::MatrixXd split_rows_on_mapped_nodes(const KernelTable& kernel, double l, const SineMappedGrid& g, const CentrosymmetricMatrix& I,
                                            const CoarseAt& coarse_at, double reach, const std::vector<double>& c,
                                            bool exact_edges) {
     const EdgeMap& map = g.map;
@@ -905,7 +904,7 @@ Eigen::MatrixXd windowed_sine_mapped_flat_punch_rows(const KernelTable& kernel, 
     const std::shared_ptr<const SineMappedGrid> grid = sine_mapped_grid(n, beta);
     const SineMappedGrid& g = *grid;
     const std::shared_ptr<const Eigen::MatrixXd> L = sine_mapped_log_matrix(n, beta);
-    const std::shared_ptr<const Eigen::MatrixXd> I = lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
+    const std::shared_ptr<const CentrosymmetricMatrix> I = folded_lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
     if (coarse == 0) coarse = mapped_kernel_sample_size(n, kernel.parameters(), l, m);
     std::vector<double> at;
     for (int k : rows) at.push_back(g.c[k]);
@@ -915,7 +914,7 @@ Eigen::MatrixXd windowed_sine_mapped_flat_punch_rows(const KernelTable& kernel, 
         // their measured 144/mu; the flat rows' 48/mu was measured for the middle and is kept for every row)
         A = split_rows_on_mapped_nodes<false>(kernel, l, g, *I, [coarse](double) { return coarse; }, reach, at, false);
     } else {
-        A = fine_rows_on_mapped_nodes(g.map, at, *folded_lobatto_interpolation_at_chebyshev_zeros(n, beta, m),
+        A = fine_rows_on_mapped_nodes(g.map, at, *I,
                                       [&](double theta, const std::vector<double>& xf, const RowPair& c) {
             windowed_row_samples(kernel, l, theta, xf, coarse, c);  // a spectrum: every term in one pass
         });
@@ -1004,12 +1003,14 @@ NodalQuadrature sine_mapped_flat_punch_quadrature(const KernelTable& kernel, int
         return r;
     }
     const int m = mapped_fine_grid_size(n, kernel.parameters(), l);
-    const std::shared_ptr<const Eigen::MatrixXd> I = lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
+    const std::shared_ptr<const CentrosymmetricMatrix> I = folded_lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
     const std::vector<double> x = chebyshev_nodes(m);  // the fine grid of the matrix's rows
-    const Eigen::VectorXd w = (M_PI / m) * I->colwise().sum().transpose(),
-                          wx = (M_PI / m) * (I->transpose() * Eigen::Map<const Eigen::VectorXd>(x.data(), m));
-    r.weight.assign(w.data(), w.data() + n);
-    r.moment.assign(wx.data(), wx.data() + n);
+    Eigen::VectorXd column(m);
+    for (int j = 0; j < n; ++j) {
+        I->column(j, column.data());
+        r.weight.push_back(M_PI / m * column.sum());
+        r.moment.push_back(M_PI / m * column.dot(Eigen::Map<const Eigen::VectorXd>(x.data(), m)));
+    }
     return r;
 }
 
@@ -1019,7 +1020,7 @@ namespace {
 Eigen::MatrixXd windowed_sine_mapped_derivative_matrix(const KernelTable& kernel, int n, double beta, int m) {
     const std::shared_ptr<const SineMappedGrid> grid = sine_mapped_grid(n, beta);
     const std::shared_ptr<const SineMappedCollocationRows> rows = sine_mapped_derivative_rows(n, beta);
-    const std::shared_ptr<const Eigen::MatrixXd> I = lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
+    const std::shared_ptr<const CentrosymmetricMatrix> I = folded_lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
     const int coarse = mapped_derivative_sample_size(n, kernel.parameters(), m);
     const double reach = window_reach(kernel.parameters(), 1.0, 2.5);
     Eigen::MatrixXd D;
@@ -1031,7 +1032,7 @@ Eigen::MatrixXd windowed_sine_mapped_derivative_matrix(const KernelTable& kernel
         const double edge_reach = derivative_rows_exact_edges(kernel.parameters())
                                       ? exact_window_reach(kernel.parameters(), 1.0, fine_derivative_window_power)
                                       : 0.0;
-        D = fine_rows_on_mapped_nodes(grid->map, rows->c, *folded_lobatto_interpolation_at_chebyshev_zeros(n, beta, m),
+        D = fine_rows_on_mapped_nodes(grid->map, rows->c, *I,
                                       [&](double theta, const std::vector<double>& xf, const RowPair& c) {
             windowed_derivative_row_samples(kernel, theta, xf, c, edge_reach);
         });

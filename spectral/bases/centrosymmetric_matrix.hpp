@@ -17,12 +17,17 @@ struct CentrosymmetricMatrix {
 
     /// P from its left half (the a x ceil(n/2) columns j < n/2, rounded up; more columns are ignored) and its n.
     CentrosymmetricMatrix(const Eigen::MatrixXd& left, Eigen::Index n);
+    /// An a x n matrix whose halves the caller writes (uninitialized; advised for huge pages: built once, cached).
+    static CentrosymmetricMatrix of_size(Eigen::Index a, Eigen::Index n);
     Eigen::Index rows() const { return rows_; }
     Eigen::Index cols() const { return cols_; }
     /// The a x n matrix it stands for.
     Eigen::MatrixXd unfolded() const;
+    /// Column j of P into out[0 .. a).
+    void column(Eigen::Index j, double* out) const;
 
 private:
+    CentrosymmetricMatrix(Eigen::Index a, Eigen::Index n);
     Eigen::Index rows_, cols_;
 };
 
@@ -31,5 +36,14 @@ private:
 /// of each column: the fold needs no copy of X. It agrees with the unfolded product to rounding.
 void product_transposed(double alpha, Eigen::Ref<Eigen::MatrixXd, 0, Eigen::OuterStride<>> X, const CentrosymmetricMatrix& P,
                         Eigen::Ref<Eigen::MatrixXd, 0, Eigen::OuterStride<>> out, bool use_blas);
+
+/// out += alpha W^T P.middleRows(lo, h) for the h x r block W (rows of P from lo; any h <= a - lo), from the halves at
+/// the same multiply-adds as the unfolded rows' product: the rows above the middle take even and odd as stored, those
+/// below by the symmetry P(q, j) = P(a-1-q, n-1-j), with W's rows reversed where the halves' order is (a copy per
+/// call of at most W's size, in a buffer per thread that only grows). For products over a few rows of a cached
+/// matrix (a window), where unfolding them would cost as much as the product.
+void add_rows_product_transposed(double alpha, Eigen::Ref<const Eigen::MatrixXd, 0, Eigen::OuterStride<>> W, Eigen::Index lo,
+                                 const CentrosymmetricMatrix& P, Eigen::Ref<Eigen::MatrixXd, 0, Eigen::OuterStride<>> out,
+                                 bool use_blas);
 
 }  // namespace punchkit

@@ -143,50 +143,49 @@ void interpolation_row(const std::vector<double>& one_minus, const EdgeMap& map,
     for (j = 0; j < n; ++j) r[j] *= scale;
 }
 
-// The rows in blocks of 128, each computed contiguously and written as 1 KiB per column: a whole-matrix transpose of
-// the row-major result (123 ms at m = 12288, n = 256, measured) and blocks of 8 rows (60 ms: a TLB miss per store)
-// cost more than the divisions. The rows q < m/2 only (the middle one too, m odd): the row at the mirrored point m-1-q
-// is row q reversed (the nodes, the zeros and the weights are exactly symmetric; computed, the two had agreed to
-// 4e-16), so the matrix is exactly centrosymmetric, as the folded products take it.
-Eigen::MatrixXd interpolation_at_chebyshev_zeros(const SineMappedGrid& g, int m) {
-    const int n = static_cast<int>(g.c.size()), half = (m + 1) / 2;
+// The rows in blocks of 128, each computed contiguously and written folded (CentrosymmetricMatrix), 1 KiB per column:
+// a whole-matrix transpose of the row-major result (123 ms at m = 12288, n = 256, measured) and blocks of 8 rows (60
+// ms: a TLB miss per store) cost more than the divisions. The rows q < m/2 only (the middle one too, m odd): the row at
+// the mirrored point m-1-q is row q reversed (the nodes, the zeros and the weights are exactly symmetric; computed,
+// the two had agreed to 4e-16), so the matrix is exactly centrosymmetric, and its halves are even(q, j) = (r_j +
+// r_{n-1-j})/2 and odd(m/2-1-q, j) = (r_j - r_{n-1-j})/2 of row q's r. Only the folded matrix is kept: the unfolded one
+// beside it had been 2/3 of the memory (and of the fresh pages) of a cold slow-motion solve.
+CentrosymmetricMatrix interpolation_at_chebyshev_zeros(const SineMappedGrid& g, int m) {
+    const int n = static_cast<int>(g.c.size()), top = (m + 1) / 2, half = m / 2;
     const std::vector<double>& lambda = g.barycentric;
     std::vector<double> one_minus(n);
     for (int j = 0; j < n; ++j) one_minus[j] = 1.0 - g.c[j];
     constexpr int block = 128;
-    Eigen::MatrixXd I(m, n);
-    detail::advise_huge_pages(I.data(), I.size());
+    CentrosymmetricMatrix I = CentrosymmetricMatrix::of_size(m, n);
+    const int ne = static_cast<int>(I.even.cols()), no = static_cast<int>(I.odd.cols());
 #pragma omp parallel for schedule(static) if (n >= detail::parallel_min_build_n)
-    for (int q0 = 0; q0 < half; q0 += block) {
-        const int b = std::min(block, half - q0);
+    for (int q0 = 0; q0 < top; q0 += block) {
+        const int b = std::min(block, top - q0);
         std::vector<double> rows(static_cast<std::size_t>(b) * n);
         for (int i = 0; i < b; ++i) interpolation_row(one_minus, g.map, lambda, m, q0 + i, rows.data() + static_cast<std::size_t>(i) * n);
-        for (int j = 0; j < n; ++j)
+        for (int j = 0; j < ne; ++j)
             for (int i = 0; i < b; ++i) {
-                const double v = rows[static_cast<std::size_t>(i) * n + j];
-                I(q0 + i, j) = v, I(m - 1 - q0 - i, n - 1 - j) = v;
+                const double* r = rows.data() + static_cast<std::size_t>(i) * n;
+                const int q = q0 + i;
+                I.even(q, j) = 0.5 * (r[j] + r[n - 1 - j]);
+                if (q < half && j < no) I.odd(half - 1 - q, j) = 0.5 * (r[j] - r[n - 1 - j]);
             }
     }
     return I;
 }
 }  // namespace
 
-std::shared_ptr<const Eigen::MatrixXd> lobatto_interpolation_at_chebyshev_zeros(int n, double beta, int m) {
-    if (m < 1) throw InvalidParameter("m", m, ">= 1");
-    const std::shared_ptr<const SineMappedGrid> g = sine_mapped_grid(n, beta);
-    static std::map<std::tuple<int, double, int>, std::shared_ptr<const Eigen::MatrixXd>> cache;
-    static std::mutex mutex;
-    return detail::shared_cached(cache, mutex, std::make_tuple(n, beta, m),
-                                 [&] { return std::make_shared<const Eigen::MatrixXd>(interpolation_at_chebyshev_zeros(*g, m)); },
-                                 detail::mapped_cache_entries);
+Eigen::MatrixXd lobatto_interpolation_at_chebyshev_zeros(int n, double beta, int m) {
+    return folded_lobatto_interpolation_at_chebyshev_zeros(n, beta, m)->unfolded();
 }
 
 std::shared_ptr<const CentrosymmetricMatrix> folded_lobatto_interpolation_at_chebyshev_zeros(int n, double beta, int m) {
-    const std::shared_ptr<const Eigen::MatrixXd> I = lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
+    if (m < 1) throw InvalidParameter("m", m, ">= 1");
+    const std::shared_ptr<const SineMappedGrid> g = sine_mapped_grid(n, beta);
     static std::map<std::tuple<int, double, int>, std::shared_ptr<const CentrosymmetricMatrix>> cache;
     static std::mutex mutex;
     return detail::shared_cached(cache, mutex, std::make_tuple(n, beta, m),
-                                 [&] { return std::make_shared<const CentrosymmetricMatrix>(*I, n); },
+                                 [&] { return std::make_shared<const CentrosymmetricMatrix>(interpolation_at_chebyshev_zeros(*g, m)); },
                                  detail::mapped_cache_entries);
 }
 
@@ -237,7 +236,7 @@ constexpr std::size_t upsampled_cache_entries = 48;
 
 std::shared_ptr<const CentrosymmetricMatrix> upsampled_lobatto_interpolation(int n, double beta, int m, int coarse) {
     if (coarse < 1 || coarse > m) throw InvalidParameter("coarse", coarse, "in [1, m]");
-    const std::shared_ptr<const Eigen::MatrixXd> I = lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
+    const std::shared_ptr<const CentrosymmetricMatrix> I = folded_lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
     static std::map<std::tuple<int, double, int, int>, std::shared_ptr<const CentrosymmetricMatrix>> cache;
     static std::mutex mutex;
     return detail::shared_cached(cache, mutex, std::make_tuple(n, beta, m, coarse), [&] {
@@ -246,13 +245,18 @@ std::shared_ptr<const CentrosymmetricMatrix> upsampled_lobatto_interpolation(int
         detail::advise_huge_pages(P.data(), P.size());
         const bool parallel = n >= detail::parallel_min_build_n;
         std::vector<std::unique_ptr<ChebyshevUpsampling>> u(parallel ? omp_get_max_threads() : 1);
-        for (auto& x : u) {  // per thread (their buffers), planned here: a failed plan throws outside the parallel region
-            x = std::make_unique<ChebyshevUpsampling>(coarse, m);
-            double* scratch = P.col(0).data();
-            x->apply_transpose(I->col(0).data(), scratch);  // plans the transposed transforms too
+        std::vector<std::vector<double>> column(u.size(), std::vector<double>(m));  // I's column j, unfolded
+        for (std::size_t t = 0; t < u.size(); ++t) {  // per thread, planned here: a failed plan throws outside the parallel region
+            u[t] = std::make_unique<ChebyshevUpsampling>(coarse, m);
+            I->column(0, column[t].data());
+            u[t]->apply_transpose(column[t].data(), P.col(0).data());  // plans the transposed transforms too
         }
 #pragma omp parallel for schedule(static) if (parallel)
-        for (int j = 0; j < half; ++j) u[omp_get_thread_num()]->apply_transpose(I->col(j).data(), P.col(j).data());
+        for (int j = 0; j < half; ++j) {
+            const int t = omp_get_thread_num();
+            I->column(j, column[t].data());
+            u[t]->apply_transpose(column[t].data(), P.col(j).data());
+        }
         return std::make_shared<const CentrosymmetricMatrix>(P, n);
     }, upsampled_cache_entries);
 }

@@ -24,14 +24,15 @@ struct SineMappedGrid {
 /// n >= 3, beta in [0, 5]; cached (at most detail::mapped_cache_entries grids), thread-safe.
 std::shared_ptr<const SineMappedGrid> sine_mapped_grid(int n, double beta = 0.0);
 
-/// The m x n matrix of the grid's Lagrange basis at the zeros of T_m in x (x_q = cos theta_q, theta_q = pi (q + 1/2)/m,
-/// c_q from theta_q, exact near the edges): row q interpolates the nodal values to x_q. Barycentric; cached per
-/// (n, beta, m), at most detail::mapped_cache_entries.
-std::shared_ptr<const Eigen::MatrixXd> lobatto_interpolation_at_chebyshev_zeros(int n, double beta, int m);
-/// The same matrix folded (it is centrosymmetric: both grids are symmetric about 0), for products with all of it at half
-/// the multiply-adds (product_transposed); cached like it, beside it (built from it: 1.5 times its memory for both).
+/// The m x n matrix I of the grid's Lagrange basis at the zeros of T_m in x (x_q = cos theta_q, theta_q = pi (q + 1/2)/m,
+/// c_q from theta_q, exact near the edges): row q interpolates the nodal values to x_q. Barycentric. It is
+/// centrosymmetric (both grids are symmetric about 0), and kept folded: half the memory, and products with all of it
+/// (product_transposed) or a few of its rows (add_rows_product_transposed) at half the multiply-adds or the same.
+/// Cached per (n, beta, m), at most detail::mapped_cache_entries.
 std::shared_ptr<const CentrosymmetricMatrix> folded_lobatto_interpolation_at_chebyshev_zeros(int n, double beta, int m);
-/// U^T I for I = lobatto_interpolation_at_chebyshev_zeros(n, beta, m) and U the upsampling from the zeros of T_coarse to
+/// The same matrix unfolded (built from the cached folded one; not cached).
+Eigen::MatrixXd lobatto_interpolation_at_chebyshev_zeros(int n, double beta, int m);
+/// U^T I for I = folded_lobatto_interpolation_at_chebyshev_zeros(n, beta, m) and U the upsampling from the zeros of T_coarse to
 /// those of T_m (ChebyshevUpsampling): the coarse x n matrix that takes samples s at the coarse zeros, carried to the
 /// fine zeros by their interpolant, to the fine rule's weights on the nodal values: (U s)^T I = s^T (U^T I). Built by
 /// the transposed upsampling of I's columns (two FFTs per column). Both grids are symmetric about 0, so it is
