@@ -368,16 +368,19 @@ TEST(FlatPunch, SeparableSplitOnSineMappedNodesBelowMuOneHasNoKlFloor) {
 }
 
 TEST(FlatPunch, EstimateIsHonestAndTightOverTheBox) {
-    // Issue 13's targets 1 and 4 on a sample of the box, corners included: at N = 256 the true error below 1e-12 and
-    // the estimate (max of error_P, error_e) at least the error and at most 100 max(error, 1e-14); at N = 128 the
-    // estimate at least the error. Reference: the Chebyshev-node scheme at N = 2048 (an independent node set; it
-    // resolves the edge layer where N >= 8 sqrt(kl/mu), so kl/mu <= 6e4 here; its own estimate is printed).
+    // Issue 13's targets 1 and 4 on a sample of the box, corners included: at N = 256 the true error below 1e-12; at
+    // N = 128 and 256 the estimate (max of error_P, error_e) at least the error and at most 100 max(error, 1e-14).
+    // Reference: the Chebyshev-node scheme at N = 2048 (an independent node set; it resolves the edge layer where
+    // N >= 8 sqrt(kl/mu), so kl/mu <= 6e4 here; its own estimate is printed).
     // Before the consistent force quadrature and the 3N/4 rule on Chebyshev nodes: e.g. eps = 1, mu = 0.1, kl = 1e3
-    // erred by 4e-12 at N = 256; the thin layers' estimates were 1e5 x their error at N = 128.
+    // erred by 4e-12 at N = 256; the thin layers' estimates were 1e5 x their error at N = 128. Before the extrapolated
+    // 7n/8 level (estimate_levels.hpp): kappa 2.317, eps 1.469, mu 0.04275, kl 1867 at N = 128 had 1.8e-11 for an
+    // error of 1.2e-13 (150x; 4.4e-12 now).
     for (const LayerParameters& p : {LayerParameters{1.8, 0.01, 0.01, 100}, LayerParameters{2.6, 0.01, 1e6, 1000},
                                      LayerParameters{1.2, 100, 0.01, 100}, LayerParameters{1.8, 100, 1e6, 1000},
                                      LayerParameters{1.8, 1, 0.1, 1000}, LayerParameters{3.0, 0.25, 0.3, 1000},
-                                     LayerParameters{1.8, 0.1, 0.03, 1000}, LayerParameters{1.5, 8, 3, 10000}}) {
+                                     LayerParameters{1.8, 0.1, 0.03, 1000}, LayerParameters{1.5, 8, 3, 10000},
+                                     LayerParameters{2.317, 1.469, 0.04275, 1867}}) {
         const KernelTable k(p);
         const FlatPunchSolution r = solve_flat_punch(
             k, {.n = 2048, .variant = Variant::spectral, .error_estimate = true, .half_length = 1.0, .nodes = Nodes::chebyshev});
@@ -388,10 +391,8 @@ TEST(FlatPunch, EstimateIsHonestAndTightOverTheBox) {
             std::printf("  %s, N = %d (%s): error %.1e, estimate %.1e (reference's %.1e)\n", p.describe().c_str(), n,
                         s.scheme, error, estimate, reference);
             EXPECT_GE(estimate, error) << p.describe() << " n = " << n;
-            if (n == 256) {
-                EXPECT_LT(error, 1e-12) << p.describe();
-                EXPECT_LE(estimate, 100 * std::max(error, 1e-14)) << p.describe();
-            }
+            EXPECT_LE(estimate, 100 * std::max(error, 1e-14)) << p.describe() << " n = " << n;
+            if (n == 256) EXPECT_LT(error, 1e-12) << p.describe();
         }
     }
 }

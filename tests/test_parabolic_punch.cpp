@@ -453,10 +453,12 @@ TEST(ParabolicPunch, EstimateIsHonestAndTightOverTheBox) {
     // Issue 13's target 4 on a sample of the box: at N = 128 and 256 the estimate at least the true error and at most
     // 100 max(error, 1e-14). Reference: the orthogonal-polynomial method on Chebyshev nodes at N = 2048 (independent
     // of the sine-mapped scheme the automatic policy takes for slow motion; its own estimate printed). Before the 7n/8
-    // rule: eps = 0.01, mu = 3.16 erred by 7e-14 at N = 128 under an estimate of 1.1e-6 (the change from n/2).
+    // rule: eps = 0.01, mu = 3.16 erred by 7e-14 at N = 128 under an estimate of 1.1e-6 (the change from n/2). Before
+    // the extrapolated 7n/8 level (estimate_levels.hpp): kappa 1.3, eps 2, mu 0.3, kl 6000 at N = 128 had 1.0e-11 for
+    // an error of 8.1e-14 (120x; 2.0e-12 now).
     for (const LayerParameters& p : {LayerParameters{1.8, 0.01, 3.16, 1000}, LayerParameters{1.8, 1, 0.1, 1000},
                                      LayerParameters{3.0, 0.25, 0.3, 1000}, LayerParameters{1.2, 100, 1e6, 1000},
-                                     LayerParameters{2.6, 3.16, 10, 10}}) {
+                                     LayerParameters{2.6, 3.16, 10, 10}, LayerParameters{1.3, 2.0, 0.3, 6000}}) {
         const KernelTable k(p);
         const ParabolicPunchSolution r = solve_parabolic_punch(
             k, {.n = 2048, .variant = Variant::spectral, .error_estimate = true, .indentation = true, .nodes = Nodes::chebyshev});

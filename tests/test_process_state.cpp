@@ -123,7 +123,7 @@ TEST(ProcessState, LeastSquaresSolveIsTheMinimizerAndLeavesTheThreadCount) {
 TEST(ProcessState, WorkSizedParallelRegionsGiveTheSameBitsOnOneAndTwoThreads) {
     // kl/mu = 1e5: the sine-mapped windowed rows sample the kernel at 12288 (flat, N = 128) and 16384 (derivative rows,
     // N = 256) fine points each, above parallel_min_samples, and the parabolic rows' product (383 x 16384 x 256) is above
-    // parallel_min_multiply_adds: with two threads those loops run in parallel (fixed blocks of rows), with one not. Two
+    // parallel_min_multiply_adds: with two threads those loops run in parallel (blocks of rows set by the rows), with one not. Two
     // threads first (the shared set-ups are built there). The solutions must agree bit for bit.
     const KernelTable k({1.8, 0.25, 0.1, 1e4});
     const int host_threads = omp_get_max_threads();

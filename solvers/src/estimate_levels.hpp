@@ -52,6 +52,26 @@ inline double estimate_from_change(const CoarseLevel& level, double d, double fl
     return std::max(floor, level.safety * d - (level.safety - 1.0) * floor);
 }
 
+/// The tight level's estimate (7n/8 from n = tight_level_min_n) from its change d and the screen's dn2 (n/2), where
+/// both say the convergence is geometric: the error fell from n/2 to 7n/8 by the mean factor r = (d/dn2)^(1/3) per n/8,
+/// and the estimate allows the last n/8 to fall extrapolation_margin times slower, f = margin r, but not below
+/// extrapolation_least of the change (never claiming more than a 3.3-fold fall from 7n/8) nor above the plain three
+/// times; the floor is added, not maxed (near it the change is partly rounding, which the extrapolation does not
+/// shrink). Only where r <= 1/2, d is above the floor and the n/2 solve resolved something; else estimate_from_change. Measured on the 70 + 70 audit
+/// cases of docs/method.md §6 (round 18; N = 128 and 256 against Chebyshev N = 2048 and the own scheme at N = 512): the
+/// change from 7n/8 at N = 128 is 20 ... 300 times the error where the error fell 1e3 ... 1e5 from n/2 to 7n/8 (kl/mu >=
+/// 1e4: 3e-11 against 1e-13 ... 1e-12), and 3 d had been more than 100x the error in 24 flat and 17 parabolic cases.
+inline constexpr double extrapolation_margin = 10.0, extrapolation_least = 0.3, extrapolation_max_rate = 0.5;
+inline double extrapolated_estimate(double d, double dn2, double floor) {
+    const CoarseLevel tight{0, 3.0};
+    const double plain = estimate_from_change(tight, d, floor);
+    if (!(d > floor) || !(dn2 > 0.0 && dn2 < 1.0) || !std::isfinite(plain)) return plain;  // 1: a failed n/2 solve
+    const double rate = std::cbrt(d / dn2);
+    if (!(rate <= extrapolation_max_rate)) return plain;
+    const double f = std::clamp(extrapolation_margin * rate, extrapolation_least, tight.safety);
+    return std::max(floor, std::min(plain, f * d + floor));
+}
+
 /// The finer levels of a geometric scheme (the spectral variant with automatic or sine-mapped nodes) at n >= 16.
 inline std::vector<CoarseLevel> geometric_levels(int n) {
     if (n < two_level_max_n) return {{7 * n / 8, 3.0}, {3 * n / 4, 2.0}};
@@ -88,9 +108,13 @@ std::array<double, K> screened_estimates(int n, bool geometric, int min_n, const
     }
     if (!geometric || !refine || n < 16) return e;
     std::array<double, K> levels = floors;
+    const std::array<double, K> screen_changes = d;
     for (const CoarseLevel& level : geometric_levels(n)) {
         d = changes_at(level.n);
-        for (std::size_t q = 0; q < K; ++q) levels[q] = std::max(levels[q], estimate_from_change(level, d[q], floors[q]));
+        const bool tight = n >= tight_level_min_n;  // the one level 7n/8
+        for (std::size_t q = 0; q < K; ++q)
+            levels[q] = std::max(levels[q], tight ? extrapolated_estimate(d[q], screen_changes[q], floors[q])
+                                                  : estimate_from_change(level, d[q], floors[q]));
     }
     for (std::size_t q = 0; q < K; ++q) e[q] = std::min(e[q], levels[q]);
     return e;

@@ -632,13 +632,14 @@ bool parallel_product(Eigen::Index rows, Eigen::Index inner, Eigen::Index cols) 
            static_cast<double>(rows) * static_cast<double>(inner) * static_cast<double>(cols) >= detail::parallel_min_multiply_adds;
 }
 
-// A = alpha X^T P (column k of X: row k's samples; X overwritten by the fold, product_transposed) in fixed blocks of
-// 128 rows, each a single-threaded product: the result does not depend on the thread count (one multi-threaded product
-// differed at rounding level between 1 and 2 threads, measured). 128 rows: each call packs all of P's halves (16 MB at
-// 16384 x 256).
+// A = alpha X^T P (column k of X: row k's samples; X overwritten by the fold, product_transposed) in blocks of rows,
+// each a single-threaded product: the result does not depend on the thread count (one multi-threaded product differed
+// at rounding level between 1 and 2 threads, measured). An even number of blocks of at most 128 rows, set by the rows
+// alone: each call packs all of P's halves (16 MB at 16384 x 256), and two threads get equal shares (fixed blocks of
+// 128 left the third of 319 rows to one thread).
 Eigen::MatrixXd blocked_product_transposed(double alpha, Eigen::MatrixXd& X, const CentrosymmetricMatrix& P, bool blas) {
-    constexpr int block = 128;
     const int rows = static_cast<int>(X.cols());
+    const int blocks = rows <= 128 ? 1 : 2 * ((rows + 255) / 256), block = (rows + blocks - 1) / blocks;
     Eigen::MatrixXd A(rows, P.cols());
 #pragma omp parallel for schedule(dynamic, 1) if (parallel_product(rows, X.rows(), P.cols() / 2))
     for (int k0 = 0; k0 < rows; k0 += block) {
