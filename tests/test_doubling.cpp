@@ -3,9 +3,12 @@
 // constructed to diverge, so the stopping rule is checked independently of any solver.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <map>
 
 #include "solvers/src/doubling.hpp"
+#include "solvers/src/estimate_levels.hpp"
 
 namespace {
 
@@ -93,3 +96,33 @@ TEST(Doubling, TakesEachSolutionsOwnFloor) {
     EXPECT_EQ(run_with_coarse_up_to(64).n, 64);  // 64 is at its own floor (1e-12): out of reach for that scheme
     EXPECT_EQ(run_with_coarse_up_to(32).n, 256);  // 64 and 128 above their floor 1e-14: on to 256, which meets 1e-13
 }
+
+TEST(EstimateLevels, ExtrapolatedLevelBoundsGeometricErrorsAndFallsBackElsewhere) {
+    // The tight level (estimate_levels.hpp) on constructed error sequences e(n/2), e(7n/8), e(n) of one sign (the
+    // changes d = e(7n/8) - e(n), d2 = e(n/2) - e(n)): for errors falling by rho per n/8 the estimate bounds e(n)
+    // within 30x; the old 3 d was up to 300x. It assumes the last n/8 falls at least 4.3-fold: a 2-fold last fall
+    // after a 1e4-fold one is below it (the documented limit); the plain rule is kept where the change is below the
+    // floor, where the n/2 solve was unresolved, and for NaN.
+    using punchkit::detail::CoarseLevel;
+    using punchkit::detail::extrapolated_estimate;
+    const CoarseLevel tight{112, 3.0};
+    const double floor = 1e-16;
+    for (double rho : {1e-2, 0.05, 0.1, 0.2, 0.3, 0.5}) {
+        const double e78 = 1e-12, en = rho * e78, en2 = e78 / (rho * rho * rho);
+        if (en2 > 1e-4) continue;  // outside the asymptotic range: the plain rule (below)
+        const double est = extrapolated_estimate(tight, e78 - en, en2 - en, floor);
+        EXPECT_GE(est, en) << rho;
+        EXPECT_LE(est, 30.0 * en) << rho;
+        EXPECT_LE(est, 3.0 * (e78 - en)) << rho;  // never above the plain rule
+    }
+    const double slow_last = extrapolated_estimate(tight, 1e-8 - 5e-9, 1e-4 - 5e-9, floor);  // 1e4 over three n/8
+    EXPECT_LT(slow_last, 5e-9);  // e(n) = 5e-9 after e(7n/8) = 1e-8: the rule's assumption fails, as documented
+    EXPECT_EQ(extrapolated_estimate(tight, 5e-17, 1e-9, floor), punchkit::detail::estimate_from_change(tight, 5e-17, floor));  // d < floor
+    // near the floor: each solution's noise (up to the floor) counted in the discretization error at 7n/8
+    EXPECT_GE(extrapolated_estimate(tight, 3e-16, 1e-9, floor), 0.3 * (3e-16 + 2e-16) + 1e-16);
+    EXPECT_EQ(extrapolated_estimate(tight, 1e-12, 0.5, floor), punchkit::detail::estimate_from_change(tight, 1e-12, floor));
+    EXPECT_EQ(extrapolated_estimate(tight, 1e-12, 1.0, floor), punchkit::detail::estimate_from_change(tight, 1e-12, floor));
+    EXPECT_TRUE(std::isinf(extrapolated_estimate(tight, std::nan(""), 1e-9, floor)));
+    EXPECT_GE(extrapolated_estimate(tight, 1e-12, 1e-9, 1e-13), 1e-13);  // never below the floor
+}
+

@@ -3,7 +3,8 @@
 // picks, and the sine-mapped ones, converge geometrically and fast: the change from n/2 (the error at n/2) overstated
 // the error at n = 128 by more than 100x in 60 of 132 flat-punch cases (up to 8e7x), the change from 3n/4 in 29 of
 // 133 (accuracy map, kl = 1e3: mu < 1 and eps <= 0.1). There three times the change from 7n/8: honest while the error
-// falls by 4/3 from 7n/8 to n (docs/method.md §6 has the measurements). Below n = 128 the convergence can still be
+// falls by 4/3 from 7n/8 to n (docs/method.md §6 has the measurements); where the screen shows geometric convergence
+// less, by the mean rate from n/2 to 7n/8 (extrapolated_estimate, round 18). Below n = 128 the convergence can still be
 // pre-asymptotic or not monotone (the sine-mapped parabolic punch at eps = 0.25, mu = 1, kl = 1e3 errs 1.1e-8, 2.9e-9,
 // 1.0e-8, 1.25e-8 at n = 56, 63, 64, 65, where 3 d(7n/8) was 6.8e-9 at n = 65): there twice the change from 3n/4
 // (the previous flat rule; never below the error at n = 64 on either grid), below n = 64 with 3 d(7n/8) beside it (an
@@ -52,24 +53,24 @@ inline double estimate_from_change(const CoarseLevel& level, double d, double fl
     return std::max(floor, level.safety * d - (level.safety - 1.0) * floor);
 }
 
-/// The tight level's estimate (7n/8 from n = tight_level_min_n) from its change d and the screen's dn2 (n/2), where
-/// both say the convergence is geometric: the error fell from n/2 to 7n/8 by the mean factor r = (d/dn2)^(1/3) per n/8,
-/// and the estimate allows the last n/8 to fall extrapolation_margin times slower, f = margin r, but not below
-/// extrapolation_least of the change (never claiming more than a 3.3-fold fall from 7n/8) nor above the plain three
-/// times; the floor is added, not maxed (near it the change is partly rounding, which the extrapolation does not
-/// shrink). Only where r <= 1/2, d is above the floor and the n/2 solve resolved something; else estimate_from_change. Measured on the 70 + 70 audit
-/// cases of docs/method.md §6 (round 18; N = 128 and 256 against Chebyshev N = 2048 and the own scheme at N = 512): the
-/// change from 7n/8 at N = 128 is 20 ... 300 times the error where the error fell 1e3 ... 1e5 from n/2 to 7n/8 (kl/mu >=
-/// 1e4: 3e-11 against 1e-13 ... 1e-12), and 3 d had been more than 100x the error in 24 flat and 17 parabolic cases.
-inline constexpr double extrapolation_margin = 10.0, extrapolation_least = 0.3, extrapolation_max_rate = 0.5;
-inline double extrapolated_estimate(double d, double dn2, double floor) {
-    const CoarseLevel tight{0, 3.0};
-    const double plain = estimate_from_change(tight, d, floor);
-    if (!(d > floor) || !(dn2 > 0.0 && dn2 < 1.0) || !std::isfinite(plain)) return plain;  // 1: a failed n/2 solve
-    const double rate = std::cbrt(d / dn2);
-    if (!(rate <= extrapolation_max_rate)) return plain;
-    const double f = std::clamp(extrapolation_margin * rate, extrapolation_least, tight.safety);
-    return std::max(floor, std::min(plain, f * d + floor));
+/// The tight level's estimate (7n/8 from n = tight_level_min_n, safety 3) from its change d and the screen's dn2 (n/2),
+/// where both say the convergence is geometric: the error fell from n/2 to 7n/8 by the mean factor r = (d/dn2)^(1/3)
+/// per n/8, and the estimate allows the last n/8 to fall extrapolation_margin times slower, f = margin r, but not below
+/// extrapolation_least (claiming at most that the error falls 4.3-fold from 7n/8: e(n) <= 0.3 (e(7n/8) - e(n))) nor
+/// above the level's safety (the extrapolation binds for r < 0.3). With rounding noise of up to `floor` in each
+/// solution, the discretization error at 7n/8 is at most d + 2 floor and the one at n f times that, so the estimate is
+/// f (d + 2 floor) + floor: near the floor the rate is partly the noise's, which no extrapolation shrinks. Only where
+/// the n/2 solve was in the asymptotic range (dn2 <= extrapolation_max_screen: an unresolved n/2 says nothing of the
+/// rate) and d is above the floor; else estimate_from_change. Measured on the 70 + 70 audit cases of docs/method.md §6
+/// (round 18; N = 128 and 256 against Chebyshev N = 2048 and the own scheme at N = 512): the change from 7n/8 at N =
+/// 128 is 20 ... 300 times the error where the error fell 1e3 ... 1e5 from n/2 to 7n/8 (kl/mu >= 1e4: 3e-11 against
+/// 1e-13 ... 1e-12), and 3 d had been more than 100x the error in 24 flat and 17 parabolic cases.
+inline constexpr double extrapolation_margin = 10.0, extrapolation_least = 0.3, extrapolation_max_screen = 1e-4;
+inline double extrapolated_estimate(const CoarseLevel& level, double d, double dn2, double floor) {
+    const double plain = estimate_from_change(level, d, floor);
+    if (!(d > floor) || !(dn2 > 0.0 && dn2 <= extrapolation_max_screen) || !std::isfinite(plain)) return plain;
+    const double f = std::clamp(extrapolation_margin * std::cbrt(d / dn2), extrapolation_least, level.safety);
+    return std::max(floor, std::min(plain, f * (d + 2.0 * floor) + floor));
 }
 
 /// The finer levels of a geometric scheme (the spectral variant with automatic or sine-mapped nodes) at n >= 16.
@@ -111,9 +112,9 @@ std::array<double, K> screened_estimates(int n, bool geometric, int min_n, const
     const std::array<double, K> screen_changes = d;
     for (const CoarseLevel& level : geometric_levels(n)) {
         d = changes_at(level.n);
-        const bool tight = n >= tight_level_min_n;  // the one level 7n/8
+        const bool tight = n >= tight_level_min_n && level.n == 7 * n / 8;  // with the screen at n/2
         for (std::size_t q = 0; q < K; ++q)
-            levels[q] = std::max(levels[q], tight ? extrapolated_estimate(d[q], screen_changes[q], floors[q])
+            levels[q] = std::max(levels[q], tight ? extrapolated_estimate(level, d[q], screen_changes[q], floors[q])
                                                   : estimate_from_change(level, d[q], floors[q]));
     }
     for (std::size_t q = 0; q < K; ++q) e[q] = std::min(e[q], levels[q]);

@@ -106,7 +106,7 @@ double estimate_floor(const ParabolicPunchSolution& s) {
 
 // half: a solution at n/2 with the same options, if the caller has one (the doubling's previous n); it is the coarse
 // solve of the estimate where that is n/2 (the same numbers as solving n/2 again: solve_once is a function of its
-// arguments). refine_below: screened_estimates.
+// arguments). refine_below: screened_estimates' bounds, for a, gamma, e (together) and g.
 ParabolicPunchSolution solve_with_estimate(const KernelTable& kernel, const ParabolicPunchOptions& opt,
                                            const ParabolicPunchSolution* half,
                                            const std::array<double, 2>& refine_below = {detail::unbounded, detail::unbounded}) {
@@ -129,14 +129,17 @@ ParabolicPunchSolution solve_with_estimate(const KernelTable& kernel, const Para
     auto rel = [floor = 1e-3 * std::fabs(s.a)](double a, double b, bool zero_possible = false) {
         return std::fabs(a - b) / std::max({std::fabs(a), zero_possible ? floor : 0.0, 1e-300});
     };
-    auto changes_at = [&](int m) {  // a, gamma, e; g: each against its own floor
+    // a, gamma, e, g apart: each its own rate where the tight level extrapolates (estimate_levels.hpp; one maximum of
+    // a, gamma, e could take its n/2 change from one and its 7n/8 change from another), a, gamma, e against the
+    // values' floor, g against its own.
+    auto changes_at = [&](int m) {
         try {
             const ParabolicPunchSolution h =
                 half && half->n == m ? *half : solve_once(kernel, m, opt.variant, opt.indentation, opt.nodes);
-            return std::array<double, 2>{std::max({rel(s.a, h.a), rel(s.gamma, h.gamma, true), rel(s.e, h.e, true)}),
+            return std::array<double, 4>{rel(s.a, h.a), rel(s.gamma, h.gamma, true), rel(s.e, h.e, true),
                                          opt.indentation ? rel(s.g, h.g) : 0.0};
         } catch (const NumericalFailure&) {  // non-positive force: the coarse n far too small, the case unresolved
-            return std::array<double, 2>{1.0, 1.0};
+            return std::array<double, 4>{1.0, 1.0, 1.0, 1.0};
         }
     };
     const EstimateFloors floor = estimate_floors(s);
@@ -144,9 +147,10 @@ ParabolicPunchSolution solve_with_estimate(const KernelTable& kernel, const Para
         s.error_estimate = floor.values;
         return s;
     }
-    const std::array<double, 2> estimate = detail::screened_estimates<2>(opt.n, geometric, min_n, {floor.values, floor.g}, changes_at,
-                                                                           refine_below);
-    s.error_estimate = std::max(estimate[0], estimate[1]);  // each at least its floor: together estimate_floor(s)
+    const std::array<double, 4> estimate = detail::screened_estimates<4>(
+        opt.n, geometric, min_n, {floor.values, floor.values, floor.values, floor.g}, changes_at,
+        {refine_below[0], refine_below[0], refine_below[0], refine_below[1]});
+    s.error_estimate = *std::max_element(estimate.begin(), estimate.end());  // each at least its floor: together estimate_floor(s)
     return s;
 }
 }  // namespace

@@ -31,7 +31,7 @@ inline constexpr int parallel_min_row_n = 512;
 // ms, under load). Measured (bench_parallel BM_SolveHardThreads/C/T, min of 5 interleaved, ms, T = 1 / default): idle
 // 109 / 75, 318 / 188, 138 / 89; beside one busy process 109 / 89, 318 / 255, 137 / 107; beside two 157 / 119, 514 / 340,
 // 201 / 147. parallel_min_multiply_adds was 1e9 until round 18: the N = 256 derivative rows' product at mu = 0.01
-// (319 rows x 16384 x 128, twice: 6.7e8, ~20 ms of one thread in a profile) ran alone; at 3e8 a cold `parabolic --tol
+// (319 rows x 16384 x 128 folded, 6.7e8, ~20 ms of one thread in a profile) ran alone; at 3e8 a cold `parabolic --tol
 // 1e-12` at eps = 10, mu = 0.01, kl = 1e3 takes 0.44 s against 0.46 (best of three, interleaved, load ~1).
 inline constexpr double parallel_min_samples = 1048576.0, parallel_min_multiply_adds = 3e8;
 // Parameter-free sine-map builds (Legendre moments, extended-precision corrections; O(n^2)-O(n^3),
