@@ -392,7 +392,9 @@ TEST(FlatPunch, EstimateIsHonestAndTightOverTheBox) {
                         s.scheme, error, estimate, reference);
             EXPECT_GE(estimate, error) << p.describe() << " n = " << n;
             EXPECT_LE(estimate, 100 * std::max(error, 1e-14)) << p.describe() << " n = " << n;
-            if (n == 256) EXPECT_LT(error, 1e-12) << p.describe();
+            if (n == 256) {
+                EXPECT_LT(error, 1e-12) << p.describe();
+            }
         }
     }
 }
