@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <limits>
 #include <map>
 
 #include "solvers/src/doubling.hpp"
@@ -125,4 +124,3 @@ TEST(EstimateLevels, ExtrapolatedLevelBoundsGeometricErrorsAndFallsBackElsewhere
     EXPECT_TRUE(std::isinf(extrapolated_estimate(tight, std::nan(""), 1e-9, floor)));
     EXPECT_GE(extrapolated_estimate(tight, 1e-12, 1e-9, 1e-13), 1e-13);  // never below the floor
 }
-

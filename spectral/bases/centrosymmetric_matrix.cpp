@@ -1,5 +1,6 @@
 #include "spectral/bases/centrosymmetric_matrix.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <vector>
 
@@ -25,7 +26,6 @@ CentrosymmetricMatrix::CentrosymmetricMatrix(const Eigen::MatrixXd& P, Eigen::In
         if (a % 2) even(half, j) = P(half, j);
     }
 }
-
 
 CentrosymmetricMatrix CentrosymmetricMatrix::of_size(Eigen::Index a, Eigen::Index n) { return CentrosymmetricMatrix(a, n); }
 
