@@ -262,7 +262,9 @@ TEST(KernelTable, DerivativeByItsTermsMatchesQuadratureOfItsDefinition) {
                     const double scale = std::fabs(f1) + std::fabs(d) + std::fabs(W), ref = f1 + d + W;
                     const double value = w > 0 ? fast[i].plus : fast[i].minus;
                     worst = std::max(worst, std::fabs(value - ref) / scale);
-                    worst_old = std::max(worst_old, std::fabs(k.dFdw(w) - ref) / scale);
+                    const double through_g = -k.G(w) + kl / mu * std::log(std::fabs(w / mu));
+                    worst_old = std::max(worst_old, std::fabs(through_g - ref) / scale);
+                    EXPECT_EQ(k.dFdw(w), value);  // KernelValues::dFdw takes the same route
                     EXPECT_LT(std::fabs(value - ref), 1e-14 * scale) << "kappa " << kappa << " eps " << eps << " mu " << mu << " w " << w;
                     double signed_value = 0.0, reflected = 0.0;
                     k.dFdw_values(&w, 1, &signed_value, &reflected);
@@ -274,8 +276,48 @@ TEST(KernelTable, DerivativeByItsTermsMatchesQuadratureOfItsDefinition) {
                 worst_old);
 }
 
+// dF/dw (KernelValues::dFdw and dFdw_values) against mpmath at 40 digits by a route independent of the tables, the
+// Fourier side: H(t) = F1'(t) = int_0^inf (1 - L(u)) sin(ut) du, D(t) = int_0^inf e^{-y} H(t + c y) dy =
+// int_0^inf (1 - L(u)) [sin(ut) + c u cos(ut)]/(1 + c^2 u^2) du, dF/dw = [H(t) + kl D(t)]/eps + (kl/mu) e^s Ei(-s)
+// (quadrature split at the periods of sin(ut); the values rounded to 16 digits). The cases: the thin incompressible
+// layer in slow motion (kl/eps = 1e5), a thick one in fast motion (D's lazily built table), c = 0.02 (D by
+// Gauss-Laguerre). Where |w| >> eps, mu the terms (kl/eps) D and (kl/mu) W are ~kl/|w| against dF/dw ~ 1/w, so the
+// tolerance is relative to |dF/dw| + kl/|w|: measured 1.4e-15 at worst (kappa 1, w = 1.9); through -G + (kl/mu)
+// ln|w/mu| (the route before) 5.2e-14 there, and 1.2e-10 absolute at w = -0.31.
+TEST(KernelTable, DerivativeMatchesMpmathAtThinSlowAndFastLayers) {
+    struct Case {
+        LayerParameters p;
+        std::vector<std::pair<double, double>> w_ref;
+    };
+    const std::vector<Case> cases = {
+        {{1.0, 0.03, 0.05, 3000.0},
+         {{-1.9, -0.5263157894761519}, {-1.2, -0.8333362826374109}, {-0.7, -1.489675189058965}, {-0.31, -99.08835731473435},
+          {-0.05, 11287.63267084927}, {0.05, 5259.041474852018}, {0.31, 9.848974049205577}, {0.7, 1.429016385572857},
+          {1.2, 0.8333333353223639}, {1.9, 0.5263157894736843}}},
+        {{1.8, 0.25, 600.0, 1000.0},
+         {{-1.5, -0.6661140105411506}, {-0.2, -3.188748184128682}, {0.01, -4.259783081200280}, {0.7, 1.459633964581266},
+          {1.9, 0.5265242099255935}}},
+        {{3.0, 1.0, 0.02, 1000.0},
+         {{-1.9, -3.201085877453898}, {-0.3, 3286.820862571331}, {0.004, -74639.91629262380}, {0.5, -1415.525147280463},
+          {1.9, 5.021001338802881}}},
+    };
+    double worst = 0.0;
+    for (const Case& c : cases) {
+        const KernelTable k(c.p);
+        for (auto [w, ref] : c.w_ref) {
+            double value = 0.0;
+            k.dFdw_values(&w, 1, &value);
+            const double scale = std::fabs(ref) + c.p.kl / std::fabs(w);
+            worst = std::max(worst, std::fabs(value - ref) / scale);
+            EXPECT_LT(std::fabs(value - ref), 3e-15 * scale) << "kappa " << c.p.kappa << " eps " << c.p.eps << " w " << w;
+            EXPECT_EQ(k.dFdw(w), value);
+        }
+    }
+    std::printf("dF/dw against mpmath: worst %.2e of |dF/dw| + kl/|w|\n", worst);
+}
+
 // A spectrum's dF/dw is F1'/eps plus each term's viscous part: against the one-term kernels' quadrature-checked values
-// (test above) summed independently, and against the route through G where that cancels little (|w| ~ mu_i).
+// (test above) summed independently, and against KernelValues::dFdw (the same terms summed per point).
 TEST(KernelTable, SpectrumDerivativeIsTheSumOfItsTerms) {
     LayerParameters p{1.8, 0.1, 0.05, 0.0};
     p.spectrum = {{300.0, 0.05}, {200.0, 0.3}, {50.0, 3.0}};
@@ -298,9 +340,9 @@ TEST(KernelTable, SpectrumDerivativeIsTheSumOfItsTerms) {
     for (std::size_t i = 0; i < abs_w.size(); ++i) {
         EXPECT_NEAR(fast[i].plus, sum[i].plus, 1e-14 * scale) << "w = " << abs_w[i];
         EXPECT_NEAR(fast[i].minus, sum[i].minus, 1e-14 * scale) << "w = " << -abs_w[i];
-        for (double w : {abs_w[i], -abs_w[i]}) {  // the G route loses (kl_i/mu_i) ln|w/mu_i| times the rounding
+        for (double w : {abs_w[i], -abs_w[i]}) {  // KernelValues::dFdw: the same sum, a point at a time
             const double v = w > 0 ? fast[i].plus : fast[i].minus;
-            EXPECT_NEAR(v, k.dFdw(w), 1e-12 * scale) << "w = " << w;
+            EXPECT_NEAR(v, k.dFdw(w), 1e-14 * scale) << "w = " << w;
         }
     }
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <tuple>
@@ -568,6 +569,34 @@ TEST(ParabolicPunch, ThinSlowCornerEstimateCoversTheScatterOverN) {
     }
     std::printf("  eps = mu = 0.01, kl = 1e3, n = 512: estimate %.1e, scatter over n = 448 ... 544 %.1e\n", s.error_estimate, scatter);
     EXPECT_GE(s.error_estimate, scatter);
+}
+
+// A thin incompressible layer in slow motion (kappa 1, eps 0.03, mu 0.05, kl 1e3): the kernel's cancellation moves
+// gamma as much as a in absolute terms, so relative to gamma (gamma/a = 0.024) 42 times more. Two independent
+// discretizations disagree by that much: the sine-mapped solutions scatter by 1.2e-10 in gamma over n = 256 ... 512,
+// and Chebyshev nodes at n = 2048 give a gamma 1.4e-10 above their median (1.3 of the kernel's rounding scale in
+// units of a; 4096: 1.4). The estimate at n = 512 must cover both (it was 3.6e-11 before the floor of gamma and e in
+// units of a, 5.2e-10 with it) and stay within 100x of them (issue 13, target 4).
+TEST(ParabolicPunch, ThinIncompressibleSlowEstimateCoversTheSchemesDisagreementInGamma) {
+    const KernelTable k({1.0, 0.03, 0.05, 1000.0});
+    const ParabolicPunchSolution s = solve_parabolic_punch(k, {.n = 512, .indentation = false});
+    ASSERT_STREQ(s.scheme, "sine-mapped");
+    std::vector<double> gammas;
+    for (int n : {256, 320, 384, 448})
+        gammas.push_back(solve_parabolic_punch(k, {.n = n, .error_estimate = false, .indentation = false}).gamma);
+    gammas.push_back(s.gamma);
+    std::sort(gammas.begin(), gammas.end());
+    const double median = gammas[2], scale = std::max(std::fabs(median), 1e-3 * s.a);
+    const double scatter = std::max(median - gammas.front(), gammas.back() - median) / scale;
+    const ParabolicPunchSolution c =
+        solve_parabolic_punch(k, {.n = 2048, .error_estimate = false, .indentation = false, .nodes = Nodes::chebyshev});
+    const double disagreement = std::fabs(c.gamma - median) / scale;
+    std::printf("  kappa 1, eps 0.03, mu 0.05, kl 1e3, n = 512: estimate %.1e, gamma's scatter over n = 256 ... 512 %.1e, "
+                "Chebyshev n = 2048 against their median %.1e\n", s.error_estimate, scatter, disagreement);
+    EXPECT_GT(disagreement, 3e-11);  // the disagreement is there to be covered
+    EXPECT_GE(s.error_estimate, scatter);
+    EXPECT_GE(s.error_estimate, disagreement);
+    EXPECT_LE(s.error_estimate, 100.0 * std::max(scatter, disagreement));
 }
 
 namespace {

@@ -52,8 +52,9 @@ ParabolicPunchSolution solve_once(const KernelTable& kernel, int n, Variant vari
 // g wanders by 9e-10 with rounding alone: one value from n = 224 to 504, another from 512 to 1024, where the dense
 // LU changes).
 struct EstimateFloors {
-    double values;  // a, gamma, e
-    double g;       // g (0 when g is not computed)
+    double values;    // a (and the least of gamma and e)
+    double gamma, e;  // at least values
+    double g;         // g (0 when g is not computed)
 };
 // Slow motion on sine-mapped nodes (a term with mu < 1) adds slow_motion_noise/min(eps, 1) (times (0.03/mu)^2 above
 // mu = 0.03): the rounding noise of the derivative rows, which the changes over n do not see (a function of the input's
@@ -83,6 +84,17 @@ constexpr double slow_motion_noise = 1.5e-13, mixed_slow_motion_noise = 1.5e-15,
 // mu = 0.05, kl = 100 6e-11; eps = 0.0311 1.5e-11; kappa = 1.8, eps = 0.0101 2.9e-13 (estimates without g before:
 // 3e-13 but for mu = 0.05, 1.4e-10): at most 5.5 times the scale (gamma at eps = 0.0311), 1.8 where kl > 0.
 constexpr double thin_layer_rounding_safety = 12.0;
+// gamma and e carry that rounding as a does, in absolute terms (the cancellation moves the whole solution), so relative
+// to max(|v|, 1e-3 a) it is a/max(|v|, 1e-3 a) times larger: 42 at gamma/a = 0.024. Measured (round 19) as the largest
+// deviation from the median over n = 256, 320, 384, 448, 512, in units of a times the scale: gamma up to 1.2, e up to
+// 0.18 (a up to 0.52), on 63 cases (kappa 1 ... 1.8, eps 0.01 ... 0.3, mu 0.01 ... 10, kl 100 ... 1e4); and Chebyshev
+// nodes (n = 2048, 4096, an independent discretization) put gamma above the sine-mapped n = 512 by up to 2.7 of it (41
+// of 42 above) and e below by up to 1.4 (21 cases, kappa 1 ... 1.8, eps 0.02 ... 1, mu 0.03 ... 0.3). With the values'
+// floor alone gamma's deviation was above the estimate in 12 of the 63 (up to 4.1x: kappa 1, eps 0.02, mu 0.05, kl 1e3),
+// and so was the schemes' disagreement in all 8 of the 21 at mu = 0.05 (gamma/a = 0.024).
+// Slow motion only (mu < 1, where it was measured; the elastic layer's gamma vanishes with its rounding, 5e-16 absolute
+// at kappa 1, eps 0.0101), and the factor at most 100 (gamma/a = 0.005 at mu = 0.01: 0.08 of the scale).
+constexpr double thin_layer_gamma_e_safety = 4.0;
 EstimateFloors estimate_floors(const ParabolicPunchSolution& s) {
     const std::string_view scheme = s.scheme;
     const bool mapped = scheme == "sine-mapped", windowed = scheme.find("windowed") != std::string_view::npos;
@@ -95,13 +107,17 @@ EstimateFloors estimate_floors(const ParabolicPunchSolution& s) {
     const double kl_floor = std::max(mapped ? 5e-17 * (1.0 + s.parameters.total_kl()) : 0.0, slow);
     const double thin = thin_layer_rounding_safety * detail::kernel_cancellation_rounding(s.parameters, 1.0, s.P_hat);
     const double values = std::max({parabolic_rounding_floor, kl_floor, s.error_floor, thin}), log_2eps = std::fabs(std::log(2.0 * s.parameters.eps));
-    if (std::isnan(s.g)) return {values, 0.0};
+    const double thin_absolute = mu < 1.0 ? thin_layer_gamma_e_safety / thin_layer_rounding_safety * thin * std::fabs(s.a) : 0.0;
+    auto relative_to = [&](double v) { return std::max(values, thin_absolute / std::max(std::fabs(v), 1e-2 * std::fabs(s.a))); };
+    EstimateFloors f{values, relative_to(s.gamma), relative_to(s.e), 0.0};
+    if (std::isnan(s.g)) return f;
     const double scale = M_PI * std::fabs(s.a * s.g);  // g = 0: no relative accuracy at all
-    return {values, std::max(values, scale > 0.0 ? 1e-14 * log_2eps / scale : std::numeric_limits<double>::infinity())};
+    f.g = std::max(values, scale > 0.0 ? 1e-14 * log_2eps / scale : std::numeric_limits<double>::infinity());
+    return f;
 }
 double estimate_floor(const ParabolicPunchSolution& s) {
     const EstimateFloors f = estimate_floors(s);
-    return std::max(f.values, f.g);
+    return std::max({f.values, f.gamma, f.e, f.g});
 }
 
 // half: a solution at n/2 with the same options, if the caller has one (the doubling's previous n); it is the coarse
@@ -148,7 +164,7 @@ ParabolicPunchSolution solve_with_estimate(const KernelTable& kernel, const Para
         return s;
     }
     const std::array<double, 4> estimate = detail::screened_estimates<4>(
-        opt.n, geometric, min_n, {floor.values, floor.values, floor.values, floor.g}, changes_at,
+        opt.n, geometric, min_n, {floor.values, floor.gamma, floor.e, floor.g}, changes_at,
         {refine_below[0], refine_below[0], refine_below[0], refine_below[1]});
     s.error_estimate = *std::max_element(estimate.begin(), estimate.end());  // each at least its floor: together estimate_floor(s)
     return s;

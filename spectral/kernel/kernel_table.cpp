@@ -473,7 +473,10 @@ KernelValues KernelTable::all(double w) const {
         v.F3 = F3_of(b_plus, b_minus);
         v.K2 = q.k2();
         v.F = bx_.empty() ? q.f1 + p_.kl * v.K2 : F(w);  // the same value as F(w)
-        v.dFdw = w == 0.0 ? nan : q.df1 / p_.eps + (p_.kl / p_.mu) * (s + q.f4 + std::log(std::fabs(w / p_.mu)));
+        // dF/dw by its terms (dFdw_values): as -G + (kl/mu) ln|w/mu| it carried (kl/mu) ln|w/mu| times the rounding
+        // where it is ~1/w (1.2e-10 at kappa 1, eps 0.03, mu 0.05, kl 3000 against mpmath; by its terms 5.5e-12)
+        v.dFdw = nan;
+        if (w != 0.0) dFdw_values(&w, 1, &v.dFdw);
         v.G = -q.df1 / p_.eps - (p_.kl / p_.mu) * (s + q.f4);
     }
     return v;

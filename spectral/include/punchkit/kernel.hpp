@@ -17,10 +17,10 @@
 ///    B + ln(mu/eps) - gamma - F1. F4 (eq 2.5) is a closed form.
 ///  - F(w) = F1(t) + kl K2(w) (eq 2.4); dF/dw = F1'(t)/eps + (kl/mu)(F2 + F3 + F4 + ln|w/mu|);
 ///    G(w) = -F1'(t)/eps - (kl/mu)(F2 + F3 + F4(w/mu))   (section 4, using dK2/dw = (K2 - K1)/mu).
-///    The derivative rows take dF/dw by its terms instead (dFdw_pairs): F2 + F3 = c D with D the wake average of F1',
+///    dF/dw (KernelValues::dFdw, dFdw_pairs) is taken by its terms: F2 + F3 = c D with D the wake average of F1',
 ///    tabulated like B, and F4 + ln|s| = e^s Ei(-s) from the closed forms.
 ///
-/// dFdw_pairs/dFdw_values on a kernel with mu >= 1 build a further table (D) on their first call (thread-safe).
+/// dF/dw on a kernel with mu >= 1 builds a further table (D) on its first call (thread-safe).
 ///
 /// Accuracy (measured against the GSL reference path over the parameter box, see tests):
 /// ~1e-15 absolute for F1, F2, F3, K2. With kl = 0 no viscous table is built.
