@@ -283,33 +283,33 @@ TEST(KernelTable, DerivativeByItsTermsMatchesQuadratureOfItsDefinition) {
 // layer in slow motion (kl/eps = 1e5), a thick one in fast motion (D's lazily built table), c = 0.02 (D by
 // Gauss-Laguerre). Where |w| >> eps, mu the terms (kl/eps) D and (kl/mu) W are ~kl/|w| against dF/dw ~ 1/w, so the
 // tolerance is relative to |dF/dw| + kl/|w|: measured 1.4e-15 at worst (kappa 1, w = 1.9); through -G + (kl/mu)
-// ln|w/mu| (the route before) 5.2e-14 there, and 1.2e-10 absolute at w = -0.31.
+// ln|w/mu| (the route before) 1.7e-14 there, 5.2e-14 at w = -1.9, and 1.2e-10 absolute at w = -0.31.
 TEST(KernelTable, DerivativeMatchesMpmathAtThinSlowAndFastLayers) {
-    struct Case {
-        LayerParameters p;
+    struct Case {  // kappa, eps, mu, kl and (w, mpmath's dF/dw)
+        double kappa, eps, mu, kl;
         std::vector<std::pair<double, double>> w_ref;
     };
     const std::vector<Case> cases = {
-        {{1.0, 0.03, 0.05, 3000.0},
+        {1.0, 0.03, 0.05, 3000.0,
          {{-1.9, -0.5263157894761519}, {-1.2, -0.8333362826374109}, {-0.7, -1.489675189058965}, {-0.31, -99.08835731473435},
           {-0.05, 11287.63267084927}, {0.05, 5259.041474852018}, {0.31, 9.848974049205577}, {0.7, 1.429016385572857},
           {1.2, 0.8333333353223639}, {1.9, 0.5263157894736843}}},
-        {{1.8, 0.25, 600.0, 1000.0},
+        {1.8, 0.25, 600.0, 1000.0,
          {{-1.5, -0.6661140105411506}, {-0.2, -3.188748184128682}, {0.01, -4.259783081200280}, {0.7, 1.459633964581266},
           {1.9, 0.5265242099255935}}},
-        {{3.0, 1.0, 0.02, 1000.0},
+        {3.0, 1.0, 0.02, 1000.0,
          {{-1.9, -3.201085877453898}, {-0.3, 3286.820862571331}, {0.004, -74639.91629262380}, {0.5, -1415.525147280463},
           {1.9, 5.021001338802881}}},
     };
     double worst = 0.0;
     for (const Case& c : cases) {
-        const KernelTable k(c.p);
+        const KernelTable k({c.kappa, c.eps, c.mu, c.kl});
         for (auto [w, ref] : c.w_ref) {
             double value = 0.0;
             k.dFdw_values(&w, 1, &value);
-            const double scale = std::fabs(ref) + c.p.kl / std::fabs(w);
+            const double scale = std::fabs(ref) + c.kl / std::fabs(w);
             worst = std::max(worst, std::fabs(value - ref) / scale);
-            EXPECT_LT(std::fabs(value - ref), 3e-15 * scale) << "kappa " << c.p.kappa << " eps " << c.p.eps << " w " << w;
+            EXPECT_LT(std::fabs(value - ref), 3e-15 * scale) << "kappa " << c.kappa << " eps " << c.eps << " w " << w;
             EXPECT_EQ(k.dFdw(w), value);
         }
     }

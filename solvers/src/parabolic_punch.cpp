@@ -85,15 +85,16 @@ constexpr double slow_motion_noise = 1.5e-13, mixed_slow_motion_noise = 1.5e-15,
 // 3e-13 but for mu = 0.05, 1.4e-10): at most 5.5 times the scale (gamma at eps = 0.0311), 1.8 where kl > 0.
 constexpr double thin_layer_rounding_safety = 12.0;
 // gamma and e carry that rounding as a does, in absolute terms (the cancellation moves the whole solution), so relative
-// to max(|v|, 1e-3 a) it is a/max(|v|, 1e-3 a) times larger: 42 at gamma/a = 0.024. Measured (round 19) as the largest
-// deviation from the median over n = 256, 320, 384, 448, 512, in units of a times the scale: gamma up to 1.2, e up to
-// 0.18 (a up to 0.52), on 63 cases (kappa 1 ... 1.8, eps 0.01 ... 0.3, mu 0.01 ... 10, kl 100 ... 1e4); and Chebyshev
-// nodes (n = 2048, 4096, an independent discretization) put gamma above the sine-mapped n = 512 by up to 2.7 of it (41
-// of 42 above) and e below by up to 1.4 (21 cases, kappa 1 ... 1.8, eps 0.02 ... 1, mu 0.03 ... 0.3). With the values'
-// floor alone gamma's deviation was above the estimate in 12 of the 63 (up to 4.1x: kappa 1, eps 0.02, mu 0.05, kl 1e3),
-// and so was the schemes' disagreement in all 8 of the 21 at mu = 0.05 (gamma/a = 0.024).
+// to max(|v|, 1e-3 a), the estimate's measure, it is a/|v| times larger: 42 at gamma/a = 0.024. Measured (round 19) as
+// the largest deviation from the median over n = 256, 320, 384, 448, 512, in units of a times the scale: gamma up to
+// 1.2, e up to 0.18 (a up to 0.52), on 63 cases (kappa 1 ... 1.8, eps 0.01 ... 0.3, mu 0.01 ... 10, kl 100 ... 1e4); and
+// Chebyshev nodes (n = 2048, 4096, an independent discretization) put gamma above the sine-mapped n = 512 by up to 2.7
+// of it (43 of 44 above) and e below by up to 1.4 (22 cases, kappa 1 ... 1.8, eps 0.02 ... 1, mu 0.03 ... 0.3, kl 10
+// ... 1e3). With the values' floor alone gamma's deviation was above the estimate in 12 of the 63 (up to 4.1x: kappa 1,
+// eps 0.02, mu 0.05, kl 1e3), and so was the schemes' disagreement in all 9 of the 22 at mu = 0.05 (gamma/a = 0.024).
 // Slow motion only (mu < 1, where it was measured; the elastic layer's gamma vanishes with its rounding, 5e-16 absolute
-// at kappa 1, eps 0.0101), and the factor at most 100 (gamma/a = 0.005 at mu = 0.01: 0.08 of the scale).
+// at kappa 1, eps 0.0101), and a/|v| at most 100 (gamma/a = 0.005 at mu = 0.01: 0.08 of the scale; not measured below
+// kl = 100, where gamma/a falls further and the cap binds).
 constexpr double thin_layer_gamma_e_safety = 4.0;
 EstimateFloors estimate_floors(const ParabolicPunchSolution& s) {
     const std::string_view scheme = s.scheme;

@@ -76,17 +76,17 @@ const KernelTable& KernelTable::elastic_kernel() const {
 
 double KernelTable::spectrum_weighted(double w, double KernelValues::*field) const {
     double sum = 0.0;
-    for (std::size_t i = 0; i < spectrum_->terms.size(); ++i) sum += spectrum_->kl[i] * (spectrum_->terms[i].all(w).*field);
+    for (std::size_t i = 0; i < spectrum_->terms.size(); ++i) sum += spectrum_->kl[i] * (spectrum_->terms[i].values_at(w, false).*field);
     return sum / spectrum_->kl_total;
 }
 
-KernelValues KernelTable::spectrum_all(double w) const {
-    const KernelValues e = spectrum_->elastic->all(w);
+KernelValues KernelTable::spectrum_all(double w, bool with_derivative) const {
+    const KernelValues e = spectrum_->elastic->values_at(w, with_derivative);
     KernelValues v = e;
     v.F2 = v.F3 = v.F4 = v.K2 = 0.0;
     double k2 = 0.0;
     for (std::size_t i = 0; i < spectrum_->terms.size(); ++i) {
-        const KernelValues t = spectrum_->terms[i].all(w);
+        const KernelValues t = spectrum_->terms[i].values_at(w, with_derivative);
         const double kl = spectrum_->kl[i];
         v.F2 += kl * t.F2;
         v.F3 += kl * t.F3;

@@ -165,7 +165,7 @@ double KernelTable::K2(double w) const {
 }
 
 double KernelTable::F(double w) const {
-    if (spectrum_) return spectrum_all(w).F;
+    if (spectrum_) return spectrum_all(w, false).F;
     if (!bx_.empty()) {
         // F = F1 + kl [B + F4(s) - gamma], F4(s) - gamma = E4(s) - gamma + expm1(s) ln|s|: with the table
         // bx = B + (E4 - gamma) - expm1 ln mu, F = F1 + kl [bx + expm1(s) ln|w|] (one stencil, two dot products).
@@ -183,7 +183,7 @@ double KernelTable::F(double w) const {
 
 double KernelTable::dFdw(double w) const { return all(w).dFdw; }
 
-double KernelTable::G(double w) const { return all(w).G; }
+double KernelTable::G(double w) const { return values_at(w, false).G; }
 
 KernelTable::Local KernelTable::local(double abs_w, bool need_b) const {
     check_w(abs_w);
@@ -459,8 +459,12 @@ void KernelTable::G_values(const double* w, int count, double* out, double split
     values<true>(w, count, out, split_mu, reflected);
 }
 
-KernelValues KernelTable::all(double w) const {
-    if (spectrum_) return spectrum_all(w);
+KernelValues KernelTable::all(double w) const { return values_at(w, true); }
+
+// with_derivative = false: dFdw left NaN (G, F and the spectra's weighted fields need neither its lookups nor, for
+// mu >= 1, the D table).
+KernelValues KernelTable::values_at(double w, bool with_derivative) const {
+    if (spectrum_) return spectrum_all(w, with_derivative);
     const Pieces q = pieces(w, true);
     const double nan = std::nan("");
     // F4: pieces() has it when there is a viscous part (the same call)
@@ -474,9 +478,9 @@ KernelValues KernelTable::all(double w) const {
         v.K2 = q.k2();
         v.F = bx_.empty() ? q.f1 + p_.kl * v.K2 : F(w);  // the same value as F(w)
         // dF/dw by its terms (dFdw_values): as -G + (kl/mu) ln|w/mu| it carried (kl/mu) ln|w/mu| times the rounding
-        // where it is ~1/w (1.2e-10 at kappa 1, eps 0.03, mu 0.05, kl 3000 against mpmath; by its terms 5.5e-12)
+        // where it is ~1/w (1.2e-10 at kappa 1, eps 0.03, mu 0.05, kl 3000 against mpmath; by its terms 5.7e-12)
         v.dFdw = nan;
-        if (w != 0.0) dFdw_values(&w, 1, &v.dFdw);
+        if (w != 0.0 && with_derivative) dFdw_values(&w, 1, &v.dFdw);
         v.G = -q.df1 / p_.eps - (p_.kl / p_.mu) * (s + q.f4);
     }
     return v;

@@ -20,7 +20,8 @@
 ///    dF/dw (KernelValues::dFdw, dFdw_pairs) is taken by its terms: F2 + F3 = c D with D the wake average of F1',
 ///    tabulated like B, and F4 + ln|s| = e^s Ei(-s) from the closed forms.
 ///
-/// dF/dw on a kernel with mu >= 1 builds a further table (D) on its first call (thread-safe).
+/// dF/dw (dFdw, all(), dFdw_pairs, dFdw_values) on a kernel with mu >= 1 builds a further table (D) on its first call
+/// (thread-safe); G, F, F2, F3, K2 do not.
 ///
 /// Accuracy (measured against the GSL reference path over the parameter box, see tests):
 /// ~1e-15 absolute for F1, F2, F3, K2. With kl = 0 no viscous table is built.
@@ -134,8 +135,9 @@ public:
 private:
     struct Spectrum;  // kernel_spectrum.cpp
     void build_spectrum(const KernelTableOptions& opt);
-    double spectrum_weighted(double w, double KernelValues::*field) const;
-    KernelValues spectrum_all(double w) const;
+    double spectrum_weighted(double w, double KernelValues::*field) const;  // F2, F3, K2 (no dF/dw)
+    KernelValues spectrum_all(double w, bool with_derivative) const;
+    KernelValues values_at(double w, bool with_derivative) const;  // all(); without dF/dw for G, F, F2, F3, K2
     Pair spectrum_pair(double abs_w, Pair (KernelTable::*f)(double) const) const;
     bool spectrum_fused() const noexcept;  // every term has bx_ on one grid: one stencil serves all
     template <bool derivative>
