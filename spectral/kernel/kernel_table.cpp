@@ -61,6 +61,7 @@ struct KernelTable::Local {  // table values at +|w| shared by the pair function
 
 struct KernelTable::Pieces {  // shared evaluation of one w
     double t, f1, df1, b, f4;
+    UniformGrid::Stencil stencil;  // at |t|, on the common grid (valid for the viscous table when there is one)
     double k2() const { return b + (f4 - euler_gamma); }
 };
 
@@ -141,7 +142,7 @@ KernelTable::Pieces KernelTable::pieces(double w, bool need_derivative) const {
     const double at = std::fabs(q.t);
     // One stencil at |t| for both tables (same grid step, symmetric viscous grid): B at t < 0 from the
     // mirrored nodes, as in local().
-    UniformGrid::Stencil st{};
+    UniformGrid::Stencil& st = q.stencil;
     if (at <= ElasticTable::asymptotic_limit) {
         st = elastic_->grid().stencil(at);
         q.f1 = elastic_->F1(st);
@@ -477,10 +478,18 @@ KernelValues KernelTable::values_at(double w, bool with_derivative) const {
         v.F3 = F3_of(b_plus, b_minus);
         v.K2 = q.k2();
         v.F = bx_.empty() ? q.f1 + p_.kl * v.K2 : F(w);  // the same value as F(w)
-        // dF/dw by its terms (dFdw_values): as -G + (kl/mu) ln|w/mu| it carried (kl/mu) ln|w/mu| times the rounding
-        // where it is ~1/w (1.2e-10 at kappa 1, eps 0.03, mu 0.05, kl 3000 against mpmath; by its terms 5.7e-12)
+        // dF/dw by its terms, as dFdw_pairs (the same operations, from this stencil): as -G + (kl/mu) ln|w/mu| it
+        // carried (kl/mu) ln|w/mu| times the rounding where it is ~1/w (1.2e-10 at kappa 1, eps 0.03, mu 0.05, kl 3000
+        // against mpmath; by its terms 5.7e-12)
         v.dFdw = nan;
-        if (w != 0.0 && with_derivative) dFdw_values(&w, 1, &v.dFdw);
+        if (w != 0.0 && with_derivative) {
+            const double s_w = w / p_.mu;
+            double W = 0.0;
+            wake_log_derivative_values(&s_w, 1, &W);
+            const std::vector<double>& d = viscous_->D_nodes(*elastic_);
+            const double D = q.t < 0 ? viscous_->mirrored_apply(d, q.stencil) : viscous_->grid().apply(d, q.stencil);
+            v.dFdw = q.df1 / p_.eps + (p_.kl / p_.eps) * D + (p_.kl / p_.mu) * W;
+        }
         v.G = -q.df1 / p_.eps - (p_.kl / p_.mu) * (s + q.f4);
     }
     return v;
