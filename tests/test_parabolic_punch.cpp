@@ -575,8 +575,8 @@ TEST(ParabolicPunch, ThinSlowCornerEstimateCoversTheScatterOverN) {
 // gamma as much as a in absolute terms, so relative to gamma (gamma/a = 0.024) 42 times more. Two independent
 // discretizations disagree by that much: the sine-mapped solutions scatter by 1.2e-10 in gamma over n = 256 ... 512,
 // and Chebyshev nodes at n = 2048 give a gamma 1.4e-10 above their median (against n = 512: 1.3 of the kernel's
-// rounding scale in units of a; 4096: 1.4). The estimate at n = 512 must cover both (it was 3.6e-11 before the floor of gamma and e in
-// units of a, 5.2e-10 with it) and stay within 100x of them (issue 13, target 4).
+// rounding scale in units of a; 4096: 1.4). The estimate at n = 512 must cover both (it was 3.6e-11 before the floor
+// of gamma and e in units of a, 5.2e-10 with it) and stay within 100x of them (issue 13, target 4).
 TEST(ParabolicPunch, ThinIncompressibleSlowEstimateCoversTheSchemesDisagreementInGamma) {
     const KernelTable k({1.0, 0.03, 0.05, 1000.0});
     const ParabolicPunchSolution s = solve_parabolic_punch(k, {.n = 512, .indentation = false});

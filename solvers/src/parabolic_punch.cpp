@@ -106,9 +106,9 @@ EstimateFloors estimate_floors(const ParabolicPunchSolution& s) {
                         : windowed ? windowed_chebyshev_noise / (eps * mu)
                                    : 0.0;
     const double kl_floor = std::max(mapped ? 5e-17 * (1.0 + s.parameters.total_kl()) : 0.0, slow);
-    const double thin = thin_layer_rounding_safety * detail::kernel_cancellation_rounding(s.parameters, 1.0, s.P_hat);
+    const double rounding = detail::kernel_cancellation_rounding(s.parameters, 1.0, s.P_hat), thin = thin_layer_rounding_safety * rounding;
     const double values = std::max({parabolic_rounding_floor, kl_floor, s.error_floor, thin}), log_2eps = std::fabs(std::log(2.0 * s.parameters.eps));
-    const double thin_absolute = mu < 1.0 ? thin_layer_gamma_e_safety / thin_layer_rounding_safety * thin * std::fabs(s.a) : 0.0;
+    const double thin_absolute = mu < 1.0 ? thin_layer_gamma_e_safety * rounding * std::fabs(s.a) : 0.0;
     auto relative_to = [&](double v) { return std::max(values, thin_absolute / std::max(std::fabs(v), 1e-2 * std::fabs(s.a))); };
     EstimateFloors f{values, relative_to(s.gamma), relative_to(s.e), 0.0};
     if (std::isnan(s.g)) return f;
