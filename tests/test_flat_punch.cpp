@@ -512,10 +512,13 @@ TEST(FlatPunch, ThinLayerAboveMuOneOnSineMappedNodesUsesTheFineGrid) {
     EXPECT_LE(std::max(s.error_P, s.error_e), 1e-10);
 }
 
-// The windowed split on sine-mapped nodes carries rounding of ~2e-16 kl that the changes over N do not resolve: its
-// solutions scatter over N (kappa 1.8, eps 0.02, mu 0.5, kl 1e4: 9.7e-13 at N = 256, 1e-12 at 320, 2.2e-12 at 384
-// against Chebyshev nodes at N = 4096, while the floor 5e-17 kl gave estimates of 5e-13). Reference: Chebyshev nodes
-// at N = 4096 (an independent discretization; their edge layer resolved from N ~ 16 sqrt(kl/mu) = 2263).
+// The windowed split on sine-mapped nodes carried rounding of ~2e-16 kl that the changes over N do not resolve: its
+// solutions scattered over N (kappa 1.8, eps 0.02, mu 0.5, kl 1e4: 9.7e-13 at N = 256, 1e-12 at 320, 2.2e-12 at 384
+// against Chebyshev nodes at N = 4096, while the floor 5e-17 kl gave estimates of 5e-13), hence the floor 5e-16 kl.
+// Most of it was the kernel's: F's samples at |t| >= 1 took kl K2 as kl (B + F4 - gamma), O(ln) terms that cancel,
+// 2 ... 6 kl ulp each; from the table's own K2 nodes there (wake_table_direct_t) the errors are 8.9e-14, 4.6e-14,
+// 2.6e-13 (round 20). Reference: Chebyshev nodes at N = 4096 (an independent discretization; their edge layer
+// resolved from N ~ 16 sqrt(kl/mu) = 2263).
 TEST(FlatPunch, WindowedSplitOnSineMappedNodesEstimateCoversItsScatterOverN) {
     const KernelTable k({1.8, 0.02, 0.5, 1e4});
     const FlatPunchSolution r = solve_flat_punch(k, {.n = 4096, .error_estimate = false, .nodes = Nodes::chebyshev});
@@ -530,5 +533,5 @@ TEST(FlatPunch, WindowedSplitOnSineMappedNodesEstimateCoversItsScatterOverN) {
         EXPECT_LE(estimate, 1e-11) << "n = " << n;
         worst = std::max(worst, err);
     }
-    EXPECT_GT(worst, 5e-13);  // the scatter is there to be covered
+    EXPECT_LT(worst, 1e-12);  // 2.2e-12 with K2 as B + (F4 - gamma) at every |t|
 }

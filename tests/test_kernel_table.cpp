@@ -14,6 +14,7 @@
 #include "punchkit/errors.hpp"
 #include "punchkit/kernel.hpp"
 #include "punchkit/reference_kernel.hpp"
+#include "spectral/kernel/viscous_table.hpp"
 
 using namespace punchkit;
 
@@ -343,6 +344,43 @@ TEST(KernelTable, SpectrumDerivativeIsTheSumOfItsTerms) {
         for (double w : {abs_w[i], -abs_w[i]}) {  // KernelValues::dFdw: the same sum, a point at a time
             const double v = w > 0 ? fast[i].plus : fast[i].minus;
             EXPECT_NEAR(v, k.dFdw(w), 1e-14 * scale) << "w = " << w;
+        }
+    }
+}
+
+// Where K2 decays (|t| >= wake_table_direct_t) F takes it from the viscous table's K2 nodes: as kl (B + F4 - gamma)
+// it cancelled O(ln(|t|/c)) terms, and F's values scattered by 2 ... 6 kl ulp from point to point (kappa 1.8,
+// eps 0.25, mu 0.1, kl 1e4; now 0.04 at |w| = 0.5, below 0.01 beyond |w| = 1; 0.17 ... 0.33 of kl + |F| at kappa 1, eps 1,
+// where |F| ~ 2e3). Measured here as the rms of fourth
+// differences over 4000 points 1e-7 apart (the smooth part contributes ~1e-23), divided by sqrt(70): the noise of
+// one value. K2 against the GSL quadrature of eq 2.3 (QAWF, whose values agree with each other to ~1e-16 though its
+// estimate says 1.5e-14): within 4e-16 at |t| >= 1 (1.1e-15 before, measured at ten points).
+TEST(KernelTable, FarFieldViscousPartFromTheK2NodesIsFreeOfCancellationNoise) {
+    for (const LayerParameters& p : {LayerParameters{1.8, 0.25, 0.1, 1e4}, LayerParameters{1.0, 1.0, 0.1, 1e4}}) {
+        const KernelTable k(p);
+        for (double w0 : {-1.9, -1.0, 0.5, 1.0, 1.9}) {
+            if (std::fabs(w0) / p.eps < wake_table_direct_t) continue;
+            const int n = 4000;
+            std::vector<double> w(n), f(n);
+            for (int i = 0; i < n; ++i) w[i] = w0 + (w0 > 0 ? 1e-7 : -1e-7) * i;  // away from w = 0
+            k.F_values(w.data(), n, f.data());
+            double sum = 0.0, largest = 0.0;
+            for (int i = 0; i + 4 < n; ++i) {
+                const double d4 = f[i] - 4 * f[i + 1] + 6 * f[i + 2] - 4 * f[i + 3] + f[i + 4];
+                sum += d4 * d4, largest = std::max(largest, std::fabs(f[i]));
+            }
+            // in units of the rounding of kl and of F itself (|F| ~ 1e3 at kappa 1, eps 1)
+            const double noise = std::sqrt(sum / (n - 4) / 70.0) / ((p.kl + largest) * 0x1p-53);
+            std::printf("  %s w = %.1f: F's noise %.3f ulp of kl + |F|\n", p.describe().c_str(), w0, noise);
+            EXPECT_LT(noise, 0.5) << p.describe() << " w0 = " << w0;  // 2 ... 5 before
+        }
+        for (double w : {-1.9, -1.3, -0.77, 0.41, 0.77, 1.3, 1.9}) {
+            if (std::fabs(w) / p.eps < wake_table_direct_t) continue;
+            const Estimate r = reference_K2_direct(w / p.eps, p.kappa, p.eps / p.mu);
+            EXPECT_NEAR(k.K2(w), r.value, 4e-16) << p.describe() << " w = " << w;
+            double f = 0.0;
+            k.F_values(&w, 1, &f);
+            EXPECT_NEAR(f, k.F1(w / p.eps) + p.kl * k.K2(w), 1e-15 * p.kl) << p.describe() << " w = " << w;
         }
     }
 }

@@ -61,8 +61,10 @@ struct KernelTable::Local {  // table values at +|w| shared by the pair function
 
 struct KernelTable::Pieces {  // shared evaluation of one w
     double t, f1, df1, b, f4;
+    bool direct;           // |t| >= direct_t_: K2 from the table's K2 nodes (k2_direct)
+    double k2_direct;
     UniformGrid::Stencil stencil;  // at |t|, on the common grid (valid for the viscous table when there is one)
-    double k2() const { return b + (f4 - euler_gamma); }
+    double k2() const { return direct ? k2_direct : b + (f4 - euler_gamma); }
 };
 
 KernelTable::KernelTable(const LayerParameters& p, const KernelTableOptions& opt) : p_(p), w_max_(opt.w_max) {
@@ -87,6 +89,7 @@ KernelTable::KernelTable(const LayerParameters& p, const KernelTableOptions& opt
     // The derivative rows of the windowed splits (mu < 1) take dF/dw by its terms (dFdw_pairs) from inside parallel
     // regions: its D table is built here, where an exception reaches the caller, not on first use there.
     if (p_.mu < 1.0) viscous_->D_nodes(*elastic_);
+    if (!viscous_->K2_nodes().empty()) direct_t_ = wake_table_direct_t;
     if (viscous_->has_exponential_tables()) {  // same grid indexing for all three node arrays
         const std::vector<double>&b = viscous_->B_nodes(), &e4 = viscous_->e4_nodes(), &em1 = viscous_->expm1_nodes();
         bx_.resize(b.size());
@@ -155,6 +158,9 @@ KernelTable::Pieces KernelTable::pieces(double w, bool need_derivative) const {
     if (viscous_) {
         q.b = q.t < 0 ? viscous_->B_mirrored(st) : viscous_->B(st);
         q.f4 = f4(w / p_.mu);
+        q.direct = at >= direct_t_;
+        if (q.direct) q.k2_direct = q.t < 0 ? viscous_->mirrored_apply(viscous_->K2_nodes(), st)
+                                            : viscous_->grid().apply(viscous_->K2_nodes(), st);
     }
     return q;
 }
@@ -226,6 +232,8 @@ KernelTable::Pair KernelTable::viscous_remainder(const Local& l) const {
 // share the step), then dot products: F1, F1' (when asked) and bx at +t and -t.
 struct KernelTable::Lookup {
     double f1, df1, bx_plus, bx_minus;
+    bool direct;              // F's lookups (derivative = false) at |t| >= direct_t_: K2 at +-t from the K2 nodes
+    double k2_plus, k2_minus;
 };
 
 // B points at a time: their stencils side by side when all are on the elastic grid (B = 1: one lookup). nodes: bx_,
@@ -251,6 +259,11 @@ void KernelTable::lookups(const double* abs_w, Lookup* out, const std::vector<do
         if (derivative) out[l].df1 = on_table ? elastic_->dF1dt(st[l]) : 1.0 / t[l];
         out[l].bx_plus = viscous_->grid().apply(nodes, st[l]);
         out[l].bx_minus = viscous_->mirrored_apply(nodes, st[l]);
+        out[l].direct = !derivative && t[l] >= direct_t_;
+        if (out[l].direct) {
+            out[l].k2_plus = viscous_->grid().apply(viscous_->K2_nodes(), st[l]);
+            out[l].k2_minus = viscous_->mirrored_apply(viscous_->K2_nodes(), st[l]);
+        }
     }
 }
 
@@ -259,11 +272,13 @@ inline KernelTable::Pair KernelTable::derivative_regular_of(const Lookup& l) con
     return {d - k * (base + l.bx_plus), -d - k * (base + l.bx_minus)};
 }
 
-// F or G of one term at one sign from the lookup at |w| (bx_plus or bx_minus = B there) and f4 = F4 - gamma:
-// F = F1 + kl (B + F4 - gamma); G = -F1'(t)/eps - (kl/mu)(B + ln(mu/eps) - F1 + F4 - gamma), -F1'/eps odd in w
-// (F2 + F3 = B + ln c - gamma - F1).
+// F or G of one term at one sign from the lookup at |w| (bx_plus or bx_minus = B there) and f4 = F4 - gamma less the
+// split log part `split` (F_values with split_mu): F = F1 + kl (B + F4 - gamma), or F1 + kl (K2 - split) from the K2
+// nodes (l.direct); G = -F1'(t)/eps - (kl/mu)(B + ln(mu/eps) - F1 + F4 - gamma), -F1'/eps odd in w (F2 + F3 = B + ln c
+// - gamma - F1).
 template <bool derivative>
-inline double KernelTable::one_term_value(const Lookup& l, double b, double f4, bool minus) const {
+inline double KernelTable::one_term_value(const Lookup& l, double b, double f4, bool minus, double split) const {
+    if (!derivative && l.direct) return l.f1 + p_.kl * ((minus ? l.k2_minus : l.k2_plus) - split);
     if (!derivative) return l.f1 + p_.kl * (b + f4);
     const double d = -l.df1 / p_.eps, k = p_.kl / p_.mu, base = log_c_ - l.f1;
     return (minus ? -d : d) - k * (b + base + f4);
@@ -352,8 +367,8 @@ template <bool derivative>
 void KernelTable::one_term_pairs(const double* abs_w, int count, Pair* out) const {
     pairs_with_closed_form<derivative>(abs_w, count, viscous_->B_nodes(), f4_minus_gamma_values,
                                        [&](const Lookup& l, int i, double plus, double minus) {
-                                           out[i] = Pair{one_term_value<derivative>(l, l.bx_plus, plus, false),
-                                                         one_term_value<derivative>(l, l.bx_minus, minus, true)};
+                                           out[i] = Pair{one_term_value<derivative>(l, l.bx_plus, plus, false, 0.0),
+                                                         one_term_value<derivative>(l, l.bx_minus, minus, true, 0.0)};
                                        });
 }
 
@@ -441,15 +456,14 @@ void KernelTable::values(const double* w, int count, double* out, double split_m
     const bool split = p_.mu >= split_mu;
     pairs_by_lookup<derivative>(abs_w.data(), count, viscous_->B_nodes(), [&](const Lookup& l, int i) {
         const double log_w = split && w[i] != 0.0 ? std::log(abs_w[i]) : 0.0;
-        double x = f4[i];  // F4 - gamma, less the split log part
-        if (split && w[i] != 0.0) x -= std::expm1(w[i] / p_.mu) * log_w;
+        const double part = split && w[i] != 0.0 ? std::expm1(w[i] / p_.mu) * log_w : 0.0;  // the split log part
         const bool minus = w[i] < 0;
-        out[i] = one_term_value<derivative>(l, minus ? l.bx_minus : l.bx_plus, x, minus);
+        out[i] = one_term_value<derivative>(l, minus ? l.bx_minus : l.bx_plus, f4[i] - part, minus, part);
         if (!reflected) return;
-        double y = f4_reflected[i];
-        if (split && w[i] != 0.0) y -= std::expm1(-w[i] / p_.mu) * log_w;
+        const double reflected_part = split && w[i] != 0.0 ? std::expm1(-w[i] / p_.mu) * log_w : 0.0;
         const bool reflected_minus = -w[i] < 0;
-        reflected[i] = one_term_value<derivative>(l, reflected_minus ? l.bx_minus : l.bx_plus, y, reflected_minus);
+        reflected[i] = one_term_value<derivative>(l, reflected_minus ? l.bx_minus : l.bx_plus,
+                                                  f4_reflected[i] - reflected_part, reflected_minus, reflected_part);
     });
 }
 

@@ -121,7 +121,7 @@ void ViscousTable::build_by_laguerre(const ElasticTable& e) {
 // K2(t_k) = (1/c) int_{t_k}^{t_{k+1}} e^{-(tau - t_k)/c} K1(tau) dtau + e^{-step/c} K2(t_{k+1}),
 // swept down from a node beyond which K1 < 1e-19 (K2 = 0 there). The step integral uses
 // 8-point Gauss–Legendre on the smooth F1 and, on the two cells next to tau = 0, the exact
-// integral of -ln|tau| (via Ein). Then B = K2 - (F4(t/c) - gamma).
+// integral of -ln|tau| (via Ein). Then B = K2 - (F4(t/c) - gamma); K2 itself is kept too (K2_nodes).
 void ViscousTable::build_by_recursion(const ElasticTable& e) {
     const double step = grid_.step(), c = c_;
     const double rho = std::exp(-step / c);
@@ -194,11 +194,13 @@ void ViscousTable::build_by_recursion(const ElasticTable& e) {
     double k2 = 0.0;
     long k = top - 1;
     for (; k > grid_.last(); --k) k2 = cells[k - grid_.first()] + rho * k2;  // the wake beyond the table
+    k2_.assign(grid_.size(), 0.0);
     for (; k >= grid_.first(); --k) {
         k2 = cells[k - grid_.first()] + rho * k2;
         b_[k - grid_.first()] = k2 - f4_minus_gamma(grid_.node(k) / c);
+        k2_[k - grid_.first()] = k2;
     }
-    if (top == grid_.last()) b_.back() = -f4_minus_gamma(grid_.node(top) / c);
+    if (top == grid_.last()) b_.back() = -f4_minus_gamma(grid_.node(top) / c), k2_.back() = 0.0;
 }
 
 const std::vector<double>& ViscousTable::D_nodes(const ElasticTable& e) const {

@@ -12,6 +12,12 @@ namespace punchkit {
 /// B(t) = K2 - F4(t/c) + gamma = F1 + F2 + F3 - ln c + gamma for one (kappa, c = mu/eps) on
 /// |t| <= t_max, on the elastic grid. B is analytic, and small where K2 is small (large c), so that
 /// K2 = B + (F4 - gamma) keeps its absolute accuracy without the O(ln c) cancellation of eq 2.4.
+/// From |t| = wake_table_direct_t on, K2 is interpolated from its own node values (K2_nodes) instead of B + (F4 - gamma):
+/// there K2 decays while B and F4 - gamma are O(ln(|t|/c)) and cancel, so kl K2 carried kl times their rounding (the
+/// flat rows' samples of F scattered by 2 ... 6 kl ulp at kl = 1e4, eps = 0.25, mu = 0.1, measured). At |t| >= 1, 81 grid
+/// steps from K2's only singularity (t = 0), the 10-point Lagrange error 4 M (step/|t|)^10 is below 1e-18 M.
+inline constexpr double wake_table_direct_t = 1.0;
+
 class ViscousTable {
 public:
     ViscousTable(const ElasticTable& elastic, double c, double t_max);
@@ -27,6 +33,8 @@ public:
     bool has_exponential_tables() const noexcept { return !e4_.empty(); }
     /// Node values (index k - grid().first()), for tables built on top of this one.
     const std::vector<double>& B_nodes() const noexcept { return b_; }
+    /// K2 at the nodes, the recursion's own values (empty for c <= 0.05, whose B is a Gauss–Laguerre average of F1).
+    const std::vector<double>& K2_nodes() const noexcept { return k2_; }
     const std::vector<double>& e4_nodes() const noexcept { return e4_; }
     const std::vector<double>& expm1_nodes() const noexcept { return em1_; }
     /// D(t) = int_0^inf e^{-y} F1'(t + c y) dy = (F2 + F3)(t)/c, the wake average of F1' (node values as B_nodes), built
@@ -48,7 +56,7 @@ private:
     }
     double c_;
     UniformGrid grid_;
-    std::vector<double> b_, e4_, em1_;
+    std::vector<double> b_, e4_, em1_, k2_;
     mutable std::vector<double> d_;
     mutable std::once_flag d_built_;
 };

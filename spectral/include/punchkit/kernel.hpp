@@ -158,7 +158,7 @@ private:
     void pairs_with_closed_form(const double* abs_w, int count, const std::vector<double>& nodes, ClosedForm closed_form,
                                 const Visit& visit) const;
     template <bool derivative>
-    double one_term_value(const Lookup& l, double b, double f4, bool minus) const;
+    double one_term_value(const Lookup& l, double b, double f4, bool minus, double split) const;
     Pair derivative_regular_of(const Lookup& l) const;
     Pair regular_of(const Lookup& l) const;
     struct Pieces;  // shared evaluation of one w
@@ -178,6 +178,8 @@ private:
     LayerParameters p_;
     double w_max_;
     double log_eps_ = 0, log_mu_ = 0, log_c_ = 0;
+    // |t| from which K2 is the viscous table's own K2 nodes (wake_table_direct_t; never without them)
+    double direct_t_ = HUGE_VAL;
     // B + (E4(t/c) - gamma) - expm1(t/c) ln mu on the viscous grid, when the exponential tables exist:
     // the whole viscous part of the spectral remainders in one interpolation.
     std::vector<double> bx_;
