@@ -330,6 +330,30 @@ void KernelTable::derivative_regular_pairs(const double* abs_w, int count, Pair*
     });
 }
 
+namespace {
+// closed_form(s, count, out, reflected) at the points i with need(i) only (gathered, the values scattered back, 0 at the
+// others): a closed form's lanes are independent of each other, so the values are those of one call over all points.
+template <class ClosedForm, class Need>
+void closed_form_where(ClosedForm closed_form, const double* s, int count, double* out, double* reflected, const Need& need) {
+    thread_local std::vector<int> at;
+    thread_local std::vector<double> gathered, values, reflected_values;
+    at.clear();
+    for (int i = 0; i < count; ++i)
+        if (need(i)) at.push_back(i);
+    const int k = static_cast<int>(at.size());
+    if (k == count) return closed_form(s, count, out, reflected);
+    gathered.resize(k), values.resize(k), reflected_values.resize(reflected ? k : 0);
+    for (int j = 0; j < k; ++j) gathered[j] = s[at[j]];
+    closed_form(gathered.data(), k, values.data(), reflected ? reflected_values.data() : nullptr);
+    std::fill(out, out + count, 0.0);
+    if (reflected) std::fill(reflected, reflected + count, 0.0);
+    for (int j = 0; j < k; ++j) {
+        out[at[j]] = values[j];
+        if (reflected) reflected[at[j]] = reflected_values[j];
+    }
+}
+}  // namespace
+
 // count points through lookups() on the node table `nodes` (bx_ or the viscous table's B), four at a time;
 // visit(lookup, i) for each point i.
 template <bool derivative, class Visit>
@@ -356,7 +380,8 @@ void KernelTable::pairs_with_closed_form(const double* abs_w, int count, const s
     for (int i0 = 0; i0 < count; i0 += chunk) {
         const int c = std::min(chunk, count - i0);
         for (int i = 0; i < c; ++i) s[i] = abs_w[i0 + i] / p_.mu;
-        closed_form(s, c, plus, minus);
+        // F (derivative = false) takes K2 from its nodes from |t| = direct_t_ (lookups): no closed form there
+        closed_form_where(closed_form, s, c, plus, minus, [&](int i) { return derivative || abs_w[i0 + i] / p_.eps < direct_t_; });
         pairs_by_lookup<derivative>(abs_w + i0, c, nodes, [&](const Lookup& l, int i) { visit(l, i0 + i, plus[i], minus[i]); });
     }
 }
@@ -452,7 +477,9 @@ void KernelTable::values(const double* w, int count, double* out, double split_m
     }
     for (int i = 0; i < count; ++i) s[i] = w[i] / p_.mu;
     f4_reflected.resize(reflected ? count : 0);
-    f4_minus_gamma_values(s.data(), count, f4.data(), reflected ? f4_reflected.data() : nullptr);  // and at -s
+    // and at -s; F takes K2 from its nodes from |t| = direct_t_ (lookups): no F4 there
+    closed_form_where(f4_minus_gamma_values, s.data(), count, f4.data(), reflected ? f4_reflected.data() : nullptr,
+                      [&](int i) { return derivative || abs_w[i] / p_.eps < direct_t_; });
     const bool split = p_.mu >= split_mu;
     pairs_by_lookup<derivative>(abs_w.data(), count, viscous_->B_nodes(), [&](const Lookup& l, int i) {
         const double log_w = split && w[i] != 0.0 ? std::log(abs_w[i]) : 0.0;
