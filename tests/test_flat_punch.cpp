@@ -516,7 +516,7 @@ TEST(FlatPunch, ThinLayerAboveMuOneOnSineMappedNodesUsesTheFineGrid) {
 // solutions scattered over N (kappa 1.8, eps 0.02, mu 0.5, kl 1e4: 9.7e-13 at N = 256, 1e-12 at 320, 2.2e-12 at 384
 // against Chebyshev nodes at N = 4096, while the floor 5e-17 kl gave estimates of 5e-13), hence the floor 5e-16 kl.
 // Most of it was the kernel's: F's samples at |t| >= 1 took kl K2 as kl (B + F4 - gamma), O(ln) terms that cancel,
-// 2 ... 6 kl ulp each; from the table's own K2 nodes there (wake_table_direct_t) the errors are 8.9e-14, 4.6e-14,
+// 2 ... 6 x 2^-53 kl each; from the table's own K2 nodes there (wake_table_direct_t) the errors are 8.9e-14, 4.6e-14,
 // 2.6e-13 (round 20). Reference: Chebyshev nodes at N = 4096 (an independent discretization; their edge layer
 // resolved from N ~ 16 sqrt(kl/mu) = 2263).
 TEST(FlatPunch, WindowedSplitOnSineMappedNodesEstimateCoversItsScatterOverN) {

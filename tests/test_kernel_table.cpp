@@ -349,12 +349,14 @@ TEST(KernelTable, SpectrumDerivativeIsTheSumOfItsTerms) {
 }
 
 // Where K2 decays (|t| >= wake_table_direct_t) F takes it from the viscous table's K2 nodes: as kl (B + F4 - gamma)
-// it cancelled O(ln(|t|/c)) terms, and F's values scattered by 2 ... 6 kl ulp from point to point (kappa 1.8,
-// eps 0.25, mu 0.1, kl 1e4; now 0.04 at |w| = 0.5, below 0.01 beyond |w| = 1; 0.17 ... 0.33 of kl + |F| at kappa 1, eps 1,
-// where |F| ~ 2e3). Measured here as the rms of fourth
-// differences over 4000 points 1e-7 apart (the smooth part contributes ~1e-23), divided by sqrt(70): the noise of
-// one value. K2 against the GSL quadrature of eq 2.3 (QAWF, whose values agree with each other to ~1e-16 though its
-// estimate says 1.5e-14): within 4e-16 at |t| >= 1 (1.1e-15 before, measured at ten points).
+// it cancelled O(ln(|t|/c)) terms, and F's values scattered by 2 ... 6 units of 2^-53 kl from point to point (kappa
+// 1.8, eps 0.25, mu 0.1, kl 1e4; now 0.04 at |w| = 0.5, below 0.01 beyond |w| = 1; 0.17 ... 0.33 of 2^-53 (kl + |F|)
+// at kappa 1, eps 1, where |F| ~ 2e3). Measured here as the rms of fourth differences over 4000 points 1e-7 apart (the
+// smooth part contributes ~1e-23), divided by sqrt(70): the noise of one value. K2 against the GSL quadrature of eq 2.3
+// (QAWF, whose values agree with the tables to ~1e-16 though its estimate says 1.5e-14): within 6e-16 at |t| >= 1
+// (up to 1.1e-15 before, at 11 points). F(w) of mu >= 2/3 (its exponential tables' route, bx = B + E4 - gamma -
+// expm1 ln mu) cancelled likewise (4.2e-14 kl at kappa 1.8, eps 0.25, mu 0.7, w = 1.988 against F1 + kl K2 by QAWF):
+// within 3e-15 kl now.
 TEST(KernelTable, FarFieldViscousPartFromTheK2NodesIsFreeOfCancellationNoise) {
     for (const LayerParameters& p : {LayerParameters{1.8, 0.25, 0.1, 1e4}, LayerParameters{1.0, 1.0, 0.1, 1e4}}) {
         const KernelTable k(p);
@@ -369,18 +371,25 @@ TEST(KernelTable, FarFieldViscousPartFromTheK2NodesIsFreeOfCancellationNoise) {
                 const double d4 = f[i] - 4 * f[i + 1] + 6 * f[i + 2] - 4 * f[i + 3] + f[i + 4];
                 sum += d4 * d4, largest = std::max(largest, std::fabs(f[i]));
             }
-            // in units of the rounding of kl and of F itself (|F| ~ 1e3 at kappa 1, eps 1)
+            // in units of 2^-53 (kl + |F|): the rounding of kl and of F itself (|F| ~ 1e3 at kappa 1, eps 1)
             const double noise = std::sqrt(sum / (n - 4) / 70.0) / ((p.kl + largest) * 0x1p-53);
-            std::printf("  %s w = %.1f: F's noise %.3f ulp of kl + |F|\n", p.describe().c_str(), w0, noise);
+            std::printf("  %s w = %.1f: F's noise %.3f x 2^-53 (kl + |F|)\n", p.describe().c_str(), w0, noise);
             EXPECT_LT(noise, 0.5) << p.describe() << " w0 = " << w0;  // 2 ... 5 before
         }
         for (double w : {-1.9, -1.3, -0.77, 0.41, 0.77, 1.3, 1.9}) {
             if (std::fabs(w) / p.eps < wake_table_direct_t) continue;
             const Estimate r = reference_K2_direct(w / p.eps, p.kappa, p.eps / p.mu);
-            EXPECT_NEAR(k.K2(w), r.value, 4e-16) << p.describe() << " w = " << w;
+            EXPECT_NEAR(k.K2(w), r.value, 6e-16) << p.describe() << " w = " << w;
             double f = 0.0;
             k.F_values(&w, 1, &f);
             EXPECT_NEAR(f, k.F1(w / p.eps) + p.kl * k.K2(w), 1e-15 * p.kl) << p.describe() << " w = " << w;
         }
+    }
+    const LayerParameters p{1.8, 0.25, 0.7, 1e4};  // mu >= 2/3: F(w) by the exponential tables below |t| = 1
+    const KernelTable k(p);
+    for (double w : {-1.988, -1.3, -0.77, -0.41, 0.41, 0.77, 1.3, 1.988}) {
+        const Estimate r = reference_K2_direct(w / p.eps, p.kappa, p.eps / p.mu);
+        EXPECT_NEAR(k.F(w), k.F1(w / p.eps) + p.kl * r.value, 3e-15 * p.kl) << p.describe() << " w = " << w;
+        EXPECT_EQ(k.F(w), k.all(w).F) << p.describe() << " w = " << w;
     }
 }

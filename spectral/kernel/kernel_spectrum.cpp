@@ -127,7 +127,8 @@ template KernelTable::Pair KernelTable::fused_spectrum_pair<true>(double) const;
 template KernelTable::Pair KernelTable::fused_spectrum_pair<false>(double) const;
 
 // F (derivative = false) or G at signed points, all terms from one stencil at t = |w|/eps: term i adds kl_i x_i
-// (F) or -(kl_i/mu_i)(x_i + ln(mu_i/eps) - F1) (G), x_i = B_i + F4(w/mu_i) - gamma, from bx_i + expm1(s) ln|w| where
+// (F) or -(kl_i/mu_i)(x_i + ln(mu_i/eps) - F1) (G), x_i = B_i + F4(w/mu_i) - gamma (F at |t| >= the term's direct_t_:
+// K2_i from its nodes, as the one-term routes; not for the terms with bx_), from bx_i + expm1(s) ln|w| where
 // term i has it (bx = B + F4 - gamma - expm1(s) ln|w|, no F4 call; those terms' bx through their combined table, one
 // dot product) and the closed form F4 otherwise. A split term (mu_i >= split_mu) drops its expm1(s) ln|w|.
 template <bool derivative>
@@ -185,7 +186,10 @@ void KernelTable::spectrum_values(const double* w, int count, double* out, doubl
                 continue;
             }
             for (int j = 0; j < b; ++j) {
-                double x = (w[i0 + j] < 0 ? v.B_mirrored(st[j]) : v.B(st[j])) + f4[lanes++];
+                const bool direct = !derivative && t[j] >= term.direct_t_;  // K2 from its nodes, as one_term_value
+                const std::vector<double>& nodes = direct ? v.K2_nodes() : v.B_nodes();
+                double x = (w[i0 + j] < 0 ? v.mirrored_apply(nodes, st[j]) : vg.apply(nodes, st[j])) + (direct ? 0.0 : f4[lanes]);
+                ++lanes;
                 if (split && w[i0 + j] != 0.0) x -= std::expm1(w[i0 + j] / mu) * log_w[j];
                 sum[j] += weight * (derivative ? x + term.log_c_ - f1[j] : x);
             }

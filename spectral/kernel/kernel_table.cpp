@@ -173,7 +173,7 @@ double KernelTable::K2(double w) const {
 
 double KernelTable::F(double w) const {
     if (spectrum_) return spectrum_all(w, false).F;
-    if (!bx_.empty()) {
+    if (!bx_.empty() && std::fabs(w) / p_.eps < direct_t_) {  // beyond, K2 from its nodes (pieces)
         // F = F1 + kl [B + F4(s) - gamma], F4(s) - gamma = E4(s) - gamma + expm1(s) ln|s|: with the table
         // bx = B + (E4 - gamma) - expm1 ln mu, F = F1 + kl [bx + expm1(s) ln|w|] (one stencil, two dot products).
         check_w(w);
@@ -259,7 +259,7 @@ void KernelTable::lookups(const double* abs_w, Lookup* out, const std::vector<do
         if (derivative) out[l].df1 = on_table ? elastic_->dF1dt(st[l]) : 1.0 / t[l];
         out[l].bx_plus = viscous_->grid().apply(nodes, st[l]);
         out[l].bx_minus = viscous_->mirrored_apply(nodes, st[l]);
-        out[l].direct = !derivative && t[l] >= direct_t_;
+        out[l].direct = !derivative && t[l] >= direct_t_ && &nodes == &viscous_->B_nodes();  // F's lookups, not bx_'s
         if (out[l].direct) {
             out[l].k2_plus = viscous_->grid().apply(viscous_->K2_nodes(), st[l]);
             out[l].k2_minus = viscous_->mirrored_apply(viscous_->K2_nodes(), st[l]);
@@ -272,13 +272,13 @@ inline KernelTable::Pair KernelTable::derivative_regular_of(const Lookup& l) con
     return {d - k * (base + l.bx_plus), -d - k * (base + l.bx_minus)};
 }
 
-// F or G of one term at one sign from the lookup at |w| (bx_plus or bx_minus = B there) and f4 = F4 - gamma less the
-// split log part `split` (F_values with split_mu): F = F1 + kl (B + F4 - gamma), or F1 + kl (K2 - split) from the K2
-// nodes (l.direct); G = -F1'(t)/eps - (kl/mu)(B + ln(mu/eps) - F1 + F4 - gamma), -F1'/eps odd in w (F2 + F3 = B + ln c
-// - gamma - F1).
+// F or G of one term at one sign from the lookup at |w| (bx_plus or bx_minus = B there) and f4 = F4 - gamma (less the
+// split log part of F_values with split_mu): F = F1 + kl (B + F4 - gamma); from the K2 nodes (l.direct, where the closed
+// forms left F4 - gamma at 0, so f4 is minus the split part) F = F1 + kl (K2 + f4); G = -F1'(t)/eps - (kl/mu)(B +
+// ln(mu/eps) - F1 + F4 - gamma), -F1'/eps odd in w (F2 + F3 = B + ln c - gamma - F1).
 template <bool derivative>
-inline double KernelTable::one_term_value(const Lookup& l, double b, double f4, bool minus, double split) const {
-    if (!derivative && l.direct) return l.f1 + p_.kl * ((minus ? l.k2_minus : l.k2_plus) - split);
+inline double KernelTable::one_term_value(const Lookup& l, double b, double f4, bool minus) const {
+    if (!derivative && l.direct) return l.f1 + p_.kl * ((minus ? l.k2_minus : l.k2_plus) + f4);
     if (!derivative) return l.f1 + p_.kl * (b + f4);
     const double d = -l.df1 / p_.eps, k = p_.kl / p_.mu, base = log_c_ - l.f1;
     return (minus ? -d : d) - k * (b + base + f4);
@@ -392,8 +392,8 @@ template <bool derivative>
 void KernelTable::one_term_pairs(const double* abs_w, int count, Pair* out) const {
     pairs_with_closed_form<derivative>(abs_w, count, viscous_->B_nodes(), f4_minus_gamma_values,
                                        [&](const Lookup& l, int i, double plus, double minus) {
-                                           out[i] = Pair{one_term_value<derivative>(l, l.bx_plus, plus, false, 0.0),
-                                                         one_term_value<derivative>(l, l.bx_minus, minus, true, 0.0)};
+                                           out[i] = Pair{one_term_value<derivative>(l, l.bx_plus, plus, false),
+                                                         one_term_value<derivative>(l, l.bx_minus, minus, true)};
                                        });
 }
 
@@ -483,14 +483,15 @@ void KernelTable::values(const double* w, int count, double* out, double split_m
     const bool split = p_.mu >= split_mu;
     pairs_by_lookup<derivative>(abs_w.data(), count, viscous_->B_nodes(), [&](const Lookup& l, int i) {
         const double log_w = split && w[i] != 0.0 ? std::log(abs_w[i]) : 0.0;
-        const double part = split && w[i] != 0.0 ? std::expm1(w[i] / p_.mu) * log_w : 0.0;  // the split log part
+        double x = f4[i];  // F4 - gamma (0 where F takes K2 from its nodes), less the split log part
+        if (split && w[i] != 0.0) x -= std::expm1(w[i] / p_.mu) * log_w;
         const bool minus = w[i] < 0;
-        out[i] = one_term_value<derivative>(l, minus ? l.bx_minus : l.bx_plus, f4[i] - part, minus, part);
+        out[i] = one_term_value<derivative>(l, minus ? l.bx_minus : l.bx_plus, x, minus);
         if (!reflected) return;
-        const double reflected_part = split && w[i] != 0.0 ? std::expm1(-w[i] / p_.mu) * log_w : 0.0;
+        double y = f4_reflected[i];
+        if (split && w[i] != 0.0) y -= std::expm1(-w[i] / p_.mu) * log_w;
         const bool reflected_minus = -w[i] < 0;
-        reflected[i] = one_term_value<derivative>(l, reflected_minus ? l.bx_minus : l.bx_plus,
-                                                  f4_reflected[i] - reflected_part, reflected_minus, reflected_part);
+        reflected[i] = one_term_value<derivative>(l, reflected_minus ? l.bx_minus : l.bx_plus, y, reflected_minus);
     });
 }
 

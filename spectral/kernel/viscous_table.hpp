@@ -14,8 +14,10 @@ namespace punchkit {
 /// K2 = B + (F4 - gamma) keeps its absolute accuracy without the O(ln c) cancellation of eq 2.4.
 /// From |t| = wake_table_direct_t on, K2 is interpolated from its own node values (K2_nodes) instead of B + (F4 - gamma):
 /// there K2 decays while B and F4 - gamma are O(ln(|t|/c)) and cancel, so kl K2 carried kl times their rounding (the
-/// flat rows' samples of F scattered by 2 ... 6 kl ulp at kl = 1e4, eps = 0.25, mu = 0.1, measured). At |t| >= 1, 81 grid
-/// steps from K2's only singularity (t = 0), the 10-point Lagrange error 4 M (step/|t|)^10 is below 1e-18 M.
+/// flat rows' samples of F scattered by 2 ... 6 x 2^-53 kl at kl = 1e4, eps = 0.25, mu = 0.1, measured). At |t| >= 1, 81
+/// grid steps from K2's nearest singularity (the logarithm at t = 0; F1's are at Im t = +-2), the 10-point Lagrange
+/// error of a -ln|t| is 6.8e-18 (computed at 50 digits), below 0.1 x 2^-53 of kl K2's scale. The array doubles the
+/// table's memory (8 bytes a node: 1.3 GB more at its largest, w_max/eps = 1e6, far outside the box).
 inline constexpr double wake_table_direct_t = 1.0;
 
 class ViscousTable {

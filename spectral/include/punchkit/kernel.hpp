@@ -12,7 +12,8 @@
 ///    exponential moving average of K1 along the wake, obtained by an exact exponential recursion
 ///    over the grid (c > 0.05, log singularity of K1 integrated in closed form) or by 20-point
 ///    Gauss–Laguerre (c <= 0.05). The table stores the analytic B = K2 - F4(w/mu) + gamma, small
-///    where K2 is small, so K2 = B + (F4 - gamma) keeps its absolute accuracy; with
+///    where K2 is small, so K2 = B + (F4 - gamma) keeps its absolute accuracy (from |t| = 1 on, where K2
+///    decays and B and F4 - gamma cancel, K2 comes from the recursion's own K2 nodes, for c > 0.05); with
 ///    K2 = F1 + F2 + F3 + F4(w/mu) - ln(mu/eps) (eq 2.4), F2 and F3 are the even and odd parts of
 ///    B + ln(mu/eps) - gamma - F1. F4 (eq 2.5) is a closed form.
 ///  - F(w) = F1(t) + kl K2(w) (eq 2.4); dF/dw = F1'(t)/eps + (kl/mu)(F2 + F3 + F4 + ln|w/mu|);
@@ -158,7 +159,7 @@ private:
     void pairs_with_closed_form(const double* abs_w, int count, const std::vector<double>& nodes, ClosedForm closed_form,
                                 const Visit& visit) const;
     template <bool derivative>
-    double one_term_value(const Lookup& l, double b, double f4, bool minus, double split) const;
+    double one_term_value(const Lookup& l, double b, double f4, bool minus) const;
     Pair derivative_regular_of(const Lookup& l) const;
     Pair regular_of(const Lookup& l) const;
     struct Pieces;  // shared evaluation of one w
