@@ -519,7 +519,7 @@ KernelValues KernelTable::values_at(double w, bool with_derivative) const {
         v.F2 = F2_of(b_plus, b_minus, q.f1);
         v.F3 = F3_of(b_plus, b_minus);
         v.K2 = q.k2();
-        v.F = bx_.empty() ? q.f1 + p_.kl * v.K2 : F(w);  // the same value as F(w)
+        v.F = bx_.empty() || q.direct ? q.f1 + p_.kl * v.K2 : F(w);  // the same value as F(w), without a second lookup
         // dF/dw by its terms, as dFdw_pairs (the same operations, from this stencil): as -G + (kl/mu) ln|w/mu| it
         // carried (kl/mu) ln|w/mu| times the rounding where it is ~1/w (1.2e-10 at kappa 1, eps 0.03, mu 0.05, kl 3000
         // against mpmath; by its terms 5.7e-12)
