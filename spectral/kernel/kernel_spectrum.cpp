@@ -166,7 +166,7 @@ void KernelTable::spectrum_values(const double* w, int count, double* out, doubl
         }
         if (!bx.empty())  // the terms with bx_: one dot product (their expm1(s) ln|w| below, where not split)
             for (int j = 0; j < b; ++j) {
-                sum[j] = w[i0 + j] < 0 ? v0.mirrored_apply(bx, st[j]) : vg.apply(bx, st[j]);
+                sum[j] = v0.signed_apply(bx, st[j], w[i0 + j] < 0);
                 if (derivative) sum[j] += sp.log_c_G - sp.weight_G * f1[j];
             }
         int lanes = 0;  // F4 - gamma of the terms without bx_, all in one call (their recurrences side by side)
@@ -188,7 +188,7 @@ void KernelTable::spectrum_values(const double* w, int count, double* out, doubl
             for (int j = 0; j < b; ++j) {
                 const bool direct = !derivative && t[j] >= term.direct_t_;  // K2 from its nodes, as one_term_value
                 const std::vector<double>& nodes = direct ? v.K2_nodes() : v.B_nodes();
-                double x = (w[i0 + j] < 0 ? v.mirrored_apply(nodes, st[j]) : vg.apply(nodes, st[j])) + (direct ? 0.0 : f4[lanes]);
+                double x = v.signed_apply(nodes, st[j], w[i0 + j] < 0) + (direct ? 0.0 : f4[lanes]);
                 ++lanes;
                 if (split && w[i0 + j] != 0.0) x -= std::expm1(w[i0 + j] / mu) * log_w[j];
                 sum[j] += weight * (derivative ? x + term.log_c_ - f1[j] : x);

@@ -156,11 +156,10 @@ KernelTable::Pieces KernelTable::pieces(double w, bool need_derivative) const {
         q.df1 = 1.0 / q.t;
     }
     if (viscous_) {
-        q.b = q.t < 0 ? viscous_->B_mirrored(st) : viscous_->B(st);
+        q.b = viscous_->signed_apply(viscous_->B_nodes(), st, q.t < 0);
         q.f4 = f4(w / p_.mu);
         q.direct = at >= direct_t_;
-        if (q.direct) q.k2_direct = q.t < 0 ? viscous_->mirrored_apply(viscous_->K2_nodes(), st)
-                                            : viscous_->grid().apply(viscous_->K2_nodes(), st);
+        if (q.direct) q.k2_direct = viscous_->signed_apply(viscous_->K2_nodes(), st, q.t < 0);
     }
     return q;
 }
@@ -181,7 +180,7 @@ double KernelTable::F(double w) const {
         const bool near = t <= ElasticTable::asymptotic_limit;  // else F1 = ln t
         const UniformGrid::Stencil st = near ? elastic_->grid().stencil(t) : viscous_->grid().stencil(t);
         const double f1 = near ? elastic_->F1(st) : std::log(t);
-        const double x = w < 0 ? viscous_->mirrored_apply(bx_, st) : viscous_->grid().apply(bx_, st);
+        const double x = viscous_->signed_apply(bx_, st, w < 0);
         return f1 + p_.kl * (w == 0.0 ? x : x + std::expm1(w / p_.mu) * std::log(abs_w));
     }
     const Pieces q = pieces(w, false);
@@ -529,7 +528,7 @@ KernelValues KernelTable::values_at(double w, bool with_derivative) const {
             double W = 0.0;
             wake_log_derivative_values(&s_w, 1, &W);
             const std::vector<double>& d = viscous_->D_nodes(*elastic_);
-            const double D = q.t < 0 ? viscous_->mirrored_apply(d, q.stencil) : viscous_->grid().apply(d, q.stencil);
+            const double D = viscous_->signed_apply(d, q.stencil, q.t < 0);
             v.dFdw = q.df1 / p_.eps + (p_.kl / p_.eps) * D + (p_.kl / p_.mu) * W;
         }
         v.G = -q.df1 / p_.eps - (p_.kl / p_.mu) * (s + q.f4);

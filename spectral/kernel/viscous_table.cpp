@@ -200,7 +200,7 @@ void ViscousTable::build_by_recursion(const ElasticTable& e) {
         b_[k - grid_.first()] = k2 - f4_minus_gamma(grid_.node(k) / c);
         k2_[k - grid_.first()] = k2;
     }
-    if (top == grid_.last()) b_.back() = -f4_minus_gamma(grid_.node(top) / c), k2_.back() = 0.0;
+    if (top == grid_.last()) b_.back() = -f4_minus_gamma(grid_.node(top) / c);  // K2 = 0 there (k2_ as assigned)
 }
 
 const std::vector<double>& ViscousTable::D_nodes(const ElasticTable& e) const {

@@ -30,6 +30,10 @@ public:
     double B_mirrored(const UniformGrid::Stencil& s) const { return mirrored(b_, s); }
     /// Any node array v on this grid at -t from the stencil of t.
     double mirrored_apply(const std::vector<double>& v, const UniformGrid::Stencil& s) const { return mirrored(v, s); }
+    /// v at t or, for negative, at -t, from the stencil of t >= 0 (grid().apply or mirrored_apply).
+    double signed_apply(const std::vector<double>& v, const UniformGrid::Stencil& s, bool negative) const {
+        return negative ? mirrored(v, s) : grid_.apply(v, s);
+    }
     /// Tables of E4(t/c) - gamma and expm1(t/c) for the spectral remainders; present when |t/c| <= 3
     /// over the table (mu >= w_max/3), else the closed forms are evaluated directly.
     bool has_exponential_tables() const noexcept { return !e4_.empty(); }
