@@ -71,6 +71,7 @@ add_library(punchkit
   spectral/assembly/collocation_matrix.cpp
   spectral/assembly/coefficient_matrices.cpp
   spectral/assembly/parabolic_system.cpp
+  spectral/assembly/windowed_samples.cpp
   quadrature/src/reference_kernel.cpp
   quadrature/src/adaptive_coefficients.cpp
   solvers/src/flat_punch.cpp

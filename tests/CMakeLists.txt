@@ -17,6 +17,7 @@ add_executable(punchkit_tests
   test_cache_threads.cpp
   test_friction.cpp
   test_spectrum.cpp
+  test_windowed_samples.cpp
 )
 target_link_libraries(punchkit_tests PRIVATE punchkit_internal GSL::gsl GTest::gtest_main)
 target_compile_options(punchkit_tests PRIVATE ${PUNCHKIT_WARNINGS})

@@ -323,20 +323,28 @@ TEST(FlatPunch, WindowedSplitOnSineMappedNodesResolvesTheEdgeLayer) {
 }
 
 TEST(FlatPunch, InterpolatedKernelSamplesKeepTheirRoundingAtLargeKl) {
-    // The mapped windowed rows interpolate the kernel's kl-sized samples from a coarser grid; their rounding grows like
-    // kl/sqrt(points), so from kl ~ 3e3 every fine point is sampled (mapped_kernel_sample_size). Reference: the
-    // independent Chebyshev-node scheme at N = 2048 (it resolves the layer there: N >= 8 sqrt(kl/mu) = 1789). Measured
-    // 7e-14 and 5e-13 in e; 2.9e-12 and 3.9e-12 with the kernel's own grid alone (a = 512).
+    // The mapped windowed rows' samples are kl-sized with relative rounding; the rows' integrals average it over the
+    // fine points, so from kl ~ 3e3 every fine point is sampled (mapped_kernel_sample_size), from a table of the smooth
+    // part (SmoothPartTable). Reference: the independent Chebyshev-node scheme at N = 2048 (it resolves the layer there:
+    // N >= 8 sqrt(kl/mu) = 1789; N = 4096 agrees to 1.6e-14 in e, measured). The error is rounding: it scatters over N
+    // (at eps = 3.16 from 4.4e-13 to 2.8e-12 in e over N = 192 ... 384 with the kernel's own samples), so its rms over N
+    // is asserted: measured 8.6e-13 and 1.5e-12 (the kernel's own samples at every fine point: 6.2e-13, 1.5e-12); with
+    // the kernel's own grid alone (a = 512 samples a row) the errors were 2.9e-12 and 3.9e-12 at N = 256.
     for (const LayerParameters& p : {LayerParameters{1.8, 1.0, 0.2, 1e4}, LayerParameters{1.8, 3.16, 0.2, 1e4}}) {
         const KernelTable k(p);
-        const FlatPunchSolution s = solve_flat_punch(k, {.n = 256, .variant = Variant::spectral, .error_estimate = false});
-        EXPECT_STREQ(s.scheme, "sine-mapped") << p.describe();
         const FlatPunchSolution r = solve_flat_punch(
             k, {.n = 2048, .variant = Variant::spectral, .error_estimate = false, .half_length = 1.0, .nodes = Nodes::chebyshev});
-        const double dP = std::fabs(s.P_per_g / r.P_per_g - 1), de = std::fabs(s.e_over_a - r.e_over_a);
-        std::printf("  %s: |dP|/P %.1e, |de| %.1e\n", p.describe().c_str(), dP, de);
-        EXPECT_LT(dP, 1.5e-12) << p.describe();
-        EXPECT_LT(de, 1.5e-12) << p.describe();
+        double sum = 0.0;
+        int count = 0;
+        for (int n = 192; n <= 384; n += 32, ++count) {
+            const FlatPunchSolution s = solve_flat_punch(k, {.n = n, .variant = Variant::spectral, .error_estimate = false});
+            EXPECT_STREQ(s.scheme, "sine-mapped") << p.describe();
+            const double error = std::max(std::fabs(s.P_per_g / r.P_per_g - 1), std::fabs(s.e_over_a - r.e_over_a));
+            sum += error * error;
+        }
+        const double rms = std::sqrt(sum / count);
+        std::printf("  %s: rms over N = 192 ... 384 of max(|dP|/P, |de|) %.1e\n", p.describe().c_str(), rms);
+        EXPECT_LT(rms, 2.5e-12) << p.describe();
     }
 }
 

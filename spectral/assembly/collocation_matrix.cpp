@@ -1,5 +1,6 @@
 #include "spectral/assembly/collocation_matrix.hpp"
 #include "spectral/assembly/spectrum_superposition.hpp"
+#include "spectral/assembly/windowed_samples.hpp"
 
 #include <omp.h>
 
@@ -31,6 +32,8 @@
 namespace punchkit {
 
 namespace {
+using detail::log_coefficients_at_samples, detail::SmoothPartTable, detail::smooth_part_samples, detail::thread_sample_points,
+    detail::windowed_reach;
 using detail::power_of_two_at_least;
 // The least 2^k {1, 5/4, 3/2, 7/4} (k >= 6) >= m: FFT-friendly (FFTW's codelets for 5 and 7), few distinct sizes for the
 // caches keyed by it, at most 25% above m (a power of two: up to 100%, and the fine grid's cost is linear in it).
@@ -97,106 +100,6 @@ WindowedLogRow& thread_windowed_log_row(int m) {
     return *fine;
 }
 
-// The sample points w_q = l (xf[q] - x) in the calling thread's buffer.
-const std::vector<double>& thread_sample_points(const std::vector<double>& xf, double x, double l) {
-    thread_local std::vector<double> w;
-    w.resize(xf.size());
-    for (std::size_t q = 0; q < xf.size(); ++q) w[q] = l * (xf[q] - x);
-    return w;
-}
-
-// sum_i a_i f(w/mu_i) over the separable terms (mu_i >= separable_mu_min) for |w| <= 2 as its degree-23 Chebyshev
-// interpolant in w/2: entire with |w/mu_i| <= 2, its coefficients fall like 1/k! (below 1e-22 of the sum from
-// degree 23), so one Clenshaw recurrence per sample replaces an expm1 (or exp) per term and sample.
-class SeparableCoefficientFit {
-public:
-    static constexpr int size = 24;
-    template <class F, class Weight>
-    SeparableCoefficientFit(const std::vector<ViscousTerm>& terms, const F& f, const Weight& weight) {
-        static const std::array<std::array<double, size>, size> cosines = [] {  // cos(k theta_j), theta_j zeros of T_24
-            std::array<std::array<double, size>, size> t{};
-            for (int k = 0; k < size; ++k)
-                for (int j = 0; j < size; ++j) t[k][j] = std::cos(k * M_PI * (j + 0.5) / size);
-            return t;
-        }();
-        std::array<double, size> v{};
-        for (const ViscousTerm& t : terms) {
-            if (t.mu < separable_mu_min) continue;
-            any_ = true;
-            for (int j = 0; j < size; ++j) v[j] += weight(t) * f(2.0 * cosines[1][j] / t.mu);
-        }
-        for (int k = 0; k < size; ++k) {
-            double c = 0.0;
-            for (int j = 0; j < size; ++j) c += v[j] * cosines[k][j];
-            c_[k] = (k == 0 ? 1.0 : 2.0) * c / size;
-        }
-    }
-    bool empty() const { return !any_; }
-    // The fit at w_q into out and, when reflected is not null, at -w_q into reflected: Clenshaw at x = w/2, four points
-    // at a time, their recurrences side by side (one alone is bound by its latency).
-    void values(const double* w, int count, double* out, double* reflected) const {
-        constexpr int lanes = 4;
-        const int chains = reflected ? 2 * lanes : lanes;
-        for (int i = 0; i < count; i += lanes) {
-            const int b = std::min(lanes, count - i);
-            double x[2 * lanes], b1[2 * lanes] = {}, b2[2 * lanes] = {};
-            for (int l = 0; l < lanes; ++l) {
-                x[l] = l < b ? 0.5 * w[i + l] : 0.0;
-                x[lanes + l] = 0.5 * -(l < b ? w[i + l] : 0.0);
-            }
-            for (int k = size - 1; k >= 1; --k)
-                for (int l = 0; l < chains; ++l) {
-                    const double next = 2.0 * x[l] * b1[l] - b2[l] + c_[k];
-                    b2[l] = b1[l], b1[l] = next;
-                }
-            for (int l = 0; l < b; ++l) {
-                out[i + l] = x[l] * b1[l] - b2[l] + c_[0];
-                if (reflected) reflected[i + l] = x[lanes + l] * b1[lanes + l] - b2[lanes + l] + c_[0];
-            }
-        }
-    }
-
-private:
-    std::array<double, size> c_{};
-    bool any_ = false;
-};
-
-// A spectrum's log coefficients at the samples w: the windowed terms' (mu_i < separable_mu_min), H_q = sum_i kl_i
-// h(w_q/mu_i) with h = chi expm1 (derivative: (1/mu_i) d/ds[chi expm1]), and the separable terms' (mu_i >= separable_mu_min,
-// split globally as on the Chebyshev nodes: no window, whose exp and expm1 per sample they would cost), E_q = sum_i kl_i
-// expm1(w_q/mu_i) (derivative: (kl_i/mu_i) e^{w_q/mu_i}; both from SeparableCoefficientFit).
-// Reflected (Hr, Er not null): the same at -w into Hr, Er (windowed_expm1_pair: one window and expm1 for both).
-// power: the derivative's window (windowed_expm1_derivative_pair; 12 for the split derivative rows).
-template <bool derivative>
-void log_coefficients_at_samples(const std::vector<ViscousTerm>& terms, const std::vector<double>& w, std::vector<double>& H,
-                                 std::vector<double>& E, std::vector<double>* Hr = nullptr, std::vector<double>* Er = nullptr,
-                                 int power = 8) {
-    H.assign(w.size(), 0.0), E.assign(w.size(), 0.0);
-    if (Hr) Hr->assign(w.size(), 0.0);
-    if (Er) Er->assign(w.size(), 0.0);
-    for (const ViscousTerm& t : terms) {
-        if (t.mu >= separable_mu_min) continue;
-        // kl/mu and w/mu rounded as the kernel rounds them (KernelTable): H' ln|v| cancels the kernel's (kl/mu) ln|v|
-        // at v = 0, and kl (1/mu) differs from kl/mu in the last bit
-        const double mu = t.mu, a = derivative ? t.kl / mu : t.kl;
-        if (!Hr && power == 8) {
-            for (std::size_t q = 0; q < w.size(); ++q)
-                H[q] += derivative ? a * windowed_expm1_derivative(w[q] / mu) : t.kl * windowed_expm1(w[q] / mu);
-            continue;
-        }
-        for (std::size_t q = 0; q < w.size(); ++q) {
-            const WindowedPair h = derivative ? windowed_expm1_derivative_pair(w[q] / mu, power) : windowed_expm1_pair(w[q] / mu);
-            H[q] += a * h.plus;
-            if (Hr) (*Hr)[q] += a * h.minus;
-        }
-    }
-    const SeparableCoefficientFit fit = derivative
-        ? SeparableCoefficientFit(terms, [](double s) { return std::exp(s); }, [](const ViscousTerm& t) { return t.kl / t.mu; })
-        : SeparableCoefficientFit(terms, [](double s) { return std::expm1(s); }, [](const ViscousTerm& t) { return t.kl; });
-    if (fit.empty()) return;
-    fit.values(w.data(), static_cast<int>(w.size()), E.data(), Er ? Er->data() : nullptr);
-}
-
 // The calling thread's upsampling from the zeros of T_from to those of T_to, and the zeros of T_m (planned or computed
 // once per thread and size).
 ChebyshevUpsampling& thread_upsampling(int from, int to) {
@@ -240,24 +143,6 @@ struct RowPair {
     }
 };
 
-// The smooth part S = F_s(w) - H ln|v| of a windowed row at x (v = xs_q - x, w = l v) at the points xs into s, and the
-// same at -w (v -> -v) into r when r is not null; H, E (and Hr, Er) are left at xs (log_coefficients_at_samples).
-void smooth_part_samples(const KernelTable& kernel, double l, double x, const std::vector<ViscousTerm>& terms,
-                         const std::vector<double>& xs, double* s, double* r, std::vector<double>& H, std::vector<double>& E,
-                         std::vector<double>& Hr, std::vector<double>& Er) {
-    const std::vector<double>& w = thread_sample_points(xs, x, l);
-    kernel.F_values(w.data(), static_cast<int>(w.size()), s, separable_mu_min, r);
-    if (terms.empty()) return;
-    log_coefficients_at_samples<false>(terms, w, H, E, r ? &Hr : nullptr, r ? &Er : nullptr);
-    for (std::size_t q = 0; q < xs.size(); ++q) {
-        const double v = xs[q] - x;
-        if (v == 0.0) continue;
-        const double log_v = std::log(std::fabs(v));
-        s[q] -= H[q] * log_v;
-        if (r) r[q] -= Hr[q] * log_v;
-    }
-}
-
 // The m fine-grid samples c_q of the windowed split's row at x = cos(theta) (x_q = xf[q], zeros of T_m): the row's
 // part beyond the exact -ln|v| is (1/m) sum_q c_q Phi(x_q) (Gauss–Chebyshev in x), with (v = x_q - x, w = l v)
 //   c_q = ln(eps/l) + S(v) + E ln l - (H + E) Lg^m(x, x_q),   S = F_s(w) - H ln|v|,
@@ -267,7 +152,7 @@ void smooth_part_samples(const KernelTable& kernel, double l, double x, const st
 // A spectrum in one pass: F_s from one stencil per sample, one log row for all terms (the superposition of the
 // terms' samples). The mirrored row too when out.mirror is set (RowPair).
 void windowed_row_samples(const KernelTable& kernel, double l, double theta, const std::vector<double>& xf, int coarse,
-                          const RowPair& out) {
+                          const RowPair& out, const SmoothPartTable* table = nullptr) {
     const LayerParameters& p = kernel.parameters();
     const int m = static_cast<int>(xf.size());
     const bool pair = out.mirror != nullptr;
@@ -276,7 +161,10 @@ void windowed_row_samples(const KernelTable& kernel, double l, double theta, con
     thread_local std::vector<double> H, E, Hr, Er, reflected;
     reflected.resize(pair ? m : 0);
     smooth_samples(xf, coarse, out.c, pair ? reflected.data() : nullptr, [&](const std::vector<double>& xs, double* s, double* r) {
-        smooth_part_samples(kernel, l, x, terms, xs, s, r, H, E, Hr, Er);
+        if (table)
+            table->samples(x, xs, s, r, H, E, Hr, Er);
+        else
+            smooth_part_samples(kernel, l, x, terms, xs, s, r, H, E, Hr, Er);
     });
     if (terms.empty()) {  // elastic: no log coefficient
         for (int q = 0; q < m; ++q) out.put(m, q, out.c[q] + log_eps, pair ? reflected[q] + log_eps : 0.0);
@@ -285,6 +173,11 @@ void windowed_row_samples(const KernelTable& kernel, double l, double theta, con
     if (coarse < m)  // else at xf already
         log_coefficients_at_samples<false>(terms, thread_sample_points(xf, x, l), H, E, pair ? &Hr : nullptr, pair ? &Er : nullptr);
     const std::vector<double>& lg = thread_windowed_log_row(m).log_row(theta);  // Lg^m(x, x_q)
+    if (E.empty()) {  // SmoothPartTable without a separable term
+        for (int q = 0; q < m; ++q)
+            out.put(m, q, out.c[q] + log_eps - H[q] * lg[q], pair ? reflected[q] + log_eps - Hr[q] * lg[q] : 0.0);
+        return;
+    }
     for (int q = 0; q < m; ++q)
         out.put(m, q, out.c[q] + log_eps + E[q] * log_l - (H[q] + E[q]) * lg[q],
                 pair ? reflected[q] + log_eps + Er[q] * log_l - (Hr[q] + Er[q]) * lg[q] : 0.0);
@@ -737,7 +630,7 @@ struct SplitRows {
 // the smooth part).
 template <bool derivative>
 void split_windowed_row_samples(const KernelTable& kernel, double l, double theta, const std::vector<double>& xf,
-                                int k, int partner, SplitRows& out) {
+                                int k, int partner, SplitRows& out, const SmoothPartTable* table) {
     const LayerParameters& p = kernel.parameters();
     const int m = static_cast<int>(xf.size()), a = static_cast<int>(out.smooth.rows());
     const double x = std::cos(theta), constant = derivative ? 0.0 : std::log(p.eps / l);
@@ -749,6 +642,8 @@ void split_windowed_row_samples(const KernelTable& kernel, double l, double thet
     const std::vector<double>& xs = thread_chebyshev_nodes(a);
     if (derivative)
         derivative_smooth_part_samples(kernel, x, terms, xs, s, reflected, H, E, Hr, Er, split_derivative_window_power);
+    else if (table)
+        table->samples(x, xs, s, reflected, H, E, Hr, Er);
     else
         smooth_part_samples(kernel, l, x, terms, xs, s, reflected, H, E, Hr, Er);
     for (int q = 0; q < a; ++q) s[q] += constant;
@@ -809,14 +704,6 @@ Eigen::MatrixXd split_rows_product(SplitRows& s, const CentrosymmetricMatrix& P,
     return A;
 }
 
-// per_mu max mu_i / l over the windowed terms (mu_i < separable_mu_min), 0 without one: where their windows reach.
-double windowed_reach(const LayerParameters& p, double l, double per_mu) {
-    double mu = 0.0;
-    for (const ViscousTerm& t : p.terms())
-        if (t.mu < separable_mu_min) mu = std::max(mu, t.mu);
-    return per_mu * mu / l;
-}
-
 // Where the windows of the derivative rows' chi_12 (power 12) and the others' chi_8 are below 1e-21 of their peak
 // (chi_12(2.1) = 2e-25, chi_8(2.5) = 1e-26, times the derivative's slope and e^s): the support the rows' exact window
 // parts take (add_exact_edge_windows), and which rows do (window_meets_edge).
@@ -864,7 +751,7 @@ void add_exact_edge_windows(const KernelTable& kernel, double l, const SineMappe
 template <bool derivative, class CoarseAt>
 Eigen::MatrixXd split_rows_on_mapped_nodes(const KernelTable& kernel, double l, const SineMappedGrid& g, const CentrosymmetricMatrix& I,
                                            const CoarseAt& coarse_at, double reach, const std::vector<double>& c,
-                                           bool exact_edges) {
+                                           bool exact_edges, const SmoothPartTable* table = nullptr) {
     const EdgeMap& map = g.map;
     const int power = derivative ? split_derivative_window_power : 8;
     const int m = static_cast<int>(I.rows()), n = static_cast<int>(I.cols());
@@ -878,7 +765,7 @@ Eigen::MatrixXd split_rows_on_mapped_nodes(const KernelTable& kernel, double l, 
         for (int r = 0; r < count; ++r) at[r] = c[index[r]];
         SplitRows s(coarse, map, at, m, reach, exact_edges ? exact_window_reach(kernel.parameters(), l, power) : 0.0);
         for_mirrored_points(map, at, coarse, [&](double theta, int k, int partner) {
-            split_windowed_row_samples<derivative>(kernel, l, theta, xf, k, partner, s);
+            split_windowed_row_samples<derivative>(kernel, l, theta, xf, k, partner, s, table);
         });
         const Eigen::MatrixXd rows = split_rows_product(s, *upsampled_lobatto_interpolation(n, map.beta, m, coarse), I,
                                                         static_cast<double>(count) * m * n >= blas_min_product);
@@ -910,14 +797,17 @@ Eigen::MatrixXd windowed_sine_mapped_flat_punch_rows(const KernelTable& kernel, 
     std::vector<double> at;
     for (int k : rows) at.push_back(g.c[k]);
     const double reach = window_reach(kernel.parameters(), l, 3.0);
+    const double samples = static_cast<double>(rows.size()) * std::min(coarse, m);
+    const std::unique_ptr<const SmoothPartTable> table =
+        SmoothPartTable::pays(kernel.parameters(), l, m, samples) ? std::make_unique<const SmoothPartTable>(kernel, l, m) : nullptr;
     Eigen::MatrixXd A;
     if (coarse < m && reach > 0) {  // SplitRows, every row at `coarse` (the local density is the derivative rows' only:
         // their measured 144/mu; the flat rows' 48/mu was measured for the middle and is kept for every row)
-        A = split_rows_on_mapped_nodes<false>(kernel, l, g, *I, [coarse](double) { return coarse; }, reach, at, false);
+        A = split_rows_on_mapped_nodes<false>(kernel, l, g, *I, [coarse](double) { return coarse; }, reach, at, false, table.get());
     } else {
         A = fine_rows_on_mapped_nodes(g.map, at, *I,
                                       [&](double theta, const std::vector<double>& xf, const RowPair& c) {
-            windowed_row_samples(kernel, l, theta, xf, coarse, c);  // a spectrum: every term in one pass
+            windowed_row_samples(kernel, l, theta, xf, coarse, c, table.get());  // a spectrum: every term in one pass
         });
     }
     for (int j = 0; j < n; ++j) A.col(j) -= 0.5 * g.dh[j] * (*L)(rows, j);

@@ -1,0 +1,71 @@
+#pragma once
+/// \file windowed_samples.hpp
+/// The kernel's samples on a windowed row (mu < 1 on sine-mapped nodes, collocation_matrix.cpp): its log coefficients
+/// and its smooth part S = F_s - H ln|v|, directly from the kernel or from a SmoothPartTable.
+#include <vector>
+
+#include "punchkit/kernel.hpp"
+#include "punchkit/parameters.hpp"
+#include "spectral/bases/taylor_table.hpp"
+
+namespace punchkit::detail {
+
+/// The sample points w_q = l (xf[q] - x) in the calling thread's buffer.
+const std::vector<double>& thread_sample_points(const std::vector<double>& xf, double x, double l);
+
+/// A spectrum's log coefficients at the samples w: the windowed terms' (mu_i < separable_mu_min), H_q = sum_i kl_i
+/// h(w_q/mu_i) with h = chi expm1 (derivative: (1/mu_i) d/ds[chi expm1]), and the separable terms' (mu_i >=
+/// separable_mu_min, split globally as on the Chebyshev nodes: no window, whose exp and expm1 per sample they would
+/// cost), E_q = sum_i kl_i expm1(w_q/mu_i) (derivative: (kl_i/mu_i) e^{w_q/mu_i}; from a Chebyshev fit of the sum).
+/// Reflected (Hr, Er not null): the same at -w into Hr, Er (windowed_expm1_pair: one window and expm1 for both).
+/// power: the derivative's window (windowed_expm1_derivative_pair; 12 for the split derivative rows).
+template <bool derivative>
+void log_coefficients_at_samples(const std::vector<ViscousTerm>& terms, const std::vector<double>& w, std::vector<double>& H,
+                                 std::vector<double>& E, std::vector<double>* Hr = nullptr, std::vector<double>* Er = nullptr,
+                                 int power = 8);
+
+/// The smooth part S = F_s(w) - H ln|v| of a windowed row at x (v = xs_q - x, w = l v) at the points xs into s, and the
+/// same at -w (v -> -v) into r when r is not null; H, E (and Hr, Er) are left at xs (log_coefficients_at_samples).
+void smooth_part_samples(const KernelTable& kernel, double l, double x, const std::vector<ViscousTerm>& terms,
+                         const std::vector<double>& xs, double* s, double* r, std::vector<double>& H, std::vector<double>& E,
+                         std::vector<double>& Hr, std::vector<double>& Er);
+
+/// per_mu max mu_i / l over the windowed terms (mu_i < separable_mu_min), 0 without one: where their windows reach.
+double windowed_reach(const LayerParameters& p, double l, double per_mu);
+
+/// The windowed rows' smooth part S with its log coefficients H and E (smooth_part_samples, as functions of w for one
+/// half-length l) on w_j = j h, |w_j| <= 2 l (TaylorTable; H only where a window is, E only with a separable term): a
+/// row reads its samples from one point per sample instead of the kernel's lookups, closed forms, windows and
+/// logarithm (n m samples from 2 l / h nodes). The step h is the least of
+///   l fine_points_per_node / m: the nodes' rounding is what the samples average (a sample carries that of the nodes
+///     around it), so a row must span at least as many nodes as it has fine points where they are sparsest (pi/m);
+///   the kernel's scales: nodes_per_eps per eps (F1 is analytic in |Im w| < 2 eps) and nodes_per_mu per mu_i of a
+///   windowed term (the window chi(w/mu) and the e^{w/mu} of the wake),
+/// so that the table's own error ~(h/2d)^8 is below the samples' rounding. Measured (table against direct samples at
+/// 20000 points, kappa 1 ... 3, eps 0.01 ... 100, mu 0.01 ... 0.9, kl 1 ... 1e4): the difference is the samples'
+/// rounding (rms 1.1 ... 22 u max(kl, 1)) up to 2x these steps, and rises above it from 4x (the truncation) ... 8x.
+class SmoothPartTable {
+public:
+    static constexpr double fine_points_per_node = 2.0, nodes_per_eps = 60.0, nodes_per_mu = 300.0;
+    SmoothPartTable(const KernelTable& kernel, double l, int m);
+    /// J: the table's nodes w_j, |j| <= J, for a fine grid of m points.
+    static long half_count(const LayerParameters& p, double l, int m);
+    /// Whether `samples` kernel samples (rows x points) are worth a table: its cost is that of ~6 J samples (the
+    /// kernel's at J node pairs, the Taylor coefficients of 2 J + 1 nodes), a sample from it ~1/8 of one from the kernel.
+    static bool pays(const LayerParameters& p, double l, int m, double samples) { return 8.0 * half_count(p, l, m) < samples; }
+    /// smooth_part_samples' S (into s, and at -w into r when not null), H and E (Hr, Er) at the points xs of the row at
+    /// x; E (Er) empty without a separable term (then 0). A sample carries the rounding of the nodes around it, so the
+    /// samples of the edges' clusters (the zeros denser than the nodes) share theirs: measured on 47 flat cases (kl 1e3
+    /// ... 1e4, N = 224, 256, 320, against Chebyshev nodes at N = 4096), the errors' rms is within 11% of the kernel's
+    /// own samples' (and of samples from the kernel where the zeros are denser than 2 per node).
+    void samples(double x, const std::vector<double>& xs, double* s, double* r, std::vector<double>& H,
+                 std::vector<double>& E, std::vector<double>& Hr, std::vector<double>& Er) const;
+    double step() const noexcept { return s_.step(); }
+
+private:
+    double l_;
+    TaylorTable s_, h_, e_;  // S; H on |w| <= reach_ (empty: no windowed term); E (empty: no separable term)
+    double reach_ = 0.0;
+};
+
+}  // namespace punchkit::detail

@@ -1,0 +1,143 @@
+// The windowed rows' samples from a table (TaylorTable, SmoothPartTable): against closed forms and against the kernel's
+// own samples (smooth_part_samples, an evaluation of the kernel independent of the table).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <random>
+#include <vector>
+
+#include "punchkit/kernel.hpp"
+#include "spectral/assembly/collocation_matrix.hpp"
+#include "spectral/assembly/windowed_samples.hpp"
+#include "spectral/bases/taylor_table.hpp"
+
+using namespace punchkit;
+
+namespace {
+
+constexpr double u = 0x1p-53;
+
+TaylorTable table_of(const std::function<double(double)>& f, double half_range, long J) {
+    return TaylorTable(half_range / J, J, half_range, [&](const double* w, int count, double* plus, double* minus) {
+        for (int q = 0; q < count; ++q) plus[q] = f(w[q]), minus[q] = f(-w[q]);
+    });
+}
+
+// max |table - f| at +w and -w over `points` points spread over [-range, range]
+double table_error(const TaylorTable& t, const std::function<double(double)>& f, double range, int points = 100001) {
+    double e = 0.0;
+    for (int i = 0; i < points; ++i) {
+        const double w = -range + 2.0 * range * i / (points - 1);
+        const TaylorTable::Point p = t.point(w);
+        e = std::max({e, std::fabs(t.at(p) - f(w)), std::fabs(t.mirrored(p) - f(-w))});
+    }
+    return e;
+}
+
+}  // namespace
+
+TEST(TaylorTable, ReadsAFunctionAtBothSignsToItsTruncationBound) {
+    // Closed forms. Runge's 1/(1 + w^2) (its Taylor coefficients ~1/d^k, d = 1): the 11-point interpolant errs by
+    // |omega(theta)| h^11 / d^12 <= 4790 (h/d)^11 at theta = 1/2 (omega = prod (theta - i), i = -5 ... 5) and the dropped
+    // terms by (h/2d)^8, so at h = 0.1 the error is ~5e-8 and at h = 1/500 at rounding. exp is entire; a polynomial of
+    // degree 7 is read exactly (up to its own rounding), also at the one-sided stencils of the ends.
+    const auto runge = [](double w) { return 1.0 / (1.0 + w * w); };
+    const double coarse = table_error(table_of(runge, 2.0, 20), runge, 2.0), bound = 4790 * std::pow(0.1, 11) + std::pow(0.05, 8);
+    std::printf("  Runge at h = 0.1: %.2e (bound %.2e); at h = 0.002: %.2e\n", coarse, bound,
+                table_error(table_of(runge, 2.0, 1000), runge, 2.0));
+    EXPECT_LT(coarse, 2.0 * bound);
+    EXPECT_GT(coarse, 0.1 * bound);  // the error is the interpolant's: the bound is not vacuous
+    EXPECT_LT(table_error(table_of(runge, 2.0, 1000), runge, 2.0), 4 * u);
+    const auto e = [](double w) { return std::exp(w); };
+    EXPECT_LT(table_error(table_of(e, 2.0, 1000), e, 2.0), 8 * u * std::exp(2.0));
+    const auto poly = [](double w) {
+        double r = 0.0;
+        for (int k = 7; k >= 0; --k) r = r * (w - 0.3) + (k % 2 ? -1.0 : 1.0) / (k + 1);
+        return r;
+    };
+    const double scale = std::fabs(poly(-2.0)) + std::fabs(poly(2.0));
+    EXPECT_LT(table_error(table_of(poly, 2.0, 13), poly, 2.0), 64 * u * scale);  // h = 2/13, 11 taps: ends one-sided
+}
+
+TEST(TaylorTable, CarriesTheNodesRoundingAtMostByItsLebesgueConstant) {
+    // Node values c + eps_j with |eps_j| <= 1e-10 (random): every read is within 1.624 max |eps_j| of c (the Lebesgue
+    // constant of the degree-10 interpolant truncated to degree 7 on |theta| <= 1/2, computed: 1.6236) away from the
+    // one-sided ends. Fails for a wider response (e.g. a reading off the nearest node).
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> noise(-1e-10, 1e-10);
+    const long J = 400;
+    std::vector<double> plus(J + 1), minus(J + 1);
+    for (long j = 0; j <= J; ++j) plus[j] = 1.0 + noise(rng), minus[j] = j == 0 ? plus[0] : 1.0 + noise(rng);
+    const TaylorTable t(0.01, J, 4.0, [&](const double*, int, double* p, double* m) {
+        std::copy(plus.begin(), plus.end(), p), std::copy(minus.begin(), minus.end(), m);
+    });
+    double worst = 0.0;
+    for (int i = 0; i <= 200000; ++i) {
+        const double w = -3.9 + 7.8 * i / 200000.0;
+        const TaylorTable::Point p = t.point(w);
+        worst = std::max({worst, std::fabs(t.at(p) - 1.0), std::fabs(t.mirrored(p) - 1.0)});
+    }
+    std::printf("  largest response to node noise of 1e-10: %.4e\n", worst);
+    EXPECT_LT(worst, 1.624e-10);
+    EXPECT_GT(worst, 1.0e-10);  // the nodes' own values are read
+}
+
+TEST(SmoothPartTable, MatchesTheKernelsOwnSamplesToTheirRounding) {
+    // The windowed rows' smooth part S and its log coefficient H from the table against smooth_part_samples (the kernel's
+    // lookups, closed forms, window and logarithm at each point) at 2000 points of a row: their difference is the two
+    // evaluations' rounding. The direct samples' own rounding sigma is measured independently, as the rms of their
+    // fourth differences at spacing 1e-7 (/sqrt(70)) at the same points; the table's rms difference is asserted within
+    // 3 sigma (the table adds at most 1.62x its nodes' rounding: sqrt(1 + 1.62^2) = 1.9).
+    // Measured 0.56 ... 1.50 sigma. A table whose step misses a scale of the kernel fails: at 4x the steps (eps/15, mu/75,
+    // 8/m) the differences were 8.8 ... 196 sigma in 5 of the 6 cases (the first, whose step is 2/m = mu/600 there,
+    // 1.42). Cases: the hard slow-motion one (kl/mu = 1e5), a thin layer, the corners (eps, mu) = (0.01, 0.01),
+    // (100, 0.01), a fast elastic-like one, a spectrum with a separable term (E).
+    struct Case {
+        LayerParameters p;
+        int n;
+    };
+    const LayerParameters spectrum = LayerParameters::with_spectrum(1.8, 0.25, {{300.0, 0.1}, {50.0, 3.0}});
+    for (const Case& c : {Case{{1.8, 0.25, 0.1, 1e4}, 256}, Case{{1.0, 0.02, 0.5, 1e4}, 256}, Case{{1.8, 0.01, 0.01, 1e3}, 256},
+                          Case{{1.8, 100.0, 0.01, 1e3}, 256}, Case{{3.0, 1.0, 0.5, 1.0}, 128}, Case{spectrum, 192}}) {
+        const KernelTable kernel(c.p);
+        const std::vector<ViscousTerm> terms = c.p.terms();
+        const int m = mapped_fine_grid_size(c.n, c.p, 1.0);
+        const detail::SmoothPartTable table(kernel, 1.0, m);
+        const double x = 0.137;
+        std::mt19937_64 rng(11);
+        std::uniform_real_distribution<double> at(-1.0, 1.0);
+        // 2000 points, each with 4 more at spacing 1e-7: the table's difference at the first, the direct samples'
+        // rounding from their fourth difference
+        std::vector<double> xs(10000), s(xs.size()), r(xs.size()), ts(xs.size()), tr(xs.size());
+        for (std::size_t i = 0; i < xs.size(); i += 5) {
+            xs[i] = at(rng);
+            for (int k = 1; k < 5; ++k) xs[i + k] = xs[i] + 1e-7 * k;
+        }
+        std::vector<double> H, E, Hr, Er, tH, tE, tHr, tEr;
+        detail::smooth_part_samples(kernel, 1.0, x, terms, xs, s.data(), r.data(), H, E, Hr, Er);
+        table.samples(x, xs, ts.data(), tr.data(), tH, tE, tHr, tEr);
+        double d2 = 0.0, n2 = 0.0, dH = 0.0, dE = 0.0, scale = 0.0;
+        for (std::size_t q = 0; q < xs.size(); ++q) {
+            dH = std::max({dH, std::fabs(tH[q] - H[q]), std::fabs(tHr[q] - Hr[q])});
+            if (!tE.empty()) dE = std::max({dE, std::fabs(tE[q] - E[q]), std::fabs(tEr[q] - Er[q])});
+            scale = std::max({scale, std::fabs(H[q]), std::fabs(Hr[q])});
+            if (q % 5) continue;
+            d2 += (ts[q] - s[q]) * (ts[q] - s[q]) + (tr[q] - r[q]) * (tr[q] - r[q]);
+            for (const double* f : {s.data() + q, r.data() + q}) {
+                const double d4 = f[0] - 4 * f[1] + 6 * f[2] - 4 * f[3] + f[4];
+                n2 += d4 * d4 / 70.0;
+            }
+        }
+        const double rms = std::sqrt(d2 / 4000.0), sigma = std::sqrt(n2 / 4000.0);
+        std::printf("  %s, m = %d, step %.2e: rms |S_table - S| %.2e = %.2f sigma (sigma %.2e = %.2f u max(kl, 1)); "
+                    "max |dH| %.1e, |dE| %.1e\n",
+                    c.p.describe().c_str(), m, table.step(), rms, rms / sigma, sigma, sigma / (u * std::max(c.p.total_kl(), 1.0)),
+                    dH, dE);
+        EXPECT_LT(rms, 3.0 * sigma) << c.p.describe();
+        EXPECT_LT(dH, 40 * u * std::max(scale, 1.0)) << c.p.describe();  // the window's rounding (its 8th power): 17 u
+        EXPECT_LT(dE, 16 * u * std::max(c.p.total_kl(), 1.0)) << c.p.describe();
+    }
+}
