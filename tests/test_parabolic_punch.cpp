@@ -600,30 +600,35 @@ TEST(ParabolicPunch, ThinIncompressibleSlowEstimateCoversTheSchemesDisagreementI
 }
 
 namespace {
-// The largest change of a, gamma, e (the estimate's measures) at n = 256 when kl moves by one or two ulps, and the
-// solution at kl itself (with its estimate).
+// The largest change of a, gamma, e (the estimate's measures) at n = 256 when kl moves by one to four ulps (eight
+// solves: the largest of four had varied by 1.6x between builds whose samples round differently), and the solution at
+// kl itself (with its estimate).
 std::pair<ParabolicPunchSolution, double> last_bit_spread(double eps, double mu, double kl, Nodes nodes = Nodes::automatic) {
     ParabolicPunchSolution s = solve_parabolic_punch(KernelTable({1.8, eps, mu, kl}), {.n = 256, .nodes = nodes});
     auto rel = [&](double x, double y) { return std::fabs(x - y) / std::max(std::fabs(y), 1e-3 * s.a); };
     double spread = 0.0;
-    for (double k : {std::nextafter(kl, 2 * kl), std::nextafter(kl, 0.0), std::nextafter(std::nextafter(kl, 2 * kl), 2 * kl),
-                     std::nextafter(std::nextafter(kl, 0.0), 0.0)}) {
-        const ParabolicPunchSolution o =
-            solve_parabolic_punch(KernelTable({1.8, eps, mu, k}), {.n = 256, .error_estimate = false, .nodes = nodes});
-        spread = std::max({spread, std::fabs(o.a / s.a - 1), rel(o.gamma, s.gamma), rel(o.e, s.e)});
+    double up = kl, down = kl;
+    for (int ulps = 1; ulps <= 4; ++ulps) {
+        up = std::nextafter(up, 2 * kl), down = std::nextafter(down, 0.0);
+        for (double k : {up, down}) {
+            const ParabolicPunchSolution o =
+                solve_parabolic_punch(KernelTable({1.8, eps, mu, k}), {.n = 256, .error_estimate = false, .nodes = nodes});
+            spread = std::max({spread, std::fabs(o.a / s.a - 1), rel(o.gamma, s.gamma), rel(o.e, s.e)});
+        }
     }
-    std::printf("  eps = %g, mu = %g, kl = %g +- 2 ulps, n = 256 (%s): estimate %.1e, spread %.1e\n", eps, mu, kl, s.scheme,
+    std::printf("  eps = %g, mu = %g, kl = %g +- 4 ulps, n = 256 (%s): estimate %.1e, spread %.1e\n", eps, mu, kl, s.scheme,
                 s.error_estimate, spread);
     return {std::move(s), spread};
 }
 }  // namespace
 
 // In slow motion the solutions carry rounding noise that is nearly the same at every n, so the changes over n do not
-// see it: kl moved by an ulp or two must not move a, gamma, e by more than the estimate (and the estimate not be far
-// above it: issue 13, target 4). Sine-mapped, eps = 0.01, mu = 0.03, kl = 1e3: spread ~5e-13, the floor 1.5e-13/min(eps, 1)
-// of estimate_floors 1.5e-11 (until the derivative rows took dF/dw by its terms: spread 4e-11 against a floor of 1.7e-10).
+// see it: kl moved by one to four ulps must not move a, gamma, e by more than the estimate (and the estimate not be far
+// above it: issue 13, target 4). Sine-mapped, eps = 0.01, mu = 0.03, kl = 1e3: spread 9.5e-13 (1.0e-12 with the kernel's
+// own samples in the derivative rows; over +-2 ulps 4.7e-13, 115x under the estimate 5.4e-11, and 7.5e-13), the floor
+// 1.5e-13/min(eps, 1) of estimate_floors 1.5e-11 (until the derivative rows took dF/dw by its terms: spread 4e-11 against a floor of 1.7e-10).
 // Chebyshev nodes (the windowed split; automatic only above n = 512 with mu < 1), eps = 0.01, mu = 0.2, kl = 10: spread
-// ~9e-13 ... 1.5e-12, the estimate 4.1e-13 before the floor 6e-15/(min(eps, 1) mu) (3e-12 with it; against Chebyshev
+// ~9e-13 ... 1.6e-12, the estimate 4.1e-13 before the floor 6e-15/(min(eps, 1) mu) (3e-12 with it; against Chebyshev
 // nodes at N = 2048 it erred 2.5e-12, the reference's own noise included).
 TEST(ParabolicPunch, EstimateCoversTheNoiseOfLastBitChangesInSlowMotion) {
     for (auto [eps, mu, kl, nodes, scheme] : {std::tuple{0.01, 0.03, 1e3, Nodes::automatic, "sine-mapped"},

@@ -32,8 +32,8 @@
 namespace punchkit {
 
 namespace {
-using detail::log_coefficients_at_samples, detail::SmoothPartTable, detail::smooth_part_samples, detail::thread_sample_points,
-    detail::windowed_reach;
+using detail::derivative_smooth_part_samples, detail::log_coefficients_at_samples, detail::SmoothPartTable,
+    detail::smooth_part_samples, detail::thread_sample_points, detail::windowed_reach;
 using detail::power_of_two_at_least;
 // The least 2^k {1, 5/4, 3/2, 7/4} (k >= 6) >= m: FFT-friendly (FFTW's codelets for 5 and 7), few distinct sizes for the
 // caches keyed by it, at most 25% above m (a power of two: up to 100%, and the fine grid's cost is linear in it).
@@ -183,45 +183,6 @@ void windowed_row_samples(const KernelTable& kernel, double l, double theta, con
                 pair ? reflected[q] + log_eps + Er[q] * log_l - (Hr[q] + Er[q]) * lg[q] : 0.0);
 }
 
-// The derivative rows' smooth part -G_s(v) - sum_i (kl_i/mu_i) ln mu_i + (sum_windowed kl_i/mu_i - H') ln|v| (with
-// every term windowed: dF/dw - H' ln|v|, the same function by KernelTable::dFdw_values) at the points xs (v = xs_q - x)
-// into s, and at -v into r when r is not null; H', E' (Hr, Er) left at xs. power: the window of H'
-// (windowed_expm1_derivative_pair).
-void derivative_smooth_part_samples(const KernelTable& kernel, double x, const std::vector<ViscousTerm>& terms,
-                                    const std::vector<double>& xs, double* s, double* r, std::vector<double>& H,
-                                    std::vector<double>& E, std::vector<double>& Hr, std::vector<double>& Er, int power) {
-    const int count = static_cast<int>(xs.size());
-    const std::vector<double>& w = thread_sample_points(xs, x, 1.0);
-    if (every_term_windowed(kernel.parameters())) {
-        // dF/dw - H' ln|v| with dF/dw by its terms (KernelTable::dFdw_values). As -G - (kl/mu) ln mu + (kl/mu) ln|v| it
-        // carried the rounding of (kl/mu) ln|v/mu| where it is ~1/v (|v| >> mu): the parabolic punch's slow-motion noise
-        // (docs/method.md section 6). At v = 0 the limit, -G(0) - sum_i (kl_i/mu_i) ln mu_i.
-        kernel.dFdw_values(w.data(), count, s, r);
-        log_coefficients_at_samples<true>(terms, w, H, E, r ? &Hr : nullptr, r ? &Er : nullptr, power);
-        const double at_zero = windowed_derivative_limit_at_zero(kernel);
-        for (int q = 0; q < count; ++q) {
-            const double v = xs[q] - x, log_v = v == 0.0 ? 0.0 : std::log(std::fabs(v));
-            s[q] = v == 0.0 ? at_zero : s[q] - H[q] * log_v;
-            if (r) r[q] = v == 0.0 ? at_zero : r[q] - Hr[q] * log_v;
-        }
-        return;
-    }
-    kernel.G_values(w.data(), count, s, separable_mu_min, r);
-    if (terms.empty()) {
-        for (int q = 0; q < count; ++q) s[q] = -s[q];
-        if (r)
-            for (int q = 0; q < count; ++q) r[q] = -r[q];
-        return;
-    }
-    double shift = 0.0, slope = 0.0;  // sum_i (kl_i/mu_i) ln mu_i, sum over the windowed terms of kl_i/mu_i
-    for (const ViscousTerm& t : terms) shift += t.kl / t.mu * std::log(t.mu), slope += t.mu < separable_mu_min ? t.kl / t.mu : 0.0;
-    log_coefficients_at_samples<true>(terms, w, H, E, r ? &Hr : nullptr, r ? &Er : nullptr, power);
-    for (int q = 0; q < count; ++q) {
-        const double v = xs[q] - x, log_v = v == 0.0 ? 0.0 : std::log(std::fabs(v));
-        s[q] = -s[q] - shift + (v == 0.0 ? 0.0 : (slope - H[q]) * log_v);
-        if (r) r[q] = -r[q] - shift + (v == 0.0 ? 0.0 : (slope - Hr[q]) * log_v);
-    }
-}
 
 // The fine-grid derivative rows' window (windowed_derivative_row_samples): chi_8.
 constexpr int fine_derivative_window_power = 8;
@@ -235,14 +196,19 @@ constexpr int fine_derivative_window_power = 8;
 // every term windowed c_q = dF/dw - H' ln|v| - H' Lg^m (derivative_smooth_part_samples). The mirrored row too when
 // out.mirror is set (RowPair).
 void windowed_derivative_row_samples(const KernelTable& kernel, double theta, const std::vector<double>& xf,
-                                     const RowPair& out, double exact_reach = 0.0) {
+                                     const RowPair& out, double exact_reach, const SmoothPartTable* table) {
     const int m = static_cast<int>(xf.size());
     const bool pair = out.mirror != nullptr;
     const std::vector<ViscousTerm> terms = kernel.parameters().terms();
     thread_local std::vector<double> H, E, Hr, Er, g, gr;
     g.resize(m), gr.resize(pair ? m : 0);
-    derivative_smooth_part_samples(kernel, std::cos(theta), terms, xf, g.data(), pair ? gr.data() : nullptr, H, E, Hr, Er,
-                                   fine_derivative_window_power);
+    if (table) {
+        table->samples(std::cos(theta), xf, g.data(), pair ? gr.data() : nullptr, H, E, Hr, Er);
+        if (E.empty()) E.assign(m, 0.0), Er.assign(pair ? m : 0, 0.0);
+    } else {
+        derivative_smooth_part_samples(kernel, std::cos(theta), terms, xf, g.data(), pair ? gr.data() : nullptr, H, E, Hr,
+                                       Er, fine_derivative_window_power);
+    }
     if (terms.empty()) {
         for (int q = 0; q < m; ++q) out.put(m, q, g[q], pair ? gr[q] : 0.0);
         return;
@@ -640,10 +606,10 @@ void split_windowed_row_samples(const KernelTable& kernel, double l, double thet
     double* s = out.smooth.col(k).data();
     double* reflected = partner >= 0 ? r.data() : nullptr;
     const std::vector<double>& xs = thread_chebyshev_nodes(a);
-    if (derivative)
-        derivative_smooth_part_samples(kernel, x, terms, xs, s, reflected, H, E, Hr, Er, split_derivative_window_power);
-    else if (table)
+    if (table)
         table->samples(x, xs, s, reflected, H, E, Hr, Er);
+    else if (derivative)
+        derivative_smooth_part_samples(kernel, x, terms, xs, s, reflected, H, E, Hr, Er, split_derivative_window_power);
     else
         smooth_part_samples(kernel, l, x, terms, xs, s, reflected, H, E, Hr, Er);
     for (int q = 0; q < a; ++q) s[q] += constant;
@@ -908,24 +874,42 @@ NodalQuadrature sine_mapped_flat_punch_quadrature(const KernelTable& kernel, int
 namespace {
 // Windowed split (mu < 1): D_kj = (1/2) h'_j C_kj - (1/m) sum_q c'_kq ell_j(x_q), the exact Cauchy part of -ln|v| in c
 // and the rest on the fine grid (windowed_derivative_row_samples), as windowed_sine_mapped_flat_punch_rows.
+// The derivative rows' smooth part (derivative_smooth_part_samples with the window of `power`) as a table on the fine
+// grid m, where `samples` of them pay for it (SmoothPartTable::pays), else null.
+std::unique_ptr<const SmoothPartTable> derivative_smooth_part_table(const KernelTable& kernel, int m, double samples, int power) {
+    const double per_mu = power == 12 ? SmoothPartTable::derivative_nodes_per_mu : SmoothPartTable::nodes_per_mu;
+    if (!SmoothPartTable::pays(kernel.parameters(), 1.0, m, samples, per_mu)) return nullptr;
+    return std::make_unique<const SmoothPartTable>(
+        kernel.parameters(), 1.0, m,
+        [&kernel, power](const std::vector<double>& v, double* s, double* r, std::vector<double>& H, std::vector<double>& E,
+                         std::vector<double>& Hr, std::vector<double>& Er) {
+            derivative_smooth_part_samples(kernel, 0.0, kernel.parameters().terms(), v, s, r, H, E, Hr, Er, power);
+        },
+        per_mu);
+}
+
 Eigen::MatrixXd windowed_sine_mapped_derivative_matrix(const KernelTable& kernel, int n, double beta, int m) {
     const std::shared_ptr<const SineMappedGrid> grid = sine_mapped_grid(n, beta);
     const std::shared_ptr<const SineMappedCollocationRows> rows = sine_mapped_derivative_rows(n, beta);
     const std::shared_ptr<const CentrosymmetricMatrix> I = folded_lobatto_interpolation_at_chebyshev_zeros(n, beta, m);
     const int coarse = mapped_derivative_sample_size(n, kernel.parameters(), m);
     const double reach = window_reach(kernel.parameters(), 1.0, 2.5);
+    const bool split = coarse < m && reach > 0;  // SplitRows
+    const std::unique_ptr<const SmoothPartTable> table = derivative_smooth_part_table(
+        kernel, m, static_cast<double>(rows->c.size()) * std::min(coarse, m),
+        split ? split_derivative_window_power : fine_derivative_window_power);
     Eigen::MatrixXd D;
-    if (coarse < m && reach > 0) {  // SplitRows
+    if (split) {
         const auto coarse_at = [&](double x) { return split_derivative_row_sample_size(n, kernel.parameters(), m, x); };
         D = -split_rows_on_mapped_nodes<true>(kernel, 1.0, *grid, *I, coarse_at, reach, rows->c,
-                                              derivative_rows_exact_edges(kernel.parameters()));
+                                              derivative_rows_exact_edges(kernel.parameters()), table.get());
     } else {
         const double edge_reach = derivative_rows_exact_edges(kernel.parameters())
                                       ? exact_window_reach(kernel.parameters(), 1.0, fine_derivative_window_power)
                                       : 0.0;
         D = fine_rows_on_mapped_nodes(grid->map, rows->c, *I,
                                       [&](double theta, const std::vector<double>& xf, const RowPair& c) {
-            windowed_derivative_row_samples(kernel, theta, xf, c, edge_reach);
+            windowed_derivative_row_samples(kernel, theta, xf, c, edge_reach, table.get());
         });
         if (edge_reach > 0) add_exact_edge_windows<true>(kernel, 1.0, *grid, rows->c, fine_derivative_window_power, D);
         D = -D;

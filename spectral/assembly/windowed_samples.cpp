@@ -128,6 +128,42 @@ void smooth_part_samples(const KernelTable& kernel, double l, double x, const st
 }
 
 
+void derivative_smooth_part_samples(const KernelTable& kernel, double x, const std::vector<ViscousTerm>& terms,
+                                    const std::vector<double>& xs, double* s, double* r, std::vector<double>& H,
+                                    std::vector<double>& E, std::vector<double>& Hr, std::vector<double>& Er, int power) {
+    const int count = static_cast<int>(xs.size());
+    const std::vector<double>& w = thread_sample_points(xs, x, 1.0);
+    if (every_term_windowed(kernel.parameters())) {
+        // dF/dw - H' ln|v| with dF/dw by its terms (KernelTable::dFdw_values). As -G - (kl/mu) ln mu + (kl/mu) ln|v| it
+        // carried the rounding of (kl/mu) ln|v/mu| where it is ~1/v (|v| >> mu): the parabolic punch's slow-motion noise
+        // (docs/method.md section 6). At v = 0 the limit, -G(0) - sum_i (kl_i/mu_i) ln mu_i.
+        kernel.dFdw_values(w.data(), count, s, r);
+        log_coefficients_at_samples<true>(terms, w, H, E, r ? &Hr : nullptr, r ? &Er : nullptr, power);
+        const double at_zero = windowed_derivative_limit_at_zero(kernel);
+        for (int q = 0; q < count; ++q) {
+            const double v = xs[q] - x, log_v = v == 0.0 ? 0.0 : std::log(std::fabs(v));
+            s[q] = v == 0.0 ? at_zero : s[q] - H[q] * log_v;
+            if (r) r[q] = v == 0.0 ? at_zero : r[q] - Hr[q] * log_v;
+        }
+        return;
+    }
+    kernel.G_values(w.data(), count, s, separable_mu_min, r);
+    if (terms.empty()) {
+        for (int q = 0; q < count; ++q) s[q] = -s[q];
+        if (r)
+            for (int q = 0; q < count; ++q) r[q] = -r[q];
+        return;
+    }
+    double shift = 0.0, slope = 0.0;  // sum_i (kl_i/mu_i) ln mu_i, sum over the windowed terms of kl_i/mu_i
+    for (const ViscousTerm& t : terms) shift += t.kl / t.mu * std::log(t.mu), slope += t.mu < separable_mu_min ? t.kl / t.mu : 0.0;
+    log_coefficients_at_samples<true>(terms, w, H, E, r ? &Hr : nullptr, r ? &Er : nullptr, power);
+    for (int q = 0; q < count; ++q) {
+        const double v = xs[q] - x, log_v = v == 0.0 ? 0.0 : std::log(std::fabs(v));
+        s[q] = -s[q] - shift + (v == 0.0 ? 0.0 : (slope - H[q]) * log_v);
+        if (r) r[q] = -r[q] - shift + (v == 0.0 ? 0.0 : (slope - Hr[q]) * log_v);
+    }
+}
+
 double windowed_reach(const LayerParameters& p, double l, double per_mu) {
     double mu = 0.0;
     for (const ViscousTerm& t : p.terms())
@@ -136,21 +172,26 @@ double windowed_reach(const LayerParameters& p, double l, double per_mu) {
 }
 
 
-long SmoothPartTable::half_count(const LayerParameters& p, double l, int m) {
+long SmoothPartTable::half_count(const LayerParameters& p, double l, int m, double per_mu) {
     double h = std::min(l * fine_points_per_node / m, p.eps / nodes_per_eps);
     for (const ViscousTerm& t : p.terms())
-        if (t.mu < separable_mu_min) h = std::min(h, t.mu / nodes_per_mu);
+        if (t.mu < separable_mu_min) h = std::min(h, t.mu / per_mu);
     return std::max(static_cast<long>(std::ceil(2.0 * l / h)), static_cast<long>(TaylorTable::taps));
 }
 
-SmoothPartTable::SmoothPartTable(const KernelTable& kernel, double l, int m) : l_(l) {
-    const LayerParameters& p = kernel.parameters();
+SmoothPartTable::SmoothPartTable(const KernelTable& kernel, double l, int m)
+    : SmoothPartTable(kernel.parameters(), l, m, [&kernel, l](const std::vector<double>& v, double* s, double* r, std::vector<double>& H,
+                                                             std::vector<double>& E, std::vector<double>& Hr, std::vector<double>& Er) {
+          smooth_part_samples(kernel, l, 0.0, kernel.parameters().terms(), v, s, r, H, E, Hr, Er);
+      }) {}
+
+SmoothPartTable::SmoothPartTable(const LayerParameters& p, double l, int m, const Fill& fill, double per_mu) : l_(l) {
     const std::vector<ViscousTerm> terms = p.terms();
-    const long J = half_count(p, l, m);
+    const long J = half_count(p, l, m, per_mu);
     const double h = 2.0 * l / static_cast<double>(J);
     std::vector<double> v(J + 1), s(J + 1), r(J + 1), H, E, Hr, Er;
     for (long j = 0; j <= J; ++j) v[j] = (j == J ? 2.0 * l : static_cast<double>(j) * h) / l;
-    smooth_part_samples(kernel, l, 0.0, terms, v, s.data(), r.data(), H, E, Hr, Er);
+    fill(v, s.data(), r.data(), H, E, Hr, Er);
     // a table of the first `count` nodes' values (its J = count - 1)
     auto table = [&](const std::vector<double>& plus, const std::vector<double>& minus, long count) {
         return TaylorTable(h, count - 1, count - 1 == J ? 2.0 * l : static_cast<double>(count - 1) * h,

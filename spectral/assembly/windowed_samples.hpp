@@ -2,6 +2,7 @@
 /// \file windowed_samples.hpp
 /// The kernel's samples on a windowed row (mu < 1 on sine-mapped nodes, collocation_matrix.cpp): its log coefficients
 /// and its smooth part S = F_s - H ln|v|, directly from the kernel or from a SmoothPartTable.
+#include <functional>
 #include <vector>
 
 #include "punchkit/kernel.hpp"
@@ -30,6 +31,14 @@ void smooth_part_samples(const KernelTable& kernel, double l, double x, const st
                          const std::vector<double>& xs, double* s, double* r, std::vector<double>& H, std::vector<double>& E,
                          std::vector<double>& Hr, std::vector<double>& Er);
 
+/// The derivative rows' smooth part -G_s(v) - sum_i (kl_i/mu_i) ln mu_i + (sum_windowed kl_i/mu_i - H') ln|v| (with
+/// every term windowed: dF/dw - H' ln|v|, the same function by KernelTable::dFdw_values) at the points xs (v = xs_q - x)
+/// into s, and at -v into r when r is not null; H', E' (Hr, Er) left at xs. power: the window of H'
+/// (windowed_expm1_derivative_pair).
+void derivative_smooth_part_samples(const KernelTable& kernel, double x, const std::vector<ViscousTerm>& terms,
+                                    const std::vector<double>& xs, double* s, double* r, std::vector<double>& H,
+                                    std::vector<double>& E, std::vector<double>& Hr, std::vector<double>& Er, int power);
+
 /// per_mu max mu_i / l over the windowed terms (mu_i < separable_mu_min), 0 without one: where their windows reach.
 double windowed_reach(const LayerParameters& p, double l, double per_mu);
 
@@ -47,12 +56,23 @@ double windowed_reach(const LayerParameters& p, double l, double per_mu);
 class SmoothPartTable {
 public:
     static constexpr double fine_points_per_node = 2.0, nodes_per_eps = 60.0, nodes_per_mu = 300.0;
+    /// For the split derivative rows' window chi_12: at 2x the step (mu/300) their table erred by 63 ... 100x the
+    /// samples' rounding in 4 of 6 cases (chi_8's: within 1.9x), hence twice the nodes.
+    static constexpr double derivative_nodes_per_mu = 600.0;
     SmoothPartTable(const KernelTable& kernel, double l, int m);
+    /// The same table of another smooth part with its log coefficients (the derivative rows'): fill(v, s, r, H, E, Hr,
+    /// Er) as smooth_part_samples at the points v of the row at x = 0 (H nonzero on |w| <= 3 max mu_i at most).
+    using Fill = std::function<void(const std::vector<double>& v, double* s, double* r, std::vector<double>& H,
+                                    std::vector<double>& E, std::vector<double>& Hr, std::vector<double>& Er)>;
+    /// per_mu: nodes per mu_i (the derivative rows' window of power 12 is steeper: derivative_nodes_per_mu).
+    SmoothPartTable(const LayerParameters& p, double l, int m, const Fill& fill, double per_mu = nodes_per_mu);
     /// J: the table's nodes w_j, |j| <= J, for a fine grid of m points.
-    static long half_count(const LayerParameters& p, double l, int m);
+    static long half_count(const LayerParameters& p, double l, int m, double per_mu = nodes_per_mu);
     /// Whether `samples` kernel samples (rows x points) are worth a table: its cost is that of ~6 J samples (the
     /// kernel's at J node pairs, the Taylor coefficients of 2 J + 1 nodes), a sample from it ~1/8 of one from the kernel.
-    static bool pays(const LayerParameters& p, double l, int m, double samples) { return 8.0 * half_count(p, l, m) < samples; }
+    static bool pays(const LayerParameters& p, double l, int m, double samples, double per_mu = nodes_per_mu) {
+        return 8.0 * half_count(p, l, m, per_mu) < samples;
+    }
     /// smooth_part_samples' S (into s, and at -w into r when not null), H and E (Hr, Er) at the points xs of the row at
     /// x; E (Er) empty without a separable term (then 0). A sample carries the rounding of the nodes around it, so the
     /// samples of the edges' clusters (the zeros denser than the nodes) share theirs: measured on 47 flat cases (kl 1e3
