@@ -328,23 +328,25 @@ TEST(FlatPunch, InterpolatedKernelSamplesKeepTheirRoundingAtLargeKl) {
     // part (SmoothPartTable). Reference: the independent Chebyshev-node scheme at N = 2048 (it resolves the layer there:
     // N >= 8 sqrt(kl/mu) = 1789; N = 4096 agrees to 1.6e-14 in e, measured). The error is rounding: it scatters over N
     // (at eps = 3.16 from 4.4e-13 to 2.8e-12 in e over N = 192 ... 384 with the kernel's own samples), so its rms over N
-    // is asserted: measured 8.6e-13 and 1.5e-12 (the kernel's own samples at every fine point: 6.2e-13, 1.5e-12); with
+    // is asserted, and each N within the floor: measured rms 8.9e-13 and 1.0e-12, largest 1.6e-12 and 2.1e-12 (the
+    // kernel's own samples at every fine point: rms 6.2e-13, 1.5e-12, largest 1.1e-12, 2.8e-12); with
     // the kernel's own grid alone (a = 512 samples a row) the errors were 2.9e-12 and 3.9e-12 at N = 256.
     for (const LayerParameters& p : {LayerParameters{1.8, 1.0, 0.2, 1e4}, LayerParameters{1.8, 3.16, 0.2, 1e4}}) {
         const KernelTable k(p);
         const FlatPunchSolution r = solve_flat_punch(
             k, {.n = 2048, .variant = Variant::spectral, .error_estimate = false, .half_length = 1.0, .nodes = Nodes::chebyshev});
-        double sum = 0.0;
+        double sum = 0.0, worst = 0.0;
         int count = 0;
         for (int n = 192; n <= 384; n += 32, ++count) {
             const FlatPunchSolution s = solve_flat_punch(k, {.n = n, .variant = Variant::spectral, .error_estimate = false});
             EXPECT_STREQ(s.scheme, "sine-mapped") << p.describe();
             const double error = std::max(std::fabs(s.P_per_g / r.P_per_g - 1), std::fabs(s.e_over_a - r.e_over_a));
-            sum += error * error;
+            sum += error * error, worst = std::max(worst, error);
         }
         const double rms = std::sqrt(sum / count);
-        std::printf("  %s: rms over N = 192 ... 384 of max(|dP|/P, |de|) %.1e\n", p.describe().c_str(), rms);
+        std::printf("  %s: over N = 192 ... 384 max(|dP|/P, |de|) rms %.1e, largest %.1e\n", p.describe().c_str(), rms, worst);
         EXPECT_LT(rms, 2.5e-12) << p.describe();
+        EXPECT_LT(worst, 5e-12) << p.describe();  // every N within the estimate's floor, 5e-16 kl (flat_punch.cpp)
     }
 }
 

@@ -645,7 +645,9 @@ TEST(ParabolicPunch, EstimateCoversTheNoiseOfLastBitChangesInSlowMotion) {
 // two ulps moved a, gamma, e at the corner eps = mu = 0.01, kl = 1e3 by 4.3e-10 (2.4e-11 at eps = 0.25, mu = 0.01, 1.8e-12
 // at mu = 0.03) while the rows took dF/dw as -G + (kl/mu) ln|v/mu| (the rounding of (kl/mu) ln|v/mu| where dF/dw ~ 1/v)
 // and the window's kl (1/mu) differed from the kernel's kl/mu in the last bit (a log singularity left in the smooth part,
-// nearly constant in the row, which gamma absorbs); now 4.8e-13 and 4.4e-14 (KernelTable::dFdw_pairs).
+// nearly constant in the row, which gamma absorbs); then 4.8e-13 and 4.4e-14 (KernelTable::dFdw_pairs). Over one to four
+// ulps (last_bit_spread): 1.1e-12 and 2.8e-14 with the rows' smooth part from a table (4.3e-13 and 2.9e-14 from the
+// kernel at every sample; the table's largest is at +-1 ulp, 4.0e-13 ... 5.7e-13 at +-2 ... 4).
 TEST(ParabolicPunch, SlowMotionRoundingOnSineMappedNodesIsSmall) {
     for (auto [eps, mu, bound] : {std::tuple{0.01, 0.01, 2e-12}, std::tuple{0.25, 0.03, 2e-13}}) {
         const auto [s, spread] = last_bit_spread(eps, mu, 1e3);

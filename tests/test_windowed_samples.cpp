@@ -90,52 +90,69 @@ namespace {
 using Sampler = std::function<void(double x, const std::vector<double>& xs, double* s, double* r, std::vector<double>& H,
                                    std::vector<double>& E, std::vector<double>& Hr, std::vector<double>& Er)>;
 
-// The table's samples against the direct ones at 2000 points of the row at x = 0.137, each with 4 more at spacing 1e-7:
-// the rms difference of S (both signs) in units of the direct samples' rounding sigma (the rms of their fourth
-// differences / sqrt(70)), and the largest differences of H and E.
+// The table's samples against the direct ones at 2000 points of the row at x, each with 4 more at spacing 1e-7: the
+// rms difference of S (both signs) in units of the direct samples' rounding sigma (the rms of their fourth differences
+// / sqrt(70)), and the largest differences of H and E. The points: 60% uniform on [-1, 1], 20% within 1e-3 of each
+// edge (an edge row reads the table's last nodes there, whose one-sided stencils are taken directly).
 struct TableDeviation {
     double rms_over_sigma, sigma, dH, dE, H_scale;
+    bool has_E;
+    double ends_rms_over_sigma;  // the same over the points at |w| > 1.999 l (0 without 20 of them)
 };
-TableDeviation table_deviation(const detail::SmoothPartTable& table, const Sampler& direct) {
-    const double x = 0.137;
+TableDeviation table_deviation(const detail::SmoothPartTable& table, const Sampler& direct, double x) {
     std::mt19937_64 rng(11);
-    std::uniform_real_distribution<double> at(-1.0, 1.0);
+    std::uniform_real_distribution<double> at(-1.0, 1.0), edge(0.999, 1.0 - 5e-7);
     std::vector<double> xs(10000), s(xs.size()), r(xs.size()), ts(xs.size()), tr(xs.size());
     for (std::size_t i = 0; i < xs.size(); i += 5) {
-        xs[i] = at(rng);
-        for (int k = 1; k < 5; ++k) xs[i + k] = xs[i] + 1e-7 * k;
+        const std::size_t k = i / 5 % 5;
+        xs[i] = k < 3 ? at(rng) : (k == 3 ? edge(rng) : -edge(rng));
+        for (int j = 1; j < 5; ++j) xs[i + j] = xs[i] + 1e-7 * j;
     }
     std::vector<double> H, E, Hr, Er, tH, tE, tHr, tEr;
     direct(x, xs, s.data(), r.data(), H, E, Hr, Er);
     table.samples(x, xs, ts.data(), tr.data(), tH, tE, tHr, tEr);
-    double d2 = 0.0, n2 = 0.0;
-    TableDeviation d{0, 0, 0, 0, 0};
+    double d2 = 0.0, n2 = 0.0, e2 = 0.0, m2 = 0.0;
+    int ends = 0;
+    TableDeviation d{0, 0, 0, 0, 0, !tE.empty(), 0};
     for (std::size_t q = 0; q < xs.size(); ++q) {
         d.dH = std::max({d.dH, std::fabs(tH[q] - H[q]), std::fabs(tHr[q] - Hr[q])});
         if (!tE.empty()) d.dE = std::max({d.dE, std::fabs(tE[q] - E[q]), std::fabs(tEr[q] - Er[q])});
         d.H_scale = std::max({d.H_scale, std::fabs(H[q]), std::fabs(Hr[q])});
         if (q % 5) continue;
-        d2 += (ts[q] - s[q]) * (ts[q] - s[q]) + (tr[q] - r[q]) * (tr[q] - r[q]);
+        const double dq = (ts[q] - s[q]) * (ts[q] - s[q]) + (tr[q] - r[q]) * (tr[q] - r[q]);
+        double nq = 0.0;
         for (const double* f : {s.data() + q, r.data() + q}) {
             const double d4 = f[0] - 4 * f[1] + 6 * f[2] - 4 * f[3] + f[4];
-            n2 += d4 * d4 / 70.0;
+            nq += d4 * d4 / 70.0;
         }
+        d2 += dq, n2 += nq;
+        if (std::fabs(xs[q] - x) > 1.999) e2 += dq, m2 += nq, ++ends;
     }
     d.sigma = std::sqrt(n2 / 4000.0);
     d.rms_over_sigma = std::sqrt(d2 / 4000.0) / d.sigma;
+    if (ends >= 20) d.ends_rms_over_sigma = std::sqrt(e2 / m2);
     return d;
 }
 
 struct TableCase {
     LayerParameters p;
     int n;
+    double l = 1.0, x = 0.137;  // the zone's half-length, the row
 };
-// The hard slow-motion case (kl/mu = 1e5), a thin layer, the corners (eps, mu) = (0.01, 0.01), (100, 0.01), a fast
-// one at kl = 1, a spectrum with a separable term (E).
+// The hard slow-motion case (kl/mu = 1e5) and an edge row of it, a thin layer, the corners (eps, mu) = (0.01, 0.01),
+// (100, 0.01), a fast one at kl = 1, mu = 0.9 (H's table as long as S's), a spectrum with a separable term (E), and a
+// zone of half-length 0.5 (the unilateral punch's).
 std::vector<TableCase> table_cases() {
-    return {{{1.8, 0.25, 0.1, 1e4}, 256},  {{1.0, 0.02, 0.5, 1e4}, 256}, {{1.8, 0.01, 0.01, 1e3}, 256},
-            {{1.8, 100.0, 0.01, 1e3}, 256}, {{3.0, 1.0, 0.5, 1.0}, 128},
-            {LayerParameters::with_spectrum(1.8, 0.25, {{300.0, 0.1}, {50.0, 3.0}}), 192}};
+    return {{{1.8, 0.25, 0.1, 1e4}, 256},       {{1.8, 0.25, 0.1, 1e4}, 256, 1.0, 0.99995},
+            {{1.0, 0.02, 0.5, 1e4}, 256},       {{1.8, 0.01, 0.01, 1e3}, 256},
+            {{1.8, 100.0, 0.01, 1e3}, 256},     {{3.0, 1.0, 0.5, 1.0}, 128},
+            {{1.8, 0.25, 0.9, 1e3}, 128},       {LayerParameters::with_spectrum(1.8, 0.25, {{300.0, 0.1}, {50.0, 3.0}}), 192},
+            {{1.8, 0.25, 0.1, 1e3}, 256, 0.5, -0.3}};
+}
+
+bool has_separable_term(const LayerParameters& p) {
+    const std::vector<ViscousTerm> terms = p.terms();
+    return std::any_of(terms.begin(), terms.end(), [](const ViscousTerm& t) { return t.mu >= separable_mu_min; });
 }
 
 }  // namespace
@@ -144,25 +161,30 @@ TEST(SmoothPartTable, MatchesTheKernelsOwnSamplesToTheirRounding) {
     // The windowed flat rows' smooth part S and its log coefficient H from the table against smooth_part_samples (the
     // kernel's lookups, closed forms, window and logarithm at each point): their difference is the two evaluations'
     // rounding, asserted within 3 sigma of the direct samples' own (table_deviation; the table adds at most 1.62x its
-    // nodes' rounding: sqrt(1 + 1.62^2) = 1.9). Measured 0.56 ... 1.50 sigma. A table whose step misses a scale of the
-    // kernel fails: at 4x the steps (eps/15, mu/75, 8/m) the differences were 8.8 ... 196 sigma in 5 of the 6 cases (the
-    // first, whose step is 2/m = mu/600 there, 1.42).
+    // nodes' rounding: sqrt(1 + 1.62^2) = 1.9). Measured 0.40 ... 1.56 sigma, and 0.65 over the edge row's samples at
+    // the far edge (3.13 when those too were read at the table's one-sided stencils). A table whose step misses a scale of
+    // the kernel fails: at 4x the steps (eps/15, mu/75, 8/m) the differences were 8.8 ... 196 sigma in 5 of the first 6
+    // cases (the first, whose step is 2/m = mu/600 there, 1.42).
     for (const TableCase& c : table_cases()) {
         const KernelTable kernel(c.p);
-        const int m = mapped_fine_grid_size(c.n, c.p, 1.0);
-        const detail::SmoothPartTable table(kernel, 1.0, m);
+        const int m = mapped_fine_grid_size(c.n, c.p, c.l);
+        const detail::SmoothPartTable table(kernel, c.l, m);
         const std::vector<ViscousTerm> terms = c.p.terms();
-        const TableDeviation d = table_deviation(table, [&](double x, const std::vector<double>& xs, double* s, double* r,
-                                                            std::vector<double>& H, std::vector<double>& E,
-                                                            std::vector<double>& Hr, std::vector<double>& Er) {
-            detail::smooth_part_samples(kernel, 1.0, x, terms, xs, s, r, H, E, Hr, Er);
-        });
-        std::printf("  %s, m = %d, step %.2e: rms |S_table - S| %.2f sigma (sigma %.2f u max(kl, 1)); max |dH| %.1e, "
-                    "|dE| %.1e\n",
-                    c.p.describe().c_str(), m, table.step(), d.rms_over_sigma, d.sigma / (u * std::max(c.p.total_kl(), 1.0)),
-                    d.dH, d.dE);
+        const TableDeviation d = table_deviation(
+            table,
+            [&](double x, const std::vector<double>& xs, double* s, double* r, std::vector<double>& H, std::vector<double>& E,
+                std::vector<double>& Hr, std::vector<double>& Er) {
+                detail::smooth_part_samples(kernel, c.l, x, terms, xs, s, r, H, E, Hr, Er);
+            },
+            c.x);
+        std::printf("  %s, l = %g, x = %g, m = %d, step %.2e: rms |S_table - S| %.2f sigma (at |w| > 1.999: %.2f; sigma "
+                    "%.2f u max(kl, 1)); max |dH| %.1e, |dE| %.1e\n",
+                    c.p.describe().c_str(), c.l, c.x, m, table.step(), d.rms_over_sigma, d.ends_rms_over_sigma,
+                    d.sigma / (u * std::max(c.p.total_kl(), 1.0)), d.dH, d.dE);
         EXPECT_LT(d.rms_over_sigma, 3.0) << c.p.describe();
+        EXPECT_LT(d.ends_rms_over_sigma, 3.0) << c.p.describe();  // the edge row's samples at the far edge
         EXPECT_LT(d.dH, 40 * u * std::max(d.H_scale, 1.0)) << c.p.describe();  // the window's rounding (its 8th power): 17 u
+        EXPECT_EQ(d.has_E, has_separable_term(c.p)) << c.p.describe();
         EXPECT_LT(d.dE, 16 * u * std::max(c.p.total_kl(), 1.0)) << c.p.describe();
     }
 }
@@ -170,11 +192,13 @@ TEST(SmoothPartTable, MatchesTheKernelsOwnSamplesToTheirRounding) {
 TEST(SmoothPartTable, DerivativeRowsPartMatchesTheKernelsOwnSamplesToTheirRounding) {
     // The same for the parabolic punch's derivative rows (derivative_smooth_part_samples: dF/dw - H' ln|v| with every
     // term windowed, -G_s - ... otherwise), with the split rows' window (power 12) and the fine rows' (8), on the
-    // derivative rows' fine grid (chi_12 with twice the nodes per mu). Measured 0.35 ... 1.68 sigma. It fails for a coarse
+    // derivative rows' fine grid (chi_12 with twice the nodes per mu). Measured 0.29 ... 1.74 sigma (1.02 at the far edge;
+    // 5.1 with one-sided stencils there). It fails for a coarse
     // step: at 4x the flat rows' steps 3.7 ... 2e5 sigma in 11 of the 12, and chi_12 at 2x (mu/300) 63 ... 100 sigma in
     // 4 of the 6.
     for (const TableCase& c : table_cases()) {
         const KernelTable kernel(c.p);
+        if (c.l != 1.0) continue;  // the derivative rows are on [-1, 1]
         const int m = mapped_fine_grid_size(c.n, c.p, 1.0, true);
         const std::vector<ViscousTerm> terms = c.p.terms();
         for (int power : {12, 8}) {
@@ -189,12 +213,15 @@ TEST(SmoothPartTable, DerivativeRowsPartMatchesTheKernelsOwnSamplesToTheirRoundi
                 [&](const std::vector<double>& v, double* s, double* r, std::vector<double>& H, std::vector<double>& E,
                     std::vector<double>& Hr, std::vector<double>& Er) { direct(0.0, v, s, r, H, E, Hr, Er); },
                 per_mu);
-            const TableDeviation d = table_deviation(table, direct);
-            std::printf("  %s, power %d, m = %d: rms |S_table - S| %.2f sigma (sigma %.2f u max(kl/mu, 1)); max |dH| %.1e\n",
-                        c.p.describe().c_str(), power, m, d.rms_over_sigma,
+            const TableDeviation d = table_deviation(table, direct, c.x);
+            std::printf("  %s, x = %g, power %d, m = %d: rms |S_table - S| %.2f sigma (at |w| > 1.999: %.2f; sigma %.2f u "
+                        "max(kl/mu, 1)); max |dH| %.1e\n",
+                        c.p.describe().c_str(), c.x, power, m, d.rms_over_sigma, d.ends_rms_over_sigma,
                         d.sigma / (u * std::max(c.p.total_kl_over_mu(), 1.0)), d.dH);
             EXPECT_LT(d.rms_over_sigma, 3.0) << c.p.describe() << " power " << power;
+            EXPECT_LT(d.ends_rms_over_sigma, 3.0) << c.p.describe() << " power " << power;
             EXPECT_LT(d.dH, 40 * u * std::max(d.H_scale, 1.0)) << c.p.describe() << " power " << power;
+            EXPECT_EQ(d.has_E, has_separable_term(c.p)) << c.p.describe();
         }
     }
 }

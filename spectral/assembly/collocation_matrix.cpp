@@ -115,9 +115,9 @@ const std::vector<double>& thread_chebyshev_nodes(int m) {
 
 // The smooth part of a fine-grid row, smooth(xs, s, r) at the points xs, at the m fine points xf into c (and its
 // reflection, the same at -w, into r when r is not null): directly when coarse >= m, else at the zeros of T_coarse and
-// carried to xf by the interpolant (ChebyshevUpsampling). It is the kernel's part (the table lookups, F4): on the
-// scales mu and eps, resolved by the kernel's own grid (mapped_kernel_sample_size), while the fine grid's size is set
-// by the edge layer of the interpolated Phi.
+// carried to xf by the interpolant (ChebyshevUpsampling). It is the kernel's part (from the kernel, or its table,
+// SmoothPartTable): on the scales mu and eps, resolved by the kernel's own grid (mapped_kernel_sample_size), while the
+// fine grid's size is set by the edge layer of the interpolated Phi.
 template <class Smooth>
 void smooth_samples(const std::vector<double>& xf, int coarse, double* c, double* r, const Smooth& smooth) {
     const int m = static_cast<int>(xf.size());
@@ -132,7 +132,8 @@ void smooth_samples(const std::vector<double>& xf, int coarse, double* c, double
 
 // A row's samples at x = cos(theta) and, when `mirror` is not null, the mirrored row's at -x (theta' = pi - theta) in
 // the same pass: on the symmetric fine grid (x_{m-1-q} = -x_q) the mirrored row's sample m-1-q is the row's expression
-// at v -> -v (Lg^m(-x, -x_q) = Lg^m(x, x_q)), so one table stencil, one window and one log row serve both rows.
+// at v -> -v (Lg^m(-x, -x_q) = Lg^m(x, x_q)), so one kernel stencil (or table point), one window and one log row serve
+// both rows.
 // put(m, q, own, reflected): the row's sample q and the reflected one (at -w), which is the mirrored row's m-1-q.
 struct RowPair {
     double* c;
@@ -148,9 +149,10 @@ struct RowPair {
 //   c_q = ln(eps/l) + S(v) + E ln l - (H + E) Lg^m(x, x_q),   S = F_s(w) - H ln|v|,
 // F_s = F - E ln|w| (KernelTable::F_values with the separable terms split), H, E the windowed and separable log
 // coefficients (log_coefficients_at_samples): the windowed log part H ln|v| and the separable E ln|v| integrated
-// exactly for the fine interpolant (windowed_log.hpp); S, C^8 on the scale mu, from coarse points (smooth_samples).
-// A spectrum in one pass: F_s from one stencil per sample, one log row for all terms (the superposition of the
-// terms' samples). The mirrored row too when out.mirror is set (RowPair).
+// exactly for the fine interpolant (windowed_log.hpp); S, C^8 on the scale mu, from coarse points (smooth_samples),
+// and S, H, E from `table` when not null (SmoothPartTable: one point per sample instead of the kernel's stencil,
+// closed forms, window and logarithm). A spectrum in one pass: F_s from one stencil per sample, one log row for all
+// terms (the superposition of the terms' samples). The mirrored row too when out.mirror is set (RowPair).
 void windowed_row_samples(const KernelTable& kernel, double l, double theta, const std::vector<double>& xf, int coarse,
                           const RowPair& out, const SmoothPartTable* table = nullptr) {
     const LayerParameters& p = kernel.parameters();
@@ -872,12 +874,11 @@ NodalQuadrature sine_mapped_flat_punch_quadrature(const KernelTable& kernel, int
 }
 
 namespace {
-// Windowed split (mu < 1): D_kj = (1/2) h'_j C_kj - (1/m) sum_q c'_kq ell_j(x_q), the exact Cauchy part of -ln|v| in c
-// and the rest on the fine grid (windowed_derivative_row_samples), as windowed_sine_mapped_flat_punch_rows.
 // The derivative rows' smooth part (derivative_smooth_part_samples with the window of `power`) as a table on the fine
 // grid m, where `samples` of them pay for it (SmoothPartTable::pays), else null.
 std::unique_ptr<const SmoothPartTable> derivative_smooth_part_table(const KernelTable& kernel, int m, double samples, int power) {
-    const double per_mu = power == 12 ? SmoothPartTable::derivative_nodes_per_mu : SmoothPartTable::nodes_per_mu;
+    const double per_mu = power == split_derivative_window_power ? SmoothPartTable::derivative_nodes_per_mu
+                                                                 : SmoothPartTable::nodes_per_mu;
     if (!SmoothPartTable::pays(kernel.parameters(), 1.0, m, samples, per_mu)) return nullptr;
     return std::make_unique<const SmoothPartTable>(
         kernel.parameters(), 1.0, m,
@@ -888,6 +889,9 @@ std::unique_ptr<const SmoothPartTable> derivative_smooth_part_table(const Kernel
         per_mu);
 }
 
+// Windowed split (mu < 1): D_kj = (1/2) h'_j C_kj - (1/m) sum_q c'_kq ell_j(x_q), the exact Cauchy part of -ln|v| in c
+// and the rest on the fine grid (windowed_derivative_row_samples), as windowed_sine_mapped_flat_punch_rows; the smooth
+// part from a table where it pays (derivative_smooth_part_table).
 Eigen::MatrixXd windowed_sine_mapped_derivative_matrix(const KernelTable& kernel, int n, double beta, int m) {
     const std::shared_ptr<const SineMappedGrid> grid = sine_mapped_grid(n, beta);
     const std::shared_ptr<const SineMappedCollocationRows> rows = sine_mapped_derivative_rows(n, beta);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
 
 #include "spectral/assembly/collocation_matrix.hpp"
 #include "spectral/bases/windowed_log.hpp"
@@ -173,7 +174,7 @@ double windowed_reach(const LayerParameters& p, double l, double per_mu) {
 
 
 long SmoothPartTable::half_count(const LayerParameters& p, double l, int m, double per_mu) {
-    double h = std::min(l * fine_points_per_node / m, p.eps / nodes_per_eps);
+    double h = std::min(step_per_fine_spacing * 2.0 * l / m, p.eps / nodes_per_eps);
     for (const ViscousTerm& t : p.terms())
         if (t.mu < separable_mu_min) h = std::min(h, t.mu / per_mu);
     return std::max(static_cast<long>(std::ceil(2.0 * l / h)), static_cast<long>(TaylorTable::taps));
@@ -185,13 +186,17 @@ SmoothPartTable::SmoothPartTable(const KernelTable& kernel, double l, int m)
           smooth_part_samples(kernel, l, 0.0, kernel.parameters().terms(), v, s, r, H, E, Hr, Er);
       }) {}
 
-SmoothPartTable::SmoothPartTable(const LayerParameters& p, double l, int m, const Fill& fill, double per_mu) : l_(l) {
+SmoothPartTable::SmoothPartTable(const LayerParameters& p, double l, int m, const Fill& fill, double per_mu)
+    : l_(l), fill_(fill) {
     const std::vector<ViscousTerm> terms = p.terms();
     const long J = half_count(p, l, m, per_mu);
     const double h = 2.0 * l / static_cast<double>(J);
     std::vector<double> v(J + 1), s(J + 1), r(J + 1), H, E, Hr, Er;
     for (long j = 0; j <= J; ++j) v[j] = (j == J ? 2.0 * l : static_cast<double>(j) * h) / l;
     fill(v, s.data(), r.data(), H, E, Hr, Er);
+    const std::size_t nodes = v.size();
+    if (!terms.empty() && (H.size() != nodes || E.size() != nodes || Hr.size() != nodes || Er.size() != nodes))
+        throw std::logic_error("SmoothPartTable: the fill left H, E (Hr, Er) not at every node");
     // a table of the first `count` nodes' values (its J = count - 1)
     auto table = [&](const std::vector<double>& plus, const std::vector<double>& minus, long count) {
         return TaylorTable(h, count - 1, count - 1 == J ? 2.0 * l : static_cast<double>(count - 1) * h,
@@ -212,16 +217,40 @@ void SmoothPartTable::samples(double x, const std::vector<double>& xs, double* s
     const int count = static_cast<int>(xs.size());
     H.resize(count), E.resize(e_.empty() ? 0 : count);
     if (r) Hr.resize(count), Er.resize(e_.empty() ? 0 : count);
+    thread_local std::vector<int> ends;  // the points whose nearest node's stencil is one-sided
+    ends.clear();
     for (int q = 0; q < count; ++q) {
         const double w = l_ * (xs[q] - x);
         const TaylorTable::Point p = s_.point(w);
+        if (!s_.centred(p)) {
+            ends.push_back(q);
+            continue;
+        }
         s[q] = s_.at(p);
-        const bool windowed = !h_.empty() && std::fabs(w) <= reach_;
+        const bool windowed = !h_.empty() && std::fabs(w) <= reach_;  // h_'s stencils are centred there
         H[q] = windowed ? h_.at(p) : 0.0;
         if (r) r[q] = s_.mirrored(p), Hr[q] = windowed ? h_.mirrored(p) : 0.0;
         if (e_.empty()) continue;
         E[q] = e_.at(p);
         if (r) Er[q] = e_.mirrored(p);
+    }
+    if (ends.empty()) return;
+    // Directly (fill_, the row at x = 0 at v = w/l): a one-sided stencil carries up to 30x its nodes' rounding (the
+    // last node; 25x, 5.9x, 2.8x at the next three), the centred ones at most 1.62x. Few: the edge rows' samples near
+    // the opposite edge (|w| > 2 l - 5.5 h).
+    thread_local std::vector<double> v, sd, rd, Hd, Ed, Hrd, Erd;
+    v.resize(ends.size()), sd.resize(ends.size()), rd.resize(ends.size());
+    for (std::size_t i = 0; i < ends.size(); ++i) v[i] = xs[ends[i]] - x;
+    Hd.clear(), Ed.clear(), Hrd.clear(), Erd.clear();  // left empty by an elastic fill
+    fill_(v, sd.data(), rd.data(), Hd, Ed, Hrd, Erd);
+    const bool viscous = Hd.size() == ends.size();
+    for (std::size_t i = 0; i < ends.size(); ++i) {
+        const int q = ends[i];
+        s[q] = sd[i], H[q] = viscous ? Hd[i] : 0.0;
+        if (!E.empty()) E[q] = Ed[i];
+        if (!r) continue;
+        r[q] = rd[i], Hr[q] = viscous ? Hrd[i] : 0.0;
+        if (!Er.empty()) Er[q] = Erd[i];
     }
 }
 

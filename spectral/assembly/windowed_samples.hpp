@@ -46,16 +46,19 @@ double windowed_reach(const LayerParameters& p, double l, double per_mu);
 /// half-length l) on w_j = j h, |w_j| <= 2 l (TaylorTable; H only where a window is, E only with a separable term): a
 /// row reads its samples from one point per sample instead of the kernel's lookups, closed forms, windows and
 /// logarithm (n m samples from 2 l / h nodes). The step h is the least of
-///   l fine_points_per_node / m: the nodes' rounding is what the samples average (a sample carries that of the nodes
-///     around it), so a row must span at least as many nodes as it has fine points where they are sparsest (pi/m);
-///   the kernel's scales: nodes_per_eps per eps (F1 is analytic in |Im w| < 2 eps) and nodes_per_mu per mu_i of a
-///   windowed term (the window chi(w/mu) and the e^{w/mu} of the wake),
-/// so that the table's own error ~(h/2d)^8 is below the samples' rounding. Measured (table against direct samples at
-/// 20000 points, kappa 1 ... 3, eps 0.01 ... 100, mu 0.01 ... 0.9, kl 1 ... 1e4): the difference is the samples'
-/// rounding (rms 1.1 ... 22 u max(kl, 1)) up to 2x these steps, and rises above it from 4x (the truncation) ... 8x.
+///   step_per_fine_spacing times the fine points' mean spacing 2 l/m: the nodes' rounding is what the samples average
+///     (a sample carries that of the nodes around it), so a row must span at least as many nodes as it has fine
+///     points where they are sparsest (pi l/m);
+///   the kernel's scales: eps/nodes_per_eps (F1 is analytic in |Im w| < 2 eps) and mu_i/nodes_per_mu for a windowed
+///     term (the window chi(w/mu) and the e^{w/mu} of the wake),
+/// so that the table's own error is below the samples' rounding. Measured (table against direct samples at 2000 points
+/// of a row, kappa 1 ... 3, eps 0.01 ... 100, mu 0.01 ... 0.9, kl 1 ... 1e4; tests/test_windowed_samples.cpp): the
+/// difference is the samples' rounding (0.35 ... 1.7 times its rms) up to 2x these steps, and rises above it at 4x
+/// (3.7 ... 2e5 times in 16 of 18 cases). The samples whose nearest node has a one-sided stencil (|w| > 2 l - 5.5 h)
+/// are taken directly.
 class SmoothPartTable {
 public:
-    static constexpr double fine_points_per_node = 2.0, nodes_per_eps = 60.0, nodes_per_mu = 300.0;
+    static constexpr double step_per_fine_spacing = 1.0, nodes_per_eps = 60.0, nodes_per_mu = 300.0;
     /// For the split derivative rows' window chi_12: at 2x the step (mu/300) their table erred by 63 ... 100x the
     /// samples' rounding in 4 of 6 cases (chi_8's: within 1.9x), hence twice the nodes.
     static constexpr double derivative_nodes_per_mu = 600.0;
@@ -69,7 +72,8 @@ public:
     /// J: the table's nodes w_j, |j| <= J, for a fine grid of m points.
     static long half_count(const LayerParameters& p, double l, int m, double per_mu = nodes_per_mu);
     /// Whether `samples` kernel samples (rows x points) are worth a table: its cost is that of ~6 J samples (the
-    /// kernel's at J node pairs, the Taylor coefficients of 2 J + 1 nodes), a sample from it ~1/8 of one from the kernel.
+    /// kernel's at J node pairs, the Taylor coefficients of 2 J + 1 nodes), a sample from it ~1/6 of one from the kernel.
+    /// Its memory, 128 bytes per node pair for S (and E), is not counted: ~15 MB at mu = 0.01 with chi_12.
     static bool pays(const LayerParameters& p, double l, int m, double samples, double per_mu = nodes_per_mu) {
         return 8.0 * half_count(p, l, m, per_mu) < samples;
     }
@@ -84,6 +88,7 @@ public:
 
 private:
     double l_;
+    Fill fill_;              // the direct samples, for the points read at a one-sided stencil
     TaylorTable s_, h_, e_;  // S; H on |w| <= reach_ (empty: no windowed term); E (empty: no separable term)
     double reach_ = 0.0;
 };

@@ -4,9 +4,11 @@
 ///   f(w_j + theta h) ~ sum_{k <= 7} a_jk theta^k,  |theta| <= 1/2 (j the nearest node),
 /// a_jk the coefficients of the degree-10 interpolant through the 11 nodes around j (one-sided near the ends), and read
 /// at +w and -w from one point (the nearest node of -w is -j, at -theta). Its error, for a function whose Taylor
-/// coefficients are ~M/d^k: the interpolant's, up to 4790 M (h/d)^11 (|prod_{i=-5..5} (theta - i)| at theta = 1/2), and
+/// coefficients are ~M/d^k: the interpolant's, up to 4790 M (h/d)^11 (|prod_{i=-5..5} (theta - i)| at theta = 1/2; 3.2e5
+/// at the one-sided end stencils), and
 /// the dropped a_8 ... a_10, ~M (h/2d)^8; plus the interpolant's response to the nodes' rounding, at most 1.62 of it
-/// (the Lebesgue constant of the truncated interpolant on |theta| <= 1/2); a_0 is the node's value and a_k (k >= 1) is
+/// (the Lebesgue constant of the truncated interpolant on |theta| <= 1/2) at a centred stencil (`centred`) and up to 30
+/// at the last node's; a_0 is the node's value and a_k (k >= 1) is
 /// taken from the differences f_i - f_j, so the coefficients add no rounding of the size of f. For kernel parts
 /// sampled at many more points than the table has nodes (the windowed rows' smooth part, collocation_matrix.cpp): a
 /// read at both signs is two Horner chains, 5.8 ns, where a 10-point Lagrange stencil (UniformGrid, its weights and two
@@ -14,6 +16,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
+#include <stdexcept>
 #include <vector>
 
 namespace punchkit {
@@ -31,6 +35,7 @@ public:
     /// minus) writes the values at +w_q into plus[q] and at -w_q into minus[q]. J >= taps.
     template <class Fill>
     TaylorTable(double h, long J, double last, const Fill& fill) : h_(h), inv_h_(1.0 / h), J_(J) {
+        if (J < taps) throw std::invalid_argument("TaylorTable: J must be at least 11 (one stencil)");
         std::vector<double> w(J + 1), plus(J + 1), minus(J + 1), f(2 * J + 1);
         for (long j = 0; j <= J; ++j) w[j] = j == J ? last : static_cast<double>(j) * h;
         fill(w.data(), static_cast<int>(J + 1), plus.data(), minus.data());
@@ -45,6 +50,10 @@ public:
         const long j = std::lround(x);
         return {j, x - static_cast<double>(j)};
     }
+    /// Whether the point's node (and its mirror image) reads at a centred stencil, |j| <= J - 5: the one-sided ones of
+    /// the last five nodes carry up to 30x their nodes' rounding (the truncated Lebesgue constants 29.9, 24.7, 5.9, 2.8,
+    /// 1.9 from the last node in; 1.62 centred).
+    bool centred(const Point& p) const noexcept { return std::labs(p.j) <= J_ - taps / 2; }
     /// f(w) at the point of w (|j| <= J).
     double at(const Point& p) const { return horner(a_.data() + (p.j + J_) * (degree + 1), p.theta); }
     /// f(-w) at the point of w.
