@@ -71,7 +71,7 @@ inline constexpr double mapped_fine_points_per_layer = 32.0, mapped_flat_fine_po
 /// with 96/mu and 64/mu points), 3.2e-13 on a second grid (its largest error 2.6e-13, 2.7e-13 before);
 /// kl = 3e3 with a = 3072: 6.2e-13, hence 30 (kl = 3e3 then keeps m points). Measured with the kernel's own samples;
 /// they now come from a table of the smooth part (SmoothPartTable, windowed_samples.hpp), whose errors at N = 224 ...
-/// 320 have the same rms (47 cases at kl 1e3 ... 1e4, docs/method.md section 6, round 21).
+/// 320 have the same rms within 12% (47 cases at kl 1e3 ... 1e4, docs/method.md section 6, round 21).
 /// The parabolic punch's derivative rows use mapped_derivative_sample_size: with the flat rows' window their remainder
 /// is C^7 with amplitude ~kl/mu, and coarser samples moved a, gamma, e, g by 1e-12 ... 4e-11 at mu = 0.03 ... 0.1
 /// (with 3x the flat requirements, 2e-13). Its indentation's 32 flat rows use this one (within the parabolic

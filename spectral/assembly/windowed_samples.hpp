@@ -80,7 +80,7 @@ public:
     /// smooth_part_samples' S (into s, and at -w into r when not null), H and E (Hr, Er) at the points xs of the row at
     /// x; E (Er) empty without a separable term (then 0). A sample carries the rounding of the nodes around it, so the
     /// samples of the edges' clusters (the zeros denser than the nodes) share theirs: measured on 47 flat cases (kl 1e3
-    /// ... 1e4, N = 224, 256, 320, against Chebyshev nodes at N = 4096), the errors' rms is within 11% of the kernel's
+    /// ... 1e4, N = 224, 256, 320, against Chebyshev nodes at N = 4096), the errors' rms is within 12% of the kernel's
     /// own samples' (and of samples from the kernel where the zeros are denser than 2 per node).
     void samples(double x, const std::vector<double>& xs, double* s, double* r, std::vector<double>& H,
                  std::vector<double>& E, std::vector<double>& Hr, std::vector<double>& Er) const;
