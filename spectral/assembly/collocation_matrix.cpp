@@ -100,6 +100,9 @@ WindowedLogRow& thread_windowed_log_row(int m) {
     return *fine;
 }
 
+// v[q], or 0 for an empty v: the separable log coefficients E a SmoothPartTable leaves empty without a separable term.
+inline double or_zero(const std::vector<double>& v, int q) { return v.empty() ? 0.0 : v[q]; }
+
 // The calling thread's upsampling from the zeros of T_from to those of T_to, and the zeros of T_m (planned or computed
 // once per thread and size).
 ChebyshevUpsampling& thread_upsampling(int from, int to) {
@@ -175,14 +178,11 @@ void windowed_row_samples(const KernelTable& kernel, double l, double theta, con
     if (coarse < m)  // else at xf already
         log_coefficients_at_samples<false>(terms, thread_sample_points(xf, x, l), H, E, pair ? &Hr : nullptr, pair ? &Er : nullptr);
     const std::vector<double>& lg = thread_windowed_log_row(m).log_row(theta);  // Lg^m(x, x_q)
-    if (E.empty()) {  // SmoothPartTable without a separable term
-        for (int q = 0; q < m; ++q)
-            out.put(m, q, out.c[q] + log_eps - H[q] * lg[q], pair ? reflected[q] + log_eps - Hr[q] * lg[q] : 0.0);
-        return;
+    for (int q = 0; q < m; ++q) {
+        const double e = or_zero(E, q), er = or_zero(Er, q);
+        out.put(m, q, out.c[q] + log_eps + e * log_l - (H[q] + e) * lg[q],
+                pair ? reflected[q] + log_eps + er * log_l - (Hr[q] + er) * lg[q] : 0.0);
     }
-    for (int q = 0; q < m; ++q)
-        out.put(m, q, out.c[q] + log_eps + E[q] * log_l - (H[q] + E[q]) * lg[q],
-                pair ? reflected[q] + log_eps + Er[q] * log_l - (Hr[q] + Er[q]) * lg[q] : 0.0);
 }
 
 
@@ -206,7 +206,6 @@ void windowed_derivative_row_samples(const KernelTable& kernel, double theta, co
     g.resize(m), gr.resize(pair ? m : 0);
     if (table) {
         table->samples(std::cos(theta), xf, g.data(), pair ? gr.data() : nullptr, H, E, Hr, Er);
-        if (E.empty()) E.assign(m, 0.0), Er.assign(pair ? m : 0, 0.0);
     } else {
         derivative_smooth_part_samples(kernel, std::cos(theta), terms, xf, g.data(), pair ? gr.data() : nullptr, H, E, Hr,
                                        Er, fine_derivative_window_power);
@@ -225,7 +224,7 @@ void windowed_derivative_row_samples(const KernelTable& kernel, double theta, co
     }
     const std::vector<double>& lg = thread_windowed_log_row(m).log_row(theta);
     for (int q = 0; q < m; ++q)
-        out.put(m, q, g[q] - (H[q] + E[q]) * lg[q], pair ? gr[q] - (Hr[q] + Er[q]) * lg[q] : 0.0);
+        out.put(m, q, g[q] - (H[q] + or_zero(E, q)) * lg[q], pair ? gr[q] - (Hr[q] + or_zero(Er, q)) * lg[q] : 0.0);
 }
 
 // Windowed split (mu < 1): A_kj = Lg_kj + [fine-grid integral of F_w(l(x_q - x_k)) - kl h ln|x_q - x_k|]_kj,

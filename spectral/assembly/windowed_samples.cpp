@@ -197,19 +197,15 @@ SmoothPartTable::SmoothPartTable(const LayerParameters& p, double l, int m, cons
     const std::size_t nodes = v.size();
     if (!terms.empty() && (H.size() != nodes || E.size() != nodes || Hr.size() != nodes || Er.size() != nodes))
         throw std::logic_error("SmoothPartTable: the fill left H, E (Hr, Er) not at every node");
-    // a table of the first `count` nodes' values (its J = count - 1)
-    auto table = [&](const std::vector<double>& plus, const std::vector<double>& minus, long count) {
-        return TaylorTable(h, count - 1, count - 1 == J ? 2.0 * l : static_cast<double>(count - 1) * h,
-                           [&](const double*, int, double* a, double* b) {
-                               std::copy_n(plus.data(), count, a), std::copy_n(minus.data(), count, b);
-                           });
-    };
-    s_ = table(s, r, J + 1);
+    s_ = TaylorTable(h, J, s.data(), r.data());
     if (terms.empty()) return;
     reach_ = windowed_reach(p, l, log_window_support) * l;  // H = 0 beyond
-    if (reach_ > 0) h_ = table(H, Hr, std::min(J, static_cast<long>(std::ceil(reach_ / h)) + TaylorTable::taps) + 1);
+    if (reach_ > 0) {  // the nodes up to reach_ and a stencil beyond: every read there centred
+        const long J_H = std::min(J, static_cast<long>(std::ceil(reach_ / h)) + TaylorTable::taps);
+        h_ = TaylorTable(h, J_H, H.data(), Hr.data());
+    }
     if (std::any_of(terms.begin(), terms.end(), [](const ViscousTerm& t) { return t.mu >= separable_mu_min; }))
-        e_ = table(E, Er, J + 1);
+        e_ = TaylorTable(h, J, E.data(), Er.data());
 }
 
 void SmoothPartTable::samples(double x, const std::vector<double>& xs, double* s, double* r, std::vector<double>& H,
@@ -236,8 +232,8 @@ void SmoothPartTable::samples(double x, const std::vector<double>& xs, double* s
     }
     if (ends.empty()) return;
     // Directly (fill_, the row at x = 0 at v = w/l): a one-sided stencil carries up to 30x its nodes' rounding (the
-    // last node; 25x, 5.9x, 2.8x at the next three), the centred ones at most 1.62x. Few: the edge rows' samples near
-    // the opposite edge (|w| > 2 l - 5.5 h).
+    // last node; 25x, 5.9x, 2.8x, 1.9x at the next four), the centred ones at most 1.62x. Few: the edge rows' samples
+    // near the opposite edge (|w| > 2 l - 5.5 h).
     thread_local std::vector<double> v, sd, rd, Hd, Ed, Hrd, Erd;
     v.resize(ends.size()), sd.resize(ends.size()), rd.resize(ends.size());
     for (std::size_t i = 0; i < ends.size(); ++i) v[i] = xs[ends[i]] - x;

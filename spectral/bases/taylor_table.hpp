@@ -35,12 +35,14 @@ public:
     /// minus) writes the values at +w_q into plus[q] and at -w_q into minus[q]. J >= taps.
     template <class Fill>
     TaylorTable(double h, long J, double last, const Fill& fill) : h_(h), inv_h_(1.0 / h), J_(J) {
-        if (J < taps) throw std::invalid_argument("TaylorTable: J must be at least 11 (one stencil)");
-        std::vector<double> w(J + 1), plus(J + 1), minus(J + 1), f(2 * J + 1);
+        std::vector<double> w(J + 1), plus(J + 1), minus(J + 1);
         for (long j = 0; j <= J; ++j) w[j] = j == J ? last : static_cast<double>(j) * h;
         fill(w.data(), static_cast<int>(J + 1), plus.data(), minus.data());
-        for (long j = 0; j <= J; ++j) f[J + j] = plus[j], f[J - j] = j == 0 ? plus[0] : minus[j];
-        build(f);
+        build(plus.data(), minus.data());
+    }
+    /// From the values at the nodes: plus[j] at +w_j, minus[j] at -w_j, j = 0..J (minus[0] unused).
+    TaylorTable(double h, long J, const double* plus, const double* minus) : h_(h), inv_h_(1.0 / h), J_(J) {
+        build(plus, minus);
     }
     bool empty() const noexcept { return a_.empty(); }
     double step() const noexcept { return h_; }
@@ -84,7 +86,10 @@ private:
         }
         return c;
     }
-    void build(const std::vector<double>& f) {
+    void build(const double* plus, const double* minus) {
+        if (J_ < taps) throw std::invalid_argument("TaylorTable: J must be at least 11 (one stencil)");
+        std::vector<double> f(2 * J_ + 1);
+        for (long j = 0; j <= J_; ++j) f[J_ + j] = plus[j], f[J_ - j] = j == 0 ? plus[0] : minus[j];
         const long n = static_cast<long>(f.size());  // 2 J + 1 nodes, index i = j + J
         // by the first node's offset o = first - i in [1 - taps, 0] (-5: centred), at o + taps - 1
         std::array<std::array<std::array<double, degree + 1>, taps>, taps> by_offset;
