@@ -238,6 +238,13 @@ TEST(FlatPunch, SchemeSelection) {
     EXPECT_TRUE(parabolic_uses_sine_map(Variant::spectral, {1.8, 0.25, 0.5, 1000}, Nodes::automatic, 512));
     EXPECT_TRUE(parabolic_uses_sine_map(Variant::spectral, {1.8, 0.25, 0.5, 10}, Nodes::automatic, 256));
     EXPECT_FALSE(parabolic_uses_sine_map(Variant::spectral, {1.8, 0.25, 0.5, 1000}, Nodes::automatic, 513));
+    // thin layers up to kl/mu = 3000: Chebyshev nodes from n = 6 sqrt(kl/mu) (190 at 1e3), without n at any n
+    EXPECT_TRUE(uses_sine_map(Variant::spectral, {1.8, 0.01, 1, 1000}, 1.0, Nodes::automatic, 189));
+    EXPECT_FALSE(uses_sine_map(Variant::spectral, {1.8, 0.01, 1, 1000}, 1.0, Nodes::automatic, 190));
+    EXPECT_FALSE(uses_sine_map(Variant::spectral, {1.8, 0.01, 1, 1000}));
+    EXPECT_TRUE(uses_sine_map(Variant::spectral, {1.8, 0.01, 1, 3001}, 1.0, Nodes::automatic, 4096));
+    EXPECT_TRUE(parabolic_uses_sine_map(Variant::spectral, {1.8, 0.01, 1, 1000}, Nodes::automatic, 128));
+    EXPECT_FALSE(parabolic_uses_sine_map(Variant::spectral, {1.8, 0.01, 1, 1000}, Nodes::automatic, 256));
     EXPECT_THROW(parse_nodes("gauss"), InvalidParameter);
 }
 
@@ -409,15 +416,23 @@ TEST(FlatPunch, EstimateIsHonestAndTightOverTheBox) {
     }
 }
 
-TEST(FlatPunch, ThinLayerWithAnEdgeLayerStaysOnChebyshevNodes) {
-    // eps < 0.05, kl/mu = 1e3: automatic nodes are Chebyshev nodes with the fine grid (the sine-mapped scheme
-    // integrates the scale-eps regular part on its own nodes: 7.4e-5 here at N = 256). Reference: N = 2048.
+// eps < 0.05, kl/mu = 1e3: automatic nodes are Chebyshev nodes with the fine grid where n >= 6 sqrt(kl/mu) (190), the
+// sine-mapped nodes (with the fine grid too) below, where Chebyshev nodes do not resolve the edge layer (7.2e-9 at
+// N = 128 here). Reference: Chebyshev nodes at N = 2048 (edge layer resolved from ~16 sqrt(kl/mu) = 506).
+TEST(FlatPunch, ThinLayerWithAnEdgeLayerTakesTheNodesThatResolveIt) {
     const KernelTable k({1.8, 0.01, 1.0, 1000.0});
-    EXPECT_STREQ(singular_scheme(Variant::spectral, k.parameters()), "separable");
-    const FlatPunchSolution s = solve_flat_punch(k, {.n = 256, .variant = Variant::spectral, .error_estimate = false});
-    const FlatPunchSolution r = solve_flat_punch(k, {.n = 2048, .variant = Variant::spectral, .error_estimate = false, .half_length = 1.0, .nodes = Nodes::chebyshev});
-    EXPECT_NEAR(s.P_per_g, r.P_per_g, 1e-12 * r.P_per_g);
-    EXPECT_NEAR(s.e_over_a, r.e_over_a, 1e-12);
+    const FlatPunchSolution r = solve_flat_punch(k, {.n = 2048, .error_estimate = false, .nodes = Nodes::chebyshev});
+    for (const int n : {128, 256}) {
+        const FlatPunchSolution s = solve_flat_punch(k, {.n = n});
+        const double err = issue13_error(s, r), estimate = std::max(s.error_P, s.error_e);
+        std::printf("  %s n = %d: error %.1e, estimate %.1e\n", s.scheme, n, err, estimate);
+        EXPECT_STREQ(s.scheme, n == 128 ? "sine-mapped" : "separable");
+        EXPECT_LT(err, 1e-12);
+        EXPECT_GE(estimate, err);
+        EXPECT_LE(estimate, 1e-11);
+    }
+    const FlatPunchSolution c = solve_flat_punch(k, {.n = 128, .error_estimate = false, .nodes = Nodes::chebyshev});
+    EXPECT_GT(issue13_error(c, r), 1e-10);  // the case needs the choice
 }
 
 TEST(FlatPunch, MirroredWindowedRowsAgreeWithRowsComputedAlone) {

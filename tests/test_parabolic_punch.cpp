@@ -380,18 +380,6 @@ TEST(ParabolicPunch, ThinLayerMatchesTheIndependentCollocationAtN256) {
     }
 }
 
-TEST(ParabolicPunch, ThinLayerWithAnEdgeLayerStaysOnChebyshevNodes) {
-    // As the flat punch's test (sine-mapped nodes: 8.5e-2 here at N = 256). Reference: Chebyshev nodes at N = 1024.
-    const KernelTable k({1.8, 0.01, 1.0, 1000.0});
-    EXPECT_FALSE(parabolic_uses_sine_map(Variant::spectral, k.parameters(), Nodes::automatic, 256));
-    const ParabolicPunchSolution s = solve_parabolic_punch(k, {.n = 256, .variant = Variant::spectral, .error_estimate = false, .indentation = true});
-    const ParabolicPunchSolution r = solve_parabolic_punch(k, {.n = 1024, .variant = Variant::spectral, .error_estimate = false, .indentation = true, .nodes = Nodes::chebyshev});
-    EXPECT_NEAR(s.a, r.a, 1e-12 * r.a);
-    EXPECT_NEAR(s.gamma, r.gamma, 1e-12 * std::fabs(r.gamma));
-    EXPECT_NEAR(s.e, r.e, 1e-12 * std::fabs(r.e));
-    EXPECT_NEAR(s.g, r.g, 1e-12 * r.g);
-}
-
 // The solver's GMRES (n >= 256, eps >= 0.2, separable split) against the dense LU (an independent solver) on the
 // assembled system (4.14): within its policy it must converge in its 20 iterations (else the solver falls back to the
 // LU: slower, not wrong) and agree to rounding. Thinner layers (outside the policy) printed with a larger budget.
@@ -749,4 +737,22 @@ TEST(ParabolicPunch, ThinLayerAboveMuOneOnSineMappedNodesUsesTheFineGrid) {
 TEST(ParabolicPunch, MappedNodesTakeTheFineGridBelowThirtyTwoNodesPerUnitEps) {
     double estimate = 0.0;
     EXPECT_LT(mapped_error_against_chebyshev({1.4, 0.08, 1.0, 1e4}, 128, &estimate), 1e-11);
+}
+
+// As the flat punch's test: eps = 0.01, kl/mu = 1e3 takes the mapped nodes below n = 6 sqrt(kl/mu) (Chebyshev nodes
+// erred 9.8e-8 at N = 128 here), Chebyshev nodes from there. Reference: Chebyshev nodes at N = 2048.
+TEST(ParabolicPunch, ThinLayerWithAnEdgeLayerTakesTheNodesThatResolveIt) {
+    const KernelTable k({1.8, 0.01, 1.0, 1000.0});
+    const ParabolicPunchSolution r = solve_parabolic_punch(k, {.n = 2048, .error_estimate = false, .nodes = Nodes::chebyshev});
+    for (const int n : {128, 256}) {
+        const ParabolicPunchSolution s = solve_parabolic_punch(k, {.n = n});
+        const double err = issue13_error(s, r);
+        std::printf("  %s n = %d: error %.1e, estimate %.1e\n", s.scheme, n, err, s.error_estimate);
+        EXPECT_STREQ(s.scheme, n == 128 ? "sine-mapped" : "separable");
+        EXPECT_LT(err, 1e-12);
+        EXPECT_GE(s.error_estimate, err);
+        EXPECT_LE(s.error_estimate, 1e-11);
+    }
+    const ParabolicPunchSolution c = solve_parabolic_punch(k, {.n = 128, .error_estimate = false, .nodes = Nodes::chebyshev});
+    EXPECT_GT(issue13_error(c, r), 1e-10);  // the case needs the choice
 }

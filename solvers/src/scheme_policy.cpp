@@ -43,12 +43,14 @@ bool uses_sine_map(Variant v, const LayerParameters& q, double l, Nodes nodes, i
         const double r = p.kl * l / p.mu;
         return n > 0 ? n < windowed_chebyshev_n_per_sqrt_ratio * std::sqrt(r) : r >= windowed_sine_map_min_kl_over_mu;
     }
-    return p.kl * l >= sine_map_min_kl_over_mu * p.mu && !thin_layer_on_chebyshev_nodes(p, l);
+    return p.kl * l >= sine_map_min_kl_over_mu * p.mu && !thin_layer_on_chebyshev_nodes(p, l, n);
 }
 
-bool thin_layer_on_chebyshev_nodes(const LayerParameters& q, double l) {
+bool thin_layer_on_chebyshev_nodes(const LayerParameters& q, double l, int n) {
     const LayerParameters p = policy_term(q);
-    return p.eps / l < thin_layer_chebyshev_eps_max && p.kl * l <= thin_layer_chebyshev_max_kl_over_mu * p.mu;
+    const double r = p.kl * l / p.mu;
+    return p.eps / l < thin_layer_chebyshev_eps_max && r <= thin_layer_chebyshev_max_kl_over_mu &&
+           (n <= 0 || n >= thin_layer_chebyshev_n_per_sqrt_ratio * std::sqrt(r));
 }
 
 const char* singular_scheme(Variant v, const LayerParameters& p, double l, Nodes nodes) {
@@ -80,7 +82,7 @@ bool parabolic_uses_sine_map(Variant v, const LayerParameters& p, Nodes nodes, i
         return n <= parabolic_sine_map_max_n;
     }
     return n <= parabolic_sine_map_max_n && d.kl >= parabolic_sine_map_min_kl_over_mu * d.mu &&
-           !thin_layer_on_chebyshev_nodes(p);
+           !thin_layer_on_chebyshev_nodes(p, 1.0, n);
 }
 
 double parabolic_sine_map_beta(const LayerParameters& q) {
