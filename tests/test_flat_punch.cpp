@@ -433,6 +433,12 @@ TEST(FlatPunch, ThinLayerWithAnEdgeLayerTakesTheNodesThatResolveIt) {
     }
     const FlatPunchSolution c = solve_flat_punch(k, {.n = 128, .error_estimate = false, .nodes = Nodes::chebyshev});
     EXPECT_GT(issue13_error(c, r), 1e-10);  // the case needs the choice
+    // --tol 1e-12 from N = 128: the mapped nodes' floor there (their fine grid's split, 2.2e-12) is not Chebyshev
+    // nodes' at N = 256, so the doubling goes on and reaches it
+    const FlatPunchSolution t = solve_flat_punch_to_tolerance(k, 1e-12, {.n = 128});
+    std::printf("  --tol 1e-12: n = %d (%s), error %.1e, estimate %.1e\n", t.n, t.scheme, issue13_error(t, r), std::max(t.error_P, t.error_e));
+    EXPECT_LE(std::max(t.error_P, t.error_e), 1e-12);
+    EXPECT_LT(issue13_error(t, r), 1e-12);
 }
 
 TEST(FlatPunch, MirroredWindowedRowsAgreeWithRowsComputedAlone) {

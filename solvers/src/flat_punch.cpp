@@ -115,16 +115,20 @@ constexpr double separable_fine_grid_noise = 3e-16;
 // 5e-17 kl was below the error at 1 ... 4 of the 6 N in 10 of 24 cases (by up to 2.9x); the kl-sized log part and
 // the regular part cancel there. Hence 5e-16 kl.
 constexpr double windowed_fine_grid_noise = 5e-16;
-double scheme_floor(const KernelTable& kernel, const FlatPunchSolution& s, double l) {
+// mapped: the solution's nodes are sine-mapped; P: its P_per_g.
+double scheme_floor(const KernelTable& kernel, bool mapped, int n, double P, double l) {
     const LayerParameters& p = kernel.parameters();
-    const bool mapped = s.Phi_series.basis == Series::Basis::mapped_chebyshev;
-    const bool interpolated = mapped && mapped_flat_interpolates_kernel(s.n, p, l);
+    const bool interpolated = mapped && mapped_flat_interpolates_kernel(n, p, l);
     double fine_grid = 0.0;  // the fine grid's split (windowed, or separable with every mu_i >= 1)
-    if (mapped && p.viscous() && mapped_flat_uses_window(p, l, s.n))
+    if (mapped && p.viscous() && mapped_flat_uses_window(p, l, n))
         fine_grid = has_windowed_term(p) ? windowed_fine_grid_noise * p.total_kl()
                                          : separable_fine_grid_noise * p.total_kl() * std::exp(2.0 * l / p.smallest_mu());
     return std::max({flat_estimate_floor(p), interpolated ? interpolated_samples_floor : 0.0, fine_grid,
-                     thin_layer_rounding_safety * detail::kernel_cancellation_rounding(p, l, s.P_per_g)});
+                     thin_layer_rounding_safety * detail::kernel_cancellation_rounding(p, l, P)});
+}
+bool is_mapped(const FlatPunchSolution& s) { return s.Phi_series.basis == Series::Basis::mapped_chebyshev; }
+double scheme_floor(const KernelTable& kernel, const FlatPunchSolution& s, double l) {
+    return scheme_floor(kernel, is_mapped(s), s.n, s.P_per_g, l);
 }
 
 // half: a solution at n/2 with the same options, if the caller has one (the doubling's previous n): the estimate's
@@ -139,7 +143,7 @@ FlatPunchSolution solve_with_estimate(const KernelTable& kernel, const FlatPunch
     FlatPunchSolution s = solve_once(kernel, opt.n, opt.variant, opt.half_length, opt.nodes);
     s.error_estimate = s.error_P = s.error_e = s.error_Phi = std::nan("");
     const int min_n = uses_sine_map(opt.variant, kernel.parameters(), opt.half_length, opt.nodes, opt.n / 2) ? 3 : 2;
-    const bool mapped = s.Phi_series.basis == Series::Basis::mapped_chebyshev;
+    const bool mapped = is_mapped(s);
     const bool geometric = opt.variant == Variant::spectral && (mapped || opt.nodes == Nodes::automatic);
     if (!opt.error_estimate || opt.n < 4 || std::max(opt.n / 2, min_n) >= opt.n) return s;
     // Never below the assembly's rounding: two solves agreeing to every digit do not make a result exact
@@ -181,7 +185,11 @@ FlatPunchSolution solve_flat_punch_to_tolerance(const KernelTable& kernel, doubl
             return solve_with_estimate(kernel, opt, previous, {bound, bound, 0.0});  // the tolerance judges P and e
         },
         [](const FlatPunchSolution& s) { return std::max(s.error_P, s.error_e); },
-        [&](const FlatPunchSolution& s) { return scheme_floor(kernel, s, o.half_length); });
+        [&](const FlatPunchSolution& s) {  // or the floor of the scheme 2n takes, if lower: it may reach the tolerance
+            const bool next_mapped = uses_sine_map(o.variant, kernel.parameters(), o.half_length, o.nodes, 2 * s.n);
+            return std::min(scheme_floor(kernel, s, o.half_length),
+                            scheme_floor(kernel, next_mapped, 2 * s.n, s.P_per_g, o.half_length));
+        });
 }
 
 }  // namespace punchkit

@@ -185,7 +185,15 @@ ParabolicPunchSolution solve_parabolic_punch_to_tolerance(const KernelTable& ker
             return solve_with_estimate(kernel, opt, previous, {bound, bound});
         },
         [](const ParabolicPunchSolution& s) { return s.error_estimate; },
-        estimate_floor);
+        [&](const ParabolicPunchSolution& s) {  // or the floor of the scheme 2n takes, if lower: it may reach the tolerance
+            if (o.nodes != Nodes::automatic) return estimate_floor(s);
+            ParabolicPunchSolution next = s;  // its solver's own floor unknown
+            next.scheme = parabolic_uses_sine_map(o.variant, kernel.parameters(), o.nodes, 2 * s.n)
+                              ? "sine-mapped"
+                              : singular_scheme(o.variant, kernel.parameters(), 1.0, Nodes::chebyshev);
+            next.error_floor = 0.0;
+            return std::min(estimate_floor(s), estimate_floor(next));
+        });
 }
 
 }  // namespace punchkit
