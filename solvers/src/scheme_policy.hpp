@@ -39,9 +39,9 @@ inline constexpr double sine_map_stretch_from = 100.0, sine_map_beta_per_decade 
 /// Chebyshev nodes were used at every n. Since the mapped scheme takes the fine grid on thin layers too (below
 /// n eps/l = 32: mapped_separable_uses_fine_grid, collocation_matrix.hpp) the edge layer decides, as with mu < 1:
 /// n Chebyshev nodes resolve it from n ~ 5.7 sqrt(kl l/mu) (round 22, 96 cases each punch, kappa 1, 1.8, 3, eps
-/// 0.01 ... 0.049, mu 1 and 10, against Chebyshev n = 2048: at n = 128 flat and parabolic 1e-15 ... 6e-14 up to kl/mu
-/// = 500, 7e-9 ... 1.3e-7 at 1e3, up to 8e-3 at 3e3; at n = 256 up to 8e-14 at 2e3, 5e-11 ... 5.5e-10 at 3e3; the
-/// mapped nodes 1e-14 ... 8.7e-13 from n = 128 at every kl/mu, kappa >= 1.8; at kappa = 1 both sit at the thin
+/// 0.01 ... 0.049, mu 1 and 10, against Chebyshev n = 2048; kappa >= 1.8: at n = 128 flat and parabolic 5.9e-16 ...
+/// 6.5e-14 up to kl/mu = 500, 7.2e-9 ... 1.7e-7 at 1e3, up to 7.7e-3 at 3e3; at n = 256 up to 9e-14 at 2e3, 5e-11 ...
+/// 5.5e-10 at 3e3; the mapped nodes 5.1e-15 ... 8.7e-13 at n = 128 at every kl/mu; at kappa = 1 both sit at the thin
 /// layer's rounding, ~1e-9). So Chebyshev nodes while n >= 6 sqrt(kl l/mu) (without n: up to kl l/mu = 3000),
 /// where they are one or two digits closer (N = 128, kl/mu = 150: 9e-16 against 2.8e-13), the mapped nodes below.
 inline constexpr double thin_layer_chebyshev_eps_max = 0.05, thin_layer_chebyshev_max_kl_over_mu = 3000.0,
