@@ -485,13 +485,14 @@ TEST(ParabolicPunch, EstimateIsHonestAtEveryNAroundTheRuleChange) {
 
 TEST(ParabolicPunch, IndentationEstimateCoversItsRounding) {
     // A thin stiff layer (kappa = 1, eps = 0.01, kl = 10, mu = 100): g0 = (P ln(2 eps) + pi/4 + ...)/pi cancels terms
-    // ~5e5 x g, so g wanders with rounding alone (by 9e-10 between n = 256 and 512, where the dense LU changes) while
-    // the solves at n and 7n/8 agree to 1e-16. Independent check: the estimate at n = 256 is at least the spread of g
-    // over n = 256, 512 and 1024 (three discretizations of one converged solution: a, gamma and e agree to 3e-14).
+    // ~5e5 x g, so g wanders with rounding alone (by 9e-10 between n = 256 and 512 with the moment's sums in double;
+    // since round 22, in extended precision, by 1.1e-10 over n = 256 ... 512, the rounding of the layer's kernel
+    // cancellation) while the solves at n and 7n/8 agree to 1e-16. Independent check: the estimate at n = 256 is at
+    // least the spread of g over n = 256 ... 512 and 1024 (discretizations of one converged solution).
     const KernelTable k({1.0, 0.01, 100, 10});
     const ParabolicPunchSolution s = solve_parabolic_punch(k, {.n = 256});
     double lo = s.g, hi = s.g;
-    for (int n : {512, 1024}) {
+    for (int n : {320, 384, 448, 512, 1024}) {
         const ParabolicPunchSolution h = solve_parabolic_punch(k, {.n = n, .error_estimate = false});
         lo = std::min(lo, h.g), hi = std::max(hi, h.g);
         EXPECT_NEAR(h.a, s.a, 1e-13 * s.a) << n;
@@ -500,6 +501,25 @@ TEST(ParabolicPunch, IndentationEstimateCoversItsRounding) {
     std::printf("  g spread %.1e, estimate %.1e\n", spread, s.error_estimate);
     EXPECT_GE(s.error_estimate, spread);
     EXPECT_LE(s.error_estimate, 100 * spread);
+}
+
+// g0's moment sums q = 16/eps terms of size ~|ln eps| per angle into a cancellation ~|ln 2eps|/(pi a g) (here 940):
+// in double those sums moved g by 4.1e-13 under last-bit changes of kl (round 21), in extended precision by 1.1e-16.
+// Reference: the same quantity at inputs one to three ulps apart (a rounding measure, independent of the values).
+TEST(ParabolicPunch, IndentationMomentSumsKeepGsRoundingBelowTheCancellation) {
+    const double kl = 1000.0;
+    double g0 = 0.0, spread = 0.0;
+    for (int d = 0; d <= 3; ++d)
+        for (const double toward : {HUGE_VAL, 0.0}) {
+            if (d == 0 && toward == 0.0) continue;
+            double k = kl;
+            for (int i = 0; i < d; ++i) k = std::nextafter(k, toward);
+            const ParabolicPunchSolution s = solve_parabolic_punch(KernelTable({1.2, 0.01, 1e4, k}), {.n = 256, .error_estimate = false});
+            if (d == 0) g0 = s.g;
+            else spread = std::max(spread, std::fabs(s.g / g0 - 1));
+        }
+    std::printf("  g's spread over kl +- 1 ... 3 ulps: %.1e\n", spread);
+    EXPECT_LT(spread, 3e-14);
 }
 
 TEST(ParabolicPunch, ToleranceReusesThePreviousNAsItsEstimatesCoarseSolve) {

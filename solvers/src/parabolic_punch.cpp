@@ -50,7 +50,14 @@ ParabolicPunchSolution solve_once(const KernelTable& kernel, int n, Variant vari
 // pi/4 + int int phi F_reg)/pi cancels terms of size P |ln(2 eps)| into pi rho g0 (thin layers, large P): relative to
 // g, a rounding of u |ln(2 eps)|/(pi a g), u = 1e-14 (measured: up to 3.5e-15; at eps = 0.01, kappa = 1, kl = 10,
 // g wanders by 9e-10 with rounding alone: one value from n = 224 to 504, another from 512 to 1024, where the dense
-// LU changes).
+// LU changes). Most of that was the moment's own sums in double (q = 16/eps terms of size |ln eps| each): in extended
+// precision (parabolic_force_kernel_moment, round 22) the largest change of g under kl moved by 1 ... 3 ulps and over
+// n = 256 ... 512 fell 3-1000x where the cancellation dominates (kappa 1.2, eps 0.01, mu 1e4, kl 1e3: 4.1e-13 ->
+// 1.1e-16; kappa 1.8, eps 0.01, mu 100, kl 10: 1.4e-13 -> 6.8e-14; kappa 1, eps 0.01, mu 100, kl 10: 1.2e-9 ->
+// 1.1e-10), at most 2.1e-16 |ln(2 eps)|/(pi a g) beside the values' floor. On 141 cases (kappa 1 ... 3, eps 0.01 ...
+// 0.05, mu 1 ... 1e5, kl 0 ... 300, orthogonal-polynomial method) that change is at most 0.2 of max(values' floor,
+// 2e-15 |ln(2 eps)|/(pi a g)), hence u = 2e-15 there; the mapped scheme (g from its own rows), the windowed split and
+// the paper variant keep 1e-14.
 struct EstimateFloors {
     double values;    // a (and the least of gamma and e)
     double gamma, e;  // at least values
@@ -113,7 +120,8 @@ EstimateFloors estimate_floors(const ParabolicPunchSolution& s) {
     EstimateFloors f{values, relative_to(s.gamma), relative_to(s.e), 0.0};
     if (std::isnan(s.g)) return f;
     const double scale = M_PI * std::fabs(s.a * s.g);  // g = 0: no relative accuracy at all
-    f.g = std::max(values, scale > 0.0 ? 1e-14 * log_2eps / scale : std::numeric_limits<double>::infinity());
+    const double u = scheme == "separable" || scheme == "elastic" ? 2e-15 : 1e-14;
+    f.g = std::max(values, scale > 0.0 ? u * log_2eps / scale : std::numeric_limits<double>::infinity());
     return f;
 }
 double estimate_floor(const ParabolicPunchSolution& s) {

@@ -199,11 +199,13 @@ SharedTable quarter_angle_sines(int q) {
 }
 
 // (1/pi) int_0^pi phi(cos th) sin(th) Psi(cos th) dth by the midpoint rule on the q angles th_j = pi (j+1/2)/q.
-double density_moment(const Eigen::VectorXd& phi, const std::vector<double>& th, const std::vector<double>& psi,
+// Psi and the sum in extended precision: on thin layers each Psi_j sums q = 16/eps terms of size ~|ln eps| into g0's
+// cancellation (parabolic_punch.cpp, estimate_floors), where double sums moved g by up to 4e-15 |ln 2eps|/(pi a g).
+double density_moment(const Eigen::VectorXd& phi, const std::vector<double>& th, const std::vector<long double>& psi,
                       const std::vector<double>& sines) {
     const int q = static_cast<int>(th.size());
     const long period = 4L * q;
-    double sum = 0.0;
+    long double sum = 0.0;
     for (int j = 0; j < q; ++j) {
         double f = 0.0;
         const long step = 2L * j + 1;  // sin((k+1) th_j) = sines[(k+1)(2j+1) mod 4q]
@@ -213,14 +215,14 @@ double density_moment(const Eigen::VectorXd& phi, const std::vector<double>& th,
             m += step;
             if (m >= period) m -= period;
         }
-        sum += (M_PI / q) * std::sqrt(2.0 / M_PI) * f * sines[step] * psi[j];
+        sum += static_cast<long double>((M_PI / q) * std::sqrt(2.0 / M_PI) * f * sines[step]) * psi[j];
     }
-    return sum / M_PI;
+    return static_cast<double>(sum / M_PI);
 }
 
 // Psi(tau_j) gets plus = (pi/q) F(x_j - x_i) and Psi(tau_i) minus = (pi/q) F(x_i - x_j) (i >= j, x_j >= x_i), and the
 // mirror pair (q-1-i, q-1-j) the same (x_{q-1-k} = -x_k: the same difference to rounding, one lookup for both).
-void add_mirrored(std::vector<double>& psi, int j, int i, double plus, double minus) {
+void add_mirrored(std::vector<long double>& psi, int j, int i, double plus, double minus) {
     const int q = static_cast<int>(psi.size());
     psi[j] += plus;
     if (i != j) psi[i] += minus;
@@ -251,7 +253,8 @@ double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::Vec
         // h2 = chi(s) expm1(s) and F_w = F - kl h2 ln|w| (C^8): windowed_log.hpp.
         const int q = std::max(2 * n + 32, thin_layer_size(p));
         const std::vector<double> th = chebyshev_angles(q), x = chebyshev_nodes(q);
-        std::vector<double> psi(q, 0.0), abs_w(q);
+        std::vector<long double> psi(q, 0.0);
+        std::vector<double> abs_w(q);
         std::vector<KernelTable::Pair> f(q);
         for (int j = 0; 2 * j < q; ++j) {  // a row's band i in [j, q-1-j] at once; its mirror as in the spectral case
             const int count = q - 2 * j;
@@ -282,7 +285,7 @@ double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::Vec
     const std::vector<double>& sines = *shared_sines;
     const double log_eps = std::log(p.eps), h = M_PI / q;
     const bool sampled = force && force->q() == q;
-    std::vector<double> psi(q, 0.0);
+    std::vector<long double> psi(q, 0.0);
     // x_{q-1-k} = -x_k, so the pair (j, i) and its mirror (q-1-i, q-1-j) have the same difference (to
     // rounding): one lookup serves both.
     for (int j = 0; j < q; ++j)
