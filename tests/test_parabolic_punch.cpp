@@ -522,6 +522,20 @@ TEST(ParabolicPunch, IndentationMomentSumsKeepGsRoundingBelowTheCancellation) {
     EXPECT_LT(spread, 3e-14);
 }
 
+// On an elastic layer gamma and e vanish by symmetry (an exact reference): what the solver returns is rounding, which
+// the issue measures relative to 1e-3 a. On a thin incompressible layer it reached 8.3e-12 at eps = 0.05, n = 384,
+// above the values' floor 8.1e-12 (round 21); the estimate covers it since round 22 (1.5 a/max(|v|, 3e-2 a) times
+// the kernel's cancellation rounding) and stays within 100x of it.
+TEST(ParabolicPunch, ElasticThinLayerEstimateCoversGammaAndEsRounding) {
+    for (const double eps : {0.05, 0.08})
+        for (const int n : {256, 320, 384, 448, 512}) {
+            const ParabolicPunchSolution s = solve_parabolic_punch(KernelTable({1.0, eps, 1.0, 0.0}), {.n = n});
+            const double err = std::max(std::fabs(s.gamma), std::fabs(s.e)) / (1e-3 * s.a);
+            EXPECT_GE(s.error_estimate, err) << "eps " << eps << " n " << n;
+            EXPECT_LE(s.error_estimate, 100 * std::max(err, 1e-14)) << "eps " << eps << " n " << n;
+        }
+}
+
 TEST(ParabolicPunch, ToleranceReusesThePreviousNAsItsEstimatesCoarseSolve) {
     // solve_parabolic_punch_to_tolerance hands each n's solution to the next doubling as the n/2 solve of its
     // estimate (the screen, estimate_levels.hpp). Independent check: every n of the doubling solved afresh by

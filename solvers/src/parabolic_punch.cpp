@@ -103,6 +103,14 @@ constexpr double thin_layer_rounding_safety = 12.0;
 // at kappa 1, eps 0.0101), and a/|v| at most 100 (gamma/a = 0.005 at mu = 0.01: 0.08 of the scale; not measured below
 // kl = 100, where gamma/a falls further and the cap binds).
 constexpr double thin_layer_gamma_e_safety = 4.0;
+// With every mu_i >= 1 (and the elastic layer) the same absolute rounding (round 22, 132 cases: kappa 1 ... 3, eps 0.01
+// ... 0.2, mu 1 ... 1e4, kl 0 ... 200, the orthogonal-polynomial method, the largest change of gamma and e under eps or
+// kl moved by 1 ... 3 ulps and over n = 256 ... 512): where gamma or e is small against a (the elastic layer's gamma
+// and e vanish by symmetry: the reference is exact) it reached 17 (gamma, kappa 1, eps 0.05 ... 0.2) ... 25 (kappa
+// 1.2, eps 0.2) times the scale, above the values' 12 (kappa 1, eps 0.05, n = 384: gamma 8.3e-12 against the
+// estimate 8.1e-12; eps 0.08: a change of 3.1e-12 against 2.1e-12); where it is not, at most 0.39 a/|v| times it.
+// Hence 1.5 a/max(|v|, 3e-2 a) times the scale: the worst change at 0.51 of it.
+constexpr double gamma_e_safety = 1.5, gamma_e_least_fraction = 3e-2;
 EstimateFloors estimate_floors(const ParabolicPunchSolution& s) {
     const std::string_view scheme = s.scheme;
     const bool mapped = scheme == "sine-mapped", windowed = scheme.find("windowed") != std::string_view::npos;
@@ -115,8 +123,9 @@ EstimateFloors estimate_floors(const ParabolicPunchSolution& s) {
     const double kl_floor = std::max(mapped ? 5e-17 * (1.0 + s.parameters.total_kl()) : 0.0, slow);
     const double rounding = detail::kernel_cancellation_rounding(s.parameters, 1.0, s.P_hat), thin = thin_layer_rounding_safety * rounding;
     const double values = std::max({parabolic_rounding_floor, kl_floor, s.error_floor, thin}), log_2eps = std::fabs(std::log(2.0 * s.parameters.eps));
-    const double thin_absolute = mu < 1.0 ? thin_layer_gamma_e_safety * rounding * std::fabs(s.a) : 0.0;
-    auto relative_to = [&](double v) { return std::max(values, thin_absolute / std::max(std::fabs(v), 1e-2 * std::fabs(s.a))); };
+    const double thin_absolute = (mu < 1.0 ? thin_layer_gamma_e_safety : gamma_e_safety) * rounding * std::fabs(s.a);
+    const double least = (mu < 1.0 ? 1e-2 : gamma_e_least_fraction) * std::fabs(s.a);
+    auto relative_to = [&](double v) { return std::max(values, thin_absolute / std::max(std::fabs(v), least)); };
     EstimateFloors f{values, relative_to(s.gamma), relative_to(s.e), 0.0};
     if (std::isnan(s.g)) return f;
     const double scale = M_PI * std::fabs(s.a * s.g);  // g = 0: no relative accuracy at all
