@@ -15,6 +15,7 @@
 #include "solvers/src/parabolic_schemes.hpp"
 #include "solvers/src/scheme_policy.hpp"
 #include "spectral/assembly/collocation_matrix.hpp"
+#include "spectral/assembly/parabolic_system.hpp"
 
 namespace punchkit {
 
@@ -56,8 +57,8 @@ ParabolicPunchSolution solve_once(const KernelTable& kernel, int n, Variant vari
 // 1.1e-16; kappa 1.8, eps 0.01, mu 100, kl 10: 1.4e-13 -> 6.8e-14; kappa 1, eps 0.01, mu 100, kl 10: 1.2e-9 ->
 // 1.1e-10), at most 2.1e-16 |ln(2 eps)|/(pi a g) beside the values' floor. On 141 cases (kappa 1 ... 3, eps 0.01 ...
 // 0.05, mu 1 ... 1e5, kl 0 ... 300, orthogonal-polynomial method) that change is at most 0.2 of max(values' floor,
-// 2e-15 |ln(2 eps)|/(pi a g)), hence u = 2e-15 there; the mapped scheme (g from its own rows), the windowed split and
-// the paper variant keep 1e-14.
+// 2e-15 |ln(2 eps)|/(pi a g)), hence u = 2e-15 there (force_kernel_moment_is_extended: thin layers); the mapped
+// scheme (g from its own rows), the windowed split, the paper variant and thicker layers keep 1e-14.
 struct EstimateFloors {
     double values;    // a (and the least of gamma and e)
     double gamma, e;  // at least values
@@ -129,7 +130,8 @@ EstimateFloors estimate_floors(const ParabolicPunchSolution& s) {
     EstimateFloors f{values, relative_to(s.gamma), relative_to(s.e), 0.0};
     if (std::isnan(s.g)) return f;
     const double scale = M_PI * std::fabs(s.a * s.g);  // g = 0: no relative accuracy at all
-    const double u = scheme == "separable" || scheme == "elastic" ? 2e-15 : 1e-14;
+    const bool extended = (scheme == "separable" || scheme == "elastic") && force_kernel_moment_is_extended(s.parameters);
+    const double u = extended ? 2e-15 : 1e-14;
     f.g = std::max(values, scale > 0.0 ? u * log_2eps / scale : std::numeric_limits<double>::infinity());
     return f;
 }

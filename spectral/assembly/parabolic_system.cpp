@@ -201,11 +201,12 @@ SharedTable quarter_angle_sines(int q) {
 // (1/pi) int_0^pi phi(cos th) sin(th) Psi(cos th) dth by the midpoint rule on the q angles th_j = pi (j+1/2)/q.
 // Psi and the sum in extended precision: on thin layers each Psi_j sums q = 16/eps terms of size ~|ln eps| into g0's
 // cancellation (parabolic_punch.cpp, estimate_floors), where double sums moved g by up to 4e-15 |ln 2eps|/(pi a g).
-double density_moment(const Eigen::VectorXd& phi, const std::vector<double>& th, const std::vector<long double>& psi,
+template <class Sum>
+double density_moment(const Eigen::VectorXd& phi, const std::vector<double>& th, const std::vector<Sum>& psi,
                       const std::vector<double>& sines) {
     const int q = static_cast<int>(th.size());
     const long period = 4L * q;
-    long double sum = 0.0;
+    Sum sum = 0.0;
     for (int j = 0; j < q; ++j) {
         double f = 0.0;
         const long step = 2L * j + 1;  // sin((k+1) th_j) = sines[(k+1)(2j+1) mod 4q]
@@ -215,14 +216,15 @@ double density_moment(const Eigen::VectorXd& phi, const std::vector<double>& th,
             m += step;
             if (m >= period) m -= period;
         }
-        sum += static_cast<long double>((M_PI / q) * std::sqrt(2.0 / M_PI) * f * sines[step]) * psi[j];
+        sum += static_cast<Sum>((M_PI / q) * std::sqrt(2.0 / M_PI) * f * sines[step]) * psi[j];
     }
     return static_cast<double>(sum / M_PI);
 }
 
 // Psi(tau_j) gets plus = (pi/q) F(x_j - x_i) and Psi(tau_i) minus = (pi/q) F(x_i - x_j) (i >= j, x_j >= x_i), and the
 // mirror pair (q-1-i, q-1-j) the same (x_{q-1-k} = -x_k: the same difference to rounding, one lookup for both).
-void add_mirrored(std::vector<long double>& psi, int j, int i, double plus, double minus) {
+template <class Sum>
+void add_mirrored(std::vector<Sum>& psi, int j, int i, double plus, double minus) {
     const int q = static_cast<int>(psi.size());
     psi[j] += plus;
     if (i != j) psi[i] += minus;
@@ -231,51 +233,42 @@ void add_mirrored(std::vector<long double>& psi, int j, int i, double plus, doub
         if (i != j) psi[q - 1 - j] += minus;
     }
 }
-}  // namespace
-
-double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::VectorXd& phi, Variant variant,
-                                     const ForceKernelSamples* force) {
+// The moment on the windowed split (mu < 1): Psi = sum_i (pi/q) F_w(tau - x_i) - kl (pi/M) sum_q Lg^M(tau, x_q)
+// h2(tau - x_q), with h2 = chi(s) expm1(s) and F_w = F - kl h2 ln|w| (C^8): windowed_log.hpp.
+template <class Sum>
+double windowed_moment(const KernelTable& kernel, const Eigen::VectorXd& phi) {
     const int n = static_cast<int>(phi.size());
     const LayerParameters& p = kernel.parameters();
-    // Linear in the kernel: a spectrum whose terms all split separably takes one pass (the summed regular part,
-    // each term's log part below), otherwise one pass per term (spectrum_superposition.hpp).
-    bool separable = variant == Variant::spectral;
-    for (const ViscousTerm& t : p.terms()) separable = separable && t.mu >= separable_mu_min;
-    if (kernel.term_count() > 1 && !separable)
-        return superpose_spectrum(kernel, [&](const KernelTable& k) { return parabolic_force_kernel_moment(k, phi, variant); });
-    if (variant == Variant::paper) {
-        const Eigen::MatrixXd F =
-            kernel_coefficient_matrix([&kernel](double w) { return kernel.F_pair(w); }, 1, n, coefficient_grid_size(n, false));
-        return std::sqrt(M_PI) * F.row(0).dot(phi) / M_PI;  // int int phi sin F = sqrt(pi) sum F_0n phi_n
-    }
-    if (p.viscous() && p.mu < separable_mu_min) {
-        // Psi = sum_i (pi/q) F_w(tau - x_i) - kl (pi/M) sum_q Lg^M(tau, x_q) h2(tau - x_q), with
-        // h2 = chi(s) expm1(s) and F_w = F - kl h2 ln|w| (C^8): windowed_log.hpp.
-        const int q = std::max(2 * n + 32, thin_layer_size(p));
-        const std::vector<double> th = chebyshev_angles(q), x = chebyshev_nodes(q);
-        std::vector<long double> psi(q, 0.0);
-        std::vector<double> abs_w(q);
-        std::vector<KernelTable::Pair> f(q);
-        for (int j = 0; 2 * j < q; ++j) {  // a row's band i in [j, q-1-j] at once; its mirror as in the spectral case
-            const int count = q - 2 * j;
-            for (int t = 0; t < count; ++t) abs_w[t] = x[j] - x[j + t];  // tau_j - x_i >= 0
-            kernel.F_pairs(abs_w.data(), count, f.data());
-            for (int t = 0; t < count; ++t) {
-                const double d = abs_w[t], l = d > 0 ? p.kl * std::log(d) : 0.0;
-                const WindowedPair h2 = d > 0 ? windowed_expm1_pair(d / p.mu) : WindowedPair{0.0, 0.0};
-                add_mirrored(psi, j, j + t, (M_PI / q) * (f[t].plus - h2.plus * l), (M_PI / q) * (f[t].minus - h2.minus * l));
-            }
+    const int q = std::max(2 * n + 32, thin_layer_size(p));
+    const std::vector<double> th = chebyshev_angles(q), x = chebyshev_nodes(q);
+    std::vector<Sum> psi(q, 0.0);
+    std::vector<double> abs_w(q);
+    std::vector<KernelTable::Pair> f(q);
+    for (int j = 0; 2 * j < q; ++j) {  // a row's band i in [j, q-1-j] at once; its mirror as in the spectral case
+        const int count = q - 2 * j;
+        for (int t = 0; t < count; ++t) abs_w[t] = x[j] - x[j + t];  // tau_j - x_i >= 0
+        kernel.F_pairs(abs_w.data(), count, f.data());
+        for (int t = 0; t < count; ++t) {
+            const double d = abs_w[t], l = d > 0 ? p.kl * std::log(d) : 0.0;
+            const WindowedPair h2 = d > 0 ? windowed_expm1_pair(d / p.mu) : WindowedPair{0.0, 0.0};
+            add_mirrored(psi, j, j + t, (M_PI / q) * (f[t].plus - h2.plus * l), (M_PI / q) * (f[t].minus - h2.minus * l));
         }
-        WindowedLogRow fine(windowed_log_size(p, n));
-        auto h2_reflected = [mu = p.mu](double w) { return windowed_expm1(-w / mu); };
-        for (int j = 0; j < q; ++j) {
-            const std::vector<double>& c = fine.row(th[j], h2_reflected, log_window_support * p.mu);
-            double sum = 0.0;
-            for (double v : c) sum += v;
-            psi[j] -= p.kl * (M_PI / fine.size()) * sum;
-        }
-        return density_moment(phi, th, psi, *quarter_angle_sines(q));
     }
+    WindowedLogRow fine(windowed_log_size(p, n));
+    auto h2_reflected = [mu = p.mu](double w) { return windowed_expm1(-w / mu); };
+    for (int j = 0; j < q; ++j) {
+        const std::vector<double>& c = fine.row(th[j], h2_reflected, log_window_support * p.mu);
+        double sum = 0.0;
+        for (double v : c) sum += v;
+        psi[j] -= p.kl * (M_PI / fine.size()) * sum;
+    }
+    return density_moment(phi, th, psi, *quarter_angle_sines(q));
+}
+
+template <class Sum>
+double spectral_moment(const KernelTable& kernel, const Eigen::VectorXd& phi, const ForceKernelSamples* force) {
+    const int n = static_cast<int>(phi.size());
+    const LayerParameters& p = kernel.parameters();
     // Spectral: Psi = sum_i (pi/q) F_reg(tau - x_i) + kl [pi ln 2 - pi e^{tau/mu} L(tau)], where
     // L(tau) = I_0 ln 2 + 2 sum_k (-1)^k I_k T_k(tau)/k is the log potential of e^{-x/mu} (exact),
     // and F_reg = R - ln eps (KernelTable::regular_pair). Psi is analytic: Gauss rules converge fast.
@@ -285,7 +278,7 @@ double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::Vec
     const std::vector<double>& sines = *shared_sines;
     const double log_eps = std::log(p.eps), h = M_PI / q;
     const bool sampled = force && force->q() == q;
-    std::vector<long double> psi(q, 0.0);
+    std::vector<Sum> psi(q, 0.0);
     // x_{q-1-k} = -x_k, so the pair (j, i) and its mirror (q-1-i, q-1-j) have the same difference (to
     // rounding): one lookup serves both.
     for (int j = 0; j < q; ++j)
@@ -312,6 +305,33 @@ double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::Vec
         }
     }
     return density_moment(phi, th, psi, sines);
+}
+
+}  // namespace
+
+bool force_kernel_moment_is_extended(const LayerParameters& p) { return p.eps < fine_grid_eps_max; }
+
+double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::VectorXd& phi, Variant variant,
+                                     const ForceKernelSamples* force) {
+    const int n = static_cast<int>(phi.size());
+    const LayerParameters& p = kernel.parameters();
+    // Linear in the kernel: a spectrum whose terms all split separably takes one pass (the summed regular part,
+    // each term's log part below), otherwise one pass per term (spectrum_superposition.hpp).
+    bool separable = variant == Variant::spectral;
+    for (const ViscousTerm& t : p.terms()) separable = separable && t.mu >= separable_mu_min;
+    if (kernel.term_count() > 1 && !separable)
+        return superpose_spectrum(kernel, [&](const KernelTable& k) { return parabolic_force_kernel_moment(k, phi, variant); });
+    if (variant == Variant::paper) {
+        const Eigen::MatrixXd F =
+            kernel_coefficient_matrix([&kernel](double w) { return kernel.F_pair(w); }, 1, n, coefficient_grid_size(n, false));
+        return std::sqrt(M_PI) * F.row(0).dot(phi) / M_PI;  // int int phi sin F = sqrt(pi) sum F_0n phi_n
+    }
+    // Extended-precision sums on thin layers (density_moment); above, double sums cost less (the parabolic sweep of
+    // eps 0.25 ... 8 computed g at 1.21x the cost without it in long double, 1.14x in double).
+    const bool extended = force_kernel_moment_is_extended(p);
+    if (p.viscous() && p.mu < separable_mu_min)
+        return extended ? windowed_moment<long double>(kernel, phi) : windowed_moment<double>(kernel, phi);
+    return extended ? spectral_moment<long double>(kernel, phi, force) : spectral_moment<double>(kernel, phi, force);
 }
 
 

@@ -36,6 +36,10 @@ std::shared_ptr<const Eigen::SparseMatrix<double>> separable_log_part(const Laye
 /// of the same n, its samples replace the kernel lookups (the same values).
 double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::VectorXd& phi, Variant variant,
                                      const ForceKernelSamples* force = nullptr);
+/// Whether that moment sums in extended precision: on thin layers (the fine grid's eps < fine_grid_eps_max), where
+/// g0 = (P ln(2 eps) + pi/4 + moment)/pi cancels terms of size P |ln 2eps| and double sums of the q = 16/eps kernel
+/// terms per angle made most of g's rounding (docs/method.md section 6, round 22).
+bool force_kernel_moment_is_extended(const LayerParameters& p);
 
 /// KernelTable::regular_pair at x_j - x_i >= 0 (x = chebyshev_nodes(q)) for j <= i <= q-1-j: what the spectral
 /// kernel moment reads, taken by the spectral assembly (separable split) from the lookups it makes at the same
