@@ -437,6 +437,8 @@ TEST(FlatPunch, ThinLayerWithAnEdgeLayerTakesTheNodesThatResolveIt) {
     // nodes' at N = 256, so the doubling goes on and reaches it
     const FlatPunchSolution t = solve_flat_punch_to_tolerance(k, 1e-12, {.n = 128});
     std::printf("  --tol 1e-12: n = %d (%s), error %.1e, estimate %.1e\n", t.n, t.scheme, issue13_error(t, r), std::max(t.error_P, t.error_e));
+    EXPECT_EQ(t.n, 256);
+    EXPECT_STREQ(t.scheme, "separable");
     EXPECT_LE(std::max(t.error_P, t.error_e), 1e-12);
     EXPECT_LT(issue13_error(t, r), 1e-12);
 }

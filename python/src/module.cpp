@@ -2,7 +2,7 @@
 //
 // Everything the Python package needs from C++ is in this one file. It uses only the library's public entry
 // points (LayerParameters, KernelTable, the flat / unilateral / parabolic solvers, solve_physical_case, the
-// errors, parse_variant / parse_nodes, singular_scheme / parabolic_uses_sine_map, version.hpp), so that the
+// errors, parse_variant / parse_nodes, version.hpp), so that the
 // public-API restructuring (issue 16) only touches the includes and scheme_of() below.
 //
 // Threading: every long computation (kernel construction, vectorized kernel and pressure evaluation, solves,

@@ -8,7 +8,8 @@
 // rounding floor gives way to Chebyshev nodes three doublings later (kl/mu = 1e4: 5e-13 from n = 128 to 512, 2e-14 at 2048). Returns the solution with the
 // smallest error(). A NumericalFailure below the last n only moves on to 2n. floor: the least error() the solver
 // reports (its rounding floor), a number or a function of the solution (its scheme's floor); a tolerance below it is
-// out of reach, so the doubling stops where error() reaches it (the solvers give none where 2n changes the scheme).
+// out of reach, so the doubling stops where error() reaches it (the solvers give the lesser of n's floor and that of
+// the scheme 2n takes, which may be lower).
 #include <algorithm>
 #include <limits>
 #include <optional>

@@ -57,8 +57,9 @@ ParabolicPunchSolution solve_once(const KernelTable& kernel, int n, Variant vari
 // 1.1e-16; kappa 1.8, eps 0.01, mu 100, kl 10: 1.4e-13 -> 6.8e-14; kappa 1, eps 0.01, mu 100, kl 10: 1.2e-9 ->
 // 1.1e-10), at most 2.1e-16 |ln(2 eps)|/(pi a g) beside the values' floor. On 141 cases (kappa 1 ... 3, eps 0.01 ...
 // 0.05, mu 1 ... 1e5, kl 0 ... 300, orthogonal-polynomial method) that change is at most 0.2 of max(values' floor,
-// 2e-15 |ln(2 eps)|/(pi a g)), hence u = 2e-15 there (force_kernel_moment_is_extended: thin layers); the mapped
-// scheme (g from its own rows), the windowed split, the paper variant and thicker layers keep 1e-14.
+// 2e-15 |ln(2 eps)|/(pi a g)), on 96 more at eps 0.08 ... 0.18 (kappa 1 ... 3) at most 0.52. Hence u = 2e-15 where
+// the moment is extended (force_kernel_moment_is_extended: thin layers, mu >= 1); the mapped scheme (g from its own
+// rows), the windowed split, the paper variant and thicker layers keep 1e-14.
 struct EstimateFloors {
     double values;    // a (and the least of gamma and e)
     double gamma, e;  // at least values
@@ -100,9 +101,9 @@ constexpr double thin_layer_rounding_safety = 12.0;
 // of it (43 of 44 above) and e below by up to 1.4 (22 cases, kappa 1 ... 1.8, eps 0.02 ... 1, mu 0.03 ... 0.3, kl 10
 // ... 1e3). With the values' floor alone gamma's deviation was above the estimate in 12 of the 63 (up to 4.1x: kappa 1,
 // eps 0.02, mu 0.05, kl 1e3), and so was the schemes' disagreement in all 9 of the 22 at mu = 0.05 (gamma/a = 0.024).
-// Slow motion only (mu < 1, where it was measured; the elastic layer's gamma vanishes with its rounding, 5e-16 absolute
-// at kappa 1, eps 0.0101), and a/|v| at most 100 (gamma/a = 0.005 at mu = 0.01: 0.08 of the scale; not measured below
-// kl = 100, where gamma/a falls further and the cap binds).
+// This safety for slow motion (mu < 1, where it was measured), with a/|v| at most 100 (gamma/a = 0.005 at mu = 0.01:
+// 0.08 of the scale; not measured below kl = 100, where gamma/a falls further and the cap binds); mu >= 1 and the
+// elastic layer below.
 constexpr double thin_layer_gamma_e_safety = 4.0;
 // With every mu_i >= 1 (and the elastic layer) the same absolute rounding (round 22, 132 cases: kappa 1 ... 3, eps 0.01
 // ... 0.2, mu 1 ... 1e4, kl 0 ... 200, the orthogonal-polynomial method, the largest change of gamma and e under eps or
@@ -205,12 +206,17 @@ ParabolicPunchSolution solve_parabolic_punch_to_tolerance(const KernelTable& ker
         },
         [](const ParabolicPunchSolution& s) { return s.error_estimate; },
         [&](const ParabolicPunchSolution& s) {  // or the floor of the scheme 2n takes, if lower: it may reach the tolerance
-            if (o.nodes != Nodes::automatic) return estimate_floor(s);
-            ParabolicPunchSolution next = s;  // its solver's own floor unknown
-            next.scheme = parabolic_uses_sine_map(o.variant, kernel.parameters(), o.nodes, 2 * s.n)
-                              ? "sine-mapped"
-                              : singular_scheme(o.variant, kernel.parameters(), 1.0, Nodes::chebyshev);
-            next.error_floor = 0.0;
+            const LayerParameters& p = kernel.parameters();
+            const char* next_scheme = parabolic_uses_sine_map(o.variant, p, o.nodes, 2 * s.n)
+                                          ? "sine-mapped"
+                                          : singular_scheme(o.variant, p, 1.0, Nodes::chebyshev);
+            if (o.nodes != Nodes::automatic || std::string_view(next_scheme) == s.scheme) return estimate_floor(s);
+            ParabolicPunchSolution next = s;
+            next.scheme = next_scheme;  // the windowed split's own floor: unbounded where its grid misses the wake
+            next.error_floor = std::string_view(next_scheme).find("windowed") != std::string_view::npos &&
+                                       !windowed_system_resolves_wake(p, 2 * s.n)
+                                   ? std::numeric_limits<double>::infinity()
+                                   : 0.0;
             return std::min(estimate_floor(s), estimate_floor(next));
         });
 }

@@ -52,7 +52,8 @@ bool thin_layer_on_chebyshev_nodes(const LayerParameters& p, double half_length 
 /// n: the number of nodes (0: unknown), which decides for mu < 1 and for thin layers.
 bool uses_sine_map(Variant v, const LayerParameters& p, double half_length = 1.0, Nodes nodes = Nodes::automatic,
                    int n = 0);
-/// "paper", "separable", "sine-mapped", "windowed" or "elastic" (kl = 0: nothing to split).
+/// "paper", "separable", "sine-mapped", "windowed" or "elastic" (kl = 0: nothing to split). Without n: the rules that
+/// depend on n (mu < 1, thin layers) take their n-free form; a solution's `scheme` names what ran.
 const char* singular_scheme(Variant v, const LayerParameters& p, double half_length = 1.0,
                             Nodes nodes = Nodes::automatic);
 /// The stretching the sine-mapped scheme uses on a zone of half-length l (EdgeMap::beta).

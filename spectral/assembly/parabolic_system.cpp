@@ -6,6 +6,7 @@
 #include <Eigen/SparseCore>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -235,14 +236,12 @@ void add_mirrored(std::vector<Sum>& psi, int j, int i, double plus, double minus
 }
 // The moment on the windowed split (mu < 1): Psi = sum_i (pi/q) F_w(tau - x_i) - kl (pi/M) sum_q Lg^M(tau, x_q)
 // h2(tau - x_q), with h2 = chi(s) expm1(s) and F_w = F - kl h2 ln|w| (C^8): windowed_log.hpp.
-template <class Sum>
 double windowed_moment(const KernelTable& kernel, const Eigen::VectorXd& phi) {
     const int n = static_cast<int>(phi.size());
     const LayerParameters& p = kernel.parameters();
     const int q = std::max(2 * n + 32, thin_layer_size(p));
     const std::vector<double> th = chebyshev_angles(q), x = chebyshev_nodes(q);
-    std::vector<Sum> psi(q, 0.0);
-    std::vector<double> abs_w(q);
+    std::vector<double> psi(q, 0.0), abs_w(q);
     std::vector<KernelTable::Pair> f(q);
     for (int j = 0; 2 * j < q; ++j) {  // a row's band i in [j, q-1-j] at once; its mirror as in the spectral case
         const int count = q - 2 * j;
@@ -309,7 +308,10 @@ double spectral_moment(const KernelTable& kernel, const Eigen::VectorXd& phi, co
 
 }  // namespace
 
-bool force_kernel_moment_is_extended(const LayerParameters& p) { return p.eps < fine_grid_eps_max; }
+bool force_kernel_moment_is_extended(const LayerParameters& p) {
+    return std::numeric_limits<long double>::digits > std::numeric_limits<double>::digits && p.eps < fine_grid_eps_max &&
+           !(p.viscous() && p.mu < separable_mu_min);
+}
 
 double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::VectorXd& phi, Variant variant,
                                      const ForceKernelSamples* force) {
@@ -329,8 +331,7 @@ double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::Vec
     // Extended-precision sums on thin layers (density_moment); above, double sums cost less (the parabolic sweep of
     // eps 0.25 ... 8 computed g at 1.21x the cost without it in long double, 1.14x in double).
     const bool extended = force_kernel_moment_is_extended(p);
-    if (p.viscous() && p.mu < separable_mu_min)
-        return extended ? windowed_moment<long double>(kernel, phi) : windowed_moment<double>(kernel, phi);
+    if (p.viscous() && p.mu < separable_mu_min) return windowed_moment(kernel, phi);  // its own cancellation dominates
     return extended ? spectral_moment<long double>(kernel, phi, force) : spectral_moment<double>(kernel, phi, force);
 }
 

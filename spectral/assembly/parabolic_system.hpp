@@ -36,7 +36,8 @@ std::shared_ptr<const Eigen::SparseMatrix<double>> separable_log_part(const Laye
 /// of the same n, its samples replace the kernel lookups (the same values).
 double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::VectorXd& phi, Variant variant,
                                      const ForceKernelSamples* force = nullptr);
-/// Whether that moment sums in extended precision: on thin layers (the fine grid's eps < fine_grid_eps_max), where
+/// Whether that moment sums in extended precision (where long double has more digits than double): on thin layers
+/// with every mu_i >= 1 (the fine grid's eps < fine_grid_eps_max; the windowed split's own cancellation dominates), where
 /// g0 = (P ln(2 eps) + pi/4 + moment)/pi cancels terms of size P |ln 2eps| and double sums of the q = 16/eps kernel
 /// terms per angle made most of g's rounding (docs/method.md section 6, round 22).
 bool force_kernel_moment_is_extended(const LayerParameters& p);

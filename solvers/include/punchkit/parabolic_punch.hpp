@@ -29,7 +29,8 @@ struct ParabolicPunchOptions {
     bool indentation = true;     ///< compute g0 (eq 4.7; needs the F_0n row)
     /// chebyshev: the orthogonal-polynomial method in x. sine_mapped: collocation of the x-derivative of the
     /// equation in c (x = sin(pi h(c)/2)), which resolves the edge layer of width ~mu/kl.
-    /// automatic: sine_mapped from kl/mu >= 300 (mu >= 1, n <= 512), else chebyshev (docs/method.md §4).
+    /// automatic: sine_mapped from kl/mu >= 300 (mu >= 1, n <= 512; on thin layers, eps < 0.05, only below
+    /// n = 6 sqrt(kl/mu) up to kl/mu = 3000), for mu < 1 up to n = 512, else chebyshev (docs/method.md §4, §6).
     Nodes nodes = Nodes::automatic;
     /// solve_*_to_tolerance: called after each n with that n and its error estimate (NaN: no solution at that n)
     std::function<void(int n, double estimate)> progress{};

@@ -23,7 +23,8 @@ const char* to_string(Variant v);
 Variant parse_variant(const std::string& s);  ///< "paper" | "spectral", else InvalidParameter naming "variant"
 
 /// Collocation nodes of the spectral variant: automatic (sine-mapped from kl l/mu >= sine_map_min_kl_over_mu
-/// when mu >= 1), or forced (for comparisons; sine_mapped needs mu >= 1 or kl = 0).
+/// when mu >= 1, on thin layers only below n = 6 sqrt(kl l/mu); for mu < 1 by n: solvers/src/scheme_policy.hpp),
+/// or forced (for comparisons; sine_mapped needs mu >= 1 or kl = 0).
 enum class Nodes { automatic, chebyshev, sine_mapped };
 const char* to_string(Nodes m);
 Nodes parse_nodes(const std::string& s);  ///< "auto" | "chebyshev" | "sine-mapped", else InvalidParameter
