@@ -206,11 +206,12 @@ ParabolicPunchSolution solve_parabolic_punch_to_tolerance(const KernelTable& ker
         },
         [](const ParabolicPunchSolution& s) { return s.error_estimate; },
         [&](const ParabolicPunchSolution& s) {  // or the floor of the scheme 2n takes, if lower: it may reach the tolerance
+            if (o.nodes != Nodes::automatic) return estimate_floor(s);  // forced nodes: 2n may not take them (throws)
             const LayerParameters& p = kernel.parameters();
             const char* next_scheme = parabolic_uses_sine_map(o.variant, p, o.nodes, 2 * s.n)
                                           ? "sine-mapped"
                                           : singular_scheme(o.variant, p, 1.0, Nodes::chebyshev);
-            if (o.nodes != Nodes::automatic || std::string_view(next_scheme) == s.scheme) return estimate_floor(s);
+            if (std::string_view(next_scheme) == s.scheme) return estimate_floor(s);
             ParabolicPunchSolution next = s;
             next.scheme = next_scheme;  // the windowed split's own floor: unbounded where its grid misses the wake
             next.error_floor = std::string_view(next_scheme).find("windowed") != std::string_view::npos &&

@@ -330,9 +330,9 @@ double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::Vec
     }
     // Extended-precision sums on thin layers (density_moment); above, double sums cost less (the parabolic sweep of
     // eps 0.25 ... 8 computed g at 1.21x the cost without it in long double, 1.14x in double).
-    const bool extended = force_kernel_moment_is_extended(p);
     if (p.viscous() && p.mu < separable_mu_min) return windowed_moment(kernel, phi);  // its own cancellation dominates
-    return extended ? spectral_moment<long double>(kernel, phi, force) : spectral_moment<double>(kernel, phi, force);
+    return force_kernel_moment_is_extended(p) ? spectral_moment<long double>(kernel, phi, force)
+                                              : spectral_moment<double>(kernel, phi, force);
 }
 
 
