@@ -29,6 +29,7 @@ option(PUNCHKIT_BUILD_PYTHON "Build the Python module punchkit (needs pybind11, 
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+pkg_check_modules(FFTW3L REQUIRED IMPORTED_TARGET fftw3l)  # the long double kernel table (extended_elastic_table.hpp)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GSL REQUIRED)
 find_package(Threads REQUIRED)
@@ -54,6 +55,7 @@ add_library(punchkit
   spectral/kernel/layer_symbol.cpp
   spectral/kernel/closed_forms.cpp
   spectral/kernel/elastic_table.cpp
+  spectral/kernel/extended_elastic_table.cpp
   spectral/kernel/viscous_table.cpp
   spectral/kernel/kernel_table.cpp
   spectral/kernel/kernel_spectrum.cpp
@@ -69,6 +71,7 @@ add_library(punchkit
   spectral/bases/series.cpp
   spectral/bases/windowed_log.cpp
   spectral/assembly/collocation_matrix.cpp
+  spectral/assembly/extended_flat_matrix.cpp
   spectral/assembly/coefficient_matrices.cpp
   spectral/assembly/parabolic_system.cpp
   spectral/assembly/windowed_samples.cpp
@@ -101,9 +104,9 @@ target_include_directories(punchkit PUBLIC
 target_include_directories(punchkit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_library(punchkit_internal INTERFACE)
 target_include_directories(punchkit_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(punchkit_internal INTERFACE punchkit Eigen3::Eigen PkgConfig::FFTW3)
+target_link_libraries(punchkit_internal INTERFACE punchkit Eigen3::Eigen PkgConfig::FFTW3 PkgConfig::FFTW3L)
 # Public headers use the standard library only: Eigen, FFTW and GSL are private (link-only for the static library).
-target_link_libraries(punchkit PUBLIC OpenMP::OpenMP_CXX PRIVATE Eigen3::Eigen PkgConfig::FFTW3 GSL::gsl Threads::Threads)
+target_link_libraries(punchkit PUBLIC OpenMP::OpenMP_CXX PRIVATE Eigen3::Eigen PkgConfig::FFTW3 PkgConfig::FFTW3L GSL::gsl Threads::Threads)
 target_compile_options(punchkit PRIVATE ${PUNCHKIT_WARNINGS})
 include(cmake/dense_lu.cmake)  # LAPACK (OpenBLAS) for the solvers' dense LU when found
 # Opt-in: code for the building machine's CPU (AVX2/AVX-512 in Eigen). PUBLIC: the tests, benchmarks and the

@@ -8,6 +8,7 @@
 #include "spectral/assembly/collocation_matrix.hpp"
 #include "spectral/bases/chebyshev.hpp"
 #include "spectral/bases/windowed_log.hpp"
+#include "spectral/kernel/extended_elastic_table.hpp"
 #include "solvers/src/scheme_policy.hpp"
 #include "punchkit/errors.hpp"
 #include "punchkit/flat_punch.hpp"
@@ -510,23 +511,57 @@ TEST(FlatPunch, WindowedCoefficientPairsMatchTheirClosedForms) {
 // so the changes over n do not see it, but last-bit changes of eps do (P moved by 5e-11 per ulp of eps, with
 // resets where ln eps rounds to its next double). The estimate must cover that spread (it was 5.5e-12 for a spread of
 // 2.3e-10) and stay within 100x of it (issue 13, target 4). Reference: the solutions at eps +- 1 ... 3 ulps (the true
-// change, 3 du ~ 2e-15, is far below).
-TEST(FlatPunch, ThinIncompressibleLayerEstimateCoversItsKernelsRounding) {
-    const double eps = 0.0101;
-    const FlatPunchSolution s = solve_flat_punch(KernelTable({1.0, eps, 1.0, 0.0}), {.n = 256});
-    double spread = 0.0, up = eps, down = eps;
+// change, 3 du ~ 2e-15, is far below). Since round 23 the elastic layer's matrix is long double
+// (ThinElasticLayerInLongDoubleKeepsTwelveDigits); a viscous term (mu = 10, kl = 100) keeps the double assembly.
+static double spread_over_last_bits_of_eps(const LayerParameters& p, const FlatPunchSolution& s) {
+    double spread = 0.0, up = p.eps, down = p.eps;
     for (int i = 0; i < 3; ++i) {
         up = std::nextafter(up, 1.0), down = std::nextafter(down, 0.0);
         for (double e : {up, down}) {
-            const FlatPunchSolution o = solve_flat_punch(KernelTable({1.0, e, 1.0, 0.0}), {.n = 256, .error_estimate = false});
+            LayerParameters q = p;
+            q.eps = e;
+            const FlatPunchSolution o = solve_flat_punch(KernelTable(q), {.n = s.n, .error_estimate = false});
             spread = std::max({spread, std::fabs(o.P_per_g / s.P_per_g - 1), std::fabs(o.e_over_a - s.e_over_a)});
         }
     }
-    std::printf("  kappa = 1, eps = %g +- 3 ulps, n = 256 (%s, P = %.3g): estimate %.1e, spread %.1e\n", eps, s.scheme,
-                s.P_per_g, std::max(s.error_P, s.error_e), spread);
+    return spread;
+}
+TEST(FlatPunch, ThinIncompressibleLayerEstimateCoversItsKernelsRounding) {
+    const LayerParameters p{1.0, 0.0101, 10.0, 100.0};
+    const FlatPunchSolution s = solve_flat_punch(KernelTable(p), {.n = 256});
+    const double spread = spread_over_last_bits_of_eps(p, s);
+    std::printf("  kappa = 1, eps = %g +- 3 ulps, mu = 10, kl = 100, n = 256 (%s, P = %.3g): estimate %.1e, spread %.1e\n",
+                p.eps, s.scheme, s.P_per_g, std::max(s.error_P, s.error_e), spread);
     EXPECT_GT(spread, 1e-11);  // the noise is there to be covered
     EXPECT_GE(std::min(s.error_P, s.error_e), spread);
     EXPECT_LE(std::max(s.error_P, s.error_e), 100.0 * spread);
+}
+
+// The elastic thin layer's matrix in long double (extended_flat_matrix.hpp): at kappa = 1, eps = 0.0101 the double
+// assembly's P moved by 2.3e-10 under last-bit changes of eps (above); the long double one by 3e-14, and it converges
+// in n to that level. References: the long double solutions at eps +- 1 ... 3 ulps and at n = 512 (its rounding and
+// convergence), and the sine-mapped nodes in double (an independent discretization, within their own estimate ~1e-9).
+// At kappa = 1.8 (where double keeps 1e-13) the double assembly on sine-mapped nodes agrees to its floor.
+TEST(FlatPunch, ThinElasticLayerInLongDoubleKeepsTwelveDigits) {
+    ASSERT_TRUE(long_double_is_extended()) << "long double is double here: no extended assembly, no 12 digits";
+    for (const double kappa : {1.0, 1.8}) {
+        const LayerParameters p{kappa, 0.0101, 1.0, 0.0};
+        const KernelTable k(p);
+        const FlatPunchSolution s = solve_flat_punch(k, {.n = 256});
+        const FlatPunchSolution fine = solve_flat_punch(k, {.n = 512, .error_estimate = false});
+        const FlatPunchSolution mapped = solve_flat_punch(k, {.n = 256, .nodes = Nodes::sine_mapped});
+        const double spread = spread_over_last_bits_of_eps(p, s), change = std::fabs(fine.P_per_g / s.P_per_g - 1);
+        const double independent = std::fabs(mapped.P_per_g / s.P_per_g - 1);
+        std::printf("  kappa = %g, eps = %g, n = 256 (%s): estimate %.1e, spread over eps +- 3 ulps %.1e, change to "
+                    "n = 512 %.1e; sine-mapped (double) differs by %.1e (its estimate %.1e)\n",
+                    kappa, p.eps, s.scheme, s.error_estimate, spread, change, independent, mapped.error_estimate);
+        EXPECT_LT(spread, 1e-13);  // double: 2.3e-10 at kappa = 1
+        EXPECT_LT(change, 1e-13);
+        EXPECT_LT(independent, std::max(mapped.error_estimate, 1e-13));
+        EXPECT_GE(s.error_estimate, std::max(spread, change));
+        EXPECT_LE(s.error_estimate, 1e-12);  // resolved to 12 digits (double's estimate at kappa = 1: 1.5e-9)
+        EXPECT_LE(std::fabs(s.e_over_a), 1e-15);  // symmetric
+    }
 }
 
 // Thin layer, mu >= 1, kl/mu > 3000: the automatic nodes are sine-mapped (the edge layer), whose separable split had

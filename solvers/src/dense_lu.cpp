@@ -74,4 +74,17 @@ double DenseLU::rcond() const {
     return r;
 }
 
+ExtendedSolve solve_extended(const Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>& a,
+                             const Eigen::Matrix<long double, Eigen::Dynamic, 1>& b) {
+    if (a.rows() != a.cols() || a.rows() != b.size()) throw std::invalid_argument("solve_extended: sizes do not match");
+    Eigen::PartialPivLU<Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>> lu;
+    if (a.rows() < DenseLU::serial_below_n) {
+        const OneOpenMPThread one;
+        lu.compute(a);
+    } else {
+        lu.compute(a);
+    }
+    return {lu.solve(b).cast<double>(), static_cast<double>(lu.rcond())};
+}
+
 }  // namespace punchkit::detail

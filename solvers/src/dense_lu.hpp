@@ -41,4 +41,14 @@ private:
     std::shared_ptr<const Impl> impl_;
 };
 
+/// A x = b solved in long double (Eigen::PartialPivLU, on the calling thread below DenseLU::serial_below_n): the
+/// solution rounded to double, and rcond (Eigen's estimate). For matrices whose entries cancel beyond double's digits
+/// (the thin elastic flat punch, spectral/assembly/extended_flat_matrix.hpp).
+struct ExtendedSolve {
+    Eigen::VectorXd x;
+    double rcond = 0;
+};
+ExtendedSolve solve_extended(const Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>& a,
+                             const Eigen::Matrix<long double, Eigen::Dynamic, 1>& b);
+
 }  // namespace punchkit::detail

@@ -30,11 +30,13 @@ namespace punchkit::detail {
 /// the changes over n do not see). P_el from the solution's P: P (1 + sum kl_i/(1 + 3 mu_i)) (slow motion relaxes the
 /// layer by 1 + kl; measured P_el/P: kappa = 1.8, eps = 0.01, kl = 1e3: 865, 35, 11 at mu = 0.1, 10, 31.6, where this
 /// gives 770, 33, 11.4; kappa = 1, eps = 0.0101, mu = 10, kl = 100: 4, here 4.2). Each punch scales it by its measured
-/// safety (flat_punch.cpp, parabolic_punch.cpp).
-inline double kernel_cancellation_rounding(const LayerParameters& p, double half_length, double P) {
+/// safety (flat_punch.cpp, parabolic_punch.cpp). unit: the assembly's rounding unit (long double's where the matrix is
+/// extended, extended_flat_matrix.hpp).
+inline double kernel_cancellation_rounding(const LayerParameters& p, double half_length, double P,
+                                           double unit = std::numeric_limits<double>::epsilon()) {
     double relaxation = 1.0;
     for (const ViscousTerm& t : p.terms()) relaxation += t.kl / (1.0 + 3.0 * t.mu);
-    return std::numeric_limits<double>::epsilon() * (1.0 + std::fabs(std::log(p.eps / half_length))) * std::fabs(P) * relaxation;
+    return unit * (1.0 + std::fabs(std::log(p.eps / half_length))) * std::fabs(P) * relaxation;
 }
 
 struct CoarseLevel {

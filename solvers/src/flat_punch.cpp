@@ -8,6 +8,7 @@
 
 #include "solvers/src/scheme_policy.hpp"
 #include "spectral/assembly/collocation_matrix.hpp"
+#include "spectral/assembly/extended_flat_matrix.hpp"
 #include "spectral/bases/chebyshev.hpp"
 #include "solvers/src/dense_lu.hpp"
 #include "solvers/src/doubling.hpp"
@@ -82,9 +83,15 @@ FlatPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant, 
         s.scheme = "sine-mapped";
         return s;
     }
-    const detail::DenseLU lu(flat_punch_matrix(kernel, n, variant, l));
-    d.phi = lu.solve(Eigen::VectorXd::Constant(n, static_cast<double>(n)));  // g = 1
-    d.rcond = lu.rcond();
+    if (flat_matrix_is_extended(kernel.parameters(), l, variant)) {  // thin elastic: the entries cancel (round 23)
+        const detail::ExtendedSolve x = detail::solve_extended(extended_flat_punch_matrix(kernel.parameters(), n, l),
+                                                               Eigen::Matrix<long double, Eigen::Dynamic, 1>::Constant(n, n));
+        d.phi = x.x, d.rcond = x.rcond;
+    } else {
+        const detail::DenseLU lu(flat_punch_matrix(kernel, n, variant, l));
+        d.phi = lu.solve(Eigen::VectorXd::Constant(n, static_cast<double>(n)));  // g = 1
+        d.rcond = lu.rcond();
+    }
     d.w.assign(n, M_PI / n);  // Gauss–Chebyshev, exact for the interpolant
     for (double x : chebyshev_nodes(n)) d.wx.push_back(x * M_PI / n);
     FlatPunchSolution s = from_nodal(kernel, n, variant, d, nodal_chebyshev);
@@ -97,6 +104,9 @@ FlatPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant, 
 // 2.3e-10, mu = 10, kl = 100 7.6e-10, mu = 0.05, kl = 100 1.8e-10, mu = kl = 1000 1.2e-10; eps = 0.0311 4e-12; kappa =
 // 1.2 and 1.8, eps = 0.0101: 2.7e-13, 1.1e-13 (estimates before: 5.5e-12, 2.3e-11, 5e-12, 2.3e-11, 3.8e-13, 1e-13,
 // 1e-13): at most 0.57 times the scale (the case mu = 10, kl = 100).
+// The thin elastic layer's matrix in long double (extended_flat_matrix.hpp) takes the same scale with long double's
+// unit, 1.1e-19 (round 23, the same measure: kappa 1, 1.2, 1.8, 3, eps 0.0101, 0.0311, 0.1, 0.19: at most 3e-14, at
+// kappa = 1, eps = 0.0101, 0.05 times it; elsewhere ~1e-15, below flat_rounding_floor).
 constexpr double thin_layer_rounding_safety = 1.2;
 
 // The floor of a solution's scheme: flat_estimate_floor, and on sine-mapped nodes with the windowed split the rounding
@@ -116,19 +126,21 @@ constexpr double separable_fine_grid_noise = 3e-16;
 // the regular part cancel there. Hence 5e-16 kl.
 constexpr double windowed_fine_grid_noise = 5e-16;
 // mapped: the solution's nodes are sine-mapped; P: its P_per_g.
-double scheme_floor(const KernelTable& kernel, bool mapped, int n, double P, double l) {
+double scheme_floor(const KernelTable& kernel, bool mapped, int n, double P, double l, Variant variant) {
     const LayerParameters& p = kernel.parameters();
     const bool interpolated = mapped && mapped_flat_interpolates_kernel(n, p, l);
     double fine_grid = 0.0;  // the fine grid's split (windowed, or separable with every mu_i >= 1)
     if (mapped && p.viscous() && mapped_flat_uses_window(p, l, n))
         fine_grid = has_windowed_term(p) ? windowed_fine_grid_noise * p.total_kl()
                                          : separable_fine_grid_noise * p.total_kl() * std::exp(2.0 * l / p.smallest_mu());
+    const double unit = !mapped && flat_matrix_is_extended(p, l, variant) ? std::numeric_limits<long double>::epsilon()
+                                                                          : std::numeric_limits<double>::epsilon();
     return std::max({flat_estimate_floor(p), interpolated ? interpolated_samples_floor : 0.0, fine_grid,
-                     thin_layer_rounding_safety * detail::kernel_cancellation_rounding(p, l, P)});
+                     thin_layer_rounding_safety * detail::kernel_cancellation_rounding(p, l, P, unit)});
 }
 bool is_mapped(const FlatPunchSolution& s) { return s.Phi_series.basis == Series::Basis::mapped_chebyshev; }
 double scheme_floor(const KernelTable& kernel, const FlatPunchSolution& s, double l) {
-    return scheme_floor(kernel, is_mapped(s), s.n, s.P_per_g, l);
+    return scheme_floor(kernel, is_mapped(s), s.n, s.P_per_g, l, s.variant);
 }
 
 // half: a solution at n/2 with the same options, if the caller has one (the doubling's previous n): the estimate's
@@ -188,7 +200,7 @@ FlatPunchSolution solve_flat_punch_to_tolerance(const KernelTable& kernel, doubl
         [&](const FlatPunchSolution& s) {  // or the floor of the scheme 2n takes, if lower: it may reach the tolerance
             const bool next_mapped = uses_sine_map(o.variant, kernel.parameters(), o.half_length, o.nodes, 2 * s.n);
             return std::min(scheme_floor(kernel, s, o.half_length),
-                            scheme_floor(kernel, next_mapped, 2 * s.n, s.P_per_g, o.half_length));
+                            scheme_floor(kernel, next_mapped, 2 * s.n, s.P_per_g, o.half_length, o.variant));
         });
 }
 

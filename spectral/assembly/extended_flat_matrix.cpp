@@ -1,0 +1,110 @@
+#include "spectral/assembly/extended_flat_matrix.hpp"
+
+#include <fftw3.h>
+#include <omp.h>
+
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "punchkit/errors.hpp"
+#include "spectral/assembly/collocation_matrix.hpp"
+#include "spectral/detail/fftw_plan.hpp"
+#include "spectral/detail/parallel_policy.hpp"
+#include "spectral/kernel/extended_elastic_table.hpp"
+
+namespace punchkit {
+namespace {
+
+constexpr long double pi = 3.141592653589793238462643383279502884L;
+
+// One long double r2r plan on fixed arrays (made and destroyed under the planner lock).
+class LongDoubleDct {
+public:
+    LongDoubleDct(int n, fftw_r2r_kind kind, long double* in, long double* out) {
+        FftwPlannerLock lock;
+        plan_ = fftwl_plan_r2r_1d(n, in, out, kind, FFTW_ESTIMATE);
+        if (!plan_) throw NumericalFailure("FFTW could not create a long double plan");
+    }
+    ~LongDoubleDct() {
+        FftwPlannerLock lock;
+        fftwl_destroy_plan(plan_);
+    }
+    LongDoubleDct(const LongDoubleDct&) = delete;
+    LongDoubleDct& operator=(const LongDoubleDct&) = delete;
+    void execute() const { fftwl_execute(plan_); }
+
+private:
+    fftwl_plan plan_;
+};
+
+std::vector<long double> angles(int n) {
+    std::vector<long double> t(n);
+    for (int i = 0; i < n; ++i) t[i] = pi * (i + 0.5L) / n;
+    return t;
+}
+
+// log_operator_matrix (chebyshev.hpp) in long double: Lg_kj = ln 2 + S(|j - k|) + S(j + k + 1), S(d) = sum_{m=1}^{n-1}
+// cos(pi m d/n)/m from one REDFT00.
+ExtendedMatrix log_rows(int n) {
+    std::vector<long double> x(n + 1, 0.0L), S(n + 1, 0.0L);
+    for (int m = 1; m < n; ++m) x[m] = 1.0L / m;
+    if (n >= 2) {
+        LongDoubleDct(n + 1, FFTW_REDFT00, x.data(), S.data()).execute();
+        for (long double& v : S) v *= 0.5L;
+    }
+    ExtendedMatrix L(n, n);
+    const long double ln2 = logl(2.0L);
+    for (int j = 0; j < n; ++j)
+        for (int k = 0; k < n; ++k) {
+            const int d = j + k + 1;
+            L(k, j) = ln2 + S[std::abs(j - k)] + S[d <= n ? d : 2 * n - d];
+        }
+    return L;
+}
+
+}  // namespace
+
+bool flat_matrix_is_extended(const LayerParameters& p, double l, Variant variant) {
+    return long_double_is_extended() && variant == Variant::spectral && !p.viscous() && uses_fine_grid(p, l);
+}
+
+// As add_fine_regular_part (collocation_matrix.cpp): row k adds (N/M) sum_q c_q ell_i(y_q), c_q = ln(eps/l) +
+// F1(l (y_q - x_k)/eps) on the M zeros y_q of T_M, by two DCTs per row.
+ExtendedMatrix extended_flat_punch_matrix(const LayerParameters& p, int n, double l) {
+    const std::shared_ptr<const ExtendedElasticTable> table = ExtendedElasticTable::shared(p.kappa);
+    const int m = fine_grid_size(n, p.eps / l, HUGE_VAL);  // no mu term: elastic
+    const std::vector<long double> theta = angles(n), psi = angles(m);
+    std::vector<long double> x(n), y(m);
+    for (int k = 0; k < n; ++k) x[k] = cosl(theta[k]);
+    for (int q = 0; q < m; ++q) y[q] = cosl(psi[q]);
+    const long double log_ratio = logl(static_cast<long double>(p.eps) / l), scale = static_cast<long double>(l) / p.eps;
+    ExtendedMatrix A = log_rows(n);
+    struct Workspace {  // per thread; planned here, outside the parallel region (a failed plan throws)
+        std::vector<long double> c, v, head, r;
+        std::unique_ptr<LongDoubleDct> to_cos, to_nodes;
+    };
+    std::vector<Workspace> ws(omp_get_max_threads());
+    for (Workspace& w : ws) {
+        w.c.resize(m), w.v.resize(m), w.head.resize(n), w.r.resize(n);
+        w.to_cos = std::make_unique<LongDoubleDct>(m, FFTW_REDFT10, w.c.data(), w.v.data());
+        w.to_nodes = std::make_unique<LongDoubleDct>(n, FFTW_REDFT01, w.head.data(), w.r.data());
+    }
+#pragma omp parallel if (static_cast<double>(n) * m >= detail::parallel_min_samples)  // work-sized: the rows are long double
+    {
+        Workspace& w = ws[omp_get_thread_num()];
+#pragma omp for schedule(dynamic, 4)
+        for (int k = 0; k < (n + 1) / 2; ++k) {  // the others by symmetry, below
+            for (int q = 0; q < m; ++q) w.c[q] = log_ratio + table->F1(scale * (y[q] - x[k]));
+            w.to_cos->execute();  // v_j = 2 sum_q c_q cos(j psi_q)
+            for (int j = 0; j < n; ++j) w.head[j] = 0.5L * w.v[j];
+            w.to_nodes->execute();  // r_i = head_0 + 2 sum_j head_j cos(j theta_i)
+            for (int i = 0; i < n; ++i) A(k, i) += w.r[i] / m;
+        }
+    }
+    // F1 is even and the nodes are symmetric (x_{n-1-k} = -x_k): A(n-1-k, n-1-i) = A(k, i).
+    for (int k = 0; k < n / 2; ++k) A.row(n - 1 - k) = A.row(k).reverse();
+    return A;
+}
+
+}  // namespace punchkit

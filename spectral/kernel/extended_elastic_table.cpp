@@ -1,0 +1,97 @@
+#include "spectral/kernel/extended_elastic_table.hpp"
+
+#include <fftw3.h>
+
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <map>
+#include <mutex>
+
+#include "punchkit/errors.hpp"
+#include "spectral/detail/fftw_plan.hpp"
+#include "spectral/detail/shared_cache.hpp"
+#include "spectral/kernel/layer_symbol_impl.hpp"
+
+namespace punchkit {
+namespace {
+
+constexpr long double pi = 3.141592653589793238462643383279502884L;
+constexpr long symbol_samples = 8192;                    // u in [0, 256] on u = j/32 (as ElasticTable)
+constexpr long double symbol_step = 1.0L / 32.0L;
+constexpr long double table_step = pi / 256.0L;          // pi/(M h)
+constexpr long double remainder_limit = 90.0L;           // rem(90) ~ e^{-0.74 * 90} ~ 1e-29: dropped beyond
+constexpr int stencil_points = 10;
+
+// ln(|t| coth(pi|t|/4)) = ln(4/pi) + ln(x/tanh x), x = pi|t|/4, accurate for every t (x/tanh x -> 1 at 0).
+long double log_t_coth(long double t) {
+    const long double x = 0.25L * pi * fabsl(t);
+    const long double log_4_over_pi = 0.241564475270490444691037554084886L;
+    if (x < 1e-5L) return log_4_over_pi + x * x / 3.0L;
+    if (x > 23.0L) return log_4_over_pi + logl(x);  // ln tanh x = -2e^{-2x}: below 1e-20
+    return log_4_over_pi + logl(x / tanhl(x));
+}
+
+}  // namespace
+
+bool long_double_is_extended() noexcept {
+    return std::numeric_limits<long double>::digits > std::numeric_limits<double>::digits;
+}
+
+ExtendedElasticTable::ExtendedElasticTable(double kappa) : kappa_(kappa) {
+    const long M = symbol_samples;
+    std::vector<long double> r(M + 1), y(M + 1);
+    for (long j = 0; j <= M; ++j) r[j] = detail::layer_symbol_remainder<long double>(j * symbol_step, kappa);
+    fftwl_plan plan;
+    {
+        FftwPlannerLock lock;
+        plan = fftwl_plan_r2r_1d(static_cast<int>(M + 1), r.data(), y.data(), FFTW_REDFT00, FFTW_ESTIMATE);
+    }
+    if (!plan) throw NumericalFailure("FFTW could not create a long double plan");
+    fftwl_execute(plan);
+    {
+        FftwPlannerLock lock;
+        fftwl_destroy_plan(plan);
+    }
+    rem_.resize(M + 1);
+    for (long k = 0; k <= M; ++k) rem_[k] = 0.5L * symbol_step * y[k];  // (h/2) REDFT00(r)_k
+}
+
+long double ExtendedElasticTable::remainder(long double t) const {
+    // Lagrange interpolation on the 10 nodes around |t| (the even extension below t = 0): l_j = c_j prod_{i != j}
+    // (theta - i) from prefix and suffix products, c_j = 1/prod_{i != j} (j - i).
+    static const std::array<long double, stencil_points> cardinal = [] {
+        std::array<long double, stencil_points> c{};
+        for (int j = 0; j < stencil_points; ++j) {
+            long double d = 1.0L;
+            for (int i = 0; i < stencil_points; ++i)
+                if (i != j) d *= j - i;
+            c[j] = 1.0L / d;
+        }
+        return c;
+    }();
+    const long double x = fabsl(t) / table_step;
+    const long first = static_cast<long>(x) - (stencil_points / 2 - 1);
+    const long double theta = x - static_cast<long double>(first);
+    std::array<long double, stencil_points> prefix, suffix;
+    prefix[0] = suffix[stencil_points - 1] = 1.0L;
+    for (int j = 1; j < stencil_points; ++j) prefix[j] = prefix[j - 1] * (theta - (j - 1));
+    for (int j = stencil_points - 2; j >= 0; --j) suffix[j] = suffix[j + 1] * (theta - (j + 1));
+    long double sum = 0.0L;
+    for (int j = 0; j < stencil_points; ++j)
+        sum += cardinal[j] * prefix[j] * suffix[j] * rem_[static_cast<std::size_t>(std::labs(first + j))];
+    return sum;
+}
+
+long double ExtendedElasticTable::F1(long double t) const {
+    return log_t_coth(t) + (fabsl(t) <= remainder_limit ? remainder(t) : 0.0L);
+}
+
+std::shared_ptr<const ExtendedElasticTable> ExtendedElasticTable::shared(double kappa) {
+    static std::map<double, std::shared_ptr<const ExtendedElasticTable>> cache;
+    static std::mutex m;
+    return detail::shared_cached(cache, m, kappa, [&] { return std::make_shared<const ExtendedElasticTable>(kappa); }, 64);
+}
+
+}  // namespace punchkit

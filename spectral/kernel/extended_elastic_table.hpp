@@ -1,0 +1,32 @@
+#pragma once
+/// \file extended_elastic_table.hpp
+/// F1 (eq 2.2) of one kappa in long double, for the thin-layer assemblies whose kernel cancels (extended_flat_matrix.hpp):
+/// F1(t) = ln(|t| coth(pi|t|/4)) + int_0^inf r(u) cos(ut) du as in ElasticTable (r = (L - tanh)/u, one DCT-I on u = j/32,
+/// here FFTW's long double planner), interpolated on t_k = k pi/256 by 10 points (error ~4 (step/2)^10 max|rem|,
+/// ~1e-22: the remainder is analytic in |Im t| < 2). On a thin layer -ln|v| + ln(eps/l) + F1(l v/eps) cancels parts of
+/// size ~|ln eps| into a kernel of size ~1/P_el (estimate_levels.hpp), so F1 in double (rounded to ~1e-16 |ln t|)
+/// costs the flat punch digits: 1.7e-10 at kappa = 1, eps = 0.01; in long double (64-bit mantissa) ~2000x less.
+#include <memory>
+#include <vector>
+
+namespace punchkit {
+
+/// Whether long double carries more digits than double here (x86: 64 against 53 bits); else no extended path.
+bool long_double_is_extended() noexcept;
+
+class ExtendedElasticTable {
+public:
+    explicit ExtendedElasticTable(double kappa);
+    double kappa() const noexcept { return kappa_; }
+    /// F1(t) (eq 2.2), any real t (beyond |t| = 90, ln|t| + ln coth(pi|t|/4)).
+    long double F1(long double t) const;
+    /// The table of kappa, shared (built once per kappa; thread-safe).
+    static std::shared_ptr<const ExtendedElasticTable> shared(double kappa);
+
+private:
+    long double remainder(long double t) const;  // int_0^inf r(u) cos(ut) du, |t| <= 90
+    double kappa_;
+    std::vector<long double> rem_;  // at t_k, k = 0 .. M (even: rem(-t) = rem(t))
+};
+
+}  // namespace punchkit
