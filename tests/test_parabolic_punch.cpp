@@ -485,20 +485,35 @@ TEST(ParabolicPunch, EstimateIsHonestAtEveryNAroundTheRuleChange) {
 
 TEST(ParabolicPunch, IndentationEstimateCoversItsRounding) {
     // A thin stiff layer (kappa = 1, eps = 0.01, kl = 10, mu = 100): g0 = (P ln(2 eps) + pi/4 + ...)/pi cancels terms
-    // ~5e5 x g, so g wanders with rounding alone (by 9e-10 between n = 256 and 512 with the moment's sums in double;
-    // since round 22, in extended precision, by 1.1e-10 over n = 256 ... 512, the rounding of the layer's kernel
-    // cancellation) while the solves at n and 7n/8 agree to 1e-16. Independent check: the estimate at n = 256 is at
-    // least the spread of g over n = 256 ... 512 and 1024 (discretizations of one converged solution).
-    const KernelTable k({1.0, 0.01, 100, 10});
-    const ParabolicPunchSolution s = solve_parabolic_punch(k, {.n = 256});
-    double lo = s.g, hi = s.g;
+    // ~5e5 x g, so g wandered with rounding alone (by 9e-10 between n = 256 and 512 with the moment's sums in double;
+    // in round 22, in extended precision, by 1.1e-10 over n = 256 ... 512, the double sum of P ln(2 eps) and the moment)
+    // while the solves at n and 7n/8 agree to 1e-16. Since round 23 the constant joins the extended sums
+    // (parabolic_indentation_kernel_sum): g's spread over n is below 1e-13. Independent check: the estimate at n = 256 is
+    // at least the spread of a, gamma, e, g (the measures) over n = 256 ... 512 and 1024 (discretizations of one
+    // converged solution) and over eps and kl moved by 1 ... 3 ulps (a rounding measure), and within 100x of it.
+    const LayerParameters p{1.0, 0.01, 100, 10};
+    const ParabolicPunchSolution s = solve_parabolic_punch(KernelTable(p), {.n = 256});
+    auto rel = [&](double x, double y) { return std::fabs(x - y) / std::max(std::fabs(y), 1e-3 * s.a); };
+    double g_over_n = 0.0, spread = 0.0;
+    auto add = [&](const ParabolicPunchSolution& h) {
+        spread = std::max({spread, std::fabs(h.a / s.a - 1), rel(h.gamma, s.gamma), rel(h.e, s.e), std::fabs(h.g / s.g - 1)});
+    };
     for (int n : {320, 384, 448, 512, 1024}) {
-        const ParabolicPunchSolution h = solve_parabolic_punch(k, {.n = n, .error_estimate = false});
-        lo = std::min(lo, h.g), hi = std::max(hi, h.g);
-        EXPECT_NEAR(h.a, s.a, 1e-13 * s.a) << n;
+        const ParabolicPunchSolution h = solve_parabolic_punch(KernelTable(p), {.n = n, .error_estimate = false});
+        g_over_n = std::max(g_over_n, std::fabs(h.g / s.g - 1));
+        add(h);
     }
-    const double spread = (hi - lo) / std::fabs(s.g);
-    std::printf("  g spread %.1e, estimate %.1e\n", spread, s.error_estimate);
+    for (double LayerParameters::*field : {&LayerParameters::eps, &LayerParameters::kl})
+        for (const double toward : {HUGE_VAL, 0.0}) {
+            LayerParameters q = p;
+            for (int i = 0; i < 3; ++i) {
+                q.*field = std::nextafter(q.*field, toward);
+                add(solve_parabolic_punch(KernelTable(q), {.n = 256, .error_estimate = false}));
+            }
+        }
+    std::printf("  g's spread over n %.1e; every quantity's over n and last bits %.1e, estimate %.1e\n", g_over_n, spread,
+                s.error_estimate);
+    EXPECT_LT(g_over_n, 1e-13);  // 1.1e-10 with the double sum
     EXPECT_GE(s.error_estimate, spread);
     EXPECT_LE(s.error_estimate, 100 * spread);
 }
@@ -712,7 +727,8 @@ TEST(ParabolicPunch, ChebyshevWindowedEstimateCoversItsCancellation) {
 
 // The parabolic punch on a thin incompressible layer (as FlatPunch.ThinIncompressibleLayerEstimateCoversItsKernelsRounding):
 // without g (whose own floor is larger there), the estimate of a, gamma, e was 3e-13 for a spread of 1.4e-10 under
-// last-bit changes of eps (in gamma, which vanishes here, relative to 1e-3 a as the estimate measures it).
+// last-bit changes of eps (in gamma, which vanishes here, relative to 1e-3 a as the estimate measures it). Since round
+// 23 gamma and e of an elastic layer are exact zeros (the symmetric contact) and a's floor is its own (2.3e-12 here).
 TEST(ParabolicPunch, ThinIncompressibleLayerEstimateCoversItsKernelsRounding) {
     const double eps = 0.0101;
     const ParabolicPunchSolution s = solve_parabolic_punch(KernelTable({1.0, eps, 1.0, 0.0}), {.n = 256, .indentation = false});
@@ -728,7 +744,9 @@ TEST(ParabolicPunch, ThinIncompressibleLayerEstimateCoversItsKernelsRounding) {
     }
     std::printf("  kappa = 1, eps = %g +- 3 ulps, n = 256 (%s): estimate %.1e, spread %.1e\n", eps, s.scheme, s.error_estimate,
                 spread);
-    EXPECT_GT(spread, 1e-11);
+    EXPECT_GT(spread, 1e-12);  // the noise is there to be covered
+    EXPECT_EQ(s.gamma, 0.0);
+    EXPECT_EQ(s.e, 0.0);
     EXPECT_GE(s.error_estimate, spread);
     EXPECT_LE(s.error_estimate, 100.0 * spread);
 }

@@ -83,8 +83,14 @@ ParabolicPunchSolution solve_parabolic_orthogonal(const KernelTable& kernel, int
     rhs(0) = std::sqrt(M_PI / 2.0);  // -g_1 with g'(x) = gamma - x (rho = 1)
     std::optional<detail::DenseLU> lu;  // kept for the split's rounding (the windowed split never takes GMRES)
     if (L.size()) lu.emplace(std::move(A));
-    const Eigen::VectorXd phi = lu ? lu->solve(rhs) : solve_system(std::move(A), rhs, kernel, variant);
+    Eigen::VectorXd phi = lu ? lu->solve(rhs) : solve_system(std::move(A), rhs, kernel, variant);
     if (!phi.allFinite()) throw NumericalFailure("parabolic punch: the system (4.14) is singular");
+    // An elastic layer's kernel is even, so the contact is symmetric: phi_n = 0 for even n (u_n odd in x), gamma = e = 0
+    // exactly; what the solve leaves there is rounding (gamma/a up to 6e-13 at kappa = 1, eps = 0.0101, which relative
+    // to the estimate's 1e-3 a was its largest part).
+    const bool symmetric = !p.viscous();
+    if (symmetric)
+        for (int k = 1; k < n; k += 2) phi(k) = 0.0;
     ParabolicPunchSolution s;
     s.parameters = p;
     s.n = n;
@@ -92,10 +98,10 @@ ParabolicPunchSolution solve_parabolic_orthogonal(const KernelTable& kernel, int
     s.scheme = singular_scheme(variant, p, 1.0, Nodes::chebyshev);
     s.P_hat = std::sqrt(M_PI / 2.0) * phi(0);
     if (!(s.P_hat > 0)) throw NumericalFailure("parabolic punch: non-positive force; no contact solution");
-    s.rho_gamma = M.row(0).dot(phi) / std::sqrt(M_PI);
+    s.rho_gamma = symmetric ? 0.0 : M.row(0).dot(phi) / std::sqrt(M_PI);
     s.e_over_a = (n >= 2 ? phi(1) : 0.0) * std::sqrt(2.0 * M_PI) / 4.0 / s.P_hat;
     s.rho_g0 = indentation
-                   ? (s.P_hat * std::log(2.0 * p.eps) + M_PI / 4.0 + parabolic_force_kernel_moment(kernel, phi, variant, &force)) / M_PI
+                   ? (M_PI / 4.0 + parabolic_indentation_kernel_sum(kernel, phi, variant, &force)) / M_PI
                    : std::nan("");
     s.Phi_series = chebyshev_Phi(phi, s.P_hat);
     set_paper_normalization(s);

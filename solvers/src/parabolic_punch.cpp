@@ -113,7 +113,50 @@ constexpr double thin_layer_gamma_e_safety = 4.0;
 // estimate 8.1e-12; eps 0.08: a change of 3.1e-12 against 2.1e-12); where it is not, at most 0.39 a/|v| times it.
 // Hence 1.5 a/max(|v|, 3e-2 a) times the scale: the worst change at 0.51 of it.
 constexpr double gamma_e_safety = 1.5, gamma_e_least_fraction = 3e-2;
+// Round 23: on the orthogonal-polynomial method with every mu_i >= 1 (one term, or elastic) on thin layers, where g0's
+// kernel sum folds P ln(2 eps) into its extended sums (parabolic_indentation_kernel_sum) and an elastic layer's gamma
+// and e are exact zeros (the contact is symmetric), each quantity has its own floor. Measured (274 cases on this
+// scheme: kappa 1, 1.2, 1.8, 3; eps 0.0101 ... 0.19; mu 1 ... 1e4; kl 0, 0.01 ... 1e4) as the largest change under eps
+// and kl moved by 1 ... 3 ulps (n = 256) and the largest deviation over n = 320 ... 512, in units of the kernel-
+// cancellation scale r (kernel_cancellation_rounding):
+//  - a: at most 0.37 r (12 r before, which the elastic layer's gamma had set): a >= 1.0 r;
+//  - gamma and e, absolute: at most (3.1 |v| + 0.035 a) r (the part ~a leaks from the symmetric part: 0.03 a r at
+//    kl = 0.01): relative to max(|v|, 1e-3 a), r (4.5 |v| + 0.05 a)/max(|v|, 1e-3 a); 0 on an elastic layer (exact);
+//  - g: a viscous rounding growing with kl: at most 3.4 u (1 + |ln eps|) P_hat kl/sqrt(1 + 3 mu) at kappa = 1 (eps 0.15,
+//    mu 10, kl 1e3: 8.2e-13), 1.1 at kappa = 1.2, 0.6 at 1.8 and 3 (u = 2^-52; the previous floors were below it in 9
+//    cases, by up to 3.4x, all at kappa = 1, kl >= 100: eps 0.19, mu 1e3, kl 1e4: 1.2e-12 against 3.3e-13), hence 5
+//    times it below kappa = 1.2 and 1.5 times from there; and the folded sum's own, at most 1.1e-16 |ln(2 eps)|/(pi a g)
+//    (elastic layers), hence 3e-16 of it.
+constexpr double folded_a_safety = 1.0, folded_gamma_e_relative = 4.5, folded_gamma_e_absolute = 0.05;
+constexpr double folded_g_viscous_near_incompressible = 5.0, folded_g_viscous = 1.5, folded_g_kappa_split = 1.2,
+                 folded_g_unit = 3e-16;
+bool has_folded_floors(const ParabolicPunchSolution& s) {
+    const std::string_view scheme = s.scheme;
+    return s.variant == Variant::spectral && (scheme == "separable" || scheme == "elastic") && s.parameters.terms().size() <= 1 &&
+           force_kernel_moment_is_extended(s.parameters);
+}
+EstimateFloors folded_floors(const ParabolicPunchSolution& s) {
+    const LayerParameters& p = s.parameters;
+    const double rounding = detail::kernel_cancellation_rounding(p, 1.0, s.P_hat), a = std::fabs(s.a);
+    const double values = std::max({parabolic_rounding_floor, s.error_floor, folded_a_safety * rounding});
+    auto relative_to = [&](double v) {
+        if (!p.viscous()) return 0.0;  // exact zeros
+        const double m = std::max(std::fabs(v), 1e-3 * a);
+        return std::max(values, rounding * (folded_gamma_e_relative * std::fabs(v) + folded_gamma_e_absolute * a) / m);
+    };
+    EstimateFloors f{values, relative_to(s.gamma), relative_to(s.e), 0.0};
+    if (std::isnan(s.g)) return f;
+    const double scale = M_PI * std::fabs(s.a * s.g);
+    const double safety = p.kappa < folded_g_kappa_split ? folded_g_viscous_near_incompressible : folded_g_viscous;
+    const double viscous = p.viscous() ? safety * std::numeric_limits<double>::epsilon() * (1.0 + std::fabs(std::log(p.eps))) *
+                                             s.P_hat * p.kl / std::sqrt(1.0 + 3.0 * p.mu)
+                                       : 0.0;
+    f.g = std::max({values, viscous,
+                    scale > 0.0 ? folded_g_unit * std::fabs(std::log(2.0 * p.eps)) / scale : std::numeric_limits<double>::infinity()});
+    return f;
+}
 EstimateFloors estimate_floors(const ParabolicPunchSolution& s) {
+    if (has_folded_floors(s)) return folded_floors(s);
     const std::string_view scheme = s.scheme;
     const bool mapped = scheme == "sine-mapped", windowed = scheme.find("windowed") != std::string_view::npos;
     const double mu = s.parameters.smallest_mu(), eps = std::min(s.parameters.eps, 1.0);

@@ -264,8 +264,11 @@ double windowed_moment(const KernelTable& kernel, const Eigen::VectorXd& phi) {
     return density_moment(phi, th, psi, *quarter_angle_sines(q));
 }
 
+// folded: Psi + pi ln(2 eps) in place of Psi (the moment then includes P_hat ln(2 eps), density_moment of the
+// constant pi being P_hat), so that the two cancel in the sums' precision, not in double after them.
 template <class Sum>
-double spectral_moment(const KernelTable& kernel, const Eigen::VectorXd& phi, const ForceKernelSamples* force) {
+double spectral_moment(const KernelTable& kernel, const Eigen::VectorXd& phi, const ForceKernelSamples* force,
+                       bool folded = false) {
     const int n = static_cast<int>(phi.size());
     const LayerParameters& p = kernel.parameters();
     // Spectral: Psi = sum_i (pi/q) F_reg(tau - x_i) + kl [pi ln 2 - pi e^{tau/mu} L(tau)], where
@@ -303,6 +306,8 @@ double spectral_moment(const KernelTable& kernel, const Eigen::VectorXd& phi, co
             psi[j] += t.kl * (M_PI * std::log(2.0) - M_PI * std::exp(x[j] / t.mu) * L);
         }
     }
+    if (folded)
+        for (Sum& v : psi) v += static_cast<Sum>(M_PI) * std::log(static_cast<Sum>(2) * static_cast<Sum>(p.eps));
     return density_moment(phi, th, psi, sines);
 }
 
@@ -335,6 +340,14 @@ double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::Vec
                                               : spectral_moment<double>(kernel, phi, force);
 }
 
+
+double parabolic_indentation_kernel_sum(const KernelTable& kernel, const Eigen::VectorXd& phi, Variant variant,
+                                        const ForceKernelSamples* force) {
+    const LayerParameters& p = kernel.parameters();
+    if (variant == Variant::spectral && kernel.term_count() <= 1 && force_kernel_moment_is_extended(p))
+        return spectral_moment<long double>(kernel, phi, force, true);
+    return std::sqrt(M_PI / 2.0) * phi(0) * std::log(2.0 * p.eps) + parabolic_force_kernel_moment(kernel, phi, variant, force);
+}
 
 Eigen::MatrixXd parabolic_system_matrix(const KernelTable& kernel, int n, Variant variant, ForceKernelSamples* force,
                                         Eigen::MatrixXd* windowed_log_part) {

@@ -36,6 +36,12 @@ std::shared_ptr<const Eigen::SparseMatrix<double>> separable_log_part(const Laye
 /// of the same n, its samples replace the kernel lookups (the same values).
 double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::VectorXd& phi, Variant variant,
                                      const ForceKernelSamples* force = nullptr);
+/// P_hat ln(2 eps) + parabolic_force_kernel_moment (P_hat = sqrt(pi/2) phi_1), the kernel part of pi g0 (eq 4.7): on thin
+/// layers the two cancel (parts of ~P_hat |ln 2eps| for g0 ~ a g P_hat: 2.7e5 against 0.5 at kappa = 1, eps = 0.0101),
+/// so where the moment sums in extended precision the constant pi ln(2 eps) joins its kernel Psi in those sums (round
+/// 23: the double sum of the two had moved g by 1.1e-10 there).
+double parabolic_indentation_kernel_sum(const KernelTable& kernel, const Eigen::VectorXd& phi, Variant variant,
+                                        const ForceKernelSamples* force = nullptr);
 /// Whether that moment sums in extended precision (where long double has more digits than double): on thin layers
 /// with every mu_i >= 1 (the fine grid's eps < fine_grid_eps_max; the windowed split's own cancellation dominates), where
 /// g0 = (P ln(2 eps) + pi/4 + moment)/pi cancels terms of size P |ln 2eps| and double sums of the q = 16/eps kernel
