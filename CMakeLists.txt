@@ -29,7 +29,9 @@ option(PUNCHKIT_BUILD_PYTHON "Build the Python module punchkit (needs pybind11, 
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
-pkg_check_modules(FFTW3L REQUIRED IMPORTED_TARGET fftw3l)  # the long double kernel table (extended_elastic_table.hpp)
+# FFTW's long double library: the thin elastic layer's extended-precision path (extended_elastic_table.hpp); Debian's
+# libfftw3-dev ships it. Without it that path is off (long_double_is_extended() is false) and the double one is used.
+pkg_check_modules(FFTW3L IMPORTED_TARGET fftw3l)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GSL REQUIRED)
 find_package(Threads REQUIRED)
@@ -104,9 +106,17 @@ target_include_directories(punchkit PUBLIC
 target_include_directories(punchkit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_library(punchkit_internal INTERFACE)
 target_include_directories(punchkit_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(punchkit_internal INTERFACE punchkit Eigen3::Eigen PkgConfig::FFTW3 PkgConfig::FFTW3L)
+target_link_libraries(punchkit_internal INTERFACE punchkit Eigen3::Eigen PkgConfig::FFTW3)
 # Public headers use the standard library only: Eigen, FFTW and GSL are private (link-only for the static library).
-target_link_libraries(punchkit PUBLIC OpenMP::OpenMP_CXX PRIVATE Eigen3::Eigen PkgConfig::FFTW3 PkgConfig::FFTW3L GSL::gsl Threads::Threads)
+target_link_libraries(punchkit PUBLIC OpenMP::OpenMP_CXX PRIVATE Eigen3::Eigen PkgConfig::FFTW3 GSL::gsl Threads::Threads)
+if(FFTW3L_FOUND)
+  target_link_libraries(punchkit PRIVATE PkgConfig::FFTW3L)
+  target_compile_definitions(punchkit PRIVATE PUNCHKIT_HAVE_FFTW3L=1)
+  target_compile_definitions(punchkit_internal INTERFACE PUNCHKIT_HAVE_FFTW3L=1)
+else()
+  target_compile_definitions(punchkit PRIVATE PUNCHKIT_HAVE_FFTW3L=0)
+  target_compile_definitions(punchkit_internal INTERFACE PUNCHKIT_HAVE_FFTW3L=0)
+endif()
 target_compile_options(punchkit PRIVATE ${PUNCHKIT_WARNINGS})
 include(cmake/dense_lu.cmake)  # LAPACK (OpenBLAS) for the solvers' dense LU when found
 # Opt-in: code for the building machine's CPU (AVX2/AVX-512 in Eigen). PUBLIC: the tests, benchmarks and the

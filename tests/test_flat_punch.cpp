@@ -8,6 +8,7 @@
 #include "spectral/assembly/collocation_matrix.hpp"
 #include "spectral/bases/chebyshev.hpp"
 #include "spectral/bases/windowed_log.hpp"
+#include "spectral/assembly/extended_flat_matrix.hpp"
 #include "spectral/kernel/extended_elastic_table.hpp"
 #include "solvers/src/scheme_policy.hpp"
 #include "punchkit/errors.hpp"
@@ -562,6 +563,55 @@ TEST(FlatPunch, ThinElasticLayerInLongDoubleKeepsTwelveDigits) {
         EXPECT_LE(s.error_estimate, 1e-12);  // resolved to 12 digits (double's estimate at kappa = 1: 1.5e-9)
         EXPECT_LE(std::fabs(s.e_over_a), 1e-15);  // symmetric
     }
+}
+
+// F1 in long double (ExtendedElasticTable) against F1 = ln(|t| coth(pi|t|/4)) + int_0^inf r(u) cos(ut) du computed by
+// mpmath at 40 digits (an independent quadrature of the symbol, eq 2.2, on [0, 60] in quarter panels; the values
+// below, at t exact in binary and kappa = 1.8 as its double), and the double table (ElasticTable) against the same, to its own precision.
+TEST(ExtendedElasticTable, MatchesAHighPrecisionQuadratureOfTheSymbol) {
+    ASSERT_TRUE(long_double_is_extended()) << "long double is double here: no extended assembly";
+    struct Value {
+        double kappa, t;
+        long double F1;
+    };
+    const Value values[] = {
+        {1.0, 0.3125, -0.880088078815302138637424649389L}, {1.0, 1.6875, 0.381381517405878084240692354411L},
+        {1.0, 12.5, 2.52568834966373160013595226841L},   {1.0, -4.25, 1.42900122885436694118065239701L},
+        {1.8, 0.3125, -0.458976958365100046080003575146L}, {1.8, 1.6875, 0.499639543562751139553104128429L},
+        {1.8, 12.5, 2.52572819684284992836068203863L},   {1.8, -4.25, 1.4461128611685605362517768485L},
+        {3.0, 0.3125, -0.317998944405901385147520871137L}, {3.0, 1.6875, 0.512033012201374835117170257888L},
+        {3.0, 12.5, 2.52572861255279017719282985777L},   {3.0, -4.25, 1.4463261129211116140291293436L},
+    };
+    long double worst = 0.0L, worst_double = 0.0L;
+    for (const Value& v : values) {
+        const long double ld = ExtendedElasticTable::shared(v.kappa)->F1(v.t);
+        const double d = KernelTable({v.kappa, 0.25, 1.0, 0.0}).F1(v.t);
+        worst = std::max(worst, fabsl(ld - v.F1));
+        worst_double = std::max(worst_double, fabsl(static_cast<long double>(d) - v.F1));
+    }
+    std::printf("  F1 against mpmath: long double %.1Le, double %.1Le\n", worst, worst_double);
+    EXPECT_LT(worst, 5e-19L);  // 2.2e-19; 10 interpolation points erred up to 8.5e-19
+    EXPECT_LT(worst_double, 2e-15L);
+}
+
+// The long double assembly is the double one's arithmetic in more digits: entry by entry the two agree to the double
+// one's rounding (entries ~|ln eps|), at odd and even n (the centrosymmetric fill) and half-lengths 1 and 0.5. And it
+// checks the contact zone as flat_punch_matrix does.
+TEST(FlatPunch, ExtendedMatrixAgreesWithTheDoubleAssembly) {
+    ASSERT_TRUE(long_double_is_extended()) << "long double is double here: no extended assembly";
+    const KernelTable k({1.8, 0.05, 1.0, 0.0});
+    double worst = 0.0;
+    for (const int n : {64, 65})
+        for (const double l : {1.0, 0.5}) {
+            const Eigen::MatrixXd d = flat_punch_matrix(k, n, Variant::spectral, l);
+            const Eigen::MatrixXd e = extended_flat_punch_matrix(k, n, l).cast<double>();
+            worst = std::max(worst, (d - e).cwiseAbs().maxCoeff());
+        }
+    std::printf("  largest entry difference %.1e\n", worst);
+    EXPECT_LT(worst, 1e-13);
+    const KernelTable thin({1.8, 0.01, 1.0, 0.0});
+    for (const double l : {2.0, -0.5, 0.0})
+        EXPECT_THROW(solve_flat_punch(thin, {.n = 64, .half_length = l}), InvalidParameter) << l;
 }
 
 // Thin layer, mu >= 1, kl/mu > 3000: the automatic nodes are sine-mapped (the edge layer), whose separable split had

@@ -4,6 +4,7 @@
 #include <Eigen/LU>
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -74,16 +75,13 @@ double DenseLU::rcond() const {
     return r;
 }
 
-ExtendedSolve solve_extended(const Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>& a,
+ExtendedSolve solve_extended(Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic> a,
                              const Eigen::Matrix<long double, Eigen::Dynamic, 1>& b) {
+    using Matrix = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
     if (a.rows() != a.cols() || a.rows() != b.size()) throw std::invalid_argument("solve_extended: sizes do not match");
-    Eigen::PartialPivLU<Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>> lu;
-    if (a.rows() < DenseLU::serial_below_n) {
-        const OneOpenMPThread one;
-        lu.compute(a);
-    } else {
-        lu.compute(a);
-    }
+    std::optional<OneOpenMPThread> one;  // as DenseLU: small systems on the calling thread
+    if (a.rows() < DenseLU::serial_below_n) one.emplace();
+    const Eigen::PartialPivLU<Eigen::Ref<Matrix>> lu(a);  // in place: no second n x n copy
     return {lu.solve(b).cast<double>(), static_cast<double>(lu.rcond())};
 }
 

@@ -48,7 +48,7 @@ struct ExtendedSolve {
     Eigen::VectorXd x;
     double rcond = 0;
 };
-ExtendedSolve solve_extended(const Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>& a,
-                             const Eigen::Matrix<long double, Eigen::Dynamic, 1>& b);
+ExtendedSolve solve_extended(Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic> a,
+                             const Eigen::Matrix<long double, Eigen::Dynamic, 1>& b);  // a factorized in place
 
 }  // namespace punchkit::detail

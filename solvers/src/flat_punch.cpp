@@ -83,10 +83,10 @@ FlatPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant, 
         s.scheme = "sine-mapped";
         return s;
     }
-    if (flat_matrix_is_extended(kernel.parameters(), l, variant)) {  // thin elastic: the entries cancel (round 23)
-        const detail::ExtendedSolve x = detail::solve_extended(extended_flat_punch_matrix(kernel.parameters(), n, l),
-                                                               Eigen::Matrix<long double, Eigen::Dynamic, 1>::Constant(n, n));
-        d.phi = x.x, d.rcond = x.rcond;
+    if (flat_matrix_is_extended(kernel.parameters(), l, variant, n)) {  // thin elastic: the entries cancel (round 23)
+        const detail::ExtendedSolve solved = detail::solve_extended(
+            extended_flat_punch_matrix(kernel, n, l), Eigen::Matrix<long double, Eigen::Dynamic, 1>::Constant(n, n));
+        d.phi = solved.x, d.rcond = solved.rcond;
     } else {
         const detail::DenseLU lu(flat_punch_matrix(kernel, n, variant, l));
         d.phi = lu.solve(Eigen::VectorXd::Constant(n, static_cast<double>(n)));  // g = 1
@@ -133,7 +133,7 @@ double scheme_floor(const KernelTable& kernel, bool mapped, int n, double P, dou
     if (mapped && p.viscous() && mapped_flat_uses_window(p, l, n))
         fine_grid = has_windowed_term(p) ? windowed_fine_grid_noise * p.total_kl()
                                          : separable_fine_grid_noise * p.total_kl() * std::exp(2.0 * l / p.smallest_mu());
-    const double unit = !mapped && flat_matrix_is_extended(p, l, variant) ? std::numeric_limits<long double>::epsilon()
+    const double unit = !mapped && flat_matrix_is_extended(p, l, variant, n) ? std::numeric_limits<long double>::epsilon()
                                                                           : std::numeric_limits<double>::epsilon();
     return std::max({flat_estimate_floor(p), interpolated ? interpolated_samples_floor : 0.0, fine_grid,
                      thin_layer_rounding_safety * detail::kernel_cancellation_rounding(p, l, P, unit)});

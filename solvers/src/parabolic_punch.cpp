@@ -62,7 +62,7 @@ ParabolicPunchSolution solve_once(const KernelTable& kernel, int n, Variant vari
 // rows), the windowed split, the paper variant and thicker layers keep 1e-14.
 struct EstimateFloors {
     double values;    // a (and the least of gamma and e)
-    double gamma, e;  // at least values
+    double gamma, e;  // at least values (0 for an elastic layer's exact zeros, folded_floors)
     double g;         // g (0 when g is not computed)
 };
 // Slow motion on sine-mapped nodes (a term with mu < 1) adds slow_motion_noise/min(eps, 1) (times (0.03/mu)^2 above

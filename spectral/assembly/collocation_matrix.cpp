@@ -257,18 +257,17 @@ void add_fine_regular_part(const KernelTable& kernel, int n, double l, Eigen::Ma
     });
 }
 
-// A contact zone of half-length l in (0, 1] whose differences |w| <= 2 l the kernel's tables cover.
-void require_zone(const KernelTable& kernel, double l) {
+}  // namespace
+
+void require_contact_zone(const KernelTable& kernel, double l) {
     if (!(l > 0 && l <= 1)) throw InvalidParameter("half_length", l, "in (0, 1]");
     if (kernel.w_max() < 2.0 * l) throw InvalidParameter("w_max", kernel.w_max(), ">= 2 half_length");
 }
 
-}  // namespace
-
 Eigen::MatrixXd flat_punch_matrix(const KernelTable& kernel, int n, Variant variant, double l) {
     if (kernel.term_count() > 1)
         return superpose_spectrum(kernel, [&](const KernelTable& k) { return flat_punch_matrix(k, n, variant, l); });
-    require_zone(kernel, l);
+    require_contact_zone(kernel, l);
     const LayerParameters& p = kernel.parameters();
     const std::vector<double> x = chebyshev_nodes(n);
     Eigen::MatrixXd A = log_operator_matrix(n);
@@ -813,7 +812,7 @@ Eigen::MatrixXd mapped_flat_punch_matrix_of(const KernelTable& kernel, int n, do
 }  // namespace
 
 Eigen::MatrixXd sine_mapped_flat_punch_matrix(const KernelTable& kernel, int n, double l, double beta) {
-    require_zone(kernel, l);
+    require_contact_zone(kernel, l);
     const LayerParameters& p = kernel.parameters();
     const int m = mapped_fine_grid_size(n, p, l);
     const bool windowed = mapped_flat_uses_window(p, l, n);
@@ -830,7 +829,7 @@ Eigen::MatrixXd mapped_flat_rows(const KernelTable& kernel, int n, const std::ve
         if (k < 0 || k >= n)
             throw std::invalid_argument("sine_mapped_flat_punch_rows / sine_mapped_indentation_rows: row index out of range");
     if (!mapped_flat_uses_window(kernel.parameters(), l, n)) return sine_mapped_flat_punch_matrix(kernel, n, l, beta)(rows, Eigen::all);
-    require_zone(kernel, l);
+    require_contact_zone(kernel, l);
     return windowed_sine_mapped_flat_punch_rows(kernel, n, l, beta, m, rows, coarse);
 }
 

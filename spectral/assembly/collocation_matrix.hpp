@@ -115,6 +115,8 @@ bool derivative_rows_exact_edges(const LayerParameters& p);
 /// (mapped_flat_uses_window) with mapped_kernel_sample_size below the fine grid.
 bool mapped_flat_interpolates_kernel(int n, const LayerParameters& p, double half_length = 1.0);
 int mapped_fine_grid_size(int n, const LayerParameters& p, double half_length = 1.0, bool derivative = false);
+/// Throws InvalidParameter unless 0 < half_length <= 1 and the kernel's tables cover |w| <= 2 half_length.
+void require_contact_zone(const KernelTable& kernel, double half_length);
 /// N x N matrix A with A Phi = N g for the nodal values Phi_n = Phi(x_n) (eq 3.7), on a contact
 /// zone of half-length `half_length` <= 1 (in units of the base half-width a; the kernel depends on
 /// xi - x only, so the zone's centre does not matter): the zone is mapped to [-1, 1], w = l (s - r),

@@ -14,29 +14,10 @@
 #include "spectral/kernel/extended_elastic_table.hpp"
 
 namespace punchkit {
+#if PUNCHKIT_HAVE_FFTW3L
 namespace {
 
 constexpr long double pi = 3.141592653589793238462643383279502884L;
-
-// One long double r2r plan on fixed arrays (made and destroyed under the planner lock).
-class LongDoubleDct {
-public:
-    LongDoubleDct(int n, fftw_r2r_kind kind, long double* in, long double* out) {
-        FftwPlannerLock lock;
-        plan_ = fftwl_plan_r2r_1d(n, in, out, kind, FFTW_ESTIMATE);
-        if (!plan_) throw NumericalFailure("FFTW could not create a long double plan");
-    }
-    ~LongDoubleDct() {
-        FftwPlannerLock lock;
-        fftwl_destroy_plan(plan_);
-    }
-    LongDoubleDct(const LongDoubleDct&) = delete;
-    LongDoubleDct& operator=(const LongDoubleDct&) = delete;
-    void execute() const { fftwl_execute(plan_); }
-
-private:
-    fftwl_plan plan_;
-};
 
 std::vector<long double> angles(int n) {
     std::vector<long double> t(n);
@@ -50,7 +31,7 @@ ExtendedMatrix log_rows(int n) {
     std::vector<long double> x(n + 1, 0.0L), S(n + 1, 0.0L);
     for (int m = 1; m < n; ++m) x[m] = 1.0L / m;
     if (n >= 2) {
-        LongDoubleDct(n + 1, FFTW_REDFT00, x.data(), S.data()).execute();
+        FftwlPlan([&] { return fftwl_plan_r2r_1d(n + 1, x.data(), S.data(), FFTW_REDFT00, FFTW_ESTIMATE); }).execute();
         for (long double& v : S) v *= 0.5L;
     }
     ExtendedMatrix L(n, n);
@@ -65,13 +46,19 @@ ExtendedMatrix log_rows(int n) {
 
 }  // namespace
 
-bool flat_matrix_is_extended(const LayerParameters& p, double l, Variant variant) {
-    return long_double_is_extended() && variant == Variant::spectral && !p.viscous() && uses_fine_grid(p, l);
+#endif
+
+bool flat_matrix_is_extended(const LayerParameters& p, double l, Variant variant, int n) {
+    return long_double_is_extended() && variant == Variant::spectral && !p.viscous() && uses_fine_grid(p, l) &&
+           n <= extended_flat_max_n;
 }
 
+#if PUNCHKIT_HAVE_FFTW3L
 // As add_fine_regular_part (collocation_matrix.cpp): row k adds (N/M) sum_q c_q ell_i(y_q), c_q = ln(eps/l) +
 // F1(l (y_q - x_k)/eps) on the M zeros y_q of T_M, by two DCTs per row.
-ExtendedMatrix extended_flat_punch_matrix(const LayerParameters& p, int n, double l) {
+ExtendedMatrix extended_flat_punch_matrix(const KernelTable& kernel, int n, double l) {
+    require_contact_zone(kernel, l);
+    const LayerParameters& p = kernel.parameters();
     const std::shared_ptr<const ExtendedElasticTable> table = ExtendedElasticTable::shared(p.kappa);
     const int m = fine_grid_size(n, p.eps / l, HUGE_VAL);  // no mu term: elastic
     const std::vector<long double> theta = angles(n), psi = angles(m);
@@ -82,13 +69,14 @@ ExtendedMatrix extended_flat_punch_matrix(const LayerParameters& p, int n, doubl
     ExtendedMatrix A = log_rows(n);
     struct Workspace {  // per thread; planned here, outside the parallel region (a failed plan throws)
         std::vector<long double> c, v, head, r;
-        std::unique_ptr<LongDoubleDct> to_cos, to_nodes;
+        std::unique_ptr<FftwlPlan> to_cos, to_nodes;
     };
     std::vector<Workspace> ws(omp_get_max_threads());
     for (Workspace& w : ws) {
         w.c.resize(m), w.v.resize(m), w.head.resize(n), w.r.resize(n);
-        w.to_cos = std::make_unique<LongDoubleDct>(m, FFTW_REDFT10, w.c.data(), w.v.data());
-        w.to_nodes = std::make_unique<LongDoubleDct>(n, FFTW_REDFT01, w.head.data(), w.r.data());
+        w.to_cos = std::make_unique<FftwlPlan>([&] { return fftwl_plan_r2r_1d(m, w.c.data(), w.v.data(), FFTW_REDFT10, FFTW_ESTIMATE); });
+        w.to_nodes =
+            std::make_unique<FftwlPlan>([&] { return fftwl_plan_r2r_1d(n, w.head.data(), w.r.data(), FFTW_REDFT01, FFTW_ESTIMATE); });
     }
 #pragma omp parallel if (static_cast<double>(n) * m >= detail::parallel_min_samples)  // work-sized: the rows are long double
     {
@@ -106,5 +94,11 @@ ExtendedMatrix extended_flat_punch_matrix(const LayerParameters& p, int n, doubl
     for (int k = 0; k < n / 2; ++k) A.row(n - 1 - k) = A.row(k).reverse();
     return A;
 }
+
+#else
+ExtendedMatrix extended_flat_punch_matrix(const KernelTable&, int, double) {
+    throw NumericalFailure("punchkit was built without FFTW's long double library (fftw3l)");
+}
+#endif
 
 }  // namespace punchkit

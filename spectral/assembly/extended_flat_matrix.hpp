@@ -7,6 +7,7 @@
 /// same assembly in long double (docs/method.md section 6, round 23).
 #include <Eigen/Dense>
 
+#include "punchkit/kernel.hpp"
 #include "punchkit/parameters.hpp"
 #include "punchkit/schemes.hpp"
 
@@ -14,11 +15,15 @@ namespace punchkit {
 
 using ExtendedMatrix = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
 
-/// Whether flat_punch_matrix's case is assembled here: the spectral variant on an elastic layer (no viscous term)
-/// that takes the fine grid (eps/l < fine_grid_eps_max), where long double is wider than double.
-bool flat_matrix_is_extended(const LayerParameters& p, double half_length, Variant variant);
-/// flat_punch_matrix(kernel of p, n, spectral, half_length) for such a layer, every step in long double: the log rows,
+/// Up to this n (the long double LU's cost grows like n^3: 21 ms at n = 256, one thread; ~1.4 s at 1024).
+inline constexpr int extended_flat_max_n = 1024;
+/// Whether flat_punch_matrix's case at n is assembled here: the spectral variant on an elastic layer (no viscous term)
+/// that takes the fine grid (eps/l < fine_grid_eps_max), n <= extended_flat_max_n, where long double is wider than
+/// double (long_double_is_extended).
+bool flat_matrix_is_extended(const LayerParameters& p, double half_length, Variant variant, int n);
+/// flat_punch_matrix(kernel, n, spectral, half_length) for such a layer, every step in long double: the log rows,
 /// F1 (ExtendedElasticTable), the fine grid of fine_grid_size points and its interpolation (FFTW's long double DCTs).
-ExtendedMatrix extended_flat_punch_matrix(const LayerParameters& p, int n, double half_length = 1.0);
+/// Throws InvalidParameter as flat_punch_matrix does (require_contact_zone).
+ExtendedMatrix extended_flat_punch_matrix(const KernelTable& kernel, int n, double half_length = 1.0);
 
 }  // namespace punchkit

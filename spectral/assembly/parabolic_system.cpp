@@ -306,7 +306,7 @@ double spectral_moment(const KernelTable& kernel, const Eigen::VectorXd& phi, co
             psi[j] += t.kl * (M_PI * std::log(2.0) - M_PI * std::exp(x[j] / t.mu) * L);
         }
     }
-    if (folded)
+    if (folded)  // double pi, as in h = M_PI/q and density_moment: density_moment of it is then P_hat exactly
         for (Sum& v : psi) v += static_cast<Sum>(M_PI) * std::log(static_cast<Sum>(2) * static_cast<Sum>(p.eps));
     return density_moment(phi, th, psi, sines);
 }

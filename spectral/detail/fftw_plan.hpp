@@ -52,4 +52,27 @@ private:
     fftw_plan plan_ = nullptr;
 };
 
+#if PUNCHKIT_HAVE_FFTW3L
+/// The same for FFTW's long double planner (fftwl_*; the extended-precision thin-layer path).
+class FftwlPlan {
+public:
+    template <class MakePlan>
+    explicit FftwlPlan(MakePlan make) {
+        FftwPlannerLock lock;
+        plan_ = make();
+        if (!plan_) throw NumericalFailure("FFTW could not create a long double plan");
+    }
+    ~FftwlPlan() {
+        FftwPlannerLock lock;
+        fftwl_destroy_plan(plan_);
+    }
+    FftwlPlan(const FftwlPlan&) = delete;
+    FftwlPlan& operator=(const FftwlPlan&) = delete;
+    void execute() const { fftwl_execute(plan_); }
+
+private:
+    fftwl_plan plan_ = nullptr;
+};
+#endif
+
 }  // namespace punchkit

@@ -22,7 +22,7 @@ constexpr long symbol_samples = 8192;                    // u in [0, 256] on u =
 constexpr long double symbol_step = 1.0L / 32.0L;
 constexpr long double table_step = pi / 256.0L;          // pi/(M h)
 constexpr long double remainder_limit = 90.0L;           // rem(90) ~ e^{-0.74 * 90} ~ 1e-29: dropped beyond
-constexpr int stencil_points = 10;
+constexpr int stencil_points = 14;  // 10 points erred 4-8 ulps (the remainder's double poles at t = +-2i)
 
 // ln(|t| coth(pi|t|/4)) = ln(4/pi) + ln(x/tanh x), x = pi|t|/4, accurate for every t (x/tanh x -> 1 at 0).
 long double log_t_coth(long double t) {
@@ -36,30 +36,26 @@ long double log_t_coth(long double t) {
 }  // namespace
 
 bool long_double_is_extended() noexcept {
-    return std::numeric_limits<long double>::digits > std::numeric_limits<double>::digits;
+    return PUNCHKIT_HAVE_FFTW3L && std::numeric_limits<long double>::digits > std::numeric_limits<double>::digits;
 }
 
-ExtendedElasticTable::ExtendedElasticTable(double kappa) : kappa_(kappa) {
+ExtendedElasticTable::ExtendedElasticTable(double kappa) {
+#if PUNCHKIT_HAVE_FFTW3L
     const long M = symbol_samples;
     std::vector<long double> r(M + 1), y(M + 1);
     for (long j = 0; j <= M; ++j) r[j] = detail::layer_symbol_remainder<long double>(j * symbol_step, kappa);
-    fftwl_plan plan;
-    {
-        FftwPlannerLock lock;
-        plan = fftwl_plan_r2r_1d(static_cast<int>(M + 1), r.data(), y.data(), FFTW_REDFT00, FFTW_ESTIMATE);
-    }
-    if (!plan) throw NumericalFailure("FFTW could not create a long double plan");
-    fftwl_execute(plan);
-    {
-        FftwPlannerLock lock;
-        fftwl_destroy_plan(plan);
-    }
+    FftwlPlan([&] { return fftwl_plan_r2r_1d(static_cast<int>(M + 1), r.data(), y.data(), FFTW_REDFT00, FFTW_ESTIMATE); })
+        .execute();
     rem_.resize(M + 1);
     for (long k = 0; k <= M; ++k) rem_[k] = 0.5L * symbol_step * y[k];  // (h/2) REDFT00(r)_k
+#else
+    (void)kappa;
+    throw NumericalFailure("punchkit was built without FFTW's long double library (fftw3l): no extended table");
+#endif
 }
 
 long double ExtendedElasticTable::remainder(long double t) const {
-    // Lagrange interpolation on the 10 nodes around |t| (the even extension below t = 0): l_j = c_j prod_{i != j}
+    // Lagrange interpolation on the 14 nodes around |t| (the even extension below t = 0): l_j = c_j prod_{i != j}
     // (theta - i) from prefix and suffix products, c_j = 1/prod_{i != j} (j - i).
     static const std::array<long double, stencil_points> cardinal = [] {
         std::array<long double, stencil_points> c{};

@@ -2,8 +2,8 @@
 /// \file extended_elastic_table.hpp
 /// F1 (eq 2.2) of one kappa in long double, for the thin-layer assemblies whose kernel cancels (extended_flat_matrix.hpp):
 /// F1(t) = ln(|t| coth(pi|t|/4)) + int_0^inf r(u) cos(ut) du as in ElasticTable (r = (L - tanh)/u, one DCT-I on u = j/32,
-/// here FFTW's long double planner), interpolated on t_k = k pi/256 by 10 points (error ~4 (step/2)^10 max|rem|,
-/// ~1e-22: the remainder is analytic in |Im t| < 2). On a thin layer -ln|v| + ln(eps/l) + F1(l v/eps) cancels parts of
+/// here FFTW's long double planner), interpolated on t_k = k pi/256 by 14 points (the remainder has double poles at
+/// t = +-2i: 10 points erred 6e-19 ... 8.5e-19 at kappa = 1, 14 points 2e-24, against mpmath at 34 digits). On a thin layer -ln|v| + ln(eps/l) + F1(l v/eps) cancels parts of
 /// size ~|ln eps| into a kernel of size ~1/P_el (estimate_levels.hpp), so F1 in double (rounded to ~1e-16 |ln t|)
 /// costs the flat punch digits: 1.7e-10 at kappa = 1, eps = 0.01; in long double (64-bit mantissa) ~2000x less.
 #include <memory>
@@ -11,13 +11,14 @@
 
 namespace punchkit {
 
-/// Whether long double carries more digits than double here (x86: 64 against 53 bits); else no extended path.
+/// Whether long double carries more digits than double here (x86: 64 against 53 bits) and FFTW's long double library
+/// was found at configure time (PUNCHKIT_HAVE_FFTW3L); else no extended path.
 bool long_double_is_extended() noexcept;
 
 class ExtendedElasticTable {
 public:
+    /// Throws NumericalFailure when built without fftw3l (long_double_is_extended() is false then).
     explicit ExtendedElasticTable(double kappa);
-    double kappa() const noexcept { return kappa_; }
     /// F1(t) (eq 2.2), any real t (beyond |t| = 90, ln|t| + ln coth(pi|t|/4)).
     long double F1(long double t) const;
     /// The table of kappa, shared (built once per kappa; thread-safe).
@@ -25,7 +26,6 @@ public:
 
 private:
     long double remainder(long double t) const;  // int_0^inf r(u) cos(ut) du, |t| <= 90
-    double kappa_;
     std::vector<long double> rem_;  // at t_k, k = 0 .. M (even: rem(-t) = rem(t))
 };
 
