@@ -132,8 +132,7 @@ constexpr double folded_g_viscous_near_incompressible = 5.0, folded_g_viscous = 
                  folded_g_unit = 3e-16;
 bool has_folded_floors(const ParabolicPunchSolution& s) {
     const std::string_view scheme = s.scheme;
-    return s.variant == Variant::spectral && (scheme == "separable" || scheme == "elastic") && s.parameters.terms().size() <= 1 &&
-           force_kernel_moment_is_extended(s.parameters);
+    return (scheme == "separable" || scheme == "elastic") && indentation_kernel_sum_is_folded(s.parameters, s.variant);
 }
 EstimateFloors folded_floors(const ParabolicPunchSolution& s) {
     const LayerParameters& p = s.parameters;

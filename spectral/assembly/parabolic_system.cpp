@@ -6,7 +6,6 @@
 #include <Eigen/SparseCore>
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -18,6 +17,7 @@
 #include "spectral/bases/windowed_log.hpp"
 #include "spectral/detail/fftw_plan.hpp"
 #include "spectral/detail/shared_cache.hpp"
+#include "spectral/kernel/extended_elastic_table.hpp"
 
 namespace punchkit {
 namespace {
@@ -314,8 +314,7 @@ double spectral_moment(const KernelTable& kernel, const Eigen::VectorXd& phi, co
 }  // namespace
 
 bool force_kernel_moment_is_extended(const LayerParameters& p) {
-    return std::numeric_limits<long double>::digits > std::numeric_limits<double>::digits && p.eps < fine_grid_eps_max &&
-           !(p.viscous() && p.mu < separable_mu_min);
+    return long_double_is_wider && p.eps < fine_grid_eps_max && !(p.viscous() && p.mu < separable_mu_min);
 }
 
 double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::VectorXd& phi, Variant variant,
@@ -341,11 +340,14 @@ double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::Vec
 }
 
 
+bool indentation_kernel_sum_is_folded(const LayerParameters& p, Variant variant) {
+    return variant == Variant::spectral && p.terms().size() <= 1 && force_kernel_moment_is_extended(p);
+}
+
 double parabolic_indentation_kernel_sum(const KernelTable& kernel, const Eigen::VectorXd& phi, Variant variant,
                                         const ForceKernelSamples* force) {
     const LayerParameters& p = kernel.parameters();
-    if (variant == Variant::spectral && kernel.term_count() <= 1 && force_kernel_moment_is_extended(p))
-        return spectral_moment<long double>(kernel, phi, force, true);
+    if (indentation_kernel_sum_is_folded(p, variant)) return spectral_moment<long double>(kernel, phi, force, true);
     return std::sqrt(M_PI / 2.0) * phi(0) * std::log(2.0 * p.eps) + parabolic_force_kernel_moment(kernel, phi, variant, force);
 }
 

@@ -42,6 +42,8 @@ double parabolic_force_kernel_moment(const KernelTable& kernel, const Eigen::Vec
 /// 23: the double sum of the two had moved g by 1.1e-10 there).
 double parabolic_indentation_kernel_sum(const KernelTable& kernel, const Eigen::VectorXd& phi, Variant variant,
                                         const ForceKernelSamples* force = nullptr);
+/// Whether that sum folds the constant in: the spectral variant, at most one viscous term, force_kernel_moment_is_extended.
+bool indentation_kernel_sum_is_folded(const LayerParameters& p, Variant variant);
 /// Whether that moment sums in extended precision (where long double has more digits than double): on thin layers
 /// with every mu_i >= 1 (the fine grid's eps < fine_grid_eps_max; the windowed split's own cancellation dominates), where
 /// g0 = (P ln(2 eps) + pi/4 + moment)/pi cancels terms of size P |ln 2eps| and double sums of the q = 16/eps kernel

@@ -36,7 +36,7 @@ long double log_t_coth(long double t) {
 }  // namespace
 
 bool long_double_is_extended() noexcept {
-    return PUNCHKIT_HAVE_FFTW3L && std::numeric_limits<long double>::digits > std::numeric_limits<double>::digits;
+    return PUNCHKIT_HAVE_FFTW3L && long_double_is_wider;
 }
 
 ExtendedElasticTable::ExtendedElasticTable(double kappa) {
@@ -84,10 +84,26 @@ long double ExtendedElasticTable::F1(long double t) const {
     return log_t_coth(t) + (fabsl(t) <= remainder_limit ? remainder(t) : 0.0L);
 }
 
+namespace {
+struct SharedTables {
+    std::map<double, std::shared_ptr<const ExtendedElasticTable>> tables;
+    std::mutex m;
+};
+SharedTables& shared_tables() {
+    static SharedTables s;
+    return s;
+}
+}  // namespace
+
 std::shared_ptr<const ExtendedElasticTable> ExtendedElasticTable::shared(double kappa) {
-    static std::map<double, std::shared_ptr<const ExtendedElasticTable>> cache;
-    static std::mutex m;
-    return detail::shared_cached(cache, m, kappa, [&] { return std::make_shared<const ExtendedElasticTable>(kappa); }, 64);
+    SharedTables& s = shared_tables();
+    return detail::shared_cached(s.tables, s.m, kappa, [&] { return std::make_shared<const ExtendedElasticTable>(kappa); }, 64);
+}
+
+void ExtendedElasticTable::clear_cache() {
+    SharedTables& s = shared_tables();
+    std::lock_guard<std::mutex> lock(s.m);
+    s.tables.clear();
 }
 
 }  // namespace punchkit

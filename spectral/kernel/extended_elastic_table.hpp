@@ -6,13 +6,16 @@
 /// t = +-2i: 10 points erred 6e-19 ... 8.5e-19 at kappa = 1, 14 points 2e-24, against mpmath at 34 digits). On a thin layer -ln|v| + ln(eps/l) + F1(l v/eps) cancels parts of
 /// size ~|ln eps| into a kernel of size ~1/P_el (estimate_levels.hpp), so F1 in double (rounded to ~1e-16 |ln t|)
 /// costs the flat punch digits: 1.7e-10 at kappa = 1, eps = 0.01; in long double (64-bit mantissa) ~2000x less.
+#include <limits>
 #include <memory>
 #include <vector>
 
 namespace punchkit {
 
-/// Whether long double carries more digits than double here (x86: 64 against 53 bits) and FFTW's long double library
-/// was found at configure time (PUNCHKIT_HAVE_FFTW3L); else no extended path.
+/// Whether long double carries more digits than double here (x86: 64 against 53 bits): extended sums pay.
+inline constexpr bool long_double_is_wider = std::numeric_limits<long double>::digits > std::numeric_limits<double>::digits;
+/// long_double_is_wider, and FFTW's long double library was found at configure time (PUNCHKIT_HAVE_FFTW3L); else no
+/// extended table or assembly.
 bool long_double_is_extended() noexcept;
 
 class ExtendedElasticTable {
@@ -23,6 +26,8 @@ public:
     long double F1(long double t) const;
     /// The table of kappa, shared (built once per kappa; thread-safe).
     static std::shared_ptr<const ExtendedElasticTable> shared(double kappa);
+    /// Drops the shared tables (clear_kernel_cache; tables in use stay alive).
+    static void clear_cache();
 
 private:
     long double remainder(long double t) const;  // int_0^inf r(u) cos(ut) du, |t| <= 90

@@ -9,6 +9,7 @@
 #include "punchkit/errors.hpp"
 #include "spectral/detail/shared_cache.hpp"
 #include "spectral/kernel/closed_forms.hpp"
+#include "spectral/kernel/extended_elastic_table.hpp"
 #include "spectral/kernel/elastic_table.hpp"
 #include "spectral/kernel/viscous_table.hpp"
 
@@ -51,6 +52,7 @@ void clear_kernel_cache() {
     std::lock_guard<std::mutex> lock(c.m);
     c.elastic.clear();
     c.viscous.clear();
+    ExtendedElasticTable::clear_cache();
 }
 
 // ---------------------------------------------------------------- KernelTable
