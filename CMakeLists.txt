@@ -58,6 +58,8 @@ add_library(punchkit
   spectral/kernel/closed_forms.cpp
   spectral/kernel/elastic_table.cpp
   spectral/kernel/extended_elastic_table.cpp
+  spectral/kernel/extended_viscous_table.cpp
+  spectral/kernel/extended_grid.cpp
   spectral/kernel/viscous_table.cpp
   spectral/kernel/kernel_table.cpp
   spectral/kernel/kernel_spectrum.cpp

@@ -10,6 +10,7 @@
 #include "spectral/bases/windowed_log.hpp"
 #include "spectral/assembly/extended_flat_matrix.hpp"
 #include "spectral/kernel/extended_elastic_table.hpp"
+#include "spectral/kernel/extended_viscous_table.hpp"
 #include "solvers/src/scheme_policy.hpp"
 #include "punchkit/errors.hpp"
 #include "punchkit/flat_punch.hpp"
@@ -512,8 +513,9 @@ TEST(FlatPunch, WindowedCoefficientPairsMatchTheirClosedForms) {
 // so the changes over n do not see it, but last-bit changes of eps do (P moved by 5e-11 per ulp of eps, with
 // resets where ln eps rounds to its next double). The estimate must cover that spread (it was 5.5e-12 for a spread of
 // 2.3e-10) and stay within 100x of it (issue 13, target 4). Reference: the solutions at eps +- 1 ... 3 ulps (the true
-// change, 3 du ~ 2e-15, is far below). Since round 23 the elastic layer's matrix is long double
-// (ThinElasticLayerInLongDoubleKeepsTwelveDigits); a viscous term (mu = 10, kl = 100) keeps the double assembly.
+// change, 3 du ~ 2e-15, is far below). Since round 23 the elastic layer's matrix is long double, since round 24 one
+// with a viscous term of mu >= 1 too (ThinLayerInLongDoubleKeepsTwelveDigits); slow motion (mu = 0.05, kl = 100: the
+// windowed split) keeps the double assembly.
 static double spread_over_last_bits_of_eps(const LayerParameters& p, const FlatPunchSolution& s) {
     double spread = 0.0, up = p.eps, down = p.eps;
     for (int i = 0; i < 3; ++i) {
@@ -528,40 +530,44 @@ static double spread_over_last_bits_of_eps(const LayerParameters& p, const FlatP
     return spread;
 }
 TEST(FlatPunch, ThinIncompressibleLayerEstimateCoversItsKernelsRounding) {
-    const LayerParameters p{1.0, 0.0101, 10.0, 100.0};
+    const LayerParameters p{1.0, 0.0101, 0.05, 100.0};
     const FlatPunchSolution s = solve_flat_punch(KernelTable(p), {.n = 256});
     const double spread = spread_over_last_bits_of_eps(p, s);
-    std::printf("  kappa = 1, eps = %g +- 3 ulps, mu = 10, kl = 100, n = 256 (%s, P = %.3g): estimate %.1e, spread %.1e\n",
+    std::printf("  kappa = 1, eps = %g +- 3 ulps, mu = 0.05, kl = 100, n = 256 (%s, P = %.3g): estimate %.1e, spread %.1e\n",
                 p.eps, s.scheme, s.P_per_g, std::max(s.error_P, s.error_e), spread);
     EXPECT_GT(spread, 1e-11);  // the noise is there to be covered
     EXPECT_GE(std::min(s.error_P, s.error_e), spread);
     EXPECT_LE(std::max(s.error_P, s.error_e), 100.0 * spread);
 }
 
-// The elastic thin layer's matrix in long double (extended_flat_matrix.hpp): at kappa = 1, eps = 0.0101 the double
-// assembly's P moved by 2.3e-10 under last-bit changes of eps (above); the long double one by 3e-14, and it converges
-// in n to that level. References: the long double solutions at eps +- 1 ... 3 ulps and at n = 512 (its rounding and
-// convergence), and the sine-mapped nodes in double (an independent discretization, within their own estimate ~1e-9).
-// At kappa = 1.8 (where double keeps 1e-13) the double assembly on sine-mapped nodes agrees to its floor.
-TEST(FlatPunch, ThinElasticLayerInLongDoubleKeepsTwelveDigits) {
+// The thin layer's matrix in long double (extended_flat_matrix.hpp): at kappa = 1, eps = 0.0101 the double assembly's
+// P moved by 2.3e-10 (elastic) and 5.6e-10 (mu = 10, kl = 100) under last-bit changes of eps (above); the long double
+// one by 3e-14 and 1.1e-13, and it converges in n to that level. References: the long double solutions at eps +- 1
+// ... 3 ulps and at n = 512 (its rounding and convergence), and the sine-mapped nodes in double (an independent
+// discretization, within their own estimate ~1e-9). At kappa = 1.8 (where double keeps 1e-13) the double assembly on
+// sine-mapped nodes agrees to its floor.
+TEST(FlatPunch, ThinLayerInLongDoubleKeepsTwelveDigits) {
     ASSERT_TRUE(long_double_is_extended()) << "long double is double here: no extended assembly, no 12 digits";
-    for (const double kappa : {1.0, 1.8}) {
-        const LayerParameters p{kappa, 0.0101, 1.0, 0.0};
+    const LayerParameters cases[] = {{1.0, 0.0101, 1.0, 0.0}, {1.8, 0.0101, 1.0, 0.0}, {1.0, 0.0101, 10.0, 100.0},
+                                     {1.0, 0.0101, 1e3, 1e3}};
+    for (const LayerParameters& p : cases) {
         const KernelTable k(p);
         const FlatPunchSolution s = solve_flat_punch(k, {.n = 256});
         const FlatPunchSolution fine = solve_flat_punch(k, {.n = 512, .error_estimate = false});
         const FlatPunchSolution mapped = solve_flat_punch(k, {.n = 256, .nodes = Nodes::sine_mapped});
-        const double spread = spread_over_last_bits_of_eps(p, s), change = std::fabs(fine.P_per_g / s.P_per_g - 1);
+        const double spread = spread_over_last_bits_of_eps(p, s);
+        const double change = std::max(std::fabs(fine.P_per_g / s.P_per_g - 1), std::fabs(fine.e_over_a - s.e_over_a));
         const double independent = std::fabs(mapped.P_per_g / s.P_per_g - 1);
-        std::printf("  kappa = %g, eps = %g, n = 256 (%s): estimate %.1e, spread over eps +- 3 ulps %.1e, change to "
-                    "n = 512 %.1e; sine-mapped (double) differs by %.1e (its estimate %.1e)\n",
-                    kappa, p.eps, s.scheme, s.error_estimate, spread, change, independent, mapped.error_estimate);
-        EXPECT_LT(spread, 1e-13);  // double: 2.3e-10 at kappa = 1
+        std::printf("  kappa = %g, eps = %g, mu = %g, kl = %g, n = 256 (%s): estimate %.1e, spread over eps +- 3 ulps "
+                    "%.1e, change to n = 512 %.1e; sine-mapped (double) differs by %.1e (its estimate %.1e)\n",
+                    p.kappa, p.eps, p.mu, p.kl, s.scheme, s.error_estimate, spread, change, independent,
+                    mapped.error_estimate);
+        EXPECT_LT(spread, 2e-13);  // double: 2.3e-10 (elastic), 5.6e-10 (mu = 10, kl = 100) at kappa = 1
         EXPECT_LT(change, 1e-13);
         EXPECT_LT(independent, std::max(mapped.error_estimate, 1e-13));
         EXPECT_GE(s.error_estimate, std::max(spread, change));
         EXPECT_LE(s.error_estimate, 1e-12);  // resolved to 12 digits (double's estimate at kappa = 1: 1.5e-9)
-        EXPECT_LE(std::fabs(s.e_over_a), 1e-15);  // symmetric
+        if (!p.viscous()) EXPECT_LE(std::fabs(s.e_over_a), 1e-15);  // symmetric
     }
 }
 
@@ -594,21 +600,57 @@ TEST(ExtendedElasticTable, MatchesAHighPrecisionQuadratureOfTheSymbol) {
     EXPECT_LT(worst_double, 2e-15L);
 }
 
+// W = K2 - expm1(t/c) ln|t| in long double (ExtendedViscousTable) against mpmath at 30 digits: K2 as the wake average
+// (1/c) int_0^inf e^{-y/c} ln coth(pi|t + y|/4) dy (tanh-sinh, split at the log point y = -t) plus int_0^inf r(u)
+// [cos ut - uc sin ut]/(1 + u^2 c^2) du (the wake average of the symbol remainder's transform, eq 2.2, in closed form
+// under the integral; [0, 60] in quarter panels), at t exact in binary. The double kernel's W (from B, E4 and ln mu)
+// errs ~1e-16 there; the table's recursion in long double accumulates ~1e-18 over c/h = 600 steps at c = 7.5.
+TEST(ExtendedViscousTable, MatchesAHighPrecisionQuadratureOfTheWake) {
+    ASSERT_TRUE(long_double_is_extended()) << "long double is double here: no extended table";
+    struct Value {
+        double kappa;
+        long double c;
+        double t;
+        long double W;
+    };
+    const Value values[] = {
+        {1.0, 1000.0L, -150.25, 0.6992518848003546453499795L},   {1.0, 1000.0L, -3.5, 0.004419209918369748344045474L},
+        {1.0, 1000.0L, -0.375, 2.693988884889880662457011e-5L},  {1.0, 1000.0L, 0.125, -2.902770188167265949005116e-6L},
+        {1.0, 1000.0L, 2.75, -0.002858659014784818029959579L},   {1.0, 1000.0L, 40.5, -0.1529796581945827980820906L},
+        {1.8, 7.5L, -60.5, 4.101409427614024699302072L},         {1.8, 7.5L, -1.25, 0.1829548178974413626417876L},
+        {1.8, 7.5L, -0.0625, 0.08733669851602782281810765L},     {1.8, 7.5L, 0.3125, 0.06614803950720438857419734L},
+        {1.8, 7.5L, 5.5, -1.844586914041059046690549L},          {1.8, 7.5L, 30.25, -189.0523374478749843153285L},
+    };
+    long double worst = 0.0L;
+    for (const Value& v : values) {
+        const ExtendedViscousTable table(*ExtendedElasticTable::shared(v.kappa), v.kappa, v.c, 200.0);
+        const long double error = fabsl(table.W(extended_stencil(v.t)) - v.W) / std::max(1.0L, fabsl(v.W));
+        worst = std::max(worst, error);
+    }
+    std::printf("  W against mpmath: %.1Le (relative to max(1, |W|))\n", worst);
+    EXPECT_LT(worst, 1e-17L);  // 2.8e-18
+    EXPECT_THROW(ExtendedViscousTable(*ExtendedElasticTable::shared(1.0), 1.0, 0.5L, 10.0), InvalidParameter);
+}
+
 // The long double assembly is the double one's arithmetic in more digits: entry by entry the two agree to the double
 // one's rounding (entries ~|ln eps|), at odd and even n (the centrosymmetric fill) and half-lengths 1 and 0.5. And it
 // checks the contact zone as flat_punch_matrix does.
 TEST(FlatPunch, ExtendedMatrixAgreesWithTheDoubleAssembly) {
     ASSERT_TRUE(long_double_is_extended()) << "long double is double here: no extended assembly";
-    const KernelTable k({1.8, 0.05, 1.0, 0.0});
-    double worst = 0.0;
-    for (const int n : {64, 65})
-        for (const double l : {1.0, 0.5}) {
-            const Eigen::MatrixXd d = flat_punch_matrix(k, n, Variant::spectral, l);
-            const Eigen::MatrixXd e = extended_flat_punch_matrix(k, n, l).cast<double>();
-            worst = std::max(worst, (d - e).cwiseAbs().maxCoeff());
-        }
-    std::printf("  largest entry difference %.1e\n", worst);
-    EXPECT_LT(worst, 1e-13);
+    for (const LayerParameters& p : {LayerParameters{1.8, 0.05, 1.0, 0.0}, LayerParameters{1.0, 0.03, 3.0, 100.0}}) {
+        const KernelTable k(p);
+        double worst = 0.0, scale = 0.0;
+        for (const int n : {64, 65})
+            for (const double l : {1.0, 0.5}) {
+                const Eigen::MatrixXd d = flat_punch_matrix(k, n, Variant::spectral, l);
+                const Eigen::MatrixXd e = extended_flat_punch_matrix(k, n, l).cast<double>();
+                worst = std::max(worst, (d - e).cwiseAbs().maxCoeff());
+                scale = std::max(scale, d.cwiseAbs().maxCoeff());
+            }
+        std::printf("  mu = %g, kl = %g: largest entry difference %.1e (largest entry %.1f)\n", p.mu, p.kl, worst, scale);
+        EXPECT_LT(worst, 1e-13 * std::max(1.0, p.kl));  // entries ~(1 + kl) |ln eps|
+    }
+    EXPECT_THROW(extended_flat_punch_matrix(KernelTable({1.0, 0.03, 0.5, 100.0}), 64), NumericalFailure);  // windowed
     const KernelTable thin({1.8, 0.01, 1.0, 0.0});
     for (const double l : {2.0, -0.5, 0.0})
         EXPECT_THROW(solve_flat_punch(thin, {.n = 64, .half_length = l}), InvalidParameter) << l;

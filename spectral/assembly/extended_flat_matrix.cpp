@@ -12,6 +12,7 @@
 #include "spectral/detail/fftw_plan.hpp"
 #include "spectral/detail/parallel_policy.hpp"
 #include "spectral/kernel/extended_elastic_table.hpp"
+#include "spectral/kernel/extended_viscous_table.hpp"
 
 namespace punchkit {
 #if PUNCHKIT_HAVE_FFTW3L
@@ -49,24 +50,44 @@ ExtendedMatrix log_rows(int n) {
 #endif
 
 bool flat_matrix_is_extended(const LayerParameters& p, double l, Variant variant, int n) {
-    return long_double_is_extended() && variant == Variant::spectral && !p.viscous() && uses_fine_grid(p, l) &&
-           n <= extended_flat_max_n;
+    const std::vector<ViscousTerm> terms = p.terms();
+    const bool separable_term = terms.size() == 1 && terms[0].mu >= separable_mu_min;  // the spectral split's one term
+    return long_double_is_extended() && variant == Variant::spectral && (terms.empty() || separable_term) &&
+           uses_fine_grid(p, l) && n <= extended_flat_max_n;
 }
 
 #if PUNCHKIT_HAVE_FFTW3L
-// As add_fine_regular_part (collocation_matrix.cpp): row k adds (N/M) sum_q c_q ell_i(y_q), c_q = ln(eps/l) +
-// F1(l (y_q - x_k)/eps) on the M zeros y_q of T_M, by two DCTs per row.
+// As flat_punch_matrix's spectral split on the fine grid (collocation_matrix.cpp): A_kj = (1 + kl - kl e^{l (x_j -
+// x_k)/mu}) Lg_kj, and row k adds (N/M) sum_q c_q ell_i(y_q) on the M zeros y_q of T_M (two DCTs per row), where with
+// v = y_q - x_k, t = l v/eps, s = l v/mu
+//   c_q = ln(eps/l) + F1(t) + kl [W(t) - expm1(s) ln(eps/l)]
+// (R(l v) + ln l (kl e^s - 1 - kl), R = ln eps + F1 + kl (W - expm1(s) ln eps): extended_viscous_table.hpp).
 ExtendedMatrix extended_flat_punch_matrix(const KernelTable& kernel, int n, double l) {
     require_contact_zone(kernel, l);
     const LayerParameters& p = kernel.parameters();
+    if (!flat_matrix_is_extended(p, l, Variant::spectral, n))
+        throw NumericalFailure("extended_flat_punch_matrix: not a thin elastic or one-term separable layer");
     const std::shared_ptr<const ExtendedElasticTable> table = ExtendedElasticTable::shared(p.kappa);
-    const int m = fine_grid_size(n, p.eps / l, HUGE_VAL);  // no mu term: elastic
+    const bool viscous = p.viscous();
+    const std::shared_ptr<const ExtendedViscousTable> wake =
+        viscous ? ExtendedViscousTable::shared(p.kappa, p.eps, p.mu, kernel.w_max() / p.eps) : nullptr;
+    const int m = fine_grid_size(n, p.eps / l, viscous ? p.mu / l : HUGE_VAL);
     const std::vector<long double> theta = angles(n), psi = angles(m);
     std::vector<long double> x(n), y(m);
     for (int k = 0; k < n; ++k) x[k] = cosl(theta[k]);
     for (int q = 0; q < m; ++q) y[q] = cosl(psi[q]);
     const long double log_ratio = logl(static_cast<long double>(p.eps) / l), scale = static_cast<long double>(l) / p.eps;
+    const long double kl = p.kl, wake_scale = viscous ? scale / wake->c() : 0.0L;  // s = t/c, as in the table
     ExtendedMatrix A = log_rows(n);
+    if (viscous)
+        for (int j = 0; j < n; ++j)
+            for (int k = 0; k < n; ++k) A(k, j) *= 1.0L - kl * expm1l(wake_scale * (x[j] - x[k]));
+    auto sample = [&](long double v) {
+        const long double t = scale * v;
+        if (!viscous) return log_ratio + table->F1(t);
+        const ExtendedStencil s = extended_stencil(t);
+        return log_ratio + table->F1(t, s) + kl * (wake->W(s) - expm1l(wake_scale * v) * log_ratio);
+    };
     struct Workspace {  // per thread; planned here, outside the parallel region (a failed plan throws)
         std::vector<long double> c, v, head, r;
         std::unique_ptr<FftwlPlan> to_cos, to_nodes;
@@ -78,20 +99,23 @@ ExtendedMatrix extended_flat_punch_matrix(const KernelTable& kernel, int n, doub
         w.to_nodes =
             std::make_unique<FftwlPlan>([&] { return fftwl_plan_r2r_1d(n, w.head.data(), w.r.data(), FFTW_REDFT01, FFTW_ESTIMATE); });
     }
-#pragma omp parallel if (static_cast<double>(n) * m >= detail::parallel_min_samples)  // work-sized: the rows are long double
+    // An elastic kernel is even and the nodes are symmetric (x_{n-1-k} = -x_k): A(n-1-k, n-1-i) = A(k, i), so half the
+    // rows; the wake's is not.
+    const int rows = viscous ? n : (n + 1) / 2;
+#pragma omp parallel if (static_cast<double>(rows) * m >= 0.5 * detail::parallel_min_samples)  // work-sized: long double
     {
         Workspace& w = ws[omp_get_thread_num()];
 #pragma omp for schedule(dynamic, 4)
-        for (int k = 0; k < (n + 1) / 2; ++k) {  // the others by symmetry, below
-            for (int q = 0; q < m; ++q) w.c[q] = log_ratio + table->F1(scale * (y[q] - x[k]));
+        for (int k = 0; k < rows; ++k) {
+            for (int q = 0; q < m; ++q) w.c[q] = sample(y[q] - x[k]);
             w.to_cos->execute();  // v_j = 2 sum_q c_q cos(j psi_q)
             for (int j = 0; j < n; ++j) w.head[j] = 0.5L * w.v[j];
             w.to_nodes->execute();  // r_i = head_0 + 2 sum_j head_j cos(j theta_i)
             for (int i = 0; i < n; ++i) A(k, i) += w.r[i] / m;
         }
     }
-    // F1 is even and the nodes are symmetric (x_{n-1-k} = -x_k): A(n-1-k, n-1-i) = A(k, i).
-    for (int k = 0; k < n / 2; ++k) A.row(n - 1 - k) = A.row(k).reverse();
+    if (!viscous)
+        for (int k = 0; k < n / 2; ++k) A.row(n - 1 - k) = A.row(k).reverse();
     return A;
 }
 

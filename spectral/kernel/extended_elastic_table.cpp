@@ -12,17 +12,16 @@
 #include "punchkit/errors.hpp"
 #include "spectral/detail/fftw_plan.hpp"
 #include "spectral/detail/shared_cache.hpp"
+#include "spectral/kernel/extended_grid.hpp"
 #include "spectral/kernel/layer_symbol_impl.hpp"
 
 namespace punchkit {
 namespace {
 
-constexpr long double pi = 3.141592653589793238462643383279502884L;
+constexpr long double pi = extended_pi;
 constexpr long symbol_samples = 8192;                    // u in [0, 256] on u = j/32 (as ElasticTable)
 constexpr long double symbol_step = 1.0L / 32.0L;
-constexpr long double table_step = pi / 256.0L;          // pi/(M h)
 constexpr long double remainder_limit = 90.0L;           // rem(90) ~ e^{-0.74 * 90} ~ 1e-29: dropped beyond
-constexpr int stencil_points = 14;  // 10 points erred 4-8 ulps (the remainder's double poles at t = +-2i)
 
 // ln(|t| coth(pi|t|/4)) = ln(4/pi) + ln(x/tanh x), x = pi|t|/4, accurate for every t (x/tanh x -> 1 at 0).
 long double log_t_coth(long double t) {
@@ -54,34 +53,21 @@ ExtendedElasticTable::ExtendedElasticTable(double kappa) {
 #endif
 }
 
-long double ExtendedElasticTable::remainder(long double t) const {
-    // Lagrange interpolation on the 14 nodes around |t| (the even extension below t = 0): l_j = c_j prod_{i != j}
-    // (theta - i) from prefix and suffix products, c_j = 1/prod_{i != j} (j - i).
-    static const std::array<long double, stencil_points> cardinal = [] {
-        std::array<long double, stencil_points> c{};
-        for (int j = 0; j < stencil_points; ++j) {
-            long double d = 1.0L;
-            for (int i = 0; i < stencil_points; ++i)
-                if (i != j) d *= j - i;
-            c[j] = 1.0L / d;
-        }
-        return c;
-    }();
-    const long double x = fabsl(t) / table_step;
-    const long first = static_cast<long>(x) - (stencil_points / 2 - 1);
-    const long double theta = x - static_cast<long double>(first);
-    std::array<long double, stencil_points> prefix, suffix;
-    prefix[0] = suffix[stencil_points - 1] = 1.0L;
-    for (int j = 1; j < stencil_points; ++j) prefix[j] = prefix[j - 1] * (theta - (j - 1));
-    for (int j = stencil_points - 2; j >= 0; --j) suffix[j] = suffix[j + 1] * (theta - (j + 1));
-    long double sum = 0.0L;
-    for (int j = 0; j < stencil_points; ++j)
-        sum += cardinal[j] * prefix[j] * suffix[j] * rem_[static_cast<std::size_t>(std::labs(first + j))];
+long double ExtendedElasticTable::remainder(const ExtendedStencil& s) const {
+    long double sum = 0.0L;  // the even extension below t = 0
+    for (int j = 0; j < extended_stencil_points; ++j) sum += s.weight[j] * rem_[static_cast<std::size_t>(std::labs(s.first + j))];
     return sum;
 }
 
-long double ExtendedElasticTable::F1(long double t) const {
-    return log_t_coth(t) + (fabsl(t) <= remainder_limit ? remainder(t) : 0.0L);
+long double ExtendedElasticTable::F1(long double t) const { return F1(t, extended_stencil(fabsl(t))); }
+
+long double ExtendedElasticTable::F1(long double t, const ExtendedStencil& s) const {
+    return log_t_coth(t) + (fabsl(t) <= remainder_limit ? remainder(s) : 0.0L);
+}
+
+long double ExtendedElasticTable::K1(long double t) const {  // ln coth x = log1p(2/(e^{2x} - 1)), x = pi|t|/4
+    const long double x = 0.25L * extended_pi * fabsl(t);
+    return log1pl(2.0L / expm1l(2.0L * x)) + (fabsl(t) <= remainder_limit ? remainder(extended_stencil(fabsl(t))) : 0.0L);
 }
 
 namespace {

@@ -3,12 +3,14 @@
 /// F1 (eq 2.2) of one kappa in long double, for the thin-layer assemblies whose kernel cancels (extended_flat_matrix.hpp):
 /// F1(t) = ln(|t| coth(pi|t|/4)) + int_0^inf r(u) cos(ut) du as in ElasticTable (r = (L - tanh)/u, one DCT-I on u = j/32,
 /// here FFTW's long double planner), interpolated on t_k = k pi/256 by 14 points (the remainder has double poles at
-/// t = +-2i: 10 points erred 6e-19 ... 8.5e-19 at kappa = 1, 14 points 2e-24, against mpmath at 34 digits). On a thin layer -ln|v| + ln(eps/l) + F1(l v/eps) cancels parts of
+/// t = +-2i; extended_grid.hpp). On a thin layer -ln|v| + ln(eps/l) + F1(l v/eps) cancels parts of
 /// size ~|ln eps| into a kernel of size ~1/P_el (estimate_levels.hpp), so F1 in double (rounded to ~1e-16 |ln t|)
 /// costs the flat punch digits: 1.7e-10 at kappa = 1, eps = 0.01; in long double (64-bit mantissa) ~2000x less.
 #include <limits>
 #include <memory>
 #include <vector>
+
+#include "spectral/kernel/extended_grid.hpp"
 
 namespace punchkit {
 
@@ -24,13 +26,17 @@ public:
     explicit ExtendedElasticTable(double kappa);
     /// F1(t) (eq 2.2), any real t (beyond |t| = 90, ln|t| + ln coth(pi|t|/4)).
     long double F1(long double t) const;
+    /// F1(t) from the stencil of t or of -t (F1 is even): one stencil for several tables.
+    long double F1(long double t, const ExtendedStencil& s) const;
+    /// K1(t) = F1(t) - ln|t| = ln coth(pi|t|/4) + the remainder, without the cancellation of F1 - ln|t| (t != 0).
+    long double K1(long double t) const;
     /// The table of kappa, shared (built once per kappa; thread-safe).
     static std::shared_ptr<const ExtendedElasticTable> shared(double kappa);
     /// Drops the shared tables (clear_kernel_cache; tables in use stay alive).
     static void clear_cache();
 
 private:
-    long double remainder(long double t) const;  // int_0^inf r(u) cos(ut) du, |t| <= 90
+    long double remainder(const ExtendedStencil& s) const;  // int_0^inf r(u) cos(ut) du, |t| <= 90
     std::vector<long double> rem_;  // at t_k, k = 0 .. M (even: rem(-t) = rem(t))
 };
 

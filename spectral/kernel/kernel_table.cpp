@@ -10,6 +10,7 @@
 #include "spectral/detail/shared_cache.hpp"
 #include "spectral/kernel/closed_forms.hpp"
 #include "spectral/kernel/extended_elastic_table.hpp"
+#include "spectral/kernel/extended_viscous_table.hpp"
 #include "spectral/kernel/elastic_table.hpp"
 #include "spectral/kernel/viscous_table.hpp"
 
@@ -53,6 +54,7 @@ void clear_kernel_cache() {
     c.elastic.clear();
     c.viscous.clear();
     ExtendedElasticTable::clear_cache();
+    ExtendedViscousTable::clear_cache();
 }
 
 // ---------------------------------------------------------------- KernelTable
