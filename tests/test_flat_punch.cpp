@@ -421,10 +421,12 @@ TEST(FlatPunch, EstimateIsHonestAndTightOverTheBox) {
 
 // eps < 0.05, kl/mu = 1e3: automatic nodes are Chebyshev nodes with the fine grid where n >= 6 sqrt(kl/mu) (190), the
 // sine-mapped nodes (with the fine grid too) below, where Chebyshev nodes do not resolve the edge layer (7.2e-9 at
-// N = 128 here). Reference: Chebyshev nodes at N = 2048 (edge layer resolved from ~16 sqrt(kl/mu) = 506).
+// N = 128 here). Reference: Chebyshev nodes at N = 1024 (edge layer resolved from ~16 sqrt(kl/mu) = 506), assembled
+// in long double (extended_flat_matrix.hpp; N = 768 agrees to 8.9e-16; N = 2048, beyond that path, carries the double
+// assembly's rounding, 1.5e-13 here).
 TEST(FlatPunch, ThinLayerWithAnEdgeLayerTakesTheNodesThatResolveIt) {
     const KernelTable k({1.8, 0.01, 1.0, 1000.0});
-    const FlatPunchSolution r = solve_flat_punch(k, {.n = 2048, .error_estimate = false, .nodes = Nodes::chebyshev});
+    const FlatPunchSolution r = solve_flat_punch(k, {.n = 1024, .error_estimate = false, .nodes = Nodes::chebyshev});
     for (const int n : {128, 256}) {
         const FlatPunchSolution s = solve_flat_punch(k, {.n = n});
         const double err = issue13_error(s, r), estimate = std::max(s.error_P, s.error_e);

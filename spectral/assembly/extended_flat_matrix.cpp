@@ -82,11 +82,20 @@ ExtendedMatrix extended_flat_punch_matrix(const KernelTable& kernel, int n, doub
     if (viscous)
         for (int j = 0; j < n; ++j)
             for (int k = 0; k < n; ++k) A(k, j) *= 1.0L - kl * expm1l(wake_scale * (x[j] - x[k]));
+    // c_q as one function of t on the tables' grid: z_k = F1(t_k) + kl [W(t_k) - expm1(t_k/c) ln(eps/l)], analytic (F1's
+    // and W's nearest singularities at t = +-2i), so one 14-point stencil per sample (not F1's logarithms, W's stencil
+    // and an expm1 per sample: 3x the cost).
+    const long K = static_cast<long>(ceill(2.0L * scale / extended_grid_step)) + extended_stencil_points;
+    std::vector<long double> z(2 * K + 1);
+    for (long k = -K; k <= K; ++k)
+        z[k + K] = log_ratio + table->F1_node(k) +
+                   (viscous ? kl * (wake->W_node(k) - expm1l(k * extended_grid_step / wake->c()) * log_ratio) : 0.0L);
     auto sample = [&](long double v) {
-        const long double t = scale * v;
-        if (!viscous) return log_ratio + table->F1(t);
-        const ExtendedStencil s = extended_stencil(t);
-        return log_ratio + table->F1(t, s) + kl * (wake->W(s) - expm1l(wake_scale * v) * log_ratio);
+        const ExtendedStencil st = extended_stencil(scale * v);
+        const long double* node = z.data() + (st.first + K);
+        long double sum = 0.0L;
+        for (int j = 0; j < extended_stencil_points; ++j) sum += st.weight[j] * node[j];
+        return sum;
     };
     struct Workspace {  // per thread; planned here, outside the parallel region (a failed plan throws)
         std::vector<long double> c, v, head, r;

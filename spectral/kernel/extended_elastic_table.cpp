@@ -65,6 +65,11 @@ long double ExtendedElasticTable::F1(long double t, const ExtendedStencil& s) co
     return log_t_coth(t) + (fabsl(t) <= remainder_limit ? remainder(s) : 0.0L);
 }
 
+long double ExtendedElasticTable::F1_node(long k) const {
+    const long double t = k * extended_grid_step;
+    return log_t_coth(t) + (fabsl(t) <= remainder_limit ? rem_[static_cast<std::size_t>(std::labs(k))] : 0.0L);
+}
+
 long double ExtendedElasticTable::K1(long double t) const {  // ln coth x = log1p(2/(e^{2x} - 1)), x = pi|t|/4
     const long double x = 0.25L * extended_pi * fabsl(t);
     return log1pl(2.0L / expm1l(2.0L * x)) + (fabsl(t) <= remainder_limit ? remainder(extended_stencil(fabsl(t))) : 0.0L);

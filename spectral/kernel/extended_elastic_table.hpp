@@ -28,6 +28,9 @@ public:
     long double F1(long double t) const;
     /// F1(t) from the stencil of t or of -t (F1 is even): one stencil for several tables.
     long double F1(long double t, const ExtendedStencil& s) const;
+    /// F1 at the node t_k = k extended_grid_step, any k (F1 is analytic: its interpolation on the nodes errs as the
+    /// remainder's; beyond |t| = 90 the remainder is dropped, as in F1(t)).
+    long double F1_node(long k) const;
     /// K1(t) = F1(t) - ln|t| = ln coth(pi|t|/4) + the remainder, without the cancellation of F1 - ln|t| (t != 0).
     long double K1(long double t) const;
     /// The table of kappa, shared (built once per kappa; thread-safe).

@@ -110,6 +110,11 @@ long double ExtendedViscousTable::W(const ExtendedStencil& s) const {
     return sum;
 }
 
+long double ExtendedViscousTable::W_node(long k) const {
+    if (k < -K_ || k > K_) throw NumericalFailure("long double viscous table: node outside the table");
+    return w_[k + K_];
+}
+
 namespace {
 struct SharedTables {
     std::map<std::tuple<double, double, double, long>, std::shared_ptr<const ExtendedViscousTable>> tables;

@@ -25,6 +25,8 @@ public:
     /// 0.0101, mu = 10, kl = 100). Throws InvalidParameter for c < 1.
     ExtendedViscousTable(const ExtendedElasticTable& elastic, double kappa, long double c, double t_max);
     long double c() const noexcept { return c_; }
+    /// W at the node t_k = k extended_grid_step, |t_k| <= t_max.
+    long double W_node(long k) const;
     /// W(t) from the stencil of t (|t| <= t_max).
     long double W(const ExtendedStencil& s) const;
     /// The table of (kappa, c = mu/eps) covering t_max, shared (thread-safe).
