@@ -93,9 +93,9 @@ ExtendedMatrix extended_flat_punch_matrix(const KernelTable& kernel, int n, doub
     auto sample = [&](long double v) {
         const ExtendedStencil st = extended_stencil(scale * v);
         const long double* node = z.data() + (st.first + K);
-        long double sum = 0.0L;
-        for (int j = 0; j < extended_stencil_points; ++j) sum += st.weight[j] * node[j];
-        return sum;
+        long double even = 0.0L, odd = 0.0L;  // two chains: x87 additions are latency-bound
+        for (int j = 0; j < extended_stencil_points; j += 2) even += st.weight[j] * node[j], odd += st.weight[j + 1] * node[j + 1];
+        return even + odd;
     };
     struct Workspace {  // per thread; planned here, outside the parallel region (a failed plan throws)
         std::vector<long double> c, v, head, r;
