@@ -16,6 +16,7 @@
 #include "solvers/src/scheme_policy.hpp"
 #include "spectral/assembly/parabolic_system.hpp"
 #include "spectral/assembly/collocation_matrix.hpp"
+#include "spectral/assembly/extended_flat_matrix.hpp"
 #include "solvers/src/dense_lu.hpp"
 #include "punchkit/flat_punch.hpp"
 #include "punchkit/parabolic_punch.hpp"
@@ -218,6 +219,26 @@ void BM_HardRegionParabolicSolve(benchmark::State& state) {
 }
 BENCHMARK(BM_HardRegionParabolicSolve)->ArgsProduct({{0, 1, 2, 3, 4}, {128, 256}})->Unit(benchmark::kMillisecond)
     ->ComputeStatistics("min", min_of);
+
+// A thin incompressible layer's flat-punch matrix at N = 256, in double (flat_punch_matrix) and in long double
+// (extended_flat_punch_matrix, which the solver takes there since rounds 23 and 24: 12 digits where double keeps ~10),
+// and the whole solve (no estimate; set-ups cached). Arg 0: 0 elastic, 1 one viscous term (mu = 10, kl = 100); arg 1:
+// 0 double matrix, 1 long double matrix, 2 solve (accuracy: test FlatPunch.ThinLayerInLongDoubleKeepsTwelveDigits).
+// Run: OMP_NUM_THREADS=1 ./build/bench/bench_assembly --benchmark_filter=ThinLayerFlat --benchmark_repetitions=5
+void BM_ThinLayerFlat(benchmark::State& state) {
+    static const KernelTable elastic({1.0, 0.0101, 1.0, 0.0}), viscous({1.0, 0.0101, 10.0, 100.0});
+    const KernelTable& k = state.range(0) ? viscous : elastic;
+    const int what = static_cast<int>(state.range(1)), n = 256;
+    const FlatPunchOptions o{.n = n, .variant = Variant::spectral, .error_estimate = false};
+    benchmark::DoNotOptimize(extended_flat_punch_matrix(k, n));  // tables built
+    for (auto _ : state) {
+        if (what == 0) benchmark::DoNotOptimize(flat_punch_matrix(k, n, Variant::spectral));
+        if (what == 1) benchmark::DoNotOptimize(extended_flat_punch_matrix(k, n));
+        if (what == 2) benchmark::DoNotOptimize(solve_flat_punch(k, o));
+    }
+    state.SetLabel(std::string(state.range(0) ? "mu=10 kl=100" : "elastic") + (what == 0 ? " double matrix" : what == 1 ? " long double matrix" : " solve"));
+}
+BENCHMARK(BM_ThinLayerFlat)->ArgsProduct({{0, 1}, {0, 1, 2}})->Unit(benchmark::kMillisecond)->ComputeStatistics("min", min_of);
 
 // One DCT-II of a fine grid's length (the windowed rows take one REDFT01 per row, the upsampled interpolation two
 // transforms per column): detail::Dct (one real FFT and Makhoul's permutation) against FFTW's own REDFT10 r2r plan,

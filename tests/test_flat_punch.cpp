@@ -544,14 +544,15 @@ TEST(FlatPunch, ThinIncompressibleLayerEstimateCoversItsKernelsRounding) {
 
 // The thin layer's matrix in long double (extended_flat_matrix.hpp): at kappa = 1, eps = 0.0101 the double assembly's
 // P moved by 2.3e-10 (elastic) and 5.6e-10 (mu = 10, kl = 100) under last-bit changes of eps (above); the long double
-// one by 3e-14 and 1.1e-13, and it converges in n to that level. References: the long double solutions at eps +- 1
+// one by 3e-14 and 5e-14 (a three-term spectrum too), and it converges in n to that level. References: the long double solutions at eps +- 1
 // ... 3 ulps and at n = 512 (its rounding and convergence), and the sine-mapped nodes in double (an independent
 // discretization, within their own estimate ~1e-9). At kappa = 1.8 (where double keeps 1e-13) the double assembly on
 // sine-mapped nodes agrees to its floor.
 TEST(FlatPunch, ThinLayerInLongDoubleKeepsTwelveDigits) {
     ASSERT_TRUE(long_double_is_extended()) << "long double is double here: no extended assembly, no 12 digits";
     const LayerParameters cases[] = {{1.0, 0.0101, 1.0, 0.0}, {1.8, 0.0101, 1.0, 0.0}, {1.0, 0.0101, 10.0, 100.0},
-                                     {1.0, 0.0101, 1e3, 1e3}};
+                                     {1.0, 0.0101, 1e3, 1e3},
+                                     LayerParameters::with_spectrum(1.0, 0.0101, {{100.0, 3.0}, {30.0, 30.0}, {10.0, 1e3}})};
     for (const LayerParameters& p : cases) {
         const KernelTable k(p);
         const FlatPunchSolution s = solve_flat_punch(k, {.n = 256});
@@ -560,10 +561,9 @@ TEST(FlatPunch, ThinLayerInLongDoubleKeepsTwelveDigits) {
         const double spread = spread_over_last_bits_of_eps(p, s);
         const double change = std::max(std::fabs(fine.P_per_g / s.P_per_g - 1), std::fabs(fine.e_over_a - s.e_over_a));
         const double independent = std::fabs(mapped.P_per_g / s.P_per_g - 1);
-        std::printf("  kappa = %g, eps = %g, mu = %g, kl = %g, n = 256 (%s): estimate %.1e, spread over eps +- 3 ulps "
-                    "%.1e, change to n = 512 %.1e; sine-mapped (double) differs by %.1e (its estimate %.1e)\n",
-                    p.kappa, p.eps, p.mu, p.kl, s.scheme, s.error_estimate, spread, change, independent,
-                    mapped.error_estimate);
+        std::printf("  %s, n = 256 (%s): estimate %.1e, spread over eps +- 3 ulps %.1e, change to n = 512 %.1e; "
+                    "sine-mapped (double) differs by %.1e (its estimate %.1e)\n",
+                    p.describe().c_str(), s.scheme, s.error_estimate, spread, change, independent, mapped.error_estimate);
         EXPECT_LT(spread, 2e-13);  // double: 2.3e-10 (elastic), 5.6e-10 (mu = 10, kl = 100) at kappa = 1
         EXPECT_LT(change, 1e-13);
         EXPECT_LT(independent, std::max(mapped.error_estimate, 1e-13));
@@ -639,7 +639,8 @@ TEST(ExtendedViscousTable, MatchesAHighPrecisionQuadratureOfTheWake) {
 // checks the contact zone as flat_punch_matrix does.
 TEST(FlatPunch, ExtendedMatrixAgreesWithTheDoubleAssembly) {
     ASSERT_TRUE(long_double_is_extended()) << "long double is double here: no extended assembly";
-    for (const LayerParameters& p : {LayerParameters{1.8, 0.05, 1.0, 0.0}, LayerParameters{1.0, 0.03, 3.0, 100.0}}) {
+    for (const LayerParameters& p : {LayerParameters{1.8, 0.05, 1.0, 0.0}, LayerParameters{1.0, 0.03, 3.0, 100.0},
+                                     LayerParameters::with_spectrum(1.0, 0.03, {{100.0, 3.0}, {10.0, 1e3}})}) {
         const KernelTable k(p);
         double worst = 0.0, scale = 0.0;
         for (const int n : {64, 65})
@@ -649,8 +650,8 @@ TEST(FlatPunch, ExtendedMatrixAgreesWithTheDoubleAssembly) {
                 worst = std::max(worst, (d - e).cwiseAbs().maxCoeff());
                 scale = std::max(scale, d.cwiseAbs().maxCoeff());
             }
-        std::printf("  mu = %g, kl = %g: largest entry difference %.1e (largest entry %.1f)\n", p.mu, p.kl, worst, scale);
-        EXPECT_LT(worst, 1e-13 * std::max(1.0, p.kl));  // entries ~(1 + kl) |ln eps|
+        std::printf("  %s: largest entry difference %.1e (largest entry %.1f)\n", p.describe().c_str(), worst, scale);
+        EXPECT_LT(worst, 1e-13 * std::max(1.0, p.total_kl()));  // entries ~(1 + kl) |ln eps|
     }
     EXPECT_THROW(extended_flat_punch_matrix(KernelTable({1.0, 0.03, 0.5, 100.0}), 64), NumericalFailure);  // windowed
     const KernelTable thin({1.8, 0.01, 1.0, 0.0});

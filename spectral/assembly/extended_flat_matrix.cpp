@@ -3,6 +3,7 @@
 #include <fftw3.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -50,10 +51,10 @@ ExtendedMatrix log_rows(int n) {
 #endif
 
 bool flat_matrix_is_extended(const LayerParameters& p, double l, Variant variant, int n) {
-    const std::vector<ViscousTerm> terms = p.terms();
-    const bool separable_term = terms.size() == 1 && terms[0].mu >= separable_mu_min;  // the spectral split's one term
-    return long_double_is_extended() && variant == Variant::spectral && (terms.empty() || separable_term) &&
-           uses_fine_grid(p, l) && n <= extended_flat_max_n;
+    const std::vector<ViscousTerm> terms = p.terms();  // every term on the spectral split (mu_i >= 1), or none
+    const bool separable = std::all_of(terms.begin(), terms.end(), [](const ViscousTerm& t) { return t.mu >= separable_mu_min; });
+    return long_double_is_extended() && variant == Variant::spectral && separable && uses_fine_grid(p, l) &&
+           n <= extended_flat_max_n;
 }
 
 #if PUNCHKIT_HAVE_FFTW3L
@@ -61,35 +62,47 @@ bool flat_matrix_is_extended(const LayerParameters& p, double l, Variant variant
 // x_k)/mu}) Lg_kj, and row k adds (N/M) sum_q c_q ell_i(y_q) on the M zeros y_q of T_M (two DCTs per row), where with
 // v = y_q - x_k, t = l v/eps, s = l v/mu
 //   c_q = ln(eps/l) + F1(t) + kl [W(t) - expm1(s) ln(eps/l)]
-// (R(l v) + ln l (kl e^s - 1 - kl), R = ln eps + F1 + kl (W - expm1(s) ln eps): extended_viscous_table.hpp).
+// (R(l v) + ln l (kl e^s - 1 - kl), R = ln eps + F1 + kl (W - expm1(s) ln eps): extended_viscous_table.hpp). A
+// spectrum sums its terms' kl parts: the superposition of the one-term matrices (spectrum_superposition.hpp), whose
+// fine grids are all this one (fine_grid_size has no mu term from mu = 1 on), in one pass.
 ExtendedMatrix extended_flat_punch_matrix(const KernelTable& kernel, int n, double l) {
     require_contact_zone(kernel, l);
     const LayerParameters& p = kernel.parameters();
     if (!flat_matrix_is_extended(p, l, Variant::spectral, n))
-        throw NumericalFailure("extended_flat_punch_matrix: not a thin elastic or one-term separable layer");
+        throw NumericalFailure("extended_flat_punch_matrix: not a thin layer whose terms all have mu >= 1");
     const std::shared_ptr<const ExtendedElasticTable> table = ExtendedElasticTable::shared(p.kappa);
-    const bool viscous = p.viscous();
-    const std::shared_ptr<const ExtendedViscousTable> wake =
-        viscous ? ExtendedViscousTable::shared(p.kappa, p.eps, p.mu, kernel.w_max() / p.eps) : nullptr;
-    const int m = fine_grid_size(n, p.eps / l, viscous ? p.mu / l : HUGE_VAL);
+    struct Wake {
+        long double kl;
+        std::shared_ptr<const ExtendedViscousTable> table;
+    };
+    std::vector<Wake> wakes;
+    for (const ViscousTerm& t : p.terms())
+        wakes.push_back({t.kl, ExtendedViscousTable::shared(p.kappa, p.eps, t.mu, kernel.w_max() / p.eps)});
+    const int m = fine_grid_size(n, p.eps / l, HUGE_VAL);
     const std::vector<long double> theta = angles(n), psi = angles(m);
     std::vector<long double> x(n), y(m);
     for (int k = 0; k < n; ++k) x[k] = cosl(theta[k]);
     for (int q = 0; q < m; ++q) y[q] = cosl(psi[q]);
     const long double log_ratio = logl(static_cast<long double>(p.eps) / l), scale = static_cast<long double>(l) / p.eps;
-    const long double kl = p.kl, wake_scale = viscous ? scale / wake->c() : 0.0L;  // s = t/c, as in the table
     ExtendedMatrix A = log_rows(n);
-    if (viscous)
+    if (!wakes.empty())  // s = t/c with the table's c (extended_viscous_table.hpp)
         for (int j = 0; j < n; ++j)
-            for (int k = 0; k < n; ++k) A(k, j) *= 1.0L - kl * expm1l(wake_scale * (x[j] - x[k]));
+            for (int k = 0; k < n; ++k) {
+                long double c = 1.0L;
+                for (const Wake& w : wakes) c -= w.kl * expm1l(scale * (x[j] - x[k]) / w.table->c());
+                A(k, j) *= c;
+            }
     // c_q as one function of t on the tables' grid: z_k = F1(t_k) + kl [W(t_k) - expm1(t_k/c) ln(eps/l)], analytic (F1's
     // and W's nearest singularities at t = +-2i), so one 14-point stencil per sample (not F1's logarithms, W's stencil
     // and an expm1 per sample: 3x the cost).
     const long K = static_cast<long>(ceill(2.0L * scale / extended_grid_step)) + extended_stencil_points;
     std::vector<long double> z(2 * K + 1);
-    for (long k = -K; k <= K; ++k)
-        z[k + K] = log_ratio + table->F1_node(k) +
-                   (viscous ? kl * (wake->W_node(k) - expm1l(k * extended_grid_step / wake->c()) * log_ratio) : 0.0L);
+    for (long k = -K; k <= K; ++k) {
+        long double v = log_ratio + table->F1_node(k);
+        for (const Wake& w : wakes)
+            v += w.kl * (w.table->W_node(k) - expm1l(k * extended_grid_step / w.table->c()) * log_ratio);
+        z[k + K] = v;
+    }
     auto sample = [&](long double v) {
         const ExtendedStencil st = extended_stencil(scale * v);
         const long double* node = z.data() + (st.first + K);
@@ -110,6 +123,7 @@ ExtendedMatrix extended_flat_punch_matrix(const KernelTable& kernel, int n, doub
     }
     // An elastic kernel is even and the nodes are symmetric (x_{n-1-k} = -x_k): A(n-1-k, n-1-i) = A(k, i), so half the
     // rows; the wake's is not.
+    const bool viscous = !wakes.empty();
     const int rows = viscous ? n : (n + 1) / 2;
 #pragma omp parallel if (static_cast<double>(rows) * m >= 0.5 * detail::parallel_min_samples)  // work-sized: long double
     {
