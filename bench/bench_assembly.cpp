@@ -230,6 +230,8 @@ void BM_ThinLayerFlat(benchmark::State& state) {
     const KernelTable& k = state.range(0) ? viscous : elastic;
     const int what = static_cast<int>(state.range(1)), n = 256;
     const FlatPunchOptions o{.n = n, .variant = Variant::spectral, .error_estimate = false};
+    if (!flat_matrix_is_extended(k.parameters(), 1.0, Variant::spectral, n))
+        return state.SkipWithError("no long double assembly in this build (fftw3l, or long double as wide as double)");
     benchmark::DoNotOptimize(extended_flat_punch_matrix(k, n));  // tables built
     for (auto _ : state) {
         if (what == 0) benchmark::DoNotOptimize(flat_punch_matrix(k, n, Variant::spectral));

@@ -3,6 +3,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <limits>
 
 #include "convergence_checks.hpp"
 #include "spectral/assembly/collocation_matrix.hpp"
@@ -421,18 +422,23 @@ TEST(FlatPunch, EstimateIsHonestAndTightOverTheBox) {
 
 // eps < 0.05, kl/mu = 1e3: automatic nodes are Chebyshev nodes with the fine grid where n >= 6 sqrt(kl/mu) (190), the
 // sine-mapped nodes (with the fine grid too) below, where Chebyshev nodes do not resolve the edge layer (7.2e-9 at
-// N = 128 here). Reference: Chebyshev nodes at N = 1024 (edge layer resolved from ~16 sqrt(kl/mu) = 506), assembled
-// in long double (extended_flat_matrix.hpp; N = 768 agrees to 8.9e-16; N = 2048, beyond that path, carries the double
-// assembly's rounding, 1.5e-13 here).
+// N = 128 here). References: Chebyshev nodes at N = 2048 (edge layer resolved from ~16 sqrt(kl/mu) = 506) in double,
+// an independent assembly, to 1e-12; and for the estimates Chebyshev N = 1024 in long double (extended_flat_matrix.hpp;
+// N = 768 agrees to 8.9e-16), since the double N = 2048 carries its own assembly's rounding, 1.5e-13 here, above the
+// long double N = 256's estimate (it shares that solution's kernel tables, which are checked against mpmath:
+// ExtendedViscousTable.MatchesAHighPrecisionQuadratureOfTheWake).
 TEST(FlatPunch, ThinLayerWithAnEdgeLayerTakesTheNodesThatResolveIt) {
     const KernelTable k({1.8, 0.01, 1.0, 1000.0});
     const FlatPunchSolution r = solve_flat_punch(k, {.n = 1024, .error_estimate = false, .nodes = Nodes::chebyshev});
+    const FlatPunchSolution d = solve_flat_punch(k, {.n = 2048, .error_estimate = false, .nodes = Nodes::chebyshev});
     for (const int n : {128, 256}) {
         const FlatPunchSolution s = solve_flat_punch(k, {.n = n});
         const double err = issue13_error(s, r), estimate = std::max(s.error_P, s.error_e);
-        std::printf("  %s n = %d: error %.1e, estimate %.1e\n", s.scheme, n, err, estimate);
+        std::printf("  %s n = %d: error %.1e (against the double N = 2048: %.1e), estimate %.1e\n", s.scheme, n, err,
+                    issue13_error(s, d), estimate);
         EXPECT_STREQ(s.scheme, n == 128 ? "sine-mapped" : "separable");
         EXPECT_LT(err, 1e-12);
+        EXPECT_LT(issue13_error(s, d), 1e-12);
         EXPECT_GE(estimate, err);
         EXPECT_LE(estimate, 1e-11);
     }
@@ -549,7 +555,7 @@ TEST(FlatPunch, ThinIncompressibleLayerEstimateCoversItsKernelsRounding) {
 // discretization, within their own estimate ~1e-9). At kappa = 1.8 (where double keeps 1e-13) the double assembly on
 // sine-mapped nodes agrees to its floor.
 TEST(FlatPunch, ThinLayerInLongDoubleKeepsTwelveDigits) {
-    ASSERT_TRUE(long_double_is_extended()) << "long double is double here: no extended assembly, no 12 digits";
+    ASSERT_TRUE(long_double_is_extended()) << "no extended assembly here (long double not wider than double, or built without fftw3l): no 12 digits";
     const LayerParameters cases[] = {{1.0, 0.0101, 1.0, 0.0}, {1.8, 0.0101, 1.0, 0.0}, {1.0, 0.0101, 10.0, 100.0},
                                      {1.0, 0.0101, 1e3, 1e3},
                                      LayerParameters::with_spectrum(1.0, 0.0101, {{100.0, 3.0}, {30.0, 30.0}, {10.0, 1e3}})};
@@ -569,7 +575,9 @@ TEST(FlatPunch, ThinLayerInLongDoubleKeepsTwelveDigits) {
         EXPECT_LT(independent, std::max(mapped.error_estimate, 1e-13));
         EXPECT_GE(s.error_estimate, std::max(spread, change));
         EXPECT_LE(s.error_estimate, 1e-12);  // resolved to 12 digits (double's estimate at kappa = 1: 1.5e-9)
-        if (!p.viscous()) EXPECT_LE(std::fabs(s.e_over_a), 1e-15);  // symmetric
+        if (!p.viscous()) {
+            EXPECT_LE(std::fabs(s.e_over_a), 1e-15);  // symmetric
+        }
     }
 }
 
@@ -577,7 +585,7 @@ TEST(FlatPunch, ThinLayerInLongDoubleKeepsTwelveDigits) {
 // mpmath at 40 digits (an independent quadrature of the symbol, eq 2.2, on [0, 60] in quarter panels; the values
 // below, at t exact in binary and kappa = 1.8 as its double), and the double table (ElasticTable) against the same, to its own precision.
 TEST(ExtendedElasticTable, MatchesAHighPrecisionQuadratureOfTheSymbol) {
-    ASSERT_TRUE(long_double_is_extended()) << "long double is double here: no extended assembly";
+    ASSERT_TRUE(long_double_is_extended()) << "no extended assembly here (long double not wider than double, or built without fftw3l)";
     struct Value {
         double kappa, t;
         long double F1;
@@ -608,7 +616,7 @@ TEST(ExtendedElasticTable, MatchesAHighPrecisionQuadratureOfTheSymbol) {
 // under the integral; [0, 60] in quarter panels), at t exact in binary. The double kernel's W (from B, E4 and ln mu)
 // errs ~1e-16 there; the table's recursion in long double accumulates ~1e-18 over c/h = 600 steps at c = 7.5.
 TEST(ExtendedViscousTable, MatchesAHighPrecisionQuadratureOfTheWake) {
-    ASSERT_TRUE(long_double_is_extended()) << "long double is double here: no extended table";
+    ASSERT_TRUE(long_double_is_extended()) << "no extended table here (long double not wider than double, or built without fftw3l)";
     struct Value {
         double kappa;
         long double c;
@@ -638,7 +646,7 @@ TEST(ExtendedViscousTable, MatchesAHighPrecisionQuadratureOfTheWake) {
 // one's rounding (entries ~|ln eps|), at odd and even n (the centrosymmetric fill) and half-lengths 1 and 0.5. And it
 // checks the contact zone as flat_punch_matrix does.
 TEST(FlatPunch, ExtendedMatrixAgreesWithTheDoubleAssembly) {
-    ASSERT_TRUE(long_double_is_extended()) << "long double is double here: no extended assembly";
+    ASSERT_TRUE(long_double_is_extended()) << "no extended assembly here (long double not wider than double, or built without fftw3l)";
     for (const LayerParameters& p : {LayerParameters{1.8, 0.05, 1.0, 0.0}, LayerParameters{1.0, 0.03, 3.0, 100.0},
                                      LayerParameters::with_spectrum(1.0, 0.03, {{100.0, 3.0}, {10.0, 1e3}})}) {
         const KernelTable k(p);
@@ -650,8 +658,14 @@ TEST(FlatPunch, ExtendedMatrixAgreesWithTheDoubleAssembly) {
                 worst = std::max(worst, (d - e).cwiseAbs().maxCoeff());
                 scale = std::max(scale, d.cwiseAbs().maxCoeff());
             }
-        std::printf("  %s: largest entry difference %.1e (largest entry %.1f)\n", p.describe().c_str(), worst, scale);
-        EXPECT_LT(worst, 1e-13 * std::max(1.0, p.total_kl()));  // entries ~(1 + kl) |ln eps|
+        // the double assembly's rounding of its parts: ln(eps/l) + F1 ~ |ln eps| and the kl-sized log coefficient and
+        // regular part, kl e^{2l/mu}
+        double parts = 1.0;
+        for (const ViscousTerm& t : p.terms()) parts += t.kl * std::exp(2.0 / t.mu);
+        const double bound = 20.0 * std::numeric_limits<double>::epsilon() * parts * (1.0 + std::fabs(std::log(p.eps)));
+        std::printf("  %s: largest entry difference %.1e (largest entry %.1f, bound %.1e)\n", p.describe().c_str(), worst,
+                    scale, bound);
+        EXPECT_LT(worst, bound);
     }
     EXPECT_THROW(extended_flat_punch_matrix(KernelTable({1.0, 0.03, 0.5, 100.0}), 64), NumericalFailure);  // windowed
     const KernelTable thin({1.8, 0.01, 1.0, 0.0});

@@ -83,7 +83,7 @@ FlatPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant, 
         s.scheme = "sine-mapped";
         return s;
     }
-    if (flat_matrix_is_extended(kernel.parameters(), l, variant, n)) {  // thin elastic: the entries cancel (round 23)
+    if (flat_matrix_is_extended(kernel.parameters(), l, variant, n)) {  // thin, every mu_i >= 1: the entries cancel (rounds 23, 24)
         const detail::ExtendedSolve solved = detail::solve_extended(
             extended_flat_punch_matrix(kernel, n, l), Eigen::Matrix<long double, Eigen::Dynamic, 1>::Constant(n, n));
         d.phi = solved.x, d.rcond = solved.rcond;
@@ -106,8 +106,8 @@ FlatPunchSolution solve_once(const KernelTable& kernel, int n, Variant variant, 
 // 1e-13): at most 0.57 times the scale (the case mu = 10, kl = 100).
 // The thin elastic layer's matrix in long double (extended_flat_matrix.hpp) takes the same scale with long double's
 // unit, 1.1e-19 (round 23, the same measure: kappa 1, 1.2, 1.8, 3, eps 0.0101, 0.0311, 0.1, 0.19: at most 3e-14, at
-// kappa = 1, eps = 0.0101, 0.05 times it; elsewhere ~1e-15, below flat_rounding_floor); with one viscous term of mu >= 1
-// too (round 24: kappa 1, eps 0.0101, mu 10 ... 1e6, kl 100 ... 1e4 at most 0.08 times it).
+// kappa = 1, eps = 0.0101, 0.05 times it; elsewhere ~1e-15, below flat_rounding_floor); with viscous terms of mu >= 1
+// too (round 24: kappa 1, eps 0.0101, mu 10 ... 1e6, kl 100 ... 1e4 and a three-term spectrum at most 0.08 times it).
 constexpr double thin_layer_rounding_safety = 1.2;
 
 // The floor of a solution's scheme: flat_estimate_floor, and on sine-mapped nodes with the windowed split the rounding

@@ -27,8 +27,8 @@ QuadratureRule golub_welsch(const Eigen::VectorXd& diag, const Eigen::VectorXd& 
     return r;
 }
 
-template <class Make>
-const QuadratureRule& cached(std::map<int, QuadratureRule>& cache, int n, Make make) {
+template <class Rule, class Make>
+const Rule& cached(std::map<int, Rule>& cache, int n, Make make) {
     static std::mutex m;
     std::lock_guard<std::mutex> lock(m);
     auto it = cache.find(n);
@@ -54,10 +54,10 @@ std::pair<long double, long double> legendre_pair(int n, long double x) {
 // O(n^2): Golub–Welsch with Eigen's dense eigensolver was O(n^3) (44 ms at n = 383, set up once per N by the parabolic
 // punch's sine-mapped rows) and less accurate (weights off by 2e-11 at n = 256, 1e-10 at 512; nodes by 3e-15). Against
 // GSL's precomputed tables: nodes to 1.1e-16, weights to 2.7e-15 (test GaussRules.LegendreMatchesGslsTables).
-const QuadratureRule& gauss_legendre(int n) {
-    static std::map<int, QuadratureRule> cache;
+const ExtendedQuadratureRule& gauss_legendre_extended(int n) {
+    static std::map<int, ExtendedQuadratureRule> cache;
     return cached(cache, n, [](int m) {
-        QuadratureRule r{std::vector<double>(m), std::vector<double>(m)};
+        ExtendedQuadratureRule r{std::vector<long double>(m), std::vector<long double>(m)};
         const long double pi = 3.141592653589793238462643383279502884L;
         for (int k = 0; k < (m + 1) / 2; ++k) {
             long double theta = pi * (k + 0.75L) / (m + 0.5L);
@@ -71,10 +71,20 @@ const QuadratureRule& gauss_legendre(int n) {
             const long double c = std::cos(theta), s = std::sin(theta);
             const auto [p, q] = legendre_pair(m, c);
             const long double d = m * (q - c * p);  // sin^2 theta P_n'(x)
-            const double x = 2 * k + 1 == m ? 0.0 : static_cast<double>(c);
+            const long double x = 2 * k + 1 == m ? 0.0L : c;
             r.node[k] = -x, r.node[m - 1 - k] = x;
-            r.weight[k] = r.weight[m - 1 - k] = static_cast<double>(2.0L * s * s / (d * d));
+            r.weight[k] = r.weight[m - 1 - k] = 2.0L * s * s / (d * d);
         }
+        return r;
+    });
+}
+
+const QuadratureRule& gauss_legendre(int n) {
+    static std::map<int, QuadratureRule> cache;
+    return cached(cache, n, [](int m) {
+        const ExtendedQuadratureRule& e = gauss_legendre_extended(m);
+        QuadratureRule r{std::vector<double>(m), std::vector<double>(m)};
+        for (int k = 0; k < m; ++k) r.node[k] = static_cast<double>(e.node[k]), r.weight[k] = static_cast<double>(e.weight[k]);
         return r;
     });
 }

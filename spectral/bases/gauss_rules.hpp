@@ -12,6 +12,12 @@ struct QuadratureRule {
 
 /// Gauss–Legendre rule on [-1, 1] with n nodes (exact for degree 2n-1).
 const QuadratureRule& gauss_legendre(int n);
+/// The same rule in long double, before its rounding to double (for the long double kernel tables).
+struct ExtendedQuadratureRule {
+    std::vector<long double> node;
+    std::vector<long double> weight;
+};
+const ExtendedQuadratureRule& gauss_legendre_extended(int n);
 /// Gauss–Laguerre rule for int_0^inf e^{-y} f(y) dy with n nodes.
 const QuadratureRule& gauss_laguerre(int n);
 

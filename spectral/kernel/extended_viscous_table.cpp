@@ -8,6 +8,7 @@
 
 #include "punchkit/errors.hpp"
 #include "punchkit/layer_symbol.hpp"
+#include "spectral/bases/gauss_rules.hpp"
 #include "spectral/detail/shared_cache.hpp"
 #include "spectral/kernel/extended_elastic_table.hpp"
 
@@ -15,27 +16,16 @@ namespace punchkit {
 namespace {
 
 // The n-point Gauss–Legendre rule of a cell [t_k, t_k + h] with the wake's weight (1/c) e^{-(tau - t_k)/c}: offsets x
-// from the cell's left node and weights w (the Legendre zeros by Newton's method in long double).
+// from the cell's left node and weights w.
 struct CellRule {
     std::vector<long double> x, w;
 };
 CellRule wake_cell_rule(int n, long double h, long double c) {
+    const ExtendedQuadratureRule& gl = gauss_legendre_extended(n);
     CellRule r{std::vector<long double>(n), std::vector<long double>(n)};
     for (int i = 0; i < n; ++i) {
-        long double z = cosl(extended_pi * (i + 0.75L) / (n + 0.5L)), dp = 1.0L;
-        for (int it = 0; it < 100; ++it) {
-            long double p0 = 1.0L, p1 = z;  // P_{k-1}, P_k
-            for (int k = 2; k <= n; ++k) {
-                const long double p2 = ((2 * k - 1) * z * p1 - (k - 1) * p0) / k;
-                p0 = p1, p1 = p2;
-            }
-            dp = n * (z * p1 - p0) / (z * z - 1.0L);
-            const long double dz = p1 / dp;
-            z -= dz;
-            if (fabsl(dz) < 1e-21L) break;
-        }
-        r.x[i] = 0.5L * h * (1.0L + z);
-        r.w[i] = h / ((1.0L - z * z) * dp * dp) * expl(-r.x[i] / c) / c;  // (h/2) 2/((1 - z^2) P_n'^2)
+        r.x[i] = 0.5L * h * (1.0L + gl.node[i]);
+        r.w[i] = 0.5L * h * gl.weight[i] * expl(-r.x[i] / c) / c;
     }
     return r;
 }
@@ -66,6 +56,8 @@ long double decay_length(double kappa) { return 53.0L / layer_symbol_strip(kappa
 ExtendedViscousTable::ExtendedViscousTable(const ExtendedElasticTable& e, double kappa, long double c, double t_max)
     : c_(c) {
     if (!(c >= 1.0L)) throw InvalidParameter("mu/eps", static_cast<double>(c), ">= 1 for the long double viscous table");
+    // t_max/c <= 1e4 keeps expm1(t/c) (and the table's size) finite; the assemblies ask for t_max = w_max/eps, c = mu/eps
+    if (!(t_max >= 0.0 && t_max / c <= 1e4L)) throw InvalidParameter("t_max", t_max, "in [0, 1e4 mu/eps]");
     const long double h = extended_grid_step, C = c;
     K_ = static_cast<long>(std::ceil(t_max / static_cast<double>(h))) + extended_stencil_points;
     const long double decay = decay_length(kappa);
