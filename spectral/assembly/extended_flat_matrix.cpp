@@ -82,20 +82,23 @@ ExtendedMatrix extended_flat_punch_matrix(const KernelTable& kernel, int n, doub
     for (int q = 0; q < m; ++q) y[q] = cosl(psi[q]);
     const long double log_ratio = logl(static_cast<long double>(p.eps) / l);
     const long double scale = static_cast<long double>(l) / p.eps;
+    const bool viscous = !wakes.empty();
     ExtendedMatrix A = log_rows(n);
     // The log rows' coefficient 1 - sum_i kl_i expm1(s_i), s_i = t/c_i with the table's c (extended_viscous_table.hpp);
     // at -s from the same expm1: expm1(-s) = -e/(1 + e), e = expm1(s).
+    if (viscous) {
 #pragma omp parallel for schedule(dynamic, 8) if (n >= detail::parallel_min_lookup_n)
-    for (int k = 0; k < n; ++k)
-        for (int j = k; j < n && !wakes.empty(); ++j) {
-            long double plus = 1.0L, minus = 1.0L;
-            for (const Wake& w : wakes) {
-                const long double e = expm1l(scale * (x[j] - x[k]) / w.table->c());
-                plus -= w.kl * e, minus += w.kl * e / (1.0L + e);
+        for (int k = 0; k < n; ++k)
+            for (int j = k; j < n; ++j) {
+                long double plus = 1.0L, minus = 1.0L;
+                for (const Wake& w : wakes) {
+                    const long double e = expm1l(scale * (x[j] - x[k]) / w.table->c());
+                    plus -= w.kl * e, minus += w.kl * e / (1.0L + e);
+                }
+                A(k, j) *= plus;
+                if (j != k) A(j, k) *= minus;
             }
-            A(k, j) *= plus;
-            if (j != k) A(j, k) *= minus;
-        }
+    }
     // c_q as one function of t on the tables' grid: z_k = ln(eps/l) + F1(t_k) + kl [W(t_k) - expm1(t_k/c) ln(eps/l)],
     // analytic (F1's and W's nearest singularities at t = +-2i), so one 14-point stencil per sample (not F1's
     // logarithms, W's stencil and an expm1 per sample: 3x the cost).
@@ -143,7 +146,6 @@ ExtendedMatrix extended_flat_punch_matrix(const KernelTable& kernel, int n, doub
     };
     // Rows k < n/2 and their mirrors n-1-k: an elastic kernel is even, so A(n-1-k, n-1-i) = A(k, i) (copied below); the
     // wake's is not, so the mirrored row gets its own samples from the same stencils.
-    const bool viscous = !wakes.empty();
     const double work = static_cast<double>(viscous ? n : (n + 1) / 2) * m;  // long double samples: work-sized threads
 #pragma omp parallel if (work >= 0.5 * detail::parallel_min_samples)
     {

@@ -53,17 +53,15 @@ ExtendedElasticTable::ExtendedElasticTable(double kappa) {
 #endif
 }
 
-long double ExtendedElasticTable::remainder(const ExtendedStencil& s) const {
+long double ExtendedElasticTable::remainder(long double t) const {
+    if (!(fabsl(t) <= remainder_limit)) return 0.0L;
+    const ExtendedStencil s = extended_stencil(fabsl(t));
     long double sum = 0.0L;  // the even extension below t = 0
     for (int j = 0; j < extended_stencil_points; ++j) sum += s.weight[j] * rem_[static_cast<std::size_t>(std::labs(s.first + j))];
     return sum;
 }
 
-long double ExtendedElasticTable::F1(long double t) const { return F1(t, extended_stencil(fabsl(t))); }
-
-long double ExtendedElasticTable::F1(long double t, const ExtendedStencil& s) const {
-    return log_t_coth(t) + (fabsl(t) <= remainder_limit ? remainder(s) : 0.0L);
-}
+long double ExtendedElasticTable::F1(long double t) const { return log_t_coth(t) + remainder(t); }
 
 long double ExtendedElasticTable::F1_node(long k) const {
     const long double t = k * extended_grid_step;
@@ -72,7 +70,7 @@ long double ExtendedElasticTable::F1_node(long k) const {
 
 long double ExtendedElasticTable::K1(long double t) const {  // ln coth x = log1p(2/(e^{2x} - 1)), x = pi|t|/4
     const long double x = 0.25L * extended_pi * fabsl(t);
-    return log1pl(2.0L / expm1l(2.0L * x)) + (fabsl(t) <= remainder_limit ? remainder(extended_stencil(fabsl(t))) : 0.0L);
+    return log1pl(2.0L / expm1l(2.0L * x)) + remainder(t);
 }
 
 namespace {

@@ -10,8 +10,6 @@
 #include <memory>
 #include <vector>
 
-#include "spectral/kernel/extended_grid.hpp"
-
 namespace punchkit {
 
 /// Whether long double carries more digits than double here (x86: 64 against 53 bits): extended sums pay.
@@ -26,8 +24,6 @@ public:
     explicit ExtendedElasticTable(double kappa);
     /// F1(t) (eq 2.2), any real t (beyond |t| = 90, ln|t| + ln coth(pi|t|/4)).
     long double F1(long double t) const;
-    /// F1(t) from the stencil of t or of -t (F1 is even): one stencil for several tables.
-    long double F1(long double t, const ExtendedStencil& s) const;
     /// F1 at the node t_k = k extended_grid_step, any k (F1 is analytic: its interpolation on the nodes errs as the
     /// remainder's; beyond |t| = 90 the remainder is dropped, as in F1(t)).
     long double F1_node(long k) const;
@@ -39,7 +35,7 @@ public:
     static void clear_cache();
 
 private:
-    long double remainder(const ExtendedStencil& s) const;  // int_0^inf r(u) cos(ut) du, |t| <= 90
+    long double remainder(long double t) const;  // int_0^inf r(u) cos(ut) du (0 beyond |t| = 90)
     std::vector<long double> rem_;  // at t_k, k = 0 .. M (even: rem(-t) = rem(t))
 };
 
