@@ -751,6 +751,44 @@ TEST(ParabolicPunch, ThinIncompressibleLayerEstimateCoversItsKernelsRounding) {
     EXPECT_LE(s.error_estimate, 100.0 * spread);
 }
 
+// Round 25's gamma and e floors from kappa = 1.2 (parabolic_punch.cpp, folded_gamma_e_floor), on thin layers with mu >= 1:
+// at kappa 1.8, eps 0.0101, mu 100, kl 10 e changed by 0.15 r under last-bit changes of eps against a floor of 12 r,
+// so --tol 1e-12 stopped at exit 4. Each case: the estimate (n = 256) at least the spread of a, gamma, e under eps
+// moved by 1 ... 3 ulps (the rounding it must cover), and within 100x of max(spread, the error against Chebyshev
+// nodes at N = 1024, 1e-14); the first also reaches 1e-12 by doubling n. mu = 1 keeps gamma's larger coefficient.
+TEST(ParabolicPunch, ThinLayerGammaAndEFloorsCoverTheirRoundingFromKappaOnePointTwo) {
+    for (const LayerParameters& p : {LayerParameters{1.8, 0.0101, 100.0, 10.0}, LayerParameters{1.2, 0.0101, 1.0, 10.0},
+                                     LayerParameters{3.0, 0.02, 1e4, 1e3}}) {
+        const KernelTable k(p);
+        const ParabolicPunchSolution s = solve_parabolic_punch(k, {.n = 256, .indentation = false});
+        ASSERT_STREQ(s.scheme, "separable");
+        auto rel = [&](double x, double y) { return std::fabs(x - y) / std::max(std::fabs(y), 1e-3 * s.a); };
+        auto error_of = [&](const ParabolicPunchSolution& o) {
+            return std::max({std::fabs(o.a / s.a - 1), rel(o.gamma, s.gamma), rel(o.e, s.e)});
+        };
+        double spread = 0.0, up = p.eps, down = p.eps;
+        for (int i = 0; i < 3; ++i) {
+            up = std::nextafter(up, 1.0), down = std::nextafter(down, 0.0);
+            for (double e : {up, down}) {
+                LayerParameters q = p;
+                q.eps = e;
+                spread = std::max(spread, error_of(solve_parabolic_punch(KernelTable(q), {.n = 256, .error_estimate = false,
+                                                                                          .indentation = false})));
+            }
+        }
+        const double error = error_of(solve_parabolic_punch(
+            k, {.n = 1024, .error_estimate = false, .indentation = false, .nodes = Nodes::chebyshev}));
+        std::printf("  kappa %g eps %g mu %g kl %g: estimate %.1e, spread %.1e, against N = 1024 %.1e\n", p.kappa, p.eps, p.mu,
+                    p.kl, s.error_estimate, spread, error);
+        EXPECT_GE(s.error_estimate, spread);
+        EXPECT_GE(s.error_estimate, error);
+        EXPECT_LE(s.error_estimate, 100.0 * std::max({spread, error, 1e-14}));
+    }
+    const ParabolicPunchSolution t = solve_parabolic_punch_to_tolerance(KernelTable({1.8, 0.0101, 100.0, 10.0}), 1e-12, {.n = 64});
+    EXPECT_LE(t.error_estimate, 1e-12) << t.n;
+    EXPECT_LE(t.n, 512);
+}
+
 // Issue 13's measure of a parabolic solution's error against a reference: a, g relative, gamma and e relative to
 // max(|v|, 1e-3 a).
 namespace {

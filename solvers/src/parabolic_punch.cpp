@@ -127,9 +127,25 @@ constexpr double gamma_e_safety = 1.5, gamma_e_least_fraction = 3e-2;
 //    cases, by up to 3.4x, all at kappa = 1, kl >= 100: eps 0.19, mu 1e3, kl 1e4: 1.2e-12 against 3.3e-13), hence 5
 //    times it below kappa = 1.2 and 1.5 times from there; and the folded sum's own, at most 1.1e-16 |ln(2 eps)|/(pi a g)
 //    (elastic layers), hence 3e-16 of it.
-constexpr double folded_a_safety = 1.0, folded_gamma_e_relative = 4.5, folded_gamma_e_absolute = 0.05;
+constexpr double folded_a_safety = 1.0;
 constexpr double folded_g_viscous_near_incompressible = 5.0, folded_g_viscous = 1.5, folded_g_kappa_split = 1.2,
                  folded_g_unit = 3e-16;
+// Round 25: those gamma and e coefficients were set near kappa = 1; from kappa = 1.2 they are pessimistic where they
+// bind (thin layers, kappa 1.8, eps 0.01, mu 100, kl 10: e changed by 0.15 r against a floor of 12 r, so --tol 1e-12
+// stopped at exit 4). Measured again (the same measure, 450 cases: kappa 1 ... 3; eps 0.0101 ... 0.19; mu 1 ... 1e6;
+// kl 0.01 ... 1e4, kl/mu <= 300; 110 of them random in kappa 1.2 ... 3, eps 0.0101 ... 0.06, mu 3 ... 1e6) against
+// |change| <= r (alpha |v| + beta a) + c u a: below kappa = 1.2 the coefficients above stay (gamma up to 3.2 |v| r, a
+// leak ~a up to 0.018 a r); from kappa = 1.2 e changed by at most 1.05 |e| r, gamma by 2.6 |gamma| r at mu = 1 but at
+// most 0.77 |gamma| r from mu = 10, and the leak ~a is mostly the outputs' own rounding (up to 5.6 u a, kappa 1.2, eps
+// 0.036; at most 0.001 a r at eps 0.0101): hence alpha_gamma 4.5 below mu = 10 and 1.2 from there, alpha_e 1.5, beta
+// 0.005 and c = 8 (the worst change from kappa = 1.2 at 0.61 of that floor, at kappa 1 at 0.67 of its own).
+struct FoldedGammaEFloor {
+    double gamma_relative, e_relative, absolute, output_units;
+};
+FoldedGammaEFloor folded_gamma_e_floor(const LayerParameters& p) {
+    if (p.kappa < folded_g_kappa_split) return {4.5, 4.5, 0.05, 0.0};
+    return {p.mu < 10.0 ? 4.5 : 1.2, 1.5, 0.005, 8.0};
+}
 bool has_folded_floors(const ParabolicPunchSolution& s) {
     const std::string_view scheme = s.scheme;
     return (scheme == "separable" || scheme == "elastic") && indentation_kernel_sum_is_folded(s.parameters, s.variant);
@@ -138,12 +154,14 @@ EstimateFloors folded_floors(const ParabolicPunchSolution& s) {
     const LayerParameters& p = s.parameters;
     const double rounding = detail::kernel_cancellation_rounding(p, 1.0, s.P_hat), a = std::fabs(s.a);
     const double values = std::max({parabolic_rounding_floor, s.error_floor, folded_a_safety * rounding});
-    auto relative_to = [&](double v) {
+    const FoldedGammaEFloor c = folded_gamma_e_floor(p);
+    auto relative_to = [&](double v, double alpha) {
         if (!p.viscous()) return 0.0;  // exact zeros
         const double m = std::max(std::fabs(v), 1e-3 * a);
-        return std::max(values, rounding * (folded_gamma_e_relative * std::fabs(v) + folded_gamma_e_absolute * a) / m);
+        const double absolute = rounding * (alpha * std::fabs(v) + c.absolute * a) + c.output_units * std::numeric_limits<double>::epsilon() * a;
+        return std::max(values, absolute / m);
     };
-    EstimateFloors f{values, relative_to(s.gamma), relative_to(s.e), 0.0};
+    EstimateFloors f{values, relative_to(s.gamma, c.gamma_relative), relative_to(s.e, c.e_relative), 0.0};
     if (std::isnan(s.g)) return f;
     const double scale = M_PI * std::fabs(s.a * s.g);
     const double safety = p.kappa < folded_g_kappa_split ? folded_g_viscous_near_incompressible : folded_g_viscous;
