@@ -91,11 +91,11 @@ def test_ctrl_c_stops_a_sweep():
     import sys
     import time
     code = ("import sys, punchkit\nprint('ready', flush=True)\ntry:\n"
-            "    punchkit.sweep('parabolic', eps=[0.25, 0.5, 1, 2, 4, 8], mu=[10, 100, 1000, 3000], kl=1000, n=512,"
+            "    punchkit.sweep('parabolic', eps=[0.25, 0.5, 1, 2, 4, 8], mu=[10, 100, 1000, 3000], kl=1000, n=2048,"
             " threads=2)\n    print('finished')\nexcept KeyboardInterrupt:\n    print('interrupted')\n")
     p = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True)
     assert p.stdout.readline().strip() == "ready"
-    time.sleep(0.5)
+    time.sleep(0.5)  # the sweep takes ~7 s uninterrupted (2 threads; 0.46 s at n = 512, which let it finish first)
     t0 = time.perf_counter()
     p.send_signal(signal.SIGINT)
     out, _ = p.communicate(timeout=120)
