@@ -76,6 +76,7 @@ add_library(punchkit
   spectral/bases/windowed_log.cpp
   spectral/assembly/collocation_matrix.cpp
   spectral/assembly/extended_flat_matrix.cpp
+  spectral/assembly/extended_parabolic_system.cpp
   spectral/assembly/coefficient_matrices.cpp
   spectral/assembly/parabolic_system.cpp
   spectral/assembly/windowed_samples.cpp

@@ -214,9 +214,11 @@ TEST(CliReliability, UnmetTolExitsFourWithTheResultsMarked) {
     EXPECT_NE(r.err.find("--tol"), std::string::npos);
     // The warning says which: --max-n, or an estimate at its floor (more n does not help).
     EXPECT_NE(r.err.find(n == 64 ? "--max-n 64 reached" : "more n does not help"), std::string::npos) << r.err;
-    // g's rounding floor (5e-9: the indentation formula's cancellation at a thin stiff layer) stops the doubling
-    // long before --max-n, and the warning must not send the user to a larger n.
-    const auto floor = run_argv({"parabolic", "--kappa", "1", "--eps", "0.01", "--mu", "100", "--kl", "10", "--tol", "1e-12"});
+    // A rounding floor above the tolerance stops the doubling long before --max-n, and the warning must not send the
+    // user to a larger n: slow motion on a thin layer (the sine-mapped derivative rows' noise, 1.5e-13/eps). (Until round
+    // 25 the thin stiff layer kappa 1, eps 0.01, mu 100, kl 10 stopped so at g's floor, 5e-9; in long double it meets
+    // 1e-12.)
+    const auto floor = run_argv({"parabolic", "--kappa", "1.8", "--eps", "0.01", "--mu", "0.1", "--kl", "10", "--tol", "1e-12"});
     EXPECT_EQ(floor.code, 4) << floor.err;
     EXPECT_NE(floor.err.find("more n does not help"), std::string::npos) << floor.err;
     const auto met = run_argv({"parabolic", "--tol", "1e-10", "--n", "16"});

@@ -4,13 +4,16 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include "convergence_checks.hpp"
 #include "spectral/assembly/collocation_matrix.hpp"
 #include "spectral/bases/chebyshev.hpp"
 #include "spectral/bases/windowed_log.hpp"
 #include "spectral/assembly/extended_flat_matrix.hpp"
+#include "spectral/bases/gauss_rules.hpp"
 #include "spectral/kernel/extended_elastic_table.hpp"
+#include "spectral/kernel/extended_grid.hpp"
 #include "spectral/kernel/extended_viscous_table.hpp"
 #include "solvers/src/scheme_policy.hpp"
 #include "punchkit/errors.hpp"
@@ -608,6 +611,41 @@ TEST(ExtendedElasticTable, MatchesAHighPrecisionQuadratureOfTheSymbol) {
     std::printf("  F1 against mpmath: long double %.1Le, double %.1Le\n", worst, worst_double);
     EXPECT_LT(worst, 5e-19L);  // 2.2e-19; 10 interpolation points erred up to 8.5e-19
     EXPECT_LT(worst_double, 2e-15L);
+}
+
+// dF1/dt in long double (ExtendedElasticTable::F1_derivative_node: the closed form of ln(|t| coth(pi|t|/4))' and a DST-I
+// of u r(u)) against the table's own F1 (a DCT-I of r(u), checked against mpmath above): int_a^b F1'(t) dt = F1(b) -
+// F1(a) by 24-point Gauss-Legendre on panels of width 1, F1' interpolated from its nodes; and against the double
+// kernel's dF/dw (eps F1'(t) on an elastic layer: ElasticTable's own transforms) to double's rounding.
+TEST(ExtendedElasticTable, DerivativeIntegratesToTheTablesF1) {
+    ASSERT_TRUE(long_double_is_extended()) << "no extended table here (long double not wider than double, or built without fftw3l)";
+    const ExtendedQuadratureRule& gl = gauss_legendre_extended(24);
+    long double worst = 0.0L, worst_double = 0.0L;
+    for (const double kappa : {1.0, 1.8, 3.0}) {
+        const std::shared_ptr<const ExtendedElasticTable> table = ExtendedElasticTable::shared(kappa);
+        auto derivative = [&](long double t) {
+            const ExtendedStencil st = extended_stencil(t);
+            long double v = 0.0L;
+            for (int m = 0; m < extended_stencil_points; ++m) v += st.weight[m] * table->F1_derivative_node(st.first + m);
+            return v;
+        };
+        for (const long a : {-2560L, -333L, -40L, -3L, 0L, 5L, 77L, 900L, 6000L}) {  // nodes: F1 exact there
+            const long double t0 = a * extended_grid_step, t1 = (a + 81) * extended_grid_step;  // ~1 wide
+            long double integral = 0.0L;
+            for (std::size_t g = 0; g < gl.node.size(); ++g)
+                integral += 0.5L * (t1 - t0) * gl.weight[g] * derivative(0.5L * (t0 + t1) + 0.5L * (t1 - t0) * gl.node[g]);
+            const long double change = table->F1_node(a + 81) - table->F1_node(a);
+            worst = std::max(worst, fabsl(integral - change));
+        }
+        const KernelTable k({kappa, 0.5, 1.0, 0.0}, {.w_max = 50.0});
+        for (const long j : {-7000L, -100L, -1L, 1L, 13L, 256L, 4000L}) {
+            const double d = k.all(0.5 * static_cast<double>(j * extended_grid_step)).dFdw * 0.5;
+            worst_double = std::max(worst_double, fabsl(table->F1_derivative_node(j) - d) / std::max(1.0L, fabsl(table->F1_derivative_node(j))));
+        }
+    }
+    std::printf("  int F1' against the change of F1: %.1Le; against the double kernel's F1': %.1Le\n", worst, worst_double);
+    EXPECT_LT(worst, 2e-18L);
+    EXPECT_LT(worst_double, 1e-15L);
 }
 
 // W = K2 - expm1(t/c) ln|t| in long double (ExtendedViscousTable) against mpmath at 30 digits: K2 as the wake average

@@ -14,7 +14,9 @@
 #include "spectral/bases/chebyshev.hpp"
 #include "spectral/assembly/coefficient_matrices.hpp"
 #include "spectral/assembly/collocation_matrix.hpp"
+#include "spectral/assembly/extended_parabolic_system.hpp"
 #include "spectral/assembly/parabolic_system.hpp"
+#include "spectral/kernel/extended_elastic_table.hpp"
 #include "spectral/bases/mapped_derivative_rows.hpp"
 #include "solvers/src/dense_lu.hpp"
 #include "solvers/src/gmres.hpp"
@@ -488,9 +490,11 @@ TEST(ParabolicPunch, IndentationEstimateCoversItsRounding) {
     // ~5e5 x g, so g wandered with rounding alone (by 9e-10 between n = 256 and 512 with the moment's sums in double;
     // in round 22, in extended precision, by 1.1e-10 over n = 256 ... 512, the double sum of P ln(2 eps) and the moment)
     // while the solves at n and 7n/8 agree to 1e-16. Since round 23 the constant joins the extended sums
-    // (parabolic_indentation_kernel_sum): g's spread over n is below 1e-13. Independent check: the estimate at n = 256 is
-    // at least the spread of a, gamma, e, g (the issue's measures) over n = 256 ... 512 and 1024 (discretizations of one
-    // converged solution) and over eps and kl moved by 1 ... 3 ulps (a rounding measure), and within 100x of it.
+    // (parabolic_indentation_kernel_sum): g's spread over n is below 1e-13; since round 25 (the system and g's kernel in
+    // long double) every quantity's is ~1e-14 (double: 4e-10). Independent check: the estimate at n = 256 is at least
+    // the spread of a, gamma, e, g (the issue's measures) over n = 256 ... 512 (discretizations of one converged
+    // solution) and over eps and kl moved by 1 ... 3 ulps (a rounding measure), and within 100x of max(it, 1e-14); the
+    // double solution at n = 1024 agrees within the two estimates.
     const LayerParameters p{1.0, 0.01, 100, 10};
     const ParabolicPunchSolution s = solve_parabolic_punch(KernelTable(p), {.n = 256});
     auto rel = [&](double x, double y) { return std::fabs(x - y) / std::max(std::fabs(y), 1e-3 * s.a); };
@@ -498,11 +502,16 @@ TEST(ParabolicPunch, IndentationEstimateCoversItsRounding) {
     auto add = [&](const ParabolicPunchSolution& h) {
         spread = std::max({spread, std::fabs(h.a / s.a - 1), rel(h.gamma, s.gamma), rel(h.e, s.e), std::fabs(h.g / s.g - 1)});
     };
-    for (int n : {320, 384, 448, 512, 1024}) {
+    for (int n : {320, 384, 448, 512}) {
         const ParabolicPunchSolution h = solve_parabolic_punch(KernelTable(p), {.n = n, .error_estimate = false});
         g_over_n = std::max(g_over_n, std::fabs(h.g / s.g - 1));
         add(h);
     }
+    // n = 1024 in double (above extended_parabolic_max_n): within its own estimate of the long double solution
+    const ParabolicPunchSolution d = solve_parabolic_punch(KernelTable(p), {.n = 1024});
+    const double d_error = std::max({std::fabs(d.a / s.a - 1), rel(d.gamma, s.gamma), rel(d.e, s.e), std::fabs(d.g / s.g - 1)});
+    std::printf("  n = 1024 (double) differs by %.1e, its estimate %.1e\n", d_error, d.error_estimate);
+    EXPECT_LE(d_error, d.error_estimate + s.error_estimate);
     for (double LayerParameters::*field : {&LayerParameters::eps, &LayerParameters::kl})
         for (const double toward : {HUGE_VAL, 0.0}) {
             LayerParameters q = p;
@@ -514,8 +523,9 @@ TEST(ParabolicPunch, IndentationEstimateCoversItsRounding) {
     std::printf("  g's spread over n %.1e; every quantity's over n and last bits %.1e, estimate %.1e\n", g_over_n, spread,
                 s.error_estimate);
     EXPECT_LT(g_over_n, 1e-13);  // 1.1e-10 with the double sum
+    EXPECT_LT(spread, 1e-13);    // 4e-10 in double
     EXPECT_GE(s.error_estimate, spread);
-    EXPECT_LE(s.error_estimate, 100 * spread);
+    EXPECT_LE(s.error_estimate, 100 * std::max(spread, 1e-14));
 }
 
 // g0's moment sums q = 16/eps terms of size ~|ln eps| per angle into a cancellation ~|ln 2eps|/(pi a g) (here 940):
@@ -728,7 +738,8 @@ TEST(ParabolicPunch, ChebyshevWindowedEstimateCoversItsCancellation) {
 // The parabolic punch on a thin incompressible layer (as FlatPunch.ThinIncompressibleLayerEstimateCoversItsKernelsRounding):
 // without g (whose own floor is larger there), the estimate of a, gamma, e was 3e-13 for a spread of 1.4e-10 under
 // last-bit changes of eps (in gamma, which vanishes here, relative to 1e-3 a as the estimate measures it). Since round
-// 23 gamma and e of an elastic layer are exact zeros (the symmetric contact) and a's floor is its own (2.3e-12 here).
+// 23 gamma and e of an elastic layer are exact zeros (the symmetric contact) and a's floor is its own (2.3e-12 here);
+// since round 25 the system is solved in long double (extended_parabolic_system.hpp): the spread is ~1e-15.
 TEST(ParabolicPunch, ThinIncompressibleLayerEstimateCoversItsKernelsRounding) {
     const double eps = 0.0101;
     const ParabolicPunchSolution s = solve_parabolic_punch(KernelTable({1.0, eps, 1.0, 0.0}), {.n = 256, .indentation = false});
@@ -744,23 +755,112 @@ TEST(ParabolicPunch, ThinIncompressibleLayerEstimateCoversItsKernelsRounding) {
     }
     std::printf("  kappa = 1, eps = %g +- 3 ulps, n = 256 (%s): estimate %.1e, spread %.1e\n", eps, s.scheme, s.error_estimate,
                 spread);
-    EXPECT_GT(spread, 1e-12);  // the noise is there to be covered
+    EXPECT_LT(spread, 1e-13);  // in long double since round 25 (double: 1.4e-10)
     EXPECT_EQ(s.gamma, 0.0);
     EXPECT_EQ(s.e, 0.0);
     EXPECT_GE(s.error_estimate, spread);
-    EXPECT_LE(s.error_estimate, 100.0 * spread);
+    EXPECT_LE(s.error_estimate, 100.0 * std::max(spread, 1e-14));
+}
+
+// The long double system (extended_parabolic_system.hpp) is the double assembly's in more digits: entry by entry the
+// two agree to the double one's rounding (H ~ 1/eps near w = 0, the log part ~ kl/mu), and so do g's kernel sums of
+// one density; at n and at 2n the matrix at n is the same leading block (one shared transform).
+TEST(ParabolicPunch, ExtendedSystemAgreesWithTheDoubleAssembly) {
+    ASSERT_TRUE(long_double_is_extended()) << "no extended assembly here (long double not wider than double, or built without fftw3l)";
+    for (const LayerParameters& p : {LayerParameters{1.8, 0.05, 1.0, 0.0}, LayerParameters{1.0, 0.03, 3.0, 100.0},
+                                     LayerParameters{3.0, 0.15, 1e4, 1e3}}) {
+        const KernelTable k(p);
+        const int n = 64;
+        const Eigen::MatrixXd d = parabolic_system_matrix(k, n, Variant::spectral);
+        const Eigen::MatrixXd e = extended_parabolic_system_matrix(k, n).cast<double>();
+        const double worst = (d - e).cwiseAbs().maxCoeff();
+        const double parts = 1.0 / p.eps + (p.viscous() ? p.kl / p.mu * std::exp(2.0 / p.mu) : 0.0);
+        const double bound = 2.0 * std::numeric_limits<double>::epsilon() * parts;
+        Eigen::VectorXd phi(n);  // a density with the decay of a solution's
+        for (int i = 0; i < n; ++i) phi(i) = std::pow(0.7, i) / (1.0 + i);
+        const double sum_d = parabolic_indentation_kernel_sum(k, phi, Variant::spectral);
+        const double sum_e = extended_parabolic_indentation_kernel_sum(k, phi.cast<long double>());
+        const double sum_bound = 2.0 * std::numeric_limits<double>::epsilon() * (1.0 + std::fabs(std::log(p.eps))) * (1.0 + p.kl);
+        std::printf("  %s: largest entry difference %.1e (bound %.1e), kernel sums %.1e apart (bound %.1e)\n",
+                    p.describe().c_str(), worst, bound, std::fabs(sum_d - sum_e), sum_bound);
+        EXPECT_LT(worst, bound);
+        EXPECT_LT(std::fabs(sum_d - sum_e), sum_bound);
+        const ExtendedMatrix twice = extended_parabolic_system_matrix(k, 2 * n);
+        EXPECT_TRUE((twice.topLeftCorner(n + 1, n) - extended_parabolic_system_matrix(k, n)).cwiseAbs().maxCoeff() == 0.0L ||
+                    p.viscous());  // the log part is formed per n (its Bessel band ends alike: equal to rounding)
+    }
+    EXPECT_FALSE(parabolic_system_is_extended({1.8, 0.25, 10.0, 100.0}, Variant::spectral, 64));   // not thin
+    EXPECT_FALSE(parabolic_system_is_extended({1.8, 0.05, 0.5, 100.0}, Variant::spectral, 64));    // windowed
+    EXPECT_FALSE(parabolic_system_is_extended({1.8, 0.05, 10.0, 100.0}, Variant::paper, 64));
+    EXPECT_FALSE(parabolic_system_is_extended({1.8, 0.05, 10.0, 100.0}, Variant::spectral, 1024));  // the LU's n^3
+    EXPECT_THROW(extended_parabolic_system_matrix(KernelTable({1.8, 0.05, 0.5, 100.0}), 64), NumericalFailure);
+}
+
+// Round 25: thin layers with mu >= 1 (and elastic ones) in long double. On a thin incompressible layer the double
+// system's rounding moved gamma by 2.5e-10 and g by 2.4e-10 (kappa 1, eps 0.0101, mu 10, kl 100: the largest change under
+// eps moved by 1 ... 3 ulps), where the estimate said 3.1e-9. Each case: that spread below 2e-13, the change to n = 512
+// below 1e-13, the estimate at least both and at most 1e-12, and the sine-mapped nodes (an independent discretization,
+// in double) within their own estimate. At kappa 1.8, mu 1e4, kl 1e3 the double Chebyshev solution's g had been 5.7e-12
+// off (the same at every grid q; the mapped nodes and the long double system agree to 2e-14).
+TEST(ParabolicPunch, ThinLayerInLongDoubleKeepsTwelveDigits) {
+    ASSERT_TRUE(long_double_is_extended()) << "no extended assembly here (long double not wider than double, or built without fftw3l)";
+    for (const LayerParameters& p : {LayerParameters{1.0, 0.0101, 10.0, 100.0}, LayerParameters{1.0, 0.0101, 1.0, 0.0},
+                                     LayerParameters{1.0, 0.0101, 1e3, 1e3}, LayerParameters{1.8, 0.0101, 1e4, 1e3}}) {
+        const KernelTable k(p);
+        const ParabolicPunchSolution s = solve_parabolic_punch(k, {.n = 256, .nodes = Nodes::chebyshev});
+        const double v = 1e-3 * s.a;
+        auto error_of = [&](const ParabolicPunchSolution& o) {
+            return std::max({std::fabs(o.a / s.a - 1), std::fabs(o.g / s.g - 1), std::fabs(o.gamma - s.gamma) / std::max(std::fabs(s.gamma), v),
+                             std::fabs(o.e - s.e) / std::max(std::fabs(s.e), v)});
+        };
+        double spread = 0.0, up = p.eps, down = p.eps;
+        for (int i = 0; i < 3; ++i) {
+            up = std::nextafter(up, 1.0), down = std::nextafter(down, 0.0);
+            for (const double e : {up, down}) {
+                LayerParameters q = p;
+                q.eps = e;
+                spread = std::max(spread, error_of(solve_parabolic_punch(KernelTable(q), {.n = 256, .error_estimate = false,
+                                                                                          .nodes = Nodes::chebyshev})));
+            }
+        }
+        const double change = error_of(solve_parabolic_punch(k, {.n = 512, .error_estimate = false, .nodes = Nodes::chebyshev}));
+        const ParabolicPunchSolution mapped = solve_parabolic_punch(k, {.n = 512, .nodes = Nodes::sine_mapped});
+        const double independent = error_of(mapped);
+        std::printf("  %s, n = 256 (%s): estimate %.1e, spread over eps +- 3 ulps %.1e, change to n = 512 %.1e; sine-mapped "
+                    "(double, n = 512) differs by %.1e (its estimate %.1e)\n",
+                    p.describe().c_str(), s.scheme, s.error_estimate, spread, change, independent, mapped.error_estimate);
+        EXPECT_LT(spread, 2e-13);
+        EXPECT_LT(change, 1e-13);
+        EXPECT_GE(s.error_estimate, std::max(spread, change));
+        EXPECT_LE(s.error_estimate, 1e-12);
+        EXPECT_LE(independent, mapped.error_estimate + s.error_estimate);
+        if (p.kappa > 1.0) {
+            EXPECT_LT(std::fabs(mapped.g / s.g - 1), 1e-13);  // the double Chebyshev g: 5.7e-12 off
+        }
+    }
+    // One transform serves every n: the solve at n = 128 is the same before and after one at 256 (and the estimate's
+    // coarse solves read it too).
+    const KernelTable fresh({1.2, 0.0303, 30.0, 10.0});
+    const ParabolicPunchSolution before = solve_parabolic_punch(fresh, {.n = 128, .error_estimate = false});
+    solve_parabolic_punch(fresh, {.n = 256, .error_estimate = false});
+    const ParabolicPunchSolution after = solve_parabolic_punch(fresh, {.n = 128, .error_estimate = false});
+    EXPECT_EQ(before.a, after.a);
+    EXPECT_EQ(before.gamma, after.gamma);
+    EXPECT_EQ(before.g, after.g);
 }
 
 // Round 25's gamma and e floors from kappa = 1.2 (parabolic_punch.cpp, folded_gamma_e_floor), on thin layers with mu >= 1:
 // at kappa 1.8, eps 0.0101, mu 100, kl 10 e changed by 0.15 r under last-bit changes of eps against a floor of 12 r,
-// so --tol 1e-12 stopped at exit 4. Each case: the estimate (n = 256) at least the spread of a, gamma, e under eps
+// so --tol 1e-12 stopped at exit 4. Each case: the estimate (n = 600) at least the spread of a, gamma, e under eps
 // moved by 1 ... 3 ulps (the rounding it must cover), and within 100x of max(spread, the error against Chebyshev
 // nodes at N = 1024, 1e-14); the first also reaches 1e-12 by doubling n. mu = 1 keeps gamma's larger coefficient.
+// Those floors are the double assembly's: from round 25 thin layers are solved in long double up to n = 512, so the
+// cases are solved at n = 600 (and the doubling reaches 1e-12 in long double).
 TEST(ParabolicPunch, ThinLayerGammaAndEFloorsCoverTheirRoundingFromKappaOnePointTwo) {
     for (const LayerParameters& p : {LayerParameters{1.8, 0.0101, 100.0, 10.0}, LayerParameters{1.2, 0.0101, 1.0, 10.0},
                                      LayerParameters{3.0, 0.02, 1e4, 1e3}}) {
         const KernelTable k(p);
-        const ParabolicPunchSolution s = solve_parabolic_punch(k, {.n = 256, .indentation = false});
+        const ParabolicPunchSolution s = solve_parabolic_punch(k, {.n = 600, .indentation = false});
         ASSERT_STREQ(s.scheme, "separable");
         auto rel = [&](double x, double y) { return std::fabs(x - y) / std::max(std::fabs(y), 1e-3 * s.a); };
         auto error_of = [&](const ParabolicPunchSolution& o) {
@@ -772,13 +872,13 @@ TEST(ParabolicPunch, ThinLayerGammaAndEFloorsCoverTheirRoundingFromKappaOnePoint
             for (double e : {up, down}) {
                 LayerParameters q = p;
                 q.eps = e;
-                spread = std::max(spread, error_of(solve_parabolic_punch(KernelTable(q), {.n = 256, .error_estimate = false,
+                spread = std::max(spread, error_of(solve_parabolic_punch(KernelTable(q), {.n = 600, .error_estimate = false,
                                                                                           .indentation = false})));
             }
         }
         const double error = error_of(solve_parabolic_punch(
             k, {.n = 1024, .error_estimate = false, .indentation = false, .nodes = Nodes::chebyshev}));
-        std::printf("  kappa %g eps %g mu %g kl %g: estimate %.1e, spread %.1e, against N = 1024 %.1e\n", p.kappa, p.eps, p.mu,
+        std::printf("  kappa %g eps %g mu %g kl %g, n = 600: estimate %.1e, spread %.1e, against N = 1024 %.1e\n", p.kappa, p.eps, p.mu,
                     p.kl, s.error_estimate, spread, error);
         EXPECT_GE(s.error_estimate, spread);
         EXPECT_GE(s.error_estimate, error);
@@ -830,17 +930,19 @@ TEST(ParabolicPunch, MappedNodesTakeTheFineGridBelowThirtyTwoNodesPerUnitEps) {
 }
 
 // As the flat punch's test: eps = 0.01, kl/mu = 1e3 takes the mapped nodes below n = 6 sqrt(kl/mu) (Chebyshev nodes
-// erred 9.8e-8 at N = 128 here), Chebyshev nodes from there. Reference: Chebyshev nodes at N = 2048.
+// erred 9.8e-8 at N = 128 here), Chebyshev nodes from there. Reference: Chebyshev nodes at N = 2048 (double; from round 25
+// n = 256 is solved in long double, whose error against it is mostly the reference's rounding).
 TEST(ParabolicPunch, ThinLayerWithAnEdgeLayerTakesTheNodesThatResolveIt) {
     const KernelTable k({1.8, 0.01, 1.0, 1000.0});
-    const ParabolicPunchSolution r = solve_parabolic_punch(k, {.n = 2048, .error_estimate = false, .nodes = Nodes::chebyshev});
+    const ParabolicPunchSolution r = solve_parabolic_punch(k, {.n = 2048, .nodes = Nodes::chebyshev});  // its estimate: 7e-13
     for (const int n : {128, 256}) {
         const ParabolicPunchSolution s = solve_parabolic_punch(k, {.n = n});
         const double err = issue13_error(s, r);
-        std::printf("  %s n = %d: error %.1e, estimate %.1e\n", s.scheme, n, err, s.error_estimate);
+        std::printf("  %s n = %d: error %.1e, estimate %.1e (the reference's %.1e)\n", s.scheme, n, err, s.error_estimate,
+                    r.error_estimate);
         EXPECT_STREQ(s.scheme, n == 128 ? "sine-mapped" : "separable");
         EXPECT_LT(err, 1e-12);
-        EXPECT_GE(s.error_estimate, err);
+        EXPECT_GE(s.error_estimate + r.error_estimate, err);  // the reference is in double: its rounding is the larger
         EXPECT_LE(s.error_estimate, 1e-11);
     }
     const ParabolicPunchSolution c = solve_parabolic_punch(k, {.n = 128, .error_estimate = false, .nodes = Nodes::chebyshev});

@@ -82,7 +82,9 @@ ExtendedSolve solve_extended(Eigen::Matrix<long double, Eigen::Dynamic, Eigen::D
     std::optional<OneOpenMPThread> one;  // as DenseLU: small systems on the calling thread
     if (a.rows() < DenseLU::serial_below_n) one.emplace();
     const Eigen::PartialPivLU<Eigen::Ref<Matrix>> lu(a);  // in place: no second n x n copy
-    return {lu.solve(b).cast<double>(), static_cast<double>(lu.rcond())};
+    ExtendedSolve out{lu.solve(b), {}, static_cast<double>(lu.rcond())};
+    out.x = out.x_extended.cast<double>();
+    return out;
 }
 
 }  // namespace punchkit::detail

@@ -45,7 +45,8 @@ private:
 /// solution rounded to double, and rcond (Eigen's estimate). For matrices whose entries cancel beyond double's digits
 /// (the thin elastic flat punch, spectral/assembly/extended_flat_matrix.hpp).
 struct ExtendedSolve {
-    Eigen::VectorXd x;
+    Eigen::Matrix<long double, Eigen::Dynamic, 1> x_extended;
+    Eigen::VectorXd x;  // x_extended rounded
     double rcond = 0;
 };
 ExtendedSolve solve_extended(Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic> a,

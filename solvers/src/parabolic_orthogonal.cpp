@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -10,7 +11,9 @@
 #include "solvers/src/gmres.hpp"
 #include "solvers/src/parabolic_schemes.hpp"
 #include "solvers/src/scheme_policy.hpp"
+#include "spectral/assembly/extended_parabolic_system.hpp"
 #include "spectral/assembly/parabolic_system.hpp"
+#include "spectral/kernel/extended_grid.hpp"
 
 namespace punchkit {
 namespace {
@@ -71,19 +74,13 @@ double windowed_split_rounding(const Eigen::MatrixXd& M, const Eigen::MatrixXd& 
     return std::max({0.5 * dP, d_gamma / std::max(std::fabs(s.rho_gamma), 1e-3), d_e / std::max(std::fabs(s.e_over_a), 1e-3)});
 }
 
-}  // namespace
-
-ParabolicPunchSolution solve_parabolic_orthogonal(const KernelTable& kernel, int n, Variant variant, bool indentation) {
+// The solution from the density phi (phi_1..phi_n) and rho gamma = (M phi)_0/sqrt(pi) (eq 4.5, second).
+// kernel_sum: parabolic_indentation_kernel_sum of phi (null: g not computed).
+using KernelSum = std::function<double(const Eigen::VectorXd& phi)>;
+ParabolicPunchSolution from_density(const KernelTable& kernel, Variant variant, Eigen::VectorXd phi, double rho_gamma,
+                                    const KernelSum& kernel_sum) {
     const LayerParameters& p = kernel.parameters();
-    ForceKernelSamples force;  // kernel samples for g, kept from the assembly
-    Eigen::MatrixXd L;         // the windowed split's exact log part (mu < 1), else empty
-    const Eigen::MatrixXd M = parabolic_system_matrix(kernel, n, variant, indentation ? &force : nullptr, &L);
-    Eigen::MatrixXd A = Eigen::MatrixXd::Identity(n, n) - M.bottomRows(n);
-    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
-    rhs(0) = std::sqrt(M_PI / 2.0);  // -g_1 with g'(x) = gamma - x (rho = 1)
-    std::optional<detail::DenseLU> lu;  // kept for the split's rounding (the windowed split never takes GMRES)
-    if (L.size()) lu.emplace(std::move(A));
-    Eigen::VectorXd phi = lu ? lu->solve(rhs) : solve_system(std::move(A), rhs, kernel, variant);
+    const int n = static_cast<int>(phi.size());
     if (!phi.allFinite()) throw NumericalFailure("parabolic punch: the system (4.14) is singular");
     // An elastic layer's kernel is even, so the contact is symmetric: phi_n = 0 for even n (u_n odd in x), gamma = e = 0
     // exactly; what the solve leaves there is rounding (gamma/a up to 6e-13 at kappa = 1, eps = 0.0101, which relative
@@ -98,13 +95,46 @@ ParabolicPunchSolution solve_parabolic_orthogonal(const KernelTable& kernel, int
     s.scheme = singular_scheme(variant, p, 1.0, Nodes::chebyshev);
     s.P_hat = std::sqrt(M_PI / 2.0) * phi(0);
     if (!(s.P_hat > 0)) throw NumericalFailure("parabolic punch: non-positive force; no contact solution");
-    s.rho_gamma = symmetric ? 0.0 : M.row(0).dot(phi) / std::sqrt(M_PI);
+    s.rho_gamma = symmetric ? 0.0 : rho_gamma;
     s.e_over_a = (n >= 2 ? phi(1) : 0.0) * std::sqrt(2.0 * M_PI) / 4.0 / s.P_hat;
-    s.rho_g0 = indentation
-                   ? (M_PI / 4.0 + parabolic_indentation_kernel_sum(kernel, phi, variant, &force)) / M_PI
-                   : std::nan("");
+    s.rho_g0 = kernel_sum ? (M_PI / 4.0 + kernel_sum(phi)) / M_PI : std::nan("");
     s.Phi_series = chebyshev_Phi(phi, s.P_hat);
     set_paper_normalization(s);
+    return s;
+}
+
+// The thin layer's system in long double (extended_parabolic_system.hpp): M, the solve and (M phi)_0.
+ParabolicPunchSolution solve_extended_system(const KernelTable& kernel, int n, bool indentation) {
+    const ExtendedMatrix M = extended_parabolic_system_matrix(kernel, n);
+    Eigen::Matrix<long double, Eigen::Dynamic, 1> rhs = Eigen::Matrix<long double, Eigen::Dynamic, 1>::Zero(n);
+    rhs(0) = sqrtl(0.5L * extended_pi);
+    detail::ExtendedSolve solved = detail::solve_extended(ExtendedMatrix::Identity(n, n) - M.bottomRows(n), rhs);
+    if (!kernel.parameters().viscous())  // the symmetric contact's exact zeros (from_density), here too
+        for (int k = 1; k < n; k += 2) solved.x_extended(k) = 0.0L;
+    const long double rho_gamma = M.row(0).dot(solved.x_extended) / sqrtl(extended_pi);
+    const KernelSum kernel_sum = [&](const Eigen::VectorXd&) {  // the density in long double
+        return extended_parabolic_indentation_kernel_sum(kernel, solved.x_extended);
+    };
+    return from_density(kernel, Variant::spectral, solved.x, static_cast<double>(rho_gamma), indentation ? kernel_sum : KernelSum());
+}
+
+}  // namespace
+
+ParabolicPunchSolution solve_parabolic_orthogonal(const KernelTable& kernel, int n, Variant variant, bool indentation) {
+    const LayerParameters& p = kernel.parameters();
+    if (parabolic_system_is_extended(p, variant, n)) return solve_extended_system(kernel, n, indentation);
+    ForceKernelSamples force;  // kernel samples for g, kept from the assembly
+    Eigen::MatrixXd L;         // the windowed split's exact log part (mu < 1), else empty
+    const Eigen::MatrixXd M = parabolic_system_matrix(kernel, n, variant, indentation ? &force : nullptr, &L);
+    Eigen::MatrixXd A = Eigen::MatrixXd::Identity(n, n) - M.bottomRows(n);
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
+    rhs(0) = std::sqrt(M_PI / 2.0);  // -g_1 with g'(x) = gamma - x (rho = 1)
+    std::optional<detail::DenseLU> lu;  // kept for the split's rounding (the windowed split never takes GMRES)
+    if (L.size()) lu.emplace(std::move(A));
+    const Eigen::VectorXd phi = lu ? lu->solve(rhs) : solve_system(std::move(A), rhs, kernel, variant);
+    const KernelSum kernel_sum = [&](const Eigen::VectorXd& v) { return parabolic_indentation_kernel_sum(kernel, v, variant, &force); };
+    ParabolicPunchSolution s =
+        from_density(kernel, variant, phi, M.row(0).dot(phi) / std::sqrt(M_PI), indentation ? kernel_sum : KernelSum());
     if (lu)  // mu < 1/32 and n < ~64/mu: the kernel grid is capped below the scale mu, the changes over n cannot see it
         s.error_floor = windowed_system_resolves_wake(p, n) ? windowed_split_rounding(M, L, *lu, phi, s)
                                                             : std::numeric_limits<double>::infinity();

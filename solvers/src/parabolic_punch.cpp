@@ -15,6 +15,7 @@
 #include "solvers/src/parabolic_schemes.hpp"
 #include "solvers/src/scheme_policy.hpp"
 #include "spectral/assembly/collocation_matrix.hpp"
+#include "spectral/assembly/extended_parabolic_system.hpp"
 #include "spectral/assembly/parabolic_system.hpp"
 
 namespace punchkit {
@@ -172,7 +173,34 @@ EstimateFloors folded_floors(const ParabolicPunchSolution& s) {
                     scale > 0.0 ? folded_g_unit * std::fabs(std::log(2.0 * p.eps)) / scale : std::numeric_limits<double>::infinity()});
     return f;
 }
+// Round 25: thin layers (mu >= 1 or elastic) in long double (extended_parabolic_system.hpp: M, the LU, (M phi)_0 and g's
+// kernel sum). The same measure as round 23's (the largest change under eps and kl moved by 1 ... 3 ulps at n = 256 and
+// over n = 320 ... 512; 220 cases: kappa 1, 1.2, 1.8, 3; eps 0.0101 ... 0.19; mu 1 ... 1e4; kl 0, 0.01 ... 1e4, kl/mu
+// <= 300), in units of the scale r with long double's unit (r = 4.2e-14 at kappa 1, eps 0.0101, elastic, where
+// double's gave 8.7e-11): at most 7.3e-14 in any quantity (g there; double: 3.9e-12; gamma 5.1e-14 at mu 10, kl 100,
+// double 2.5e-10), elsewhere the outputs' own rounding (~1e-15); a at most 0.04 r; gamma and e at most (0.7 |v| +
+// 0.009 a) r absolute (the part ~a at kl = 0.01); g at most 1.7 r. Hence a >= r, gamma and e r (alpha |v| + 0.02 a)/
+// max(|v|, 1e-3 a) with round 23's alpha (4.5 for gamma, 1.5 for e), g >= 2 r, all at least parabolic_rounding_floor
+// (the worst change at 0.39 of its floor: gamma at kappa 1, eps 0.0101, mu 1, kl 0.01).
+constexpr double extended_a_safety = 1.0, extended_gamma_relative = 4.5, extended_e_relative = 1.5,
+                 extended_gamma_e_absolute = 0.02, extended_g_safety = 2.0;
+bool has_extended_floors(const ParabolicPunchSolution& s) {
+    const std::string_view scheme = s.scheme;
+    return (scheme == "separable" || scheme == "elastic") && parabolic_system_is_extended(s.parameters, s.variant, s.n);
+}
+EstimateFloors extended_floors(const ParabolicPunchSolution& s) {
+    const LayerParameters& p = s.parameters;
+    const double r = detail::kernel_cancellation_rounding(p, 1.0, s.P_hat, std::numeric_limits<long double>::epsilon());
+    const double a = std::fabs(s.a), values = std::max({parabolic_rounding_floor, s.error_floor, extended_a_safety * r});
+    auto relative_to = [&](double v, double alpha) {
+        if (!p.viscous()) return 0.0;  // exact zeros
+        return std::max(values, r * (alpha * std::fabs(v) + extended_gamma_e_absolute * a) / std::max(std::fabs(v), 1e-3 * a));
+    };
+    return {values, relative_to(s.gamma, extended_gamma_relative), relative_to(s.e, extended_e_relative),
+            std::isnan(s.g) ? 0.0 : std::max(values, extended_g_safety * r)};
+}
 EstimateFloors estimate_floors(const ParabolicPunchSolution& s) {
+    if (has_extended_floors(s)) return extended_floors(s);
     if (has_folded_floors(s)) return folded_floors(s);
     const std::string_view scheme = s.scheme;
     const bool mapped = scheme == "sine-mapped", windowed = scheme.find("windowed") != std::string_view::npos;

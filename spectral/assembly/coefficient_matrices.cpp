@@ -182,7 +182,10 @@ int coefficient_grid_size(int n, bool analytic) {
     // Modes m < n alias with modes >= 2q - n. For an analytic kernel those are below the truncation
     // error once the solution has converged (q = 1.25 n); a kernel that is only continuous (paper
     // variant) or has structure on a short scale (windowed, mu < 1) needs q = 2 n.
-    const int target = analytic ? n + std::max(32, n / 4) : 2 * n + 16;
+    return smooth_transform_size(analytic ? n + std::max(32, n / 4) : 2 * n + 16);
+}
+
+int smooth_transform_size(int target) {
     int best = 1 << 30;
     for (long p2 = 1; p2 < 2L * target; p2 *= 2)
         for (long p3 = p2; p3 < 2L * target; p3 *= 3)
@@ -190,21 +193,31 @@ int coefficient_grid_size(int n, bool analytic) {
     return best;
 }
 
-Eigen::SparseMatrix<double> log_coefficient_matrix_sparse(int rows, int cols, double scale) {
-    std::vector<Eigen::Triplet<double>> t;
-    auto set = [&](int m, int n, double v) {
+namespace {
+template <class Real>
+Eigen::SparseMatrix<Real> log_matrix(int rows, int cols, Real log_2_scale) {
+    std::vector<Eigen::Triplet<Real>> t;
+    auto set = [&](int m, int n, Real v) {
         if (m >= 0 && m < rows && n >= 1 && n <= cols) t.emplace_back(m, n - 1, v);
     };
-    set(0, 1, std::log(2.0 * scale) / std::sqrt(2.0));
-    set(1, 2, 0.5);
-    set(2, 1, -0.25);
+    set(0, 1, log_2_scale / sqrt(Real(2)));
+    set(1, 2, Real(0.5));
+    set(2, 1, Real(-0.25));
     for (int m = 2; m < rows; ++m) {
-        if (m != 2) set(m, m - 1, -0.5 / m);
-        set(m, m + 1, 0.5 / m);
+        if (m != 2) set(m, m - 1, Real(-0.5) / m);
+        set(m, m + 1, Real(0.5) / m);
     }
-    Eigen::SparseMatrix<double> a(rows, cols);
+    Eigen::SparseMatrix<Real> a(rows, cols);
     a.setFromTriplets(t.begin(), t.end());
     return a;
+}
+}  // namespace
+
+Eigen::SparseMatrix<double> log_coefficient_matrix_sparse(int rows, int cols, double scale) {
+    return log_matrix<double>(rows, cols, std::log(2.0 * scale));
+}
+Eigen::SparseMatrix<long double> log_coefficient_matrix_sparse_extended(int rows, int cols) {
+    return log_matrix<long double>(rows, cols, logl(2.0L));
 }
 
 Eigen::MatrixXd log_coefficient_matrix(int rows, int cols, double scale) {
@@ -224,55 +237,101 @@ std::vector<double> bessel_i(int kmax, double z) {
     }
     return I;
 }
+
+// I_k(z), k = 0..kmax, in long double by the power series sum_m (z/2)^(2m+k)/(m! (m+k)!) (z = 1/mu <= 1 where it is
+// used: the terms fall at least 4-fold each), up to the last order above 1e-22 I_0.
+std::vector<long double> bessel_i_extended(int kmax, long double z) {
+    std::vector<long double> I(kmax + 1, 0.0L);
+    const long double h = 0.5L * z, h2 = h * h;
+    long double lead = 1.0L;  // (z/2)^k/k!
+    for (int k = 0; k <= kmax; ++k) {
+        if (k > 0) lead *= h / k;
+        long double term = lead, sum = 0.0L;
+        for (int m = 0; term > 1e-24L * sum || m == 0; ++m) {
+            sum += term;
+            term *= h2 / ((m + 1.0L) * (m + 1.0L + k));
+        }
+        I[k] = sum;
+        if (sum < 1e-22L * I[0]) break;
+    }
+    return I;
+}
 }  // namespace
 
-// Last order with I_k(z) >= 1e-18 I_0(z) (the band of the multipliers): every entry of a row is a sum
-// of I's that includes I_0 >= 1, so smaller orders change no entry in double precision. (Keeping
-// every representable I_k made the band ~60 instead of ~5 at z = 1/600 and the banded products
-// 20x slower than needed.)
-static int bessel_band(const std::vector<double>& I) {
+// Last order with I_k(z) >= floor I_0(z) (the band of the multipliers): every entry of a row is a sum of I's that
+// includes I_0 >= 1, so smaller orders change no entry in the working precision (floor 1e-18 in double, 1e-22 in long
+// double). (Keeping every representable I_k made the band ~60 instead of ~5 at z = 1/600 and the banded products 20x
+// slower than needed.)
+template <class Real>
+static int bessel_band(const std::vector<Real>& I, Real floor) {
     int k = static_cast<int>(I.size()) - 1;
-    while (k > 0 && !(I[k] >= 1e-18 * I[0])) --k;
+    while (k > 0 && !(I[k] >= floor * I[0])) --k;
     return k;
 }
 
-Eigen::SparseMatrix<double> sine_exponential_multiplier_sparse(int rows, int cols, double z) {
-    const std::vector<double> I = bessel_i(rows + cols + 1, z);
-    const int band = bessel_band(I);
-    std::vector<Eigen::Triplet<double>> t;
+namespace {
+template <class Real>
+Eigen::SparseMatrix<Real> sine_multiplier(int rows, int cols, const std::vector<Real>& I, int band) {
+    std::vector<Eigen::Triplet<Real>> t;
     for (int n = 1; n <= cols; ++n)
         for (int j = std::max(1, n - band); j <= std::min(rows, n + band); ++j)
             t.emplace_back(j - 1, n - 1, I[std::abs(j - n)] - I[j + n]);
-    Eigen::SparseMatrix<double> E(rows, cols);
+    Eigen::SparseMatrix<Real> E(rows, cols);
     E.setFromTriplets(t.begin(), t.end());
     return E;
+}
+// raw cosines: e^{-z cos psi} cos(m psi) = sum_j (-1)^{j+m} (I_{|j-m|} + I_{j+m}) (j == 0 ? 1/2 : 1) cos(j psi);
+// in the orthonormal v_m the entry is scaled by norm(m)/norm(j).
+template <class Real>
+Eigen::SparseMatrix<Real> cosine_multiplier(int rows, int cols, const std::vector<Real>& I, int band) {
+    const Real pi = Real(3.141592653589793238462643383279502884L);
+    auto norm = [pi](int m) { return m == 0 ? Real(1) / sqrt(pi) : sqrt(Real(2) / pi); };
+    std::vector<Eigen::Triplet<Real>> t;
+    for (int m = 0; m < cols; ++m)
+        for (int j = std::max(0, m - band); j <= std::min(rows - 1, m + band); ++j) {
+            const Real raw = ((j + m) % 2 ? Real(-1) : Real(1)) * (I[std::abs(j - m)] + I[j + m]) * (j == 0 ? Real(0.5) : Real(1));
+            t.emplace_back(j, m, raw * norm(m) / norm(j));
+        }
+    Eigen::SparseMatrix<Real> C(rows, cols);
+    C.setFromTriplets(t.begin(), t.end());
+    return C;
+}
+}  // namespace
+
+Eigen::SparseMatrix<double> sine_exponential_multiplier_sparse(int rows, int cols, double z) {
+    const std::vector<double> I = bessel_i(rows + cols + 1, z);
+    return sine_multiplier(rows, cols, I, bessel_band(I, 1e-18));
+}
+Eigen::SparseMatrix<long double> sine_exponential_multiplier_sparse_extended(int rows, int cols, long double z) {
+    const std::vector<long double> I = bessel_i_extended(rows + cols + 1, z);
+    return sine_multiplier(rows, cols, I, bessel_band(I, 1e-22L));
 }
 
 Eigen::MatrixXd sine_exponential_multiplier(int rows, int cols, double z) {
     return Eigen::MatrixXd(sine_exponential_multiplier_sparse(rows, cols, z));
 }
 
-std::vector<double> exponential_chebyshev_coefficients(int count, double z) {
-    std::vector<double> b = bessel_i(count - 1, z);
-    for (int m = 1; m < count; ++m) b[m] *= (m % 2 ? -2.0 : 2.0);
+namespace {
+template <class Real>
+std::vector<Real> chebyshev_from_bessel(std::vector<Real> b) {  // b_0 = I_0, b_m = 2 (-1)^m I_m
+    for (std::size_t m = 1; m < b.size(); ++m) b[m] *= (m % 2 ? Real(-2) : Real(2));
     return b;
+}
+}  // namespace
+std::vector<double> exponential_chebyshev_coefficients(int count, double z) {
+    return chebyshev_from_bessel(bessel_i(count - 1, z));
+}
+std::vector<long double> exponential_chebyshev_coefficients_extended(int count, long double z) {
+    return chebyshev_from_bessel(bessel_i_extended(count - 1, z));
 }
 
 Eigen::SparseMatrix<double> cosine_exponential_multiplier_sparse(int rows, int cols, double z) {
-    // raw cosines: e^{-z cos psi} cos(m psi) = sum_j (-1)^{j+m} (I_{|j-m|} + I_{j+m}) (j == 0 ? 1/2 : 1) cos(j psi);
-    // in the orthonormal v_m the entry is scaled by norm(m)/norm(j).
     const std::vector<double> I = bessel_i(rows + cols + 1, z);
-    const int band = bessel_band(I);
-    auto norm = [](int m) { return m == 0 ? 1.0 / std::sqrt(M_PI) : std::sqrt(2.0 / M_PI); };
-    std::vector<Eigen::Triplet<double>> t;
-    for (int m = 0; m < cols; ++m)
-        for (int j = std::max(0, m - band); j <= std::min(rows - 1, m + band); ++j) {
-            const double raw = ((j + m) % 2 ? -1.0 : 1.0) * (I[std::abs(j - m)] + I[j + m]) * (j == 0 ? 0.5 : 1.0);
-            t.emplace_back(j, m, raw * norm(m) / norm(j));
-        }
-    Eigen::SparseMatrix<double> C(rows, cols);
-    C.setFromTriplets(t.begin(), t.end());
-    return C;
+    return cosine_multiplier(rows, cols, I, bessel_band(I, 1e-18));
+}
+Eigen::SparseMatrix<long double> cosine_exponential_multiplier_sparse_extended(int rows, int cols, long double z) {
+    const std::vector<long double> I = bessel_i_extended(rows + cols + 1, z);
+    return cosine_multiplier(rows, cols, I, bessel_band(I, 1e-22L));
 }
 
 Eigen::MatrixXd cosine_exponential_multiplier(int rows, int cols, double z) {

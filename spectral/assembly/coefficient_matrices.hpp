@@ -6,6 +6,7 @@
 #include <Eigen/Dense>
 #include <Eigen/SparseCore>
 #include <functional>
+#include <vector>
 
 #include "punchkit/kernel.hpp"
 
@@ -32,6 +33,8 @@ Eigen::MatrixXd kernel_coefficient_matrix(const PairKernelRow& k, int rows, int 
 /// The transform size used by the solvers: the smallest 2^a 3^b >= n + max(32, n/4) for an analytic
 /// kernel, >= 2n + 16 otherwise (FFT-friendly).
 int coefficient_grid_size(int n, bool analytic);
+/// The smallest 2^a 3^b >= target.
+int smooth_transform_size(int target);
 
 /// The exact matrix a_mn of the log operator (after eq 4.13): for phi(cos theta) = sum phi_n u_n,
 /// int_0^pi phi(cos theta) sin(theta) ln|(cos theta - cos psi)/scale| dtheta = -pi sum_m (a phi)_m v_m(psi).
@@ -50,5 +53,11 @@ std::vector<double> exponential_chebyshev_coefficients(int count, double z);
 Eigen::SparseMatrix<double> cosine_exponential_multiplier_sparse(int rows, int cols, double z);
 Eigen::MatrixXd cosine_exponential_multiplier(int rows, int cols, double z);
 Eigen::SparseMatrix<double> log_coefficient_matrix_sparse(int rows, int cols, double scale);
+/// The same three in long double (scale 1; I_k by its power series, for z = 1/mu <= 1, orders below 1e-22 I_0 dropped):
+/// the separable split's log part of the thin-layer parabolic assembly (extended_parabolic_system.hpp).
+Eigen::SparseMatrix<long double> sine_exponential_multiplier_sparse_extended(int rows, int cols, long double z);
+Eigen::SparseMatrix<long double> cosine_exponential_multiplier_sparse_extended(int rows, int cols, long double z);
+Eigen::SparseMatrix<long double> log_coefficient_matrix_sparse_extended(int rows, int cols);
+std::vector<long double> exponential_chebyshev_coefficients_extended(int count, long double z);
 
 }  // namespace punchkit

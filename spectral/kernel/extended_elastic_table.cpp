@@ -32,6 +32,25 @@ long double log_t_coth(long double t) {
     return log_4_over_pi + logl(x / tanhl(x));
 }
 
+// d/dt ln(|t| coth(pi|t|/4)) = (pi/4) sgn(t) (sinh 2x - 2x)/(x sinh 2x): the difference by its series below 2x = 1.
+long double log_t_coth_derivative(long double t) {
+    const long double x = 0.25L * pi * fabsl(t), y = 2.0L * x;
+    if (x == 0.0L) return 0.0L;
+    long double difference;  // sinh y - y
+    if (y <= 1.0L) {
+        long double term = y, sum = 0.0L;
+        for (int k = 1; k <= 12; ++k) {  // y^(2k+1)/(2k+1)!: below 1e-23 of the sum by k = 12
+            term *= y * y / ((2.0L * k) * (2.0L * k + 1.0L));
+            sum += term;
+        }
+        difference = sum;
+    } else {
+        difference = sinhl(y) - y;
+    }
+    const long double g = y > 11000.0L ? 1.0L / x : difference / (x * sinhl(y));  // sinh overflows long double near 11356
+    return copysignl(0.25L * pi * g, t);
+}
+
 }  // namespace
 
 bool long_double_is_extended() noexcept {
@@ -47,6 +66,14 @@ ExtendedElasticTable::ExtendedElasticTable(double kappa) {
         .execute();
     rem_.resize(M + 1);
     for (long k = 0; k <= M; ++k) rem_[k] = 0.5L * symbol_step * y[k];  // (h/2) REDFT00(r)_k
+    // -int u r(u) sin(u t_k) du by the trapezoid rule (u r vanishes at u = 0, sin at u = 256): -(h/2) RODFT00(u r)_{k-1},
+    // u t_k = pi j k/M.
+    std::vector<long double> ur(M - 1), s(M - 1);
+    for (long j = 1; j < M; ++j) ur[j - 1] = j * symbol_step * r[j];
+    FftwlPlan([&] { return fftwl_plan_r2r_1d(static_cast<int>(M - 1), ur.data(), s.data(), FFTW_RODFT00, FFTW_ESTIMATE); })
+        .execute();
+    rem_derivative_.assign(M + 1, 0.0L);
+    for (long k = 1; k < M; ++k) rem_derivative_[k] = -0.5L * symbol_step * s[k - 1];
 #else
     (void)kappa;
     throw NumericalFailure("punchkit was built without FFTW's long double library (fftw3l): no extended table");
@@ -66,6 +93,12 @@ long double ExtendedElasticTable::F1(long double t) const { return log_t_coth(t)
 long double ExtendedElasticTable::F1_node(long k) const {
     const long double t = k * extended_grid_step;
     return log_t_coth(t) + (fabsl(t) <= remainder_limit ? rem_[static_cast<std::size_t>(std::labs(k))] : 0.0L);
+}
+
+long double ExtendedElasticTable::F1_derivative_node(long k) const {
+    const long double t = k * extended_grid_step;
+    const long double rem = fabsl(t) <= remainder_limit ? rem_derivative_[static_cast<std::size_t>(std::labs(k))] : 0.0L;
+    return log_t_coth_derivative(t) + (k < 0 ? -rem : rem);
 }
 
 long double ExtendedElasticTable::K1(long double t) const {  // ln coth x = log1p(2/(e^{2x} - 1)), x = pi|t|/4

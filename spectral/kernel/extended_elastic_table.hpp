@@ -29,6 +29,9 @@ public:
     long double F1_node(long k) const;
     /// K1(t) = F1(t) - ln|t| = ln coth(pi|t|/4) + the remainder, without the cancellation of F1 - ln|t| (t != 0).
     long double K1(long double t) const;
+    /// dF1/dt at the node t_k: (pi/4) sgn(t) (1/x - 2/sinh 2x), x = pi|t|/4, plus -int_0^inf u r(u) sin(ut) du (one
+    /// DST-I of u r(u) on the same u = j/32; 0 beyond |t| = 90). The parabolic punch's derivative rows (eq 4.14).
+    long double F1_derivative_node(long k) const;
     /// The table of kappa, shared (built once per kappa; thread-safe).
     static std::shared_ptr<const ExtendedElasticTable> shared(double kappa);
     /// Drops the shared tables (clear_kernel_cache; tables in use stay alive).
@@ -37,6 +40,7 @@ public:
 private:
     long double remainder(long double t) const;  // int_0^inf r(u) cos(ut) du (0 beyond |t| = 90)
     std::vector<long double> rem_;  // at t_k, k = 0 .. M (even: rem(-t) = rem(t))
+    std::vector<long double> rem_derivative_;  // its derivative at t_k, k = 0 .. M (odd)
 };
 
 }  // namespace punchkit

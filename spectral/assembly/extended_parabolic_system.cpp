@@ -1,0 +1,261 @@
+#include "spectral/assembly/extended_parabolic_system.hpp"
+
+#include <fftw3.h>
+#include <omp.h>
+
+#include <Eigen/SparseCore>
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <tuple>
+#include <vector>
+
+#include "punchkit/errors.hpp"
+#include "spectral/assembly/coefficient_matrices.hpp"
+#include "spectral/assembly/collocation_matrix.hpp"
+#include "spectral/detail/fftw_plan.hpp"
+#include "spectral/detail/parallel_policy.hpp"
+#include "spectral/detail/shared_cache.hpp"
+#include "spectral/kernel/extended_elastic_table.hpp"
+#include "spectral/kernel/extended_viscous_table.hpp"
+
+namespace punchkit {
+
+bool parabolic_system_is_extended(const LayerParameters& p, Variant variant, int n) {
+    return long_double_is_extended() && variant == Variant::spectral && p.term_count() <= 1 &&
+           (!p.viscous() || p.mu >= separable_mu_min) && p.eps < fine_grid_eps_max && n <= extended_parabolic_max_n;
+}
+
+#if PUNCHKIT_HAVE_FFTW3L
+namespace {
+
+constexpr long double pi = extended_pi;
+constexpr int transform_cols = extended_parabolic_max_n;  // every n up to it reads the same transform
+
+// q: at least extended_points_per_eps/eps points per direction, and what extended_parabolic_max_n modes need
+// (coefficient_grid_size). The kernel is analytic in |Im w| < ~2 eps, so the midpoint rule's aliasing falls like
+// exp(-c q eps): at kappa = 1, eps = 0.0101 (mu 10, kl 100; elastic) a, gamma, e, g moved by 5e-10, 1.8e-12, 2e-14 at
+// q eps = 8.7, 10.3, 11.6 against q eps = 20.7, and from 13.1 on by ~1e-14 (their long double rounding); 14 keeps
+// a margin (q = 1458 at eps = 0.0101 where the double assembly's 16/eps + 25% took 2048, 2x the samples).
+constexpr double extended_points_per_eps = 14.0;
+int grid_size(const LayerParameters& p) {
+    const int thin = smooth_transform_size(static_cast<int>(std::ceil(extended_points_per_eps / p.eps)));
+    return std::max(thin, coefficient_grid_size(transform_cols, true));
+}
+
+// H (the derivative rows) and F_reg = F1 + kl [W - expm1(s) ln eps] (g's kernel, parabolic_system.cpp spectral_moment)
+// at t_k = k extended_grid_step, k = -K..K (index k + K): |w| = eps |t| <= 2 with the stencils' reach.
+struct NodeArrays {
+    long K;
+    std::vector<long double> h, f;
+};
+NodeArrays node_arrays(const KernelTable& kernel) {
+    const LayerParameters& p = kernel.parameters();
+    const long double eps = p.eps, log_eps = logl(eps);
+    const std::shared_ptr<const ExtendedElasticTable> elastic = ExtendedElasticTable::shared(p.kappa);
+    const std::shared_ptr<const ExtendedViscousTable> wake =
+        p.viscous() ? ExtendedViscousTable::shared(p.kappa, p.eps, p.mu, kernel.w_max() / p.eps) : nullptr;
+    const long double kl = p.viscous() ? static_cast<long double>(p.kl) : 0.0L;
+    const long double k = p.viscous() ? kl / static_cast<long double>(p.mu) : 0.0L;
+    NodeArrays a;
+    a.K = static_cast<long>(ceill(2.0L / eps / extended_grid_step)) + extended_stencil_points;
+    a.h.resize(2 * a.K + 1), a.f.resize(2 * a.K + 1);
+    for (long j = -a.K; j <= a.K; ++j) {
+        const long double f1 = elastic->F1_node(j);
+        long double h = -elastic->F1_derivative_node(j) / eps, f = f1;
+        if (wake) {
+            const long double w = wake->W_node(j), e = expm1l(j * extended_grid_step / wake->c());
+            h -= k * (w - f1 - log_eps - e * log_eps);
+            f += kl * (w - e * log_eps);
+        }
+        a.h[j + a.K] = h, a.f[j + a.K] = f;
+    }
+    return a;
+}
+
+// Per-thread batches of in-place transforms over rows [first, end) of the q x q array (row-major), or columns.
+struct Batches {
+    std::vector<std::unique_ptr<FftwlPlan>> plans;
+    std::vector<long> offset;
+};
+Batches batches(long double* x, int q, int count, bool rows, int threads) {
+    Batches b;
+    const fftwl_r2r_kind kind = rows ? FFTW_RODFT10 : FFTW_REDFT10;
+    for (int t = 0; t < threads; ++t) {
+        const int first = count * t / threads, end = count * (t + 1) / threads;
+        if (end == first) continue;
+        const int howmany = end - first, stride = rows ? 1 : q, dist = rows ? q : 1;
+        long double* at = x + (rows ? static_cast<long>(first) * q : first);
+        b.plans.push_back(std::make_unique<FftwlPlan>([&] {
+            return fftwl_plan_many_r2r(1, &q, howmany, at, nullptr, stride, dist, at, nullptr, stride, dist, &kind,
+                                       FFTW_ESTIMATE);
+        }));
+        b.offset.push_back(rows ? static_cast<long>(first) * q : first);
+    }
+    return b;
+}
+
+// What a layer's solves at every n share: H/pi's coefficients C ((transform_cols + 1) x transform_cols) and g's kernel
+// Psi on the q angles.
+struct LayerTransform {
+    ExtendedMatrix C;
+    std::vector<long double> psi;
+};
+
+// Psi(tau_j) + pi ln(2 eps) (parabolic_system.cpp, spectral_moment, folded) from the F_reg samples h (pi/q) F_reg(x_j -
+// x_i) already summed in psi, plus the log potential of each term's e^{-x/mu}: kl [pi ln 2 - pi e^{tau/mu} L(tau)].
+void finish_psi(const LayerParameters& p, const std::vector<long double>& c, std::vector<long double>& psi) {
+    const int q = static_cast<int>(psi.size());
+    const long double fold = pi * logl(2.0L * static_cast<long double>(p.eps)), ln2 = logl(2.0L);
+    std::vector<long double> b;
+    if (p.viscous()) b = exponential_chebyshev_coefficients_extended(60, 1.0L / static_cast<long double>(p.mu));
+    for (int j = 0; j < q; ++j) {
+        psi[j] += fold;
+        if (b.empty()) continue;
+        long double L = b[0] * ln2, t_prev = 1.0L, t = c[j];  // T_m(c_j) by the recurrence
+        for (std::size_t m = 1; m < b.size(); ++m) {
+            L += b[m] * t / static_cast<long double>(m);
+            const long double next = 2.0L * c[j] * t - t_prev;
+            t_prev = t, t = next;
+        }
+        psi[j] += static_cast<long double>(p.kl) * (pi * ln2 - pi * expl(c[j] / static_cast<long double>(p.mu)) * L);
+    }
+}
+
+// C_mn = int int H(cos th - cos psi) sin th v_m(psi) u_n(th) / pi (kernel_coefficient_matrix, in long double): samples
+// X(i, j) = H(c_j - c_i) s_j on the midpoint angles, RODFT10 along th, REDFT10 along psi; and Psi from the same
+// stencils.
+LayerTransform layer_transform(const KernelTable& kernel) {
+    const LayerParameters& p = kernel.parameters();
+    const int q = grid_size(p), rows = transform_cols + 1;
+    const NodeArrays a = node_arrays(kernel);
+    std::vector<long double> c(q), s(q);
+    for (int j = 0; j < q; ++j) {
+        const long double th = pi * (j + 0.5L) / q;
+        c[j] = cosl(th), s[j] = sinl(th);
+    }
+    // Row i's band goes to rows i and q-1-i of X, its transposed samples to those rows of T, and reach the rest of X by a
+    // transpose in cache-sized blocks afterwards (as kernel_coefficient_matrix: strided writes cost more than the samples).
+    std::vector<long double> X(static_cast<std::size_t>(q) * q), T(X.size());
+    auto at = [q](std::vector<long double>& v, int i, int j) -> long double& { return v[static_cast<std::size_t>(i) * q + j]; };
+    const long double inv_eps = 1.0L / static_cast<long double>(p.eps), h = pi / q;
+    const long double* H = a.h.data() + a.K;  // H[k] = H(t_k)
+    const long double* F = a.f.data() + a.K;
+    const int threads = q >= detail::parallel_min_row_n ? omp_get_max_threads() : 1;
+    std::vector<std::vector<long double>> psi(threads, std::vector<long double>(q, 0.0L));
+    // One stencil at t = (c_i - c_j)/eps >= 0 gives H(+-w): the four samples (i, j), (j, i), (q-1-j, q-1-i), (q-1-i,
+    // q-1-j) of row i's band j in [i, q-1-i] (c_{q-1-k} = -c_k), and F_reg(+-w) for Psi at i, j and their mirrors.
+#pragma omp parallel for schedule(dynamic, 8) num_threads(threads) if (threads > 1)
+    for (int i = 0; i < (q + 1) / 2; ++i) {
+        std::vector<long double>& own = psi[omp_get_thread_num()];
+        for (int j = i; j <= q - 1 - i; ++j) {
+            const ExtendedStencil st = extended_stencil((c[i] - c[j]) * inv_eps);
+            long double h_plus = 0.0L, h_minus = 0.0L, f_plus = 0.0L, f_minus = 0.0L;
+            for (int m = 0; m < extended_stencil_points; ++m) {  // node -(first + m) for -t
+                const long k = st.first + m;
+                h_plus += st.weight[m] * H[k], h_minus += st.weight[m] * H[-k];
+                f_plus += st.weight[m] * F[k], f_minus += st.weight[m] * F[-k];
+            }
+            at(X, i, j) = h_minus * s[j];  // w = c_j - c_i <= 0
+            at(T, i, j) = h_plus * s[i];   // X(j, i)
+            at(X, q - 1 - i, q - 1 - j) = h_plus * s[j];
+            at(T, q - 1 - i, q - 1 - j) = h_minus * s[i];  // X(q-1-j, q-1-i)
+            own[i] += h * f_plus;  // Psi(tau_i) gets F(x_i - x_j) = F(+d), Psi(tau_j) F(-d); the mirror pair likewise
+            if (j != i) own[j] += h * f_minus;
+            if (i + j != q - 1) {
+                own[q - 1 - j] += h * f_plus;
+                if (j != i) own[q - 1 - i] += h * f_minus;
+            }
+        }
+    }
+    constexpr int block = 64;  // row a of X holds the band [min(a, q-1-a), max(a, q-1-a)]; the rest is X(a, b) = T(b, a)
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads) if (threads > 1)
+    for (int ab = 0; ab < q; ab += block)
+        for (int bb = 0; bb < q; bb += block)
+            for (int r = ab; r < std::min(q, ab + block); ++r) {
+                const int lo = std::min(r, q - 1 - r), hi = std::max(r, q - 1 - r), end = std::min(q, bb + block);
+                for (int b = bb; b < std::min(lo, end); ++b) at(X, r, b) = at(T, b, r);
+                for (int b = std::max(bb, hi + 1); b < end; ++b) at(X, r, b) = at(T, b, r);
+            }
+    T = std::vector<long double>();
+    for (int t = 1; t < threads; ++t)
+        for (int j = 0; j < q; ++j) psi[0][j] += psi[t][j];
+    finish_psi(p, c, psi[0]);
+    const Batches by_row = batches(X.data(), q, q, true, threads), by_col = batches(X.data(), q, transform_cols, false, threads);
+#pragma omp parallel for schedule(static, 1) num_threads(threads) if (threads > 1)
+    for (int t = 0; t < static_cast<int>(by_row.plans.size()); ++t) by_row.plans[t]->execute();
+#pragma omp parallel for schedule(static, 1) num_threads(threads) if (threads > 1)
+    for (int t = 0; t < static_cast<int>(by_col.plans.size()); ++t) by_col.plans[t]->execute();
+    LayerTransform out{ExtendedMatrix(rows, transform_cols), std::move(psi[0])};
+    const long double h2 = (pi / q) * (pi / q) / 4.0L, un = sqrtl(2.0L / pi);
+    for (int n = 1; n <= transform_cols; ++n)
+        for (int m = 0; m < rows; ++m) out.C(m, n - 1) = h2 * (m == 0 ? 1.0L / sqrtl(pi) : un) * un * at(X, m, n - 1) / pi;
+    return out;
+}
+
+std::shared_ptr<const LayerTransform> shared_layer_transform(const KernelTable& kernel) {
+    const LayerParameters& p = kernel.parameters();
+    static std::mutex m;
+    static std::map<std::tuple<double, double, double, double>, std::shared_ptr<const LayerTransform>> cache;
+    const auto key = std::make_tuple(p.kappa, p.eps, p.viscous() ? p.mu : 0.0, p.viscous() ? p.kl : 0.0);
+    return detail::shared_cached(cache, m, key, [&] { return std::make_shared<const LayerTransform>(layer_transform(kernel)); }, 4);
+}
+
+// (kl/mu) E' a E in long double (parabolic_system.cpp, separable_log_product: the same factors and sizes).
+ExtendedMatrix log_part(int n, const LayerParameters& p) {
+    const int mid = n + 40;
+    const long double z = 1.0L / static_cast<long double>(p.mu), k = static_cast<long double>(p.kl) / static_cast<long double>(p.mu);
+    const Eigen::SparseMatrix<long double> E = sine_exponential_multiplier_sparse_extended(mid, n, z);
+    const Eigen::SparseMatrix<long double> a = log_coefficient_matrix_sparse_extended(mid + 1, mid);
+    const Eigen::SparseMatrix<long double> Ep = cosine_exponential_multiplier_sparse_extended(n + 1, mid + 1, z);
+    const Eigen::SparseMatrix<long double> product = Ep * (a * E);
+    return k * ExtendedMatrix(product);
+}
+
+}  // namespace
+
+ExtendedMatrix extended_parabolic_system_matrix(const KernelTable& kernel, int n) {
+    const LayerParameters& p = kernel.parameters();
+    if (!parabolic_system_is_extended(p, Variant::spectral, n))
+        throw NumericalFailure("extended_parabolic_system_matrix: no long double assembly here (it needs eps < 0.2, an "
+                               "elastic layer or one term with mu >= 1, n <= 512 and long double wider than double)");
+    if (kernel.w_max() < 2.0) throw InvalidParameter("w_max", kernel.w_max(), ">= 2 for contact on [-1, 1]");
+    ExtendedMatrix M = shared_layer_transform(kernel)->C.topLeftCorner(n + 1, n);
+    if (p.viscous()) M += log_part(n, p);
+    return M;
+}
+
+double extended_parabolic_indentation_kernel_sum(const KernelTable& kernel, const Eigen::Matrix<long double, Eigen::Dynamic, 1>& phi) {
+    const int n = static_cast<int>(phi.size());
+    if (!parabolic_system_is_extended(kernel.parameters(), Variant::spectral, n))
+        throw NumericalFailure("extended_parabolic_indentation_kernel_sum: no long double assembly here");
+    const std::vector<long double>& psi = shared_layer_transform(kernel)->psi;
+    const int q = static_cast<int>(psi.size());
+    // (1/pi) sum_j (pi/q) phi(cos th_j) sin th_j Psi_j, phi(cos th) = sqrt(2/pi) sum_k phi_k sin(k th) (sines by the
+    // recurrence sin((k+1) th) = 2 cos th sin(k th) - sin((k-1) th))
+    long double sum = 0.0L;
+    for (int j = 0; j < q; ++j) {
+        const long double th = pi * (j + 0.5L) / q, c2 = 2.0L * cosl(th), s1 = sinl(th);
+        long double f = 0.0L, previous = 0.0L, current = s1;
+        for (int k = 0; k < n; ++k) {
+            f += phi(k) * current;
+            const long double next = c2 * current - previous;
+            previous = current, current = next;
+        }
+        sum += f * s1 * psi[j];
+    }
+    return static_cast<double>(sum * sqrtl(2.0L / pi) / q);
+}
+
+#else
+ExtendedMatrix extended_parabolic_system_matrix(const KernelTable&, int) {
+    throw NumericalFailure("punchkit was built without FFTW's long double library (fftw3l)");
+}
+double extended_parabolic_indentation_kernel_sum(const KernelTable&, const Eigen::Matrix<long double, Eigen::Dynamic, 1>&) {
+    throw NumericalFailure("punchkit was built without FFTW's long double library (fftw3l)");
+}
+#endif
+
+}  // namespace punchkit
