@@ -17,6 +17,7 @@
 #include "spectral/assembly/parabolic_system.hpp"
 #include "spectral/assembly/collocation_matrix.hpp"
 #include "spectral/assembly/extended_flat_matrix.hpp"
+#include "spectral/assembly/extended_parabolic_system.hpp"
 #include "solvers/src/dense_lu.hpp"
 #include "punchkit/flat_punch.hpp"
 #include "punchkit/parabolic_punch.hpp"
@@ -241,6 +242,35 @@ void BM_ThinLayerFlat(benchmark::State& state) {
     state.SetLabel(std::string(state.range(0) ? "mu=10 kl=100" : "elastic") + (what == 0 ? " double matrix" : what == 1 ? " long double matrix" : " solve"));
 }
 BENCHMARK(BM_ThinLayerFlat)->ArgsProduct({{0, 1}, {0, 1, 2}})->Unit(benchmark::kMillisecond)->ComputeStatistics("min", min_of);
+
+// The same for the parabolic punch (round 25, extended_parabolic_system.hpp): at N = 256 the double system matrix
+// (parabolic_system_matrix), the long double one from its cached transform (a block of it plus the log part), the
+// long double set-up (the transform of a layer not yet cached: eps moved by one ulp per iteration, so each builds its
+// tables, W's included), and the whole solve with g (no estimate; set-ups cached). Arg 0: 0 elastic, 1 mu = 10, kl =
+// 100; arg 1: 0 double matrix, 1 long double matrix, 2 long double set-up, 3 solve (accuracy: test
+// ParabolicPunch.ThinLayerInLongDoubleKeepsTwelveDigits).
+// Run: OMP_NUM_THREADS=1 ./build/bench/bench_assembly --benchmark_filter=ThinLayerParabolic --benchmark_repetitions=5
+void BM_ThinLayerParabolic(benchmark::State& state) {
+    const LayerParameters p = state.range(0) ? LayerParameters{1.0, 0.0101, 10.0, 100.0} : LayerParameters{1.0, 0.0101, 1.0, 0.0};
+    const KernelTable k(p);
+    const int what = static_cast<int>(state.range(1)), n = 256;
+    if (!parabolic_system_is_extended(p, Variant::spectral, n))
+        return state.SkipWithError("no long double assembly in this build (fftw3l, or long double as wide as double)");
+    benchmark::DoNotOptimize(extended_parabolic_system_matrix(k, n));  // tables and transform built
+    LayerParameters moved = p;
+    for (auto _ : state) {
+        if (what == 0) benchmark::DoNotOptimize(parabolic_system_matrix(k, n, Variant::spectral));
+        if (what == 1) benchmark::DoNotOptimize(extended_parabolic_system_matrix(k, n));
+        if (what == 2) {
+            moved.eps = std::nextafter(moved.eps, 1.0);
+            benchmark::DoNotOptimize(extended_parabolic_system_matrix(KernelTable(moved), n));
+        }
+        if (what == 3) benchmark::DoNotOptimize(solve_parabolic_punch(k, {.n = n, .error_estimate = false}));
+    }
+    const char* label[] = {" double matrix", " long double matrix", " long double set-up", " solve"};
+    state.SetLabel(std::string(state.range(0) ? "mu=10 kl=100" : "elastic") + label[what]);
+}
+BENCHMARK(BM_ThinLayerParabolic)->ArgsProduct({{0, 1}, {0, 1, 2, 3}})->Unit(benchmark::kMillisecond)->ComputeStatistics("min", min_of);
 
 // One DCT-II of a fine grid's length (the windowed rows take one REDFT01 per row, the upsampled interpolation two
 // transforms per column): detail::Dct (one real FFT and Makhoul's permutation) against FFTW's own REDFT10 r2r plan,

@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # Long run (not in CI; about 40 min on 2 cores): the true error of both punches and both variants at N = ${N:-128}
 # in the (eps, mu) plane (kappa = 1.8, kl = 1000), next to the error estimate (the solvers' own: from 7N/8 for the spectral schemes). Reference per case:
-# Chebyshev nodes at N = 2048 (an independent node set) or the automatic scheme at 4N, whichever reports the smaller
-# error estimate (scripts/true_error.awk; the errors are the issue's quantities: flat max(|dP|/P, |de|), parabolic
-# a, g relative, gamma, e relative to max(|v|, 1e-3 a)). Writes OUT/accuracy_PUNCH.csv (error_1, estimate_1: spectral;
-# error_2, estimate_2: paper; reference 1 = Chebyshev 2048, 2 = automatic 4N) and OUT/accuracy_map.png, where a
+# Chebyshev nodes at N = 2048 (an independent node set) or the automatic scheme at 4N or 2N, whichever reports the
+# smaller error estimate (scripts/true_error.awk; the errors are the issue's quantities: flat max(|dP|/P, |de|), parabolic
+# a, g relative, gamma, e relative to max(|v|, 1e-3 a)). 2N: on thin layers the long double paths end at N = 512
+# (parabolic) and 1024 (flat), and the double references beyond carry more rounding than the solutions at N (round 25).
+# Writes OUT/accuracy_PUNCH.csv (error_1, estimate_1: spectral; error_2, estimate_2: paper; reference 1 = Chebyshev
+# 2048, 2 = automatic 4N, 3 = automatic 2N) and OUT/accuracy_map.png, where a
 # hollow marker is a case above 1e-13 whose reference estimate is above a tenth of its error (reference-limited).
 # PLOT_ONLY=1 redraws from the CSV files of an earlier run.
 set -euo pipefail
@@ -26,9 +28,10 @@ for punch in rectangular parabolic; do
   sweep "${grid[@]}" --n "$n" --variant paper > "$out/n_${punch}_paper.csv"
   sweep "${grid[@]}" --n 2048 --nodes chebyshev > "$out/ref_${punch}_chebyshev.csv"
   sweep "${grid[@]}" --n $((4 * n)) > "$out/ref_${punch}_auto.csv"
+  sweep "${grid[@]}" --n $((2 * n)) > "$out/ref_${punch}_auto_2n.csv"
   paste -d, "$out/n_${punch}_spectral.csv" "$out/n_${punch}_paper.csv" "$out/ref_${punch}_chebyshev.csv" \
-    "$out/ref_${punch}_auto.csv" |
-    awk -F, -v punch="$punch" -v solutions=2 -v references=2 -f scripts/true_error.awk > "$out/accuracy_${punch}.csv"
+    "$out/ref_${punch}_auto.csv" "$out/ref_${punch}_auto_2n.csv" |
+    awk -F, -v punch="$punch" -v solutions=2 -v references=3 -f scripts/true_error.awk > "$out/accuracy_${punch}.csv"
 done
 cat > "$out/accuracy_map.gp" <<GP
 set datafile separator ','

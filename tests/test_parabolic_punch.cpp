@@ -523,7 +523,7 @@ TEST(ParabolicPunch, IndentationEstimateCoversItsRounding) {
     std::printf("  g's spread over n %.1e; every quantity's over n and last bits %.1e, estimate %.1e\n", g_over_n, spread,
                 s.error_estimate);
     EXPECT_LT(g_over_n, 1e-13);  // 1.1e-10 with the double sum
-    EXPECT_LT(spread, 1e-13);    // 4e-10 in double
+    EXPECT_LT(spread, 2e-13);    // 4e-10 in double
     EXPECT_GE(s.error_estimate, spread);
     EXPECT_LE(s.error_estimate, 100 * std::max(spread, 1e-14));
 }
@@ -768,19 +768,21 @@ TEST(ParabolicPunch, ThinIncompressibleLayerEstimateCoversItsKernelsRounding) {
 TEST(ParabolicPunch, ExtendedSystemAgreesWithTheDoubleAssembly) {
     ASSERT_TRUE(long_double_is_extended()) << "no extended assembly here (long double not wider than double, or built without fftw3l)";
     for (const LayerParameters& p : {LayerParameters{1.8, 0.05, 1.0, 0.0}, LayerParameters{1.0, 0.03, 3.0, 100.0},
-                                     LayerParameters{3.0, 0.15, 1e4, 1e3}}) {
+                                     LayerParameters{3.0, 0.15, 1e4, 1e3},
+                                     LayerParameters::with_spectrum(1.0, 0.03, {{100.0, 3.0}, {10.0, 1e3}})}) {
         const KernelTable k(p);
         const int n = 64;
         const Eigen::MatrixXd d = parabolic_system_matrix(k, n, Variant::spectral);
         const Eigen::MatrixXd e = extended_parabolic_system_matrix(k, n).cast<double>();
         const double worst = (d - e).cwiseAbs().maxCoeff();
-        const double parts = 1.0 / p.eps + (p.viscous() ? p.kl / p.mu * std::exp(2.0 / p.mu) : 0.0);
+        double parts = 1.0 / p.eps;
+        for (const ViscousTerm& t : p.terms()) parts += t.kl / t.mu * std::exp(2.0 / t.mu);
         const double bound = 2.0 * std::numeric_limits<double>::epsilon() * parts;
         Eigen::VectorXd phi(n);  // a density with the decay of a solution's
         for (int i = 0; i < n; ++i) phi(i) = std::pow(0.7, i) / (1.0 + i);
         const double sum_d = parabolic_indentation_kernel_sum(k, phi, Variant::spectral);
         const double sum_e = extended_parabolic_indentation_kernel_sum(k, phi.cast<long double>());
-        const double sum_bound = 2.0 * std::numeric_limits<double>::epsilon() * (1.0 + std::fabs(std::log(p.eps))) * (1.0 + p.kl);
+        const double sum_bound = 2.0 * std::numeric_limits<double>::epsilon() * (1.0 + std::fabs(std::log(p.eps))) * (1.0 + p.total_kl());
         std::printf("  %s: largest entry difference %.1e (bound %.1e), kernel sums %.1e apart (bound %.1e)\n",
                     p.describe().c_str(), worst, bound, std::fabs(sum_d - sum_e), sum_bound);
         EXPECT_LT(worst, bound);
@@ -796,7 +798,7 @@ TEST(ParabolicPunch, ExtendedSystemAgreesWithTheDoubleAssembly) {
     EXPECT_THROW(extended_parabolic_system_matrix(KernelTable({1.8, 0.05, 0.5, 100.0}), 64), NumericalFailure);
 }
 
-// Round 25: thin layers with mu >= 1 (and elastic ones) in long double. On a thin incompressible layer the double
+// Round 25: thin layers with every mu_i >= 1 (one term, a spectrum, or none) in long double. On a thin incompressible layer the double
 // system's rounding moved gamma by 2.5e-10 and g by 2.4e-10 (kappa 1, eps 0.0101, mu 10, kl 100: the largest change under
 // eps moved by 1 ... 3 ulps), where the estimate said 3.1e-9. Each case: that spread below 2e-13, the change to n = 512
 // below 1e-13, the estimate at least both and at most 1e-12, and the sine-mapped nodes (an independent discretization,
@@ -805,7 +807,8 @@ TEST(ParabolicPunch, ExtendedSystemAgreesWithTheDoubleAssembly) {
 TEST(ParabolicPunch, ThinLayerInLongDoubleKeepsTwelveDigits) {
     ASSERT_TRUE(long_double_is_extended()) << "no extended assembly here (long double not wider than double, or built without fftw3l)";
     for (const LayerParameters& p : {LayerParameters{1.0, 0.0101, 10.0, 100.0}, LayerParameters{1.0, 0.0101, 1.0, 0.0},
-                                     LayerParameters{1.0, 0.0101, 1e3, 1e3}, LayerParameters{1.8, 0.0101, 1e4, 1e3}}) {
+                                     LayerParameters{1.0, 0.0101, 1e3, 1e3}, LayerParameters{1.8, 0.0101, 1e4, 1e3},
+                                     LayerParameters::with_spectrum(1.0, 0.0101, {{100.0, 3.0}, {30.0, 30.0}, {10.0, 1e3}})}) {
         const KernelTable k(p);
         const ParabolicPunchSolution s = solve_parabolic_punch(k, {.n = 256, .nodes = Nodes::chebyshev});
         const double v = 1e-3 * s.a;

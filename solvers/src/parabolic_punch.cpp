@@ -177,8 +177,9 @@ EstimateFloors folded_floors(const ParabolicPunchSolution& s) {
 // kernel sum). The same measure as round 23's (the largest change under eps and kl moved by 1 ... 3 ulps at n = 256 and
 // over n = 320 ... 512; 220 cases: kappa 1, 1.2, 1.8, 3; eps 0.0101 ... 0.19; mu 1 ... 1e4; kl 0, 0.01 ... 1e4, kl/mu
 // <= 300), in units of the scale r with long double's unit (r = 4.2e-14 at kappa 1, eps 0.0101, elastic, where
-// double's gave 8.7e-11): at most 7.3e-14 in any quantity (g there; double: 3.9e-12; gamma 5.1e-14 at mu 10, kl 100,
-// double 2.5e-10), elsewhere the outputs' own rounding (~1e-15); a at most 0.04 r; gamma and e at most (0.7 |v| +
+// double's gave 8.7e-11): a at most 6.2e-15, e 7.2e-14, g 7.3e-14 (elastic; double: 3.9e-12), gamma 6.3e-14 where
+// |gamma| > 1e-3 a (at mu 10, kl 100 5.1e-14, double 2.5e-10) and up to 3.7e-13 of 1e-3 a below (kl 0.01: 3.7e-16 a),
+// at eps >= 0.05 the outputs' own rounding (~1e-15). In units of r: a at most 0.04 r; gamma and e at most (0.7 |v| +
 // 0.009 a) r absolute (the part ~a at kl = 0.01); g at most 1.7 r. Hence a >= r, gamma and e r (alpha |v| + 0.02 a)/
 // max(|v|, 1e-3 a) with round 23's alpha (4.5 for gamma, 1.5 for e), g >= 2 r, all at least parabolic_rounding_floor
 // (the worst change at 0.39 of its floor: gamma at kappa 1, eps 0.0101, mu 1, kl 0.01).

@@ -10,6 +10,7 @@
 #include <memory>
 #include <mutex>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include "punchkit/errors.hpp"
@@ -24,8 +25,8 @@
 namespace punchkit {
 
 bool parabolic_system_is_extended(const LayerParameters& p, Variant variant, int n) {
-    return long_double_is_extended() && variant == Variant::spectral && p.term_count() <= 1 &&
-           (!p.viscous() || p.mu >= separable_mu_min) && p.eps < fine_grid_eps_max && n <= extended_parabolic_max_n;
+    return long_double_is_extended() && variant == Variant::spectral && !has_windowed_term(p) && p.eps < fine_grid_eps_max &&
+           n <= extended_parabolic_max_n;
 }
 
 #if PUNCHKIT_HAVE_FFTW3L
@@ -33,6 +34,7 @@ namespace {
 
 constexpr long double pi = extended_pi;
 constexpr int transform_cols = extended_parabolic_max_n;  // every n up to it reads the same transform
+constexpr int psi_chunks = 64;  // rows per chunk ~q/128: the long bands (small i) spread over several chunks
 
 // q: at least extended_points_per_eps/eps points per direction, and what extended_parabolic_max_n modes need
 // (coefficient_grid_size). The kernel is analytic in |Im w| < ~2 eps, so the midpoint rule's aliasing falls like
@@ -51,24 +53,34 @@ struct NodeArrays {
     long K;
     std::vector<long double> h, f;
 };
+// A wake's long double table with its weights kl and kl/mu (a spectrum's terms sum: the kernel is linear in them).
+struct Wake {
+    long double kl, k;
+    std::shared_ptr<const ExtendedViscousTable> table;
+};
+std::vector<Wake> wakes_of(const KernelTable& kernel) {
+    const LayerParameters& p = kernel.parameters();
+    std::vector<Wake> wakes;
+    for (const ViscousTerm& t : p.terms())
+        wakes.push_back({static_cast<long double>(t.kl), static_cast<long double>(t.kl) / static_cast<long double>(t.mu),
+                         ExtendedViscousTable::shared(p.kappa, p.eps, t.mu, kernel.w_max() / p.eps)});
+    return wakes;
+}
 NodeArrays node_arrays(const KernelTable& kernel) {
     const LayerParameters& p = kernel.parameters();
     const long double eps = p.eps, log_eps = logl(eps);
     const std::shared_ptr<const ExtendedElasticTable> elastic = ExtendedElasticTable::shared(p.kappa);
-    const std::shared_ptr<const ExtendedViscousTable> wake =
-        p.viscous() ? ExtendedViscousTable::shared(p.kappa, p.eps, p.mu, kernel.w_max() / p.eps) : nullptr;
-    const long double kl = p.viscous() ? static_cast<long double>(p.kl) : 0.0L;
-    const long double k = p.viscous() ? kl / static_cast<long double>(p.mu) : 0.0L;
+    const std::vector<Wake> wakes = wakes_of(kernel);
     NodeArrays a;
     a.K = static_cast<long>(ceill(2.0L / eps / extended_grid_step)) + extended_stencil_points;
     a.h.resize(2 * a.K + 1), a.f.resize(2 * a.K + 1);
     for (long j = -a.K; j <= a.K; ++j) {
         const long double f1 = elastic->F1_node(j);
         long double h = -elastic->F1_derivative_node(j) / eps, f = f1;
-        if (wake) {
-            const long double w = wake->W_node(j), e = expm1l(j * extended_grid_step / wake->c());
-            h -= k * (w - f1 - log_eps - e * log_eps);
-            f += kl * (w - e * log_eps);
+        for (const Wake& w : wakes) {
+            const long double v = w.table->W_node(j), e = expm1l(j * extended_grid_step / w.table->c());
+            h -= w.k * (v - f1 - log_eps - e * log_eps);
+            f += w.kl * (v - e * log_eps);
         }
         a.h[j + a.K] = h, a.f[j + a.K] = f;
     }
@@ -109,18 +121,19 @@ struct LayerTransform {
 void finish_psi(const LayerParameters& p, const std::vector<long double>& c, std::vector<long double>& psi) {
     const int q = static_cast<int>(psi.size());
     const long double fold = pi * logl(2.0L * static_cast<long double>(p.eps)), ln2 = logl(2.0L);
-    std::vector<long double> b;
-    if (p.viscous()) b = exponential_chebyshev_coefficients_extended(60, 1.0L / static_cast<long double>(p.mu));
-    for (int j = 0; j < q; ++j) {
-        psi[j] += fold;
-        if (b.empty()) continue;
-        long double L = b[0] * ln2, t_prev = 1.0L, t = c[j];  // T_m(c_j) by the recurrence
-        for (std::size_t m = 1; m < b.size(); ++m) {
-            L += b[m] * t / static_cast<long double>(m);
-            const long double next = 2.0L * c[j] * t - t_prev;
-            t_prev = t, t = next;
+    for (long double& v : psi) v += fold;
+    for (const ViscousTerm& term : p.terms()) {
+        const long double mu = term.mu, kl = term.kl;
+        const std::vector<long double> b = exponential_chebyshev_coefficients_extended(60, 1.0L / mu);
+        for (int j = 0; j < q; ++j) {
+            long double L = b[0] * ln2, t_prev = 1.0L, t = c[j];  // T_m(c_j) by the recurrence
+            for (std::size_t m = 1; m < b.size(); ++m) {
+                L += b[m] * t / static_cast<long double>(m);
+                const long double next = 2.0L * c[j] * t - t_prev;
+                t_prev = t, t = next;
+            }
+            psi[j] += kl * (pi * ln2 - pi * expl(c[j] / mu) * L);
         }
-        psi[j] += static_cast<long double>(p.kl) * (pi * ln2 - pi * expl(c[j] / static_cast<long double>(p.mu)) * L);
     }
 }
 
@@ -144,12 +157,15 @@ LayerTransform layer_transform(const KernelTable& kernel) {
     const long double* H = a.h.data() + a.K;  // H[k] = H(t_k)
     const long double* F = a.f.data() + a.K;
     const int threads = q >= detail::parallel_min_row_n ? omp_get_max_threads() : 1;
-    std::vector<std::vector<long double>> psi(threads, std::vector<long double>(q, 0.0L));
+    // Psi's sums per fixed chunk of rows, added in chunk order: the same bits at any thread count and schedule.
+    const int half = (q + 1) / 2, chunks = std::min(half, psi_chunks);
+    std::vector<std::vector<long double>> psi(chunks, std::vector<long double>(q, 0.0L));
     // One stencil at t = (c_i - c_j)/eps >= 0 gives H(+-w): the four samples (i, j), (j, i), (q-1-j, q-1-i), (q-1-i,
     // q-1-j) of row i's band j in [i, q-1-i] (c_{q-1-k} = -c_k), and F_reg(+-w) for Psi at i, j and their mirrors.
-#pragma omp parallel for schedule(dynamic, 8) num_threads(threads) if (threads > 1)
-    for (int i = 0; i < (q + 1) / 2; ++i) {
-        std::vector<long double>& own = psi[omp_get_thread_num()];
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads) if (threads > 1)
+    for (int chunk = 0; chunk < chunks; ++chunk)
+    for (int i = half * chunk / chunks; i < half * (chunk + 1) / chunks; ++i) {
+        std::vector<long double>& own = psi[chunk];
         for (int j = i; j <= q - 1 - i; ++j) {
             const ExtendedStencil st = extended_stencil((c[i] - c[j]) * inv_eps);
             long double h_plus = 0.0L, h_minus = 0.0L, f_plus = 0.0L, f_minus = 0.0L;
@@ -180,7 +196,7 @@ LayerTransform layer_transform(const KernelTable& kernel) {
                 for (int b = std::max(bb, hi + 1); b < end; ++b) at(X, r, b) = at(T, b, r);
             }
     T = std::vector<long double>();
-    for (int t = 1; t < threads; ++t)
+    for (int t = 1; t < chunks; ++t)
         for (int j = 0; j < q; ++j) psi[0][j] += psi[t][j];
     finish_psi(p, c, psi[0]);
     const Batches by_row = batches(X.data(), q, q, true, threads), by_col = batches(X.data(), q, transform_cols, false, threads);
@@ -198,20 +214,26 @@ LayerTransform layer_transform(const KernelTable& kernel) {
 std::shared_ptr<const LayerTransform> shared_layer_transform(const KernelTable& kernel) {
     const LayerParameters& p = kernel.parameters();
     static std::mutex m;
-    static std::map<std::tuple<double, double, double, double>, std::shared_ptr<const LayerTransform>> cache;
-    const auto key = std::make_tuple(p.kappa, p.eps, p.viscous() ? p.mu : 0.0, p.viscous() ? p.kl : 0.0);
+    static std::map<std::tuple<double, double, std::vector<std::pair<double, double>>>, std::shared_ptr<const LayerTransform>> cache;
+    std::vector<std::pair<double, double>> terms;
+    for (const ViscousTerm& t : p.terms()) terms.emplace_back(t.kl, t.mu);
+    const auto key = std::make_tuple(p.kappa, p.eps, terms);
     return detail::shared_cached(cache, m, key, [&] { return std::make_shared<const LayerTransform>(layer_transform(kernel)); }, 4);
 }
 
-// (kl/mu) E' a E in long double (parabolic_system.cpp, separable_log_product: the same factors and sizes).
+// sum_i (kl_i/mu_i) E' a E (mu_i) in long double (parabolic_system.cpp, separable_log_product: the same factors and sizes).
 ExtendedMatrix log_part(int n, const LayerParameters& p) {
     const int mid = n + 40;
-    const long double z = 1.0L / static_cast<long double>(p.mu), k = static_cast<long double>(p.kl) / static_cast<long double>(p.mu);
-    const Eigen::SparseMatrix<long double> E = sine_exponential_multiplier_sparse_extended(mid, n, z);
     const Eigen::SparseMatrix<long double> a = log_coefficient_matrix_sparse_extended(mid + 1, mid);
-    const Eigen::SparseMatrix<long double> Ep = cosine_exponential_multiplier_sparse_extended(n + 1, mid + 1, z);
-    const Eigen::SparseMatrix<long double> product = Ep * (a * E);
-    return k * ExtendedMatrix(product);
+    ExtendedMatrix L = ExtendedMatrix::Zero(n + 1, n);
+    for (const ViscousTerm& t : p.terms()) {
+        const long double z = 1.0L / static_cast<long double>(t.mu), k = static_cast<long double>(t.kl) * z;
+        const Eigen::SparseMatrix<long double> E = sine_exponential_multiplier_sparse_extended(mid, n, z);
+        const Eigen::SparseMatrix<long double> Ep = cosine_exponential_multiplier_sparse_extended(n + 1, mid + 1, z);
+        const Eigen::SparseMatrix<long double> product = Ep * (a * E);
+        L += k * ExtendedMatrix(product);
+    }
+    return L;
 }
 
 }  // namespace
@@ -219,8 +241,8 @@ ExtendedMatrix log_part(int n, const LayerParameters& p) {
 ExtendedMatrix extended_parabolic_system_matrix(const KernelTable& kernel, int n) {
     const LayerParameters& p = kernel.parameters();
     if (!parabolic_system_is_extended(p, Variant::spectral, n))
-        throw NumericalFailure("extended_parabolic_system_matrix: no long double assembly here (it needs eps < 0.2, an "
-                               "elastic layer or one term with mu >= 1, n <= 512 and long double wider than double)");
+        throw NumericalFailure("extended_parabolic_system_matrix: no long double assembly here (it needs eps < 0.2, every "
+                               "mu_i >= 1, n <= 512 and long double wider than double)");
     if (kernel.w_max() < 2.0) throw InvalidParameter("w_max", kernel.w_max(), ">= 2 for contact on [-1, 1]");
     ExtendedMatrix M = shared_layer_transform(kernel)->C.topLeftCorner(n + 1, n);
     if (p.viscous()) M += log_part(n, p);
