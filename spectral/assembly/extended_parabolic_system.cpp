@@ -72,7 +72,9 @@ NodeArrays node_arrays(const KernelTable& kernel) {
     const std::shared_ptr<const ExtendedElasticTable> elastic = ExtendedElasticTable::shared(p.kappa);
     const std::vector<Wake> wakes = wakes_of(kernel);
     NodeArrays a;
-    a.K = static_cast<long>(ceill(2.0L / eps / extended_grid_step)) + extended_stencil_points;
+    // A stencil at t <= 2/eps reads nodes up to floor(t/h) + 7; the viscous tables hold ceil(t_max/h) + 14 (t_max = w_max/eps,
+    // w_max >= 2), so this K stays inside them whatever the rounding of 2/(eps h).
+    a.K = static_cast<long>(ceill(2.0L / eps / extended_grid_step)) + extended_stencil_points / 2 + 1;
     a.h.resize(2 * a.K + 1), a.f.resize(2 * a.K + 1);
     for (long j = -a.K; j <= a.K; ++j) {
         const long double f1 = elastic->F1_node(j);
@@ -90,7 +92,6 @@ NodeArrays node_arrays(const KernelTable& kernel) {
 // Per-thread batches of in-place transforms over rows [first, end) of the q x q array (row-major), or columns.
 struct Batches {
     std::vector<std::unique_ptr<FftwlPlan>> plans;
-    std::vector<long> offset;
 };
 Batches batches(long double* x, int q, int count, bool rows, int threads) {
     Batches b;
@@ -104,7 +105,6 @@ Batches batches(long double* x, int q, int count, bool rows, int threads) {
             return fftwl_plan_many_r2r(1, &q, howmany, at, nullptr, stride, dist, at, nullptr, stride, dist, &kind,
                                        FFTW_ESTIMATE);
         }));
-        b.offset.push_back(rows ? static_cast<long>(first) * q : first);
     }
     return b;
 }
@@ -137,77 +137,90 @@ void finish_psi(const LayerParameters& p, const std::vector<long double>& c, std
     }
 }
 
-// C_mn = int int H(cos th - cos psi) sin th v_m(psi) u_n(th) / pi (kernel_coefficient_matrix, in long double): samples
-// X(i, j) = H(c_j - c_i) s_j on the midpoint angles, RODFT10 along th, REDFT10 along psi; and Psi from the same
-// stencils.
-LayerTransform layer_transform(const KernelTable& kernel) {
-    const LayerParameters& p = kernel.parameters();
-    const int q = grid_size(p), rows = transform_cols + 1;
-    const NodeArrays a = node_arrays(kernel);
-    std::vector<long double> c(q), s(q);
+// The midpoint angles' cosines and sines, in long double.
+struct Angles {
+    std::vector<long double> c, s;
+};
+Angles midpoint_angles(int q) {
+    Angles a{std::vector<long double>(q), std::vector<long double>(q)};
     for (int j = 0; j < q; ++j) {
         const long double th = pi * (j + 0.5L) / q;
-        c[j] = cosl(th), s[j] = sinl(th);
+        a.c[j] = cosl(th), a.s[j] = sinl(th);
     }
-    // Row i's band goes to rows i and q-1-i of X, its transposed samples to those rows of T, and reach the rest of X by a
-    // transpose in cache-sized blocks afterwards (as kernel_coefficient_matrix: strided writes cost more than the samples).
-    std::vector<long double> X(static_cast<std::size_t>(q) * q), T(X.size());
-    auto at = [q](std::vector<long double>& v, int i, int j) -> long double& { return v[static_cast<std::size_t>(i) * q + j]; };
-    const long double inv_eps = 1.0L / static_cast<long double>(p.eps), h = pi / q;
+    return a;
+}
+long double& at(std::vector<long double>& v, int q, int i, int j) { return v[static_cast<std::size_t>(i) * q + j]; }
+
+// Samples X(i, j) = H(c_j - c_i) s_j (q x q, row-major) and Psi's sum of h F_reg(x_i - x_j) (returned). One stencil at
+// t = (c_i - c_j)/eps >= 0 gives H(+-w): the four samples (i, j), (j, i), (q-1-j, q-1-i), (q-1-i, q-1-j) of row i's
+// band j in [i, q-1-i] (c_{q-1-k} = -c_k), and F_reg(+-w) for Psi at i, j and their mirrors. Row i's band goes to rows i
+// and q-1-i of X, its transposed samples to those rows of T, and reach the rest of X by a transpose in cache-sized
+// blocks afterwards (as kernel_coefficient_matrix: strided writes cost more than the samples).
+std::vector<long double> sample(const NodeArrays& a, const Angles& g, long double eps, std::vector<long double>& X, int threads) {
+    const int q = static_cast<int>(g.c.size());
+    std::vector<long double> T(X.size());
+    const long double inv_eps = 1.0L / eps, h = pi / q;
     const long double* H = a.h.data() + a.K;  // H[k] = H(t_k)
     const long double* F = a.f.data() + a.K;
-    const int threads = q >= detail::parallel_min_row_n ? omp_get_max_threads() : 1;
     // Psi's sums per fixed chunk of rows, added in chunk order: the same bits at any thread count and schedule.
     const int half = (q + 1) / 2, chunks = std::min(half, psi_chunks);
     std::vector<std::vector<long double>> psi(chunks, std::vector<long double>(q, 0.0L));
-    // One stencil at t = (c_i - c_j)/eps >= 0 gives H(+-w): the four samples (i, j), (j, i), (q-1-j, q-1-i), (q-1-i,
-    // q-1-j) of row i's band j in [i, q-1-i] (c_{q-1-k} = -c_k), and F_reg(+-w) for Psi at i, j and their mirrors.
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads) if (threads > 1)
-    for (int chunk = 0; chunk < chunks; ++chunk)
-    for (int i = half * chunk / chunks; i < half * (chunk + 1) / chunks; ++i) {
+    for (int chunk = 0; chunk < chunks; ++chunk) {
         std::vector<long double>& own = psi[chunk];
-        for (int j = i; j <= q - 1 - i; ++j) {
-            const ExtendedStencil st = extended_stencil((c[i] - c[j]) * inv_eps);
-            long double h_plus = 0.0L, h_minus = 0.0L, f_plus = 0.0L, f_minus = 0.0L;
-            for (int m = 0; m < extended_stencil_points; ++m) {  // node -(first + m) for -t
-                const long k = st.first + m;
-                h_plus += st.weight[m] * H[k], h_minus += st.weight[m] * H[-k];
-                f_plus += st.weight[m] * F[k], f_minus += st.weight[m] * F[-k];
+        for (int i = half * chunk / chunks; i < half * (chunk + 1) / chunks; ++i)
+            for (int j = i; j <= q - 1 - i; ++j) {
+                const ExtendedStencil st = extended_stencil((g.c[i] - g.c[j]) * inv_eps);
+                long double h_plus = 0.0L, h_minus = 0.0L, f_plus = 0.0L, f_minus = 0.0L;
+                for (int m = 0; m < extended_stencil_points; ++m) {  // node -(first + m) for -t
+                    const long k = st.first + m;
+                    h_plus += st.weight[m] * H[k], h_minus += st.weight[m] * H[-k];
+                    f_plus += st.weight[m] * F[k], f_minus += st.weight[m] * F[-k];
+                }
+                at(X, q, i, j) = h_minus * g.s[j];  // w = c_j - c_i <= 0
+                at(T, q, i, j) = h_plus * g.s[i];   // X(j, i)
+                at(X, q, q - 1 - i, q - 1 - j) = h_plus * g.s[j];
+                at(T, q, q - 1 - i, q - 1 - j) = h_minus * g.s[i];  // X(q-1-j, q-1-i)
+                own[i] += h * f_plus;  // Psi(tau_i) gets F(x_i - x_j) = F(+d), Psi(tau_j) F(-d); the mirror pair likewise
+                if (j != i) own[j] += h * f_minus;
+                if (i + j != q - 1) {
+                    own[q - 1 - j] += h * f_plus;
+                    if (j != i) own[q - 1 - i] += h * f_minus;
+                }
             }
-            at(X, i, j) = h_minus * s[j];  // w = c_j - c_i <= 0
-            at(T, i, j) = h_plus * s[i];   // X(j, i)
-            at(X, q - 1 - i, q - 1 - j) = h_plus * s[j];
-            at(T, q - 1 - i, q - 1 - j) = h_minus * s[i];  // X(q-1-j, q-1-i)
-            own[i] += h * f_plus;  // Psi(tau_i) gets F(x_i - x_j) = F(+d), Psi(tau_j) F(-d); the mirror pair likewise
-            if (j != i) own[j] += h * f_minus;
-            if (i + j != q - 1) {
-                own[q - 1 - j] += h * f_plus;
-                if (j != i) own[q - 1 - i] += h * f_minus;
-            }
-        }
     }
-    constexpr int block = 64;  // row a of X holds the band [min(a, q-1-a), max(a, q-1-a)]; the rest is X(a, b) = T(b, a)
+    constexpr int block = 64;  // row r of X holds the band [min(r, q-1-r), max(r, q-1-r)]; the rest is X(r, b) = T(b, r)
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads) if (threads > 1)
-    for (int ab = 0; ab < q; ab += block)
+    for (int rb = 0; rb < q; rb += block)
         for (int bb = 0; bb < q; bb += block)
-            for (int r = ab; r < std::min(q, ab + block); ++r) {
+            for (int r = rb; r < std::min(q, rb + block); ++r) {
                 const int lo = std::min(r, q - 1 - r), hi = std::max(r, q - 1 - r), end = std::min(q, bb + block);
-                for (int b = bb; b < std::min(lo, end); ++b) at(X, r, b) = at(T, b, r);
-                for (int b = std::max(bb, hi + 1); b < end; ++b) at(X, r, b) = at(T, b, r);
+                for (int b = bb; b < std::min(lo, end); ++b) at(X, q, r, b) = at(T, q, b, r);
+                for (int b = std::max(bb, hi + 1); b < end; ++b) at(X, q, r, b) = at(T, q, b, r);
             }
-    T = std::vector<long double>();
     for (int t = 1; t < chunks; ++t)
         for (int j = 0; j < q; ++j) psi[0][j] += psi[t][j];
-    finish_psi(p, c, psi[0]);
+    return std::move(psi[0]);
+}
+
+// C_mn = int int H(cos th - cos psi) sin th v_m(psi) u_n(th) / pi (kernel_coefficient_matrix, in long double): the
+// samples' RODFT10 along th, then REDFT10 along psi for the kept columns; and Psi from the same stencils.
+LayerTransform layer_transform(const KernelTable& kernel) {
+    const LayerParameters& p = kernel.parameters();
+    const int q = grid_size(p), rows = transform_cols + 1;
+    const int threads = q >= detail::parallel_min_row_n ? omp_get_max_threads() : 1;
+    const Angles g = midpoint_angles(q);
+    std::vector<long double> X(static_cast<std::size_t>(q) * q);
+    LayerTransform out{ExtendedMatrix(rows, transform_cols), sample(node_arrays(kernel), g, p.eps, X, threads)};
+    finish_psi(p, g.c, out.psi);
     const Batches by_row = batches(X.data(), q, q, true, threads), by_col = batches(X.data(), q, transform_cols, false, threads);
 #pragma omp parallel for schedule(static, 1) num_threads(threads) if (threads > 1)
     for (int t = 0; t < static_cast<int>(by_row.plans.size()); ++t) by_row.plans[t]->execute();
 #pragma omp parallel for schedule(static, 1) num_threads(threads) if (threads > 1)
     for (int t = 0; t < static_cast<int>(by_col.plans.size()); ++t) by_col.plans[t]->execute();
-    LayerTransform out{ExtendedMatrix(rows, transform_cols), std::move(psi[0])};
     const long double h2 = (pi / q) * (pi / q) / 4.0L, un = sqrtl(2.0L / pi);
     for (int n = 1; n <= transform_cols; ++n)
-        for (int m = 0; m < rows; ++m) out.C(m, n - 1) = h2 * (m == 0 ? 1.0L / sqrtl(pi) : un) * un * at(X, m, n - 1) / pi;
+        for (int m = 0; m < rows; ++m) out.C(m, n - 1) = h2 * (m == 0 ? 1.0L / sqrtl(pi) : un) * un * at(X, q, m, n - 1) / pi;
     return out;
 }
 
