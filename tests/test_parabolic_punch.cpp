@@ -852,6 +852,45 @@ TEST(ParabolicPunch, ThinLayerInLongDoubleKeepsTwelveDigits) {
     EXPECT_EQ(before.g, after.g);
 }
 
+// g's kernel term of a wake, kl [pi ln 2 - pi e^{x/mu} L(x)] (wake_log_potential): as written, its two ~pi ln 2 terms
+// cancel into ~x/mu, and their rounding, kl pi ln 2 u, had put g off by 6.8e-13 at eps 0.25, mu 3162, kl 1e3 and
+// 1.6e-12 at eps 0.1 (against the sine-mapped nodes and, at eps 0.1, the long double system, which agree to 1e-14;
+// Chebyshev nodes at every N share the term). The function against the written form in long double, and g on
+// Chebyshev nodes against the sine-mapped nodes (an independent discretization whose g comes from its own rows).
+TEST(ParabolicPunch, WakeTermOfTheIndentationKeepsItsDigits) {
+    for (const double mu : {1.0, 30.0, 3162.0, 1e6}) {
+        const double z = 1.0 / mu;
+        const std::vector<double> b = exponential_chebyshev_coefficients(60, z);
+        const std::vector<long double> bl = exponential_chebyshev_coefficients_extended(60, z);
+        for (const double x : {-0.999, -0.3, 0.01, 0.5, 0.98}) {
+            double S = 0.0, t0 = 1.0, t1 = x;  // T_m(x) by the recurrence (T_1 = x exactly)
+            long double L = bl[0] * logl(2.0L), u0 = 1.0L, u1 = x;
+            for (int m = 1; m < 60; ++m) {
+                S += b[m] * t1 / m;
+                L += bl[m] * u1 / m;
+                const double t2 = 2.0 * x * t1 - t0;
+                const long double u2 = 2.0L * x * u1 - u0;
+                t0 = t1, t1 = t2, u0 = u1, u1 = u2;
+            }
+            const long double written = 3.141592653589793238L * (logl(2.0L) - expl(x * static_cast<long double>(z)) * L);
+            const double v = wake_log_potential(x, z, bessel_i0_minus_one(z), S);
+            // the rounding of its parts (S ~ z; the written form's own in long double: ~pi ln 2 2^-64)
+            const double parts = M_PI * (std::log(2.0) * (std::fabs(std::expm1(x * z)) + std::exp(x * z) * bessel_i0_minus_one(z)) +
+                                         std::exp(x * z) * std::fabs(S));
+            EXPECT_LT(std::fabs(v - static_cast<double>(written)), 8.0 * std::numeric_limits<double>::epsilon() * parts + 1e-18)
+                << "mu " << mu << " x " << x;  // the written form in double: ~5e-16
+        }
+    }
+    for (const LayerParameters& p : {LayerParameters{1.8, 0.25, 3162.0, 1e3}, LayerParameters{1.8, 1.0, 1e5, 1e4},
+                                     LayerParameters{1.8, 0.25, 100.0, 1e4}}) {
+        const KernelTable k(p);
+        const ParabolicPunchSolution c = solve_parabolic_punch(k, {.n = 256, .error_estimate = false, .nodes = Nodes::chebyshev});
+        const ParabolicPunchSolution m = solve_parabolic_punch(k, {.n = 256, .error_estimate = false, .nodes = Nodes::sine_mapped});
+        std::printf("  %s: g on Chebyshev against sine-mapped nodes %.1e\n", p.describe().c_str(), std::fabs(c.g / m.g - 1));
+        EXPECT_LT(std::fabs(c.g / m.g - 1), 1e-13);
+    }
+}
+
 // Round 25's gamma and e floors from kappa = 1.2 (parabolic_punch.cpp, folded_gamma_e_floor), on thin layers with mu >= 1:
 // at kappa 1.8, eps 0.0101, mu 100, kl 10 e changed by 0.15 r under last-bit changes of eps against a floor of 12 r,
 // so --tol 1e-12 stopped at exit 4. Each case: the estimate (n = 600) at least the spread of a, gamma, e under eps

@@ -5,6 +5,7 @@
 /// v_m(psi) = sqrt(2/pi) cos(m psi).
 #include <Eigen/Dense>
 #include <Eigen/SparseCore>
+#include <cmath>
 #include <functional>
 #include <vector>
 
@@ -59,5 +60,28 @@ Eigen::SparseMatrix<long double> sine_exponential_multiplier_sparse_extended(int
 Eigen::SparseMatrix<long double> cosine_exponential_multiplier_sparse_extended(int rows, int cols, long double z);
 Eigen::SparseMatrix<long double> log_coefficient_matrix_sparse_extended(int rows, int cols);
 std::vector<long double> exponential_chebyshev_coefficients_extended(int count, long double z);
+
+/// I_0(z) - 1 = sum_{m >= 1} (z^2/4)^m/(m!)^2 without the cancellation of I_0 - 1 (z <= 1: the terms fall 4-fold each).
+template <class Real>
+Real bessel_i0_minus_one(Real z) {
+    const Real h2 = z * z / 4;
+    Real term = 1, sum = 0;
+    for (int m = 1; m < 40; ++m) {
+        term *= h2 / (Real(m) * Real(m));
+        sum += term;
+        if (term <= sum * Real(1e-22)) break;
+    }
+    return sum;
+}
+/// pi ln 2 - pi e^{x z} L(x), g's kernel term of one wake (z = 1/mu; parabolic_system.cpp): L = I_0(z) ln 2 + S, S =
+/// sum_m b_m T_m(x)/m, the log potential of e^{-z x} (b: exponential_chebyshev_coefficients). As
+/// -pi [ln 2 (expm1(x z) + e^{x z} (I_0 - 1)) + e^{x z} S], without the cancellation of the two ~pi ln 2 terms, which put
+/// ~u kl pi ln 2 into g's kernel and g off by 1.6e-12 at kappa 1.8, eps 0.1, mu 3162, kl 1e3 (round 25).
+template <class Real>
+Real wake_log_potential(Real x, Real z, Real i0_minus_one, Real S) {
+    using std::exp, std::expm1, std::log;
+    const Real pi = Real(3.141592653589793238462643383279502884L), e = exp(x * z);
+    return -pi * (log(Real(2)) * (expm1(x * z) + e * i0_minus_one) + e * S);
+}
 
 }  // namespace punchkit

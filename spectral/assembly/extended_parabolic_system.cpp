@@ -120,19 +120,19 @@ struct LayerTransform {
 // x_i) already summed in psi, plus the log potential of each term's e^{-x/mu}: kl [pi ln 2 - pi e^{tau/mu} L(tau)].
 void finish_psi(const LayerParameters& p, const std::vector<long double>& c, std::vector<long double>& psi) {
     const int q = static_cast<int>(psi.size());
-    const long double fold = pi * logl(2.0L * static_cast<long double>(p.eps)), ln2 = logl(2.0L);
+    const long double fold = pi * logl(2.0L * static_cast<long double>(p.eps));
     for (long double& v : psi) v += fold;
     for (const ViscousTerm& term : p.terms()) {
-        const long double mu = term.mu, kl = term.kl;
-        const std::vector<long double> b = exponential_chebyshev_coefficients_extended(60, 1.0L / mu);
+        const long double z = 1.0L / static_cast<long double>(term.mu), kl = term.kl, i0_minus_one = bessel_i0_minus_one(z);
+        const std::vector<long double> b = exponential_chebyshev_coefficients_extended(60, z);
         for (int j = 0; j < q; ++j) {
-            long double L = b[0] * ln2, t_prev = 1.0L, t = c[j];  // T_m(c_j) by the recurrence
+            long double S = 0.0L, t_prev = 1.0L, t = c[j];  // T_m(c_j) by the recurrence
             for (std::size_t m = 1; m < b.size(); ++m) {
-                L += b[m] * t / static_cast<long double>(m);
+                S += b[m] * t / static_cast<long double>(m);
                 const long double next = 2.0L * c[j] * t - t_prev;
                 t_prev = t, t = next;
             }
-            psi[j] += kl * (pi * ln2 - pi * expl(c[j] / mu) * L);
+            psi[j] += kl * wake_log_potential(c[j], z, i0_minus_one, S);
         }
     }
 }

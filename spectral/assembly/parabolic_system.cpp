@@ -293,17 +293,18 @@ double spectral_moment(const KernelTable& kernel, const Eigen::VectorXd& phi, co
         const SharedTable shared_b = shared_table(z, [z] { return exponential_chebyshev_coefficients(60, z); });
         const std::vector<double>& b = *shared_b;  // e^{-x/mu}
         const long period = 4L * q;
+        const double i0_minus_one = bessel_i0_minus_one(z);
         for (int j = 0; j < q; ++j) {
-            double L = b[0] * std::log(2.0);
+            double S = 0.0;  // L - I_0 ln 2
             const long step = 2L * j + 1;  // cos(m th_j) = sin(pi (m (2j+1) + q)/(2q))
             long a = q + step;
             if (a >= period) a -= period;
             for (int m = 1; m < 60; ++m) {
-                L += b[m] * sines[a] / m;
+                S += b[m] * sines[a] / m;
                 a += step;
                 if (a >= period) a -= period;
             }
-            psi[j] += t.kl * (M_PI * std::log(2.0) - M_PI * std::exp(x[j] / t.mu) * L);
+            psi[j] += t.kl * wake_log_potential(x[j], z, i0_minus_one, S);
         }
     }
     if (folded)  // double pi, as in h = M_PI/q and density_moment: density_moment of it is then P_hat exactly
