@@ -257,12 +257,13 @@ void BM_ThinLayerParabolic(benchmark::State& state) {
     if (!parabolic_system_is_extended(p, Variant::spectral, n))
         return state.SkipWithError("no long double assembly in this build (fftw3l, or long double as wide as double)");
     benchmark::DoNotOptimize(extended_parabolic_system_matrix(k, n));  // tables and transform built
-    LayerParameters moved = p;
+    static double moved_eps[2] = {p.eps, p.eps};  // on across repetitions: each set-up is a new layer's
     for (auto _ : state) {
         if (what == 0) benchmark::DoNotOptimize(parabolic_system_matrix(k, n, Variant::spectral));
         if (what == 1) benchmark::DoNotOptimize(extended_parabolic_system_matrix(k, n));
         if (what == 2) {
-            moved.eps = std::nextafter(moved.eps, 1.0);
+            LayerParameters moved = p;
+            moved.eps = moved_eps[state.range(0)] = std::nextafter(moved_eps[state.range(0)], 1.0);
             benchmark::DoNotOptimize(extended_parabolic_system_matrix(KernelTable(moved), n));
         }
         if (what == 3) benchmark::DoNotOptimize(solve_parabolic_punch(k, {.n = n, .error_estimate = false}));
