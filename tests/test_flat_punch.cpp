@@ -528,17 +528,10 @@ TEST(FlatPunch, WindowedCoefficientPairsMatchTheirClosedForms) {
 // with a viscous term of mu >= 1 too (ThinLayerInLongDoubleKeepsTwelveDigits); slow motion (mu = 0.05, kl = 100: the
 // windowed split) keeps the double assembly.
 static double spread_over_last_bits_of_eps(const LayerParameters& p, const FlatPunchSolution& s) {
-    double spread = 0.0, up = p.eps, down = p.eps;
-    for (int i = 0; i < 3; ++i) {
-        up = std::nextafter(up, 1.0), down = std::nextafter(down, 0.0);
-        for (double e : {up, down}) {
-            LayerParameters q = p;
-            q.eps = e;
-            const FlatPunchSolution o = solve_flat_punch(KernelTable(q), {.n = s.n, .error_estimate = false});
-            spread = std::max({spread, std::fabs(o.P_per_g / s.P_per_g - 1), std::fabs(o.e_over_a - s.e_over_a)});
-        }
-    }
-    return spread;
+    return test_support::largest_change_over_last_bits_of_eps(p, [&](const LayerParameters& q) {
+        const FlatPunchSolution o = solve_flat_punch(KernelTable(q), {.n = s.n, .error_estimate = false});
+        return std::max(std::fabs(o.P_per_g / s.P_per_g - 1), std::fabs(o.e_over_a - s.e_over_a));
+    });
 }
 TEST(FlatPunch, ThinIncompressibleLayerEstimateCoversItsKernelsRounding) {
     const LayerParameters p{1.0, 0.0101, 0.05, 100.0};

@@ -744,15 +744,10 @@ TEST(ParabolicPunch, ThinIncompressibleLayerEstimateCoversItsKernelsRounding) {
     const double eps = 0.0101;
     const ParabolicPunchSolution s = solve_parabolic_punch(KernelTable({1.0, eps, 1.0, 0.0}), {.n = 256, .indentation = false});
     auto rel = [&](double x, double y) { return std::fabs(x - y) / std::max(std::fabs(y), 1e-3 * s.a); };
-    double spread = 0.0, up = eps, down = eps;
-    for (int i = 0; i < 3; ++i) {
-        up = std::nextafter(up, 1.0), down = std::nextafter(down, 0.0);
-        for (double e : {up, down}) {
-            const ParabolicPunchSolution o =
-                solve_parabolic_punch(KernelTable({1.0, e, 1.0, 0.0}), {.n = 256, .error_estimate = false, .indentation = false});
-            spread = std::max({spread, std::fabs(o.a / s.a - 1), rel(o.gamma, s.gamma), rel(o.e, s.e)});
-        }
-    }
+    const double spread = test_support::largest_change_over_last_bits_of_eps({1.0, eps, 1.0, 0.0}, [&](const LayerParameters& q) {
+        const ParabolicPunchSolution o = solve_parabolic_punch(KernelTable(q), {.n = 256, .error_estimate = false, .indentation = false});
+        return std::max({std::fabs(o.a / s.a - 1), rel(o.gamma, s.gamma), rel(o.e, s.e)});
+    });
     std::printf("  kappa = 1, eps = %g +- 3 ulps, n = 256 (%s): estimate %.1e, spread %.1e\n", eps, s.scheme, s.error_estimate,
                 spread);
     EXPECT_LT(spread, 1e-13);  // in long double since round 25 (double: 1.4e-10)
@@ -816,16 +811,9 @@ TEST(ParabolicPunch, ThinLayerInLongDoubleKeepsTwelveDigits) {
             return std::max({std::fabs(o.a / s.a - 1), std::fabs(o.g / s.g - 1), std::fabs(o.gamma - s.gamma) / std::max(std::fabs(s.gamma), v),
                              std::fabs(o.e - s.e) / std::max(std::fabs(s.e), v)});
         };
-        double spread = 0.0, up = p.eps, down = p.eps;
-        for (int i = 0; i < 3; ++i) {
-            up = std::nextafter(up, 1.0), down = std::nextafter(down, 0.0);
-            for (const double e : {up, down}) {
-                LayerParameters q = p;
-                q.eps = e;
-                spread = std::max(spread, error_of(solve_parabolic_punch(KernelTable(q), {.n = 256, .error_estimate = false,
-                                                                                          .nodes = Nodes::chebyshev})));
-            }
-        }
+        const double spread = test_support::largest_change_over_last_bits_of_eps(p, [&](const LayerParameters& q) {
+            return error_of(solve_parabolic_punch(KernelTable(q), {.n = 256, .error_estimate = false, .nodes = Nodes::chebyshev}));
+        });
         const double change = error_of(solve_parabolic_punch(k, {.n = 512, .error_estimate = false, .nodes = Nodes::chebyshev}));
         const ParabolicPunchSolution mapped = solve_parabolic_punch(k, {.n = 512, .nodes = Nodes::sine_mapped});
         const double independent = error_of(mapped);
@@ -908,16 +896,9 @@ TEST(ParabolicPunch, ThinLayerGammaAndEFloorsCoverTheirRoundingFromKappaOnePoint
         auto error_of = [&](const ParabolicPunchSolution& o) {
             return std::max({std::fabs(o.a / s.a - 1), rel(o.gamma, s.gamma), rel(o.e, s.e)});
         };
-        double spread = 0.0, up = p.eps, down = p.eps;
-        for (int i = 0; i < 3; ++i) {
-            up = std::nextafter(up, 1.0), down = std::nextafter(down, 0.0);
-            for (double e : {up, down}) {
-                LayerParameters q = p;
-                q.eps = e;
-                spread = std::max(spread, error_of(solve_parabolic_punch(KernelTable(q), {.n = 600, .error_estimate = false,
-                                                                                          .indentation = false})));
-            }
-        }
+        const double spread = test_support::largest_change_over_last_bits_of_eps(p, [&](const LayerParameters& q) {
+            return error_of(solve_parabolic_punch(KernelTable(q), {.n = 600, .error_estimate = false, .indentation = false}));
+        });
         const double error = error_of(solve_parabolic_punch(
             k, {.n = 1024, .error_estimate = false, .indentation = false, .nodes = Nodes::chebyshev}));
         std::printf("  kappa %g eps %g mu %g kl %g, n = 600: estimate %.1e, spread %.1e, against N = 1024 %.1e\n", p.kappa, p.eps, p.mu,

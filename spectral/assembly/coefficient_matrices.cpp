@@ -11,6 +11,7 @@
 #include <memory>
 #include <mutex>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include "spectral/detail/fftw_plan.hpp"
@@ -298,13 +299,32 @@ Eigen::SparseMatrix<Real> cosine_multiplier(int rows, int cols, const std::vecto
 }
 }  // namespace
 
+namespace {
+// The orders I_0 .. I_{rows+cols+1}(z) the multipliers read and their band, in the working precision.
+template <class Real>
+struct BesselOrders {
+    std::vector<Real> I;
+    int band;
+};
+BesselOrders<double> multiplier_orders(int rows, int cols, double z) {
+    std::vector<double> I = bessel_i(rows + cols + 1, z);
+    const int band = bessel_band(I, 1e-18);
+    return {std::move(I), band};
+}
+BesselOrders<long double> multiplier_orders(int rows, int cols, long double z) {
+    std::vector<long double> I = bessel_i_extended(rows + cols + 1, z);
+    const int band = bessel_band(I, 1e-22L);
+    return {std::move(I), band};
+}
+}  // namespace
+
 Eigen::SparseMatrix<double> sine_exponential_multiplier_sparse(int rows, int cols, double z) {
-    const std::vector<double> I = bessel_i(rows + cols + 1, z);
-    return sine_multiplier(rows, cols, I, bessel_band(I, 1e-18));
+    const BesselOrders<double> o = multiplier_orders(rows, cols, z);
+    return sine_multiplier(rows, cols, o.I, o.band);
 }
 Eigen::SparseMatrix<long double> sine_exponential_multiplier_sparse_extended(int rows, int cols, long double z) {
-    const std::vector<long double> I = bessel_i_extended(rows + cols + 1, z);
-    return sine_multiplier(rows, cols, I, bessel_band(I, 1e-22L));
+    const BesselOrders<long double> o = multiplier_orders(rows, cols, z);
+    return sine_multiplier(rows, cols, o.I, o.band);
 }
 
 Eigen::MatrixXd sine_exponential_multiplier(int rows, int cols, double z) {
@@ -326,12 +346,12 @@ std::vector<long double> exponential_chebyshev_coefficients_extended(int count, 
 }
 
 Eigen::SparseMatrix<double> cosine_exponential_multiplier_sparse(int rows, int cols, double z) {
-    const std::vector<double> I = bessel_i(rows + cols + 1, z);
-    return cosine_multiplier(rows, cols, I, bessel_band(I, 1e-18));
+    const BesselOrders<double> o = multiplier_orders(rows, cols, z);
+    return cosine_multiplier(rows, cols, o.I, o.band);
 }
 Eigen::SparseMatrix<long double> cosine_exponential_multiplier_sparse_extended(int rows, int cols, long double z) {
-    const std::vector<long double> I = bessel_i_extended(rows + cols + 1, z);
-    return cosine_multiplier(rows, cols, I, bessel_band(I, 1e-22L));
+    const BesselOrders<long double> o = multiplier_orders(rows, cols, z);
+    return cosine_multiplier(rows, cols, o.I, o.band);
 }
 
 Eigen::MatrixXd cosine_exponential_multiplier(int rows, int cols, double z) {
